@@ -1,0 +1,79 @@
+cmake_minimum_required(VERSION 3.25)
+project(mrm_ftc VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(MRM_BUILD_TESTS "Build the test suite" ON)
+option(MRM_BUILD_BENCH "Build the benchmarks (needs Google Benchmark; MuJoCo comparisons need libmujoco-dev)" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(muparser REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(fmt REQUIRED)
+
+# MuJoCo (Debian libmujoco-dev) is the independent reference simulator for tests and benchmarks.
+# Debian's mujocoConfig.cmake names a qhull include directory that its -dev package does not
+# install, so the library is found directly instead of through that config file.
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
+find_library(MUJOCO_LIBRARY mujoco)
+if(MUJOCO_INCLUDE_DIR AND MUJOCO_LIBRARY)
+  add_library(mrm_mujoco INTERFACE)
+  target_include_directories(mrm_mujoco INTERFACE ${MUJOCO_INCLUDE_DIR})
+  target_link_libraries(mrm_mujoco INTERFACE ${MUJOCO_LIBRARY})
+  set(MRM_HAVE_MUJOCO ON)
+else()
+  set(MRM_HAVE_MUJOCO OFF)
+  message(WARNING "MuJoCo (libmujoco-dev) not found: the independent-reference tests and comparisons are not built")
+endif()
+
+# Warnings as errors for the project's own targets only.
+add_library(mrm_warnings INTERFACE)
+# -Wno-restrict: GCC 12 reports false -Wrestrict positives inside std::string concatenation
+# (GCC bug 105329), which would otherwise fail every file that builds a message.
+target_compile_options(mrm_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+
+file(GLOB MRM_SOURCES CONFIGURE_DEPENDS src/*.cpp src/io/*.cpp src/controllers/*.cpp)
+add_library(mrm ${MRM_SOURCES})
+add_library(mrm::mrm ALIAS mrm)
+target_include_directories(mrm PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(mrm PUBLIC Eigen3::Eigen PRIVATE yaml-cpp muparser::muparser nlohmann_json::nlohmann_json fmt::fmt mrm_warnings)
+target_compile_definitions(mrm PRIVATE MRM_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
+set_target_properties(mrm PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+add_executable(mrm-ftc app/mrm_ftc.cpp app/reproduce.cpp)
+target_link_libraries(mrm-ftc PRIVATE mrm CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt mrm_warnings)
+target_compile_definitions(mrm-ftc PRIVATE MRM_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts"
+                                           MRM_SCENARIOS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
+
+if(MRM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(MRM_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS mrm mrm_warnings EXPORT mrmTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS mrm-ftc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/mrm DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY models DESTINATION ${CMAKE_INSTALL_DATADIR}/mrm)
+install(EXPORT mrmTargets NAMESPACE mrm:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mrm)
+configure_package_config_file(cmake/mrmConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/mrmConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mrm)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/mrmConfigVersion.cmake COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/mrmConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/mrmConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mrm)

@@ -1,0 +1,160 @@
+// mrm-ftc: the command-line tool. Exit codes: 0 ok, 2 bad input (one message on stderr, no
+// output files), 3 the simulation diverged (outputs written, summary says when), 1 other errors.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <fmt/core.h>
+#include <iostream>
+#include <string>
+
+#include "mrm/controllers/factory.hpp"
+#include "mrm/io/input_error.hpp"
+#include "mrm/io/robot_file.hpp"
+#include "mrm/io/scenario_file.hpp"
+#include "mrm/mjcf.hpp"
+#include "mrm/output.hpp"
+#include "mrm/simulator.hpp"
+#include "reproduce.hpp"
+
+namespace {
+
+constexpr int kExitBadInput = 2;
+constexpr int kExitDiverged = 3;
+
+std::string controller_list() {
+  std::string s;
+  for (const auto& t : mrm::controller_types()) s += (s.empty() ? "" : ", ") + t;
+  return s;
+}
+
+// Loads the scenario, applies --controller, builds controller and simulator: everything that can
+// fail on bad input happens here, before any output exists.
+struct Prepared {
+  mrm::Scenario scenario;
+  std::unique_ptr<mrm::Simulator> sim;
+};
+
+Prepared prepare(const std::string& path, const std::string& controller_override) {
+  Prepared p;
+  p.scenario = mrm::load_scenario_file(path);
+  if (!controller_override.empty() && controller_override != p.scenario.controller.type) {
+    // Another controller on the same scenario: its own default gains; the scenario's gains and
+    // options belong to the scenario's controller.
+    mrm::ControllerSpec spec;
+    spec.type = controller_override;
+    spec.where = {"command line", 0, "--controller"};
+    p.scenario.controller = spec;
+  }
+  const mrm::ControllerContext ctx{p.scenario.model, p.scenario.simulation.control_period, p.scenario.reference.given};
+  auto controller = mrm::make_controller(p.scenario.controller, ctx);
+  p.sim = std::make_unique<mrm::Simulator>(p.scenario, std::move(controller));
+  return p;
+}
+
+int run_simulate(const std::string& scenario_path, const std::string& out_dir, const std::string& controller) {
+  Prepared p = prepare(scenario_path, controller);
+  mrm::OutputTransaction out(out_dir);
+  mrm::RunSummary summary;
+  {
+    mrm::CsvTrajectoryWriter writer(out.temp_path("trajectory.csv"));
+    summary = p.sim->run(&writer);
+    if (!writer.ok()) throw std::runtime_error("could not write the trajectory in " + out_dir);
+  }
+  out.write_text("summary.json", mrm::summary_json_text(summary, *p.sim));
+  out.commit();
+  fmt::print("{}: {} on {} ({} joints), {} periods of {} s, wall {:.3f} s\n", scenario_path,
+             p.scenario.controller.type, p.scenario.model.name, p.scenario.model.dof(), summary.steps,
+             p.scenario.simulation.control_period, summary.wall_time_s);
+  if (summary.has_reference)
+    for (std::size_t i = 0; i < summary.joints.size(); ++i)
+      fmt::print("  joint {}: rmse {:.3e} rad, max |e| {:.3e} rad, max |tau| {:.3f} N m\n", i + 1,
+                 summary.joints[i].rmse, summary.joints[i].max_abs_error, summary.joints[i].max_abs_tau);
+  fmt::print("  wrote {}/trajectory.csv and {}/summary.json\n", out_dir, out_dir);
+  if (summary.diverged) {
+    fmt::print(stderr, "{}: diverged at t = {} s ({})\n", scenario_path, summary.diverged_at, summary.diverged_reason);
+    return kExitDiverged;
+  }
+  return 0;
+}
+
+int run_validate(const std::string& scenario_path, const std::string& controller) {
+  Prepared p = prepare(scenario_path, controller);
+  fmt::print("{}: valid ({} joints, robot {}, controller {}, {} s at {} s per period)\n", scenario_path,
+             p.scenario.model.dof(), p.scenario.model.name, p.scenario.controller.type,
+             p.scenario.simulation.duration, p.scenario.simulation.control_period);
+  return 0;
+}
+
+int run_export_mjcf(const std::string& robot_path, double timestep, const std::string& integrator) {
+  const mrm::Model model = mrm::load_robot_file(robot_path);
+  std::cout << mrm::export_mjcf(model, timestep, integrator);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"mrm-ftc: decentralized fault-tolerant control of modular robot manipulators"};
+  app.footer(
+      "Examples:\n"
+      "  mrm-ftc simulate scenarios/paper_no_fault.yaml --out out/no_fault\n"
+      "  mrm-ftc simulate scenarios/paper_fault.yaml --out out/pid --controller pid_smc\n"
+      "  mrm-ftc validate scenarios/paper_fault.yaml\n"
+      "  mrm-ftc reproduce --out out/reproduction\n"
+      "  mrm-ftc export-mjcf models/mrm3.yaml > mrm3.xml\n"
+      "Exit codes: 0 ok, 1 error, 2 bad input, 3 diverged.");
+  app.require_subcommand(1);
+
+  std::string scenario, out_dir, controller;
+  auto* simulate = app.add_subcommand("simulate", "Run a scenario; write DIR/trajectory.csv and DIR/summary.json");
+  simulate->add_option("scenario", scenario, "Scenario file (YAML)")->required();
+  simulate->add_option("--out", out_dir, "Output directory (created if needed)")->required();
+  simulate->add_option("--controller", controller, "Run this controller type with its default gains instead (" + controller_list() + ")");
+  simulate->footer("Example: mrm-ftc simulate scenarios/paper_fault.yaml --out out/fault --controller nn_itsmc");
+
+  std::string validate_scenario, validate_controller;
+  auto* validate = app.add_subcommand("validate", "Check a scenario (and its robot and controller) without running it");
+  validate->add_option("scenario", validate_scenario, "Scenario file (YAML)")->required();
+  validate->add_option("--controller", validate_controller, "Check with this controller type instead");
+  validate->footer("Example: mrm-ftc validate scenarios/paper_no_fault.yaml");
+
+  std::string robot;
+  double timestep = 1e-4;
+  std::string integrator = "RK4";
+  auto* export_mjcf = app.add_subcommand("export-mjcf", "Print a robot file as MuJoCo MJCF (armature, damping, gear)");
+  export_mjcf->add_option("robot", robot, "Robot file (YAML)")->required();
+  export_mjcf->add_option("--timestep", timestep, "MuJoCo timestep, s")->check(CLI::PositiveNumber);
+  export_mjcf->add_option("--integrator", integrator, "MuJoCo integrator")->check(CLI::IsMember({"RK4", "Euler"}));
+  export_mjcf->footer("Example: mrm-ftc export-mjcf models/mrm3.yaml --timestep 1e-4 > mrm3.xml");
+
+  std::string reproduce_out;
+  int jobs = 0;
+  auto* reproduce = app.add_subcommand("reproduce", "Rerun the paper's simulation study: Table 1 and Figures 2-7");
+  reproduce->add_option("--out", reproduce_out, "Output directory")->required();
+  reproduce->add_option("--jobs", jobs, "Parallel runs (default: the number of cores)")->check(CLI::NonNegativeNumber);
+  reproduce->footer("Example: mrm-ftc reproduce --out out/reproduction");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "mrm-ftc: %s (see mrm-ftc --help)\n", e.what());
+    return kExitBadInput;
+  }
+
+  try {
+    if (*simulate) return run_simulate(scenario, out_dir, controller);
+    if (*validate) return run_validate(validate_scenario, validate_controller);
+    if (*export_mjcf) return run_export_mjcf(robot, timestep, integrator);
+    if (*reproduce) return mrm::app::run_reproduce(reproduce_out, jobs, argv[0]);
+  } catch (const mrm::InputError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mrm-ftc: %s\n", e.what());
+    return 1;
+  }
+  return 1;
+}

@@ -1,0 +1,28 @@
+#pragma once
+// Builds the controller a scenario asks for. Throws InputError (with the file, line and key of
+// the offending entry) for an unknown type, an unknown or invalid gain or option, or a list of
+// the wrong length.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mrm/controller.hpp"
+#include "mrm/model.hpp"
+#include "mrm/scenario.hpp"
+
+namespace mrm {
+
+struct ControllerContext {
+  const Model& model;        // rated limits, rotor inertia and gear ratio: each joint controller
+                             // copies its own module's nominal values (its configuration);
+                             // only centralized controllers keep the whole model.
+  double control_period;     // s
+  bool has_reference;        // whether the scenario gives a reference
+};
+
+std::unique_ptr<ArmController> make_controller(const ControllerSpec& spec, const ControllerContext& ctx);
+
+// Registered controller types, for help texts and error messages.
+std::vector<std::string> controller_types();
+
+}  // namespace mrm

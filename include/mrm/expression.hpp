@@ -1,0 +1,53 @@
+#pragma once
+// A user expression (muParser), compiled once at construction and evaluated from bytecode with
+// no string work and no allocation. Variables are slots owned by the Expression: write them with
+// set(), then eval().
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mrm/scenario.hpp"
+
+namespace mrm {
+
+// Binds a variable name to a double that the caller owns and writes before eval().
+struct VariableBinding {
+  std::string name;
+  double* address;
+};
+
+class Expression {
+ public:
+  // Compiles `text` over the named variables (all start at 0). The constant pi is known (and muParser's _pi, _e).
+  // Throws InputError at `where` if the text does not parse, names an unknown variable or does
+  // not evaluate to a finite number at all-zero inputs... (only parse errors; a NaN at zero inputs
+  // is allowed, e.g. 1/t).
+  Expression(const std::string& text, const std::vector<std::string>& variables, const SourceLocation& where);
+  // Same, over variables that live outside (e.g. a plant's state buffer shared by many
+  // expressions, so that one write serves all). The addresses must outlive the Expression.
+  Expression(const std::string& text, const std::vector<VariableBinding>& bindings, const SourceLocation& where);
+  ~Expression();
+  Expression(Expression&&) noexcept;
+  Expression& operator=(Expression&&) noexcept;
+  Expression(const Expression&) = delete;
+  Expression& operator=(const Expression&) = delete;
+
+  void set(int slot, double value) noexcept { vars_[static_cast<std::size_t>(slot)] = value; }
+  double* slots() noexcept { return vars_.data(); }
+  // Evaluates the bytecode; noexcept: muParser does not throw once compiled (a math error gives
+  // NaN/inf, which the caller checks).
+  double eval() const noexcept;
+  const std::string& text() const noexcept { return text_; }
+
+ private:
+  std::string text_;
+  std::vector<double> vars_;
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Variable names a plant expression (disturbance, fault) may use, in slot order:
+// t, theta, dtheta, tau (the joint's own), then theta1..thetaN, dtheta1..dthetaN.
+std::vector<std::string> plant_expression_variables(int dof);
+
+}  // namespace mrm

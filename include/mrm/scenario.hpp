@@ -1,0 +1,118 @@
+#pragma once
+// Everything a scenario file says, parsed and checked, before anything is compiled or run.
+// Expressions stay text here; the plant and the simulator compile them once (muParser).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "mrm/model.hpp"
+
+namespace mrm {
+
+// Where a value came from, so that a later check (e.g. a controller gain) can still name it.
+struct SourceLocation {
+  std::string file;
+  int line = 0;      // 1-based; 0 when unknown
+  std::string key;   // dotted path, e.g. "controller.gains.lambda"
+};
+
+enum class Integrator { rk4, semi_implicit_euler };
+
+struct SimulationSettings {
+  double duration = 0.0;        // s, > 0
+  double control_period = 1e-4; // s, > 0; the controller runs once per period, zero-order hold
+  Integrator integrator = Integrator::rk4;
+  int substeps = 1;             // plant integration steps per control period, >= 1
+  double max_speed = 1.0e3;     // rad/s; any |dq| beyond it (or a non-finite state) = diverged
+};
+
+struct InitialState {
+  bool given = false;           // false: the arm starts on the reference (or at rest at 0)
+  std::vector<double> q;        // rad
+  std::vector<double> dq;       // rad/s
+};
+
+// Desired joint trajectory: one expression of t per joint; derivatives optional (computed when
+// absent, see reference.hpp).
+struct ReferenceSpec {
+  bool given = false;
+  std::vector<std::string> q, dq, ddq;
+  SourceLocation where;
+};
+
+enum class DisturbanceSide { motor, joint };
+
+// Per-joint disturbance torque d_i(t, theta, dtheta). side == motor: N m on the motor side, as
+// paper Eq. (2) writes tau_id; side == joint: N m at the joint, divided by gamma on the motor side.
+struct DisturbanceSpec {
+  bool given = false;
+  DisturbanceSide side = DisturbanceSide::motor;
+  std::vector<std::string> torque;
+  SourceLocation where;
+};
+
+enum class FaultType { additive, loss_of_effectiveness, bias, torque_limits, failure };
+enum class FaultDomain { acceleration, torque };
+
+struct FaultSpec {
+  FaultType type = FaultType::additive;
+  int joint = 0;                 // 0-based here (1-based in files)
+  double at = 0.0;               // s; active from the first integrator stage with time >= at
+  FaultDomain domain = FaultDomain::acceleration;  // additive only
+  std::string expr;              // additive only: phi (rad/s^2) or a motor-side torque (N m)
+  double fraction = 0.0;         // loss_of_effectiveness: rho in [0, 1], tau <- (1 - rho) tau
+  double torque = 0.0;           // bias: motor-side N m added
+  double limit_min = 0.0;        // torque_limits: new TRUE motor-side limits, N m
+  double limit_max = 0.0;
+  SourceLocation where;
+};
+
+struct SensorSpec {
+  double q_noise_std = 0.0;       // rad
+  double dq_noise_std = 0.0;      // rad/s
+  double tau_s_noise_std = 0.0;   // N m, joint side
+  std::uint64_t seed = 0;
+  long encoder_counts_per_rev = 0;  // joint-side counts per revolution; 0 = no quantization
+};
+
+// One controller gain as written in `controller.gains`: a scalar (all joints) or one per joint.
+struct GainEntry {
+  std::string name;
+  std::vector<double> values;
+  SourceLocation where;
+};
+
+// One boolean or word option in `controller.options` (ablation switches, variants).
+struct OptionEntry {
+  std::string name;
+  std::string value;
+  SourceLocation where;
+};
+
+struct ControllerSpec {
+  std::string type;                    // open_loop, nn_itsmc, pid_smc, nftsmc, pd_jtf, computed_torque
+  std::vector<std::string> torque;     // open_loop: motor-side N m, one expression of t per joint
+  std::vector<GainEntry> gains;
+  std::vector<OptionEntry> options;
+  SourceLocation where;
+};
+
+struct OutputSettings {
+  int every = 1;                  // write one trajectory row every `every` control periods
+};
+
+struct Scenario {
+  std::string file;               // the scenario file's path
+  std::string robot_source;       // path of the robot file, or the shipped model's name
+  Model model;
+  SimulationSettings simulation;
+  InitialState initial_state;
+  ReferenceSpec reference;
+  DisturbanceSpec disturbance;
+  std::vector<FaultSpec> faults;
+  SensorSpec sensors;
+  ControllerSpec controller;
+  OutputSettings output;
+};
+
+}  // namespace mrm

@@ -1,0 +1,30 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Every tests/test_*.cpp is its own executable (so a test that replaces operator new to count
+# allocations cannot disturb the others).
+file(GLOB MRM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(src ${MRM_TEST_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE mrm GTest::gtest GTest::gtest_main yaml-cpp nlohmann_json::nlohmann_json mrm_warnings)
+  target_compile_definitions(${name} PRIVATE
+    MRM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    MRM_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"
+    MRM_CLI="$<TARGET_FILE:mrm-ftc>")
+  add_dependencies(${name} mrm-ftc)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endforeach()
+
+# MuJoCo is the independent reference simulator: tests named test_mujoco_*.cpp live in mujoco/.
+if(MRM_HAVE_MUJOCO)
+  file(GLOB MRM_MJ_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mujoco/test_*.cpp)
+  foreach(src ${MRM_MJ_TEST_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE mrm mrm_mujoco GTest::gtest GTest::gtest_main mrm_warnings)
+    target_compile_definitions(${name} PRIVATE MRM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+      MRM_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  endforeach()
+endif()
