@@ -28,3 +28,8 @@ if(MRM_HAVE_MUJOCO)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
   endforeach()
 endif()
+
+# Bad input through the command line: exit code 2, one message, no output directory.
+add_test(NAME cli_bad_input
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh $<TARGET_FILE:mrm-ftc>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cli_bad_input_scratch)

@@ -4,6 +4,7 @@
 // composite-rigid-body algorithm (CRBA). All quantities in the world (base) frame.
 // Functions take (const Model&, DynamicsData&, ...) and allocate nothing.
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // cross products of the world-frame vectors below
 #include <vector>
 
 #include "mrm/model.hpp"

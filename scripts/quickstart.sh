@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# Fresh Debian machine -> the main job: install what is missing, build, reproduce the paper's
+# simulation study into out/reproduction (Table 1 and Figures 2-7).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/install_deps.sh
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DMRM_BUILD_TESTS=OFF -DMRM_BUILD_BENCH=OFF
+cmake --build build -j"$(nproc)" --target mrm-ftc
+./build/mrm-ftc reproduce --out out/reproduction

@@ -1,0 +1,150 @@
+// Each fault type does what it says; the applied torque never leaves the true limits.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <random>
+
+#include "mrm/plant.hpp"
+#include "test_support.hpp"
+
+using namespace mrm;
+
+namespace {
+
+FaultSpec fault(FaultType type, int joint, double at) {
+  FaultSpec f;
+  f.type = type;
+  f.joint = joint;
+  f.at = at;
+  f.where = {"test", 0, "faults"};
+  return f;
+}
+
+struct Fixture {
+  explicit Fixture(std::vector<FaultSpec> faults, DisturbanceSpec dist = {})
+      : pm{test_support::mrm3(), std::move(dist), std::move(faults)}, pd(pm) {}
+  PlantModel pm;
+  PlantData pd;
+  Eigen::VectorXd q = Eigen::Vector3d(0.2, -0.4, 0.6), dq = Eigen::Vector3d(0.5, -1.0, 0.3);
+};
+
+}  // namespace
+
+TEST(Faults, FailureRemovesAllTorqueFromItsStartOn) {
+  Fixture f({fault(FaultType::failure, 1, 2.0)});
+  const Eigen::VectorXd u = Eigen::Vector3d(0.1, 0.2, -0.3);
+  plant_actuate(f.pm, f.pd, 1.999, f.q, f.dq, u);
+  EXPECT_DOUBLE_EQ(f.pd.tau[1], 0.2);
+  plant_actuate(f.pm, f.pd, 2.0, f.q, f.dq, u);
+  EXPECT_EQ(f.pd.tau[1], 0.0);
+  EXPECT_DOUBLE_EQ(f.pd.tau[0], 0.1);
+  EXPECT_DOUBLE_EQ(f.pd.tau[2], -0.3);
+}
+
+TEST(Faults, LossOfEffectivenessScalesTheSaturatedTorque) {
+  FaultSpec loe = fault(FaultType::loss_of_effectiveness, 2, 0.0);
+  loe.fraction = 0.35;
+  Fixture f({loe});
+  plant_actuate(f.pm, f.pd, 0.0, f.q, f.dq, Eigen::Vector3d(0.1, 0.2, -0.3));
+  EXPECT_DOUBLE_EQ(f.pd.tau[2], 0.65 * -0.3);
+  plant_actuate(f.pm, f.pd, 0.0, f.q, f.dq, Eigen::Vector3d(0.1, 0.2, 0.9));  // beyond the rated 0.5
+  EXPECT_DOUBLE_EQ(f.pd.tau[2], 0.65 * 0.5);
+}
+
+TEST(Faults, TorqueLimitsFaultCapsAsymmetrically) {
+  FaultSpec lim = fault(FaultType::torque_limits, 0, 1.0);
+  lim.limit_min = -0.2;
+  lim.limit_max = 0.3;
+  Fixture f({lim});
+  plant_actuate(f.pm, f.pd, 0.5, f.q, f.dq, Eigen::Vector3d(0.45, 0, 0));
+  EXPECT_DOUBLE_EQ(f.pd.tau[0], 0.45);  // rated limits before the fault
+  plant_actuate(f.pm, f.pd, 1.0, f.q, f.dq, Eigen::Vector3d(0.45, 0, 0));
+  EXPECT_DOUBLE_EQ(f.pd.tau[0], 0.3);
+  plant_actuate(f.pm, f.pd, 1.0, f.q, f.dq, Eigen::Vector3d(-0.45, 0, 0));
+  EXPECT_DOUBLE_EQ(f.pd.tau[0], -0.2);
+  EXPECT_DOUBLE_EQ(f.pd.limit_max[0], 0.3);
+}
+
+TEST(Faults, BiasAndAdditiveTorqueAddInsideTheLimits) {
+  FaultSpec bias = fault(FaultType::bias, 0, 0.0);
+  bias.torque = 0.05;
+  FaultSpec add = fault(FaultType::additive, 1, 0.0);
+  add.domain = FaultDomain::torque;
+  add.expr = "0.1*sin(theta) + 0.5*tau";
+  Fixture f({bias, add});
+  plant_actuate(f.pm, f.pd, 0.0, f.q, f.dq, Eigen::Vector3d(0.1, 0.2, 0.0));
+  EXPECT_DOUBLE_EQ(f.pd.tau[0], 0.15);
+  EXPECT_NEAR(f.pd.tau[1], 0.2 + 0.1 * std::sin(-0.4) + 0.5 * 0.2, 1e-15);
+  plant_actuate(f.pm, f.pd, 0.0, f.q, f.dq, Eigen::Vector3d(0.49, 0.2, 0.0));
+  EXPECT_DOUBLE_EQ(f.pd.tau[0], 0.5);  // the actuator cannot exceed its true limit
+}
+
+TEST(Faults, AccelerationDomainFaultEntersAsInEquation2) {
+  // Eq. (2) adds phi to the joint's acceleration equation; in the coupled system the change of
+  // q'' is A^{-1} (I_m gamma^2 phi e_i).
+  FaultSpec add = fault(FaultType::additive, 0, 0.0);
+  add.domain = FaultDomain::acceleration;
+  add.expr = "1.5*sin(theta)";
+  Fixture with({add});
+  Fixture without({});
+  const Eigen::VectorXd u = Eigen::Vector3d(0.1, 0.05, -0.02);
+  ASSERT_EQ(plant_forward(with.pm, with.pd, 0.0, with.q, with.dq, u), PlantStatus::ok);
+  ASSERT_EQ(plant_forward(without.pm, without.pd, 0.0, without.q, without.dq, u), PlantStatus::ok);
+  const JointModule& m = with.pm.model.modules[0];
+  const double phi = 1.5 * std::sin(0.2);
+  EXPECT_DOUBLE_EQ(with.pd.phi[0], phi);
+  const Eigen::VectorXd expected = with.pd.A.partialPivLu().solve(
+      Eigen::Vector3d(m.rotor_inertia * m.gear_ratio * m.gear_ratio * phi, 0, 0));
+  EXPECT_LT((with.pd.ddq - without.pd.ddq - expected).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_DOUBLE_EQ(with.pd.tau[0], without.pd.tau[0]);  // not an actuator torque
+}
+
+TEST(Faults, FaultActsFromTheFirstIntegratorStageAtOrAfterItsStart) {
+  // RK4 stages sit at t, t+h/2, t+h/2, t+h. A failure at t+h/2 changes this step; one just after
+  // t+h does not.
+  const double h = 1e-3;
+  auto step_with_failure_at = [&](double at) {
+    Fixture f({fault(FaultType::failure, 0, at)});
+    PlantState x{f.q, f.dq};
+    EXPECT_EQ(plant_step(f.pm, f.pd, x, 0.0, h, Eigen::Vector3d(0.3, 0, 0), Integrator::rk4), PlantStatus::ok);
+    return x.dq[0];
+  };
+  const double none = step_with_failure_at(1.0);
+  EXPECT_NE(step_with_failure_at(0.5 * h), none);
+  EXPECT_NE(step_with_failure_at(h), none);
+  EXPECT_EQ(step_with_failure_at(h * (1 + 1e-9)), none);
+}
+
+TEST(Faults, JointSideDisturbanceIsDividedByTheGearRatio) {
+  DisturbanceSpec motor{true, DisturbanceSide::motor, {"0.3*sin(t)", "0", "0"}, {"test", 0, "disturbance"}};
+  DisturbanceSpec joint{true, DisturbanceSide::joint, {"0.3*sin(t)", "0", "0"}, {"test", 0, "disturbance"}};
+  Fixture a({}, motor), b({}, joint);
+  plant_actuate(a.pm, a.pd, 1.0, a.q, a.dq, Eigen::Vector3d::Zero());
+  plant_actuate(b.pm, b.pd, 1.0, b.q, b.dq, Eigen::Vector3d::Zero());
+  EXPECT_DOUBLE_EQ(a.pd.d[0], 0.3 * std::sin(1.0));
+  EXPECT_DOUBLE_EQ(b.pd.d[0], 0.3 * std::sin(1.0) / 101.0);
+}
+
+TEST(Faults, AppliedTorqueNeverExceedsTheTrueLimits) {
+  FaultSpec lim = fault(FaultType::torque_limits, 1, 0.3);
+  lim.limit_min = -0.3;
+  lim.limit_max = 0.1;
+  FaultSpec bias = fault(FaultType::bias, 1, 0.1);
+  bias.torque = 0.4;
+  FaultSpec add = fault(FaultType::additive, 0, 0.2);
+  add.domain = FaultDomain::torque;
+  add.expr = "3*sin(40*t)";
+  FaultSpec loe = fault(FaultType::loss_of_effectiveness, 2, 0.0);
+  loe.fraction = 0.5;
+  Fixture f({lim, bias, add, loe});
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-2.0, 2.0), t(0.0, 1.0);
+  for (int k = 0; k < 20000; ++k) {
+    const double time = t(rng);
+    plant_actuate(f.pm, f.pd, time, f.q, f.dq, Eigen::Vector3d(u(rng), u(rng), u(rng)));
+    for (int i = 0; i < 3; ++i) {
+      ASSERT_LE(f.pd.tau[i], f.pd.limit_max[i]);
+      ASSERT_GE(f.pd.tau[i], f.pd.limit_min[i]);
+    }
+  }
+}

@@ -1,0 +1,55 @@
+// Reference derivatives computed from q(t) alone agree with the analytic ones.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "mrm/io/input_error.hpp"
+#include "mrm/reference.hpp"
+
+using namespace mrm;
+
+TEST(Reference, DerivativesOfThePaperTrajectoryBelow1e8) {
+  // Paper Eq. (33).
+  ReferenceSpec spec;
+  spec.given = true;
+  spec.q = {"0.6*sin(1.5*t) + 0.5*sin(0.5*t)", "0.5*sin(0.4*t) + 0.5*(cos(2*t) - 1)", "0.6*sin(2*t) - 0.4*sin(t)"};
+  Reference ref(spec, 3);
+  Eigen::VectorXd q(3), dq(3), ddq(3);
+  double worst_dq = 0, worst_ddq = 0;
+  for (double t = 0.0; t <= 20.0; t += 0.0137) {
+    ref.evaluate(t, q, dq, ddq);
+    const double dq_exact[3] = {0.9 * std::cos(1.5 * t) + 0.25 * std::cos(0.5 * t),
+                                0.2 * std::cos(0.4 * t) - std::sin(2 * t), 1.2 * std::cos(2 * t) - 0.4 * std::cos(t)};
+    const double ddq_exact[3] = {-1.35 * std::sin(1.5 * t) - 0.125 * std::sin(0.5 * t),
+                                 -0.08 * std::sin(0.4 * t) - 2 * std::cos(2 * t), -2.4 * std::sin(2 * t) + 0.4 * std::sin(t)};
+    for (int i = 0; i < 3; ++i) {
+      worst_dq = std::max(worst_dq, std::abs(dq[i] - dq_exact[i]));
+      worst_ddq = std::max(worst_ddq, std::abs(ddq[i] - ddq_exact[i]));
+    }
+  }
+  std::printf("max derivative errors: dq %.2e, ddq %.2e\n", worst_dq, worst_ddq);
+  EXPECT_LT(worst_dq, 1e-8);
+  EXPECT_LT(worst_ddq, 1e-8);
+}
+
+TEST(Reference, GivenDerivativesAreUsedAsWritten) {
+  ReferenceSpec spec;
+  spec.given = true;
+  spec.q = {"t^2"};
+  spec.dq = {"7"};   // deliberately inconsistent: the user's word wins
+  spec.ddq = {"-3"};
+  Reference ref(spec, 1);
+  Eigen::VectorXd q(1), dq(1), ddq(1);
+  ref.evaluate(2.0, q, dq, ddq);
+  EXPECT_DOUBLE_EQ(q[0], 4.0);
+  EXPECT_DOUBLE_EQ(dq[0], 7.0);
+  EXPECT_DOUBLE_EQ(ddq[0], -3.0);
+}
+
+TEST(Reference, UnknownVariableIsAnInputError) {
+  ReferenceSpec spec;
+  spec.given = true;
+  spec.q = {"sin(theta)"};
+  spec.where = {"s.yaml", 4, "reference.q"};
+  EXPECT_THROW(Reference(spec, 1), InputError);
+}

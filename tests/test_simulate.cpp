@@ -1,0 +1,123 @@
+// The simulate command end to end on the acceptance fixture: files, columns, rows, determinism,
+// and the summary's statistics against the trajectory.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+int run_cli(const std::string& args) {
+  const std::string cmd = std::string(MRM_CLI) + " " + args + " > /dev/null 2>&1";
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  for (std::string cell; std::getline(ss, cell, ',');) out.push_back(cell);
+  return out;
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("mrm_test_" + std::to_string(::getpid()) + "_" + name);
+  fs::remove_all(p);
+  return p;
+}
+
+}  // namespace
+
+TEST(Simulate, AcceptanceFixtureRunsUnchanged) {
+  const fs::path out = scratch("fixture");
+  ASSERT_EQ(run_cli("simulate " + std::string(MRM_FIXTURES_DIR) + "/open_loop_viscous.yaml --out " + out.string()), 0);
+  const std::string csv = read(out / "trajectory.csv");
+  std::stringstream ss(csv);
+  std::string header;
+  std::getline(ss, header);
+  const auto cols = split(header);
+  const std::vector<std::string> expected_start{"t", "q1", "dq1", "u1", "tau1", "tau_s1", "d1", "q2"};
+  ASSERT_GE(cols.size(), 19u);
+  for (std::size_t i = 0; i < expected_start.size(); ++i) EXPECT_EQ(cols[i], expected_start[i]);
+  EXPECT_EQ(cols.size(), 1u + 3u * 6u);  // no reference: no q_ref, dq_ref, e columns
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(ss, line);) rows.push_back(split(line));
+  ASSERT_EQ(rows.size(), 501u);  // 5000 periods, every 10th instant, t = 0 and t = 0.5 included
+  EXPECT_EQ(std::stod(rows.front()[0]), 0.0);
+  EXPECT_NEAR(std::stod(rows.back()[0]), 0.5, 1e-12);
+  EXPECT_NEAR(std::stod(rows.front()[1]), 0.1, 1e-15);  // initial q1
+  EXPECT_NEAR(std::stod(rows[1][3]), 0.05 * std::sin(3 * 1e-3), 1e-15);  // u1 at t = 1 ms
+  const auto summary = nlohmann::json::parse(read(out / "summary.json"));
+  EXPECT_EQ(summary["steps"], 5000);
+  EXPECT_EQ(summary["diverged"], false);
+  EXPECT_TRUE(summary["diverged_at_s"].is_null());
+  EXPECT_EQ(summary["joints"].size(), 3u);
+  fs::remove_all(out);
+}
+
+TEST(Simulate, SameFileSameBits) {
+  const fs::path a = scratch("det_a"), b = scratch("det_b");
+  const std::string scenario = std::string(MRM_FIXTURES_DIR) + "/open_loop_viscous.yaml";
+  ASSERT_EQ(run_cli("simulate " + scenario + " --out " + a.string()), 0);
+  ASSERT_EQ(run_cli("simulate " + scenario + " --out " + b.string()), 0);
+  EXPECT_EQ(read(a / "trajectory.csv"), read(b / "trajectory.csv"));
+  auto ja = nlohmann::json::parse(read(a / "summary.json")), jb = nlohmann::json::parse(read(b / "summary.json"));
+  ja.erase("wall_time_s");
+  jb.erase("wall_time_s");
+  EXPECT_EQ(ja, jb);
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
+TEST(Simulate, NoTemporaryFilesAreLeftBehind) {
+  const fs::path out = scratch("tmpfiles");
+  ASSERT_EQ(run_cli("simulate " + std::string(MRM_FIXTURES_DIR) + "/open_loop_viscous.yaml --out " + out.string()), 0);
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(out)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"summary.json", "trajectory.csv"}));
+  fs::remove_all(out);
+}
+
+TEST(Simulate, DivergenceEndsTheRunWithExitCode3) {
+  // A huge constant torque on a frictionless arm spins it past max_speed.
+  const fs::path dir = scratch("diverge");
+  fs::create_directories(dir);
+  std::ofstream(dir / "s.yaml") << "robot: " << MRM_FIXTURES_DIR << "/robots/mrm3_viscous.yaml\n"
+                                << "simulation: {duration: 5.0, control_period: 1.0e-3, max_speed: 50}\n"
+                                << "controller: {type: open_loop, torque: ['0.5', '0', '0']}\n";
+  const fs::path out = dir / "out";
+  ASSERT_EQ(run_cli("simulate " + (dir / "s.yaml").string() + " --out " + out.string()), 3);
+  const auto summary = nlohmann::json::parse(read(out / "summary.json"));
+  EXPECT_EQ(summary["diverged"], true);
+  EXPECT_GT(summary["diverged_at_s"].get<double>(), 0.0);
+  EXPECT_LT(summary["diverged_at_s"].get<double>(), 5.0);
+  fs::remove_all(dir);
+}
+
+TEST(Simulate, BadInputLeavesNoOutputAndExits2) {
+  const fs::path dir = scratch("bad");
+  fs::create_directories(dir);
+  std::ofstream(dir / "s.yaml") << "robot: mrm3\nsimulation: {duration: 1.0}\ncontroller: {type: no_such_controller}\n";
+  const fs::path out = dir / "out";
+  EXPECT_EQ(run_cli("simulate " + (dir / "s.yaml").string() + " --out " + out.string()), 2);
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_EQ(run_cli("simulate " + (dir / "missing.yaml").string() + " --out " + out.string()), 2);
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_EQ(run_cli("simulate --no-such-flag"), 2);
+  fs::remove_all(dir);
+}
