@@ -23,8 +23,11 @@ void compile(mu::Parser& parser, const std::string& text, const std::vector<Vari
   } catch (const mu::Parser::exception_type& e) {
     std::string allowed;
     for (const auto& b : bindings) allowed += (allowed.empty() ? "" : ", ") + b.name;
+    const std::string problem = e.GetCode() == mu::ecUNASSIGNABLE_TOKEN
+                                    ? "unknown variable or function \"" + e.GetToken() + "\""
+                                    : e.GetMsg();
     throw InputError(where, "a valid expression of " + (allowed.empty() ? std::string("no variables") : allowed) +
-                                "; \"" + text + "\": " + e.GetMsg());
+                                "; \"" + text + "\": " + problem);
   }
 }
 }  // namespace

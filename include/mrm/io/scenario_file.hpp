@@ -7,7 +7,7 @@
 namespace mrm {
 
 // Loads a scenario and the robot it names, and checks everything that can be checked without
-// compiling expressions: keys, types, ranges, list lengths against the robot's joint count,
+// running anything: keys, types, ranges, list lengths against the robot's joint count,
 // fault joints. Throws InputError (file, line, key, expected) on the first problem.
 Scenario load_scenario_file(const std::string& path);
 

@@ -1,0 +1,166 @@
+#include "mrm/io/robot_file.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+
+#include "mrm/io/input_error.hpp"
+#include "yaml_reader.hpp"
+
+#ifndef MRM_MODELS_DIR
+#define MRM_MODELS_DIR "models"
+#endif
+
+namespace mrm {
+namespace {
+
+using io::Map;
+using io::Range;
+using io::Value;
+
+// |norm(axis) - 1| allowed before an axis is rejected as "not a unit vector"; within it the
+// axis is normalized (so that values rounded to a few digits, e.g. 0.7071, are accepted).
+constexpr double kAxisNormTolerance = 1e-6;
+// Principal moments must satisfy a + b >= c - kTriangleTolerance * (a + b + c).
+constexpr double kTriangleTolerance = 1e-6;
+
+std::string num(double x) {
+  std::ostringstream s;
+  s.precision(6);
+  s << x;
+  return s.str();
+}
+
+Eigen::Vector3d read_axis(const Map& joint) {
+  const Value v = joint.require("axis", "a unit vector [x, y, z] (the joint axis, previous joint's frame)");
+  const Eigen::Vector3d a = io::read_vector3(v, "", "a unit vector [x, y, z]");
+  const double n = a.norm();
+  if (n == 0.0) v.fail("a non-zero unit vector [x, y, z]; got the zero vector");
+  if (std::abs(n - 1.0) > kAxisNormTolerance)
+    v.fail("a unit vector [x, y, z] (norm 1 within 1e-6); got norm " + num(n));
+  return a / n;
+}
+
+Eigen::Matrix3d read_inertia(const Value& v) {
+  const std::string what = "[Ixx, Iyy, Izz, Ixy, Ixz, Iyz] (kg m^2, about the COM, joint frame)";
+  const std::vector<double> e = io::read_numbers(v, 6, Range::any, "kg m^2", "an inertia tensor: a list of 6 numbers " + what);
+  Eigen::Matrix3d I;
+  I << e[0], e[3], e[4],
+       e[3], e[1], e[5],
+       e[4], e[5], e[2];
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(I, Eigen::EigenvaluesOnly);
+  const Eigen::Vector3d p = es.eigenvalues();  // ascending
+  const std::string moments = "principal moments are " + num(p[0]) + ", " + num(p[1]) + ", " + num(p[2]);
+  if (es.info() != Eigen::Success || !(p[0] > 0.0))
+    v.fail("a positive definite inertia tensor " + what + "; its " + moments);
+  if (p[0] + p[1] < p[2] - kTriangleTolerance * p.sum())
+    v.fail("an inertia whose principal moments satisfy the triangle inequality (each at most the sum of the "
+           "other two); its " + moments);
+  return I;
+}
+
+JointModule read_module(const Value& mv) {
+  const Map m(mv, {"name", "joint", "link", "motor", "friction"},
+              "a map with keys name, joint, link, motor, friction");
+  JointModule mod;
+  mod.name = io::read_string(m.require("name", "a string (the module's name)"), "a string (the module's name)");
+
+  const Map joint(m.require("joint", "a map {axis: [x, y, z], origin: [x, y, z]}"), {"axis", "origin"},
+                  "a map {axis: [x, y, z], origin: [x, y, z]}");
+  mod.axis = read_axis(joint);
+  if (auto o = joint.get("origin")) mod.origin = io::read_vector3(*o, "m", "a list of 3 numbers [x, y, z] (m)");
+
+  const Map link(m.require("link", "a map {mass, com, inertia}"), {"mass", "com", "inertia"},
+                 "a map {mass, com, inertia}");
+  mod.mass = io::read_number(link.require("mass", "a finite number > 0 (kg)"), Range::positive, "kg");
+  mod.com = io::read_vector3(link.require("com", "a list of 3 numbers [x, y, z] (m)"), "m",
+                             "a list of 3 numbers [x, y, z] (m)");
+  mod.inertia = read_inertia(link.require("inertia", "a list of 6 numbers [Ixx, Iyy, Izz, Ixy, Ixz, Iyz] (kg m^2)"));
+
+  const Map motor(m.require("motor", "a map {rotor_inertia, gear_ratio, torque_limits}"),
+                  {"rotor_inertia", "gear_ratio", "torque_limits"}, "a map {rotor_inertia, gear_ratio, torque_limits}");
+  mod.rotor_inertia = io::read_number(motor.require("rotor_inertia", "a finite number > 0 (kg m^2)"),
+                                      Range::positive, "kg m^2");
+  mod.gear_ratio = io::read_number(motor.require("gear_ratio", "a finite number > 0"), Range::positive);
+  const std::string lim = "a list [min, max] of 2 numbers with min < max (N m, motor side)";
+  const Value lv = motor.require("torque_limits", lim);
+  const std::vector<double> l = io::read_numbers(lv, 2, Range::any, "N m", lim);
+  if (!(l[0] < l[1])) lv.fail(lim + "; got min " + num(l[0]) + " >= max " + num(l[1]));
+  mod.rated_torque_min = l[0];
+  mod.rated_torque_max = l[1];
+
+  if (auto fv = m.get("friction")) {
+    const Map f(*fv, {"viscous", "coulomb", "stribeck", "stribeck_decay", "smoothing_velocity"},
+                "a map {viscous, coulomb, stribeck, stribeck_decay, smoothing_velocity}");
+    if (auto x = f.get("viscous")) mod.friction.viscous = io::read_number(*x, Range::non_negative, "N m s/rad");
+    if (auto x = f.get("coulomb")) mod.friction.coulomb = io::read_number(*x, Range::non_negative, "N m");
+    if (auto x = f.get("stribeck")) mod.friction.stribeck = io::read_number(*x, Range::non_negative, "N m");
+    if (auto x = f.get("stribeck_decay"))
+      mod.friction.stribeck_decay = io::read_number(*x, Range::non_negative, "s^2/rad^2");
+    if (auto x = f.get("smoothing_velocity"))
+      mod.friction.smoothing_velocity = io::read_number(*x, Range::positive, "rad/s");
+  }
+  return mod;
+}
+
+std::vector<std::string> shipped_model_names() {
+  namespace fs = std::filesystem;
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (fs::directory_iterator it(shipped_models_dir(), ec), end; !ec && it != end; it.increment(ec))
+    if (it->path().extension() == ".yaml") names.push_back(it->path().stem().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+}  // namespace
+
+Model parse_robot_yaml(const std::string& text, const std::string& file) {
+  const Value top = io::parse_document(text, file, "robot file", "name, gravity, rotor_coupling, modules");
+  const Map m(top, {"name", "gravity", "rotor_coupling", "modules"}, "a map with keys name, gravity, rotor_coupling, modules");
+  Model model;
+  model.name = io::read_string(m.require("name", "a string (the robot's name)"), "a string (the robot's name)");
+  if (auto g = m.get("gravity")) model.gravity = io::read_vector3(*g, "m/s^2", "a list of 3 numbers [x, y, z] (m/s^2, base frame)");
+  if (auto r = m.get("rotor_coupling")) model.rotor_coupling = io::read_bool(*r);
+  const std::string mods = "a non-empty list of modules (maps with keys name, joint, link, motor, friction)";
+  for (const Value& mv : io::read_list(m.require("modules", mods), -1, mods)) {
+    JointModule mod = read_module(mv);
+    for (std::size_t k = 0; k < model.modules.size(); ++k)
+      if (model.modules[k].name == mod.name)
+        throw InputError(file, mv.line(), mv.key() + ".name",
+                         "a module name not used before; modules[" + std::to_string(k) + "] is also named \"" +
+                             mod.name + "\"");
+    model.modules.push_back(std::move(mod));
+  }
+  return model;
+}
+
+Model load_robot_file(const std::string& path) { return parse_robot_yaml(io::read_text_file(path, "robot file"), path); }
+
+std::string shipped_models_dir() {
+  if (const char* env = std::getenv("MRM_MODELS_DIR"); env != nullptr && *env != '\0') return env;
+  return MRM_MODELS_DIR;
+}
+
+std::string resolve_robot_path(const std::string& value, const std::string& scenario_file, int line) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!value.empty()) {
+    const fs::path p = (fs::path(scenario_file).parent_path() / value).lexically_normal();
+    if (fs::is_regular_file(p, ec)) return p.string();
+    if (value.find('/') == std::string::npos && value.find('\\') == std::string::npos) {
+      const fs::path m = fs::path(shipped_models_dir()) / (value + ".yaml");
+      if (fs::is_regular_file(m, ec)) return m.string();
+    }
+  }
+  const std::vector<std::string> names = shipped_model_names();
+  throw InputError(scenario_file, line, "robot",
+                   "a robot file path relative to the scenario, or a shipped model name (" +
+                       (names.empty() ? std::string("none found in ") + shipped_models_dir() : io::join(names)) +
+                       "); got \"" + value + "\", which is neither");
+}
+
+}  // namespace mrm

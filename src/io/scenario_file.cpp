@@ -1,0 +1,267 @@
+#include "mrm/io/scenario_file.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "mrm/expression.hpp"
+#include "mrm/io/input_error.hpp"
+#include "mrm/io/robot_file.hpp"
+#include "yaml_reader.hpp"
+
+namespace mrm {
+namespace {
+
+using io::Map;
+using io::Range;
+using io::Value;
+
+std::string num(double x) {
+  std::ostringstream s;
+  s.precision(10);
+  s << x;
+  return s.str();
+}
+
+// "a list of 3 numbers, one per joint (rad)"
+std::string per_joint(int dof, const std::string& what, const std::string& unit = "") {
+  std::string s = "a list of " + std::to_string(dof) + " " + what + ", one per joint";
+  if (!unit.empty()) s += " (" + unit + ")";
+  return s;
+}
+
+const std::vector<std::string> kTimeOnly{"t"};
+
+void read_simulation(const Map& top, SimulationSettings& sim) {
+  const Map m(top.require("simulation", "a map {duration, control_period, integrator, substeps, max_speed}"),
+              {"duration", "control_period", "integrator", "substeps", "max_speed"},
+              "a map {duration, control_period, integrator, substeps, max_speed}");
+  const Value dv = m.require("duration", "a finite number > 0 (s)");
+  sim.duration = io::read_number(dv, Range::positive, "s");
+  if (auto v = m.get("control_period")) sim.control_period = io::read_number(*v, Range::positive, "s");
+  if (auto v = m.get("integrator"))
+    sim.integrator = io::read_choice(*v, {"rk4", "semi_implicit_euler"}) == "rk4" ? Integrator::rk4
+                                                                                   : Integrator::semi_implicit_euler;
+  if (auto v = m.get("substeps")) sim.substeps = static_cast<int>(io::read_integer(*v, 1));
+  if (auto v = m.get("max_speed")) sim.max_speed = io::read_number(*v, Range::positive, "rad/s");
+
+  const double periods = sim.duration / sim.control_period;
+  const double whole = std::round(periods);
+  if (whole < 1.0 || std::abs(periods - whole) > 1e-9 * whole)
+    dv.fail("a whole number (>= 1) of control periods of " + num(sim.control_period) +
+            " s; duration / control_period = " + num(periods));
+}
+
+void read_initial_state(const Map& top, int dof, InitialState& init) {
+  auto v = top.get("initial_state");
+  if (!v) return;
+  const Map m(*v, {"q", "dq"}, "a map {q: [...], dq: [...]}");
+  init.given = true;
+  init.q = io::read_numbers(m.require("q", per_joint(dof, "numbers", "rad")), dof, Range::any, "rad",
+                            per_joint(dof, "numbers", "rad"));
+  if (auto dq = m.get("dq"))
+    init.dq = io::read_numbers(*dq, dof, Range::any, "rad/s", per_joint(dof, "numbers", "rad/s"));
+  else
+    init.dq.assign(static_cast<std::size_t>(dof), 0.0);
+}
+
+void read_reference(const Map& top, int dof, ReferenceSpec& ref) {
+  auto v = top.get("reference");
+  if (!v) return;
+  const Map m(*v, {"q", "dq", "ddq"}, "a map {q: [...], dq: [...], ddq: [...]}");
+  ref.given = true;
+  ref.where = v->where();
+  const std::string e = per_joint(dof, "expressions of t");
+  ref.q = io::read_expressions(m.require("q", e + " (rad)"), dof, kTimeOnly, e + " (rad)");
+  if (auto dq = m.get("dq")) ref.dq = io::read_expressions(*dq, dof, kTimeOnly, e + " (rad/s)");
+  if (auto ddq = m.get("ddq")) {
+    if (ref.dq.empty())
+      ddq->fail("only together with reference.dq (give both, or neither and they are computed from q)");
+    ref.ddq = io::read_expressions(*ddq, dof, kTimeOnly, e + " (rad/s^2)");
+  }
+}
+
+void read_disturbance(const Map& top, int dof, DisturbanceSpec& dist) {
+  auto v = top.get("disturbance");
+  if (!v) return;
+  const Map m(*v, {"side", "torque"}, "a map {side: motor|joint, torque: [...]}");
+  dist.given = true;
+  dist.where = v->where();
+  dist.side = io::read_choice(m.require("side", "one of: motor, joint"), {"motor", "joint"}) == "motor"
+                  ? DisturbanceSide::motor
+                  : DisturbanceSide::joint;
+  const std::string e = per_joint(dof, "expressions of t, theta, dtheta, tau, theta1.., dtheta1..", "N m");
+  dist.torque = io::read_expressions(m.require("torque", e), dof, plant_expression_variables(dof), e);
+}
+
+void read_faults(const Map& top, int dof, std::vector<FaultSpec>& faults) {
+  auto v = top.get("faults");
+  if (!v) return;
+  const std::string what = "a list of faults (maps with keys type, joint, at, ...)";
+  if (!v->is_list()) v->fail_got(what);
+  const std::vector<std::string> types{"additive", "loss_of_effectiveness", "bias", "torque_limits", "failure"};
+  for (const Value& fv : io::read_list(*v, static_cast<int>(v->node().size()), what)) {
+    const Map m(fv, "a fault: a map with keys type, joint, at, ...");
+    FaultSpec f;
+    f.where = fv.where();
+    if (!m.has("type"))
+      m.restrict_keys({"type", "joint", "at", "domain", "expr", "fraction", "torque", "limits"});
+    const std::string type = io::read_choice(m.require("type", "one of: " + io::join(types)), types);
+    std::vector<std::string> allowed{"type", "joint", "at"};
+    if (type == "additive") {
+      f.type = FaultType::additive;
+      allowed.insert(allowed.end(), {"domain", "expr"});
+    } else if (type == "loss_of_effectiveness") {
+      f.type = FaultType::loss_of_effectiveness;
+      allowed.push_back("fraction");
+    } else if (type == "bias") {
+      f.type = FaultType::bias;
+      allowed.push_back("torque");
+    } else if (type == "torque_limits") {
+      f.type = FaultType::torque_limits;
+      allowed.push_back("limits");
+    } else {
+      f.type = FaultType::failure;
+    }
+    m.restrict_keys(allowed, "of " + std::string(type == "additive" ? "an " : "a ") + type + " fault");
+
+    const std::string jexp = "a joint number from 1 to " + std::to_string(dof) + " (joints are numbered from 1)";
+    const Value jv = m.require("joint", jexp);
+    long long j = 0;
+    try {
+      j = io::read_integer(jv, 1);
+    } catch (const InputError&) {
+      jv.fail_got(jexp);
+    }
+    if (j > dof) jv.fail_got(jexp);
+    f.joint = static_cast<int>(j - 1);
+    f.at = io::read_number(m.require("at", "a finite number >= 0 (s)"), Range::non_negative, "s");
+
+    switch (f.type) {
+      case FaultType::additive:
+        f.domain = io::read_choice(m.require("domain", "one of: acceleration, torque"), {"acceleration", "torque"}) ==
+                           "acceleration"
+                       ? FaultDomain::acceleration
+                       : FaultDomain::torque;
+        f.expr = io::read_expression(
+            m.require("expr", "an expression of t, theta, dtheta, tau, theta1.., dtheta1.. (rad/s^2 or N m motor side)"),
+            plant_expression_variables(dof));
+        break;
+      case FaultType::loss_of_effectiveness:
+        f.fraction = io::read_number(m.require("fraction", "a finite number in [0, 1]"), Range::unit_interval);
+        break;
+      case FaultType::bias:
+        f.torque = io::read_number(m.require("torque", "a finite number (N m, motor side)"), Range::any,
+                                   "N m, motor side");
+        break;
+      case FaultType::torque_limits: {
+        const std::string lim = "a list [min, max] of 2 numbers with min < max (N m, motor side)";
+        const Value lv = m.require("limits", lim);
+        const std::vector<double> l = io::read_numbers(lv, 2, Range::any, "N m", lim);
+        if (!(l[0] < l[1])) lv.fail(lim + "; got min " + num(l[0]) + " >= max " + num(l[1]));
+        f.limit_min = l[0];
+        f.limit_max = l[1];
+        break;
+      }
+      case FaultType::failure: break;
+    }
+    faults.push_back(std::move(f));
+  }
+}
+
+void read_sensors(const Map& top, SensorSpec& s) {
+  auto v = top.get("sensors");
+  if (!v) return;
+  const Map m(*v, {"noise", "seed", "encoder_counts_per_rev"}, "a map {noise, seed, encoder_counts_per_rev}");
+  if (auto nv = m.get("noise")) {
+    const Map n(*nv, {"q", "dq", "tau_s"}, "a map of standard deviations {q, dq, tau_s}");
+    if (auto x = n.get("q")) s.q_noise_std = io::read_number(*x, Range::non_negative, "rad");
+    if (auto x = n.get("dq")) s.dq_noise_std = io::read_number(*x, Range::non_negative, "rad/s");
+    if (auto x = n.get("tau_s")) s.tau_s_noise_std = io::read_number(*x, Range::non_negative, "N m, joint side");
+  }
+  if (auto x = m.get("seed")) s.seed = io::read_unsigned(*x);
+  if (auto x = m.get("encoder_counts_per_rev"))
+    s.encoder_counts_per_rev = static_cast<long>(io::read_integer(*x, 0, "counts per joint revolution"));
+}
+
+void read_controller(const Map& top, int dof, ControllerSpec& c) {
+  const std::string what = "a map {type, torque, gains, options}";
+  const Map m(top.require("controller", what), {"type", "torque", "gains", "options"}, what);
+  const Value tv = m.require("type", "a controller type (a word, e.g. open_loop, nn_itsmc)");
+  c.type = io::read_string(tv, "a controller type (a word, e.g. open_loop, nn_itsmc)");
+  c.where = tv.where();
+  c.where.key = "controller.type";
+
+  const std::string te = per_joint(dof, "expressions of t", "N m, motor side");
+  if (auto t = m.get("torque")) {
+    if (c.type != "open_loop")
+      t->fail("only for the open_loop controller (this controller is \"" + c.type + "\"; remove controller.torque)");
+    c.torque = io::read_expressions(*t, dof, kTimeOnly, te);
+  } else if (c.type == "open_loop") {
+    throw InputError(m.where_of("torque"), "missing; the open_loop controller needs " + te);
+  }
+
+  if (auto gv = m.get("gains")) {
+    const Map g(*gv, "a map of gains (name: number, or name: [one number per joint])");
+    for (const auto& e : g.entries()) {
+      GainEntry ge;
+      ge.name = e.name;
+      ge.where = e.value.where();
+      const std::string gexp = "a number (all joints) or a non-empty list of numbers (one per joint)";
+      if (e.value.is_list())
+        ge.values = io::read_numbers(e.value, -1, Range::any, "", gexp);
+      else if (e.value.is_scalar() && !e.value.is_null())
+        ge.values.push_back(io::read_number(e.value));
+      else
+        e.value.fail_got(gexp);
+      c.gains.push_back(std::move(ge));
+    }
+  }
+  if (auto ov = m.get("options")) {
+    const Map o(*ov, "a map of options (name: true/false, a word or a number)");
+    for (const auto& e : o.entries()) {
+      OptionEntry oe;
+      oe.name = e.name;
+      oe.where = e.value.where();
+      oe.value = io::read_string(e.value, "a single value (true/false, a word or a number)");
+      c.options.push_back(std::move(oe));
+    }
+  }
+}
+
+void read_output(const Map& top, OutputSettings& out) {
+  auto v = top.get("output");
+  if (!v) return;
+  const Map m(*v, {"every"}, "a map {every}");
+  if (auto e = m.get("every")) out.every = static_cast<int>(io::read_integer(*e, 1, "control periods"));
+}
+
+}  // namespace
+
+Scenario load_scenario_file(const std::string& path) {
+  const std::string keys = "robot, simulation, initial_state, reference, disturbance, faults, sensors, controller, output";
+  const Value top = io::parse_document(io::read_text_file(path, "scenario file"), path, "scenario file", keys);
+  const Map m(top,
+              {"robot", "simulation", "initial_state", "reference", "disturbance", "faults", "sensors", "controller",
+               "output"},
+              "a map with keys " + keys);
+  Scenario s;
+  s.file = path;
+
+  const std::string rexp = "a robot file path relative to the scenario, or a shipped model name (e.g. mrm3)";
+  const Value rv = m.require("robot", rexp);
+  s.robot_source = io::read_string(rv, rexp);
+  s.model = load_robot_file(resolve_robot_path(s.robot_source, path, rv.line()));
+  const int dof = s.model.dof();
+
+  read_simulation(m, s.simulation);
+  read_initial_state(m, dof, s.initial_state);
+  read_reference(m, dof, s.reference);
+  read_disturbance(m, dof, s.disturbance);
+  read_faults(m, dof, s.faults);
+  read_sensors(m, s.sensors);
+  read_controller(m, dof, s.controller);
+  read_output(m, s.output);
+  return s;
+}
+
+}  // namespace mrm

@@ -1,0 +1,129 @@
+#pragma once
+// Private helpers of the robot and scenario loaders: a YAML node together with where it is
+// (file, 1-based line, dotted key), and strict readers that throw mrm::InputError with that
+// location and what was expected. Not installed, not part of the library's interface.
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "mrm/io/input_error.hpp"
+#include "mrm/scenario.hpp"
+
+namespace mrm::io {
+
+// A YAML value and its location.
+class Value {
+ public:
+  Value(YAML::Node node, std::string file, std::string key, int line)
+      : node_(std::move(node)), file_(std::move(file)), key_(std::move(key)), line_(line) {}
+
+  const YAML::Node& node() const noexcept { return node_; }
+  const std::string& file() const noexcept { return file_; }
+  const std::string& key() const noexcept { return key_; }
+  int line() const noexcept { return line_; }
+  SourceLocation where() const { return SourceLocation{file_, line_, key_}; }
+
+  bool is_null() const { return !node_.IsDefined() || node_.IsNull(); }
+  bool is_map() const { return node_.IsMap(); }
+  bool is_list() const { return node_.IsSequence(); }
+  bool is_scalar() const { return node_.IsScalar(); }
+
+  // What the value is, for messages: "nothing", "a map", "a list", "the string \"abc\"", "5".
+  std::string describe() const;
+
+  [[noreturn]] void fail(const std::string& expected) const;
+  // "EXPECTED; got DESCRIPTION"
+  [[noreturn]] void fail_got(const std::string& expected) const;
+
+  // The i-th element of a list value.
+  Value element(std::size_t i) const;
+
+ private:
+  YAML::Node node_;
+  std::string file_;
+  std::string key_;
+  int line_;
+};
+
+// Parses YAML text into its single document. Empty text, broken YAML, several documents or a
+// top level that is not a map throw InputError. `what` names the file kind in messages
+// ("robot file", "scenario file"); `keys` lists the top-level keys for the empty-file message.
+Value parse_document(const std::string& text, const std::string& file, const std::string& what,
+                     const std::string& keys);
+
+// Reads a whole file; a missing, non-regular or unreadable file throws InputError.
+std::string read_text_file(const std::string& path, const std::string& what);
+
+// A map value whose keys are checked once: duplicate keys and keys not in `allowed` are errors
+// (with a "did you mean" suggestion).
+class Map {
+ public:
+  // `what` describes the map in the "not a map" message, e.g. "a map with keys mass, com, inertia".
+  Map(const Value& v, const std::vector<std::string>& allowed, const std::string& what);
+  // Checks only that v is a map without duplicate keys (any key names allowed: gains, options).
+  Map(const Value& v, const std::string& what);
+
+  // Keys not in `allowed` are errors; `context` is appended to the message (e.g. "for a bias fault").
+  void restrict_keys(const std::vector<std::string>& allowed, const std::string& context = "") const;
+
+  bool has(std::string_view name) const;
+  std::optional<Value> get(std::string_view name) const;
+  // Missing key -> InputError at this map's line, naming the missing key.
+  Value require(std::string_view name, const std::string& expected) const;
+  // The location a missing key would be reported at.
+  SourceLocation where_of(std::string_view name) const;
+
+  const Value& self() const noexcept { return self_; }
+  struct Entry {
+    std::string name;
+    Value value;
+    int key_line;
+  };
+  const std::vector<Entry>& entries() const noexcept { return entries_; }
+
+ private:
+  void read();
+  Value self_;
+  std::vector<Entry> entries_;
+};
+
+// ---- scalar readers (each throws InputError at the value's location) ----
+
+enum class Range { any, positive, non_negative, unit_interval };
+
+// A finite number (plain YAML scalar; quoted strings, .nan, .inf are errors). `unit` (may be
+// empty) is shown in messages, e.g. "kg".
+double read_number(const Value& v, Range range = Range::any, const std::string& unit = "");
+long long read_integer(const Value& v, long long min_value, const std::string& unit = "");
+std::uint64_t read_unsigned(const Value& v);
+bool read_bool(const Value& v);
+// Any non-null scalar, as written.
+std::string read_string(const Value& v, const std::string& expected = "a string");
+// One of `choices`.
+std::string read_choice(const Value& v, const std::vector<std::string>& choices);
+
+// ---- lists ----
+
+// A list of exactly `n` elements (n < 0: any non-empty length). `expected` describes the list,
+// e.g. "a list of 3 numbers [x, y, z] (m)".
+std::vector<Value> read_list(const Value& v, int n, const std::string& expected);
+std::vector<double> read_numbers(const Value& v, int n, Range range, const std::string& unit,
+                                 const std::string& expected);
+Eigen::Vector3d read_vector3(const Value& v, const std::string& unit, const std::string& expected);
+
+// A list of n expressions, each compiled over `variables` to validate it (error at the
+// element's line). Returns the texts.
+std::vector<std::string> read_expressions(const Value& v, int n, const std::vector<std::string>& variables,
+                                          const std::string& expected);
+std::string read_expression(const Value& v, const std::vector<std::string>& variables);
+
+// "a, b, c"
+std::string join(const std::vector<std::string>& words, const std::string& sep = ", ");
+
+}  // namespace mrm::io

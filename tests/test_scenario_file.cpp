@@ -1,0 +1,422 @@
+// Scenario file loader: the acceptance scenario loads unchanged, every key is read into
+// mrm::Scenario, and every class of bad input is one InputError naming file, line, key and what
+// was expected. Also checks each tests/fixtures/bad/*.yaml (used by tests/cli_bad_input.sh) fails
+// as its header comment says.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+
+#include "mrm/io/input_error.hpp"
+#include "mrm/io/robot_file.hpp"
+#include "mrm/io/scenario_file.hpp"
+
+namespace fs = std::filesystem;
+using mrm::InputError;
+
+namespace {
+
+const std::string kFixtures = MRM_FIXTURES_DIR;
+
+class TempDir {
+ public:
+  TempDir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    path_ = fs::temp_directory_path() /
+            ("mrm_scenario_file_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() { fs::remove_all(path_); }
+  std::string write(const std::string& name, const std::string& text) const {
+    const fs::path p = path_ / name;
+    fs::create_directories(p.parent_path());
+    std::ofstream(p) << text;
+    return p.string();
+  }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+// A valid scenario on the shipped mrm3 (3 joints); line numbers in the comments.
+std::string good_scenario() {
+  return "robot: mrm3\n"                                                    // 1
+         "simulation:\n"                                                    // 2
+         "  duration: 0.01\n"                                               // 3
+         "  control_period: 1.0e-4\n"                                       // 4
+         "initial_state:\n"                                                 // 5
+         "  q: [0.1, -0.2, 0.3]\n"                                          // 6
+         "controller:\n"                                                    // 7
+         "  type: open_loop\n"                                              // 8
+         "  torque: [\"0.05*sin(3*t)\", \"0\", \"0.01*t\"]\n";              // 9
+}
+
+std::string replace(std::string text, const std::string& from, const std::string& to) {
+  const auto pos = text.find(from);
+  EXPECT_NE(pos, std::string::npos) << from;
+  if (pos != std::string::npos) text.replace(pos, from.size(), to);
+  return text;
+}
+
+void expect_error(const InputError& e, const std::string& file, int line, const std::string& key,
+                  const std::string& word) {
+  EXPECT_EQ(e.file(), file) << e.what();
+  EXPECT_EQ(e.line(), line) << e.what();
+  EXPECT_EQ(e.key(), key) << e.what();
+  EXPECT_NE(e.expected().find(word), std::string::npos) << "'" << word << "' not in: " << e.what();
+  const std::string w = e.what();
+  EXPECT_EQ(w.find('\n'), std::string::npos) << w;
+  EXPECT_EQ(w.rfind(file, 0), 0u) << w;
+}
+
+// Writes `text` as scenario.yaml in a fresh temp dir and expects the load to fail there.
+void expect_scenario_error(const std::string& text, int line, const std::string& key, const std::string& word) {
+  TempDir dir;
+  const std::string p = dir.write("scenario.yaml", text);
+  try {
+    (void)mrm::load_scenario_file(p);
+    ADD_FAILURE() << "no InputError for:\n" << text;
+  } catch (const InputError& e) {
+    expect_error(e, p, line, key, word);
+  }
+}
+
+mrm::Scenario load_text(const std::string& text) {
+  TempDir dir;
+  return mrm::load_scenario_file(dir.write("scenario.yaml", text));
+}
+
+}  // namespace
+
+TEST(ScenarioFile, AcceptanceScenarioLoads) {
+  const std::string path = kFixtures + "/open_loop_viscous.yaml";
+  const mrm::Scenario s = mrm::load_scenario_file(path);
+  EXPECT_EQ(s.file, path);
+  EXPECT_EQ(s.robot_source, "robots/mrm3_viscous.yaml");
+  EXPECT_EQ(s.model.name, "mrm3_viscous");
+  EXPECT_EQ(s.model.dof(), 3);
+  EXPECT_DOUBLE_EQ(s.simulation.duration, 0.5);
+  EXPECT_DOUBLE_EQ(s.simulation.control_period, 1.0e-4);
+  EXPECT_EQ(s.simulation.integrator, mrm::Integrator::rk4);
+  EXPECT_EQ(s.simulation.substeps, 1);
+  EXPECT_DOUBLE_EQ(s.simulation.max_speed, 1.0e3);
+  EXPECT_TRUE(s.initial_state.given);
+  EXPECT_EQ(s.initial_state.q, (std::vector<double>{0.1, -0.2, 0.3}));
+  EXPECT_EQ(s.initial_state.dq, (std::vector<double>{0.0, 0.0, 0.0}));
+  EXPECT_FALSE(s.reference.given);
+  EXPECT_FALSE(s.disturbance.given);
+  EXPECT_TRUE(s.faults.empty());
+  EXPECT_EQ(s.controller.type, "open_loop");
+  EXPECT_EQ(s.controller.where.key, "controller.type");
+  EXPECT_EQ(s.controller.where.line, 13);
+  EXPECT_EQ(s.controller.where.file, path);
+  EXPECT_EQ(s.controller.torque,
+            (std::vector<std::string>{"0.05*sin(3*t)", "0.08*sin(2*t+1.5708)", "0.03*sin(5*t+0.5)"}));
+  EXPECT_EQ(s.output.every, 10);
+}
+
+TEST(ScenarioFile, DefaultsAreTheDocumentedOnes) {
+  const mrm::Scenario s = load_text(replace(good_scenario(), "  control_period: 1.0e-4\n", ""));
+  EXPECT_EQ(s.model.name, "mrm3");
+  EXPECT_DOUBLE_EQ(s.simulation.control_period, 1e-4);
+  EXPECT_EQ(s.simulation.integrator, mrm::Integrator::rk4);
+  EXPECT_EQ(s.simulation.substeps, 1);
+  EXPECT_DOUBLE_EQ(s.simulation.max_speed, 1e3);
+  EXPECT_EQ(s.initial_state.dq, (std::vector<double>{0, 0, 0}));
+  EXPECT_EQ(s.sensors.seed, 0u);
+  EXPECT_EQ(s.sensors.encoder_counts_per_rev, 0);
+  EXPECT_EQ(s.output.every, 1);
+  const mrm::Scenario bare = load_text("robot: mrm3\nsimulation: {duration: 1}\ncontroller: {type: pid_smc}\n");
+  EXPECT_FALSE(bare.initial_state.given);
+  EXPECT_TRUE(bare.controller.torque.empty());
+}
+
+TEST(ScenarioFile, EveryKeyIsRead) {
+  const std::string text =
+      "robot: mrm3\n"                                                                       // 1
+      "simulation:\n"                                                                       // 2
+      "  duration: 2.5\n"                                                                   // 3
+      "  control_period: 1.0e-3\n"                                                          // 4
+      "  integrator: semi_implicit_euler\n"                                                 // 5
+      "  substeps: 4\n"                                                                     // 6
+      "  max_speed: 50\n"                                                                   // 7
+      "initial_state: { q: [0, 0.1, 0.2], dq: [1, 2, 3] }\n"                                // 8
+      "reference:\n"                                                                        // 9
+      "  q: [\"sin(t)\", \"0.5*cos(2*t)\", \"pi/4\"]\n"                                     // 10
+      "  dq: [\"cos(t)\", \"-sin(2*t)\", \"0\"]\n"                                          // 11
+      "  ddq: [\"-sin(t)\", \"-2*cos(2*t)\", 0]\n"                                          // 12
+      "disturbance:\n"                                                                      // 13
+      "  side: joint\n"                                                                     // 14
+      "  torque: [\"0.1*sin(t)\", \"0.2*dtheta\", \"tau + theta1 + dtheta3\"]\n"            // 15
+      "faults:\n"                                                                           // 16
+      "  - { type: additive, joint: 1, at: 0.5, domain: acceleration, expr: \"sin(t)\" }\n" // 17
+      "  - { type: additive, joint: 2, at: 0.6, domain: torque, expr: \"0.1*tau\" }\n"     // 18
+      "  - { type: loss_of_effectiveness, joint: 2, at: 1, fraction: 0.4 }\n"               // 19
+      "  - { type: bias, joint: 3, at: 1.5, torque: -0.02 }\n"                              // 20
+      "  - { type: torque_limits, joint: 1, at: 1.8, limits: [-0.2, 0.3] }\n"               // 21
+      "  - { type: failure, joint: 3, at: 2 }\n"                                            // 22
+      "sensors:\n"                                                                          // 23
+      "  noise: { q: 1.0e-4, dq: 1.0e-3, tau_s: 0.01 }\n"                                   // 24
+      "  seed: 18446744073709551615\n"                                                      // 25
+      "  encoder_counts_per_rev: 4096\n"                                                    // 26
+      "controller:\n"                                                                       // 27
+      "  type: nn_itsmc\n"                                                                  // 28
+      "  gains:\n"                                                                          // 29
+      "    lambda: 5\n"                                                                     // 30
+      "    k: [1, 2.5, 3]\n"                                                                // 31
+      "  options:\n"                                                                        // 32
+      "    observer: false\n"                                                               // 33
+      "    variant: fast\n"                                                                 // 34
+      "    width: 0.5\n"                                                                    // 35
+      "output: { every: 7 }\n";                                                             // 36
+  TempDir dir;
+  const std::string p = dir.write("scenario.yaml", text);
+  const mrm::Scenario s = mrm::load_scenario_file(p);
+  EXPECT_DOUBLE_EQ(s.simulation.duration, 2.5);
+  EXPECT_DOUBLE_EQ(s.simulation.control_period, 1e-3);
+  EXPECT_EQ(s.simulation.integrator, mrm::Integrator::semi_implicit_euler);
+  EXPECT_EQ(s.simulation.substeps, 4);
+  EXPECT_DOUBLE_EQ(s.simulation.max_speed, 50);
+  EXPECT_EQ(s.initial_state.dq, (std::vector<double>{1, 2, 3}));
+  ASSERT_TRUE(s.reference.given);
+  EXPECT_EQ(s.reference.q[1], "0.5*cos(2*t)");
+  EXPECT_EQ(s.reference.dq.size(), 3u);
+  EXPECT_EQ(s.reference.ddq[2], "0");
+  EXPECT_EQ(s.reference.where.line, 9);  // a block map reports the line of its key
+  ASSERT_TRUE(s.disturbance.given);
+  EXPECT_EQ(s.disturbance.side, mrm::DisturbanceSide::joint);
+  EXPECT_EQ(s.disturbance.torque[2], "tau + theta1 + dtheta3");
+
+  ASSERT_EQ(s.faults.size(), 6u);
+  EXPECT_EQ(s.faults[0].type, mrm::FaultType::additive);
+  EXPECT_EQ(s.faults[0].joint, 0);
+  EXPECT_DOUBLE_EQ(s.faults[0].at, 0.5);
+  EXPECT_EQ(s.faults[0].domain, mrm::FaultDomain::acceleration);
+  EXPECT_EQ(s.faults[0].expr, "sin(t)");
+  EXPECT_EQ(s.faults[0].where.line, 17);
+  EXPECT_EQ(s.faults[0].where.key, "faults[0]");
+  EXPECT_EQ(s.faults[1].domain, mrm::FaultDomain::torque);
+  EXPECT_EQ(s.faults[2].type, mrm::FaultType::loss_of_effectiveness);
+  EXPECT_DOUBLE_EQ(s.faults[2].fraction, 0.4);
+  EXPECT_EQ(s.faults[3].type, mrm::FaultType::bias);
+  EXPECT_EQ(s.faults[3].joint, 2);
+  EXPECT_DOUBLE_EQ(s.faults[3].torque, -0.02);
+  EXPECT_EQ(s.faults[4].type, mrm::FaultType::torque_limits);
+  EXPECT_DOUBLE_EQ(s.faults[4].limit_min, -0.2);
+  EXPECT_DOUBLE_EQ(s.faults[4].limit_max, 0.3);
+  EXPECT_EQ(s.faults[5].type, mrm::FaultType::failure);
+
+  EXPECT_DOUBLE_EQ(s.sensors.q_noise_std, 1e-4);
+  EXPECT_DOUBLE_EQ(s.sensors.dq_noise_std, 1e-3);
+  EXPECT_DOUBLE_EQ(s.sensors.tau_s_noise_std, 0.01);
+  EXPECT_EQ(s.sensors.seed, 18446744073709551615ull);
+  EXPECT_EQ(s.sensors.encoder_counts_per_rev, 4096);
+
+  EXPECT_EQ(s.controller.type, "nn_itsmc");
+  EXPECT_EQ(s.controller.where.line, 28);
+  ASSERT_EQ(s.controller.gains.size(), 2u);
+  EXPECT_EQ(s.controller.gains[0].name, "lambda");
+  EXPECT_EQ(s.controller.gains[0].values, (std::vector<double>{5}));
+  EXPECT_EQ(s.controller.gains[0].where.key, "controller.gains.lambda");
+  EXPECT_EQ(s.controller.gains[0].where.line, 30);
+  EXPECT_EQ(s.controller.gains[0].where.file, p);
+  EXPECT_EQ(s.controller.gains[1].values, (std::vector<double>{1, 2.5, 3}));
+  EXPECT_EQ(s.controller.gains[1].where.line, 31);
+  ASSERT_EQ(s.controller.options.size(), 3u);
+  EXPECT_EQ(s.controller.options[0].name, "observer");
+  EXPECT_EQ(s.controller.options[0].value, "false");
+  EXPECT_EQ(s.controller.options[1].value, "fast");
+  EXPECT_EQ(s.controller.options[2].value, "0.5");
+  EXPECT_EQ(s.controller.options[2].where.key, "controller.options.width");
+  EXPECT_EQ(s.controller.options[2].where.line, 35);
+  EXPECT_EQ(s.output.every, 7);
+}
+
+// ---- bad input, one class per test ----
+
+TEST(ScenarioFileBad, MisspeltKey) {
+  expect_scenario_error(replace(good_scenario(), "  duration: 0.01", "  duraton: 0.01"), 3, "simulation.duraton",
+                        "did you mean \"duration\"");
+  expect_scenario_error(good_scenario() + "ouput: {every: 2}\n", 10, "ouput", "unknown key");
+  expect_scenario_error(replace(good_scenario(), "  type: open_loop", "  type: open_loop\n  gain: {k: 1}"), 9,
+                        "controller.gain", "gains");
+}
+
+TEST(ScenarioFileBad, WrongType) {
+  expect_scenario_error(replace(good_scenario(), "duration: 0.01", "duration: fast"), 3, "simulation.duration",
+                        "number");
+  expect_scenario_error(replace(good_scenario(), "q: [0.1, -0.2, 0.3]", "q: {a: 1}"), 6, "initial_state.q", "list");
+  expect_scenario_error(replace(good_scenario(), "  control_period: 1.0e-4\n", "  substeps: 2.5\n"), 4,
+                        "simulation.substeps", "integer");
+  expect_scenario_error(replace(good_scenario(), "  control_period: 1.0e-4\n", "  integrator: rk45\n"), 4,
+                        "simulation.integrator", "rk4");
+  expect_scenario_error("robot: [mrm3]\nsimulation: {duration: 1}\ncontroller: {type: x}\n", 1, "robot", "robot file");
+  expect_scenario_error(good_scenario() + "faults: {type: failure}\n", 10, "faults", "list of faults");
+  expect_scenario_error(good_scenario() + "output: {every: 0}\n", 10, "output.every", ">= 1");
+}
+
+TEST(ScenarioFileBad, NaN) {
+  expect_scenario_error(replace(good_scenario(), "q: [0.1, -0.2, 0.3]", "q: [0.1, .NaN, 0.3]"), 6,
+                        "initial_state.q[1]", "finite");
+  expect_scenario_error(replace(good_scenario(), "duration: 0.01", "duration: .inf"), 3, "simulation.duration",
+                        "finite");
+}
+
+TEST(ScenarioFileBad, Ranges) {
+  expect_scenario_error(replace(good_scenario(), "duration: 0.01", "duration: -1"), 3, "simulation.duration", "> 0");
+  expect_scenario_error(replace(good_scenario(), "duration: 0.01", "duration: 0.01005"), 3, "simulation.duration",
+                        "whole number");
+  expect_scenario_error(replace(good_scenario(), "duration: 0.01", "duration: 0.00005"), 3, "simulation.duration",
+                        "whole number");
+  expect_scenario_error(good_scenario() + "sensors: {noise: {q: -1}}\n", 10, "sensors.noise.q", ">= 0");
+  expect_scenario_error(good_scenario() + "sensors: {seed: -3}\n", 10, "sensors.seed", "non-negative integer");
+  expect_scenario_error(good_scenario() + "faults: [{type: loss_of_effectiveness, joint: 1, at: 0, fraction: 1.5}]\n",
+                        10, "faults[0].fraction", "[0, 1]");
+  expect_scenario_error(good_scenario() + "faults: [{type: failure, joint: 1, at: -1}]\n", 10, "faults[0].at", ">= 0");
+  expect_scenario_error(good_scenario() + "faults: [{type: torque_limits, joint: 1, at: 0, limits: [0.3, -0.2]}]\n",
+                        10, "faults[0].limits", "min < max");
+}
+
+TEST(ScenarioFileBad, ExpressionThatDoesNotParse) {
+  expect_scenario_error(replace(good_scenario(), "\"0.01*t\"", "\"0.01*(t\""), 9, "controller.torque[2]",
+                        "valid expression");
+  expect_scenario_error(good_scenario() + "reference:\n  q:\n    - \"sin(t)\"\n    - \"cos(t)+\"\n    - \"0\"\n", 13,
+                        "reference.q[1]", "valid expression");
+}
+
+TEST(ScenarioFileBad, ExpressionNamingAnUnknownVariable) {
+  // theta is a plant variable, not allowed in a reference or an open-loop torque (only t)
+  expect_scenario_error(replace(good_scenario(), "\"0\",", "\"theta\","), 9, "controller.torque[1]",
+                        "valid expression of t");
+  expect_scenario_error(good_scenario() + "disturbance:\n  side: motor\n  torque: [\"0\", \"0\", \"theta4\"]\n", 12,
+                        "disturbance.torque[2]", "dtheta3");
+  expect_scenario_error(
+      good_scenario() + "faults:\n  - {type: additive, joint: 1, at: 0, domain: torque, expr: \"speed*2\"}\n", 11,
+      "faults[0].expr", "valid expression");
+}
+
+TEST(ScenarioFileBad, ListOfTheWrongLength) {
+  expect_scenario_error(replace(good_scenario(), "q: [0.1, -0.2, 0.3]", "q: [0.1, -0.2]"), 6, "initial_state.q",
+                        "3 numbers, one per joint");
+  expect_scenario_error(replace(good_scenario(), ", \"0.01*t\"]", "]"), 9, "controller.torque", "list of 3");
+  expect_scenario_error(good_scenario() + "reference: {q: [\"0\", \"0\", \"0\", \"0\"]}\n", 10, "reference.q",
+                        "got a list of 4");
+}
+
+TEST(ScenarioFileBad, FaultOnAJointThatDoesNotExist) {
+  expect_scenario_error(good_scenario() + "faults:\n  - {type: failure, joint: 4, at: 0.1}\n", 11, "faults[0].joint",
+                        "from 1 to 3");
+  expect_scenario_error(good_scenario() + "faults:\n  - {type: failure, joint: 0, at: 0.1}\n", 11, "faults[0].joint",
+                        "numbered from 1");
+}
+
+TEST(ScenarioFileBad, FaultKeyOfAnotherType) {
+  expect_scenario_error(good_scenario() + "faults:\n  - {type: bias, joint: 1, at: 0.1, torque: 0.1, fraction: 0.2}\n",
+                        11, "faults[0].fraction", "bias fault");
+  expect_scenario_error(good_scenario() + "faults:\n  - {type: additive, joint: 1, at: 0.1, expr: \"1\"}\n", 11,
+                        "faults[0].domain", "missing");
+  expect_scenario_error(good_scenario() + "faults:\n  - {tpye: bias, joint: 1, at: 0.1}\n", 11, "faults[0].tpye",
+                        "did you mean \"type\"");
+}
+
+TEST(ScenarioFileBad, SectionRules) {
+  expect_scenario_error(good_scenario() + "reference:\n  q: [\"0\", \"0\", \"0\"]\n  ddq: [\"0\", \"0\", \"0\"]\n", 12,
+                        "reference.ddq", "reference.dq");
+  expect_scenario_error(good_scenario() + "disturbance:\n  torque: [\"0\", \"0\", \"0\"]\n", 10, "disturbance.side",
+                        "missing");
+  expect_scenario_error(replace(good_scenario(), "type: open_loop", "type: pid_smc"), 9, "controller.torque",
+                        "only for the open_loop");
+  expect_scenario_error(replace(good_scenario(), "  torque: [\"0.05*sin(3*t)\", \"0\", \"0.01*t\"]\n", ""), 7,
+                        "controller.torque", "missing");
+  expect_scenario_error(replace(good_scenario(), "controller:\n  type: open_loop\n  torque: [\"0.05*sin(3*t)\", \"0\", "
+                                                 "\"0.01*t\"]\n", ""),
+                        1, "controller", "missing");
+  expect_scenario_error(replace(good_scenario(), "robot: mrm3\n", ""), 1, "robot", "missing");
+  const std::string pid = replace(good_scenario(), "  torque: [\"0.05*sin(3*t)\", \"0\", \"0.01*t\"]\n", "");
+  expect_scenario_error(replace(pid, "type: open_loop", "type: pid_smc\n  gains: {k: [1, nan]}"), 9,
+                        "controller.gains.k[1]", "finite");
+  expect_scenario_error(replace(pid, "type: open_loop", "type: pid_smc\n  options: {fast: [1]}"), 9,
+                        "controller.options.fast", "single value");
+}
+
+TEST(ScenarioFileBad, ErrorsInTheRobotFileNameTheRobotFile) {
+  TempDir dir;
+  const std::string robot = dir.write("robots/arm.yaml", "name: arm\nmodules: []\n");
+  const std::string p = dir.write("scenario.yaml", replace(good_scenario(), "robot: mrm3", "robot: robots/arm.yaml"));
+  try {
+    (void)mrm::load_scenario_file(p);
+    FAIL();
+  } catch (const InputError& e) {
+    expect_error(e, fs::path(robot).lexically_normal().string(), 2, "modules", "non-empty");
+  }
+}
+
+TEST(ScenarioFileBad, MissingRobotFile) {
+  expect_scenario_error(replace(good_scenario(), "robot: mrm3", "robot: robots/none.yaml"), 1, "robot",
+                        "shipped model name");
+}
+
+TEST(ScenarioFileBad, MissingScenarioFile) {
+  try {
+    (void)mrm::load_scenario_file("/nonexistent/scenario.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    expect_error(e, "/nonexistent/scenario.yaml", 0, "", "no such file");
+  }
+}
+
+TEST(ScenarioFileBad, BrokenYaml) {
+  expect_scenario_error(replace(good_scenario(), "q: [0.1, -0.2, 0.3]", "q: [0.1, -0.2, 0.3\n  dq: [0, 0, 0]"), 7, "",
+                        "valid YAML");
+}
+
+TEST(ScenarioFileBad, EmptyFile) {
+  expect_scenario_error("", 0, "", "empty");
+  expect_scenario_error("\n# nothing here\n", 0, "", "empty");
+}
+
+// Every tests/fixtures/bad/*.yaml scenario (the CLI script runs the same files) fails with the
+// file, line, key and word its header comments give (# expect-file/-line/-key/-word: ...).
+TEST(ScenarioFileBad, FixtureFilesFailAsDocumented) {
+  const fs::path dir = fs::path(kFixtures) / "bad";
+  int count = 0;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++count;
+    const std::string path = entry.path().string();
+    SCOPED_TRACE(path);
+    std::string file = path, key, word;
+    int line = 0;
+    std::ifstream in(path);
+    for (std::string l; std::getline(in, l) && l.rfind("#", 0) == 0;) {
+      auto value = [&](const std::string& tag) -> std::optional<std::string> {
+        if (l.rfind(tag, 0) != 0) return std::nullopt;
+        std::string v = l.substr(tag.size());
+        v.erase(0, v.find_first_not_of(' '));
+        return v;
+      };
+      if (auto v = value("# expect-file:")) file = (dir / *v).lexically_normal().string();
+      if (auto v = value("# expect-line:")) line = std::stoi(*v);
+      if (auto v = value("# expect-key:")) key = *v;
+      if (auto v = value("# expect-word:")) word = *v;
+    }
+    if (entry.path().filename() == "empty.yaml") word = "empty";
+    ASSERT_FALSE(word.empty()) << "fixture without '# expect-word:'";
+    try {
+      (void)mrm::load_scenario_file(path);
+      ADD_FAILURE() << "loaded without an error";
+    } catch (const InputError& e) {
+      expect_error(e, file, line, key, word);
+      // the CLI script looks for the scenario's file name in the message
+      EXPECT_NE(std::string(e.what()).find(entry.path().filename().string()), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_GE(count, 14);
+}
