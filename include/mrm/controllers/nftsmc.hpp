@@ -1,0 +1,64 @@
+#pragma once
+// Nonsingular fast terminal sliding-mode control (baseline "NFTSMC" of the paper),
+// decentralized, on the JTF nominal model (jtf_model.hpp).
+//
+// Surface (Yang & Yang, "Nonsingular fast terminal sliding-mode control for nonlinear dynamical
+// systems", Int. J. Robust Nonlinear Control 21(16), 2011; the e-free form is the nonsingular
+// terminal surface of Feng, Yu & Man, Automatica 38(12), 2002):
+//   s = e + (1/alpha) sig^lambda(e) + (1/beta) sig^(p/q)(de),      1 < p/q < 2, lambda >= 1
+// Nonsingular equivalent control plus switching (no negative power of de anywhere):
+//   a = ddq_d - (q beta/p) sig^(2-p/q)(de) (1 + (lambda/alpha) |e|^(lambda-1)) - k sw(s)
+//   u = tau_s/gamma + B^-1 a                                                  (MOTOR side, N m)
+// so that s_dot = -(p/(q beta)) |de|^(p/q-1) (k sw(s) - model error).
+// Paper gains: beta = 35, p = 5, q = 3, lambda = 7/5, k = 20; alpha is not given (default 1).
+#include <array>
+#include <memory>
+
+#include "mrm/controller.hpp"
+#include "mrm/controllers/factory.hpp"
+#include "mrm/controllers/gain_reader.hpp"
+#include "mrm/controllers/sliding_math.hpp"
+
+namespace mrm {
+
+struct NftsmcGains {
+  double beta = 35.0;            // (rad/s)^(p/q) / rad (paper)
+  double p = 5.0;                // (paper)
+  double q = 3.0;                // (paper)
+  double lambda = 7.0 / 5.0;     // exponent of e (paper)
+  double alpha = 1.0;            // rad^(lambda-1), weight 1/alpha of sig^lambda(e) (not in the paper)
+  double k = 20.0;               // rad/s^2, switching gain (paper)
+  double boundary_layer = 1e-3;  // rad (unit of s); only with switching: saturation
+  double rotor_inertia = 3.45e-5;  // kg m^2 (default: the module's)
+  double gear_ratio = 101.0;       // (default: the module's)
+
+  GainProblem validate() const;
+  static const std::array<GainField<NftsmcGains>, 9>& fields();
+};
+
+// s of the surface above.
+double nftsmc_surface(const NftsmcGains& g, double e, double de) noexcept;
+// The commanded error acceleration a - ddq_d of the law above, given sw(s).
+double nftsmc_error_acceleration(const NftsmcGains& g, double e, double de, double sw_s) noexcept;
+
+// u = tau_s/gamma + B^-1 (ddq_d - (q beta/p) sig^(2-p/q)(de) (1 + (lambda/alpha)|e|^(lambda-1)) - k sw(s)),
+// s = e + (1/alpha) sig^lambda(e) + (1/beta) sig^(p/q)(de).
+class NftsmcJointController final : public JointController {
+ public:
+  NftsmcJointController(const NftsmcGains& gains, Switching switching);
+  void reset(const JointSignals& initial) noexcept override;
+  ControlStatus update(const JointSignals& in, double dt, double& u) noexcept override;
+  int diagnostic_count() const noexcept override { return 1; }
+  const char* diagnostic_name(int k) const noexcept override { return k == 0 ? "s" : ""; }
+  double diagnostic(int k) const noexcept override { return k == 0 ? s_ : 0.0; }
+
+ private:
+  NftsmcGains gains_;
+  double B_;
+  SwitchingFunction switching_;
+  double s_ = 0.0;
+};
+
+std::unique_ptr<ArmController> make_nftsmc_controller(const ControllerSpec& spec, const ControllerContext& ctx);
+
+}  // namespace mrm

@@ -1,0 +1,117 @@
+#pragma once
+// The proposed controller: neural adaptive integral terminal sliding-mode control with a
+// nonlinear disturbance observer, a neural saturation compensator and a super-twisting term
+// (paper Eq. 7-32), one instance per joint module (decentralized).
+//
+// Per joint, with e = q - q_d, B = 1/(I_m gamma), sw(s) = sgn(s) (Eq. 28) or sat(s/phi):
+//   chi   = de + lambda e                                                 (Eq. 7)
+//   s     = chi + I,   I_dot = mu sig^a1(chi) + nu sig^a2(c)              (Eq. 9)
+//   F_hat = W_f^T Phi(q, dq),  p_hat = W_p^T Phi(|s|),  Gamma_hat = W_G^T Phi(q_d, dq_d)
+//                                                                  (Eq. 12, 15, 23; N m for Gamma)
+//   Omega_hat = vartheta + sigma s                                        (Eq. 17)
+//   w     = -mu sig^a1(chi) - (p_hat + eps_hat) sw(s) - (k1 sig^1/2(s) + xi)
+//   c     : c + nu sig^a2(c) = w       (the chi_dot the law asks for, decision (a))
+//   u     = tau_s/gamma - Gamma_hat + B^-1 (ddq_d - lambda de + c - F_hat - Omega_hat)
+//                                          (Eq. 25-27 with decisions (a), (b); MOTOR side, N m)
+// then the states advance by explicit Euler over dt with the values at t_k and this u:
+//   vartheta_dot = -sigma [ B (u + Gamma_hat) + p_hat sw(s) - B tau_s/gamma + F_hat - ddq_d
+//                          + lambda de + mu sig^a1(chi) + nu sig^a2(c) + Omega_hat ]   (Eq. 17, (c))
+//   W_f_dot = xi_f s Phi_f,  W_p_dot = xi_p |s| Phi_p,  W_G_dot = xi_G B s Phi_G,
+//   eps_hat_dot = Psi |s|,   xi_dot = k2 sw(s)                                   (Eq. 29-32, 27)
+// (with optional leakage / projection on W_p and eps_hat, decision (d)).
+// docs/controllers.md gives the equation-to-function table and the reasons for (a)-(e).
+#include <array>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "mrm/controller.hpp"
+#include "mrm/controllers/factory.hpp"
+#include "mrm/controllers/gain_reader.hpp"
+#include "mrm/controllers/nn_itsmc_parts.hpp"
+
+namespace mrm {
+
+struct NnItsmcGains {
+  double lambda = 10.0;          // 1/s, Eq. 7
+  double mu = 10.0;              // Eq. 9 (unit (rad/s)^(1-a1) / s)
+  double nu = 3.0;               // Eq. 9 (unit (rad/s^2)^(1-a2))
+  double alpha1 = 3.0;           // Eq. 9, alpha1 > alpha2
+  double alpha2 = 5.0 / 3.0;     // Eq. 9, 1 < alpha2 < 2
+  double sigma = 15.0;           // 1/s, observer gain, Eq. 17
+  double k1 = 15.0;              // super-twisting, Eq. 27
+  double k2 = 10.0;              // super-twisting, Eq. 27
+  double rbf_width = 3.0;        // b of Eq. 5 (all three networks)
+  double rbf_centre_min = -2.0;  // centres evenly spaced over [min, max], 5 nodes
+  double rbf_centre_max = 2.0;
+  double xi_f = 0.003;           // Eq. 29
+  double xi_p = 500.0;           // Eq. 30
+  double xi_gamma = 0.003;       // Eq. 31
+  double psi = 100.0;            // Eq. 32
+  double rotor_inertia = 3.45e-5;  // kg m^2, I_m (default: the module's)
+  double gear_ratio = 101.0;       // gamma (default: the module's)
+  double leakage = 0.0;          // 1/s, sigma-modification of W_p and eps_hat (decision (d))
+  double w_p_max = std::numeric_limits<double>::infinity();  // projection bound on each W_p
+  double eps_max = std::numeric_limits<double>::infinity();  // projection bound on eps_hat
+  double boundary_layer = 0.01;  // same unit as s (rad/s); used only with switching: saturation
+
+  // Empty when valid (Eq. 9's exponent conditions, positive gains, rates >= 0, width > 0...).
+  GainProblem validate() const;
+  static const std::array<GainField<NnItsmcGains>, 21>& fields();
+};
+
+enum class LoopResolution { manifold, full };
+
+struct NnItsmcOptions {
+  // Ablation switches: false turns the part off (its term is 0, its state is not updated).
+  bool observer = true;        // Omega_hat, Eq. 16-19
+  bool f_network = true;       // F_hat, Eq. 11-13, 29
+  bool p_network = true;       // p_hat, Eq. 14-15, 30
+  bool compensator = true;     // Gamma_hat, Eq. 20-24, 31
+  bool super_twisting = true;  // k1 sig^1/2(s) + xi, Eq. 27
+  bool eps_adaptation = true;  // eps_hat, Eq. 32
+  Switching switching = Switching::sign;  // decision (e)
+  // Decision (a): which chi_dot Eq. (9), (17) and (26) use (docs/controllers.md).
+  //  manifold: c solves c + nu sig^a2(c) = -mu sig^a1(chi), the chi_dot of the sliding
+  //            manifold; the switching and super-twisting terms act on the acceleration
+  //            additively, exactly as Eq. (26)-(27) write them (default);
+  //  full:     c solves c + nu sig^a2(c) = w with those terms inside w.
+  LoopResolution loop_resolution = LoopResolution::manifold;
+};
+
+// One joint of the proposed controller: the law in the file comment above,
+//   u = tau_s/gamma - Gamma_hat + B^-1 (ddq_d - lambda de + c - F_hat - Omega_hat),
+// computed from the states at t_k, after which the states advance to t_{k+1}.
+class NnItsmcJointController final : public JointController {
+ public:
+  // Throws std::invalid_argument if gains.validate() fails (the factory reports InputError first).
+  NnItsmcJointController(const NnItsmcGains& gains, const NnItsmcOptions& options);
+
+  void reset(const JointSignals& initial) noexcept override;
+  ControlStatus update(const JointSignals& in, double dt, double& u) noexcept override;
+  int diagnostic_count() const noexcept override;
+  const char* diagnostic_name(int k) const noexcept override;
+  double diagnostic(int k) const noexcept override;
+
+  const NnItsmcGains& gains() const noexcept { return gains_; }
+  double B() const noexcept { return B_; }
+
+ private:
+  NnItsmcGains gains_;
+  NnItsmcOptions options_;
+  double B_;
+  SwitchingFunction switching_;
+  itsmc::IntegralTerminalSurface surface_;
+  itsmc::AdaptiveRbfEstimator<2> f_net_;      // inputs (q, dq)
+  itsmc::AdaptiveRbfEstimator<1> p_net_;      // input |s|
+  itsmc::AdaptiveRbfEstimator<2> gamma_net_;  // inputs (q_d, dq_d)
+  itsmc::DisturbanceObserver observer_;
+  itsmc::SuperTwisting twisting_;
+  double eps_hat_ = 0.0;
+  // Last values, for diagnostics.
+  double chi_ = 0.0, s_ = 0.0, chi_dot_cmd_ = 0.0, f_hat_ = 0.0, p_hat_ = 0.0, gamma_hat_ = 0.0, omega_hat_ = 0.0;
+};
+
+std::unique_ptr<ArmController> make_nn_itsmc_controller(const ControllerSpec& spec, const ControllerContext& ctx);
+
+}  // namespace mrm

@@ -1,0 +1,228 @@
+#pragma once
+// The parts of the proposed controller (paper Eq. 7-32), one equation per named function, so
+// that each can be tested against its equation (tests/test_ctl_nn_itsmc_parts.cpp) and the
+// controller (nn_itsmc.hpp) reads as their composition. Notation as in the paper, per joint i
+// (subscript dropped): e = q - q_d, B = 1/(I_m gamma), s the sliding variable, sw(s) the
+// switching function (sgn of Eq. 28 by default, see sliding_math.hpp).
+//
+// Everything here is noexcept and allocation-free.
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "mrm/controllers/rbf_network.hpp"
+#include "mrm/controllers/sliding_math.hpp"
+
+namespace mrm::itsmc {
+
+// ---- Sliding surface (Eq. 7-10) -------------------------------------------------------------
+
+// Eq. (7): filtered tracking error chi = de + lambda e.
+inline double filtered_error_eq7(double e, double de, double lambda) noexcept { return de + lambda * e; }
+
+// Eq. (9), the integrand: mu sig^a1(chi) + nu sig^a2(chi_dot). chi_dot is the commanded
+// chi_dot (decision (a), docs/controllers.md), never a differentiated signal.
+inline double surface_integrand_eq9(double chi, double chi_dot, double mu, double nu, double alpha1,
+                                    double alpha2) noexcept {
+  return mu * sig(chi, alpha1) + nu * sig(chi_dot, alpha2);
+}
+
+// Eq. (9): s = chi + integral of the integrand.
+inline double sliding_variable_eq9(double chi, double integral) noexcept { return chi + integral; }
+
+// The integral of Eq. (9), explicit Euler at the control period. Starts at 0, so s(0) = chi(0).
+class IntegralTerminalSurface {
+ public:
+  void reset() noexcept { integral_ = 0.0; }
+  double sliding_variable(double chi) const noexcept { return sliding_variable_eq9(chi, integral_); }
+  void advance(double dt, double integrand) noexcept { integral_ += dt * integrand; }
+  double integral() const noexcept { return integral_; }
+
+ private:
+  double integral_ = 0.0;
+};
+
+// ---- Decision (a): the chi_dot the law asks for ----------------------------------------------
+
+// With perfect estimates the law (Eq. 25-27) must make
+//   s_dot = chi_dot + mu sig^a1(chi) + nu sig^a2(chi_dot) = -(p_hat + eps_hat) sw(s) - (k1 sig^1/2(s) + xi),
+// i.e. chi_dot = c with c + nu sig^a2(c) = w, where
+//   w = -mu sig^a1(chi) - (p_hat + eps_hat) sw(s) - (k1 sig^1/2(s) + xi).
+// `twisting` is the super-twisting term k1 sig^1/2(s) + xi (0 when that part is off).
+inline double chi_dot_demand(double chi, double sw_s, double p_hat, double eps_hat, double twisting, double mu,
+                             double alpha1) noexcept {
+  return -mu * sig(chi, alpha1) - (p_hat + eps_hat) * sw_s - twisting;
+}
+
+// Solves c + nu sig^a2(c) = w for c (nu > 0, 1 < a2 < 2): the left side is odd, continuous and
+// strictly increasing, so the root is unique, odd in w, and |c| <= min(|w|, (|w|/nu)^(1/a2)).
+// Newton on x = |c| (f(x) = x + nu x^a2 - |w| is convex and increasing on x >= 0) started from
+// that upper bound decreases monotonically to the root; a bisection bracket [0, x_hi] guards
+// against rounding. At most 60 iterations; typically 3-6.
+inline double solve_chi_dot_command(double w, double nu, double alpha2) noexcept {
+  if (!std::isfinite(w)) return w;  // NaN/inf propagate to the controller's finiteness check
+  const double target = std::abs(w);
+  if (target == 0.0) return 0.0;
+  double lo = 0.0;
+  double hi = std::min(target, std::pow(target / nu, 1.0 / alpha2));
+  double x = hi;
+  const double tol = 4.0 * std::numeric_limits<double>::epsilon() * target;
+  for (int it = 0; it < 60; ++it) {
+    const double xa1 = std::pow(x, alpha2 - 1.0);
+    const double f = x + nu * xa1 * x - target;
+    if (std::abs(f) <= tol) break;
+    if (f > 0.0) hi = x; else lo = x;
+    const double df = 1.0 + nu * alpha2 * xa1;
+    double next = x - f / df;
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);  // Newton left the bracket: bisect
+    if (next == x) break;
+    x = next;
+  }
+  return std::copysign(x, w);
+}
+
+// ---- Neural estimates (Eq. 11-15, 20-24) -----------------------------------------------------
+
+// Eq. (12) F_hat = W_f^T Phi_f(q, dq); Eq. (15) p_hat = W_p^T Phi_p(|s|); Eq. (23)
+// Gamma_hat = W_Gamma^T Phi_Gamma(q_d, dq_d): all are rbf_output() of an AdaptiveRbfEstimator.
+//
+// Adaptive laws, as rates (Eq. 29-31):
+using RbfVector = Eigen::Matrix<double, kRbfNodes, 1>;
+
+// Eq. (29): W_f_dot = xi_f s Phi_f(q, dq).
+inline RbfVector weight_rate_f_eq29(double xi_f, double s, const RbfVector& phi_f) noexcept { return xi_f * s * phi_f; }
+// Eq. (30): W_p_dot = xi_p |s| Phi_p(|s|).
+inline RbfVector weight_rate_p_eq30(double xi_p, double s, const RbfVector& phi_p) noexcept {
+  return xi_p * std::abs(s) * phi_p;
+}
+// Eq. (31): W_Gamma_dot = xi_Gamma B s Phi_Gamma(q_d, dq_d).
+inline RbfVector weight_rate_gamma_eq31(double xi_gamma, double B, double s, const RbfVector& phi_gamma) noexcept {
+  return xi_gamma * B * s * phi_gamma;
+}
+// Eq. (32): eps_hat_dot = Psi |s|.
+inline double switching_bound_rate_eq32(double psi, double s) noexcept { return psi * std::abs(s); }
+
+// Decision (d): an optional sigma-modification (rate - leakage * estimate) and an optional
+// projection onto [-bound, bound], applied after the Euler step. leakage = 0 and bound = inf
+// give the paper's literal law.
+inline double euler_step_with_leakage(double estimate, double rate, double leakage, double bound, double dt) noexcept {
+  const double next = estimate + dt * (rate - leakage * estimate);
+  return std::clamp(next, -bound, bound);
+}
+
+// An RBF network with adaptive output weights (starting at 0). estimate() evaluates Phi at x,
+// keeps it for the adaptation step, and returns W^T Phi.
+template <int Inputs>
+class AdaptiveRbfEstimator {
+ public:
+  using Basis = RbfBasis<Inputs, kRbfNodes>;
+  explicit AdaptiveRbfEstimator(const Basis& basis) : basis_(basis) { reset(); }
+
+  void reset() noexcept {
+    weights_.setZero();
+    phi_.setZero();
+  }
+  double estimate(const typename Basis::Input& x) noexcept {
+    basis_.activations(x, phi_);
+    return rbf_output<kRbfNodes>(weights_, phi_);
+  }
+  // One explicit Euler step of W_dot = rate - leakage W, then projection onto [-bound, bound].
+  void adapt(const RbfVector& rate, double leakage, double bound, double dt) noexcept {
+    for (int j = 0; j < kRbfNodes; ++j) weights_[j] = euler_step_with_leakage(weights_[j], rate[j], leakage, bound, dt);
+  }
+  const RbfVector& activations() const noexcept { return phi_; }
+  const RbfVector& weights() const noexcept { return weights_; }
+
+ private:
+  Basis basis_;
+  RbfVector weights_;
+  RbfVector phi_;
+};
+
+// ---- Nonlinear disturbance observer (Eq. 16-19) ----------------------------------------------
+
+// Eq. (17)'s bracket without its final Omega_hat:
+//   B tau + p_hat sw(s) - B tau_s/gamma + F_hat - ddq_d + lambda de + mu sig^a1(chi) + nu sig^a2(chi_dot),
+// i.e. the model's s_dot (Eq. 16) with the estimates in place of the unknowns. tau (the applied
+// torque) is unknown to the controller: decision (c) passes tau_estimate = u + Gamma_hat.
+inline double observer_bracket_eq17(double B, double tau_estimate, double p_hat, double sw_s, double tau_s,
+                                    double gamma, double f_hat, double ddq_d, double lambda, double de,
+                                    double mu, double chi, double alpha1, double nu, double chi_dot,
+                                    double alpha2) noexcept {
+  return B * tau_estimate + p_hat * sw_s - B * tau_s / gamma + f_hat - ddq_d + lambda * de +
+         mu * sig(chi, alpha1) + nu * sig(chi_dot, alpha2);
+}
+
+// Eq. (17): Omega_hat = vartheta + sigma s, vartheta_dot = -sigma (bracket + Omega_hat), so that
+// Omega_hat_dot = sigma (Omega - Omega_hat) with ideal weights (Eq. 19).
+class DisturbanceObserver {
+ public:
+  explicit DisturbanceObserver(double sigma) : sigma_(sigma) {}
+  // vartheta(0) = -sigma s(0): the estimate starts at Omega_hat(0) = 0 (no prior knowledge).
+  void reset(double s0) noexcept { vartheta_ = -sigma_ * s0; }
+  // Eq. (17), first line.
+  double estimate(double s) const noexcept { return vartheta_ + sigma_ * s; }
+  // Eq. (17), second line.
+  static double vartheta_rate_eq17(double sigma, double bracket, double omega_hat) noexcept {
+    return -sigma * (bracket + omega_hat);
+  }
+  void advance(double dt, double bracket, double omega_hat) noexcept {
+    vartheta_ += dt * vartheta_rate_eq17(sigma_, bracket, omega_hat);
+  }
+  double vartheta() const noexcept { return vartheta_; }
+
+ private:
+  double sigma_;
+  double vartheta_ = 0.0;
+};
+
+// ---- Super-twisting term (Eq. 27) ------------------------------------------------------------
+
+// Eq. (27): u_s = -B^-1 (k1 sig^1/2(s) + xi), xi_dot = k2 sgn(s). This class holds xi and gives
+// the acceleration-level term k1 sig^1/2(s) + xi; super_twisting_control_eq27() makes it a torque.
+class SuperTwisting {
+ public:
+  SuperTwisting(double k1, double k2) : k1_(k1), k2_(k2) {}
+  void reset() noexcept { xi_ = 0.0; }
+  double term(double s) const noexcept { return k1_ * sig(s, 0.5) + xi_; }
+  // Eq. (27), second line; sw_s = sgn(s) (or its boundary-layer replacement, decision (e)).
+  static double xi_rate_eq27(double k2, double sw_s) noexcept { return k2 * sw_s; }
+  void advance(double dt, double sw_s) noexcept { xi_ += dt * xi_rate_eq27(k2_, sw_s); }
+  double xi() const noexcept { return xi_; }
+
+ private:
+  double k1_, k2_;
+  double xi_ = 0.0;
+};
+
+// ---- Control law (Eq. 25-27) -----------------------------------------------------------------
+
+// Eq. (27), first line: u_s = -B^-1 (k1 sig^1/2(s) + xi), with twisting = k1 sig^1/2(s) + xi.
+inline double super_twisting_control_eq27(double B, double twisting) noexcept { return -twisting / B; }
+
+// Eq. (26) as printed, with decision (b) (B Gamma_hat and eps_hat sw(s) in the bracket) and
+// chi_dot := c (decision (a)):
+//   u_n = -B^-1 ( p_hat sw(s) - B tau_s/gamma + F_hat - ddq_d + lambda de + mu sig^a1(chi)
+//                 + nu sig^a2(c) + Omega_hat + B Gamma_hat + eps_hat sw(s) ).
+// The controller uses the equivalent closed form control_law_eq25(); this literal form exists
+// so that a test can check the two agree.
+inline double nominal_control_eq26(double B, double p_hat, double sw_s, double tau_s, double gamma, double f_hat,
+                                   double ddq_d, double lambda, double de, double mu, double chi, double alpha1,
+                                   double nu, double chi_dot, double alpha2, double omega_hat, double gamma_hat,
+                                   double eps_hat) noexcept {
+  return -(p_hat * sw_s - B * tau_s / gamma + f_hat - ddq_d + lambda * de + mu * sig(chi, alpha1) +
+           nu * sig(chi_dot, alpha2) + omega_hat + B * gamma_hat + eps_hat * sw_s) /
+         B;
+}
+
+// Eq. (25) u = u_n + u_s, in closed form: substituting c + nu sig^a2(c) = w (decision (a)) into
+// Eq. (26) + (27) cancels the mu, nu, p_hat, eps_hat and super-twisting terms (they are all in
+// c), leaving
+//   u = tau_s/gamma - Gamma_hat + B^-1 (ddq_d - lambda de + c - F_hat - Omega_hat).
+inline double control_law_eq25(double B, double tau_s, double gamma, double gamma_hat, double ddq_d, double lambda,
+                               double de, double chi_dot_cmd, double f_hat, double omega_hat) noexcept {
+  return tau_s / gamma - gamma_hat + (ddq_d - lambda * de + chi_dot_cmd - f_hat - omega_hat) / B;
+}
+
+}  // namespace mrm::itsmc

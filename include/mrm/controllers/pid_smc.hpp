@@ -1,0 +1,55 @@
+#pragma once
+// PID sliding-mode control (baseline "PID-SMC" of the paper), decentralized, on the JTF nominal
+// model (jtf_model.hpp).
+//
+// Sliding surface with PID structure (Eker, "Sliding mode control with PID sliding surface and
+// experimental application to an electromechanical plant", ISA Transactions 45(1), 2006):
+//   s = kp e + ki int(e) + kd de,                    e = q - q_d
+// Equivalent control (s_dot = 0 on the nominal model) plus a switching term:
+//   a = ddq_d - (kp de + ki e)/kd - k_switch sw(s),  u = tau_s/gamma + B^-1 a   (MOTOR side, N m)
+// so that s_dot = -kd k_switch sw(s) + kd (model error). sw = sgn (default) or sat(s/phi).
+// int(e) advances by explicit Euler after the command is computed.
+#include <array>
+#include <memory>
+
+#include "mrm/controller.hpp"
+#include "mrm/controllers/factory.hpp"
+#include "mrm/controllers/gain_reader.hpp"
+#include "mrm/controllers/sliding_math.hpp"
+
+namespace mrm {
+
+struct PidSmcGains {
+  double kp = 230.0;             // 1/s (paper)
+  double ki = 98.0;              // 1/s^2 (paper)
+  double kd = 10.0;              // dimensionless (paper)
+  double k_switch = 20.0;        // rad/s^2, switching gain (not in the paper; = NFTSMC's k)
+  double boundary_layer = 0.05;  // unit of s (rad/s); only with switching: saturation
+  double rotor_inertia = 3.45e-5;  // kg m^2 (default: the module's)
+  double gear_ratio = 101.0;       // (default: the module's)
+
+  GainProblem validate() const;
+  static const std::array<GainField<PidSmcGains>, 7>& fields();
+};
+
+// u = tau_s/gamma + B^-1 (ddq_d - (kp de + ki e)/kd - k_switch sw(s)),  s = kp e + ki int(e) + kd de.
+class PidSmcJointController final : public JointController {
+ public:
+  PidSmcJointController(const PidSmcGains& gains, Switching switching);
+  void reset(const JointSignals& initial) noexcept override;
+  ControlStatus update(const JointSignals& in, double dt, double& u) noexcept override;
+  int diagnostic_count() const noexcept override { return 2; }
+  const char* diagnostic_name(int k) const noexcept override;
+  double diagnostic(int k) const noexcept override;
+
+ private:
+  PidSmcGains gains_;
+  double B_;
+  SwitchingFunction switching_;
+  double integral_e_ = 0.0;  // rad s
+  double s_ = 0.0;
+};
+
+std::unique_ptr<ArmController> make_pid_smc_controller(const ControllerSpec& spec, const ControllerContext& ctx);
+
+}  // namespace mrm

@@ -1,0 +1,218 @@
+#include "mrm/controllers/nn_itsmc.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace mrm {
+
+namespace {
+
+constexpr std::array<const char*, 10> kDiagnostics = {"s",       "chi",     "chi_dot_cmd", "omega_hat", "f_hat",
+                                                      "p_hat",   "gamma_hat", "eps_hat",   "xi",        "integral"};
+
+bool positive_finite(double x) { return x > 0.0 && std::isfinite(x); }
+bool non_negative_finite(double x) { return x >= 0.0 && std::isfinite(x); }
+
+}  // namespace
+
+const std::array<GainField<NnItsmcGains>, 21>& NnItsmcGains::fields() {
+  using G = NnItsmcGains;
+  static const std::array<GainField<G>, 21> f = {{
+      {"lambda", &G::lambda, "1/s"},
+      {"mu", &G::mu, ""},
+      {"nu", &G::nu, ""},
+      {"alpha1", &G::alpha1, ""},
+      {"alpha2", &G::alpha2, ""},
+      {"sigma", &G::sigma, "1/s"},
+      {"k1", &G::k1, ""},
+      {"k2", &G::k2, ""},
+      {"rbf_width", &G::rbf_width, ""},
+      {"rbf_centre_min", &G::rbf_centre_min, ""},
+      {"rbf_centre_max", &G::rbf_centre_max, ""},
+      {"xi_f", &G::xi_f, ""},
+      {"xi_p", &G::xi_p, ""},
+      {"xi_gamma", &G::xi_gamma, ""},
+      {"psi", &G::psi, ""},
+      {"rotor_inertia", &G::rotor_inertia, "kg m^2"},
+      {"gear_ratio", &G::gear_ratio, ""},
+      {"leakage", &G::leakage, "1/s"},
+      {"w_p_max", &G::w_p_max, ""},
+      {"eps_max", &G::eps_max, ""},
+      {"boundary_layer", &G::boundary_layer, "rad/s"},
+  }};
+  return f;
+}
+
+GainProblem NnItsmcGains::validate() const {
+  const struct {
+    const char* name;
+    double value;
+  } positives[] = {{"lambda", lambda}, {"mu", mu},   {"nu", nu},
+                   {"sigma", sigma},   {"k1", k1},   {"k2", k2},
+                   {"rbf_width", rbf_width}, {"rotor_inertia", rotor_inertia}, {"gear_ratio", gear_ratio},
+                   {"boundary_layer", boundary_layer}};
+  for (const auto& p : positives)
+    if (!positive_finite(p.value)) return {p.name, "a finite number > 0", ""};
+  const struct {
+    const char* name;
+    double value;
+  } rates[] = {{"xi_f", xi_f}, {"xi_p", xi_p}, {"xi_gamma", xi_gamma}, {"psi", psi}, {"leakage", leakage}};
+  for (const auto& r : rates)
+    if (!non_negative_finite(r.value)) return {r.name, "a finite number >= 0", ""};
+  if (!(alpha2 > 1.0 && alpha2 < 2.0)) return {"alpha2", "1 < alpha2 < 2 (Eq. 9)", ""};
+  if (!(alpha1 > alpha2) || !std::isfinite(alpha1)) return {"alpha1", "a finite alpha1 > alpha2 (Eq. 9)", "alpha2"};
+  if (!std::isfinite(rbf_centre_min)) return {"rbf_centre_min", "a finite number", ""};
+  if (!(rbf_centre_max > rbf_centre_min) || !std::isfinite(rbf_centre_max))
+    return {"rbf_centre_max", "a finite number > rbf_centre_min", "rbf_centre_min"};
+  if (!(w_p_max > 0.0)) return {"w_p_max", "a number > 0 (.inf: no bound)", ""};
+  if (!(eps_max > 0.0)) return {"eps_max", "a number > 0 (.inf: no bound)", ""};
+  return {};
+}
+
+namespace {
+const NnItsmcGains& checked(const NnItsmcGains& g) {
+  if (const GainProblem p = g.validate()) throw std::invalid_argument("nn_itsmc: gain " + p.gain + ": " + p.expected);
+  return g;
+}
+}  // namespace
+
+NnItsmcJointController::NnItsmcJointController(const NnItsmcGains& gains, const NnItsmcOptions& options)
+    : gains_(checked(gains)),
+      options_(options),
+      B_(1.0 / (gains.rotor_inertia * gains.gear_ratio)),
+      switching_{options.switching, gains.boundary_layer},
+      f_net_(RbfBasis<2>::diagonal(gains.rbf_centre_min, gains.rbf_centre_max, gains.rbf_width)),
+      p_net_(RbfBasis<1>::diagonal(gains.rbf_centre_min, gains.rbf_centre_max, gains.rbf_width)),
+      gamma_net_(RbfBasis<2>::diagonal(gains.rbf_centre_min, gains.rbf_centre_max, gains.rbf_width)),
+      observer_(gains.sigma),
+      twisting_(gains.k1, gains.k2) {}
+
+void NnItsmcJointController::reset(const JointSignals& initial) noexcept {
+  surface_.reset();
+  f_net_.reset();
+  p_net_.reset();
+  gamma_net_.reset();
+  twisting_.reset();
+  eps_hat_ = 0.0;
+  chi_ = itsmc::filtered_error_eq7(initial.q - initial.q_ref, initial.dq - initial.dq_ref, gains_.lambda);
+  s_ = surface_.sliding_variable(chi_);
+  // Omega_hat(0) = 0; non-finite initial signals must not poison the observer state for good.
+  observer_.reset(std::isfinite(s_) ? s_ : 0.0);
+  chi_dot_cmd_ = f_hat_ = p_hat_ = gamma_hat_ = omega_hat_ = 0.0;
+}
+
+ControlStatus NnItsmcJointController::update(const JointSignals& in, double dt, double& u) noexcept {
+  if (!(std::isfinite(dt) && dt > 0.0)) return ControlStatus::invalid_period;
+  const NnItsmcGains& g = gains_;
+
+  // 1. Surface and estimates from the signals and states at t_k.
+  const double e = in.q - in.q_ref;
+  const double de = in.dq - in.dq_ref;
+  chi_ = itsmc::filtered_error_eq7(e, de, g.lambda);
+  s_ = surface_.sliding_variable(chi_);
+  const double sw_s = switching_(s_);
+  f_hat_ = options_.f_network ? f_net_.estimate(Eigen::Vector2d(in.q, in.dq)) : 0.0;
+  p_hat_ = options_.p_network ? p_net_.estimate(Eigen::Matrix<double, 1, 1>(std::abs(s_))) : 0.0;
+  gamma_hat_ = options_.compensator ? gamma_net_.estimate(Eigen::Vector2d(in.q_ref, in.dq_ref)) : 0.0;
+  omega_hat_ = options_.observer ? observer_.estimate(s_) : 0.0;
+  const double eps_hat = options_.eps_adaptation ? eps_hat_ : 0.0;
+  const double twisting = options_.super_twisting ? twisting_.term(s_) : 0.0;
+
+  // 2. The chi_dot the law asks for, and the command (Eq. 25-27, decisions (a), (b)).
+  const double robust = (p_hat_ + eps_hat) * sw_s + twisting;  // rad/s^2
+  double command = 0.0;
+  if (options_.loop_resolution == LoopResolution::manifold) {
+    chi_dot_cmd_ = itsmc::solve_chi_dot_command(itsmc::chi_dot_demand(chi_, 0.0, 0.0, 0.0, 0.0, g.mu, g.alpha1), g.nu,
+                                                g.alpha2);
+    command = itsmc::control_law_eq25(B_, in.tau_s, g.gear_ratio, gamma_hat_, in.ddq_ref, g.lambda, de, chi_dot_cmd_,
+                                      f_hat_, omega_hat_) -
+              robust / B_;
+  } else {
+    chi_dot_cmd_ = itsmc::solve_chi_dot_command(
+        itsmc::chi_dot_demand(chi_, sw_s, p_hat_, eps_hat, twisting, g.mu, g.alpha1), g.nu, g.alpha2);
+    command = itsmc::control_law_eq25(B_, in.tau_s, g.gear_ratio, gamma_hat_, in.ddq_ref, g.lambda, de, chi_dot_cmd_,
+                                      f_hat_, omega_hat_);
+  }
+  if (!std::isfinite(command)) {
+    u = 0.0;
+    return ControlStatus::non_finite;
+  }
+  u = command;
+
+  // 3. Advance every enabled state to t_{k+1} (explicit Euler, values at t_k, the command u).
+  surface_.advance(dt, itsmc::surface_integrand_eq9(chi_, chi_dot_cmd_, g.mu, g.nu, g.alpha1, g.alpha2));
+  if (options_.observer) {
+    // Decision (c): B tau with tau = u + Gamma_hat, the controller's own command plus its own
+    // saturation estimate (the applied torque is not measured).
+    const double bracket = itsmc::observer_bracket_eq17(B_, u + gamma_hat_, p_hat_, sw_s, in.tau_s, g.gear_ratio,
+                                                        f_hat_, in.ddq_ref, g.lambda, de, g.mu, chi_, g.alpha1, g.nu,
+                                                        chi_dot_cmd_, g.alpha2);
+    observer_.advance(dt, bracket, omega_hat_);
+  }
+  constexpr double kUnbounded = std::numeric_limits<double>::infinity();
+  if (options_.f_network)
+    f_net_.adapt(itsmc::weight_rate_f_eq29(g.xi_f, s_, f_net_.activations()), 0.0, kUnbounded, dt);
+  if (options_.p_network)
+    p_net_.adapt(itsmc::weight_rate_p_eq30(g.xi_p, s_, p_net_.activations()), g.leakage, g.w_p_max, dt);
+  if (options_.compensator)
+    gamma_net_.adapt(itsmc::weight_rate_gamma_eq31(g.xi_gamma, B_, s_, gamma_net_.activations()), 0.0, kUnbounded,
+                     dt);
+  if (options_.eps_adaptation)
+    eps_hat_ = itsmc::euler_step_with_leakage(eps_hat_, itsmc::switching_bound_rate_eq32(g.psi, s_), g.leakage,
+                                              g.eps_max, dt);
+  if (options_.super_twisting) twisting_.advance(dt, sw_s);
+  return ControlStatus::ok;
+}
+
+int NnItsmcJointController::diagnostic_count() const noexcept { return static_cast<int>(kDiagnostics.size()); }
+
+const char* NnItsmcJointController::diagnostic_name(int k) const noexcept {
+  return k >= 0 && k < diagnostic_count() ? kDiagnostics[static_cast<std::size_t>(k)] : "";
+}
+
+double NnItsmcJointController::diagnostic(int k) const noexcept {
+  switch (k) {
+    case 0: return s_;
+    case 1: return chi_;
+    case 2: return chi_dot_cmd_;
+    case 3: return omega_hat_;
+    case 4: return f_hat_;
+    case 5: return p_hat_;
+    case 6: return gamma_hat_;
+    case 7: return options_.eps_adaptation ? eps_hat_ : 0.0;
+    case 8: return options_.super_twisting ? twisting_.xi() : 0.0;
+    case 9: return surface_.integral();
+    default: return 0.0;
+  }
+}
+
+std::unique_ptr<ArmController> make_nn_itsmc_controller(const ControllerSpec& spec, const ControllerContext& ctx) {
+  require_reference(spec, ctx.has_reference);
+  const int n = ctx.model.dof();
+  GainReader reader(spec, "nn_itsmc", n);
+  std::vector<NnItsmcGains> gains = defaults_with_module_motor<NnItsmcGains>(ctx.model);
+  reader.apply(NnItsmcGains::fields(), gains);
+  NnItsmcOptions options;
+  options.observer = reader.read_bool("observer", true);
+  options.f_network = reader.read_bool("f_network", true);
+  options.p_network = reader.read_bool("p_network", true);
+  options.compensator = reader.read_bool("compensator", true);
+  options.super_twisting = reader.read_bool("super_twisting", true);
+  options.eps_adaptation = reader.read_bool("eps_adaptation", true);
+  options.switching = reader.read_word("switching", {"sign", "saturation"}, "sign") == "sign" ? Switching::sign
+                                                                                               : Switching::saturation;
+  options.loop_resolution = reader.read_word("loop_resolution", {"manifold", "full"}, "manifold") == "manifold"
+                                ? LoopResolution::manifold
+                                : LoopResolution::full;
+  reader.reject_unknown();
+  for (int i = 0; i < n; ++i)
+    if (const GainProblem p = gains[static_cast<std::size_t>(i)].validate()) reader.fail(p, i);
+
+  std::vector<std::unique_ptr<JointController>> joints;
+  for (int i = 0; i < n; ++i)
+    joints.push_back(std::make_unique<NnItsmcJointController>(gains[static_cast<std::size_t>(i)], options));
+  return std::make_unique<DecentralizedController>(std::move(joints));
+}
+
+}  // namespace mrm

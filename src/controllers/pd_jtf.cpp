@@ -1,0 +1,64 @@
+#include "mrm/controllers/pd_jtf.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "mrm/controllers/jtf_model.hpp"
+
+namespace mrm {
+
+const std::array<GainField<PdJtfGains>, 4>& PdJtfGains::fields() {
+  using G = PdJtfGains;
+  static const std::array<GainField<G>, 4> f = {{
+      {"kp", &G::kp, "1/s^2"},
+      {"kd", &G::kd, "1/s"},
+      {"rotor_inertia", &G::rotor_inertia, "kg m^2"},
+      {"gear_ratio", &G::gear_ratio, ""},
+  }};
+  return f;
+}
+
+GainProblem PdJtfGains::validate() const {
+  if (!(std::isfinite(kp) && kp >= 0.0)) return {"kp", "a finite number >= 0", ""};
+  if (!(std::isfinite(kd) && kd >= 0.0)) return {"kd", "a finite number >= 0", ""};
+  if (!(std::isfinite(rotor_inertia) && rotor_inertia > 0.0)) return {"rotor_inertia", "a finite number > 0", ""};
+  if (!(std::isfinite(gear_ratio) && gear_ratio > 0.0)) return {"gear_ratio", "a finite number > 0", ""};
+  return {};
+}
+
+PdJtfJointController::PdJtfJointController(const PdJtfGains& gains)
+    : gains_(gains), B_(jtf_input_gain(gains.rotor_inertia, gains.gear_ratio)) {
+  if (const GainProblem p = gains.validate()) throw std::invalid_argument("pd_jtf: gain " + p.gain + ": " + p.expected);
+}
+
+void PdJtfJointController::reset(const JointSignals& /*initial*/) noexcept {}
+
+ControlStatus PdJtfJointController::update(const JointSignals& in, double dt, double& u) noexcept {
+  if (!(std::isfinite(dt) && dt > 0.0)) return ControlStatus::invalid_period;
+  const double a = in.ddq_ref - gains_.kd * (in.dq - in.dq_ref) - gains_.kp * (in.q - in.q_ref);
+  const double command = jtf_command(B_, in.tau_s, gains_.gear_ratio, a);
+  if (!std::isfinite(command)) {
+    u = 0.0;
+    return ControlStatus::non_finite;
+  }
+  u = command;
+  return ControlStatus::ok;
+}
+
+std::unique_ptr<ArmController> make_pd_jtf_controller(const ControllerSpec& spec, const ControllerContext& ctx) {
+  require_reference(spec, ctx.has_reference);
+  const int n = ctx.model.dof();
+  GainReader reader(spec, "pd_jtf", n);
+  std::vector<PdJtfGains> gains = defaults_with_module_motor<PdJtfGains>(ctx.model);
+  reader.apply(PdJtfGains::fields(), gains);
+  reader.reject_unknown();
+  for (int i = 0; i < n; ++i)
+    if (const GainProblem p = gains[static_cast<std::size_t>(i)].validate()) reader.fail(p, i);
+  std::vector<std::unique_ptr<JointController>> joints;
+  for (int i = 0; i < n; ++i)
+    joints.push_back(std::make_unique<PdJtfJointController>(gains[static_cast<std::size_t>(i)]));
+  return std::make_unique<DecentralizedController>(std::move(joints));
+}
+
+}  // namespace mrm

@@ -1,0 +1,230 @@
+// Building controllers from a ControllerSpec: defaults, overrides (scalar or per joint), and
+// every kind of bad gain or option reported as InputError at the offending entry.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+
+#include "mrm/controllers/factory.hpp"
+#include "mrm/controllers/nn_itsmc.hpp"
+#include "mrm/controllers/pid_smc.hpp"
+#include "mrm/io/input_error.hpp"
+#include "test_ctl_support.hpp"
+
+using namespace mrm;
+using namespace mrm::ctl_test;
+
+namespace {
+
+const Model& arm() {
+  static const Model m = three_joint_arm();
+  return m;
+}
+
+std::unique_ptr<ArmController> build(const ControllerSpec& s, bool has_reference = true) {
+  return make_controller(s, ControllerContext{arm(), 1e-4, has_reference});
+}
+
+// Builds s, expects an InputError at (line, key) whose message contains `fragment`.
+void expect_input_error(const ControllerSpec& s, int line, const std::string& key, const std::string& fragment,
+                        bool has_reference = true) {
+  try {
+    build(s, has_reference);
+    ADD_FAILURE() << "no InputError for " << key;
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "test.yaml");
+    EXPECT_EQ(e.line(), line) << e.what();
+    EXPECT_EQ(e.key(), key) << e.what();
+    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+  }
+}
+
+const NnItsmcJointController& nn_joint(ArmController& c, int i) {
+  return dynamic_cast<const NnItsmcJointController&>(dynamic_cast<DecentralizedController&>(c).joint(i));
+}
+
+}  // namespace
+
+TEST(CtlFactory, KnowsEveryType) {
+  const auto types = controller_types();
+  for (const char* t : {"open_loop", "nn_itsmc", "pid_smc", "nftsmc", "pd_jtf", "computed_torque"})
+    EXPECT_NE(std::find(types.begin(), types.end(), t), types.end()) << t;
+  for (const char* t : {"nn_itsmc", "pid_smc", "nftsmc", "pd_jtf"}) {
+    auto c = build(spec_of(t));
+    EXPECT_EQ(c->dof(), 3);
+    EXPECT_TRUE(c->decentralized()) << t;
+  }
+  auto ct = build(spec_of("computed_torque"));
+  EXPECT_FALSE(ct->decentralized());
+  EXPECT_EQ(ct->dof(), 3);
+}
+
+TEST(CtlFactory, UnknownTypeAndMissingReference) {
+  expect_input_error(spec_of("nn_itsmcc"), 3, "controller.type", "one of open_loop, nn_itsmc");
+  for (const char* t : {"nn_itsmc", "pid_smc", "nftsmc", "pd_jtf", "computed_torque"})
+    expect_input_error(spec_of(t), 3, "controller.type", "reference", false);
+}
+
+TEST(CtlFactory, NnItsmcDiagnosticNames) {
+  auto c = build(spec_of("nn_itsmc"));
+  const auto names = c->diagnostic_names();
+  for (const char* n : {"s", "omega_hat", "f_hat", "p_hat", "gamma_hat", "eps_hat", "xi", "chi_dot_cmd"})
+    EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
+}
+
+TEST(CtlGains, DefaultsAreThePapersAndTheModulesOwnMotor) {
+  Model m = three_joint_arm();
+  m.modules[1].rotor_inertia = 5.0e-5;
+  m.modules[2].gear_ratio = 51.0;
+  auto c = make_controller(spec_of("nn_itsmc"), ControllerContext{m, 1e-4, true});
+  const NnItsmcGains& g0 = nn_joint(*c, 0).gains();
+  EXPECT_EQ(g0.lambda, 10.0);
+  EXPECT_EQ(g0.mu, 10.0);
+  EXPECT_EQ(g0.nu, 3.0);
+  EXPECT_EQ(g0.alpha1, 3.0);
+  EXPECT_DOUBLE_EQ(g0.alpha2, 5.0 / 3.0);
+  EXPECT_EQ(g0.sigma, 15.0);
+  EXPECT_EQ(g0.k1, 15.0);
+  EXPECT_EQ(g0.k2, 10.0);
+  EXPECT_EQ(g0.xi_f, 0.003);
+  EXPECT_EQ(g0.xi_p, 500.0);
+  EXPECT_EQ(g0.xi_gamma, 0.003);
+  EXPECT_EQ(g0.psi, 100.0);
+  EXPECT_EQ(g0.rbf_width, 3.0);
+  EXPECT_EQ(g0.rbf_centre_min, -2.0);
+  EXPECT_EQ(g0.rbf_centre_max, 2.0);
+  EXPECT_EQ(g0.rotor_inertia, 3.45e-5);
+  EXPECT_EQ(g0.gear_ratio, 101.0);
+  // Each joint copies only its own module's nominal motor.
+  EXPECT_EQ(nn_joint(*c, 1).gains().rotor_inertia, 5.0e-5);
+  EXPECT_EQ(nn_joint(*c, 1).gains().gear_ratio, 101.0);
+  EXPECT_EQ(nn_joint(*c, 2).gains().gear_ratio, 51.0);
+  EXPECT_EQ(nn_joint(*c, 2).gains().rotor_inertia, 3.45e-5);
+}
+
+TEST(CtlGains, ScalarAndPerJointOverrides) {
+  ControllerSpec s = spec_of("nn_itsmc");
+  add_gain(s, "lambda", {5.0, 10.0, 20.0});
+  add_gain(s, "sigma", {30.0});
+  add_gain(s, "rotor_inertia", {4e-5});
+  auto c = build(s);
+  EXPECT_EQ(nn_joint(*c, 0).gains().lambda, 5.0);
+  EXPECT_EQ(nn_joint(*c, 2).gains().lambda, 20.0);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(nn_joint(*c, i).gains().sigma, 30.0);
+    EXPECT_EQ(nn_joint(*c, i).gains().rotor_inertia, 4e-5);
+  }
+}
+
+TEST(CtlGains, Eq9ExponentConditions) {
+  ControllerSpec s = spec_of("nn_itsmc");
+  add_gain(s, "alpha2", {2.5}, 12);
+  expect_input_error(s, 12, "controller.gains.alpha2", "1 < alpha2 < 2");
+  s = spec_of("nn_itsmc");
+  add_gain(s, "alpha2", {1.0}, 12);
+  expect_input_error(s, 12, "controller.gains.alpha2", "1 < alpha2 < 2");
+  // alpha1 must exceed alpha2: reported at alpha1 (the entry the scenario set).
+  s = spec_of("nn_itsmc");
+  add_gain(s, "alpha1", {1.5}, 13);
+  expect_input_error(s, 13, "controller.gains.alpha1", "alpha1 > alpha2");
+  // ... or at alpha2 if only alpha2 was set.
+  s = spec_of("nn_itsmc");
+  add_gain(s, "alpha2", {1.0, 1.5, 1.9}, 14);
+  add_gain(s, "alpha1", {3.0, 3.0, 3.0}, 15);
+  expect_input_error(s, 14, "controller.gains.alpha2", "(joint 1)");
+}
+
+TEST(CtlGains, InvalidValues) {
+  struct Case {
+    const char* type;
+    const char* gain;
+    double value;
+    const char* fragment;
+  } cases[] = {
+      {"nn_itsmc", "lambda", 0.0, "> 0"},          {"nn_itsmc", "sigma", -1.0, "> 0"},
+      {"nn_itsmc", "k1", 0.0, "> 0"},              {"nn_itsmc", "k2", -2.0, "> 0"},
+      {"nn_itsmc", "mu", 0.0, "> 0"},              {"nn_itsmc", "nu", 0.0, "> 0"},
+      {"nn_itsmc", "xi_p", -1.0, ">= 0"},          {"nn_itsmc", "psi", -1.0, ">= 0"},
+      {"nn_itsmc", "rbf_width", 0.0, "> 0"},       {"nn_itsmc", "rotor_inertia", 0.0, "> 0"},
+      {"nn_itsmc", "gear_ratio", -101.0, "> 0"},   {"nn_itsmc", "leakage", -0.1, ">= 0"},
+      {"nn_itsmc", "eps_max", 0.0, "> 0"},         {"nn_itsmc", "boundary_layer", 0.0, "> 0"},
+      {"nn_itsmc", "rbf_centre_max", -3.0, "rbf_centre_min"},
+      {"nn_itsmc", "lambda", INFINITY, "finite"},
+      {"pid_smc", "kd", 0.0, "> 0"},               {"pid_smc", "kp", -1.0, ">= 0"},
+      {"pid_smc", "k_switch", -1.0, ">= 0"},       {"nftsmc", "p", 7.0, "1 < p/q < 2"},
+      {"nftsmc", "q", 5.0, "1 < p/q < 2"},         {"nftsmc", "lambda", 0.5, ">= 1"},
+      {"nftsmc", "beta", 0.0, "> 0"},              {"pd_jtf", "kp", -900.0, ">= 0"},
+      {"computed_torque", "kd", -1.0, ">= 0"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(std::string(c.type) + "." + c.gain);
+    ControllerSpec s = spec_of(c.type);
+    add_gain(s, c.gain, {c.value}, 17);
+    expect_input_error(s, 17, std::string("controller.gains.") + c.gain, c.fragment);
+  }
+  // NaN is never a gain.
+  ControllerSpec s = spec_of("pd_jtf");
+  add_gain(s, "kp", {std::nan("")}, 18);
+  expect_input_error(s, 18, "controller.gains.kp", "NaN");
+}
+
+TEST(CtlGains, UnknownNamesAndWrongLengths) {
+  ControllerSpec s = spec_of("nn_itsmc");
+  add_gain(s, "lamda", {10.0}, 21);
+  expect_input_error(s, 21, "controller.gains.lamda", "one of lambda, mu");
+  s = spec_of("pid_smc");
+  add_gain(s, "lambda", {10.0}, 22);  // a gain of another controller
+  expect_input_error(s, 22, "controller.gains.lambda", "pid_smc");
+  s = spec_of("nn_itsmc");
+  add_gain(s, "lambda", {1.0, 2.0}, 23);
+  expect_input_error(s, 23, "controller.gains.lambda", "list of 3 numbers");
+  s = spec_of("nftsmc");
+  add_gain(s, "k", {1.0, 2.0, 3.0, 4.0}, 24);
+  expect_input_error(s, 24, "controller.gains.k", "got a list of 4");
+  s = spec_of("nn_itsmc");
+  add_gain(s, "mu", {1.0}, 25);
+  add_gain(s, "mu", {2.0}, 26);
+  expect_input_error(s, 26, "controller.gains.mu", "twice");
+}
+
+TEST(CtlOptions, BooleansWordsAndMisplacedEntries) {
+  ControllerSpec s = spec_of("nn_itsmc");
+  add_option(s, "observer", "maybe", 30);
+  expect_input_error(s, 30, "controller.options.observer", "true or false");
+  s = spec_of("nn_itsmc");
+  add_option(s, "switching", "smooth", 31);
+  expect_input_error(s, 31, "controller.options.switching", "sign | saturation");
+  s = spec_of("nn_itsmc");
+  add_option(s, "obsever", "false", 32);
+  expect_input_error(s, 32, "controller.options.obsever", "one of observer");
+  s = spec_of("nn_itsmc");
+  add_option(s, "leakage", "0.1", 33);  // a number: it is a gain
+  expect_input_error(s, 33, "controller.options.leakage", "controller.gains");
+  s = spec_of("nn_itsmc");
+  add_gain(s, "observer", {0.0}, 34);
+  expect_input_error(s, 34, "controller.gains.observer", "controller.options");
+  s = spec_of("pd_jtf");
+  add_option(s, "switching", "sign", 35);  // pd_jtf has no options
+  expect_input_error(s, 35, "controller.options.switching", "pd_jtf");
+  // Accepted spellings.
+  for (const char* v : {"false", "no", "off", "False", "NO"}) {
+    ControllerSpec ok = spec_of("nn_itsmc");
+    add_option(ok, "observer", v);
+    add_option(ok, "super_twisting", "yes");
+    add_option(ok, "switching", "saturation");
+    EXPECT_NO_THROW(build(ok)) << v;
+  }
+}
+
+TEST(CtlOptions, AblationOptionReachesTheJoints) {
+  ControllerSpec s = spec_of("nn_itsmc");
+  add_option(s, "observer", "false");
+  auto c = build(s);
+  const Eigen::VectorXd z = Eigen::VectorXd::Zero(3), q = Eigen::VectorXd::Constant(3, 0.1);
+  ArmSignals in{0.0, q, z, z, z, z, z};
+  c->reset(in);
+  Eigen::VectorXd u(3);
+  for (int k = 0; k < 100; ++k) ASSERT_EQ(c->update(in, 1e-4, u), ControlStatus::ok);
+  const int omega = diagnostic_index(*c, "omega_hat");
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(c->diagnostic(omega, i), 0.0);
+}
