@@ -50,7 +50,7 @@ target_link_libraries(mrm PUBLIC Eigen3::Eigen PRIVATE yaml-cpp muparser::mupars
 target_compile_definitions(mrm PRIVATE MRM_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
 set_target_properties(mrm PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-add_executable(mrm-ftc app/mrm_ftc.cpp app/reproduce.cpp)
+add_executable(mrm-ftc app/mrm_ftc.cpp app/reproduce.cpp app/run_scenario.cpp)
 target_link_libraries(mrm-ftc PRIVATE mrm CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt mrm_warnings)
 target_compile_definitions(mrm-ftc PRIVATE MRM_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts"
                                            MRM_SCENARIOS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")

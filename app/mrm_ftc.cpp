@@ -9,11 +9,9 @@
 #include "mrm/controllers/factory.hpp"
 #include "mrm/io/input_error.hpp"
 #include "mrm/io/robot_file.hpp"
-#include "mrm/io/scenario_file.hpp"
 #include "mrm/mjcf.hpp"
-#include "mrm/output.hpp"
-#include "mrm/simulator.hpp"
 #include "reproduce.hpp"
+#include "run_scenario.hpp"
 
 namespace {
 
@@ -26,41 +24,9 @@ std::string controller_list() {
   return s;
 }
 
-// Loads the scenario, applies --controller, builds controller and simulator: everything that can
-// fail on bad input happens here, before any output exists.
-struct Prepared {
-  mrm::Scenario scenario;
-  std::unique_ptr<mrm::Simulator> sim;
-};
-
-Prepared prepare(const std::string& path, const std::string& controller_override) {
-  Prepared p;
-  p.scenario = mrm::load_scenario_file(path);
-  if (!controller_override.empty() && controller_override != p.scenario.controller.type) {
-    // Another controller on the same scenario: its own default gains; the scenario's gains and
-    // options belong to the scenario's controller.
-    mrm::ControllerSpec spec;
-    spec.type = controller_override;
-    spec.where = {"command line", 0, "--controller"};
-    p.scenario.controller = spec;
-  }
-  const mrm::ControllerContext ctx{p.scenario.model, p.scenario.simulation.control_period, p.scenario.reference.given};
-  auto controller = mrm::make_controller(p.scenario.controller, ctx);
-  p.sim = std::make_unique<mrm::Simulator>(p.scenario, std::move(controller));
-  return p;
-}
-
 int run_simulate(const std::string& scenario_path, const std::string& out_dir, const std::string& controller) {
-  Prepared p = prepare(scenario_path, controller);
-  mrm::OutputTransaction out(out_dir);
-  mrm::RunSummary summary;
-  {
-    mrm::CsvTrajectoryWriter writer(out.temp_path("trajectory.csv"));
-    summary = p.sim->run(&writer);
-    if (!writer.ok()) throw std::runtime_error("could not write the trajectory in " + out_dir);
-  }
-  out.write_text("summary.json", mrm::summary_json_text(summary, *p.sim));
-  out.commit();
+  mrm::app::PreparedRun p = mrm::app::prepare_run(scenario_path, controller);
+  const mrm::RunSummary summary = mrm::app::execute_run(p, out_dir);
   fmt::print("{}: {} on {} ({} joints), {} periods of {} s, wall {:.3f} s\n", scenario_path,
              p.scenario.controller.type, p.scenario.model.name, p.scenario.model.dof(), summary.steps,
              p.scenario.simulation.control_period, summary.wall_time_s);
@@ -77,7 +43,7 @@ int run_simulate(const std::string& scenario_path, const std::string& out_dir, c
 }
 
 int run_validate(const std::string& scenario_path, const std::string& controller) {
-  Prepared p = prepare(scenario_path, controller);
+  const mrm::app::PreparedRun p = mrm::app::prepare_run(scenario_path, controller);
   fmt::print("{}: valid ({} joints, robot {}, controller {}, {} s at {} s per period)\n", scenario_path,
              p.scenario.model.dof(), p.scenario.model.name, p.scenario.controller.type,
              p.scenario.simulation.duration, p.scenario.simulation.control_period);
