@@ -1,0 +1,73 @@
+// One joint controller update (Google Benchmark). Inputs cycle through a precomputed table of
+// realistic signals (the paper's reference with a small tracking error), so nothing is constant-
+// folded and branches see realistic data. Targets (issue "fast enough to embed"): nn_itsmc
+// <= 150 ns median, pid_smc and nftsmc <= 30 ns; timing is reported, never asserted.
+#include <benchmark/benchmark.h>
+
+#include <array>
+#include <cmath>
+
+#include "mrm/controllers/nftsmc.hpp"
+#include "mrm/controllers/nn_itsmc.hpp"
+#include "mrm/controllers/pd_jtf.hpp"
+#include "mrm/controllers/pid_smc.hpp"
+
+namespace {
+
+constexpr std::size_t kTable = 4096;
+
+const std::array<mrm::JointSignals, kTable>& signal_table() {
+  static const std::array<mrm::JointSignals, kTable> table = [] {
+    std::array<mrm::JointSignals, kTable> t{};
+    for (std::size_t k = 0; k < kTable; ++k) {
+      const double time = static_cast<double>(k) * 1e-4;
+      mrm::JointSignals& s = t[k];
+      s.t = time;
+      s.q_ref = 0.6 * std::sin(1.5 * time) + 0.5 * std::sin(0.5 * time);
+      s.dq_ref = 0.9 * std::cos(1.5 * time) + 0.25 * std::cos(0.5 * time);
+      s.ddq_ref = -1.35 * std::sin(1.5 * time) - 0.125 * std::sin(0.5 * time);
+      s.q = s.q_ref + 1e-4 * std::sin(700.0 * time);
+      s.dq = s.dq_ref + 1e-3 * std::cos(700.0 * time);
+      s.tau_s = 2.0 + 0.5 * std::sin(3.0 * time);
+      s.u_prev = 0.1 * std::sin(2.0 * time);
+    }
+    return t;
+  }();
+  return table;
+}
+
+template <class Controller>
+void run_updates(benchmark::State& state, Controller& c) {
+  const auto& table = signal_table();
+  c.reset(table[0]);
+  std::size_t k = 0;
+  double u = 0.0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(c.update(table[k], 1e-4, u));
+    benchmark::DoNotOptimize(u);
+    k = (k + 1) & (kTable - 1);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+void BM_NnItsmcUpdate(benchmark::State& state) {
+  mrm::NnItsmcJointController c(mrm::NnItsmcGains{}, mrm::NnItsmcOptions{});
+  run_updates(state, c);
+}
+BENCHMARK(BM_NnItsmcUpdate);
+
+void BM_PidSmcUpdate(benchmark::State& state) {
+  mrm::PidSmcJointController c(mrm::PidSmcGains{}, mrm::Switching::sign);
+  run_updates(state, c);
+}
+BENCHMARK(BM_PidSmcUpdate);
+
+void BM_NftsmcUpdate(benchmark::State& state) {
+  mrm::NftsmcJointController c(mrm::NftsmcGains{}, mrm::Switching::sign);
+  run_updates(state, c);
+}
+BENCHMARK(BM_NftsmcUpdate);
+
+}  // namespace
+
+BENCHMARK_MAIN();
