@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Fresh Debian machine -> the whole test suite: install what is missing, build everything
-# (library, CLI, tests, benchmarks), run every test, then each benchmark once briefly.
+# (library, CLI, tests, benchmarks), run every test, then run each benchmark once briefly
+# (benchmarks report speed; nothing here asserts a time).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install_deps.sh
@@ -8,3 +9,16 @@ build=${MRM_BUILD_DIR:-build-test}
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DMRM_BUILD_TESTS=ON -DMRM_BUILD_BENCH=ON
 cmake --build "$build" -j"$(nproc)"
 ctest --test-dir "$build" --output-on-failure -j"$(nproc)"
+
+echo "== benchmarks, once briefly (no timing is asserted)"
+shopt -s nullglob
+for b in "$build"/bench/bench_*; do
+  [ -x "$b" ] || continue
+  echo "-- $(basename "$b")"
+  "$b" --benchmark_min_time=0.001 > "$build/$(basename "$b").txt"
+  tail -n 3 "$build/$(basename "$b").txt"
+done
+if [ -x "$build/bench/mujoco_compare" ]; then
+  echo "-- mujoco_compare (also checks that both trajectories agree to 1e-9 rad)"
+  "$build/bench/mujoco_compare" --reps 3
+fi
