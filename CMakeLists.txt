@@ -10,6 +10,7 @@ endif()
 
 option(MRM_BUILD_TESTS "Build the test suite" ON)
 option(MRM_BUILD_BENCH "Build the benchmarks (needs Google Benchmark; MuJoCo comparisons need libmujoco-dev)" ON)
+option(MRM_BUILD_EXAMPLES "Build the examples" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -61,6 +62,9 @@ if(MRM_BUILD_TESTS)
 endif()
 if(MRM_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(MRM_BUILD_EXAMPLES)
+  add_subdirectory(examples)
 endif()
 
 include(GNUInstallDirs)

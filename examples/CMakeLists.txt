@@ -1,0 +1,8 @@
+foreach(name embed_joint_controller run_scenario)
+  add_executable(example_${name} ${name}.cpp)
+  target_link_libraries(example_${name} PRIVATE mrm mrm_warnings)
+endforeach()
+if(MRM_BUILD_TESTS)
+  add_test(NAME example_embed_joint_controller COMMAND example_embed_joint_controller)
+  add_test(NAME example_run_scenario COMMAND example_run_scenario ${PROJECT_SOURCE_DIR}/tests/fixtures/open_loop_viscous.yaml)
+endif()
