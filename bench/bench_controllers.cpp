@@ -2,6 +2,8 @@
 // realistic signals (the paper's reference with a small tracking error), so nothing is constant-
 // folded and branches see realistic data. Targets (issue "fast enough to embed"): nn_itsmc
 // <= 150 ns median, pid_smc and nftsmc <= 30 ns; timing is reported, never asserted.
+// BM_NnItsmcUpdateLargeError uses 100 times the tracking error (1e-2 rad, 0.1 rad/s, as in a
+// transient), where the c-equation's solver needs more Newton steps.
 #include <benchmark/benchmark.h>
 
 #include <array>
@@ -16,29 +18,32 @@ namespace {
 
 constexpr std::size_t kTable = 4096;
 
-const std::array<mrm::JointSignals, kTable>& signal_table() {
-  static const std::array<mrm::JointSignals, kTable> table = [] {
-    std::array<mrm::JointSignals, kTable> t{};
-    for (std::size_t k = 0; k < kTable; ++k) {
-      const double time = static_cast<double>(k) * 1e-4;
-      mrm::JointSignals& s = t[k];
-      s.t = time;
-      s.q_ref = 0.6 * std::sin(1.5 * time) + 0.5 * std::sin(0.5 * time);
-      s.dq_ref = 0.9 * std::cos(1.5 * time) + 0.25 * std::cos(0.5 * time);
-      s.ddq_ref = -1.35 * std::sin(1.5 * time) - 0.125 * std::sin(0.5 * time);
-      s.q = s.q_ref + 1e-4 * std::sin(700.0 * time);
-      s.dq = s.dq_ref + 1e-3 * std::cos(700.0 * time);
-      s.tau_s = 2.0 + 0.5 * std::sin(3.0 * time);
-      s.u_prev = 0.1 * std::sin(2.0 * time);
-    }
-    return t;
-  }();
-  return table;
+std::array<mrm::JointSignals, kTable> make_signal_table(double error_scale) {
+  std::array<mrm::JointSignals, kTable> t{};
+  for (std::size_t k = 0; k < kTable; ++k) {
+    const double time = static_cast<double>(k) * 1e-4;
+    mrm::JointSignals& s = t[k];
+    s.t = time;
+    s.q_ref = 0.6 * std::sin(1.5 * time) + 0.5 * std::sin(0.5 * time);
+    s.dq_ref = 0.9 * std::cos(1.5 * time) + 0.25 * std::cos(0.5 * time);
+    s.ddq_ref = -1.35 * std::sin(1.5 * time) - 0.125 * std::sin(0.5 * time);
+    s.q = s.q_ref + error_scale * 1e-4 * std::sin(700.0 * time);
+    s.dq = s.dq_ref + error_scale * 1e-3 * std::cos(700.0 * time);
+    s.tau_s = 2.0 + 0.5 * std::sin(3.0 * time);
+    s.u_prev = 0.1 * std::sin(2.0 * time);
+  }
+  return t;
+}
+
+const std::array<mrm::JointSignals, kTable>& signal_table(bool large_error = false) {
+  static const std::array<mrm::JointSignals, kTable> small = make_signal_table(1.0);
+  static const std::array<mrm::JointSignals, kTable> large = make_signal_table(100.0);
+  return large_error ? large : small;
 }
 
 template <class Controller>
-void run_updates(benchmark::State& state, Controller& c) {
-  const auto& table = signal_table();
+void run_updates(benchmark::State& state, Controller& c, bool large_error = false) {
+  const auto& table = signal_table(large_error);
   c.reset(table[0]);
   std::size_t k = 0;
   double u = 0.0;
@@ -55,6 +60,12 @@ void BM_NnItsmcUpdate(benchmark::State& state) {
   run_updates(state, c);
 }
 BENCHMARK(BM_NnItsmcUpdate);
+
+void BM_NnItsmcUpdateLargeError(benchmark::State& state) {
+  mrm::NnItsmcJointController c(mrm::NnItsmcGains{}, mrm::NnItsmcOptions{});
+  run_updates(state, c, true);
+}
+BENCHMARK(BM_NnItsmcUpdateLargeError);
 
 void BM_PidSmcUpdate(benchmark::State& state) {
   mrm::PidSmcJointController c(mrm::PidSmcGains{}, mrm::Switching::sign);

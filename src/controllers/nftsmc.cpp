@@ -1,6 +1,7 @@
 #include "mrm/controllers/nftsmc.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -54,21 +55,66 @@ double nftsmc_error_acceleration(const NftsmcGains& g, double e, double de, doub
   return -(g.beta / r) * sig(de, 2.0 - r) * e_weight - g.k * sw_s;
 }
 
+NftsmcLaw::NftsmcLaw(const NftsmcGains& g) noexcept
+    : r_(g.p / g.q),
+      inv_alpha_(1.0 / g.alpha),
+      inv_beta_(1.0 / g.beta),
+      minus_beta_over_r_(-(g.beta / r_)),
+      lambda_over_alpha_(g.lambda / g.alpha),
+      k_(g.k),
+      e_power_(g.lambda - 1.0),
+      r_power_(r_),
+      two_minus_r_(2.0 - r_) {}
+
+NftsmcLaw::Terms NftsmcLaw::evaluate(double e, double de) const noexcept {
+  const double ae = std::abs(e);
+  const double e_pow = e_power_.abs_pow(ae);  // |e|^(lambda-1); lambda >= 1 (pow(0, 0) = 1)
+  const double sig_lambda_e = std::copysign(ae * e_pow, e);
+  const double ad = std::abs(de);
+  double pow_r = 0.0, pow_2_minus_r = 0.0;  // |de|^(p/q), |de|^(2-p/q)
+  // p/q = num/den with 1 < p/q < 2, so 2 - p/q = (2 den - num)/den.
+  const int num = r_power_.numerator(), den = r_power_.denominator();
+  if (den == 3 && num == 5) {  // the paper's 5/3
+    const double root = fast_cbrt(ad);
+    pow_r = ad * (root * root);
+    pow_2_minus_r = root;
+  } else if (den == 3 && num == 4) {
+    const double root = fast_cbrt(ad);
+    pow_r = ad * root;
+    pow_2_minus_r = root * root;
+  } else if (den == 2) {  // 3/2
+    const double root = std::sqrt(ad);
+    pow_r = ad * root;
+    pow_2_minus_r = root;
+  } else {
+    pow_2_minus_r = std::pow(ad, two_minus_r_);
+    pow_r = ad > 0.0 && ad < std::numeric_limits<double>::infinity() ? ad * (ad / pow_2_minus_r) : std::pow(ad, r_);
+  }
+  Terms t;
+  t.s = e + sig_lambda_e * inv_alpha_ + std::copysign(pow_r, de) * inv_beta_;
+  t.equivalent = minus_beta_over_r_ * std::copysign(pow_2_minus_r, de) * (1.0 + lambda_over_alpha_ * e_pow);
+  return t;
+}
+
 NftsmcJointController::NftsmcJointController(const NftsmcGains& gains, Switching switching)
-    : gains_(gains), B_(jtf_input_gain(gains.rotor_inertia, gains.gear_ratio)), switching_{switching, gains.boundary_layer} {
+    : gains_(gains),
+      law_(gains),
+      B_(jtf_input_gain(gains.rotor_inertia, gains.gear_ratio)),
+      switching_{switching, gains.boundary_layer} {
   if (const GainProblem p = gains.validate()) throw std::invalid_argument("nftsmc: gain " + p.gain + ": " + p.expected);
 }
 
 void NftsmcJointController::reset(const JointSignals& initial) noexcept {
-  s_ = nftsmc_surface(gains_, initial.q - initial.q_ref, initial.dq - initial.dq_ref);
+  s_ = law_.evaluate(initial.q - initial.q_ref, initial.dq - initial.dq_ref).s;
 }
 
 ControlStatus NftsmcJointController::update(const JointSignals& in, double dt, double& u) noexcept {
   if (!(std::isfinite(dt) && dt > 0.0)) return ControlStatus::invalid_period;
   const double e = in.q - in.q_ref;
   const double de = in.dq - in.dq_ref;
-  s_ = nftsmc_surface(gains_, e, de);
-  const double a = in.ddq_ref + nftsmc_error_acceleration(gains_, e, de, switching_(s_));
+  const NftsmcLaw::Terms terms = law_.evaluate(e, de);
+  s_ = terms.s;
+  const double a = in.ddq_ref + law_.error_acceleration(terms, switching_(s_));
   const double command = jtf_command(B_, in.tau_s, gains_.gear_ratio, a);
   if (!std::isfinite(command)) {
     u = 0.0;

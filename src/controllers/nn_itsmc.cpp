@@ -81,6 +81,8 @@ NnItsmcJointController::NnItsmcJointController(const NnItsmcGains& gains, const 
     : gains_(checked(gains)),
       options_(options),
       B_(1.0 / (gains.rotor_inertia * gains.gear_ratio)),
+      alpha1_(gains.alpha1),
+      alpha2_(gains.alpha2),
       switching_{options.switching, gains.boundary_layer},
       f_net_(RbfBasis<2>::diagonal(gains.rbf_centre_min, gains.rbf_centre_max, gains.rbf_width)),
       p_net_(RbfBasis<1>::diagonal(gains.rbf_centre_min, gains.rbf_centre_max, gains.rbf_width)),
@@ -120,20 +122,26 @@ ControlStatus NnItsmcJointController::update(const JointSignals& in, double dt, 
   const double twisting = options_.super_twisting ? twisting_.term(s_) : 0.0;
 
   // 2. The chi_dot the law asks for, and the command (Eq. 25-27, decisions (a), (b)).
+  const double sig_a1_chi = alpha1_.sig(chi_);  // sig^a1(chi), shared by w, Eq. 9 and Eq. 17
   const double robust = (p_hat_ + eps_hat) * sw_s + twisting;  // rad/s^2
   double command = 0.0;
+  itsmc::ChiDotCommand cmd;
   if (options_.loop_resolution == LoopResolution::manifold) {
-    chi_dot_cmd_ = itsmc::solve_chi_dot_command(itsmc::chi_dot_demand(chi_, 0.0, 0.0, 0.0, 0.0, g.mu, g.alpha1), g.nu,
-                                                g.alpha2);
+    cmd = itsmc::solve_chi_dot_command(itsmc::chi_dot_demand_from_power(sig_a1_chi, 0.0, 0.0, 0.0, 0.0, g.mu), g.nu,
+                                       alpha2_);
+    chi_dot_cmd_ = cmd.c;
     command = itsmc::control_law_eq25(B_, in.tau_s, g.gear_ratio, gamma_hat_, in.ddq_ref, g.lambda, de, chi_dot_cmd_,
                                       f_hat_, omega_hat_) -
               robust / B_;
   } else {
-    chi_dot_cmd_ = itsmc::solve_chi_dot_command(
-        itsmc::chi_dot_demand(chi_, sw_s, p_hat_, eps_hat, twisting, g.mu, g.alpha1), g.nu, g.alpha2);
+    cmd = itsmc::solve_chi_dot_command(
+        itsmc::chi_dot_demand_from_power(sig_a1_chi, sw_s, p_hat_, eps_hat, twisting, g.mu), g.nu, alpha2_);
+    chi_dot_cmd_ = cmd.c;
     command = itsmc::control_law_eq25(B_, in.tau_s, g.gear_ratio, gamma_hat_, in.ddq_ref, g.lambda, de, chi_dot_cmd_,
                                       f_hat_, omega_hat_);
   }
+  // sig^a2(c), from the solver (Eq. 9 and 17 use the same c).
+  const itsmc::SurfacePowers powers{sig_a1_chi, std::copysign(cmd.abs_pow_a2, cmd.c)};
   if (!std::isfinite(command)) {
     u = 0.0;
     return ControlStatus::non_finite;
@@ -141,13 +149,12 @@ ControlStatus NnItsmcJointController::update(const JointSignals& in, double dt, 
   u = command;
 
   // 3. Advance every enabled state to t_{k+1} (explicit Euler, values at t_k, the command u).
-  surface_.advance(dt, itsmc::surface_integrand_eq9(chi_, chi_dot_cmd_, g.mu, g.nu, g.alpha1, g.alpha2));
+  surface_.advance(dt, itsmc::surface_integrand_eq9(powers, g.mu, g.nu));
   if (options_.observer) {
     // Decision (c): B tau with tau = u + Gamma_hat, the controller's own command plus its own
     // saturation estimate (the applied torque is not measured).
     const double bracket = itsmc::observer_bracket_eq17(B_, u + gamma_hat_, p_hat_, sw_s, in.tau_s, g.gear_ratio,
-                                                        f_hat_, in.ddq_ref, g.lambda, de, g.mu, chi_, g.alpha1, g.nu,
-                                                        chi_dot_cmd_, g.alpha2);
+                                                        f_hat_, in.ddq_ref, g.lambda, de, g.mu, g.nu, powers);
     observer_.advance(dt, bracket, omega_hat_);
   }
   constexpr double kUnbounded = std::numeric_limits<double>::infinity();

@@ -36,10 +36,34 @@ struct NftsmcGains {
   static const std::array<GainField<NftsmcGains>, 9>& fields();
 };
 
-// s of the surface above.
+// s of the surface above (the literal formula, std::pow for each power).
 double nftsmc_surface(const NftsmcGains& g, double e, double de) noexcept;
-// The commanded error acceleration a - ddq_d of the law above, given sw(s).
+// The commanded error acceleration a - ddq_d of the law above, given sw(s) (literal formula).
 double nftsmc_error_acceleration(const NftsmcGains& g, double e, double de, double sw_s) noexcept;
+
+// The same surface and law with two powers per evaluation instead of four, and the gains
+// divided once: |e|^(lambda-1) gives both sig^lambda(e) = sgn(e) |e| |e|^(lambda-1) and the
+// weight 1 + (lambda/alpha) |e|^(lambda-1); for p/q = 3/2, 4/3 or 5/3 (the default) one sqrt or
+// cbrt of |de| gives both sig^(p/q)(de) and sig^(2-p/q)(de), otherwise |de|^(2-p/q) is a
+// std::pow and |de|^(p/q) = |de| (|de| / |de|^(2-p/q)). Agrees with nftsmc_surface() and
+// nftsmc_error_acceleration() to round-off (tests/test_ctl_fast_paths.cpp).
+class NftsmcLaw {
+ public:
+  explicit NftsmcLaw(const NftsmcGains& g) noexcept;
+  struct Terms {
+    double s = 0.0;           // the surface
+    double equivalent = 0.0;  // -(q beta/p) sig^(2-p/q)(de) (1 + (lambda/alpha) |e|^(lambda-1))
+  };
+  Terms evaluate(double e, double de) const noexcept;
+  // a - ddq_d = equivalent - k sw(s).
+  double error_acceleration(const Terms& t, double sw_s) const noexcept { return t.equivalent - k_ * sw_s; }
+
+ private:
+  double r_, inv_alpha_, inv_beta_, minus_beta_over_r_, lambda_over_alpha_, k_;
+  FixedPower e_power_;  // |e|^(lambda-1)
+  FixedPower r_power_;  // classifies p/q
+  double two_minus_r_;
+};
 
 // u = tau_s/gamma + B^-1 (ddq_d - (q beta/p) sig^(2-p/q)(de) (1 + (lambda/alpha)|e|^(lambda-1)) - k sw(s)),
 // s = e + (1/alpha) sig^lambda(e) + (1/beta) sig^(p/q)(de).
@@ -54,6 +78,7 @@ class NftsmcJointController final : public JointController {
 
  private:
   NftsmcGains gains_;
+  NftsmcLaw law_;
   double B_;
   SwitchingFunction switching_;
   double s_ = 0.0;

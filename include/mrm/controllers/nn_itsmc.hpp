@@ -100,6 +100,8 @@ class NnItsmcJointController final : public JointController {
   NnItsmcGains gains_;
   NnItsmcOptions options_;
   double B_;
+  FixedPower alpha1_;  // sig^a1 and the c-equation's a2, their special cases found once
+  FixedPower alpha2_;
   SwitchingFunction switching_;
   itsmc::IntegralTerminalSurface surface_;
   itsmc::AdaptiveRbfEstimator<2> f_net_;      // inputs (q, dq)

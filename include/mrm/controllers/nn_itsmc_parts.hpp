@@ -21,11 +21,22 @@ namespace mrm::itsmc {
 // Eq. (7): filtered tracking error chi = de + lambda e.
 inline double filtered_error_eq7(double e, double de, double lambda) noexcept { return de + lambda * e; }
 
+// The two fractional powers that Eq. (9), (17) and (26) share. The controller computes them
+// once per update (sig^a2(c) comes with the root c, solve_chi_dot_command()); the overloads
+// taking (chi, chi_dot, alpha1, alpha2) compute them with sig() and are the literal formulas.
+struct SurfacePowers {
+  double sig_a1_chi = 0.0;      // sig^a1(chi)
+  double sig_a2_chi_dot = 0.0;  // sig^a2(chi_dot)
+};
+
 // Eq. (9), the integrand: mu sig^a1(chi) + nu sig^a2(chi_dot). chi_dot is the commanded
 // chi_dot (decision (a), docs/controllers.md), never a differentiated signal.
+inline double surface_integrand_eq9(const SurfacePowers& pw, double mu, double nu) noexcept {
+  return mu * pw.sig_a1_chi + nu * pw.sig_a2_chi_dot;
+}
 inline double surface_integrand_eq9(double chi, double chi_dot, double mu, double nu, double alpha1,
                                     double alpha2) noexcept {
-  return mu * sig(chi, alpha1) + nu * sig(chi_dot, alpha2);
+  return surface_integrand_eq9(SurfacePowers{sig(chi, alpha1), sig(chi_dot, alpha2)}, mu, nu);
 }
 
 // Eq. (9): s = chi + integral of the integrand.
@@ -50,20 +61,31 @@ class IntegralTerminalSurface {
 // i.e. chi_dot = c with c + nu sig^a2(c) = w, where
 //   w = -mu sig^a1(chi) - (p_hat + eps_hat) sw(s) - (k1 sig^1/2(s) + xi).
 // `twisting` is the super-twisting term k1 sig^1/2(s) + xi (0 when that part is off).
+inline double chi_dot_demand_from_power(double sig_a1_chi, double sw_s, double p_hat, double eps_hat,
+                                        double twisting, double mu) noexcept {
+  return -mu * sig_a1_chi - (p_hat + eps_hat) * sw_s - twisting;
+}
 inline double chi_dot_demand(double chi, double sw_s, double p_hat, double eps_hat, double twisting, double mu,
                              double alpha1) noexcept {
-  return -mu * sig(chi, alpha1) - (p_hat + eps_hat) * sw_s - twisting;
+  return chi_dot_demand_from_power(sig(chi, alpha1), sw_s, p_hat, eps_hat, twisting, mu);
 }
 
-// Solves c + nu sig^a2(c) = w for c (nu > 0, 1 < a2 < 2): the left side is odd, continuous and
-// strictly increasing, so the root is unique, odd in w, and |c| <= min(|w|, (|w|/nu)^(1/a2)).
-// Newton on x = |c| (f(x) = x + nu x^a2 - |w| is convex and increasing on x >= 0) started from
-// that upper bound decreases monotonically to the root; a bisection bracket [0, x_hi] guards
-// against rounding. At most 60 iterations; typically 3-6.
-inline double solve_chi_dot_command(double w, double nu, double alpha2) noexcept {
-  if (!std::isfinite(w)) return w;  // NaN/inf propagate to the controller's finiteness check
+// The root c of c + nu sig^a2(c) = w, and |c|^a2 (Eq. 9 and 17 need sig^a2(c) next).
+struct ChiDotCommand {
+  double c = 0.0;
+  double abs_pow_a2 = 0.0;  // |c|^a2
+};
+
+namespace detail {
+
+// The generic solver (any alpha2): Newton on x = |c| (f(x) = x + nu x^a2 - |w| is convex and
+// increasing on x >= 0) started from the upper bound min(|w|, (|w|/nu)^(1/a2)) decreases
+// monotonically to the root; a bisection bracket [0, x_hi] guards against rounding. At most 60
+// iterations (each one std::pow); typically 3-6.
+inline ChiDotCommand solve_chi_dot_command_generic(double w, double nu, double alpha2) noexcept {
+  if (!std::isfinite(w)) return {w, std::abs(w)};  // NaN/inf propagate to the finiteness check
   const double target = std::abs(w);
-  if (target == 0.0) return 0.0;
+  if (target == 0.0) return {0.0, 0.0};
   double lo = 0.0;
   double hi = std::min(target, std::pow(target / nu, 1.0 / alpha2));
   double x = hi;
@@ -79,7 +101,95 @@ inline double solve_chi_dot_command(double w, double nu, double alpha2) noexcept
     if (next == x) break;
     x = next;
   }
-  return std::copysign(x, w);
+  return {std::copysign(x, w), std::pow(x, alpha2)};
+}
+
+// Coefficients of the root z = 1 + a e + b e^2 + c e^3 + O(e^4) of z^n (1 + e z^(m-n)) = 1.
+struct RootSeries {
+  double a, b, c;
+};
+constexpr RootSeries root_series(int n, int m) noexcept {
+  const double dn = n, dm = m;
+  return {-1.0 / dn, (2.0 * dm - dn + 1.0) / (2.0 * dn * dn),
+          -(3.0 * dm - 2.0 * dn + 1.0) * (3.0 * dm - dn + 1.0) / (6.0 * dn * dn * dn)};
+}
+
+template <int N>
+inline double nth_root(double t) noexcept {
+  static_assert(N == 2 || N == 3);
+  if constexpr (N == 2) return std::sqrt(t); else return fast_cbrt(t);
+}
+
+// alpha2 = M/N (N = 2 or 3): with y = |c|^(1/N), the equation is the polynomial
+//   g(y) = y^N + nu y^M - |w| = 0,
+// convex and increasing on y >= 0, so Newton needs no std::pow. It starts from a series
+// expansion of the root, accurate to O(e^4): in e_a = nu y_a^(M-N), y_a = |w|^(1/N), when the
+// linear term dominates (e_a <= 1/4), else in e_b = 1/(nu y_b^(M-N)), y_b = (|w|/nu)^(1/M)
+// (one std::pow), when the nu term does (e_b <= 1/4), else (in between) from min(y_a, y_b).
+// 0-2 Newton steps are typical (paper_no_fault: 0.7 on average; in between: 4-5). Bracket
+// [0, min(y_a, y_b)] and bisection as in the generic solver; at most 60 iterations. Converges
+// to |g| <= 8 eps |w| (4 eps in the generic solver, whose f has fewer roundings).
+template <int N, int M>
+inline ChiDotCommand solve_chi_dot_command_rational(double w, double nu) noexcept {
+  static_assert(N < M && M < 2 * N);
+  using Power = FixedPower;
+  if (!std::isfinite(w)) return {w, std::abs(w)};
+  const double t = std::abs(w);
+  if (t == 0.0) return {0.0, 0.0};
+  constexpr double kEps = std::numeric_limits<double>::epsilon();
+  constexpr double kSeriesLimit = 0.25;
+  constexpr RootSeries linear = root_series(N, M), power = root_series(M, N);
+  const double ya = nth_root<N>(t);
+  const double e_a = nu * Power::whole_power(ya, M - N);  // nu |c|^(a2-1) at c = |w|
+  // The nu term is below half an ulp of |w|: the root is |w| (as the generic solver finds).
+  if (e_a <= 0x1p-60) return {std::copysign(t, w), t * Power::whole_power(ya, M - N)};
+  double hi = ya * (1.0 + 4.0 * kEps);  // g(y_a) >= 0 (with a margin for the root's rounding)
+  double y;
+  if (e_a <= kSeriesLimit) {
+    y = ya * (1.0 + e_a * (linear.a + e_a * (linear.b + e_a * linear.c)));
+  } else {
+    const double ratio = t / nu;  // out of range (huge |w|, huge nu): the two roots separately
+    const double yb = ratio >= std::numeric_limits<double>::min() && ratio <= std::numeric_limits<double>::max()
+                          ? std::pow(ratio, 1.0 / M)
+                          : std::pow(t, 1.0 / M) / std::pow(nu, 1.0 / M);
+    hi = std::min(hi, yb * (1.0 + 4.0 * kEps));
+    const double e_b = 1.0 / (nu * Power::whole_power(yb, M - N));
+    y = e_b <= kSeriesLimit ? yb * (1.0 + e_b * (power.a + e_b * (power.b + e_b * power.c))) : hi;
+  }
+  if (!(y > 0.0 && y <= hi)) y = hi;
+  double lo = 0.0;
+  const double tol = 8.0 * kEps * t;
+  for (int it = 0; it < 60; ++it) {
+    const double yn = Power::whole_power(y, N);
+    const double p = nu * Power::whole_power(y, M - N);
+    const double g = (yn + yn * p) - t;
+    if (std::abs(g) <= tol) break;
+    if (g > 0.0) hi = y; else lo = y;
+    // g'(y) y = N y^N + M nu y^M = y^N (N + M p).
+    double next = y - g * y / (yn * (N + M * p));
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);  // Newton left the bracket: bisect
+    if (next == y) break;
+    y = next;
+  }
+  const double yn = Power::whole_power(y, N);
+  return {std::copysign(yn, w), yn * Power::whole_power(y, M - N)};
+}
+
+}  // namespace detail
+
+// Solves c + nu sig^a2(c) = w for c (nu > 0, 1 < a2 < 2): the left side is odd, continuous and
+// strictly increasing, so the root is unique, odd in w, and |c| <= min(|w|, (|w|/nu)^(1/a2)).
+// alpha2 = 3/2, 4/3 or 5/3 (the default) use detail::solve_chi_dot_command_rational() (no
+// std::pow in the iterations), every other alpha2 detail::solve_chi_dot_command_generic(). Both
+// allocate nothing and agree to round-off (tests/test_ctl_fast_paths.cpp).
+inline ChiDotCommand solve_chi_dot_command(double w, double nu, const FixedPower& alpha2) noexcept {
+  if (alpha2.denominator() == 3 && alpha2.numerator() == 5) return detail::solve_chi_dot_command_rational<3, 5>(w, nu);
+  if (alpha2.denominator() == 3 && alpha2.numerator() == 4) return detail::solve_chi_dot_command_rational<3, 4>(w, nu);
+  if (alpha2.denominator() == 2 && alpha2.numerator() == 3) return detail::solve_chi_dot_command_rational<2, 3>(w, nu);
+  return detail::solve_chi_dot_command_generic(w, nu, alpha2.exponent());
+}
+inline double solve_chi_dot_command(double w, double nu, double alpha2) noexcept {
+  return solve_chi_dot_command(w, nu, FixedPower(alpha2)).c;
 }
 
 // ---- Neural estimates (Eq. 11-15, 20-24) -----------------------------------------------------
@@ -128,7 +238,13 @@ class AdaptiveRbfEstimator {
     return rbf_output<kRbfNodes>(weights_, phi_);
   }
   // One explicit Euler step of W_dot = rate - leakage W, then projection onto [-bound, bound].
+  // Without leakage and bound (the paper's law) that is W + dt rate, computed as such (the same
+  // numbers: w + dt (rate - 0 w) = w + dt rate, and the clamp to +-inf changes nothing).
   void adapt(const RbfVector& rate, double leakage, double bound, double dt) noexcept {
+    if (leakage == 0.0 && bound == std::numeric_limits<double>::infinity()) {
+      weights_ += dt * rate;
+      return;
+    }
     for (int j = 0; j < kRbfNodes; ++j) weights_[j] = euler_step_with_leakage(weights_[j], rate[j], leakage, bound, dt);
   }
   const RbfVector& activations() const noexcept { return phi_; }
@@ -148,10 +264,16 @@ class AdaptiveRbfEstimator {
 // torque) is unknown to the controller: decision (c) passes tau_estimate = u + Gamma_hat.
 inline double observer_bracket_eq17(double B, double tau_estimate, double p_hat, double sw_s, double tau_s,
                                     double gamma, double f_hat, double ddq_d, double lambda, double de,
+                                    double mu, double nu, const SurfacePowers& pw) noexcept {
+  return B * tau_estimate + p_hat * sw_s - B * tau_s / gamma + f_hat - ddq_d + lambda * de + mu * pw.sig_a1_chi +
+         nu * pw.sig_a2_chi_dot;
+}
+inline double observer_bracket_eq17(double B, double tau_estimate, double p_hat, double sw_s, double tau_s,
+                                    double gamma, double f_hat, double ddq_d, double lambda, double de,
                                     double mu, double chi, double alpha1, double nu, double chi_dot,
                                     double alpha2) noexcept {
-  return B * tau_estimate + p_hat * sw_s - B * tau_s / gamma + f_hat - ddq_d + lambda * de +
-         mu * sig(chi, alpha1) + nu * sig(chi_dot, alpha2);
+  return observer_bracket_eq17(B, tau_estimate, p_hat, sw_s, tau_s, gamma, f_hat, ddq_d, lambda, de, mu, nu,
+                               SurfacePowers{sig(chi, alpha1), sig(chi_dot, alpha2)});
 }
 
 // Eq. (17): Omega_hat = vartheta + sigma s, vartheta_dot = -sigma (bracket + Omega_hat), so that
@@ -185,7 +307,7 @@ class SuperTwisting {
  public:
   SuperTwisting(double k1, double k2) : k1_(k1), k2_(k2) {}
   void reset() noexcept { xi_ = 0.0; }
-  double term(double s) const noexcept { return k1_ * sig(s, 0.5) + xi_; }
+  double term(double s) const noexcept { return k1_ * sig_half(s) + xi_; }
   // Eq. (27), second line; sw_s = sgn(s) (or its boundary-layer replacement, decision (e)).
   static double xi_rate_eq27(double k2, double sw_s) noexcept { return k2 * sw_s; }
   void advance(double dt, double sw_s) noexcept { xi_ += dt * xi_rate_eq27(k2_, sw_s); }
