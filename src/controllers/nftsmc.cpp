@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "mrm/controllers/decentralized_factory.hpp"
 #include "mrm/controllers/jtf_model.hpp"
 
 namespace mrm {
@@ -116,29 +117,14 @@ ControlStatus NftsmcJointController::update(const JointSignals& in, double dt, d
   s_ = terms.s;
   const double a = in.ddq_ref + law_.error_acceleration(terms, switching_(s_));
   const double command = jtf_command(B_, in.tau_s, gains_.gear_ratio, a);
-  if (!std::isfinite(command)) {
-    u = 0.0;
-    return ControlStatus::non_finite;
-  }
-  u = command;
+  if (!accept_command(command, u)) return ControlStatus::non_finite;
   return ControlStatus::ok;
 }
 
 std::unique_ptr<ArmController> make_nftsmc_controller(const ControllerSpec& spec, const ControllerContext& ctx) {
-  require_reference(spec, ctx.has_reference);
-  const int n = ctx.model.dof();
-  GainReader reader(spec, "nftsmc", n);
-  std::vector<NftsmcGains> gains = defaults_with_module_motor<NftsmcGains>(ctx.model);
-  reader.apply(NftsmcGains::fields(), gains);
-  const Switching switching =
-      reader.read_word("switching", {"sign", "saturation"}, "sign") == "sign" ? Switching::sign : Switching::saturation;
-  reader.reject_unknown();
-  for (int i = 0; i < n; ++i)
-    if (const GainProblem p = gains[static_cast<std::size_t>(i)].validate()) reader.fail(p, i);
-  std::vector<std::unique_ptr<JointController>> joints;
-  for (int i = 0; i < n; ++i)
-    joints.push_back(std::make_unique<NftsmcJointController>(gains[static_cast<std::size_t>(i)], switching));
-  return std::make_unique<DecentralizedController>(std::move(joints));
+  return make_decentralized<NftsmcGains>(spec, ctx, "nftsmc", read_switching, [](const NftsmcGains& g, Switching sw) {
+    return std::make_unique<NftsmcJointController>(g, sw);
+  });
 }
 
 }  // namespace mrm

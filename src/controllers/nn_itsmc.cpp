@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "mrm/controllers/decentralized_factory.hpp"
+
 namespace mrm {
 
 namespace {
@@ -142,11 +144,7 @@ ControlStatus NnItsmcJointController::update(const JointSignals& in, double dt, 
   }
   // sig^a2(c), from the solver (Eq. 9 and 17 use the same c).
   const itsmc::SurfacePowers powers{sig_a1_chi, std::copysign(cmd.abs_pow_a2, cmd.c)};
-  if (!std::isfinite(command)) {
-    u = 0.0;
-    return ControlStatus::non_finite;
-  }
-  u = command;
+  if (!accept_command(command, u)) return ControlStatus::non_finite;
 
   // 3. Advance every enabled state to t_{k+1} (explicit Euler, values at t_k, the command u).
   surface_.advance(dt, itsmc::surface_integrand_eq9(powers, g.mu, g.nu));
@@ -195,31 +193,24 @@ double NnItsmcJointController::diagnostic(int k) const noexcept {
 }
 
 std::unique_ptr<ArmController> make_nn_itsmc_controller(const ControllerSpec& spec, const ControllerContext& ctx) {
-  require_reference(spec, ctx.has_reference);
-  const int n = ctx.model.dof();
-  GainReader reader(spec, "nn_itsmc", n);
-  std::vector<NnItsmcGains> gains = defaults_with_module_motor<NnItsmcGains>(ctx.model);
-  reader.apply(NnItsmcGains::fields(), gains);
-  NnItsmcOptions options;
-  options.observer = reader.read_bool("observer", true);
-  options.f_network = reader.read_bool("f_network", true);
-  options.p_network = reader.read_bool("p_network", true);
-  options.compensator = reader.read_bool("compensator", true);
-  options.super_twisting = reader.read_bool("super_twisting", true);
-  options.eps_adaptation = reader.read_bool("eps_adaptation", true);
-  options.switching = reader.read_word("switching", {"sign", "saturation"}, "sign") == "sign" ? Switching::sign
-                                                                                               : Switching::saturation;
-  options.loop_resolution = reader.read_word("loop_resolution", {"manifold", "full"}, "manifold") == "manifold"
-                                ? LoopResolution::manifold
-                                : LoopResolution::full;
-  reader.reject_unknown();
-  for (int i = 0; i < n; ++i)
-    if (const GainProblem p = gains[static_cast<std::size_t>(i)].validate()) reader.fail(p, i);
-
-  std::vector<std::unique_ptr<JointController>> joints;
-  for (int i = 0; i < n; ++i)
-    joints.push_back(std::make_unique<NnItsmcJointController>(gains[static_cast<std::size_t>(i)], options));
-  return std::make_unique<DecentralizedController>(std::move(joints));
+  auto read_options = [](GainReader& reader) {
+    NnItsmcOptions options;
+    options.observer = reader.read_bool("observer", true);
+    options.f_network = reader.read_bool("f_network", true);
+    options.p_network = reader.read_bool("p_network", true);
+    options.compensator = reader.read_bool("compensator", true);
+    options.super_twisting = reader.read_bool("super_twisting", true);
+    options.eps_adaptation = reader.read_bool("eps_adaptation", true);
+    options.switching = read_switching(reader);
+    options.loop_resolution = reader.read_word("loop_resolution", {"manifold", "full"}, "manifold") == "manifold"
+                                  ? LoopResolution::manifold
+                                  : LoopResolution::full;
+    return options;
+  };
+  return make_decentralized<NnItsmcGains>(spec, ctx, "nn_itsmc", read_options,
+                                          [](const NnItsmcGains& g, const NnItsmcOptions& o) {
+                                            return std::make_unique<NnItsmcJointController>(g, o);
+                                          });
 }
 
 }  // namespace mrm

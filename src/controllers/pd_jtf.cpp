@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "mrm/controllers/decentralized_factory.hpp"
 #include "mrm/controllers/jtf_model.hpp"
 
 namespace mrm {
@@ -38,27 +39,15 @@ ControlStatus PdJtfJointController::update(const JointSignals& in, double dt, do
   if (!(std::isfinite(dt) && dt > 0.0)) return ControlStatus::invalid_period;
   const double a = in.ddq_ref - gains_.kd * (in.dq - in.dq_ref) - gains_.kp * (in.q - in.q_ref);
   const double command = jtf_command(B_, in.tau_s, gains_.gear_ratio, a);
-  if (!std::isfinite(command)) {
-    u = 0.0;
-    return ControlStatus::non_finite;
-  }
-  u = command;
+  if (!accept_command(command, u)) return ControlStatus::non_finite;
   return ControlStatus::ok;
 }
 
 std::unique_ptr<ArmController> make_pd_jtf_controller(const ControllerSpec& spec, const ControllerContext& ctx) {
-  require_reference(spec, ctx.has_reference);
-  const int n = ctx.model.dof();
-  GainReader reader(spec, "pd_jtf", n);
-  std::vector<PdJtfGains> gains = defaults_with_module_motor<PdJtfGains>(ctx.model);
-  reader.apply(PdJtfGains::fields(), gains);
-  reader.reject_unknown();
-  for (int i = 0; i < n; ++i)
-    if (const GainProblem p = gains[static_cast<std::size_t>(i)].validate()) reader.fail(p, i);
-  std::vector<std::unique_ptr<JointController>> joints;
-  for (int i = 0; i < n; ++i)
-    joints.push_back(std::make_unique<PdJtfJointController>(gains[static_cast<std::size_t>(i)]));
-  return std::make_unique<DecentralizedController>(std::move(joints));
+  struct NoOptions {};
+  return make_decentralized<PdJtfGains>(
+      spec, ctx, "pd_jtf", [](GainReader&) { return NoOptions{}; },
+      [](const PdJtfGains& g, NoOptions) { return std::make_unique<PdJtfJointController>(g); });
 }
 
 }  // namespace mrm

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "mrm/controllers/decentralized_factory.hpp"
 #include "mrm/controllers/jtf_model.hpp"
 
 namespace mrm {
@@ -52,11 +53,7 @@ ControlStatus PidSmcJointController::update(const JointSignals& in, double dt, d
   s_ = g.kp * e + g.ki * integral_e_ + g.kd * de;
   const double a = in.ddq_ref - (g.kp * de + g.ki * e) / g.kd - g.k_switch * switching_(s_);
   const double command = jtf_command(B_, in.tau_s, g.gear_ratio, a);
-  if (!std::isfinite(command)) {
-    u = 0.0;
-    return ControlStatus::non_finite;
-  }
-  u = command;
+  if (!accept_command(command, u)) return ControlStatus::non_finite;
   integral_e_ += dt * e;
   return ControlStatus::ok;
 }
@@ -70,20 +67,9 @@ double PidSmcJointController::diagnostic(int k) const noexcept {
 }
 
 std::unique_ptr<ArmController> make_pid_smc_controller(const ControllerSpec& spec, const ControllerContext& ctx) {
-  require_reference(spec, ctx.has_reference);
-  const int n = ctx.model.dof();
-  GainReader reader(spec, "pid_smc", n);
-  std::vector<PidSmcGains> gains = defaults_with_module_motor<PidSmcGains>(ctx.model);
-  reader.apply(PidSmcGains::fields(), gains);
-  const Switching switching =
-      reader.read_word("switching", {"sign", "saturation"}, "sign") == "sign" ? Switching::sign : Switching::saturation;
-  reader.reject_unknown();
-  for (int i = 0; i < n; ++i)
-    if (const GainProblem p = gains[static_cast<std::size_t>(i)].validate()) reader.fail(p, i);
-  std::vector<std::unique_ptr<JointController>> joints;
-  for (int i = 0; i < n; ++i)
-    joints.push_back(std::make_unique<PidSmcJointController>(gains[static_cast<std::size_t>(i)], switching));
-  return std::make_unique<DecentralizedController>(std::move(joints));
+  return make_decentralized<PidSmcGains>(spec, ctx, "pid_smc", read_switching, [](const PidSmcGains& g, Switching sw) {
+    return std::make_unique<PidSmcJointController>(g, sw);
+  });
 }
 
 }  // namespace mrm
