@@ -1,12 +1,18 @@
-// mujoco_compare [ROBOT.yaml] [--chain N] [--steps N] [--reps N]
+// mujoco_compare [ROBOT.yaml] [--chain N] [--growth] [--steps N] [--reps N]
 //
 // Runs the open-loop torques of tests/fixtures/open_loop_viscous.yaml through OUR plant (RK4)
 // and through MuJoCo (RK4, the model exported with export_mjcf), prints the max trajectory
-// difference over 0.5 s and whether it is below 1e-9 rad, then times one RK4 step of each
-// (median over --reps repetitions of --steps steps, steady_clock) and prints both and the ratio.
-// --chain N replaces the robot file with a generated N-module chain (axes z,y,y,z,y,y,...,
-// origins 0.1 m along the previous link, masses decreasing), to measure growth with N.
-// Exit status: 0 when the trajectories agree, 1 when not, 2 on bad arguments or input.
+// difference over 0.5 s and whether it is below 1e-9 rad, then times one RK4 step of each:
+// --reps repetitions of --steps steps from the same initial state, ours and MuJoCo alternating,
+// steady_clock; prints the median and the spread (min..max) of each, and the median of the
+// per-repetition ratio ours/MuJoCo. The torque sequence is computed before the timed loops, so
+// both time only the step (plus copying the command).
+//   --chain N  replaces the robot file with a generated N-module chain (bench/chain_model.hpp).
+//   --growth   does the chains of 3, 7, 14, 28 and 56 modules and prints a table (markdown):
+//              ours and MuJoCo with rotor_coupling false, ours with rotor_coupling true (against
+//              the same MuJoCo step, which has no such coupling), and the log-log slope of our
+//              cost over the last three sizes.
+// Exit status: 0 when every trajectory agrees, 1 when not, 2 on bad arguments or input.
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Core>
@@ -21,6 +27,7 @@
 #include <string>
 #include <vector>
 
+#include "chain_model.hpp"
 #include "mrm/io/robot_file.hpp"
 #include "mrm/mjcf.hpp"
 #include "mrm/model.hpp"
@@ -54,66 +61,163 @@ MjModelPtr load_mjcf(const std::string& xml) {
   return MjModelPtr(m);
 }
 
-// An N-module chain: axes z,y,y,z,y,y,...; a z-module's link extends along z, a y-module's
-// along x; each origin is 0.1 m along the previous link; masses decrease geometrically. Each
-// link is a slender rod (length 0.1 m, radius 0.03 m) about its COM at mid-length.
-mrm::Model make_chain(int n) {
-  mrm::Model model;
-  model.name = "chain" + std::to_string(n);
-  model.gravity = Eigen::Vector3d(0, 0, -9.81);
-  model.rotor_coupling = false;
-  const double L = 0.1, r = 0.03;
-  Eigen::Vector3d prev_dir = Eigen::Vector3d::UnitZ();
-  for (int i = 0; i < n; ++i) {
-    mrm::JointModule m;
-    m.name = "j" + std::to_string(i + 1);
-    const bool z_axis = (i % 3 == 0);
-    m.axis = z_axis ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitY();
-    const Eigen::Vector3d dir = z_axis ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
-    m.origin = i == 0 ? Eigen::Vector3d::Zero() : Eigen::Vector3d(L * prev_dir);
-    m.mass = 1.6 * std::pow(0.95, i);
-    m.com = 0.5 * L * dir;
-    const double along = 0.5 * m.mass * r * r, across = m.mass * (3 * r * r + L * L) / 12.0;
-    m.inertia = Eigen::Matrix3d::Identity() * across;
-    const int k = z_axis ? 2 : 0;
-    m.inertia(k, k) = along;
-    m.rotor_inertia = 3.45e-5;
-    m.gear_ratio = 101;
-    m.rated_torque_min = -0.5;
-    m.rated_torque_max = 0.5;
-    m.friction.viscous = 2.0e-4;
-    model.modules.push_back(m);
-    prev_dir = dir;
-  }
-  return model;
+struct Stats {
+  double median = 0.0, min = 0.0, max = 0.0;
+};
+Stats stats(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return {v[v.size() / 2], v.front(), v.back()};
 }
 
-// The fixture's open-loop torques (motor side, N m); further joints get a similar pattern.
-void open_loop_torque(double t, Eigen::VectorXd& u) {
-  for (int i = 0; i < u.size(); ++i) {
-    switch (i) {
-      case 0: u[i] = 0.05 * std::sin(3 * t); break;
-      case 1: u[i] = 0.08 * std::sin(2 * t + 1.5708); break;
-      case 2: u[i] = 0.03 * std::sin(5 * t + 0.5); break;
-      default: u[i] = 0.02 * std::sin((1 + i % 4) * t + 0.3 * i);
+struct Agreement {
+  double max_q = 0.0, max_dq = 0.0;
+  bool ours_ok = true;
+  bool agree() const { return ours_ok && max_q < kTolerance; }
+};
+
+// Ours and MuJoCo side by side over 0.5 s, the command held over each step.
+Agreement compare(const mrm::Model& model, const mjModel* m) {
+  const int n = model.dof();
+  const mrm::PlantModel pm{model, {}, {}};
+  mrm::PlantData pd(pm);
+  MjDataPtr d(mj_makeData(m));
+  const Eigen::VectorXd q0 = mrm_bench::initial_q(n);
+  mrm::PlantState x{q0, Eigen::VectorXd::Zero(n)};
+  for (int i = 0; i < n; ++i) d->qpos[i] = q0[i];
+  Eigen::VectorXd u(n);
+  Agreement a;
+  for (int k = 0; k < kCompareSteps; ++k) {
+    const double t = k * kDt;
+    mrm_bench::open_loop_torque(t, u);
+    for (int i = 0; i < n; ++i) d->ctrl[i] = u[i];
+    if (mrm::plant_step(pm, pd, x, t, kDt, u, mrm::Integrator::rk4) != mrm::PlantStatus::ok) {
+      a.ours_ok = false;
+      break;
+    }
+    mj_step(m, d.get());
+    for (int i = 0; i < n; ++i) {
+      const double e = std::abs(x.q[i] - d->qpos[i]);
+      a.max_q = std::isnan(e) ? INFINITY : std::max(a.max_q, e);
+      a.max_dq = std::max(a.max_dq, std::abs(x.dq[i] - d->qvel[i]));
     }
   }
+  return a;
 }
 
-Eigen::VectorXd initial_q(int n) {
-  Eigen::VectorXd q(n);
-  for (int i = 0; i < n; ++i) q[i] = (i == 0 ? 0.1 : i == 1 ? -0.2 : i == 2 ? 0.3 : 0.1 * std::sin(i));
-  return q;
-}
+struct Timing {
+  Stats ours, mujoco, ratio;   // ns per RK4 step; ratio ours/MuJoCo per repetition
+  Stats coupled, coupled_ratio;  // ours with rotor_coupling true (when asked)
+};
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
+// Times `steps` RK4 steps of ours (model, and model_coupled if given) and of MuJoCo, `reps`
+// times, alternating.
+Timing time_steps(const mrm::Model& model, const mrm::Model* model_coupled, const mjModel* m, int steps, int reps) {
+  const int n = model.dof();
+  std::vector<double> useq(static_cast<std::size_t>(steps) * static_cast<std::size_t>(n));
+  Eigen::VectorXd u(n);
+  for (int k = 0; k < steps; ++k) {
+    mrm_bench::open_loop_torque(k * kDt, u);
+    std::copy(u.data(), u.data() + n, useq.data() + static_cast<std::size_t>(k) * static_cast<std::size_t>(n));
+  }
+  const Eigen::VectorXd q0 = mrm_bench::initial_q(n), dq0 = Eigen::VectorXd::Zero(n);
+  double sink = 0.0;
+  auto run_ours = [&](const mrm::Model& mdl) {
+    const mrm::PlantModel pm{mdl, {}, {}};
+    mrm::PlantData pd(pm);
+    mrm::PlantState x{q0, dq0};
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < steps; ++k) {
+      std::copy(useq.data() + static_cast<std::size_t>(k) * static_cast<std::size_t>(n),
+                useq.data() + static_cast<std::size_t>(k + 1) * static_cast<std::size_t>(n), u.data());
+      (void)mrm::plant_step(pm, pd, x, k * kDt, kDt, u, mrm::Integrator::rk4);
+    }
+    const auto t1 = std::chrono::steady_clock::now();
+    sink += x.q[0];
+    return std::chrono::duration<double, std::nano>(t1 - t0).count() / steps;
+  };
+  MjDataPtr d(mj_makeData(m));
+  auto run_mujoco = [&] {
+    mj_resetData(m, d.get());
+    for (int i = 0; i < n; ++i) d->qpos[i] = q0[i];
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < steps; ++k) {
+      std::copy(useq.data() + static_cast<std::size_t>(k) * static_cast<std::size_t>(n),
+                useq.data() + static_cast<std::size_t>(k + 1) * static_cast<std::size_t>(n), d->ctrl);
+      mj_step(m, d.get());
+    }
+    const auto t1 = std::chrono::steady_clock::now();
+    sink += d->qpos[0];
+    return std::chrono::duration<double, std::nano>(t1 - t0).count() / steps;
+  };
+  std::vector<double> ours, theirs, ratio, coupled, coupled_ratio;
+  for (int r = 0; r < reps; ++r) {
+    ours.push_back(run_ours(model));
+    theirs.push_back(run_mujoco());
+    ratio.push_back(ours.back() / theirs.back());
+    if (model_coupled) {
+      coupled.push_back(run_ours(*model_coupled));
+      coupled_ratio.push_back(coupled.back() / theirs.back());
+    }
+  }
+  if (!std::isfinite(sink)) std::printf("(state became non-finite while timing)\n");
+  Timing t{stats(ours), stats(theirs), stats(ratio), {}, {}};
+  if (model_coupled) {
+    t.coupled = stats(coupled);
+    t.coupled_ratio = stats(coupled_ratio);
+  }
+  return t;
 }
 
 int usage() {
-  std::fprintf(stderr, "usage: mujoco_compare [ROBOT.yaml] [--chain N] [--steps N] [--reps N]\n");
+  std::fprintf(stderr, "usage: mujoco_compare [ROBOT.yaml] [--chain N] [--growth] [--steps N] [--reps N]\n");
   return 2;
+}
+
+MjModelPtr mujoco_model(const mrm::Model& model) {
+  const std::string xml = mrm::export_mjcf(model, kDt, "RK4");
+  if (xml.find("NOT REPRESENTED") != std::string::npos)
+    std::printf("note: the model has physics MuJoCo cannot represent (see the MJCF comments); a difference is expected\n");
+  return load_mjcf(xml);
+}
+
+int growth(int steps, int reps) {
+  const int sizes[] = {3, 7, 14, 28, 56};
+  std::printf("RK4 step, dt = %g s, median [min..max] of %d repetitions of %d steps (ns); ratio: median of per-repetition ratios\n\n",
+              kDt, reps, steps);
+  std::printf("| n | ours | MuJoCo | ours/MuJoCo | ours, rotor_coupling true | coupled/MuJoCo | max abs q difference (0.5 s) |\n");
+  std::printf("|---|---|---|---|---|---|---|\n");
+  bool all_agree = true;
+  std::vector<double> ours_med, coupled_med;
+  for (int n : sizes) {
+    const mrm::Model model = mrm_bench::make_chain(n, false), coupled = mrm_bench::make_chain(n, true);
+    const MjModelPtr m = mujoco_model(model);
+    if (!m) return 2;
+    const Agreement a = compare(model, m.get());
+    all_agree = all_agree && a.agree();
+    const int s = std::max(200, steps * 3 / n);  // about the same time per size
+    const Timing t = time_steps(model, &coupled, m.get(), s, reps);
+    ours_med.push_back(t.ours.median);
+    coupled_med.push_back(t.coupled.median);
+    std::printf("| %d | %.0f [%.0f..%.0f] | %.0f [%.0f..%.0f] | %.2f [%.2f..%.2f] | %.0f [%.0f..%.0f] | %.2f | %.1e%s |\n", n,
+                t.ours.median, t.ours.min, t.ours.max, t.mujoco.median, t.mujoco.min, t.mujoco.max, t.ratio.median,
+                t.ratio.min, t.ratio.max, t.coupled.median, t.coupled.min, t.coupled.max, t.coupled_ratio.median, a.max_q,
+                a.agree() ? "" : " NOT below 1e-9");
+  }
+  // Least-squares slope of log(cost) against log(n) over the last three sizes.
+  auto slope = [&](const std::vector<double>& c) {
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    for (int k = 2; k < 5; ++k) {
+      const double x = std::log(sizes[k]), y = std::log(c[static_cast<std::size_t>(k)]);
+      sx += x;
+      sy += y;
+      sxx += x * x;
+      sxy += x * y;
+    }
+    return (3 * sxy - sx * sy) / (3 * sxx - sx * sx);
+  };
+  std::printf("\nlog-log slope of our cost over n = 14, 28, 56: %.2f (rotor_coupling false), %.2f (true)\n",
+              slope(ours_med), slope(coupled_med));
+  return all_agree ? 0 : 1;
 }
 
 }  // namespace
@@ -121,6 +225,7 @@ int usage() {
 int main(int argc, char** argv) {
   std::string robot = std::string(MRM_SOURCE_DIR) + "/tests/fixtures/robots/mrm3_viscous.yaml";
   int chain = 0, steps = 10000, reps = 21;
+  bool growth_table = false;
   for (int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
     auto int_value = [&](int& out) {
@@ -137,6 +242,8 @@ int main(int argc, char** argv) {
       if (!int_value(steps)) return usage();
     } else if (arg == "--reps") {
       if (!int_value(reps)) return usage();
+    } else if (arg == "--growth") {
+      growth_table = true;
     } else if (arg == "-h" || arg == "--help") {
       usage();
       return 0;
@@ -146,10 +253,11 @@ int main(int argc, char** argv) {
       return usage();
     }
   }
+  if (growth_table) return growth(steps, reps);
 
   mrm::Model model;
   try {
-    model = chain > 0 ? make_chain(chain) : mrm::load_robot_file(robot);
+    model = chain > 0 ? mrm_bench::make_chain(chain) : mrm::load_robot_file(robot);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "mujoco_compare: %s\n", e.what());
     return 2;
@@ -159,78 +267,20 @@ int main(int argc, char** argv) {
     return 2;
   }
   const int n = model.dof();
-  const std::string xml = mrm::export_mjcf(model, kDt, "RK4");
-  if (xml.find("NOT REPRESENTED") != std::string::npos)
-    std::printf("note: the model has physics MuJoCo cannot represent (see the MJCF comments); a difference is expected\n");
-  const MjModelPtr m = load_mjcf(xml);
+  const MjModelPtr m = mujoco_model(model);
   if (!m) return 2;
 
-  const mrm::PlantModel pm{model, {}, {}};
-  mrm::PlantData pd(pm);
-  MjDataPtr d(mj_makeData(m.get()));
-  const Eigen::VectorXd q0 = initial_q(n), dq0 = Eigen::VectorXd::Zero(n);
-  Eigen::VectorXd u(n);
-
-  // 1. Agreement over 0.5 s.
-  mrm::PlantState x{q0, dq0};
-  for (int i = 0; i < n; ++i) {
-    d->qpos[i] = q0[i];
-    d->qvel[i] = 0.0;
-  }
-  double max_dq = 0.0, max_q = 0.0;
-  bool ours_ok = true;
-  for (int k = 0; k < kCompareSteps; ++k) {
-    const double t = k * kDt;
-    open_loop_torque(t, u);
-    for (int i = 0; i < n; ++i) d->ctrl[i] = u[i];
-    if (mrm::plant_step(pm, pd, x, t, kDt, u, mrm::Integrator::rk4) != mrm::PlantStatus::ok) {
-      ours_ok = false;
-      break;
-    }
-    mj_step(m.get(), d.get());
-    for (int i = 0; i < n; ++i) {
-      const double e = std::abs(x.q[i] - d->qpos[i]);
-      max_q = std::isnan(e) ? INFINITY : std::max(max_q, e);
-      max_dq = std::max(max_dq, std::abs(x.dq[i] - d->qvel[i]));
-    }
-  }
-  const bool agree = ours_ok && max_q < kTolerance;
+  const Agreement a = compare(model, m.get());
   std::printf("robot: %s (%d joints), RK4, dt = %g s, %d steps (%.2f s), fixture open-loop torques\n",
               chain > 0 ? model.name.c_str() : robot.c_str(), n, kDt, kCompareSteps, kCompareSteps * kDt);
-  std::printf("max |q_ours - q_mujoco|   = %.3e rad   (%s 1e-9)%s\n", max_q, agree ? "below" : "NOT below",
-              ours_ok ? "" : "  [our plant_step failed]");
-  std::printf("max |dq_ours - dq_mujoco| = %.3e rad/s\n", max_dq);
+  std::printf("max |q_ours - q_mujoco|   = %.3e rad   (%s 1e-9)%s\n", a.max_q, a.agree() ? "below" : "NOT below",
+              a.ours_ok ? "" : "  [our plant_step failed]");
+  std::printf("max |dq_ours - dq_mujoco| = %.3e rad/s\n", a.max_dq);
 
-  // 2. Timing: median over reps of `steps` steps from the same initial state.
-  std::vector<double> ours_ns, mj_ns;
-  double sink = 0.0;
-  for (int r = 0; r < reps; ++r) {
-    x = mrm::PlantState{q0, dq0};
-    auto t0 = std::chrono::steady_clock::now();
-    for (int k = 0; k < steps; ++k) {
-      const double t = k * kDt;
-      open_loop_torque(t, u);
-      (void)mrm::plant_step(pm, pd, x, t, kDt, u, mrm::Integrator::rk4);
-    }
-    auto t1 = std::chrono::steady_clock::now();
-    ours_ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() / steps);
-    sink += x.q[0];
-
-    mj_resetData(m.get(), d.get());
-    for (int i = 0; i < n; ++i) d->qpos[i] = q0[i];
-    t0 = std::chrono::steady_clock::now();
-    for (int k = 0; k < steps; ++k) {
-      open_loop_torque(k * kDt, u);
-      for (int i = 0; i < n; ++i) d->ctrl[i] = u[i];
-      mj_step(m.get(), d.get());
-    }
-    t1 = std::chrono::steady_clock::now();
-    mj_ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() / steps);
-    sink += d->qpos[0];
-  }
-  const double ours = median(ours_ns), theirs = median(mj_ns);
-  std::printf("one RK4 step (median of %d x %d steps): ours %.0f ns, MuJoCo %.0f ns, ours/MuJoCo = %.2f\n", reps,
-              steps, ours, theirs, ours / theirs);
-  if (!std::isfinite(sink)) std::printf("(state became non-finite while timing)\n");
-  return agree ? 0 : 1;
+  const Timing t = time_steps(model, nullptr, m.get(), steps, reps);
+  std::printf("one RK4 step (%d x %d steps): ours %.0f ns [%.0f..%.0f], MuJoCo %.0f ns [%.0f..%.0f], "
+              "ours/MuJoCo = %.3f [%.3f..%.3f]\n",
+              reps, steps, t.ours.median, t.ours.min, t.ours.max, t.mujoco.median, t.mujoco.min, t.mujoco.max,
+              t.ratio.median, t.ratio.min, t.ratio.max);
+  return a.agree() ? 0 : 1;
 }

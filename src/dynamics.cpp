@@ -1,50 +1,78 @@
 #include "mrm/dynamics.hpp"
 
-#include <Eigen/Geometry>
+#include "dynamics_kernels.hpp"
+
+#include <cmath>
+#include <limits>
 
 namespace mrm {
 
-namespace {
-using Eigen::Matrix3d;
-using Eigen::Vector3d;
+using namespace dynamics_kernels;
 
-// Inertia about a point displaced by r from the centre of mass (parallel-axis theorem).
-Matrix3d parallel_axis(const Matrix3d& I_com, double mass, const Vector3d& r) {
-  return I_com + mass * (r.squaredNorm() * Matrix3d::Identity() - r * r.transpose());
-}
-}  // namespace
 
 DynamicsData::DynamicsData(const Model& model) : n(model.dof()) {
   const auto un = static_cast<std::size_t>(n);
-  R.assign(un, Matrix3d::Identity());
-  p.assign(un, Vector3d::Zero());
-  z.assign(un, Vector3d::Zero());
-  c.assign(un, Vector3d::Zero());
-  I.assign(un, Matrix3d::Zero());
-  omega.assign(un, Vector3d::Zero());
-  domega.assign(un, Vector3d::Zero());
-  acc.assign(un, Vector3d::Zero());
-  force.assign(un, Vector3d::Zero());
-  moment.assign(un, Vector3d::Zero());
+  R.assign(un, Eigen::Matrix3d::Identity());
+  p.assign(un, Eigen::Vector3d::Zero());
+  z.assign(un, Eigen::Vector3d::Zero());
+  c.assign(un, Eigen::Vector3d::Zero());
+  I.assign(un, Eigen::Matrix3d::Zero());
+  omega.assign(un, Eigen::Vector3d::Zero());
+  domega.assign(un, Eigen::Vector3d::Zero());
+  acc.assign(un, Eigen::Vector3d::Zero());
+  force.assign(un, Eigen::Vector3d::Zero());
+  moment.assign(un, Eigen::Vector3d::Zero());
   cm.assign(un, 0.0);
-  cc.assign(un, Vector3d::Zero());
-  cI.assign(un, Matrix3d::Zero());
+  cc.assign(un, Eigen::Vector3d::Zero());
+  cI.assign(un, Eigen::Matrix3d::Zero());
   M = Eigen::MatrixXd::Zero(n, n);
+  art.assign(un, ArticulatedLink{});
+  axis_kind.assign(un, -1);
+  angle_cell.assign(un, AngleCell{std::numeric_limits<long>::min(), 0.0, 1.0});
+  inertia_about_origin.assign(un, Eigen::Matrix3d::Zero());
+  inertia_about_origin_diagonal.assign(un, 0);
+  inertia_diagonal.assign(un, 0);
+  base_inertia_axis.setZero();
+  for (std::size_t k = 0; k < un && k < model.modules.size(); ++k) {
+    const JointModule& m = model.modules[k];
+    const Eigen::Matrix3d J = m.inertia + m.mass * (m.com.squaredNorm() * Eigen::Matrix3d::Identity() - m.com * m.com.transpose());
+    inertia_about_origin[k] = J;
+    if (k == 0) base_inertia_axis = J * m.axis;
+    const Eigen::Matrix3d& Ic = m.inertia;
+    inertia_diagonal[k] = Ic(0, 1) == 0.0 && Ic(0, 2) == 0.0 && Ic(1, 2) == 0.0 && Ic(1, 0) == 0.0 && Ic(2, 0) == 0.0 &&
+                          Ic(2, 1) == 0.0;
+    inertia_about_origin_diagonal[k] = J(0, 1) == 0.0 && J(0, 2) == 0.0 && J(1, 2) == 0.0 && J(1, 0) == 0.0 &&
+                                       J(2, 0) == 0.0 && J(2, 1) == 0.0;
+    const Eigen::Vector3d& a = m.axis;
+    for (int j = 0; j < 3; ++j) {
+      const Eigen::Vector3d e = Eigen::Vector3d::Unit(j);
+      if (a == e) axis_kind[k] = static_cast<signed char>(j);
+      if (a == -e) axis_kind[k] = static_cast<signed char>(3 + j);
+    }
+  }
 }
 
+
 void forward_kinematics(const Model& model, DynamicsData& d, const Eigen::VectorXd& q) noexcept {
-  Matrix3d R_prev = Matrix3d::Identity();
-  Vector3d p_prev = Vector3d::Zero();
+  M3 Rp{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  V3 pp{0, 0, 0};
   for (int i = 0; i < d.n; ++i) {
     const auto k = static_cast<std::size_t>(i);
     const JointModule& m = model.modules[k];
-    d.p[k] = p_prev + R_prev * m.origin;
-    d.z[k] = R_prev * m.axis;  // the axis is invariant under its own rotation
-    d.R[k] = R_prev * Eigen::AngleAxisd(q[i], m.axis).toRotationMatrix();
-    d.c[k] = d.p[k] + d.R[k] * m.com;
-    d.I[k] = d.R[k] * m.inertia * d.R[k].transpose();
-    R_prev = d.R[k];
-    p_prev = d.p[k];
+    M3 R;
+    V3 p, z;
+    double s, co;
+    sin_cos(q[i], d.angle_cell[k], s, co);
+    joint_frame(m, d.axis_kind[k], s, co, Rp, pp, R, p, z);
+    st(d.p[k], p);
+    st(d.z[k], z);
+    stm(d.R[k], R);
+    st(d.c[k], p + R * ld(m.com));
+    const Eigen::Matrix3d& Il = m.inertia;
+    sts(d.I[k], d.inertia_diagonal[k] ? rotate_diagonal_inertia(R, Il(0, 0), Il(1, 1), Il(2, 2))
+                                      : rotate_inertia(R, ldm(Il)));
+    Rp = R;
+    pp = p;
   }
 }
 
@@ -52,64 +80,82 @@ void rnea(const Model& model, DynamicsData& d, const Eigen::VectorXd& dq, const 
           double gravity_scale, Eigen::Ref<Eigen::VectorXd> tau) noexcept {
   // Forward pass: velocities and accelerations of each link (world frame). Gravity enters as an
   // upward acceleration of the base.
-  Vector3d w_prev = Vector3d::Zero(), dw_prev = Vector3d::Zero();
-  Vector3d a_prev = -gravity_scale * model.gravity;
-  Vector3d p_prev = Vector3d::Zero();
+  V3 w{0, 0, 0}, dw{0, 0, 0};
+  V3 a = -gravity_scale * ld(model.gravity);
+  V3 p_prev{0, 0, 0};
   for (int i = 0; i < d.n; ++i) {
     const auto k = static_cast<std::size_t>(i);
-    const Vector3d r = d.p[k] - p_prev;  // from the previous origin to this one
-    d.acc[k] = a_prev + dw_prev.cross(r) + w_prev.cross(w_prev.cross(r));
-    d.omega[k] = w_prev + d.z[k] * dq[i];
-    d.domega[k] = dw_prev + d.z[k] * ddq[i] + w_prev.cross(d.z[k] * dq[i]);
-    w_prev = d.omega[k];
-    dw_prev = d.domega[k];
-    a_prev = d.acc[k];
-    p_prev = d.p[k];
+    const V3 p = ld(d.p[k]), z = ld(d.z[k]);
+    const V3 r = p - p_prev;  // from the previous origin to this one
+    const V3 zq = dq[i] * z;
+    a = a + cross(dw, r) + cross(w, cross(w, r));
+    st(d.acc[k], a);
+    dw = dw + ddq[i] * z + cross(w, zq);
+    w += zq;
+    st(d.omega[k], w);
+    st(d.domega[k], dw);
+    p_prev = p;
   }
   // Backward pass: force and moment (about p_i) transmitted from link i-1 to link i.
+  V3 f_next{0, 0, 0}, n_next{0, 0, 0}, p_next{0, 0, 0};
   for (int i = d.n - 1; i >= 0; --i) {
     const auto k = static_cast<std::size_t>(i);
-    const JointModule& m = model.modules[k];
-    const Vector3d rc = d.c[k] - d.p[k];
-    const Vector3d a_c = d.acc[k] + d.domega[k].cross(rc) + d.omega[k].cross(d.omega[k].cross(rc));
-    Vector3d f = m.mass * a_c;
-    Vector3d n = d.I[k] * d.domega[k] + d.omega[k].cross(d.I[k] * d.omega[k]) + rc.cross(f);
+    const double mass = model.modules[k].mass;
+    const V3 p = ld(d.p[k]), wi = ld(d.omega[k]), dwi = ld(d.domega[k]);
+    const S3 Ii = lds(d.I[k]);
+    const V3 rc = ld(d.c[k]) - p;
+    const V3 a_c = ld(d.acc[k]) + cross(dwi, rc) + cross(wi, cross(wi, rc));
+    V3 f = mass * a_c;
+    V3 n = Ii * dwi + cross(wi, Ii * wi) + cross(rc, f);
     if (i + 1 < d.n) {
-      f += d.force[k + 1];
-      n += d.moment[k + 1] + (d.p[k + 1] - d.p[k]).cross(d.force[k + 1]);
+      f += f_next;
+      n += n_next + cross(p_next - p, f_next);
     }
-    d.force[k] = f;
-    d.moment[k] = n;
-    tau[i] = d.z[k].dot(n);
+    st(d.force[k], f);
+    st(d.moment[k], n);
+    tau[i] = dot(ld(d.z[k]), n);
+    f_next = f;
+    n_next = n;
+    p_next = p;
   }
 }
 
 void crba(const Model& model, DynamicsData& d) noexcept {
   // Composite bodies i..n-1 (mass, centre of mass, inertia about it), from the tip inward.
+  double mt = 0.0;
+  V3 ct{0, 0, 0};
+  S3 It{0, 0, 0, 0, 0, 0};
   for (int i = d.n - 1; i >= 0; --i) {
     const auto k = static_cast<std::size_t>(i);
     const double m = model.modules[k].mass;
+    const V3 ci = ld(d.c[k]);
+    const S3 Ii = lds(d.I[k]);
     if (i + 1 == d.n) {
-      d.cm[k] = m;
-      d.cc[k] = d.c[k];
-      d.cI[k] = d.I[k];
+      mt = m;
+      ct = ci;
+      It = Ii;
     } else {
-      const double mt = d.cm[k + 1];
-      d.cm[k] = m + mt;
-      d.cc[k] = (m * d.c[k] + mt * d.cc[k + 1]) / d.cm[k];
-      d.cI[k] = parallel_axis(d.I[k], m, d.c[k] - d.cc[k]) + parallel_axis(d.cI[k + 1], mt, d.cc[k + 1] - d.cc[k]);
+      const double mc = m + mt;
+      const V3 cc = (1.0 / mc) * (m * ci + mt * ct);
+      It = parallel_axis(Ii, m, ci - cc) + parallel_axis(It, mt, ct - cc);
+      mt = mc;
+      ct = cc;
     }
+    d.cm[k] = mt;
+    st(d.cc[k], ct);
+    sts(d.cI[k], It);
   }
   // Column i: the spatial force that a unit acceleration of joint i (rotation about z_i through
   // p_i) needs on composite body i, projected on every joint j <= i.
   for (int i = 0; i < d.n; ++i) {
     const auto k = static_cast<std::size_t>(i);
-    const Vector3d r = d.cc[k] - d.p[k];
-    const Vector3d F = d.cm[k] * d.z[k].cross(r);                      // N per rad/s^2
-    const Vector3d N = d.cI[k] * d.z[k] + r.cross(F);                  // about p_i
+    const V3 pi = ld(d.p[k]), zi = ld(d.z[k]);
+    const V3 r = ld(d.cc[k]) - pi;
+    const V3 F = d.cm[k] * cross(zi, r);               // N per rad/s^2
+    const V3 N = lds(d.cI[k]) * zi + cross(r, F);      // about p_i
     for (int j = 0; j <= i; ++j) {
       const auto l = static_cast<std::size_t>(j);
-      const double Mji = d.z[l].dot(N + (d.p[k] - d.p[l]).cross(F));
+      const double Mji = dot(ld(d.z[l]), N + cross(pi - ld(d.p[l]), F));
       d.M(j, i) = Mji;
       d.M(i, j) = Mji;
     }

@@ -1,8 +1,11 @@
 #include "mrm/plant.hpp"
 
+#include <muParser.h>
+
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace mrm {
 
@@ -28,6 +31,44 @@ std::vector<VariableBinding> joint_bindings(PlantData& pd, int i, int n) {
   return b;
 }
 
+// The variable slots that `text` reads, from muParser's own parse of it (so that the memo below
+// sees every variable the bytecode reads). Disabled when the parse reports anything unexpected.
+PlantData::ExpressionMemo make_memo(const std::string& text, const std::vector<VariableBinding>& bindings) {
+  PlantData::ExpressionMemo memo;
+  try {
+    mu::Parser parser;
+    parser.DefineConst("pi", M_PI);  // as Expression does
+    for (const VariableBinding& b : bindings) parser.DefineVar(b.name, b.address);
+    parser.SetExpr(text);
+    for (const auto& [name, address] : parser.GetUsedVar()) {
+      const auto it = std::find_if(bindings.begin(), bindings.end(), [&](const VariableBinding& b) { return b.name == name; });
+      if (it == bindings.end() || it->address != address) return memo;  // not one of ours: no reuse
+      memo.inputs.push_back(address);
+    }
+  } catch (...) {
+    return memo;
+  }
+  memo.last.assign(memo.inputs.size(), 0.0);
+  memo.enabled = true;
+  return memo;
+}
+
+// e.eval(), or its last value when the inputs it reads are bitwise unchanged (a compiled
+// muParser expression is a pure function of its variables).
+double eval_memo(const Expression& e, PlantData::ExpressionMemo& memo) noexcept {
+  if (!memo.enabled) return e.eval();
+  const std::size_t m = memo.inputs.size();
+  if (memo.valid) {
+    bool same = true;
+    for (std::size_t k = 0; k < m && same; ++k) same = std::memcmp(memo.inputs[k], &memo.last[k], sizeof(double)) == 0;
+    if (same) return memo.value;
+  }
+  for (std::size_t k = 0; k < m; ++k) memo.last[k] = *memo.inputs[k];
+  memo.value = e.eval();
+  memo.valid = true;
+  return memo.value;
+}
+
 bool active(const FaultSpec& f, double t) noexcept { return t >= f.at; }
 
 // Stage "actuate": true limits, saturation, actuator faults, applied torque; and phi (Eq. 2).
@@ -37,6 +78,16 @@ void actuate(const PlantModel& pm, PlantData& pd, double t, const Eigen::VectorX
     const JointModule& m = pm.model.modules[static_cast<std::size_t>(i)];
     pd.limit_min[i] = m.rated_torque_min;
     pd.limit_max[i] = m.rated_torque_max;
+  }
+  if (pm.faults.empty()) {
+    // Without faults phi and failed stay zero, and tau is tau_sat (already within the limits).
+    for (int i = 0; i < n; ++i) {
+      const double v = std::clamp(u[i], pd.limit_min[i], pd.limit_max[i]);
+      pd.tau_sat[i] = v;
+      pd.tau[i] = v;
+      pd.expr_tau[i] = v;
+    }
+    return;
   }
   for (const FaultSpec& f : pm.faults)  // a later torque_limits fault replaces an earlier one
     if (f.type == FaultType::torque_limits && active(f, t)) {
@@ -58,7 +109,8 @@ void actuate(const PlantModel& pm, PlantData& pd, double t, const Eigen::VectorX
       case FaultType::failure: pd.failed[static_cast<std::size_t>(i)] = 1; break;
       case FaultType::torque_limits: break;  // handled above
       case FaultType::additive: {
-        const double value = pd.fault_expr[static_cast<std::size_t>(pd.fault_expr_index[k])].eval();
+        const auto e = static_cast<std::size_t>(pd.fault_expr_index[k]);
+        const double value = eval_memo(pd.fault_expr[e], pd.fault_memo[e]);
         if (f.domain == FaultDomain::torque)
           pd.tau[i] += value;
         else
@@ -75,12 +127,10 @@ void actuate(const PlantModel& pm, PlantData& pd, double t, const Eigen::VectorX
 
 // Stage "disturb": motor-side disturbance torque.
 void disturb(const PlantModel& pm, PlantData& pd) noexcept {
-  if (pd.disturbance_expr.empty()) {
-    pd.d.setZero();
-    return;
-  }
+  if (pd.disturbance_expr.empty()) return;  // d stays zero
   for (int i = 0; i < pm.model.dof(); ++i) {
-    const double value = pd.disturbance_expr[static_cast<std::size_t>(i)].eval();
+    const auto k = static_cast<std::size_t>(i);
+    const double value = eval_memo(pd.disturbance_expr[k], pd.disturbance_memo[k]);
     pd.d[i] = pm.disturbance.side == DisturbanceSide::joint
                   ? value / pm.model.modules[static_cast<std::size_t>(i)].gear_ratio
                   : value;
@@ -100,38 +150,148 @@ void rotor_velocity_terms(const DynamicsData& dd, const Eigen::VectorXd& dq, Eig
   }
 }
 
-// Stage "dynamics": link side M q'' + b = tau_s and motor side Eq. (1) solved together.
-PlantStatus dynamics(const PlantModel& pm, PlantData& pd, const Eigen::VectorXd& q, const Eigen::VectorXd& dq) noexcept {
+// friction_torque() without the terms whose coefficients are zero (the same value: a zero
+// coefficient times a finite exp or tanh adds an exact zero).
+inline double friction_of(const Friction& f, unsigned char kind, double dq) noexcept {
+  switch (kind) {
+    case 0: return f.viscous * dq;
+    case 1: return f.viscous * dq + f.coulomb * std::tanh(dq / f.smoothing_velocity);
+    default: return friction_torque(f, dq);
+  }
+}
+
+// In-place LU with partial pivoting (row interchanges) of the n x n matrix in pd.lu_factors.
+// Hand-written rather than Eigen::PartialPivLU because, for the small matrices of a modular arm,
+// it cuts the whole closed loop of paper_no_fault by 14 % (0.73 s -> 0.64 s, measured); its
+// result is checked through RNEA in tests/test_dynamics.cpp like every other path.
+bool lu_factor(PlantData& pd, int n) noexcept {
+  Eigen::MatrixXd& a = pd.lu_factors;
+  double* base = a.data();
+  const auto ld = static_cast<std::ptrdiff_t>(a.outerStride());
+  for (int i = 0; i < n; ++i) pd.lu_row[static_cast<std::size_t>(i)] = i;
+  for (int k = 0; k < n; ++k) {
+    double* ck = base + k * ld;  // column k
+    int p = k;
+    double best = std::abs(ck[k]);
+    for (int i = k + 1; i < n; ++i)
+      if (std::abs(ck[i]) > best) {
+        best = std::abs(ck[i]);
+        p = i;
+      }
+    if (!(best > 0.0) || !std::isfinite(best)) return false;
+    if (p != k) {
+      for (int j = 0; j < n; ++j) std::swap(base[j * ld + k], base[j * ld + p]);
+      std::swap(pd.lu_row[static_cast<std::size_t>(k)], pd.lu_row[static_cast<std::size_t>(p)]);
+    }
+    const double inv = 1.0 / ck[k];
+    for (int i = k + 1; i < n; ++i) ck[i] *= inv;
+    const double* __restrict lk = ck;
+    for (int j = k + 1; j < n; ++j) {  // rank-1 update of the trailing columns
+      double* __restrict cj = base + j * ld;
+      const double akj = cj[k];
+      if (akj == 0.0) continue;
+      for (int i = k + 1; i < n; ++i) cj[i] -= lk[i] * akj;
+    }
+  }
+  return true;
+}
+
+// x = A^{-1} b from the factors of lu_factor().
+void lu_solve(PlantData& pd, int n, const Eigen::VectorXd& b, Eigen::VectorXd& x) noexcept {
+  const Eigen::MatrixXd& a = pd.lu_factors;
+  Eigen::VectorXd& y = pd.lu_work;
+  for (int i = 0; i < n; ++i) y[i] = b[pd.lu_row[static_cast<std::size_t>(i)]];
+  for (int j = 0; j < n; ++j) {  // L y = P b, column-oriented
+    const double yj = y[j];
+    for (int i = j + 1; i < n; ++i) y[i] -= a(i, j) * yj;
+  }
+  for (int j = n - 1; j >= 0; --j) {  // U x = y
+    y[j] /= a(j, j);
+    const double yj = y[j];
+    for (int i = 0; i < j; ++i) y[i] -= a(i, j) * yj;
+  }
+  x = y;
+}
+
+// Stage "dynamics", the part that depends on (q, dq) only: kinematics, friction, and the
+// factorization (ABA articulated inertias, or A and its LU factors).
+// remember = false: (q, dq) is known to be new; neither check nor record it for reuse.
+PlantStatus dynamics_state(const PlantModel& pm, PlantData& pd, const Eigen::VectorXd& q, const Eigen::VectorXd& dq,
+                           bool remember = true) noexcept {
+  const Model& model = pm.model;
+  if (remember && pd.state_valid && q == pd.state_q && dq == pd.state_dq) return PlantStatus::ok;
+  pd.state_valid = false;
+  const int n = model.dof();
+  const double* dqp = dq.data();
+  double* fr = pd.friction.data();
+  for (int i = 0; i < n; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    fr[i] = friction_of(model.modules[k].friction, pd.friction_kind[k], dqp[i]);
+  }
+  if (!model.rotor_coupling) {
+    if (!aba_factor(model, pd.dyn, q, dq, pd.armature)) return PlantStatus::singular;
+  } else {
+    forward_kinematics(model, pd.dyn, q);
+    rnea(model, pd.dyn, dq, pd.zero, 1.0, pd.bias);
+    crba(model, pd.dyn);
+    rotor_velocity_terms(pd.dyn, dq, pd.rotor_velocity_term);
+    pd.A = pd.dyn.M;
+    for (int i = 0; i < n; ++i) {
+      const double g = pd.gear[i], Im = pd.rotor[i];
+      pd.A(i, i) += pd.armature[i];
+      for (int j = 0; j < i; ++j)
+        pd.A(i, j) += g * Im * pd.dyn.z[static_cast<std::size_t>(i)].dot(pd.dyn.z[static_cast<std::size_t>(j)]);
+    }
+    pd.lu_factors = pd.A;
+    if (!lu_factor(pd, n)) return PlantStatus::singular;
+  }
+  if (remember) {
+    pd.state_q = q;
+    pd.state_dq = dq;
+    pd.state_valid = true;
+  }
+  return PlantStatus::ok;
+}
+
+// Stage "dynamics", the solve: link side M q'' + b = tau_s and motor side Eq. (1) together,
+// with the actuation (tau, d, phi) now in pd. Needs dynamics_state() at the same (q, dq).
+PlantStatus dynamics_solve(const PlantModel& pm, PlantData& pd) noexcept {
   const Model& model = pm.model;
   const int n = model.dof();
-  forward_kinematics(model, pd.dyn, q);
-  rnea(model, pd.dyn, dq, pd.zero, 1.0, pd.bias);
-  crba(model, pd.dyn);
-  pd.A = pd.dyn.M;
-  if (model.rotor_coupling) rotor_velocity_terms(pd.dyn, dq, pd.rotor_velocity_term);
-  for (int i = 0; i < n; ++i) {
-    const JointModule& m = model.modules[static_cast<std::size_t>(i)];
-    const double g = m.gear_ratio, Im = m.rotor_inertia;
-    pd.friction[i] = friction_torque(m.friction, dq[i]);
-    pd.A(i, i) += Im * g * g;
-    double motor_side = pd.tau[i] - pd.d[i] - pd.friction[i] + Im * g * pd.phi[i];
-    if (model.rotor_coupling) {
-      for (int j = 0; j < i; ++j) pd.A(i, j) += g * Im * pd.dyn.z[static_cast<std::size_t>(i)].dot(pd.dyn.z[static_cast<std::size_t>(j)]);
-      motor_side -= Im * pd.rotor_velocity_term[i];
+  const double *tau = pd.tau.data(), *d = pd.d.data(), *fr = pd.friction.data(), *phi = pd.phi.data();
+  const double *gear = pd.gear.data(), *rotor = pd.rotor.data();
+  if (!model.rotor_coupling) {
+    double* Q = pd.joint_force.data();
+    for (int i = 0; i < n; ++i) {
+      const double g = gear[i], Im = rotor[i];
+      const double motor_side = tau[i] - d[i] - fr[i] + Im * g * phi[i];
+      Q[i] = g * motor_side;
     }
-    pd.rhs[i] = g * motor_side - pd.bias[i];
-  }
-  if (model.rotor_coupling) {
-    pd.lu.compute(pd.A);
-    pd.ddq.noalias() = pd.lu.solve(pd.rhs);
+    // tau_s = M q'' + b = joint_force - I_m gamma^2 q'' (the link side of each joint's equation).
+    aba_solve(model, pd.dyn, pd.joint_force, pd.armature, pd.ddq, pd.tau_s);
   } else {
-    pd.llt.compute(pd.A);
-    if (pd.llt.info() != Eigen::Success) return PlantStatus::singular;
-    pd.ddq.noalias() = pd.llt.solve(pd.rhs);
+    for (int i = 0; i < n; ++i) {
+      const double g = gear[i], Im = rotor[i];
+      double motor_side = tau[i] - d[i] - fr[i] + Im * g * phi[i];
+      motor_side -= Im * pd.rotor_velocity_term[i];
+      pd.rhs[i] = g * motor_side - pd.bias[i];
+    }
+    lu_solve(pd, n, pd.rhs, pd.ddq);
+    // tau_s = M q'' + b (M symmetric: column j of M times q''_j).
+    const Eigen::MatrixXd& M = pd.dyn.M;
+    const double* a = pd.ddq.data();
+    double* ts = pd.tau_s.data();
+    for (int i = 0; i < n; ++i) ts[i] = pd.bias[i];
+    for (int j = 0; j < n; ++j) {
+      const double* mj = M.data() + static_cast<std::ptrdiff_t>(j) * M.outerStride();
+      const double aj = a[j];
+      for (int i = 0; i < n; ++i) ts[i] += mj[i] * aj;
+    }
   }
-  pd.tau_s = pd.bias;
-  pd.tau_s.noalias() += pd.dyn.M * pd.ddq;
-  return pd.ddq.allFinite() ? PlantStatus::ok : PlantStatus::non_finite;
+  const double* a = pd.ddq.data();
+  bool finite = true;
+  for (int i = 0; i < n; ++i) finite = finite && std::isfinite(a[i]);
+  return finite ? PlantStatus::ok : PlantStatus::non_finite;
 }
 
 }  // namespace
@@ -139,29 +299,43 @@ PlantStatus dynamics(const PlantModel& pm, PlantData& pd, const Eigen::VectorXd&
 PlantData::PlantData(const PlantModel& pm) : dyn(pm.model) {
   const int n = pm.model.dof();
   for (Eigen::VectorXd* v : {&limit_min, &limit_max, &tau_sat, &tau, &phi, &d, &friction, &bias,
-                             &rotor_velocity_term, &rhs, &ddq, &tau_s, &zero, &expr_theta, &expr_dtheta, &expr_tau})
+                             &rotor_velocity_term, &rhs, &ddq, &tau_s, &joint_force, &gear, &rotor, &armature,
+                             &lu_work, &state_q, &state_dq, &actuation_q, &actuation_dq, &actuation_u, &zero,
+                             &expr_theta, &expr_dtheta, &expr_tau})
     *v = Eigen::VectorXd::Zero(n);
   failed.assign(static_cast<std::size_t>(n), 0);
   A = Eigen::MatrixXd::Zero(n, n);
-  llt = Eigen::LLT<Eigen::MatrixXd>(n);
-  lu = Eigen::PartialPivLU<Eigen::MatrixXd>(n);
-  for (int k = 0; k < 4; ++k) {
-    k_q[k] = Eigen::VectorXd::Zero(n);
-    k_dq[k] = Eigen::VectorXd::Zero(n);
+  lu_factors = Eigen::MatrixXd::Zero(n, n);
+  lu_row.assign(static_cast<std::size_t>(n), 0);
+  friction_kind.assign(static_cast<std::size_t>(n), 2);
+  for (int i = 0; i < n; ++i) {
+    const JointModule& m = pm.model.modules[static_cast<std::size_t>(i)];
+    gear[i] = m.gear_ratio;
+    rotor[i] = m.rotor_inertia;
+    armature[i] = m.rotor_inertia * m.gear_ratio * m.gear_ratio;
+    friction_kind[static_cast<std::size_t>(i)] =
+        m.friction.stribeck != 0.0 ? 2 : m.friction.coulomb != 0.0 ? 1 : 0;
   }
+  rk4_sum_q = Eigen::VectorXd::Zero(n);
+  rk4_sum_dq = Eigen::VectorXd::Zero(n);
   stage.q = Eigen::VectorXd::Zero(n);
   stage.dq = Eigen::VectorXd::Zero(n);
   if (pm.disturbance.given) {
     for (int i = 0; i < n; ++i) {
       SourceLocation where = pm.disturbance.where;
       where.key = "disturbance.torque[" + std::to_string(i) + "]";
-      disturbance_expr.emplace_back(pm.disturbance.torque[static_cast<std::size_t>(i)], joint_bindings(*this, i, n), where);
+      const std::string& text = pm.disturbance.torque[static_cast<std::size_t>(i)];
+      const std::vector<VariableBinding> bindings = joint_bindings(*this, i, n);
+      disturbance_expr.emplace_back(text, bindings, where);
+      disturbance_memo.push_back(make_memo(text, bindings));
     }
   }
   for (const FaultSpec& f : pm.faults) {
     if (f.type == FaultType::additive) {
       fault_expr_index.push_back(static_cast<int>(fault_expr.size()));
-      fault_expr.emplace_back(f.expr, joint_bindings(*this, f.joint, n), f.where);
+      const std::vector<VariableBinding> bindings = joint_bindings(*this, f.joint, n);
+      fault_expr.emplace_back(f.expr, bindings, f.where);
+      fault_memo.push_back(make_memo(f.expr, bindings));
     } else {
       fault_expr_index.push_back(-1);
     }
@@ -170,18 +344,51 @@ PlantData::PlantData(const PlantModel& pm) : dyn(pm.model) {
 
 void plant_actuate(const PlantModel& pm, PlantData& pd, double t, const Eigen::VectorXd& q,
                    const Eigen::VectorXd& dq, const Eigen::VectorXd& u) noexcept {
-  pd.expr_t = t;
-  pd.expr_theta = q;
-  pd.expr_dtheta = dq;
+  const bool has_expr = !pd.disturbance_expr.empty() || !pd.fault_expr.empty();
+  if (!has_expr && pm.faults.empty()) {  // saturation only: cheaper than any reuse check
+    actuate(pm, pd, t, u);
+    return;
+  }
+  // The outputs depend on u, t, and on (q, dq) only through expressions.
+  if (pd.actuation_valid && u == pd.actuation_u && t == pd.actuation_t &&
+      (!has_expr || (q == pd.actuation_q && dq == pd.actuation_dq)))
+    return;  // the same inputs: pd already holds the outputs
+  pd.actuation_valid = false;
+  if (has_expr) {
+    pd.expr_t = t;
+    pd.expr_theta = q;
+    pd.expr_dtheta = dq;
+  }
   actuate(pm, pd, t, u);
   disturb(pm, pd);
+  pd.actuation_u = u;
+  pd.actuation_t = t;
+  if (has_expr) {
+    pd.actuation_q = q;
+    pd.actuation_dq = dq;
+  }
+  pd.actuation_valid = true;
 }
 
 PlantStatus plant_forward(const PlantModel& pm, PlantData& pd, double t, const Eigen::VectorXd& q,
                           const Eigen::VectorXd& dq, const Eigen::VectorXd& u) noexcept {
   plant_actuate(pm, pd, t, q, dq, u);
-  return dynamics(pm, pd, q, dq);
+  const PlantStatus st = dynamics_state(pm, pd, q, dq);
+  if (st != PlantStatus::ok) return st;
+  return dynamics_solve(pm, pd);
 }
+
+namespace {
+// An RK4 stage after the first: (q, dq) is new, u the same as at the first stage.
+PlantStatus later_stage(const PlantModel& pm, PlantData& pd, double t, const Eigen::VectorXd& q,
+                        const Eigen::VectorXd& dq, const Eigen::VectorXd& u) noexcept {
+  // Saturation alone (no faults, no expressions) depends on u only: already done.
+  if (!pm.faults.empty() || !pd.disturbance_expr.empty()) plant_actuate(pm, pd, t, q, dq, u);
+  const PlantStatus st = dynamics_state(pm, pd, q, dq, false);
+  if (st != PlantStatus::ok) return st;
+  return dynamics_solve(pm, pd);
+}
+}  // namespace
 
 PlantStatus plant_step(const PlantModel& pm, PlantData& pd, PlantState& x, double t, double h,
                        const Eigen::VectorXd& u, Integrator integrator) noexcept {
@@ -193,29 +400,53 @@ PlantStatus plant_step(const PlantModel& pm, PlantData& pd, PlantState& x, doubl
     return PlantStatus::ok;
   }
   // Classical RK4 on (q, dq); each stage at its own time, so a fault starting inside the step
-  // acts from the first stage whose time is at or after its start.
+  // acts from the first stage whose time is at or after its start. rk4_sum_q and rk4_sum_dq
+  // collect k1 + 2 k2 + 2 k3 + k4 (in that order); the stage state is built in pd.stage.
   static constexpr double stage_c[4] = {0.0, 0.5, 0.5, 1.0};
+  static constexpr double weight[4] = {1.0, 2.0, 2.0, 1.0};
+  const int n = static_cast<int>(x.q.size());
+  double* sum_q = pd.rk4_sum_q.data();
+  double* sum_dq = pd.rk4_sum_dq.data();
+  double* sq = pd.stage.q.data();
+  double* sdq = pd.stage.dq.data();
+  const double* xq = x.q.data();
+  const double* xdq = x.dq.data();
+  const double* ddq = pd.ddq.data();
   for (int k = 0; k < 4; ++k) {
-    if (k == 0) {
-      pd.stage.q = x.q;
-      pd.stage.dq = x.dq;
-    } else {
-      const double a = stage_c[k] * h;
-      pd.stage.q = x.q + a * pd.k_q[k - 1];
-      pd.stage.dq = x.dq + a * pd.k_dq[k - 1];
-    }
-    const PlantStatus st = plant_forward(pm, pd, t + stage_c[k] * h, pd.stage.q, pd.stage.dq, u);
+    const PlantStatus st = k == 0 ? plant_forward(pm, pd, t, x.q, x.dq, u)
+                                  : later_stage(pm, pd, t + stage_c[k] * h, pd.stage.q, pd.stage.dq, u);
     if (st != PlantStatus::ok) return st;
-    pd.k_q[k] = pd.stage.dq;
-    pd.k_dq[k] = pd.ddq;
+    const double* dq = k == 0 ? xdq : sdq;
+    const double a = k < 3 ? stage_c[k + 1] * h : 0.0;
+    for (int i = 0; i < n; ++i) {
+      const double vi = dq[i], ai = ddq[i];
+      if (k == 0) {
+        sum_q[i] = vi;
+        sum_dq[i] = ai;
+      } else {
+        sum_q[i] += weight[k] * vi;
+        sum_dq[i] += weight[k] * ai;
+      }
+      if (k < 3) {  // the next stage's state
+        sq[i] = xq[i] + a * vi;
+        sdq[i] = xdq[i] + a * ai;
+      }
+    }
   }
-  x.q += (h / 6.0) * (pd.k_q[0] + 2.0 * pd.k_q[1] + 2.0 * pd.k_q[2] + pd.k_q[3]);
-  x.dq += (h / 6.0) * (pd.k_dq[0] + 2.0 * pd.k_dq[1] + 2.0 * pd.k_dq[2] + pd.k_dq[3]);
-  return (x.q.allFinite() && x.dq.allFinite()) ? PlantStatus::ok : PlantStatus::non_finite;
+  const double h6 = h / 6.0;
+  bool finite = true;
+  for (int i = 0; i < n; ++i) {
+    const double qi = xq[i] + h6 * sum_q[i], dqi = xdq[i] + h6 * sum_dq[i];
+    x.q[i] = qi;
+    x.dq[i] = dqi;
+    finite = finite && std::isfinite(qi) && std::isfinite(dqi);
+  }
+  return finite ? PlantStatus::ok : PlantStatus::non_finite;
 }
 
 double plant_energy(const PlantModel& pm, PlantData& pd, const PlantState& x) noexcept {
   const Model& model = pm.model;
+  pd.state_valid = false;  // overwrites the kinematics and M of the last evaluation
   forward_kinematics(model, pd.dyn, x.q);
   crba(model, pd.dyn);
   double energy = 0.5 * x.dq.dot(pd.dyn.M * x.dq);

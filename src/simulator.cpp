@@ -40,7 +40,9 @@ void Simulator::initial_state() {
 
 void Simulator::sense() noexcept {
   // The torque sensors see the torque of the command held so far (u_{k-1}); the new command
-  // comes after the sample.
+  // comes after the sample. The kinematics and factorization at x_k computed here are reused by
+  // the first integrator stage (PlantData keys them on (q, dq)), and actuate()'s evaluation at
+  // (t_k, x_k, u_k) by its actuation: that stage costs only a solve.
   plant_forward(plant_, pd_, t_, x_.q, x_.dq, u_prev_);
   tau_s_ = pd_.tau_s;
   reference_.evaluate(t_, q_ref_, dq_ref_, ddq_ref_);

@@ -1,8 +1,8 @@
 #pragma once
 // Rigid-body dynamics of the link side of a serial chain of revolute joints, on Eigen, for any
-// number of joints: forward kinematics, the recursive Newton-Euler algorithm (RNEA) and the
-// composite-rigid-body algorithm (CRBA). All quantities in the world (base) frame.
-// Functions take (const Model&, DynamicsData&, ...) and allocate nothing.
+// number of joints: forward kinematics, the recursive Newton-Euler algorithm (RNEA), the
+// composite-rigid-body algorithm (CRBA) and the articulated-body algorithm (ABA). All quantities
+// in the world (base) frame. Functions take (const Model&, DynamicsData&, ...) and allocate nothing.
 #include <Eigen/Core>
 #include <Eigen/Geometry>  // cross products of the world-frame vectors below
 #include <vector>
@@ -10,6 +10,22 @@
 #include "mrm/model.hpp"
 
 namespace mrm {
+
+// Per-link workspace of the articulated-body algorithm. Spatial quantities use world-aligned
+// axes and link i's joint origin p_i as reference point, angular part first: a spatial inertia
+// is [A B; B^T C], a motion [angular; linear], a force [moment; force]. Symmetric 3x3 blocks
+// are stored as (xx, yy, zz, xy, xz, yz), vectors as (x, y, z). The articulated inertias
+// themselves are passed from link to link in registers, not stored.
+struct ArticulatedLink {
+  double A[6];                    // the link's own rotational inertia about p_i (world axes; not for link 0)
+  double mc[3];                   // mass * (c_i - p_i)
+  double r[3];                    // p_i - p_{i-1}, m (p_{-1} = base origin)
+  double Ua[3], Ub[3];            // U = I^A S_i, S_i = [z_i; 0]
+  double inv_D;                   // 1 / (S^T I^A S + armature_i)
+  double cn[3], cf[3];            // velocity-product acceleration v_i x S_i dq_i
+  double bn[3], bf[3];            // the link's bias force v x* I v, plus the child's I^a c
+  double u;                       // Q_i - S^T p^A_i (written by aba_solve)
+};
 
 struct DynamicsData {
   explicit DynamicsData(const Model& model);
@@ -31,9 +47,29 @@ struct DynamicsData {
   std::vector<Eigen::Vector3d> cc;       // n, centre of mass, m
   std::vector<Eigen::Matrix3d> cI;       // n, inertia about cc, kg m^2
   Eigen::MatrixXd M;                     // n x n joint-space inertia (link side only)
+  // Written by aba_factor() and aba_solve():
+  std::vector<ArticulatedLink> art;      // n
+  // Constant, from the model: 0..2 when module i's axis is +x, +y, +z, 3..5 for -x, -y, -z,
+  // -1 for any other axis (the kinematics then use the general Rodrigues formula); and each
+  // link's inertia about its joint origin in its own frame (for aba_factor).
+  std::vector<signed char> axis_kind;    // n
+  std::vector<Eigen::Matrix3d> inertia_about_origin;  // n, kg m^2
+  std::vector<unsigned char> inertia_about_origin_diagonal;  // n, 1 when it is diagonal (R J R^T is then cheaper)
+  std::vector<unsigned char> inertia_diagonal;  // n, 1 when the module's inertia (about the COM) is diagonal
+  Eigen::Vector3d base_inertia_axis;     // module 0's inertia about its origin times its axis (own frame)
+  // Written by the kinematics: libm's sin and cos at the start of the 1/256 rad cell each joint
+  // angle was last in (see forward_kinematics).
+  struct AngleCell {
+    long cell;
+    double sin, cos;
+  };
+  std::vector<AngleCell> angle_cell;     // n
 };
 
-// Link frames, axes, COMs and world inertias at q.
+// Link frames, axes, COMs and world inertias at q. sin(q_i) and cos(q_i) come from libm's values
+// at g = trunc(256 q_i) / 256 and the addition theorem with short Taylor series for q_i - g
+// (|q_i - g| < 2^-8; truncation below 1e-18), so libm is called only when a joint enters a new
+// 1/256 rad cell: an absolute error below 2.3e-16, a deterministic function of q.
 void forward_kinematics(const Model& model, DynamicsData& data, const Eigen::VectorXd& q) noexcept;
 
 // Inverse dynamics (link side): tau = M(q) ddq + C(q,dq) dq + g_scale * G(q), N m at the joints.
@@ -43,5 +79,19 @@ void rnea(const Model& model, DynamicsData& data, const Eigen::VectorXd& dq, con
 
 // Joint-space inertia matrix into data.M (uses the kinematics already in data).
 void crba(const Model& model, DynamicsData& data) noexcept;
+
+// Forward dynamics in O(n) by the articulated-body algorithm (Featherstone), for
+//   (M(q) + diag(armature)) ddq + C(q,dq) dq + G(q) = Q,
+// split in two so that a second right-hand side Q at the same (q, dq) costs only the O(n)
+// vector passes:
+//   aba_factor(): kinematics (writes p and z of data, not R, c, I), velocities, velocity-product
+//     terms, articulated inertias: everything that depends on q and dq only. Returns false when
+//     a joint's articulated inertia is not positive (or not finite).
+//   aba_solve(): ddq for the joint forces Q (link side, N m), gravity included; also returns the
+//     link-side joint torque tau_link = M ddq + C dq + G = Q - armature .* ddq (may alias Q).
+bool aba_factor(const Model& model, DynamicsData& data, const Eigen::VectorXd& q, const Eigen::VectorXd& dq,
+                const Eigen::VectorXd& armature) noexcept;
+void aba_solve(const Model& model, DynamicsData& data, const Eigen::VectorXd& Q, const Eigen::VectorXd& armature,
+               Eigen::VectorXd& ddq, Eigen::VectorXd& tau_link) noexcept;
 
 }  // namespace mrm

@@ -13,9 +13,18 @@
 //   disturb : d (motor side; a joint-side disturbance is divided by gamma)
 //   dynamics: friction, then one linear solve of link side (M q'' + b = tau_s) and motor side
 //             (Eq. 1 with -d and + I_m gamma phi) together for q'', and tau_s (joint side).
+//             rotor_coupling false: the articulated-body algorithm, O(n), with the reflected
+//             rotor inertia I_m gamma^2 as armature; true: the dense non-symmetric matrix A
+//             (CRBA + rotor terms) and a partial-pivot LU.
+// The dynamics stage is itself split into what depends on (q, dq) only (kinematics, friction,
+// factorization) and the solve for the actuation. PlantData remembers the inputs of its last
+// evaluation of each part and reuses a part whose inputs are bitwise the same: e.g. the first
+// RK4 stage of plant_step after plant_forward at the same (q, dq) (the simulator's sensor
+// sample) and plant_actuate with the same (t, q, dq, u) (its record of the applied torque)
+// costs only the solve. The results are exactly those of a fresh evaluation (as long as nothing
+// but these functions writes into PlantData). Within plant_step, the stages after the first
+// skip the saturation when there are no faults and no disturbance (it depends on u only).
 #include <Eigen/Core>
-#include <Eigen/Cholesky>
-#include <Eigen/LU>
 #include <vector>
 
 #include "mrm/dynamics.hpp"
@@ -46,7 +55,7 @@ struct PlantData {
   PlantData(const PlantData&) = delete;
   PlantData& operator=(const PlantData&) = delete;
 
-  DynamicsData dyn;                 // kinematics, M, bias: written by the dynamics stage
+  DynamicsData dyn;                 // kinematics, M or the ABA workspace: written by the dynamics stage
 
   // Written by the actuate stage (motor side, N m unless said):
   Eigen::VectorXd limit_min;        // n, true lower limit at t
@@ -59,17 +68,31 @@ struct PlantData {
   Eigen::VectorXd d;                // n, motor-side disturbance tau_id of Eq. (2)
   // Written by the dynamics stage:
   Eigen::VectorXd friction;         // n, motor side f_i(dq_i)
-  Eigen::VectorXd bias;             // n, joint side C(q,dq)dq + G(q)
-  Eigen::VectorXd rotor_velocity_term;  // n, sum_{k<j<i} z_i^T (z_k x z_j) dq_k dq_j (Eq. 1)
-  Eigen::MatrixXd A;                // n x n, M + rotor inertia terms (Eq. 1 times gamma)
-  Eigen::VectorXd rhs;              // n
   Eigen::VectorXd ddq;              // n, rad/s^2
   Eigen::VectorXd tau_s;            // n, JOINT side: what each torque sensor measures
-  Eigen::LLT<Eigen::MatrixXd> llt;          // rotor_coupling false: A symmetric positive definite
-  Eigen::PartialPivLU<Eigen::MatrixXd> lu;  // rotor_coupling true: A not symmetric
+  // Written by the dynamics stage with rotor_coupling true only (the dense path):
+  Eigen::VectorXd bias;             // n, joint side C(q,dq)dq + G(q)
+  Eigen::MatrixXd A;                // n x n, M + rotor inertia terms (Eq. 1 times gamma)
+  Eigen::VectorXd rhs;              // n, right-hand side of A q'' = rhs
+  Eigen::VectorXd rotor_velocity_term;  // n, sum_{k<j<i} z_i^T (z_k x z_j) dq_k dq_j (Eq. 1), coupling only
+  // Written by the dynamics stage with rotor_coupling false:
+  Eigen::VectorXd joint_force;      // n, link side gamma .* (tau - d - f + I_m gamma phi), N m
 
-  // Integrator workspace.
-  Eigen::VectorXd k_q[4], k_dq[4], zero;
+  // Internal: per-joint constants, the dense path's LU factors, and the keys of the reuse
+  // described above (the inputs of the last evaluation of each part). Do not write.
+  Eigen::VectorXd gear, rotor, armature;   // n: gamma, I_m, I_m gamma^2
+  std::vector<unsigned char> friction_kind;  // n: 0 viscous only, 1 no Stribeck term, 2 full
+  Eigen::MatrixXd lu_factors;       // n x n, L (unit, below the diagonal) and U of P A
+  std::vector<int> lu_row;          // n, row of A in row i of P A
+  Eigen::VectorXd lu_work;          // n
+  bool state_valid = false;         // the (q, dq) part holds state_q, state_dq
+  Eigen::VectorXd state_q, state_dq;
+  bool actuation_valid = false;     // actuate + disturb hold actuation_t/q/dq/u
+  double actuation_t = 0.0;
+  Eigen::VectorXd actuation_q, actuation_dq, actuation_u;
+
+  // Integrator workspace: RK4's k1 + 2 k2 + 2 k3 + k4 for q and dq, and the stage state.
+  Eigen::VectorXd rk4_sum_q, rk4_sum_dq, zero;
   PlantState stage;
 
   // Variables of the compiled expressions, written once per evaluation (see
@@ -79,6 +102,17 @@ struct PlantData {
   std::vector<Expression> disturbance_expr;   // n, or empty when the scenario has none
   std::vector<int> fault_expr_index;          // per fault: index into fault_expr, or -1
   std::vector<Expression> fault_expr;
+  // Internal: each expression's value is reused while the variables it uses (found when it is
+  // compiled) hold bitwise the same values, e.g. a disturbance of t alone at the two RK4 stages
+  // at t + h/2. Parallel to disturbance_expr and fault_expr.
+  struct ExpressionMemo {
+    std::vector<const double*> inputs;  // the variable slots the expression reads
+    std::vector<double> last;           // their values at the last evaluation
+    double value = 0.0;
+    bool valid = false;
+    bool enabled = false;               // false: evaluate every time
+  };
+  std::vector<ExpressionMemo> disturbance_memo, fault_memo;
 };
 
 // All stages at (t, q, dq) with held command u (motor side, N m). Fills pd.ddq, pd.tau_s, ...
