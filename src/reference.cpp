@@ -1,5 +1,8 @@
 #include "mrm/reference.hpp"
 
+#include <climits>
+#include <cmath>
+
 namespace mrm {
 
 namespace {
@@ -55,6 +58,55 @@ void Reference::evaluate(double t, Eigen::VectorXd& q, Eigen::VectorXd& dq, Eige
       dq[i] = value(dq_[k], t);
     }
     if (!need_ddq) ddq[i] = value(ddq_[k], t);
+  }
+}
+
+void Reference::prepare_grid(double step) {
+  grid_step_ = step;
+  grid_stride_ = 0;
+  grid_size_ = 0;
+  grid_index_.clear();
+  grid_value_.clear();
+  if (!given_ || !(step > 0.0) || (!dq_.empty() && !ddq_.empty())) return;
+  const double ratio = kDifferenceStep / step;
+  const long m = std::lround(ratio);
+  if (m < 1 || std::abs(ratio - static_cast<double>(m)) > 1e-9 * ratio) return;
+  grid_stride_ = m;
+  grid_size_ = 8 * m + 1;
+  grid_index_.assign(static_cast<std::size_t>(n_ * grid_size_), LONG_MIN);
+  grid_value_.assign(static_cast<std::size_t>(n_ * grid_size_), 0.0);
+}
+
+void Reference::evaluate_at_step(long k, double step, Eigen::VectorXd& q, Eigen::VectorXd& dq,
+                                 Eigen::VectorXd& ddq) noexcept {
+  if (step != grid_step_) prepare_grid(step);  // allocates: only when the grid changes
+  if (grid_stride_ == 0) {
+    evaluate(static_cast<double>(k) * step, q, dq, ddq);
+    return;
+  }
+  const double h = static_cast<double>(grid_stride_) * step;
+  for (int i = 0; i < n_; ++i) {
+    const auto base = static_cast<std::size_t>(i) * static_cast<std::size_t>(grid_size_);
+    auto sample = [&](long j) {
+      long slot = j % grid_size_;
+      if (slot < 0) slot += grid_size_;
+      const std::size_t at = base + static_cast<std::size_t>(slot);
+      if (grid_index_[at] != j) {
+        grid_index_[at] = j;
+        grid_value_[at] = value(q_[static_cast<std::size_t>(i)], static_cast<double>(j) * step);
+      }
+      return grid_value_[at];
+    };
+    const double f0 = sample(k);
+    q[i] = f0;
+    double d1 = 0.0, d2 = kD2[0] * f0;
+    for (int m = 1; m <= 4; ++m) {
+      const double fp = sample(k + m * grid_stride_), fm = sample(k - m * grid_stride_);
+      d1 += kD1[m - 1] * (fp - fm);
+      d2 += kD2[m] * (fp + fm);
+    }
+    dq[i] = dq_.empty() ? d1 / h : value(dq_[static_cast<std::size_t>(i)], static_cast<double>(k) * step);
+    ddq[i] = ddq_.empty() ? d2 / (h * h) : value(ddq_[static_cast<std::size_t>(i)], static_cast<double>(k) * step);
   }
 }
 

@@ -18,12 +18,13 @@ Simulator::Simulator(const Scenario& scenario, std::unique_ptr<ArmController> co
                              &tau_s_meas_, &sum_sq_error_, &x_.q, &x_.dq})
     *v = Eigen::VectorXd::Zero(n_);
   saturated_count_.assign(static_cast<std::size_t>(n_), 0);
+  reference_.prepare_grid(dt_);  // the reference's sample cache, sized once
 }
 
 void Simulator::initial_state() {
   k_ = 0;
   t_ = 0.0;
-  reference_.evaluate(0.0, q_ref_, dq_ref_, ddq_ref_);
+  reference_.evaluate_at_step(0, dt_, q_ref_, dq_ref_, ddq_ref_);
   const InitialState& init = scenario_.initial_state;
   if (init.given) {
     x_.q = Eigen::Map<const Eigen::VectorXd>(init.q.data(), n_);
@@ -45,7 +46,7 @@ void Simulator::sense() noexcept {
   // (t_k, x_k, u_k) by its actuation: that stage costs only a solve.
   plant_forward(plant_, pd_, t_, x_.q, x_.dq, u_prev_);
   tau_s_ = pd_.tau_s;
-  reference_.evaluate(t_, q_ref_, dq_ref_, ddq_ref_);
+  reference_.evaluate_at_step(k_, dt_, q_ref_, dq_ref_, ddq_ref_);
   sensors_.measure(x_.q, x_.dq, tau_s_, q_meas_, dq_meas_, tau_s_meas_);
 }
 

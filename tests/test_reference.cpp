@@ -53,3 +53,36 @@ TEST(Reference, UnknownVariableIsAnInputError) {
   spec.where = {"s.yaml", 4, "reference.q"};
   EXPECT_THROW(Reference(spec, 1), InputError);
 }
+
+TEST(Reference, GridSweepAgreesWithDirectEvaluation) {
+  // evaluate_at_step reuses the difference samples between neighbouring instants; in a sweep
+  // (and after a jump back) it must give what evaluate gives, to round-off.
+  ReferenceSpec spec;
+  spec.given = true;
+  spec.q = {"0.6*sin(1.5*t) + 0.5*sin(0.5*t)", "0.5*sin(0.4*t) + 0.5*(cos(2*t) - 1)"};
+  Reference grid(spec, 2), direct(spec, 2);
+  Eigen::VectorXd q(2), dq(2), ddq(2), q0(2), dq0(2), ddq0(2);
+  const double step = 1e-4;
+  double worst = 0.0;
+  auto compare = [&](long k) {
+    grid.evaluate_at_step(k, step, q, dq, ddq);
+    direct.evaluate(k * step, q0, dq0, ddq0);
+    worst = std::max({worst, (q - q0).cwiseAbs().maxCoeff(), (dq - dq0).cwiseAbs().maxCoeff(),
+                      (ddq - ddq0).cwiseAbs().maxCoeff()});
+  };
+  for (long k = 0; k < 30000; ++k) compare(k);
+  for (long k : {5L, 123456L, 17L, -400L}) compare(k);
+  std::printf("max grid-vs-direct difference: %.2e\n", worst);
+  EXPECT_LT(worst, 1e-10);
+}
+
+TEST(Reference, GridFallsBackWhenTheStepDoesNotDivideTheDifferenceStep) {
+  ReferenceSpec spec;
+  spec.given = true;
+  spec.q = {"sin(t)"};
+  Reference ref(spec, 1);
+  Eigen::VectorXd q(1), dq(1), ddq(1);
+  ref.evaluate_at_step(1000, 3e-4, q, dq, ddq);  // 1e-2 / 3e-4 is not whole
+  EXPECT_NEAR(dq[0], std::cos(0.3), 1e-9);
+  EXPECT_NEAR(ddq[0], -std::sin(0.3), 1e-8);
+}
