@@ -2,6 +2,8 @@
 // numbers; every class of bad input is one InputError naming file, line, key and what was expected.
 #include <gtest/gtest.h>
 
+#include "temp_dir.hpp"
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -64,25 +66,10 @@ void expect_error(const InputError& e, int line, const std::string& key, const s
   EXPECT_EQ(w.rfind(file, 0), 0u) << w;
 }
 
-class TempDir {
+// A scratch directory for this file's tests.
+class TempDir : public mrm::test_support::TempDir {
  public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() /
-            ("mrm_robot_file_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  std::string write(const std::string& name, const std::string& text) const {
-    const fs::path p = path_ / name;
-    std::ofstream(p) << text;
-    return p.string();
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
+  TempDir() : mrm::test_support::TempDir("mrm_robot_file") {}
 };
 
 }  // namespace

@@ -4,6 +4,8 @@
 // as its header comment says.
 #include <gtest/gtest.h>
 
+#include "temp_dir.hpp"
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -23,26 +25,10 @@ namespace {
 
 const std::string kFixtures = MRM_FIXTURES_DIR;
 
-class TempDir {
+// A scratch directory for this file's tests.
+class TempDir : public mrm::test_support::TempDir {
  public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() /
-            ("mrm_scenario_file_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  std::string write(const std::string& name, const std::string& text) const {
-    const fs::path p = path_ / name;
-    fs::create_directories(p.parent_path());
-    std::ofstream(p) << text;
-    return p.string();
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
+  TempDir() : mrm::test_support::TempDir("mrm_scenario_file") {}
 };
 
 // A valid scenario on the shipped mrm3 (3 joints); line numbers in the comments.
