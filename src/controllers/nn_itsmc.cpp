@@ -132,9 +132,8 @@ ControlStatus NnItsmcJointController::update(const JointSignals& in, double dt, 
     cmd = itsmc::solve_chi_dot_command(itsmc::chi_dot_demand_from_power(sig_a1_chi, 0.0, 0.0, 0.0, 0.0, g.mu), g.nu,
                                        alpha2_);
     chi_dot_cmd_ = cmd.c;
-    command = itsmc::control_law_eq25(B_, in.tau_s, g.gear_ratio, gamma_hat_, in.ddq_ref, g.lambda, de, chi_dot_cmd_,
-                                      f_hat_, omega_hat_) -
-              robust / B_;
+    command = itsmc::control_law_eq25_manifold(B_, in.tau_s, g.gear_ratio, gamma_hat_, in.ddq_ref, g.lambda, de,
+                                               chi_dot_cmd_, f_hat_, omega_hat_, robust);
   } else {
     cmd = itsmc::solve_chi_dot_command(
         itsmc::chi_dot_demand_from_power(sig_a1_chi, sw_s, p_hat_, eps_hat, twisting, g.mu), g.nu, alpha2_);

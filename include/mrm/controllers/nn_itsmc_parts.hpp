@@ -338,13 +338,24 @@ inline double nominal_control_eq26(double B, double p_hat, double sw_s, double t
          B;
 }
 
-// Eq. (25) u = u_n + u_s, in closed form: substituting c + nu sig^a2(c) = w (decision (a)) into
-// Eq. (26) + (27) cancels the mu, nu, p_hat, eps_hat and super-twisting terms (they are all in
-// c), leaving
+// Eq. (25) u = u_n + u_s, in closed form, `loop_resolution: full`: substituting
+// c + nu sig^a2(c) = w (decision (a)) into Eq. (26) + (27) cancels the mu, nu, p_hat, eps_hat and
+// super-twisting terms (they are all in c), leaving
 //   u = tau_s/gamma - Gamma_hat + B^-1 (ddq_d - lambda de + c - F_hat - Omega_hat).
 inline double control_law_eq25(double B, double tau_s, double gamma, double gamma_hat, double ddq_d, double lambda,
                                double de, double chi_dot_cmd, double f_hat, double omega_hat) noexcept {
   return tau_s / gamma - gamma_hat + (ddq_d - lambda * de + chi_dot_cmd - f_hat - omega_hat) / B;
+}
+
+// Eq. (25) u = u_n + u_s, in closed form, `loop_resolution: manifold` (the default): with
+// c + nu sig^a2(c) = -mu sig^a1(chi), Eq. (26) + (27) term by term give
+//   u = tau_s/gamma - Gamma_hat + B^-1 (ddq_d - lambda de + c - F_hat - Omega_hat - robust),
+// robust = (p_hat + eps_hat) sw(s) + k1 sig^1/2(s) + xi, the switching and super-twisting terms
+// acting on the acceleration additively (decision (a), docs/controllers.md).
+inline double control_law_eq25_manifold(double B, double tau_s, double gamma, double gamma_hat, double ddq_d,
+                                        double lambda, double de, double chi_dot_cmd, double f_hat, double omega_hat,
+                                        double robust) noexcept {
+  return control_law_eq25(B, tau_s, gamma, gamma_hat, ddq_d, lambda, de, chi_dot_cmd, f_hat, omega_hat) - robust / B;
 }
 
 }  // namespace mrm::itsmc
