@@ -48,13 +48,17 @@ target_include_directories(mrm PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(mrm PUBLIC Eigen3::Eigen PRIVATE yaml-cpp muparser::muparser nlohmann_json::nlohmann_json fmt::fmt mrm_warnings)
-target_compile_definitions(mrm PRIVATE MRM_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
+include(GNUInstallDirs)
+target_compile_definitions(mrm PRIVATE MRM_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models"
+                                       MRM_INSTALLED_MODELS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/mrm/models")
 set_target_properties(mrm PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_executable(mrm-ftc app/mrm_ftc.cpp app/reproduce.cpp app/run_scenario.cpp)
 target_link_libraries(mrm-ftc PRIVATE mrm CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt mrm_warnings)
 target_compile_definitions(mrm-ftc PRIVATE MRM_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts"
-                                           MRM_SCENARIOS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
+                                           MRM_SCENARIOS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios"
+                                           MRM_INSTALLED_SCRIPTS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/mrm/scripts"
+                                           MRM_INSTALLED_SCENARIOS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/mrm/scenarios")
 
 if(MRM_BUILD_TESTS)
   enable_testing()
@@ -67,14 +71,14 @@ if(MRM_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()
 
-include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS mrm mrm_warnings EXPORT mrmTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS mrm-ftc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/mrm DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(DIRECTORY models DESTINATION ${CMAKE_INSTALL_DATADIR}/mrm)
+install(DIRECTORY models scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/mrm)
+install(PROGRAMS scripts/plot_figures.py DESTINATION ${CMAKE_INSTALL_DATADIR}/mrm/scripts)
 install(EXPORT mrmTargets NAMESPACE mrm:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mrm)
 configure_package_config_file(cmake/mrmConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/mrmConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mrm)

@@ -50,9 +50,11 @@ const std::map<std::string, std::map<std::string, std::vector<double>>> kPaperRm
                {"nn_itsmc", {0.00073, 0.00055, 0.000081}}}},
 };
 
-std::string env_or(const char* name, const char* fallback) {
-  const char* v = std::getenv(name);
-  return (v && *v) ? v : fallback;
+// $name if set; else the source tree's directory when built in place; else the installed one.
+std::string data_dir(const char* name, const char* in_source, const char* installed) {
+  if (const char* v = std::getenv(name); v && *v) return v;
+  std::error_code ec;
+  return std::filesystem::is_directory(in_source, ec) ? in_source : installed;
 }
 
 // An interpreter that can import what the plotting script needs, or "" when none can.
@@ -152,7 +154,7 @@ void write_tables(OutputTransaction& out, const std::vector<Job>& jobs) {
 int run_reproduce(const std::string& out_dir, int jobs_wanted, const char* /*argv0*/) {
   namespace fs = std::filesystem;
   const auto start = std::chrono::steady_clock::now();
-  const std::string scenarios_dir = env_or("MRM_SCENARIOS_DIR", MRM_SCENARIOS_DIR);
+  const std::string scenarios_dir = data_dir("MRM_SCENARIOS_DIR", MRM_SCENARIOS_DIR, MRM_INSTALLED_SCENARIOS_DIR);
   // Prepare everything first: bad input fails before any output exists.
   std::vector<Job> jobs;
   for (const auto& sc : kScenarios)
@@ -220,7 +222,7 @@ int run_reproduce(const std::string& out_dir, int jobs_wanted, const char* /*arg
                "(tried $MRM_PYTHON, /usr/bin/python3, python3 on PATH; install Debian python3-matplotlib)\n");
     return 1;
   }
-  const std::string script = env_or("MRM_SCRIPTS_DIR", MRM_SCRIPTS_DIR) + "/plot_figures.py";
+  const std::string script = data_dir("MRM_SCRIPTS_DIR", MRM_SCRIPTS_DIR, MRM_INSTALLED_SCRIPTS_DIR) + "/plot_figures.py";
   const std::string cmd = python + " '" + script + "' '" + out_dir + "'";
   if (std::system(cmd.c_str()) != 0) {
     fmt::print(stderr, "mrm-ftc reproduce: the figure script failed: {}\n", cmd);

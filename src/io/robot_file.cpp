@@ -142,7 +142,10 @@ Model load_robot_file(const std::string& path) { return parse_robot_yaml(io::rea
 
 std::string shipped_models_dir() {
   if (const char* env = std::getenv("MRM_MODELS_DIR"); env != nullptr && *env != '\0') return env;
-  return MRM_MODELS_DIR;
+  // The source tree's models/ when built in place; the installed copy otherwise.
+  std::error_code ec;
+  if (std::filesystem::is_directory(MRM_MODELS_DIR, ec)) return MRM_MODELS_DIR;
+  return MRM_INSTALLED_MODELS_DIR;
 }
 
 std::string resolve_robot_path(const std::string& value, const std::string& scenario_file, int line) {
