@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "chain_model.hpp"
+#include "mujoco_support.hpp"
 #include "mrm/io/robot_file.hpp"
 #include "mrm/mjcf.hpp"
 #include "mrm/model.hpp"
@@ -39,26 +40,14 @@ constexpr double kDt = 1e-4;
 constexpr int kCompareSteps = 5000;  // 0.5 s
 constexpr double kTolerance = 1e-9;  // rad
 
-struct MjModelDeleter {
-  void operator()(mjModel* m) const { mj_deleteModel(m); }
-};
-struct MjDataDeleter {
-  void operator()(mjData* d) const { mj_deleteData(d); }
-};
-using MjModelPtr = std::unique_ptr<mjModel, MjModelDeleter>;
-using MjDataPtr = std::unique_ptr<mjData, MjDataDeleter>;
+using mrm_mujoco::MjDataPtr;
+using mrm_mujoco::MjModelPtr;
 
 MjModelPtr load_mjcf(const std::string& xml) {
-  auto vfs = std::make_unique<mjVFS>();
-  mj_defaultVFS(vfs.get());
-  const char* name = "mrm_model.xml";
-  if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size())) != 0) return nullptr;
-  std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), name)], xml.data(), xml.size());
-  char error[1000] = "";
-  mjModel* m = mj_loadXML(name, vfs.get(), error, sizeof error);
-  mj_deleteVFS(vfs.get());
-  if (m == nullptr) std::fprintf(stderr, "mj_loadXML: %s\n", error);
-  return MjModelPtr(m);
+  std::string error;
+  MjModelPtr m = mrm_mujoco::load_mjcf(xml, error);
+  if (!m) std::fprintf(stderr, "%s\n", error.c_str());
+  return m;
 }
 
 struct Stats {

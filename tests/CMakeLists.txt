@@ -23,6 +23,7 @@ if(MRM_HAVE_MUJOCO)
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
     target_link_libraries(${name} PRIVATE mrm mrm_mujoco GTest::gtest GTest::gtest_main mrm_warnings)
+    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/bench)  # mujoco_support.hpp
     target_compile_definitions(${name} PRIVATE MRM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       MRM_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -26,37 +26,21 @@
 #include "mrm/mjcf.hpp"
 #include "mrm/model.hpp"
 #include "mrm/plant.hpp"
+#include "mujoco_support.hpp"
 
 namespace {
 
 constexpr double kDt = 1e-4;
 constexpr int kSteps = 5000;  // 0.5 s
 
-struct MjModelDeleter {
-  void operator()(mjModel* m) const { mj_deleteModel(m); }
-};
-struct MjDataDeleter {
-  void operator()(mjData* d) const { mj_deleteData(d); }
-};
-using MjModelPtr = std::unique_ptr<mjModel, MjModelDeleter>;
-using MjDataPtr = std::unique_ptr<mjData, MjDataDeleter>;
+using mrm_mujoco::MjDataPtr;
+using mrm_mujoco::MjModelPtr;
 
-// Compiles MJCF text with MuJoCo from its virtual file system (no temporary file).
 MjModelPtr load_mjcf(const std::string& xml) {
-  auto vfs = std::make_unique<mjVFS>();  // ~2 MB: not on the stack
-  mj_defaultVFS(vfs.get());
-  const char* name = "mrm_model.xml";
-  if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size())) != 0) {
-    ADD_FAILURE() << "mj_makeEmptyFileVFS failed";
-    return nullptr;
-  }
-  const int id = mj_findFileVFS(vfs.get(), name);
-  std::memcpy(vfs->filedata[id], xml.data(), xml.size());
-  char error[1000] = "";
-  mjModel* m = mj_loadXML(name, vfs.get(), error, sizeof error);
-  mj_deleteVFS(vfs.get());
-  if (m == nullptr) ADD_FAILURE() << "mj_loadXML: " << error << "\n" << xml;
-  return MjModelPtr(m);
+  std::string error;
+  MjModelPtr m = mrm_mujoco::load_mjcf(xml, error);
+  if (!m) ADD_FAILURE() << error << "\n" << xml;
+  return m;
 }
 
 mrm::Model fixture_model() { return mrm::load_robot_file(std::string(MRM_FIXTURES_DIR) + "/robots/mrm3_viscous.yaml"); }
