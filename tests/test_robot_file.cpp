@@ -2,6 +2,7 @@
 // numbers; every class of bad input is one InputError naming file, line, key and what was expected.
 #include <gtest/gtest.h>
 
+#include "input_error_checks.hpp"
 #include "temp_dir.hpp"
 
 #include <cstdlib>
@@ -36,12 +37,7 @@ std::string good_robot() {
          "    friction: { viscous: 2.0e-4 }\n";                                                 // 12
 }
 
-std::string replace(std::string text, const std::string& from, const std::string& to) {
-  const auto pos = text.find(from);
-  EXPECT_NE(pos, std::string::npos) << from;
-  if (pos != std::string::npos) text.replace(pos, from.size(), to);
-  return text;
-}
+using mrm::test_support::replace;
 
 // Parses `text` expecting an InputError; returns it (or fails the test).
 InputError parse_error(const std::string& text, const std::string& file = "bad.yaml") {
@@ -56,14 +52,7 @@ InputError parse_error(const std::string& text, const std::string& file = "bad.y
 
 void expect_error(const InputError& e, int line, const std::string& key, const std::string& word,
                   const std::string& file = "bad.yaml") {
-  EXPECT_EQ(e.file(), file) << e.what();
-  EXPECT_EQ(e.line(), line) << e.what();
-  EXPECT_EQ(e.key(), key) << e.what();
-  EXPECT_NE(e.expected().find(word), std::string::npos) << "'" << word << "' not in: " << e.what();
-  // what() is "FILE:LINE: KEY: EXPECTED" on one line
-  const std::string w = e.what();
-  EXPECT_EQ(w.find('\n'), std::string::npos) << w;
-  EXPECT_EQ(w.rfind(file, 0), 0u) << w;
+  mrm::test_support::expect_input_error(e, file, line, key, word);
 }
 
 // A scratch directory for this file's tests.

@@ -4,6 +4,7 @@
 // as its header comment says.
 #include <gtest/gtest.h>
 
+#include "input_error_checks.hpp"
 #include "temp_dir.hpp"
 
 #include <algorithm>
@@ -44,22 +45,11 @@ std::string good_scenario() {
          "  torque: [\"0.05*sin(3*t)\", \"0\", \"0.01*t\"]\n";              // 9
 }
 
-std::string replace(std::string text, const std::string& from, const std::string& to) {
-  const auto pos = text.find(from);
-  EXPECT_NE(pos, std::string::npos) << from;
-  if (pos != std::string::npos) text.replace(pos, from.size(), to);
-  return text;
-}
+using mrm::test_support::replace;
 
 void expect_error(const InputError& e, const std::string& file, int line, const std::string& key,
                   const std::string& word) {
-  EXPECT_EQ(e.file(), file) << e.what();
-  EXPECT_EQ(e.line(), line) << e.what();
-  EXPECT_EQ(e.key(), key) << e.what();
-  EXPECT_NE(e.expected().find(word), std::string::npos) << "'" << word << "' not in: " << e.what();
-  const std::string w = e.what();
-  EXPECT_EQ(w.find('\n'), std::string::npos) << w;
-  EXPECT_EQ(w.rfind(file, 0), 0u) << w;
+  mrm::test_support::expect_input_error(e, file, line, key, word);
 }
 
 // Writes `text` as scenario.yaml in a fresh temp dir and expects the load to fail there.
