@@ -26,6 +26,7 @@
 #include "mrm/mjcf.hpp"
 #include "mrm/model.hpp"
 #include "mrm/plant.hpp"
+#include "chain_model.hpp"
 #include "mujoco_support.hpp"
 
 namespace {
@@ -45,18 +46,7 @@ MjModelPtr load_mjcf(const std::string& xml) {
 
 mrm::Model fixture_model() { return mrm::load_robot_file(std::string(MRM_FIXTURES_DIR) + "/robots/mrm3_viscous.yaml"); }
 
-// The open-loop torques of tests/fixtures/open_loop_viscous.yaml (motor side, N m); extra
-// joints (if any) get a similar pattern.
-void open_loop_torque(double t, Eigen::VectorXd& u) {
-  for (int i = 0; i < u.size(); ++i) {
-    switch (i) {
-      case 0: u[i] = 0.05 * std::sin(3 * t); break;
-      case 1: u[i] = 0.08 * std::sin(2 * t + 1.5708); break;
-      case 2: u[i] = 0.03 * std::sin(5 * t + 0.5); break;
-      default: u[i] = 0.02 * std::sin((1 + i % 4) * t + 0.3 * i);
-    }
-  }
-}
+using mrm_bench::open_loop_torque;  // the fixture's torques (bench/chain_model.hpp)
 
 struct TrajectoryDiff {
   double max_q = 0.0;    // rad, max over every step and joint
