@@ -9,11 +9,13 @@ namespace mrm {
 
 using namespace dynamics_kernels;
 
-bool aba_factor(const Model& model, DynamicsData& d, const Eigen::VectorXd& q, const Eigen::VectorXd& dq,
-                const Eigen::VectorXd& armature) noexcept {
+namespace {
+
+// Pass 1 of both variants (base to tip): kinematics; velocity of each link, its velocity-product
+// acceleration, its bias force v x* I v and its rotational inertia, all about p_i.
+[[gnu::always_inline]] inline void velocity_pass(const Model& model, DynamicsData& d, const Eigen::VectorXd& q,
+                                                 const Eigen::VectorXd& dq) noexcept {
   const int n = d.n;
-  // Pass 1 (base to tip): kinematics; velocity of each link, its velocity-product acceleration,
-  // its bias force v x* I v and its rotational inertia, all about p_i.
   M3 Rp{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
   V3 pp{0, 0, 0};
   V3 w{0, 0, 0};  // angular velocity of link i-1, then of link i
@@ -64,6 +66,14 @@ bool aba_factor(const Model& model, DynamicsData& d, const Eigen::VectorXd& q, c
     Rp = R;
     pp = p;
   }
+}
+
+}  // namespace
+
+bool aba_factor(const Model& model, DynamicsData& d, const Eigen::VectorXd& q, const Eigen::VectorXd& dq,
+                const Eigen::VectorXd& armature) noexcept {
+  const int n = d.n;
+  velocity_pass(model, d, q, dq);
   // Pass 2 (tip to base): articulated inertias I^A = [A B; B^T C] (the link's own plus what its
   // child hands over); each link hands I^a = I^A - U U^T / D and I^a c, moved from p_i to
   // p_{i-1}, to its parent. Link 0 needs only U_0 = I^A_0 S_0, so link 1 hands over just
@@ -204,6 +214,154 @@ void aba_solve(const Model& model, DynamicsData& d, const Eigen::VectorXd& Q, co
     an += qdd * ld(d.z[k]);
     ddq[i] = qdd;
     tau_link[i] = Q[i] - armature[i] * qdd;
+  }
+}
+
+// The coupled variant (rotor_coupling true, docs/model.md "Coupled articulated-body
+// algorithm"). Joint i's equation gains kappa_i z_i . (angular acceleration of link i-1), with
+// kappa_i = gamma_i I_m,i; since z_i . (omega_{i-1} x z_i dq_i) = 0 this is kappa_i S_i^T a, a the
+// parent's acceleration moved to p_i plus link i's velocity product, as ABA's q'' formula
+// already reads it. So q''_i = (u_i - V_i^T a) / D_i with V_i = I^A_i^T S_i + kappa_i S_i and
+// the articulated inertia handed to the parent is I^A - U V^T / D, U = I^A S: no longer
+// symmetric, so all four 3x3 blocks [A B; E C] are general here.
+bool aba_factor_coupled(const Model& model, DynamicsData& d, const Eigen::VectorXd& q, const Eigen::VectorXd& dq,
+                        const Eigen::VectorXd& armature, const Eigen::VectorXd& kappa) noexcept {
+  const int n = d.n;
+  velocity_pass(model, d, q, dq);
+  const M3 zero3{{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+  M3 cA = zero3, cB = zero3, cE = zero3, cC = zero3;  // the child's F I^a F^T, about p_i
+  V3 cbn{0, 0, 0}, cbf{0, 0, 0};                      // the child's I^a c about p_i
+  V3 cWa{0, 0, 0}, cWb{0, 0, 0};                      // for link 0: the child's (F I^a F^T)^T S_0
+  for (int i = n - 1; i >= 0; --i) {
+    const auto k = static_cast<std::size_t>(i);
+    ArticulatedLink& L = d.art[k];
+    const double m = model.modules[k].mass;
+    const V3 z = ld(d.z[k]), mc = ld(L.mc);
+    const V3 bn = ld(L.bn) + cbn, bf = ld(L.bf) + cbf;
+    st(L.bn, bn);
+    st(L.bf, bf);
+    if (i == 0) {
+      // The base does not move, so q''_0 reads only the linear part of V_0 (gravity); D_0 =
+      // z . (I^A_0 S_0)_angular = z . (I^A_0^T S_0)_angular. Link 0's own inertia is symmetric:
+      // its A z (pass 1) and B^T z = z x mc.
+      const V3 Wa = ld(L.Ua) + cWa, Wb = cross(z, mc) + cWb;
+      st(L.Va, Wa);
+      st(L.Vb, Wb);
+      const double D = dot(z, Wa) + armature[i];
+      if (!(D > 0.0) || !std::isfinite(D)) return false;
+      L.inv_D = 1.0 / D;
+      break;
+    }
+    const V3 cn = ld(L.cn), cf = ld(L.cf), r = ld(L.r);
+    if (i == n - 1 && i >= 2) {
+      // The tip: I^A is the link's own (symmetric) inertia I, so U = [A z; z x mc], V = U +
+      // kappa [z; 0], and F I^a F^T = (I about p_{i-1}) - (F U)(F V)^T / D, F V = F U + kappa [z; 0].
+      const S3 As = lds(L.A);
+      const V3 Ua = As * z, Ub = cross(z, mc), Va = Ua + kappa[i] * z;
+      st(L.Ua, Ua);
+      st(L.Ub, Ub);
+      st(L.Va, Va);
+      st(L.Vb, Ub);
+      const double D = dot(z, Ua) + armature[i];
+      if (!(D > 0.0) || !std::isfinite(D)) return false;
+      const double inv_D = 1.0 / D;
+      L.inv_D = inv_D;
+      // I^a c = I c - U (V . c) / D, I c = [A cn + mc x cf; cn x mc + m cf]; moved to p_{i-1}.
+      const double vc = (dot(Va, cn) + dot(Ub, cf)) * inv_D;
+      const V3 ff = cross(cn, mc) + m * cf - vc * Ub;
+      cbn = As * cn + cross(mc, cf) - vc * Ua + cross(r, ff);
+      cbf = ff;
+      // I about p_{i-1} (see aba_factor): mc' = mc + m r, A' by the parallel-axis theorem.
+      const V3 mcp = mc + m * r;
+      const double im = 1.0 / m, dsq = (dot(mcp, mcp) - dot(mc, mc)) * im;
+      const S3 Ap{As.xx + dsq - (mcp.x * mcp.x - mc.x * mc.x) * im, As.yy + dsq - (mcp.y * mcp.y - mc.y * mc.y) * im,
+                  As.zz + dsq - (mcp.z * mcp.z - mc.z * mc.z) * im, As.xy - (mcp.x * mcp.y - mc.x * mc.y) * im,
+                  As.xz - (mcp.x * mcp.z - mc.x * mc.z) * im,        As.yz - (mcp.y * mcp.z - mc.y * mc.z) * im};
+      const V3 Uap = Ua + cross(r, Ub), Vap = Uap + kappa[i] * z;
+      const V3 ua = inv_D * Uap, ub = inv_D * Ub;
+      const M3 Bp = skew(mcp);
+      cA = minus_outer(full(Ap), ua, Vap);
+      cB = minus_outer(Bp, ua, Ub);
+      cE = minus_outer(skew(-mcp), ub, Vap);  // [mcp]x^T
+      cC = minus_outer(M3{{m, 0, 0}, {0, m, 0}, {0, 0, m}}, ub, Ub);
+      continue;
+    }
+    const M3 Bo = skew(mc);  // the link's own B = m [rc]x; its own E = B^T = -B
+    const M3 A = full(lds(L.A)) + cA, B = cB + Bo, E = cE - Bo;
+    const M3 C{cC.c0 + V3{m, 0, 0}, cC.c1 + V3{0, m, 0}, cC.c2 + V3{0, 0, m}};
+    const V3 Ua = A * z, Ue = E * z;                          // U = I^A S
+    const V3 Va = tmul(A, z) + kappa[i] * z, Vb = tmul(B, z);  // V = I^A^T S + kappa S
+    st(L.Ua, Ua);
+    st(L.Ub, Ue);
+    st(L.Va, Va);
+    st(L.Vb, Vb);
+    const double D = dot(z, Ua) + armature[i];
+    if (!(D > 0.0) || !std::isfinite(D)) return false;
+    const double inv_D = 1.0 / D;
+    L.inv_D = inv_D;
+    if (i == 1) {
+      // Link 0 needs only I^a c and (F I^a F^T)^T S_0 = F (I^a^T w), w = F^T S_0 = [z0; z0 x r],
+      // both without forming I^a: I^a c = I^A c - U (V . c) / D, I^a^T w = I^A^T w - V (U . w) / D.
+      const double vc = (dot(Va, cn) + dot(Vb, cf)) * inv_D;
+      const V3 ff = E * cn + C * cf - vc * Ue;
+      cbn = A * cn + B * cf - vc * Ua + cross(r, ff);
+      cbf = ff;
+      const V3 z0 = ld(d.z[0]);
+      const V3 t = cross(z0, r);
+      const double uw = (dot(Ua, z0) + dot(Ue, t)) * inv_D;
+      const V3 yn = tmul(A, z0) + tmul(E, t) - uw * Va, yf = tmul(B, z0) + tmul(C, t) - uw * Vb;
+      cWa = yn + cross(r, yf);
+      cWb = yf;
+      continue;
+    }
+    const V3 ua = inv_D * Ua, ue = inv_D * Ue;
+    const M3 Aa = minus_outer(A, ua, Va), Ba = minus_outer(B, ua, Vb);
+    const M3 Ea = minus_outer(E, ue, Va), Ca = minus_outer(C, ue, Vb);
+    // I^a c, moved to p_{i-1} (moment += r x force).
+    const V3 ff = Ea * cn + Ca * cf;
+    cbn = Aa * cn + Ba * cf + cross(r, ff);
+    cbf = ff;
+    // F I^a F^T, F = [1 [r]x; 0 1]: B' = B + [r]x C, A' = A + [r]x E - B' [r]x, E' = E - C [r]x.
+    const M3 Bp = Ba + cross_left(r, Ca);
+    cA = Aa + cross_left(r, Ea) - cross_right(Bp, r);
+    cB = Bp;
+    cE = Ea - cross_right(Ca, r);
+    cC = Ca;
+  }
+  return true;
+}
+
+void aba_solve_coupled(const Model& model, DynamicsData& d, const Eigen::VectorXd& Q, const Eigen::VectorXd& armature,
+                       const Eigen::VectorXd& kappa, Eigen::VectorXd& ddq, Eigen::VectorXd& tau_link) noexcept {
+  const int n = d.n;
+  // Pass 2, force part (tip to base), as in aba_solve: U hands the force over.
+  V3 carry_n{0, 0, 0}, carry_f{0, 0, 0};
+  for (int i = n - 1; i >= 0; --i) {
+    const auto k = static_cast<std::size_t>(i);
+    ArticulatedLink& L = d.art[k];
+    const V3 pn = ld(L.bn) + carry_n, pf = ld(L.bf) + carry_f;
+    L.u = Q[i] - dot(ld(d.z[k]), pn);
+    if (i == 0) break;
+    const double ud = L.u * L.inv_D;
+    const V3 an = pn + ud * ld(L.Ua), af = pf + ud * ld(L.Ub);
+    carry_n = an + cross(ld(L.r), af);
+    carry_f = af;
+  }
+  // Pass 3 (base to tip): V reads the acceleration; the joint torque is the link side of joint
+  // i's equation, Q_i - armature_i q''_i - kappa_i z_i . (angular acceleration of link i-1).
+  V3 an{0, 0, 0}, af = -ld(model.gravity);
+  for (int i = 0; i < n; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const ArticulatedLink& L = d.art[k];
+    if (i > 0) {
+      af = af + cross(an, ld(L.r)) + ld(L.cf);
+      an += ld(L.cn);
+    }
+    const V3 z = ld(d.z[k]);
+    const double qdd = (L.u - dot(ld(L.Va), an) - dot(ld(L.Vb), af)) * L.inv_D;
+    tau_link[i] = Q[i] - armature[i] * qdd - kappa[i] * dot(z, an);
+    an += qdd * z;
+    ddq[i] = qdd;
   }
 }
 

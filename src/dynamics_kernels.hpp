@@ -49,6 +49,17 @@ inline void stm(Eigen::Matrix3d& out, const M3& m) {
   st(p + 6, m.c2);
 }
 
+inline M3 operator+(const M3& a, const M3& b) { return {a.c0 + b.c0, a.c1 + b.c1, a.c2 + b.c2}; }
+inline M3 operator-(const M3& a, const M3& b) { return {a.c0 - b.c0, a.c1 - b.c1, a.c2 - b.c2}; }
+inline M3 skew(const V3& a) { return {{0.0, a.z, -a.y}, {-a.z, 0.0, a.x}, {a.y, -a.x, 0.0}}; }  // [a]x
+inline M3 minus_outer(const M3& m, const V3& u, const V3& v) {  // m - u v^T
+  return {m.c0 - v.x * u, m.c1 - v.y * u, m.c2 - v.z * u};
+}
+inline M3 cross_left(const V3& r, const M3& m) { return {cross(r, m.c0), cross(r, m.c1), cross(r, m.c2)}; }  // [r]x m
+inline M3 cross_right(const M3& m, const V3& r) {  // m [r]x: column j is m (r x e_j)
+  return {r.z * m.c1 - r.y * m.c2, r.x * m.c2 - r.z * m.c0, r.y * m.c0 - r.x * m.c1};
+}
+
 struct S3 {  // symmetric
   double xx, yy, zz, xy, xz, yz;
 };
@@ -84,6 +95,8 @@ inline void sts(double* p, const S3& s) {
   p[4] = s.xz;
   p[5] = s.yz;
 }
+
+inline M3 full(const S3& s) { return {{s.xx, s.xy, s.xz}, {s.xy, s.yy, s.yz}, {s.xz, s.yz, s.zz}}; }
 
 // Inertia about a point displaced by r from the centre of mass (parallel-axis theorem).
 inline S3 parallel_axis(const S3& I, double m, const V3& r) {

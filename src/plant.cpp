@@ -137,19 +137,6 @@ void disturb(const PlantModel& pm, PlantData& pd) noexcept {
   }
 }
 
-// Eq. (1): sum_{j<i} sum_{k<j} z_i^T (z_k x z_j) dq_k dq_j for every i, in O(n): the inner sum is
-// the velocity-product part of link (i-1)'s angular acceleration, accumulated joint by joint.
-void rotor_velocity_terms(const DynamicsData& dd, const Eigen::VectorXd& dq, Eigen::VectorXd& out) noexcept {
-  Eigen::Vector3d omega_prev = Eigen::Vector3d::Zero();  // angular velocity of link i-1
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();         // sum_{j<i} omega_{j-1} x z_j dq_j
-  for (int i = 0; i < dd.n; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    out[i] = dd.z[k].dot(sum);
-    sum += omega_prev.cross(dd.z[k]) * dq[i];
-    omega_prev += dd.z[k] * dq[i];
-  }
-}
-
 // friction_torque() without the terms whose coefficients are zero (the same value: a zero
 // coefficient times a finite exp or tanh adds an exact zero).
 inline double friction_of(const Friction& f, unsigned char kind, double dq) noexcept {
@@ -160,61 +147,8 @@ inline double friction_of(const Friction& f, unsigned char kind, double dq) noex
   }
 }
 
-// In-place LU with partial pivoting (row interchanges) of the n x n matrix in pd.lu_factors.
-// Hand-written rather than Eigen::PartialPivLU because, for the small matrices of a modular arm,
-// it cuts the whole closed loop of paper_no_fault by 14 % (0.73 s -> 0.64 s, measured); its
-// result is checked through RNEA in tests/test_dynamics.cpp like every other path.
-bool lu_factor(PlantData& pd, int n) noexcept {
-  Eigen::MatrixXd& a = pd.lu_factors;
-  double* base = a.data();
-  const auto ld = static_cast<std::ptrdiff_t>(a.outerStride());
-  for (int i = 0; i < n; ++i) pd.lu_row[static_cast<std::size_t>(i)] = i;
-  for (int k = 0; k < n; ++k) {
-    double* ck = base + k * ld;  // column k
-    int p = k;
-    double best = std::abs(ck[k]);
-    for (int i = k + 1; i < n; ++i)
-      if (std::abs(ck[i]) > best) {
-        best = std::abs(ck[i]);
-        p = i;
-      }
-    if (!(best > 0.0) || !std::isfinite(best)) return false;
-    if (p != k) {
-      for (int j = 0; j < n; ++j) std::swap(base[j * ld + k], base[j * ld + p]);
-      std::swap(pd.lu_row[static_cast<std::size_t>(k)], pd.lu_row[static_cast<std::size_t>(p)]);
-    }
-    const double inv = 1.0 / ck[k];
-    for (int i = k + 1; i < n; ++i) ck[i] *= inv;
-    const double* __restrict lk = ck;
-    for (int j = k + 1; j < n; ++j) {  // rank-1 update of the trailing columns
-      double* __restrict cj = base + j * ld;
-      const double akj = cj[k];
-      if (akj == 0.0) continue;
-      for (int i = k + 1; i < n; ++i) cj[i] -= lk[i] * akj;
-    }
-  }
-  return true;
-}
-
-// x = A^{-1} b from the factors of lu_factor().
-void lu_solve(PlantData& pd, int n, const Eigen::VectorXd& b, Eigen::VectorXd& x) noexcept {
-  const Eigen::MatrixXd& a = pd.lu_factors;
-  Eigen::VectorXd& y = pd.lu_work;
-  for (int i = 0; i < n; ++i) y[i] = b[pd.lu_row[static_cast<std::size_t>(i)]];
-  for (int j = 0; j < n; ++j) {  // L y = P b, column-oriented
-    const double yj = y[j];
-    for (int i = j + 1; i < n; ++i) y[i] -= a(i, j) * yj;
-  }
-  for (int j = n - 1; j >= 0; --j) {  // U x = y
-    y[j] /= a(j, j);
-    const double yj = y[j];
-    for (int i = 0; i < j; ++i) y[i] -= a(i, j) * yj;
-  }
-  x = y;
-}
-
 // Stage "dynamics", the part that depends on (q, dq) only: kinematics, friction, and the
-// factorization (ABA articulated inertias, or A and its LU factors).
+// factorization (the articulated inertias of either ABA variant).
 // remember = false: (q, dq) is known to be new; neither check nor record it for reuse.
 PlantStatus dynamics_state(const PlantModel& pm, PlantData& pd, const Eigen::VectorXd& q, const Eigen::VectorXd& dq,
                            bool remember = true) noexcept {
@@ -228,23 +162,9 @@ PlantStatus dynamics_state(const PlantModel& pm, PlantData& pd, const Eigen::Vec
     const auto k = static_cast<std::size_t>(i);
     fr[i] = friction_of(model.modules[k].friction, pd.friction_kind[k], dqp[i]);
   }
-  if (!model.rotor_coupling) {
-    if (!aba_factor(model, pd.dyn, q, dq, pd.armature)) return PlantStatus::singular;
-  } else {
-    forward_kinematics(model, pd.dyn, q);
-    rnea(model, pd.dyn, dq, pd.zero, 1.0, pd.bias);
-    crba(model, pd.dyn);
-    rotor_velocity_terms(pd.dyn, dq, pd.rotor_velocity_term);
-    pd.A = pd.dyn.M;
-    for (int i = 0; i < n; ++i) {
-      const double g = pd.gear[i], Im = pd.rotor[i];
-      pd.A(i, i) += pd.armature[i];
-      for (int j = 0; j < i; ++j)
-        pd.A(i, j) += g * Im * pd.dyn.z[static_cast<std::size_t>(i)].dot(pd.dyn.z[static_cast<std::size_t>(j)]);
-    }
-    pd.lu_factors = pd.A;
-    if (!lu_factor(pd, n)) return PlantStatus::singular;
-  }
+  const bool ok = model.rotor_coupling ? aba_factor_coupled(model, pd.dyn, q, dq, pd.armature, pd.kappa)
+                                       : aba_factor(model, pd.dyn, q, dq, pd.armature);
+  if (!ok) return PlantStatus::singular;
   if (remember) {
     pd.state_q = q;
     pd.state_dq = dq;
@@ -260,34 +180,17 @@ PlantStatus dynamics_solve(const PlantModel& pm, PlantData& pd) noexcept {
   const int n = model.dof();
   const double *tau = pd.tau.data(), *d = pd.d.data(), *fr = pd.friction.data(), *phi = pd.phi.data();
   const double *gear = pd.gear.data(), *rotor = pd.rotor.data();
-  if (!model.rotor_coupling) {
-    double* Q = pd.joint_force.data();
-    for (int i = 0; i < n; ++i) {
-      const double g = gear[i], Im = rotor[i];
-      const double motor_side = tau[i] - d[i] - fr[i] + Im * g * phi[i];
-      Q[i] = g * motor_side;
-    }
-    // tau_s = M q'' + b = joint_force - I_m gamma^2 q'' (the link side of each joint's equation).
-    aba_solve(model, pd.dyn, pd.joint_force, pd.armature, pd.ddq, pd.tau_s);
-  } else {
-    for (int i = 0; i < n; ++i) {
-      const double g = gear[i], Im = rotor[i];
-      double motor_side = tau[i] - d[i] - fr[i] + Im * g * phi[i];
-      motor_side -= Im * pd.rotor_velocity_term[i];
-      pd.rhs[i] = g * motor_side - pd.bias[i];
-    }
-    lu_solve(pd, n, pd.rhs, pd.ddq);
-    // tau_s = M q'' + b (M symmetric: column j of M times q''_j).
-    const Eigen::MatrixXd& M = pd.dyn.M;
-    const double* a = pd.ddq.data();
-    double* ts = pd.tau_s.data();
-    for (int i = 0; i < n; ++i) ts[i] = pd.bias[i];
-    for (int j = 0; j < n; ++j) {
-      const double* mj = M.data() + static_cast<std::ptrdiff_t>(j) * M.outerStride();
-      const double aj = a[j];
-      for (int i = 0; i < n; ++i) ts[i] += mj[i] * aj;
-    }
+  double* Q = pd.joint_force.data();
+  for (int i = 0; i < n; ++i) {
+    const double g = gear[i], Im = rotor[i];
+    const double motor_side = tau[i] - d[i] - fr[i] + Im * g * phi[i];
+    Q[i] = g * motor_side;
   }
+  // tau_s = M q'' + b: the link side of each joint's equation (Q minus the rotor terms).
+  if (model.rotor_coupling)
+    aba_solve_coupled(model, pd.dyn, pd.joint_force, pd.armature, pd.kappa, pd.ddq, pd.tau_s);
+  else
+    aba_solve(model, pd.dyn, pd.joint_force, pd.armature, pd.ddq, pd.tau_s);
   const double* a = pd.ddq.data();
   bool finite = true;
   for (int i = 0; i < n; ++i) finite = finite && std::isfinite(a[i]);
@@ -298,21 +201,18 @@ PlantStatus dynamics_solve(const PlantModel& pm, PlantData& pd) noexcept {
 
 PlantData::PlantData(const PlantModel& pm) : dyn(pm.model) {
   const int n = pm.model.dof();
-  for (Eigen::VectorXd* v : {&limit_min, &limit_max, &tau_sat, &tau, &phi, &d, &friction, &bias,
-                             &rotor_velocity_term, &rhs, &ddq, &tau_s, &joint_force, &gear, &rotor, &armature,
-                             &lu_work, &state_q, &state_dq, &actuation_q, &actuation_dq, &actuation_u, &zero,
+  for (Eigen::VectorXd* v : {&limit_min, &limit_max, &tau_sat, &tau, &phi, &d, &friction, &ddq, &tau_s,
+                             &joint_force, &gear, &rotor, &armature, &kappa, &state_q, &state_dq, &actuation_q, &actuation_dq, &actuation_u, &zero,
                              &expr_theta, &expr_dtheta, &expr_tau})
     *v = Eigen::VectorXd::Zero(n);
   failed.assign(static_cast<std::size_t>(n), 0);
-  A = Eigen::MatrixXd::Zero(n, n);
-  lu_factors = Eigen::MatrixXd::Zero(n, n);
-  lu_row.assign(static_cast<std::size_t>(n), 0);
   friction_kind.assign(static_cast<std::size_t>(n), 2);
   for (int i = 0; i < n; ++i) {
     const JointModule& m = pm.model.modules[static_cast<std::size_t>(i)];
     gear[i] = m.gear_ratio;
     rotor[i] = m.rotor_inertia;
     armature[i] = m.rotor_inertia * m.gear_ratio * m.gear_ratio;
+    kappa[i] = pm.model.rotor_coupling ? m.gear_ratio * m.rotor_inertia : 0.0;
     friction_kind[static_cast<std::size_t>(i)] =
         m.friction.stribeck != 0.0 ? 2 : m.friction.coulomb != 0.0 ? 1 : 0;
   }
@@ -442,6 +342,21 @@ PlantStatus plant_step(const PlantModel& pm, PlantData& pd, PlantState& x, doubl
     finite = finite && std::isfinite(qi) && std::isfinite(dqi);
   }
   return finite ? PlantStatus::ok : PlantStatus::non_finite;
+}
+
+void plant_system_matrix(const PlantModel& pm, PlantData& pd, const Eigen::VectorXd& q, Eigen::MatrixXd& A) noexcept {
+  const Model& model = pm.model;
+  const int n = model.dof();
+  pd.state_valid = false;  // overwrites the kinematics of the last evaluation
+  forward_kinematics(model, pd.dyn, q);
+  crba(model, pd.dyn);
+  A = pd.dyn.M;
+  for (int i = 0; i < n; ++i) {
+    A(i, i) += pd.armature[i];
+    if (!model.rotor_coupling) continue;
+    for (int j = 0; j < i; ++j)
+      A(i, j) += pd.gear[i] * pd.rotor[i] * pd.dyn.z[static_cast<std::size_t>(i)].dot(pd.dyn.z[static_cast<std::size_t>(j)]);
+  }
 }
 
 double plant_energy(const PlantModel& pm, PlantData& pd, const PlantState& x) noexcept {

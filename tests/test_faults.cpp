@@ -93,7 +93,9 @@ TEST(Faults, AccelerationDomainFaultEntersAsInEquation2) {
   const JointModule& m = with.pm.model.modules[0];
   const double phi = 1.5 * std::sin(0.2);
   EXPECT_DOUBLE_EQ(with.pd.phi[0], phi);
-  const Eigen::VectorXd expected = with.pd.A.partialPivLu().solve(
+  Eigen::MatrixXd A(3, 3);
+  plant_system_matrix(with.pm, with.pd, with.q, A);
+  const Eigen::VectorXd expected = A.partialPivLu().solve(
       Eigen::Vector3d(m.rotor_inertia * m.gear_ratio * m.gear_ratio * phi, 0, 0));
   EXPECT_LT((with.pd.ddq - without.pd.ddq - expected).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_DOUBLE_EQ(with.pd.tau[0], without.pd.tau[0]);  // not an actuator torque

@@ -21,6 +21,7 @@ struct ArticulatedLink {
   double mc[3];                   // mass * (c_i - p_i)
   double r[3];                    // p_i - p_{i-1}, m (p_{-1} = base origin)
   double Ua[3], Ub[3];            // U = I^A S_i, S_i = [z_i; 0]
+  double Va[3], Vb[3];            // coupled variant only: V = I^A^T S_i + kappa_i S_i (q''_i reads V)
   double inv_D;                   // 1 / (S^T I^A S + armature_i)
   double cn[3], cf[3];            // velocity-product acceleration v_i x S_i dq_i
   double bn[3], bf[3];            // the link's bias force v x* I v, plus the child's I^a c
@@ -93,5 +94,17 @@ bool aba_factor(const Model& model, DynamicsData& data, const Eigen::VectorXd& q
                 const Eigen::VectorXd& armature) noexcept;
 void aba_solve(const Model& model, DynamicsData& data, const Eigen::VectorXd& Q, const Eigen::VectorXd& armature,
                Eigen::VectorXd& ddq, Eigen::VectorXd& tau_link) noexcept;
+
+// The same for the rotor-coupled joint equations (Eq. 1 with rotor_coupling true):
+//   (M(q) + diag(armature)) ddq + C(q,dq) dq + G(q) + kappa .* (z_i . domega_{i-1})_i = Q,
+// where domega_{i-1} is the angular acceleration of link i-1 (zero for i = 0) and kappa_i =
+// gamma_i I_m,i: the reaction of rotor i's spin on the link carrying it. Still O(n); the
+// articulated inertias are not symmetric (docs/model.md, "Coupled articulated-body algorithm").
+// tau_link = M ddq + C dq + G = Q - armature .* ddq - kappa .* (z_i . domega_{i-1})_i.
+bool aba_factor_coupled(const Model& model, DynamicsData& data, const Eigen::VectorXd& q, const Eigen::VectorXd& dq,
+                        const Eigen::VectorXd& armature, const Eigen::VectorXd& kappa) noexcept;
+void aba_solve_coupled(const Model& model, DynamicsData& data, const Eigen::VectorXd& Q,
+                       const Eigen::VectorXd& armature, const Eigen::VectorXd& kappa, Eigen::VectorXd& ddq,
+                       Eigen::VectorXd& tau_link) noexcept;
 
 }  // namespace mrm

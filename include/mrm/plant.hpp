@@ -11,11 +11,12 @@
 //   actuate : true limits at t -> tau_sat = clamp(u) -> faults (loss of effectiveness, bias,
 //             additive torque-domain, failure) -> applied tau (motor side), and phi (Eq. 2)
 //   disturb : d (motor side; a joint-side disturbance is divided by gamma)
-//   dynamics: friction, then one linear solve of link side (M q'' + b = tau_s) and motor side
-//             (Eq. 1 with -d and + I_m gamma phi) together for q'', and tau_s (joint side).
-//             rotor_coupling false: the articulated-body algorithm, O(n), with the reflected
-//             rotor inertia I_m gamma^2 as armature; true: the dense non-symmetric matrix A
-//             (CRBA + rotor terms) and a partial-pivot LU.
+//   dynamics: friction, then link side (M q'' + b = tau_s) and motor side (Eq. 1 with -d and
+//             + I_m gamma phi) solved together for q'', and tau_s (joint side), in O(n) by the
+//             articulated-body algorithm with the reflected rotor inertia I_m gamma^2 as
+//             armature; with rotor_coupling true, its variant for Eq. 1's rotor terms
+//             (aba_factor_coupled in dynamics.hpp). The dense system matrix of the coupled
+//             case is plant_system_matrix(), a diagnostic.
 // The dynamics stage is itself split into what depends on (q, dq) only (kinematics, friction,
 // factorization) and the solve for the actuation. PlantData remembers the inputs of its last
 // evaluation of each part and reuses a part whose inputs are bitwise the same: e.g. the first
@@ -70,21 +71,12 @@ struct PlantData {
   Eigen::VectorXd friction;         // n, motor side f_i(dq_i)
   Eigen::VectorXd ddq;              // n, rad/s^2
   Eigen::VectorXd tau_s;            // n, JOINT side: what each torque sensor measures
-  // Written by the dynamics stage with rotor_coupling true only (the dense path):
-  Eigen::VectorXd bias;             // n, joint side C(q,dq)dq + G(q)
-  Eigen::MatrixXd A;                // n x n, M + rotor inertia terms (Eq. 1 times gamma)
-  Eigen::VectorXd rhs;              // n, right-hand side of A q'' = rhs
-  Eigen::VectorXd rotor_velocity_term;  // n, sum_{k<j<i} z_i^T (z_k x z_j) dq_k dq_j (Eq. 1), coupling only
-  // Written by the dynamics stage with rotor_coupling false:
   Eigen::VectorXd joint_force;      // n, link side gamma .* (tau - d - f + I_m gamma phi), N m
-
-  // Internal: per-joint constants, the dense path's LU factors, and the keys of the reuse
-  // described above (the inputs of the last evaluation of each part). Do not write.
+  // Internal: per-joint constants and the keys of the reuse described above (the inputs of the
+  // last evaluation of each part). Do not write.
   Eigen::VectorXd gear, rotor, armature;   // n: gamma, I_m, I_m gamma^2
+  Eigen::VectorXd kappa;                   // n: gamma I_m with rotor_coupling true, else 0
   std::vector<unsigned char> friction_kind;  // n: 0 viscous only, 1 no Stribeck term, 2 full
-  Eigen::MatrixXd lu_factors;       // n x n, L (unit, below the diagonal) and U of P A
-  std::vector<int> lu_row;          // n, row of A in row i of P A
-  Eigen::VectorXd lu_work;          // n
   bool state_valid = false;         // the (q, dq) part holds state_q, state_dq
   Eigen::VectorXd state_q, state_dq;
   bool actuation_valid = false;     // actuate + disturb hold actuation_t/q/dq/u
@@ -128,6 +120,14 @@ void plant_actuate(const PlantModel& pm, PlantData& pd, double t, const Eigen::V
 // outputs of the last stage evaluated (not of the new state).
 PlantStatus plant_step(const PlantModel& pm, PlantData& pd, PlantState& x, double t, double h,
                        const Eigen::VectorXd& u, Integrator integrator) noexcept;
+
+// The system matrix A(q) of the joint equations A q'' = gamma .* (tau - d - f + I_m gamma phi)
+// - b(q, dq) - r(q, dq): A = M(q) + diag(I_m gamma^2), plus gamma_i I_m,i z_i . z_j at (i, j < i)
+// with rotor_coupling true (Eq. 1 times gamma; then A is not symmetric, and r holds Eq. 1's
+// rotor velocity products; r = 0 without coupling). The plant never forms A (it solves in
+// O(n)); this is for analysis and tests. Writes pd.dyn's kinematics and M; allocates nothing when A
+// is already n x n.
+void plant_system_matrix(const PlantModel& pm, PlantData& pd, const Eigen::VectorXd& q, Eigen::MatrixXd& A) noexcept;
 
 // Kinetic + potential energy of the link side plus the rotors' reflected kinetic energy
 // 0.5 * sum I_m gamma^2 dq^2 (exact for rotor_coupling = false), J. A diagnostic: allocates.
