@@ -240,6 +240,17 @@ PlantData::PlantData(const PlantModel& pm) : dyn(pm.model) {
       fault_expr_index.push_back(-1);
     }
   }
+  // Whether any expression may read theta or dtheta (a memo that could not list its inputs
+  // counts as reading everything).
+  auto reads_state = [&](const ExpressionMemo& memo) {
+    if (!memo.enabled) return true;
+    for (const double* p : memo.inputs)
+      for (int j = 0; j < n; ++j)
+        if (p == &expr_theta[j] || p == &expr_dtheta[j]) return true;
+    return false;
+  };
+  expressions_read_state = std::any_of(disturbance_memo.begin(), disturbance_memo.end(), reads_state) ||
+                           std::any_of(fault_memo.begin(), fault_memo.end(), reads_state);
 }
 
 void plant_actuate(const PlantModel& pm, PlantData& pd, double t, const Eigen::VectorXd& q,
@@ -249,23 +260,27 @@ void plant_actuate(const PlantModel& pm, PlantData& pd, double t, const Eigen::V
     actuate(pm, pd, t, u);
     return;
   }
-  // The outputs depend on u, t, and on (q, dq) only through expressions.
-  if (pd.actuation_valid && u == pd.actuation_u && t == pd.actuation_t &&
-      (!has_expr || (q == pd.actuation_q && dq == pd.actuation_dq)))
+  // The outputs depend on u, t, and on (q, dq) only through expressions that read them.
+  // Bitwise comparisons: equal bits give equal outputs (+0 and -0 are not taken as the same).
+  const auto bytes = static_cast<std::size_t>(pm.model.dof()) * sizeof(double);
+  const bool reads_state = pd.expressions_read_state;
+  if (pd.actuation_valid && t == pd.actuation_t && std::memcmp(u.data(), pd.actuation_u.data(), bytes) == 0 &&
+      (!reads_state || (std::memcmp(q.data(), pd.actuation_q.data(), bytes) == 0 &&
+                        std::memcmp(dq.data(), pd.actuation_dq.data(), bytes) == 0)))
     return;  // the same inputs: pd already holds the outputs
   pd.actuation_valid = false;
   if (has_expr) {
     pd.expr_t = t;
-    pd.expr_theta = q;
-    pd.expr_dtheta = dq;
+    std::memcpy(pd.expr_theta.data(), q.data(), bytes);
+    std::memcpy(pd.expr_dtheta.data(), dq.data(), bytes);
   }
   actuate(pm, pd, t, u);
   disturb(pm, pd);
-  pd.actuation_u = u;
+  std::memcpy(pd.actuation_u.data(), u.data(), bytes);
   pd.actuation_t = t;
-  if (has_expr) {
-    pd.actuation_q = q;
-    pd.actuation_dq = dq;
+  if (reads_state) {
+    std::memcpy(pd.actuation_q.data(), q.data(), bytes);
+    std::memcpy(pd.actuation_dq.data(), dq.data(), bytes);
   }
   pd.actuation_valid = true;
 }

@@ -77,11 +77,19 @@ void Simulator::record(RunSummary& summary) noexcept {
 }
 
 PlantStatus Simulator::integrate() noexcept {
+  // Substep s spans [t_k + s h, t_k + (s + 1) h], the last one ending exactly at t_{k+1} =
+  // (k + 1) dt: its length is the difference of its two ends (exact, by Sterbenz's lemma, as the
+  // ends are within a factor of two), so the last RK4 stage's time t + h is bitwise t_{k+1}, the
+  // next sensor sample's time, and an expression of t alone evaluated there is reused.
   const int substeps = scenario_.simulation.substeps;
   const double h = dt_ / substeps;
+  const double t_next = static_cast<double>(k_ + 1) * dt_;
+  double t_begin = t_;
   for (int s = 0; s < substeps; ++s) {
-    const PlantStatus st = plant_step(plant_, pd_, x_, t_ + s * h, h, u_, scenario_.simulation.integrator);
+    const double t_end = s + 1 == substeps ? t_next : t_ + (s + 1) * h;
+    const PlantStatus st = plant_step(plant_, pd_, x_, t_begin, t_end - t_begin, u_, scenario_.simulation.integrator);
     if (st != PlantStatus::ok) return st;
+    t_begin = t_end;
   }
   return PlantStatus::ok;
 }

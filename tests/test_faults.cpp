@@ -150,3 +150,30 @@ TEST(Faults, AppliedTorqueNeverExceedsTheTrueLimits) {
     }
   }
 }
+
+TEST(Faults, ReuseOfTheActuationSeesAChangeOfTheStateAnExpressionReads) {
+  // plant_actuate reuses its outputs when t, u and, for expressions that read them, q and dq
+  // are unchanged: a new q must reach an expression of theta2 (another joint's angle) ...
+  FaultSpec add = fault(FaultType::additive, 0, 0.0);
+  add.domain = FaultDomain::torque;
+  add.expr = "0.1*theta2";
+  Fixture f({add});
+  const Eigen::VectorXd u = Eigen::Vector3d(0.1, 0.0, 0.0);
+  plant_actuate(f.pm, f.pd, 0.5, f.q, f.dq, u);
+  EXPECT_DOUBLE_EQ(f.pd.tau[0], 0.1 + 0.1 * -0.4);
+  Eigen::VectorXd q2 = f.q;
+  q2[1] = 0.3;
+  plant_actuate(f.pm, f.pd, 0.5, q2, f.dq, u);
+  EXPECT_DOUBLE_EQ(f.pd.tau[0], 0.1 + 0.1 * 0.3);
+  // ... and of dtheta, as well as a new time to an expression of t.
+  DisturbanceSpec dist{true, DisturbanceSide::motor, {"t + dtheta", "0", "0"}, {"test", 0, "disturbance"}};
+  Fixture g({}, dist);
+  plant_actuate(g.pm, g.pd, 0.5, g.q, g.dq, u);
+  EXPECT_DOUBLE_EQ(g.pd.d[0], 0.5 + 0.5);
+  Eigen::VectorXd dq2 = g.dq;
+  dq2[0] = 2.0;
+  plant_actuate(g.pm, g.pd, 0.5, g.q, dq2, u);
+  EXPECT_DOUBLE_EQ(g.pd.d[0], 0.5 + 2.0);
+  plant_actuate(g.pm, g.pd, 0.75, g.q, dq2, u);
+  EXPECT_DOUBLE_EQ(g.pd.d[0], 0.75 + 2.0);
+}
