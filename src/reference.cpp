@@ -85,23 +85,31 @@ void Reference::evaluate_at_step(long k, double step, Eigen::VectorXd& q, Eigen:
     return;
   }
   const double h = static_cast<double>(grid_stride_) * step;
+  // The nine samples k + j m (j = -4..4) and their ring slots, the same for every joint.
+  long index[9];
+  std::size_t slot[9];
+  for (int j = 0; j < 9; ++j) {
+    index[j] = k + (j - 4) * grid_stride_;
+    long r = index[j] % grid_size_;
+    if (r < 0) r += grid_size_;
+    slot[j] = static_cast<std::size_t>(r);
+  }
   for (int i = 0; i < n_; ++i) {
     const auto base = static_cast<std::size_t>(i) * static_cast<std::size_t>(grid_size_);
-    auto sample = [&](long j) {
-      long slot = j % grid_size_;
-      if (slot < 0) slot += grid_size_;
-      const std::size_t at = base + static_cast<std::size_t>(slot);
-      if (grid_index_[at] != j) {
-        grid_index_[at] = j;
-        grid_value_[at] = value(q_[static_cast<std::size_t>(i)], static_cast<double>(j) * step);
+    double f[9];
+    for (int j = 0; j < 9; ++j) {
+      const std::size_t at = base + slot[j];
+      if (grid_index_[at] != index[j]) {
+        grid_index_[at] = index[j];
+        grid_value_[at] = value(q_[static_cast<std::size_t>(i)], static_cast<double>(index[j]) * step);
       }
-      return grid_value_[at];
-    };
-    const double f0 = sample(k);
+      f[j] = grid_value_[at];
+    }
+    const double f0 = f[4];
     q[i] = f0;
     double d1 = 0.0, d2 = kD2[0] * f0;
     for (int m = 1; m <= 4; ++m) {
-      const double fp = sample(k + m * grid_stride_), fm = sample(k - m * grid_stride_);
+      const double fp = f[4 + m], fm = f[4 - m];
       d1 += kD1[m - 1] * (fp - fm);
       d2 += kD2[m] * (fp + fm);
     }

@@ -14,6 +14,12 @@ double Sensors::noisy(double value, double stddev) noexcept {
 
 void Sensors::measure(const Eigen::VectorXd& q, const Eigen::VectorXd& dq, const Eigen::VectorXd& tau_s,
                       Eigen::VectorXd& q_meas, Eigen::VectorXd& dq_meas, Eigen::VectorXd& tau_s_meas) noexcept {
+  if (spec_.q_noise_std <= 0.0 && spec_.dq_noise_std <= 0.0 && spec_.tau_s_noise_std <= 0.0 && encoder_step_ <= 0.0) {
+    q_meas = q;  // ideal sensors
+    dq_meas = dq;
+    tau_s_meas = tau_s;
+    return;
+  }
   for (Eigen::Index i = 0; i < q.size(); ++i) {
     double qi = noisy(q[i], spec_.q_noise_std);
     if (encoder_step_ > 0.0) qi = std::round(qi / encoder_step_) * encoder_step_;
