@@ -7,6 +7,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <system_error>
 
 namespace mrm {
 
@@ -23,24 +24,22 @@ bool has_name(const std::vector<std::string>& names, const char* name) {
 CsvTrajectoryWriter::CsvTrajectoryWriter(const std::string& path) {
   file_ = std::fopen(path.c_str(), "wb");
   if (!file_) throw std::runtime_error("cannot write " + path);
-  buffer_.reserve(kBufferCapacity);
+  text_.reserve(kBufferCapacity);
 }
 
 CsvTrajectoryWriter::~CsvTrajectoryWriter() {
+  stop_formatter();
   if (file_) std::fclose(file_);
 }
 
-void CsvTrajectoryWriter::put(double v) {
-  char tmp[32];
-  const auto res = std::to_chars(tmp, tmp + sizeof tmp, v);  // shortest round-trip form
-  buffer_.push_back(',');
-  buffer_.append(tmp, res.ptr);
-}
-
-void CsvTrajectoryWriter::flush_if_full() {
-  if (buffer_.size() + 64 * 1024 < kBufferCapacity) return;
-  if (std::fwrite(buffer_.data(), 1, buffer_.size(), file_) != buffer_.size()) ok_ = false;
-  buffer_.clear();
+void CsvTrajectoryWriter::stop_formatter() noexcept {
+  if (!formatter_.joinable()) return;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    closing_ = true;
+  }
+  changed_.notify_all();
+  formatter_.join();
 }
 
 void CsvTrajectoryWriter::begin(const Simulator& sim) {
@@ -55,41 +54,108 @@ void CsvTrajectoryWriter::begin(const Simulator& sim) {
     for (const auto& name : diagnostic_names_) h += "," + name + s;
     if (with_upsilon_) h += ",upsilon" + s;
   }
-  buffer_ += h;
-  buffer_ += '\n';
+  text_ += h;
+  text_ += '\n';
+  const std::size_t per_joint = 6 + (sim.has_reference() ? 3 : 0) + diagnostic_names_.size() + (with_upsilon_ ? 1 : 0);
+  columns_ = 1 + per_joint * static_cast<std::size_t>(sim.dof());
+  filling_.assign(kRowsPerBlock * columns_, 0.0);
+  pending_.assign(kRowsPerBlock * columns_, 0.0);
+  filling_rows_ = pending_rows_ = 0;
+  pending_full_ = closing_ = false;
+  try {
+    formatter_ = std::thread([this] { formatter_loop(); });
+  } catch (const std::system_error&) {
+    // No thread: hand_over() formats in the loop instead.
+  }
 }
 
 void CsvTrajectoryWriter::row(const Simulator& sim) {
-  char tmp[32];
-  const auto res = std::to_chars(tmp, tmp + sizeof tmp, sim.time());
-  buffer_.append(tmp, res.ptr);
+  double* v = filling_.data() + filling_rows_ * columns_;
+  *v++ = sim.time();
   const PlantState& x = sim.state();
   const Model& model = sim.plant_model().model;
+  const int diagnostics = static_cast<int>(diagnostic_names_.size());
   for (int i = 0; i < sim.dof(); ++i) {
-    put(x.q[i]);
-    put(x.dq[i]);
-    put(sim.command()[i]);
-    put(sim.applied_torque()[i]);
-    put(sim.sensor_torque()[i]);
-    put(sim.disturbance()[i]);
+    *v++ = x.q[i];
+    *v++ = x.dq[i];
+    *v++ = sim.command()[i];
+    *v++ = sim.applied_torque()[i];
+    *v++ = sim.sensor_torque()[i];
+    *v++ = sim.disturbance()[i];
     if (sim.has_reference()) {
-      put(sim.q_ref()[i]);
-      put(sim.dq_ref()[i]);
-      put(x.q[i] - sim.q_ref()[i]);
+      *v++ = sim.q_ref()[i];
+      *v++ = sim.dq_ref()[i];
+      *v++ = x.q[i] - sim.q_ref()[i];
     }
-    for (int k = 0; k < static_cast<int>(diagnostic_names_.size()); ++k) put(sim.controller().diagnostic(k, i));
+    for (int k = 0; k < diagnostics; ++k) *v++ = sim.controller().diagnostic(k, i);
     if (with_upsilon_) {
       const JointModule& m = model.modules[static_cast<std::size_t>(i)];
-      put(-sim.disturbance()[i] / (m.rotor_inertia * m.gear_ratio));
+      *v++ = -sim.disturbance()[i] / (m.rotor_inertia * m.gear_ratio);
     }
   }
-  buffer_.push_back('\n');
-  flush_if_full();
+  if (++filling_rows_ == kRowsPerBlock) hand_over();
+}
+
+void CsvTrajectoryWriter::hand_over() {
+  if (!formatter_.joinable()) {
+    format_rows(filling_.data(), filling_rows_);
+    filling_rows_ = 0;
+    return;
+  }
+  {
+    std::unique_lock<std::mutex> lock(mutex_);
+    changed_.wait(lock, [this] { return !pending_full_; });
+    filling_.swap(pending_);  // swaps the buffers' pointers: no allocation
+    pending_rows_ = filling_rows_;
+    pending_full_ = true;
+  }
+  changed_.notify_all();
+  filling_rows_ = 0;
+}
+
+void CsvTrajectoryWriter::formatter_loop() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  for (;;) {
+    changed_.wait(lock, [this] { return pending_full_ || closing_; });
+    if (pending_full_) {  // a block handed over before closing is still formatted
+      lock.unlock();
+      format_rows(pending_.data(), pending_rows_);
+      lock.lock();
+      pending_full_ = false;
+      changed_.notify_all();
+      continue;
+    }
+    return;
+  }
+}
+
+void CsvTrajectoryWriter::format_rows(const double* values, std::size_t rows) {
+  char tmp[32];
+  for (std::size_t r = 0; r < rows; ++r) {
+    const double* v = values + r * columns_;
+    for (std::size_t c = 0; c < columns_; ++c) {
+      if (c > 0) text_.push_back(',');
+      const auto res = std::to_chars(tmp, tmp + sizeof tmp, v[c]);  // shortest round-trip form
+      text_.append(tmp, res.ptr);
+    }
+    text_.push_back('\n');
+    if (text_.size() + 64 * 1024 >= kBufferCapacity) write_text();
+  }
+}
+
+void CsvTrajectoryWriter::write_text() {
+  if (!text_.empty() && std::fwrite(text_.data(), 1, text_.size(), file_) != text_.size()) ok_ = false;
+  text_.clear();
 }
 
 void CsvTrajectoryWriter::end(const Simulator&) {
-  if (!buffer_.empty() && std::fwrite(buffer_.data(), 1, buffer_.size(), file_) != buffer_.size()) ok_ = false;
-  buffer_.clear();
+  if (filling_rows_ > 0) hand_over();
+  stop_formatter();  // formats a block still pending, then returns
+  if (filling_rows_ > 0) {  // only without a formatter thread
+    format_rows(filling_.data(), filling_rows_);
+    filling_rows_ = 0;
+  }
+  write_text();
   if (std::fflush(file_) != 0) ok_ = false;
 }
 

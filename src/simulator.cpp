@@ -102,8 +102,8 @@ RunSummary Simulator::run(TrajectorySink* sink) {
   const int every = scenario_.output.every;
   const double max_speed = scenario_.simulation.max_speed;
   initial_state();
+  const auto wall_start = std::chrono::steady_clock::now();  // the loop and the trajectory output
   if (sink) sink->begin(*this);
-  const auto wall_start = std::chrono::steady_clock::now();
   long instants = 0;
   for (k_ = 0; k_ <= periods; ++k_) {
     t_ = static_cast<double>(k_) * dt_;
@@ -132,6 +132,7 @@ RunSummary Simulator::run(TrajectorySink* sink) {
       break;
     }
   }
+  if (sink) sink->end(*this);  // a sink may finish its output here (CsvTrajectoryWriter's formatter)
   summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   summary.duration = static_cast<double>(summary.steps) * dt_;
   for (int i = 0; i < n_; ++i) {
@@ -139,7 +140,6 @@ RunSummary Simulator::run(TrajectorySink* sink) {
     js.rmse = reference_.given() ? std::sqrt(sum_sq_error_[i] / static_cast<double>(instants)) : 0.0;
     js.saturated_fraction = static_cast<double>(saturated_count_[static_cast<std::size_t>(i)]) / static_cast<double>(instants);
   }
-  if (sink) sink->end(*this);
   return summary;
 }
 

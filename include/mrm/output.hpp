@@ -8,15 +8,24 @@
 // e{j} = q - q_ref; then the controller's per-joint diagnostics (e.g. s{j}, omega_hat{j}) and,
 // when it has an observer (omega_hat), upsilon{j} = -d/(I_m gamma), the disturbance part of
 // the observer's target in rad/s^2 (paper Eq. 3).
+#include <atomic>
+#include <condition_variable>
 #include <cstdio>
+#include <mutex>
 #include <nlohmann/json_fwd.hpp>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "mrm/simulator.hpp"
 
 namespace mrm {
 
+// Rows are captured as numbers in the simulate loop and formatted (shortest round-trip text,
+// std::to_chars) and written by a formatter thread, off the loop: the loop hands over a block
+// of kRowsPerBlock rows and goes on filling a second one (it waits only if the formatter is
+// still busy with the previous block). Without a thread (std::thread failed to start) the
+// same text is formatted in the loop. Buffers are sized in begin(): no allocation per row.
 class CsvTrajectoryWriter final : public TrajectorySink {
  public:
   explicit CsvTrajectoryWriter(const std::string& path);  // opens (truncates) path; throws on failure
@@ -25,17 +34,32 @@ class CsvTrajectoryWriter final : public TrajectorySink {
   CsvTrajectoryWriter& operator=(const CsvTrajectoryWriter&) = delete;
   void begin(const Simulator& sim) override;
   void row(const Simulator& sim) override;
-  void end(const Simulator& sim) override;
-  bool ok() const noexcept { return ok_; }
+  void end(const Simulator& sim) override;  // formats and writes what is left; joins the formatter
+  // False once a write failed. Final after end().
+  bool ok() const noexcept { return ok_.load(); }
+
+  static constexpr std::size_t kRowsPerBlock = 256;
 
  private:
-  void put(double v);
-  void flush_if_full();
+  void hand_over();                                          // loop side
+  void format_rows(const double* values, std::size_t rows);  // formatter side
+  void write_text();
+  void formatter_loop();
+  void stop_formatter() noexcept;
+
   std::FILE* file_ = nullptr;
-  std::string buffer_;         // reserved once; flushed when nearly full
   std::vector<std::string> diagnostic_names_;
   bool with_upsilon_ = false;
-  bool ok_ = true;
+  std::size_t columns_ = 0;
+  std::vector<double> filling_, pending_;  // kRowsPerBlock x columns_ each
+  std::size_t filling_rows_ = 0, pending_rows_ = 0;
+  std::string text_;                       // formatted text not yet written (formatter side)
+  std::thread formatter_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  bool pending_full_ = false;              // guarded by mutex_
+  bool closing_ = false;                   // guarded by mutex_
+  std::atomic<bool> ok_{true};
 };
 
 std::string summary_json_text(const RunSummary& summary, const Simulator& sim);

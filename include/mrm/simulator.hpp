@@ -39,7 +39,7 @@ struct RunSummary {
   double diverged_at = std::numeric_limits<double>::quiet_NaN();  // s
   std::string diverged_reason;
   std::vector<JointStats> joints;
-  double wall_time_s = 0.0;
+  double wall_time_s = 0.0;           // s: the loop and the sink (begin to end, output finished)
 };
 
 class Simulator;

@@ -1,0 +1,113 @@
+// CsvTrajectoryWriter formats its rows on a formatter thread, a block of kRowsPerBlock rows at
+// a time: the file must hold exactly the rows the loop produced, in order, in shortest
+// round-trip form, whatever the number of rows relative to the block size.
+#include <gtest/gtest.h>
+
+#include <charconv>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "mrm/controllers/factory.hpp"
+#include "mrm/io/scenario_file.hpp"
+#include "mrm/output.hpp"
+#include "mrm/simulator.hpp"
+#include "temp_dir.hpp"
+
+using namespace mrm;
+
+namespace {
+
+// The reference: the time and the joint's q and dq of each row, formatted in the loop.
+class RecordingSink final : public TrajectorySink {
+ public:
+  void begin(const Simulator&) override {}
+  void row(const Simulator& sim) override {
+    std::string line = text(sim.time());
+    for (int i = 0; i < sim.dof(); ++i) line += "," + text(sim.state().q[i]) + "," + text(sim.state().dq[i]);
+    lines.push_back(line);
+  }
+  void end(const Simulator&) override {}
+  std::vector<std::string> lines;
+
+ private:
+  static std::string text(double v) {
+    char tmp[32];
+    return std::string(tmp, std::to_chars(tmp, tmp + sizeof tmp, v).ptr);
+  }
+};
+
+// Both sinks on one run: the writer's rows reduced to t, q1, dq1, q2, dq2, ... (columns 0, then
+// 1 and 2 of each joint's group).
+void both(Simulator& sim, CsvTrajectoryWriter& writer, RecordingSink& rec) {
+  struct Tee final : TrajectorySink {
+    TrajectorySink *a, *b;
+    void begin(const Simulator& s) override { a->begin(s), b->begin(s); }
+    void row(const Simulator& s) override { a->row(s), b->row(s); }
+    void end(const Simulator& s) override { a->end(s), b->end(s); }
+  } tee;
+  tee.a = &writer;
+  tee.b = &rec;
+  const RunSummary summary = sim.run(&tee);
+  ASSERT_FALSE(summary.diverged);
+}
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  for (std::string cell; std::getline(ss, cell, ',');) out.push_back(cell);
+  return out;
+}
+
+}  // namespace
+
+TEST(TrajectoryWriter, WritesEveryRowInOrderAcrossBlocks) {
+  test_support::TempDir dir("mrm_writer");
+  const std::size_t block = CsvTrajectoryWriter::kRowsPerBlock;
+  // Row counts below, at and around one and several blocks.
+  for (const std::size_t rows : {std::size_t{1}, block - 1, block, block + 1, 3 * block + 7}) {
+    Scenario sc = load_scenario_file(std::string(MRM_FIXTURES_DIR) + "/open_loop_viscous.yaml");
+    sc.output.every = 1;
+    sc.simulation.duration = static_cast<double>(rows - 1) * sc.simulation.control_period;
+    const ControllerContext ctx{sc.model, sc.simulation.control_period, sc.reference.given};
+    Simulator sim(sc, make_controller(sc.controller, ctx));
+    const std::string path = (dir.path() / ("t" + std::to_string(rows) + ".csv")).string();
+    RecordingSink rec;
+    {
+      CsvTrajectoryWriter writer(path);
+      both(sim, writer, rec);
+      EXPECT_TRUE(writer.ok());
+    }
+    ASSERT_EQ(rec.lines.size(), rows);
+    std::ifstream in(path);
+    std::string header, line;
+    std::getline(in, header);
+    const std::vector<std::string> names = split(header);
+    const int n = sim.dof();
+    const std::size_t group = (names.size() - 1) / static_cast<std::size_t>(n);
+    std::size_t count = 0;
+    while (std::getline(in, line)) {
+      const std::vector<std::string> cells = split(line);
+      ASSERT_EQ(cells.size(), names.size()) << "row " << count;
+      std::string reduced = cells[0];
+      for (int i = 0; i < n; ++i) reduced += "," + cells[1 + i * group] + "," + cells[2 + i * group];
+      ASSERT_LT(count, rows);
+      EXPECT_EQ(reduced, rec.lines[count]) << "row " << count << " of " << rows;
+      ++count;
+    }
+    EXPECT_EQ(count, rows);
+  }
+}
+
+TEST(TrajectoryWriter, DestroyedWithoutEndStopsItsFormatter) {
+  // A run abandoned by an exception destroys the writer without end(): no hang, no crash.
+  test_support::TempDir dir("mrm_writer");
+  Scenario sc = load_scenario_file(std::string(MRM_FIXTURES_DIR) + "/open_loop_viscous.yaml");
+  const ControllerContext ctx{sc.model, sc.simulation.control_period, sc.reference.given};
+  Simulator sim(sc, make_controller(sc.controller, ctx));
+  CsvTrajectoryWriter writer((dir.path() / "x.csv").string());
+  writer.begin(sim);
+  for (std::size_t r = 0; r < 2 * CsvTrajectoryWriter::kRowsPerBlock + 3; ++r) writer.row(sim);
+  SUCCEED();
+}
