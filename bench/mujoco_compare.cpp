@@ -1,4 +1,4 @@
-// mujoco_compare [ROBOT.yaml] [--chain N] [--growth] [--steps N] [--reps N]
+// mujoco_compare [ROBOT.yaml] [--chain N] [--growth] [--closed-loop SCENARIO.yaml] [--steps N] [--reps N]
 //
 // Runs the open-loop torques of tests/fixtures/open_loop_viscous.yaml through OUR plant (RK4)
 // and through MuJoCo (RK4, the model exported with export_mjcf), prints the max trajectory
@@ -8,6 +8,9 @@
 // per-repetition ratio ours/MuJoCo. The torque sequence is computed before the timed loops, so
 // both time only the step (plus copying the command).
 //   --chain N  replaces the robot file with a generated N-module chain (bench/chain_model.hpp).
+//   --closed-loop SCENARIO.yaml  times one control period of SCENARIO (sense, control, actuate,
+//              record, integrate; no trajectory file; --steps periods per repetition) against
+//              MuJoCo's open-loop RK4 step on ROBOT (default mrm3_viscous), alternating.
 //   --growth   does the chains of 3, 7, 14, 28 and 56 modules and prints a table (markdown):
 //              ours and MuJoCo with rotor_coupling false, ours with rotor_coupling true (against
 //              the same MuJoCo step, which has no such coupling), and the log-log slope of our
@@ -29,10 +32,13 @@
 
 #include "chain_model.hpp"
 #include "mujoco_support.hpp"
+#include "mrm/controllers/factory.hpp"
 #include "mrm/io/robot_file.hpp"
+#include "mrm/io/scenario_file.hpp"
 #include "mrm/mjcf.hpp"
 #include "mrm/model.hpp"
 #include "mrm/plant.hpp"
+#include "mrm/simulator.hpp"
 
 namespace {
 
@@ -98,46 +104,61 @@ struct Timing {
   Stats coupled, coupled_ratio;  // ours with rotor_coupling true (when asked)
 };
 
+// Precomputed open-loop torques (the fixture's) and MuJoCo's RK4 step timed over them.
+struct MujocoTimer {
+  MujocoTimer(const mjModel* model, int n, int steps) : m(model), d(mj_makeData(model)), n(n), steps(steps) {
+    useq.resize(static_cast<std::size_t>(steps) * static_cast<std::size_t>(n));
+    Eigen::VectorXd u(n);
+    for (int k = 0; k < steps; ++k) {
+      mrm_bench::open_loop_torque(k * kDt, u);
+      std::copy(u.data(), u.data() + n, useq.data() + static_cast<std::size_t>(k) * static_cast<std::size_t>(n));
+    }
+    q0 = mrm_bench::initial_q(n);
+  }
+  const double* command(int k) const { return useq.data() + static_cast<std::size_t>(k) * static_cast<std::size_t>(n); }
+  // ns per mj_step, from the same initial state every time.
+  double run() {
+    mj_resetData(m, d.get());
+    for (int i = 0; i < n; ++i) d->qpos[i] = q0[i];
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < steps; ++k) {
+      std::copy(command(k), command(k + 1), d->ctrl);
+      mj_step(m, d.get());
+    }
+    const auto t1 = std::chrono::steady_clock::now();
+    sink += d->qpos[0];
+    return std::chrono::duration<double, std::nano>(t1 - t0).count() / steps;
+  }
+  const mjModel* m;
+  MjDataPtr d;
+  int n, steps;
+  std::vector<double> useq;
+  Eigen::VectorXd q0;
+  double sink = 0.0;
+};
+
 // Times `steps` RK4 steps of ours (model, and model_coupled if given) and of MuJoCo, `reps`
 // times, alternating.
 Timing time_steps(const mrm::Model& model, const mrm::Model* model_coupled, const mjModel* m, int steps, int reps) {
   const int n = model.dof();
-  std::vector<double> useq(static_cast<std::size_t>(steps) * static_cast<std::size_t>(n));
+  MujocoTimer mujoco(m, n, steps);
   Eigen::VectorXd u(n);
-  for (int k = 0; k < steps; ++k) {
-    mrm_bench::open_loop_torque(k * kDt, u);
-    std::copy(u.data(), u.data() + n, useq.data() + static_cast<std::size_t>(k) * static_cast<std::size_t>(n));
-  }
-  const Eigen::VectorXd q0 = mrm_bench::initial_q(n), dq0 = Eigen::VectorXd::Zero(n);
+  const Eigen::VectorXd dq0 = Eigen::VectorXd::Zero(n);
   double sink = 0.0;
   auto run_ours = [&](const mrm::Model& mdl) {
     const mrm::PlantModel pm{mdl, {}, {}};
     mrm::PlantData pd(pm);
-    mrm::PlantState x{q0, dq0};
+    mrm::PlantState x{mujoco.q0, dq0};
     const auto t0 = std::chrono::steady_clock::now();
     for (int k = 0; k < steps; ++k) {
-      std::copy(useq.data() + static_cast<std::size_t>(k) * static_cast<std::size_t>(n),
-                useq.data() + static_cast<std::size_t>(k + 1) * static_cast<std::size_t>(n), u.data());
+      std::copy(mujoco.command(k), mujoco.command(k + 1), u.data());
       (void)mrm::plant_step(pm, pd, x, k * kDt, kDt, u, mrm::Integrator::rk4);
     }
     const auto t1 = std::chrono::steady_clock::now();
     sink += x.q[0];
     return std::chrono::duration<double, std::nano>(t1 - t0).count() / steps;
   };
-  MjDataPtr d(mj_makeData(m));
-  auto run_mujoco = [&] {
-    mj_resetData(m, d.get());
-    for (int i = 0; i < n; ++i) d->qpos[i] = q0[i];
-    const auto t0 = std::chrono::steady_clock::now();
-    for (int k = 0; k < steps; ++k) {
-      std::copy(useq.data() + static_cast<std::size_t>(k) * static_cast<std::size_t>(n),
-                useq.data() + static_cast<std::size_t>(k + 1) * static_cast<std::size_t>(n), d->ctrl);
-      mj_step(m, d.get());
-    }
-    const auto t1 = std::chrono::steady_clock::now();
-    sink += d->qpos[0];
-    return std::chrono::duration<double, std::nano>(t1 - t0).count() / steps;
-  };
+  auto run_mujoco = [&] { return mujoco.run(); };
   std::vector<double> ours, theirs, ratio, coupled, coupled_ratio;
   for (int r = 0; r < reps; ++r) {
     ours.push_back(run_ours(model));
@@ -148,7 +169,7 @@ Timing time_steps(const mrm::Model& model, const mrm::Model* model_coupled, cons
       coupled_ratio.push_back(coupled.back() / theirs.back());
     }
   }
-  if (!std::isfinite(sink)) std::printf("(state became non-finite while timing)\n");
+  if (!std::isfinite(sink + mujoco.sink)) std::printf("(state became non-finite while timing)\n");
   Timing t{stats(ours), stats(theirs), stats(ratio), {}, {}};
   if (model_coupled) {
     t.coupled = stats(coupled);
@@ -158,8 +179,47 @@ Timing time_steps(const mrm::Model& model, const mrm::Model* model_coupled, cons
 }
 
 int usage() {
-  std::fprintf(stderr, "usage: mujoco_compare [ROBOT.yaml] [--chain N] [--growth] [--steps N] [--reps N]\n");
+  std::fprintf(stderr,
+               "usage: mujoco_compare [ROBOT.yaml] [--chain N] [--growth] [--closed-loop SCENARIO.yaml] [--steps N] "
+               "[--reps N]\n");
   return 2;
+}
+
+// One control period of SCENARIO (sense, control, actuate, record, integrate; no trajectory
+// file) against MuJoCo's open-loop RK4 step on the robot of the main comparison, alternating.
+int closed_loop(const std::string& scenario_path, const mrm::Model& robot, const mjModel* m, int steps, int reps) {
+  mrm::Scenario sc;
+  try {
+    sc = mrm::load_scenario_file(scenario_path);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mujoco_compare: %s\n", e.what());
+    return 2;
+  }
+  sc.simulation.duration = steps * sc.simulation.control_period;
+  const mrm::ControllerContext ctx{sc.model, sc.simulation.control_period, sc.reference.given};
+  mrm::Simulator sim(sc, mrm::make_controller(sc.controller, ctx));
+  MujocoTimer mujoco(m, robot.dof(), steps);
+  std::vector<double> ours, theirs, ratio;
+  for (int r = 0; r < reps; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const mrm::RunSummary s = sim.run(nullptr);
+    const auto t1 = std::chrono::steady_clock::now();
+    if (s.diverged || s.steps == 0) {
+      std::fprintf(stderr, "mujoco_compare: the closed loop diverged\n");
+      return 1;
+    }
+    ours.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() / static_cast<double>(s.steps));
+    theirs.push_back(mujoco.run());
+    ratio.push_back(ours.back() / theirs.back());
+  }
+  const Stats o = stats(ours), t = stats(theirs), q = stats(ratio);
+  std::printf("closed loop: %s (%s, controller %s, %d periods of %g s per repetition, no trajectory file)\n",
+              scenario_path.c_str(), sc.model.name.c_str(), sc.controller.type.c_str(), steps,
+              sc.simulation.control_period);
+  std::printf("one closed-loop period (%d reps): ours %.0f ns [%.0f..%.0f], MuJoCo open-loop RK4 step (%s) %.0f ns "
+              "[%.0f..%.0f], ours/MuJoCo = %.3f [%.3f..%.3f]\n",
+              reps, o.median, o.min, o.max, robot.name.c_str(), t.median, t.min, t.max, q.median, q.min, q.max);
+  return 0;
 }
 
 MjModelPtr mujoco_model(const mrm::Model& model) {
@@ -215,6 +275,7 @@ int main(int argc, char** argv) {
   std::string robot = std::string(MRM_SOURCE_DIR) + "/tests/fixtures/robots/mrm3_viscous.yaml";
   int chain = 0, steps = 10000, reps = 21;
   bool growth_table = false;
+  std::string scenario;
   for (int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
     auto int_value = [&](int& out) {
@@ -233,6 +294,9 @@ int main(int argc, char** argv) {
       if (!int_value(reps)) return usage();
     } else if (arg == "--growth") {
       growth_table = true;
+    } else if (arg == "--closed-loop") {
+      if (a + 1 >= argc) return usage();
+      scenario = argv[++a];
     } else if (arg == "-h" || arg == "--help") {
       usage();
       return 0;
@@ -260,6 +324,11 @@ int main(int argc, char** argv) {
   if (!m) return 2;
 
   const Agreement a = compare(model, m.get());
+  if (!scenario.empty()) {
+    if (!a.agree()) std::printf("the open-loop trajectories do NOT agree to 1e-9 rad (%.3e rad)\n", a.max_q);
+    const int st = closed_loop(scenario, model, m.get(), steps, reps);
+    return st != 0 ? st : a.agree() ? 0 : 1;
+  }
   std::printf("robot: %s (%d joints), RK4, dt = %g s, %d steps (%.2f s), fixture open-loop torques\n",
               chain > 0 ? model.name.c_str() : robot.c_str(), n, kDt, kCompareSteps, kCompareSteps * kDt);
   std::printf("max |q_ours - q_mujoco|   = %.3e rad   (%s 1e-9)%s\n", a.max_q, a.agree() ? "below" : "NOT below",
