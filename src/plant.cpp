@@ -153,12 +153,9 @@ inline double friction_of(const Friction& f, unsigned char kind, double dq) noex
 PlantStatus dynamics_state(const PlantModel& pm, PlantData& pd, const Eigen::VectorXd& q, const Eigen::VectorXd& dq,
                            bool remember = true) noexcept {
   const Model& model = pm.model;
-  const int n = model.dof();
-  const auto bytes = static_cast<std::size_t>(n) * sizeof(double);
-  if (remember && pd.state_valid && std::memcmp(q.data(), pd.state_q.data(), bytes) == 0 &&
-      std::memcmp(dq.data(), pd.state_dq.data(), bytes) == 0)
-    return PlantStatus::ok;  // bitwise the same state: the factorization in pd is this one's
+  if (remember && pd.state_valid && q == pd.state_q && dq == pd.state_dq) return PlantStatus::ok;
   pd.state_valid = false;
+  const int n = model.dof();
   const double* dqp = dq.data();
   double* fr = pd.friction.data();
   for (int i = 0; i < n; ++i) {
@@ -169,8 +166,8 @@ PlantStatus dynamics_state(const PlantModel& pm, PlantData& pd, const Eigen::Vec
                                        : aba_factor(model, pd.dyn, q, dq, pd.armature);
   if (!ok) return PlantStatus::singular;
   if (remember) {
-    std::memcpy(pd.state_q.data(), q.data(), bytes);
-    std::memcpy(pd.state_dq.data(), dq.data(), bytes);
+    pd.state_q = q;
+    pd.state_dq = dq;
     pd.state_valid = true;
   }
   return PlantStatus::ok;
