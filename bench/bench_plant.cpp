@@ -8,6 +8,7 @@
 //                         dynamics.hpp) of the N-module chain at random states (1024 states,
 //                         q in [-pi, pi], dq in [-2, 2] rad/s, torques in [-5, 5] N m, drawn
 //                         before timing), as Pinocchio's benchmarks time its aba()
+//   ArticulatedBodyCoupled/N  the same with the rotor-coupled variant (aba_factor_coupled)
 //   ClosedLoopPeriod      one control period of scenarios/paper_no_fault.yaml (nn_itsmc on every
 //                         joint): sense, control, actuate, record, integrate; no trajectory file.
 //                         Each iteration runs 0.1 s (1000 periods); time per period is reported.
@@ -69,14 +70,17 @@ void PlantStepChainCoupled(benchmark::State& state) {
 }
 BENCHMARK(PlantStepChainCoupled)->Arg(3)->Arg(7)->Arg(14)->Arg(28)->Arg(56);
 
-void ArticulatedBody(benchmark::State& state) {
+// One forward-dynamics evaluation (factor + solve) at 1024 random states drawn before timing;
+// coupled: the rotor-coupled variant with kappa_i = gamma_i I_m,i.
+void run_articulated_body(benchmark::State& state, bool coupled) {
   const mrm::Model model = mrm_bench::make_chain(static_cast<int>(state.range(0)));
   const int n = model.dof();
   mrm::DynamicsData d(model);
-  Eigen::VectorXd armature(n), ddq(n), tau_link(n);
+  Eigen::VectorXd armature(n), kappa(n), ddq(n), tau_link(n);
   for (int i = 0; i < n; ++i) {
     const mrm::JointModule& m = model.modules[static_cast<std::size_t>(i)];
     armature[i] = m.rotor_inertia * m.gear_ratio * m.gear_ratio;
+    kappa[i] = m.rotor_inertia * m.gear_ratio;
   }
   constexpr int kStates = 1024;
   std::mt19937 rng(7);
@@ -90,16 +94,24 @@ void ArticulatedBody(benchmark::State& state) {
     }
   std::size_t s = 0;
   for (auto _ : state) {
-    if (!mrm::aba_factor(model, d, q[s], dq[s], armature)) {
-      state.SkipWithError("aba_factor failed");
+    const bool ok = coupled ? mrm::aba_factor_coupled(model, d, q[s], dq[s], armature, kappa)
+                            : mrm::aba_factor(model, d, q[s], dq[s], armature);
+    if (!ok) {
+      state.SkipWithError("factorization failed");
       break;
     }
-    mrm::aba_solve(model, d, tau[s], armature, ddq, tau_link);
+    if (coupled)
+      mrm::aba_solve_coupled(model, d, tau[s], armature, kappa, ddq, tau_link);
+    else
+      mrm::aba_solve(model, d, tau[s], armature, ddq, tau_link);
     benchmark::DoNotOptimize(ddq.data());
     s = (s + 1) % kStates;
   }
 }
+void ArticulatedBody(benchmark::State& state) { run_articulated_body(state, false); }
+void ArticulatedBodyCoupled(benchmark::State& state) { run_articulated_body(state, true); }
 BENCHMARK(ArticulatedBody)->Arg(3)->Arg(7)->Arg(56);
+BENCHMARK(ArticulatedBodyCoupled)->Arg(3)->Arg(7)->Arg(56);
 
 void ClosedLoopPeriod(benchmark::State& state) {
   mrm::Scenario sc = mrm::load_scenario_file(std::string(MRM_SOURCE_DIR) + "/scenarios/paper_no_fault.yaml");
