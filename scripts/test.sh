@@ -22,3 +22,7 @@ if [ -x "$build/bench/mujoco_compare" ]; then
   echo "-- mujoco_compare (also checks that both trajectories agree to 1e-9 rad)"
   "$build/bench/mujoco_compare" --reps 3
 fi
+if [ -x "$build/bench/mujoco_compare" ]; then
+  echo "-- mujoco_compare --closed-loop (one control period of the paper scenario, briefly)"
+  "$build/bench/mujoco_compare" --closed-loop scenarios/paper_no_fault.yaml --steps 1000 --reps 1
+fi
