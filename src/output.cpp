@@ -21,7 +21,7 @@ bool has_name(const std::vector<std::string>& names, const char* name) {
 }
 }  // namespace
 
-CsvTrajectoryWriter::CsvTrajectoryWriter(const std::string& path) {
+CsvTrajectoryWriter::CsvTrajectoryWriter(const std::string& path, Formatting formatting) : formatting_(formatting) {
   file_ = std::fopen(path.c_str(), "wb");
   if (!file_) throw std::runtime_error("cannot write " + path);
   text_.reserve(kBufferCapacity);
@@ -62,6 +62,7 @@ void CsvTrajectoryWriter::begin(const Simulator& sim) {
   pending_.assign(kRowsPerBlock * columns_, 0.0);
   filling_rows_ = pending_rows_ = 0;
   pending_full_ = closing_ = false;
+  if (formatting_ == Formatting::in_loop) return;
   try {
     formatter_ = std::thread([this] { formatter_loop(); });
   } catch (const std::system_error&) {

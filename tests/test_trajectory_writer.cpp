@@ -66,37 +66,40 @@ TEST(TrajectoryWriter, WritesEveryRowInOrderAcrossBlocks) {
   test_support::TempDir dir("mrm_writer");
   const std::size_t block = CsvTrajectoryWriter::kRowsPerBlock;
   // Row counts below, at and around one and several blocks.
-  for (const std::size_t rows : {std::size_t{1}, block - 1, block, block + 1, 3 * block + 7}) {
-    Scenario sc = load_scenario_file(std::string(MRM_FIXTURES_DIR) + "/open_loop_viscous.yaml");
-    sc.output.every = 1;
-    sc.simulation.duration = static_cast<double>(rows - 1) * sc.simulation.control_period;
-    const ControllerContext ctx{sc.model, sc.simulation.control_period, sc.reference.given};
-    Simulator sim(sc, make_controller(sc.controller, ctx));
-    const std::string path = (dir.path() / ("t" + std::to_string(rows) + ".csv")).string();
-    RecordingSink rec;
-    {
-      CsvTrajectoryWriter writer(path);
-      both(sim, writer, rec);
-      EXPECT_TRUE(writer.ok());
+  for (const auto formatting : {CsvTrajectoryWriter::Formatting::background, CsvTrajectoryWriter::Formatting::in_loop}) {
+    for (const std::size_t rows : {std::size_t{1}, block - 1, block, block + 1, 3 * block + 7}) {
+      Scenario sc = load_scenario_file(std::string(MRM_FIXTURES_DIR) + "/open_loop_viscous.yaml");
+      sc.output.every = 1;
+      sc.simulation.duration = static_cast<double>(rows - 1) * sc.simulation.control_period;
+      const ControllerContext ctx{sc.model, sc.simulation.control_period, sc.reference.given};
+      Simulator sim(sc, make_controller(sc.controller, ctx));
+      const std::string path = (dir.path() / ("t" + std::to_string(rows) + ".csv")).string();
+      RecordingSink rec;
+      {
+        CsvTrajectoryWriter writer(path, formatting);
+        both(sim, writer, rec);
+        EXPECT_TRUE(writer.ok());
+      }
+      ASSERT_EQ(rec.lines.size(), rows);
+      std::ifstream in(path);
+      std::string header, line;
+      std::getline(in, header);
+      const std::vector<std::string> names = split(header);
+      const int n = sim.dof();
+      const std::size_t group = (names.size() - 1) / static_cast<std::size_t>(n);
+      std::size_t count = 0;
+      while (std::getline(in, line)) {
+        const std::vector<std::string> cells = split(line);
+        ASSERT_EQ(cells.size(), names.size()) << "row " << count;
+        std::string reduced = cells[0];
+        for (int i = 0; i < n; ++i) reduced += "," + cells[1 + i * group] + "," + cells[2 + i * group];
+        ASSERT_LT(count, rows);
+        EXPECT_EQ(reduced, rec.lines[count]) << "row " << count << " of " << rows << ", in loop "
+                                             << (formatting == CsvTrajectoryWriter::Formatting::in_loop);
+        ++count;
+      }
+      EXPECT_EQ(count, rows);
     }
-    ASSERT_EQ(rec.lines.size(), rows);
-    std::ifstream in(path);
-    std::string header, line;
-    std::getline(in, header);
-    const std::vector<std::string> names = split(header);
-    const int n = sim.dof();
-    const std::size_t group = (names.size() - 1) / static_cast<std::size_t>(n);
-    std::size_t count = 0;
-    while (std::getline(in, line)) {
-      const std::vector<std::string> cells = split(line);
-      ASSERT_EQ(cells.size(), names.size()) << "row " << count;
-      std::string reduced = cells[0];
-      for (int i = 0; i < n; ++i) reduced += "," + cells[1 + i * group] + "," + cells[2 + i * group];
-      ASSERT_LT(count, rows);
-      EXPECT_EQ(reduced, rec.lines[count]) << "row " << count << " of " << rows;
-      ++count;
-    }
-    EXPECT_EQ(count, rows);
   }
 }
 
@@ -110,4 +113,28 @@ TEST(TrajectoryWriter, DestroyedWithoutEndStopsItsFormatter) {
   writer.begin(sim);
   for (std::size_t r = 0; r < 2 * CsvTrajectoryWriter::kRowsPerBlock + 3; ++r) writer.row(sim);
   SUCCEED();
+}
+
+TEST(TrajectoryWriter, BothFormattingsWriteTheSameBytes) {
+  test_support::TempDir dir("mrm_writer");
+  std::string text[2];
+  int k = 0;
+  for (const auto formatting : {CsvTrajectoryWriter::Formatting::background, CsvTrajectoryWriter::Formatting::in_loop}) {
+    Scenario sc = load_scenario_file(std::string(MRM_FIXTURES_DIR) + "/open_loop_viscous.yaml");
+    sc.output.every = 1;
+    const ControllerContext ctx{sc.model, sc.simulation.control_period, sc.reference.given};
+    Simulator sim(sc, make_controller(sc.controller, ctx));
+    const std::string path = (dir.path() / ("f" + std::to_string(k) + ".csv")).string();
+    {
+      CsvTrajectoryWriter writer(path, formatting);
+      ASSERT_FALSE(sim.run(&writer).diverged);
+      EXPECT_TRUE(writer.ok());
+    }
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    text[k++] = ss.str();
+  }
+  EXPECT_GT(text[0].size(), 1000u);
+  EXPECT_EQ(text[0], text[1]);
 }

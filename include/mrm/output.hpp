@@ -28,7 +28,11 @@ namespace mrm {
 // same text is formatted in the loop. Buffers are sized in begin(): no allocation per row.
 class CsvTrajectoryWriter final : public TrajectorySink {
  public:
-  explicit CsvTrajectoryWriter(const std::string& path);  // opens (truncates) path; throws on failure
+  // background: a formatter thread (falls back to in_loop if it cannot start); in_loop: no
+  // thread, for environments that want none. Both write the same bytes.
+  enum class Formatting { background, in_loop };
+  // Opens (truncates) path; throws on failure.
+  explicit CsvTrajectoryWriter(const std::string& path, Formatting formatting = Formatting::background);
   ~CsvTrajectoryWriter() override;
   CsvTrajectoryWriter(const CsvTrajectoryWriter&) = delete;
   CsvTrajectoryWriter& operator=(const CsvTrajectoryWriter&) = delete;
@@ -48,6 +52,7 @@ class CsvTrajectoryWriter final : public TrajectorySink {
   void stop_formatter() noexcept;
 
   std::FILE* file_ = nullptr;
+  Formatting formatting_;
   std::vector<std::string> diagnostic_names_;
   bool with_upsilon_ = false;
   std::size_t columns_ = 0;
