@@ -11,6 +11,42 @@ using namespace dynamics_kernels;
 
 namespace {
 
+// Stores 1 / D, D = S^T I^A S + armature, the pivot of link L's joint; false when D is not a
+// positive finite number (the articulated inertia is then not usable).
+inline bool store_inverse_pivot(ArticulatedLink& L, double D) noexcept {
+  if (!(D > 0.0) || !std::isfinite(D)) return false;
+  L.inv_D = 1.0 / D;
+  return true;
+}
+
+// A link's rotational inertia A about p_i moved to p_{i-1} = p_i - r (parallel-axis theorem):
+// the COM offset becomes rc + r, so mc' = mc + m r, and
+// A' = A + m ([rc']x[rc']x^T - [rc]x[rc]x^T) = A + (|mc'|^2 - |mc|^2)/m 1 - (mc' mc'^T - mc mc^T)/m.
+inline S3 rotational_inertia_moved(const S3& A, const V3& mc, double m, const V3& r, V3& mcp) noexcept {
+  mcp = mc + m * r;
+  const double im = 1.0 / m, dsq = (dot(mcp, mcp) - dot(mc, mc)) * im;
+  return {A.xx + dsq - (mcp.x * mcp.x - mc.x * mc.x) * im, A.yy + dsq - (mcp.y * mcp.y - mc.y * mc.y) * im,
+          A.zz + dsq - (mcp.z * mcp.z - mc.z * mc.z) * im, A.xy - (mcp.x * mcp.y - mc.x * mc.y) * im,
+          A.xz - (mcp.x * mcp.z - mc.x * mc.z) * im,        A.yz - (mcp.y * mcp.z - mc.y * mc.z) * im};
+}
+
+// Pass 2 of both solves, force part (tip to base): p^A_i = bias_i + (child's p^A + U u / D,
+// moved to p_i), and u_i = Q_i - S^T p^A_i into each link.
+inline void force_pass(DynamicsData& d, const Eigen::VectorXd& Q) noexcept {
+  V3 carry_n{0, 0, 0}, carry_f{0, 0, 0};
+  for (int i = d.n - 1; i >= 0; --i) {
+    const auto k = static_cast<std::size_t>(i);
+    ArticulatedLink& L = d.art[k];
+    const V3 pn = ld(L.bn) + carry_n, pf = ld(L.bf) + carry_f;
+    L.u = Q[i] - dot(ld(d.z[k]), pn);
+    if (i == 0) break;
+    const double ud = L.u * L.inv_D;
+    const V3 an = pn + ud * ld(L.Ua), af = pf + ud * ld(L.Ub);
+    carry_n = an + cross(ld(L.r), af);
+    carry_f = af;
+  }
+}
+
 // Pass 1 of both variants (base to tip): kinematics; velocity of each link, its velocity-product
 // acceleration, its bias force v x* I v and its rotational inertia, all about p_i.
 [[gnu::always_inline]] inline void velocity_pass(const Model& model, DynamicsData& d, const Eigen::VectorXd& q,
@@ -96,8 +132,7 @@ bool aba_factor(const Model& model, DynamicsData& d, const Eigen::VectorXd& q, c
       st(L.Ua, Ua);
       st(L.Ub, Ub);
       const double D = dot(z, Ua) + armature[i];
-      if (!(D > 0.0) || !std::isfinite(D)) return false;
-      L.inv_D = 1.0 / D;
+      if (!store_inverse_pivot(L, D)) return false;
       break;
     }
     if (i == n - 1 && i >= 2) {
@@ -108,27 +143,21 @@ bool aba_factor(const Model& model, DynamicsData& d, const Eigen::VectorXd& q, c
       st(L.Ua, Ua);
       st(L.Ub, Ub);
       const double D = dot(z, Ua) + armature[i];
-      if (!(D > 0.0) || !std::isfinite(D)) return false;
-      const double inv_D = 1.0 / D;
-      L.inv_D = inv_D;
+      if (!store_inverse_pivot(L, D)) return false;
+      const double inv_D = L.inv_D;
       const V3 cn = ld(L.cn), cf = ld(L.cf), r = ld(L.r);
       // I^a c = I c - U (U . c) / D, with I c = [A cn + mc x cf; cn x mc + m cf]; moved to p_{i-1}.
       const double uc = (dot(Ua, cn) + dot(Ub, cf)) * inv_D;
       const V3 ff = cross(cn, mc) + m * cf - uc * Ub;
       cbn = A * cn + cross(mc, cf) - uc * Ua + cross(r, ff);
       cbf = ff;
-      // The link's inertia about p_{i-1}: COM offset rc + r, so mc' = mc + m r, and
-      // A' = A + m ([rc']x[rc']x^T - [rc]x[rc]x^T) = A + (|mc'|^2 - |mc|^2)/m 1 - (mc' mc'^T - mc mc^T)/m.
-      const V3 mcp = mc + m * r;
-      const double im = 1.0 / m, dsq = (dot(mcp, mcp) - dot(mc, mc)) * im;
+      // The link's inertia about p_{i-1}.
+      V3 mcp;
+      const S3 Ap = rotational_inertia_moved(A, mc, m, r, mcp);
       const V3 Uap = Ua + cross(r, Ub);  // F U
       const V3 ua = inv_D * Uap, ub = inv_D * Ub;
-      cA = S3{A.xx + dsq - (mcp.x * mcp.x - mc.x * mc.x) * im - ua.x * Uap.x,
-              A.yy + dsq - (mcp.y * mcp.y - mc.y * mc.y) * im - ua.y * Uap.y,
-              A.zz + dsq - (mcp.z * mcp.z - mc.z * mc.z) * im - ua.z * Uap.z,
-              A.xy - (mcp.x * mcp.y - mc.x * mc.y) * im - ua.x * Uap.y,
-              A.xz - (mcp.x * mcp.z - mc.x * mc.z) * im - ua.x * Uap.z,
-              A.yz - (mcp.y * mcp.z - mc.y * mc.z) * im - ua.y * Uap.z};
+      cA = S3{Ap.xx - ua.x * Uap.x, Ap.yy - ua.y * Uap.y, Ap.zz - ua.z * Uap.z,
+              Ap.xy - ua.x * Uap.y, Ap.xz - ua.x * Uap.z, Ap.yz - ua.y * Uap.z};
       cB = M3{V3{0.0, mcp.z, -mcp.y} - Ub.x * ua, V3{-mcp.z, 0.0, mcp.x} - Ub.y * ua, V3{mcp.y, -mcp.x, 0.0} - Ub.z * ua};
       cC = S3{m - ub.x * Ub.x, m - ub.y * Ub.y, m - ub.z * Ub.z, -ub.x * Ub.y, -ub.x * Ub.z, -ub.y * Ub.z};
       continue;
@@ -140,9 +169,8 @@ bool aba_factor(const Model& model, DynamicsData& d, const Eigen::VectorXd& q, c
     st(L.Ua, Ua);
     st(L.Ub, Ub);
     const double D = dot(z, Ua) + armature[i];
-    if (!(D > 0.0) || !std::isfinite(D)) return false;
-    const double inv_D = 1.0 / D;
-    L.inv_D = inv_D;
+    if (!store_inverse_pivot(L, D)) return false;
+    const double inv_D = L.inv_D;
     const V3 ua = inv_D * Ua, ub = inv_D * Ub;
     const S3 Aa{A.xx - ua.x * Ua.x, A.yy - ua.y * Ua.y, A.zz - ua.z * Ua.z,
                 A.xy - ua.x * Ua.y, A.xz - ua.x * Ua.z, A.yz - ua.y * Ua.z};
@@ -187,19 +215,7 @@ bool aba_factor(const Model& model, DynamicsData& d, const Eigen::VectorXd& q, c
 void aba_solve(const Model& model, DynamicsData& d, const Eigen::VectorXd& Q, const Eigen::VectorXd& armature,
                Eigen::VectorXd& ddq, Eigen::VectorXd& tau_link) noexcept {
   const int n = d.n;
-  // Pass 2, force part (tip to base): p^A_i = bias_i + (child's p^A + U u / D, moved to p_i).
-  V3 carry_n{0, 0, 0}, carry_f{0, 0, 0};
-  for (int i = n - 1; i >= 0; --i) {
-    const auto k = static_cast<std::size_t>(i);
-    ArticulatedLink& L = d.art[k];
-    const V3 pn = ld(L.bn) + carry_n, pf = ld(L.bf) + carry_f;
-    L.u = Q[i] - dot(ld(d.z[k]), pn);
-    if (i == 0) break;
-    const double ud = L.u * L.inv_D;
-    const V3 an = pn + ud * ld(L.Ua), af = pf + ud * ld(L.Ub);
-    carry_n = an + cross(ld(L.r), af);
-    carry_f = af;
-  }
+  force_pass(d, Q);
   // Pass 3 (base to tip): accelerations; gravity as an upward acceleration of the base (link
   // 0 has no velocity product and a base at rest).
   V3 an{0, 0, 0}, af = -ld(model.gravity);
@@ -248,8 +264,7 @@ bool aba_factor_coupled(const Model& model, DynamicsData& d, const Eigen::Vector
       st(L.Va, Wa);
       st(L.Vb, Wb);
       const double D = dot(z, Wa) + armature[i];
-      if (!(D > 0.0) || !std::isfinite(D)) return false;
-      L.inv_D = 1.0 / D;
+      if (!store_inverse_pivot(L, D)) return false;
       break;
     }
     const V3 cn = ld(L.cn), cf = ld(L.cf), r = ld(L.r);
@@ -263,20 +278,16 @@ bool aba_factor_coupled(const Model& model, DynamicsData& d, const Eigen::Vector
       st(L.Va, Va);
       st(L.Vb, Ub);
       const double D = dot(z, Ua) + armature[i];
-      if (!(D > 0.0) || !std::isfinite(D)) return false;
-      const double inv_D = 1.0 / D;
-      L.inv_D = inv_D;
+      if (!store_inverse_pivot(L, D)) return false;
+      const double inv_D = L.inv_D;
       // I^a c = I c - U (V . c) / D, I c = [A cn + mc x cf; cn x mc + m cf]; moved to p_{i-1}.
       const double vc = (dot(Va, cn) + dot(Ub, cf)) * inv_D;
       const V3 ff = cross(cn, mc) + m * cf - vc * Ub;
       cbn = As * cn + cross(mc, cf) - vc * Ua + cross(r, ff);
       cbf = ff;
-      // I about p_{i-1} (see aba_factor): mc' = mc + m r, A' by the parallel-axis theorem.
-      const V3 mcp = mc + m * r;
-      const double im = 1.0 / m, dsq = (dot(mcp, mcp) - dot(mc, mc)) * im;
-      const S3 Ap{As.xx + dsq - (mcp.x * mcp.x - mc.x * mc.x) * im, As.yy + dsq - (mcp.y * mcp.y - mc.y * mc.y) * im,
-                  As.zz + dsq - (mcp.z * mcp.z - mc.z * mc.z) * im, As.xy - (mcp.x * mcp.y - mc.x * mc.y) * im,
-                  As.xz - (mcp.x * mcp.z - mc.x * mc.z) * im,        As.yz - (mcp.y * mcp.z - mc.y * mc.z) * im};
+      // I about p_{i-1}.
+      V3 mcp;
+      const S3 Ap = rotational_inertia_moved(As, mc, m, r, mcp);
       const V3 Uap = Ua + cross(r, Ub), Vap = Uap + kappa[i] * z;
       const V3 ua = inv_D * Uap, ub = inv_D * Ub;
       const M3 Bp = skew(mcp);
@@ -296,9 +307,8 @@ bool aba_factor_coupled(const Model& model, DynamicsData& d, const Eigen::Vector
     st(L.Va, Va);
     st(L.Vb, Vb);
     const double D = dot(z, Ua) + armature[i];
-    if (!(D > 0.0) || !std::isfinite(D)) return false;
-    const double inv_D = 1.0 / D;
-    L.inv_D = inv_D;
+    if (!store_inverse_pivot(L, D)) return false;
+    const double inv_D = L.inv_D;
     if (i == 1) {
       // Link 0 needs only I^a c and (F I^a F^T)^T S_0 = F (I^a^T w), w = F^T S_0 = [z0; z0 x r],
       // both without forming I^a: I^a c = I^A c - U (V . c) / D, I^a^T w = I^A^T w - V (U . w) / D.
@@ -334,19 +344,7 @@ bool aba_factor_coupled(const Model& model, DynamicsData& d, const Eigen::Vector
 void aba_solve_coupled(const Model& model, DynamicsData& d, const Eigen::VectorXd& Q, const Eigen::VectorXd& armature,
                        const Eigen::VectorXd& kappa, Eigen::VectorXd& ddq, Eigen::VectorXd& tau_link) noexcept {
   const int n = d.n;
-  // Pass 2, force part (tip to base), as in aba_solve: U hands the force over.
-  V3 carry_n{0, 0, 0}, carry_f{0, 0, 0};
-  for (int i = n - 1; i >= 0; --i) {
-    const auto k = static_cast<std::size_t>(i);
-    ArticulatedLink& L = d.art[k];
-    const V3 pn = ld(L.bn) + carry_n, pf = ld(L.bf) + carry_f;
-    L.u = Q[i] - dot(ld(d.z[k]), pn);
-    if (i == 0) break;
-    const double ud = L.u * L.inv_D;
-    const V3 an = pn + ud * ld(L.Ua), af = pf + ud * ld(L.Ub);
-    carry_n = an + cross(ld(L.r), af);
-    carry_f = af;
-  }
+  force_pass(d, Q);  // as in aba_solve: U hands the force over
   // Pass 3 (base to tip): V reads the acceleration; the joint torque is the link side of joint
   // i's equation, Q_i - armature_i q''_i - kappa_i z_i . (angular acceleration of link i-1).
   V3 an{0, 0, 0}, af = -ld(model.gravity);
