@@ -150,12 +150,8 @@ void CsvTrajectoryWriter::write_text() {
 }
 
 void CsvTrajectoryWriter::end(const Simulator&) {
-  if (filling_rows_ > 0) hand_over();
-  stop_formatter();  // formats a block still pending, then returns
-  if (filling_rows_ > 0) {  // only without a formatter thread
-    format_rows(filling_.data(), filling_rows_);
-    filling_rows_ = 0;
-  }
+  if (filling_rows_ > 0) hand_over();  // formats in the loop when there is no formatter thread
+  stop_formatter();                     // formats a block still pending, then returns
   write_text();
   if (std::fflush(file_) != 0) ok_ = false;
 }
