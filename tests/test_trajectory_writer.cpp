@@ -5,6 +5,7 @@
 
 #include <charconv>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -53,6 +54,16 @@ void both(Simulator& sim, CsvTrajectoryWriter& writer, RecordingSink& rec) {
   ASSERT_FALSE(summary.diverged);
 }
 
+// The open-loop fixture, one trajectory row every `every` periods, `periods` control periods
+// long (< 0: the file's duration).
+std::unique_ptr<Simulator> open_loop_simulator(int every, long periods) {
+  Scenario sc = load_scenario_file(std::string(MRM_FIXTURES_DIR) + "/open_loop_viscous.yaml");
+  sc.output.every = every;
+  if (periods >= 0) sc.simulation.duration = static_cast<double>(periods) * sc.simulation.control_period;
+  const ControllerContext ctx{sc.model, sc.simulation.control_period, sc.reference.given};
+  return std::make_unique<Simulator>(sc, make_controller(sc.controller, ctx));
+}
+
 std::vector<std::string> split(const std::string& line) {
   std::vector<std::string> out;
   std::stringstream ss(line);
@@ -68,11 +79,8 @@ TEST(TrajectoryWriter, WritesEveryRowInOrderAcrossBlocks) {
   // Row counts below, at and around one and several blocks.
   for (const auto formatting : {CsvTrajectoryWriter::Formatting::background, CsvTrajectoryWriter::Formatting::in_loop}) {
     for (const std::size_t rows : {std::size_t{1}, block - 1, block, block + 1, 3 * block + 7}) {
-      Scenario sc = load_scenario_file(std::string(MRM_FIXTURES_DIR) + "/open_loop_viscous.yaml");
-      sc.output.every = 1;
-      sc.simulation.duration = static_cast<double>(rows - 1) * sc.simulation.control_period;
-      const ControllerContext ctx{sc.model, sc.simulation.control_period, sc.reference.given};
-      Simulator sim(sc, make_controller(sc.controller, ctx));
+      const std::unique_ptr<Simulator> owned = open_loop_simulator(1, static_cast<long>(rows) - 1);
+      Simulator& sim = *owned;
       const std::string path = (dir.path() / ("t" + std::to_string(rows) + ".csv")).string();
       RecordingSink rec;
       {
@@ -106,9 +114,8 @@ TEST(TrajectoryWriter, WritesEveryRowInOrderAcrossBlocks) {
 TEST(TrajectoryWriter, DestroyedWithoutEndStopsItsFormatter) {
   // A run abandoned by an exception destroys the writer without end(): no hang, no crash.
   test_support::TempDir dir("mrm_writer");
-  Scenario sc = load_scenario_file(std::string(MRM_FIXTURES_DIR) + "/open_loop_viscous.yaml");
-  const ControllerContext ctx{sc.model, sc.simulation.control_period, sc.reference.given};
-  Simulator sim(sc, make_controller(sc.controller, ctx));
+  const std::unique_ptr<Simulator> owned = open_loop_simulator(1, -1);
+  Simulator& sim = *owned;
   CsvTrajectoryWriter writer((dir.path() / "x.csv").string());
   writer.begin(sim);
   for (std::size_t r = 0; r < 2 * CsvTrajectoryWriter::kRowsPerBlock + 3; ++r) writer.row(sim);
@@ -120,14 +127,11 @@ TEST(TrajectoryWriter, BothFormattingsWriteTheSameBytes) {
   std::string text[2];
   int k = 0;
   for (const auto formatting : {CsvTrajectoryWriter::Formatting::background, CsvTrajectoryWriter::Formatting::in_loop}) {
-    Scenario sc = load_scenario_file(std::string(MRM_FIXTURES_DIR) + "/open_loop_viscous.yaml");
-    sc.output.every = 1;
-    const ControllerContext ctx{sc.model, sc.simulation.control_period, sc.reference.given};
-    Simulator sim(sc, make_controller(sc.controller, ctx));
+    const std::unique_ptr<Simulator> sim = open_loop_simulator(1, -1);
     const std::string path = (dir.path() / ("f" + std::to_string(k) + ".csv")).string();
     {
       CsvTrajectoryWriter writer(path, formatting);
-      ASSERT_FALSE(sim.run(&writer).diverged);
+      ASSERT_FALSE(sim->run(&writer).diverged);
       EXPECT_TRUE(writer.ok());
     }
     std::ifstream in(path, std::ios::binary);
