@@ -30,6 +30,15 @@ inline S3 rotational_inertia_moved(const S3& A, const V3& mc, double m, const V3
           A.xz - (mcp.x * mcp.z - mc.x * mc.z) * im,        A.yz - (mcp.y * mcp.z - mc.y * mc.z) * im};
 }
 
+// The tip's I^a c moved to p_{i-1} (moment += r x force), for I^a = I - U X^T / D with the
+// tip's own inertia I: I^a c = I c - U (X . c) / D, I c = [A cn + mc x cf; cn x mc + m cf].
+// xc_over_D is (X . c) / D (X = U, or V in the coupled variant).
+inline void tip_bias_moved(const S3& A, const V3& mc, double m, const V3& cn, const V3& cf, const V3& r,
+                           const V3& Ua, const V3& Ub, double xc_over_D, V3& moment, V3& force) noexcept {
+  force = cross(cn, mc) + m * cf - xc_over_D * Ub;
+  moment = A * cn + cross(mc, cf) - xc_over_D * Ua + cross(r, force);
+}
+
 // Pass 2 of both solves, force part (tip to base): p^A_i = bias_i + (child's p^A + U u / D,
 // moved to p_i), and u_i = Q_i - S^T p^A_i into each link.
 inline void force_pass(DynamicsData& d, const Eigen::VectorXd& Q) noexcept {
@@ -146,11 +155,7 @@ bool aba_factor(const Model& model, DynamicsData& d, const Eigen::VectorXd& q, c
       if (!store_inverse_pivot(L, D)) return false;
       const double inv_D = L.inv_D;
       const V3 cn = ld(L.cn), cf = ld(L.cf), r = ld(L.r);
-      // I^a c = I c - U (U . c) / D, with I c = [A cn + mc x cf; cn x mc + m cf]; moved to p_{i-1}.
-      const double uc = (dot(Ua, cn) + dot(Ub, cf)) * inv_D;
-      const V3 ff = cross(cn, mc) + m * cf - uc * Ub;
-      cbn = A * cn + cross(mc, cf) - uc * Ua + cross(r, ff);
-      cbf = ff;
+      tip_bias_moved(A, mc, m, cn, cf, r, Ua, Ub, (dot(Ua, cn) + dot(Ub, cf)) * inv_D, cbn, cbf);
       // The link's inertia about p_{i-1}.
       V3 mcp;
       const S3 Ap = rotational_inertia_moved(A, mc, m, r, mcp);
@@ -280,11 +285,7 @@ bool aba_factor_coupled(const Model& model, DynamicsData& d, const Eigen::Vector
       const double D = dot(z, Ua) + armature[i];
       if (!store_inverse_pivot(L, D)) return false;
       const double inv_D = L.inv_D;
-      // I^a c = I c - U (V . c) / D, I c = [A cn + mc x cf; cn x mc + m cf]; moved to p_{i-1}.
-      const double vc = (dot(Va, cn) + dot(Ub, cf)) * inv_D;
-      const V3 ff = cross(cn, mc) + m * cf - vc * Ub;
-      cbn = As * cn + cross(mc, cf) - vc * Ua + cross(r, ff);
-      cbf = ff;
+      tip_bias_moved(As, mc, m, cn, cf, r, Ua, Ub, (dot(Va, cn) + dot(Ub, cf)) * inv_D, cbn, cbf);
       // I about p_{i-1}.
       V3 mcp;
       const S3 Ap = rotational_inertia_moved(As, mc, m, r, mcp);
