@@ -81,8 +81,8 @@ struct PlantData {
   Eigen::VectorXd state_q, state_dq;
   bool actuation_valid = false;     // actuate + disturb hold actuation_t/q/dq/u
   double actuation_t = 0.0;
-  Eigen::VectorXd actuation_q, actuation_dq, actuation_u;  // actuation_q/dq kept only when
-  bool expressions_read_state = false;  // ... some expression reads theta or dtheta
+  Eigen::VectorXd actuation_q, actuation_dq, actuation_u;  // q, dq kept only if expressions_read_state
+  bool expressions_read_state = false;  // some expression reads theta or dtheta (set at construction)
 
   // Integrator workspace: RK4's k1 + 2 k2 + 2 k3 + k4 for q and dq, and the stage state.
   Eigen::VectorXd rk4_sum_q, rk4_sum_dq, zero;
