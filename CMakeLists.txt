@@ -49,16 +49,16 @@ target_include_directories(mrm PUBLIC
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(mrm PUBLIC Eigen3::Eigen PRIVATE yaml-cpp muparser::muparser nlohmann_json::nlohmann_json fmt::fmt mrm_warnings)
 include(GNUInstallDirs)
-target_compile_definitions(mrm PRIVATE MRM_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models"
-                                       MRM_INSTALLED_MODELS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/mrm/models")
+# The data directories are compiled into the one file that reads each (not the whole target), so
+# that every other object file is the same in any checkout (and a compiler cache can share it).
+set_source_files_properties(src/io/robot_file.cpp PROPERTIES COMPILE_DEFINITIONS
+  "MRM_MODELS_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/models\";MRM_INSTALLED_MODELS_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/mrm/models\"")
 set_target_properties(mrm PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_executable(mrm-ftc app/mrm_ftc.cpp app/reproduce.cpp app/run_scenario.cpp)
 target_link_libraries(mrm-ftc PRIVATE mrm CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt mrm_warnings)
-target_compile_definitions(mrm-ftc PRIVATE MRM_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts"
-                                           MRM_SCENARIOS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios"
-                                           MRM_INSTALLED_SCRIPTS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/mrm/scripts"
-                                           MRM_INSTALLED_SCENARIOS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/mrm/scenarios")
+set_source_files_properties(app/reproduce.cpp PROPERTIES COMPILE_DEFINITIONS
+  "MRM_SCRIPTS_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/scripts\";MRM_SCENARIOS_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/scenarios\";MRM_INSTALLED_SCRIPTS_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/mrm/scripts\";MRM_INSTALLED_SCENARIOS_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/mrm/scenarios\"")
 
 if(MRM_BUILD_TESTS)
   enable_testing()

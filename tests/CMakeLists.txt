@@ -1,6 +1,10 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The tests read the source directory from the environment and find mrm-ftc beside their own
+# directory (test_paths.hpp), not from compiled-in strings.
+set(MRM_TEST_ENV MRM_SOURCE_DIR=${PROJECT_SOURCE_DIR})
+
 # Every tests/test_*.cpp is its own executable (so a test that replaces operator new to count
 # allocations cannot disturb the others).
 file(GLOB MRM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
@@ -8,12 +12,9 @@ foreach(src ${MRM_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE mrm GTest::gtest GTest::gtest_main yaml-cpp nlohmann_json::nlohmann_json mrm_warnings)
-  target_compile_definitions(${name} PRIVATE
-    MRM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    MRM_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"
-    MRM_CLI="$<TARGET_FILE:mrm-ftc>")
+  target_compile_options(${name} PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/test_paths.hpp)
   add_dependencies(${name} mrm-ftc)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "${MRM_TEST_ENV}")
 endforeach()
 
 # MuJoCo is the independent reference simulator: tests named test_mujoco_*.cpp live in mujoco/.
@@ -24,9 +25,8 @@ if(MRM_HAVE_MUJOCO)
     add_executable(${name} ${src})
     target_link_libraries(${name} PRIVATE mrm mrm_mujoco GTest::gtest GTest::gtest_main mrm_warnings)
     target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/bench)  # mujoco_support.hpp
-    target_compile_definitions(${name} PRIVATE MRM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-      MRM_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+    target_compile_options(${name} PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/test_paths.hpp)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "${MRM_TEST_ENV}")
   endforeach()
 endif()
 
