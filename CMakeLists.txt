@@ -78,7 +78,7 @@ install(TARGETS mrm mrm_warnings EXPORT mrmTargets
 install(TARGETS mrm-ftc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/mrm DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY models scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/mrm)
-install(PROGRAMS scripts/plot_figures.py DESTINATION ${CMAKE_INSTALL_DATADIR}/mrm/scripts)
+install(PROGRAMS scripts/plot_figures.py scripts/plot_campaign.py DESTINATION ${CMAKE_INSTALL_DATADIR}/mrm/scripts)
 install(EXPORT mrmTargets NAMESPACE mrm:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mrm)
 configure_package_config_file(cmake/mrmConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/mrmConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mrm)

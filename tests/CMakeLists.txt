@@ -34,3 +34,9 @@ endif()
 add_test(NAME cli_bad_input
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh $<TARGET_FILE:mrm-ftc>
                  ${CMAKE_CURRENT_BINARY_DIR}/cli_bad_input_scratch)
+
+# The campaign figure script on a small episode table (skipped without numpy/matplotlib).
+add_test(NAME plot_campaign_script
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plot_campaign_check.sh ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/plot_campaign_scratch)
+set_tests_properties(plot_campaign_script PROPERTIES SKIP_RETURN_CODE 77)
