@@ -18,6 +18,8 @@ find_package(muparser REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
+# URDF robots (src/io/urdf_robot.cpp): Debian's liburdfdom-dev ships urdfdom-config.cmake.
+find_package(urdfdom REQUIRED)
 
 # MuJoCo (Debian libmujoco-dev) is the independent reference simulator for tests and benchmarks.
 # Debian's mujocoConfig.cmake names a qhull include directory that its -dev package does not
@@ -47,7 +49,7 @@ add_library(mrm::mrm ALIAS mrm)
 target_include_directories(mrm PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(mrm PUBLIC Eigen3::Eigen PRIVATE yaml-cpp muparser::muparser nlohmann_json::nlohmann_json fmt::fmt mrm_warnings)
+target_link_libraries(mrm PUBLIC Eigen3::Eigen PRIVATE yaml-cpp muparser::muparser nlohmann_json::nlohmann_json fmt::fmt urdfdom::urdfdom_model mrm_warnings)
 include(GNUInstallDirs)
 # The data directories are compiled into the one file that reads each (not the whole target), so
 # that every other object file is the same in any checkout (and a compiler cache can share it).

@@ -2,7 +2,7 @@
 # Installs the Debian packages mrm-ftc needs that are not installed yet (apt-get; root or sudo).
 set -euo pipefail
 packages=(build-essential cmake pkg-config libeigen3-dev libyaml-cpp-dev libmuparser-dev libcli11-dev
-          nlohmann-json3-dev libfmt-dev googletest libgtest-dev libgmock-dev libbenchmark-dev libmujoco-dev
+          nlohmann-json3-dev libfmt-dev googletest libgtest-dev libgmock-dev libbenchmark-dev libmujoco-dev liburdfdom-dev
           python3 python3-matplotlib python3-numpy)
 missing=()
 for p in "${packages[@]}"; do

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "mrm/io/input_error.hpp"
+#include "robot_parts.hpp"
 #include "yaml_reader.hpp"
 
 #ifndef MRM_MODELS_DIR
@@ -21,18 +22,10 @@ using io::Map;
 using io::Range;
 using io::Value;
 
-// |norm(axis) - 1| allowed before an axis is rejected as "not a unit vector"; within it the
-// axis is normalized (so that values rounded to a few digits, e.g. 0.7071, are accepted).
-constexpr double kAxisNormTolerance = 1e-6;
-// Principal moments must satisfy a + b >= c - kTriangleTolerance * (a + b + c).
-constexpr double kTriangleTolerance = 1e-6;
+using io::kAxisNormTolerance;
+using io::kTriangleTolerance;
 
-std::string num(double x) {
-  std::ostringstream s;
-  s.precision(6);
-  s << x;
-  return s.str();
-}
+std::string num(double x) { return io::short_number(x); }
 
 Eigen::Vector3d read_axis(const Map& joint) {
   const Value v = joint.require("axis", "a unit vector [x, y, z] (the joint axis, previous joint's frame)");
@@ -80,29 +73,12 @@ JointModule read_module(const Value& mv) {
                              "a list of 3 numbers [x, y, z] (m)");
   mod.inertia = read_inertia(link.require("inertia", "a list of 6 numbers [Ixx, Iyy, Izz, Ixy, Ixz, Iyz] (kg m^2)"));
 
-  const Map motor(m.require("motor", "a map {rotor_inertia, gear_ratio, torque_limits}"),
-                  {"rotor_inertia", "gear_ratio", "torque_limits"}, "a map {rotor_inertia, gear_ratio, torque_limits}");
-  mod.rotor_inertia = io::read_number(motor.require("rotor_inertia", "a finite number > 0 (kg m^2)"),
-                                      Range::positive, "kg m^2");
-  mod.gear_ratio = io::read_number(motor.require("gear_ratio", "a finite number > 0"), Range::positive);
-  const std::string lim = "a list [min, max] of 2 numbers with min < max (N m, motor side)";
-  const Value lv = motor.require("torque_limits", lim);
-  const std::vector<double> l = io::read_numbers(lv, 2, Range::any, "N m", lim);
-  if (!(l[0] < l[1])) lv.fail(lim + "; got min " + num(l[0]) + " >= max " + num(l[1]));
-  mod.rated_torque_min = l[0];
-  mod.rated_torque_max = l[1];
-
-  if (auto fv = m.get("friction")) {
-    const Map f(*fv, {"viscous", "coulomb", "stribeck", "stribeck_decay", "smoothing_velocity"},
-                "a map {viscous, coulomb, stribeck, stribeck_decay, smoothing_velocity}");
-    if (auto x = f.get("viscous")) mod.friction.viscous = io::read_number(*x, Range::non_negative, "N m s/rad");
-    if (auto x = f.get("coulomb")) mod.friction.coulomb = io::read_number(*x, Range::non_negative, "N m");
-    if (auto x = f.get("stribeck")) mod.friction.stribeck = io::read_number(*x, Range::non_negative, "N m");
-    if (auto x = f.get("stribeck_decay"))
-      mod.friction.stribeck_decay = io::read_number(*x, Range::non_negative, "s^2/rad^2");
-    if (auto x = f.get("smoothing_velocity"))
-      mod.friction.smoothing_velocity = io::read_number(*x, Range::positive, "rad/s");
-  }
+  const Map motor(m.require("motor", "a map {rotor_inertia, gear_ratio, torque_limits}"), io::kMotorKeys,
+                  "a map {rotor_inertia, gear_ratio, torque_limits}");
+  io::read_motor(motor, mod, true);
+  if (auto fv = m.get("friction"))
+    io::read_friction(Map(*fv, io::kFrictionKeys, "a map {viscous, coulomb, stribeck, stribeck_decay, smoothing_velocity}"),
+                      mod.friction);
   return mod;
 }
 
@@ -119,12 +95,13 @@ std::vector<std::string> shipped_model_names() {
 }  // namespace
 
 Model parse_robot_yaml(const std::string& text, const std::string& file) {
-  const Value top = io::parse_document(text, file, "robot file", "name, gravity, rotor_coupling, modules");
-  const Map m(top, {"name", "gravity", "rotor_coupling", "modules"}, "a map with keys name, gravity, rotor_coupling, modules");
+  const Value top = io::parse_document(text, file, "robot file", "name, gravity, rotor_coupling, modules (or urdf)");
+  const Map any(top, "a map with keys name, gravity, rotor_coupling, modules (or urdf)");
+  if (any.has("urdf")) return io::read_urdf_robot(any, file);  // the URDF form (urdf_robot.cpp)
+  const Map m(top, {"name", "gravity", "rotor_coupling", "modules", "urdf"},
+              "a map with keys name, gravity, rotor_coupling, modules");
   Model model;
-  model.name = io::read_string(m.require("name", "a string (the robot's name)"), "a string (the robot's name)");
-  if (auto g = m.get("gravity")) model.gravity = io::read_vector3(*g, "m/s^2", "a list of 3 numbers [x, y, z] (m/s^2, base frame)");
-  if (auto r = m.get("rotor_coupling")) model.rotor_coupling = io::read_bool(*r);
+  io::read_robot_header(m, model);
   const std::string mods = "a non-empty list of modules (maps with keys name, joint, link, motor, friction)";
   for (const Value& mv : io::read_list(m.require("modules", mods), -1, mods)) {
     JointModule mod = read_module(mv);
@@ -166,4 +143,48 @@ std::string resolve_robot_path(const std::string& value, const std::string& scen
                        "); got \"" + value + "\", which is neither");
 }
 
+namespace io {
+
+std::string short_number(double x) {
+  std::ostringstream s;
+  s.precision(6);
+  s << x;
+  return s.str();
+}
+
+void read_robot_header(const Map& m, Model& model) {
+  model.name = read_string(m.require("name", "a string (the robot's name)"), "a string (the robot's name)");
+  if (auto g = m.get("gravity")) model.gravity = read_vector3(*g, "m/s^2", "a list of 3 numbers [x, y, z] (m/s^2, base frame)");
+  if (auto r = m.get("rotor_coupling")) model.rotor_coupling = read_bool(*r);
+}
+
+const std::vector<std::string> kMotorKeys = {"rotor_inertia", "gear_ratio", "torque_limits"};
+const std::vector<std::string> kFrictionKeys = {"viscous", "coulomb", "stribeck", "stribeck_decay", "smoothing_velocity"};
+
+void read_motor(const Map& motor, JointModule& mod, bool all_required) {
+  auto key = [&](std::string_view name, const std::string& expected) -> std::optional<Value> {
+    if (all_required) return motor.require(name, expected);
+    return motor.get(name);
+  };
+  if (auto v = key("rotor_inertia", "a finite number > 0 (kg m^2)"))
+    mod.rotor_inertia = read_number(*v, Range::positive, "kg m^2");
+  if (auto v = key("gear_ratio", "a finite number > 0")) mod.gear_ratio = read_number(*v, Range::positive);
+  const std::string lim = "a list [min, max] of 2 numbers with min < max (N m, motor side)";
+  if (auto lv = key("torque_limits", lim)) {
+    const std::vector<double> l = read_numbers(*lv, 2, Range::any, "N m", lim);
+    if (!(l[0] < l[1])) lv->fail(lim + "; got min " + short_number(l[0]) + " >= max " + short_number(l[1]));
+    mod.rated_torque_min = l[0];
+    mod.rated_torque_max = l[1];
+  }
+}
+
+void read_friction(const Map& f, Friction& friction) {
+  if (auto x = f.get("viscous")) friction.viscous = read_number(*x, Range::non_negative, "N m s/rad");
+  if (auto x = f.get("coulomb")) friction.coulomb = read_number(*x, Range::non_negative, "N m");
+  if (auto x = f.get("stribeck")) friction.stribeck = read_number(*x, Range::non_negative, "N m");
+  if (auto x = f.get("stribeck_decay")) friction.stribeck_decay = read_number(*x, Range::non_negative, "s^2/rad^2");
+  if (auto x = f.get("smoothing_velocity")) friction.smoothing_velocity = read_number(*x, Range::positive, "rad/s");
+}
+
+}  // namespace io
 }  // namespace mrm
