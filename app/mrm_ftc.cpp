@@ -10,6 +10,7 @@
 #include "mrm/io/input_error.hpp"
 #include "mrm/io/robot_file.hpp"
 #include "mrm/mjcf.hpp"
+#include "mrm/output_transaction.hpp"
 #include "reproduce.hpp"
 #include "run_scenario.hpp"
 
@@ -59,6 +60,7 @@ int run_export_mjcf(const std::string& robot_path, double timestep, const std::s
 }  // namespace
 
 int main(int argc, char** argv) {
+  mrm::remove_output_staging_on_signals();  // Ctrl-C or kill leaves no staging directory beside --out
   CLI::App app{"mrm-ftc: decentralized fault-tolerant control of modular robot manipulators"};
   app.footer(
       "Examples:\n"
@@ -73,7 +75,7 @@ int main(int argc, char** argv) {
   std::string scenario, out_dir, controller;
   auto* simulate = app.add_subcommand("simulate", "Run a scenario; write DIR/trajectory.csv and DIR/summary.json");
   simulate->add_option("scenario", scenario, "Scenario file (YAML)")->required();
-  simulate->add_option("--out", out_dir, "Output directory (created if needed)")->required();
+  simulate->add_option("--out", out_dir, "Output directory: new, empty, or written by mrm-ftc; replaced as a whole")->required();
   simulate->add_option("--controller", controller, "Run this controller type with its default gains instead (" + controller_list() + ")");
   simulate->footer("Example: mrm-ftc simulate scenarios/paper_fault.yaml --out out/fault --controller nn_itsmc");
 
@@ -95,7 +97,7 @@ int main(int argc, char** argv) {
   std::string reproduce_out;
   int jobs = 0;
   auto* reproduce = app.add_subcommand("reproduce", "Rerun the paper's simulation study: Table 1 and Figures 2-7");
-  reproduce->add_option("--out", reproduce_out, "Output directory")->required();
+  reproduce->add_option("--out", reproduce_out, "Output directory: new, empty, or written by mrm-ftc; replaced as a whole")->required();
   reproduce->add_option("--jobs", jobs, "Parallel runs (default: the number of cores)")->check(CLI::NonNegativeNumber);
   reproduce->footer("Example: mrm-ftc reproduce --out out/reproduction");
 

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -71,7 +72,7 @@ std::string find_python() {
 }
 
 struct Job {
-  std::string scenario, controller, out_dir;
+  std::string scenario, controller, prefix;  // prefix: "SCENARIO/CONTROLLER/" inside DIR
   PreparedRun run;
   RunSummary summary;
   std::string error;
@@ -149,10 +150,28 @@ void write_tables(OutputTransaction& out, const std::vector<Job>& jobs) {
                  table_md(jobs, false, "Sensitivity: the paper's disturbances read on the joint side (RMSE, rad)"));
 }
 
+// Makes the figures from the runs in dir (the transaction's staging directory); false with a
+// message on stderr when they could not be made.
+bool make_figures(const std::string& dir) {
+  const std::string python = find_python();
+  if (python.empty()) {
+    fmt::print(stderr,
+               "mrm-ftc reproduce: figures NOT made: no python3 that can import matplotlib and numpy was found "
+               "(tried $MRM_PYTHON, /usr/bin/python3, python3 on PATH; install Debian python3-matplotlib)\n");
+    return false;
+  }
+  const std::string script = data_dir("MRM_SCRIPTS_DIR", MRM_SCRIPTS_DIR, MRM_INSTALLED_SCRIPTS_DIR) + "/plot_figures.py";
+  const std::string cmd = python + " '" + script + "' '" + dir + "' > /dev/null";  // it would name the staging dir
+  if (std::system(cmd.c_str()) != 0) {
+    fmt::print(stderr, "mrm-ftc reproduce: the figure script failed: {} {} DIR\n", python, script);
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 int run_reproduce(const std::string& out_dir, int jobs_wanted, const char* /*argv0*/) {
-  namespace fs = std::filesystem;
   const auto start = std::chrono::steady_clock::now();
   const std::string scenarios_dir = data_dir("MRM_SCENARIOS_DIR", MRM_SCENARIOS_DIR, MRM_INSTALLED_SCENARIOS_DIR);
   // Prepare everything first: bad input fails before any output exists.
@@ -162,11 +181,12 @@ int run_reproduce(const std::string& out_dir, int jobs_wanted, const char* /*arg
       Job job;
       job.scenario = sc.name;
       job.controller = ctl;
-      job.out_dir = out_dir + "/" + sc.name + "/" + ctl;
+      job.prefix = std::string(sc.name) + "/" + ctl + "/";
       job.run = prepare_run(scenarios_dir + "/" + sc.file, ctl);
       jobs.push_back(std::move(job));
     }
-  fs::create_directories(out_dir);
+  // One transaction for the whole study: runs, tables, manifest and figures appear together.
+  OutputTransaction out(out_dir);
 
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   const unsigned workers = std::min<unsigned>(jobs_wanted > 0 ? static_cast<unsigned>(jobs_wanted) : cores,
@@ -177,7 +197,7 @@ int run_reproduce(const std::string& out_dir, int jobs_wanted, const char* /*arg
     pool.emplace_back([&] {
       for (std::size_t i = next++; i < jobs.size(); i = next++) {
         try {
-          jobs[i].summary = execute_run(jobs[i].run, jobs[i].out_dir);
+          jobs[i].summary = write_run(jobs[i].run, out, jobs[i].prefix);
         } catch (const std::exception& e) {
           jobs[i].error = e.what();
         }
@@ -187,7 +207,6 @@ int run_reproduce(const std::string& out_dir, int jobs_wanted, const char* /*arg
   for (const auto& job : jobs)
     if (!job.error.empty()) throw std::runtime_error(job.scenario + "/" + job.controller + ": " + job.error);
 
-  OutputTransaction out(out_dir);
   write_tables(out, jobs);
   nlohmann::json manifest;
   manifest["dof"] = jobs.front().run.scenario.model.dof();
@@ -203,7 +222,6 @@ int run_reproduce(const std::string& out_dir, int jobs_wanted, const char* /*arg
     manifest["scenarios"].push_back({{"name", sc.name}, {"file", sc.file}, {"fault_times", fault_times(job->run.scenario)}});
   }
   out.write_text("manifest.json", manifest.dump(2) + "\n");
-  out.commit();
 
   for (const auto& job : jobs) {
     std::string line = fmt::format("  {:<15} {:<9}", job.scenario, job.controller);
@@ -214,22 +232,14 @@ int run_reproduce(const std::string& out_dir, int jobs_wanted, const char* /*arg
   const double runs_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   fmt::print("{} runs on {} worker(s) in {:.2f} s; tables: {}/table1.md, {}/table1.csv\n", jobs.size(), workers, runs_s, out_dir,
              out_dir);
+  std::fflush(stdout);
 
-  const std::string python = find_python();
-  if (python.empty()) {
-    fmt::print(stderr,
-               "mrm-ftc reproduce: figures NOT made: no python3 that can import matplotlib and numpy was found "
-               "(tried $MRM_PYTHON, /usr/bin/python3, python3 on PATH; install Debian python3-matplotlib)\n");
-    return 1;
-  }
-  const std::string script = data_dir("MRM_SCRIPTS_DIR", MRM_SCRIPTS_DIR, MRM_INSTALLED_SCRIPTS_DIR) + "/plot_figures.py";
-  const std::string cmd = python + " '" + script + "' '" + out_dir + "'";
-  if (std::system(cmd.c_str()) != 0) {
-    fmt::print(stderr, "mrm-ftc reproduce: the figure script failed: {}\n", cmd);
-    return 1;
-  }
+  // Without figures the runs and tables are still written (and the exit code says 1).
+  const bool figures = make_figures(out.staging_dir());
+  out.commit();
+  if (!figures) return 1;
   const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  fmt::print("reproduce finished in {:.2f} s\n", total_s);
+  fmt::print("figures written to {}\nreproduce finished in {:.2f} s\n", out_dir, total_s);
   return 0;
 }
 

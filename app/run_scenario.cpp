@@ -1,5 +1,8 @@
 #include "run_scenario.hpp"
 
+#include <cerrno>
+#include <cstring>
+#include <memory>
 #include <stdexcept>
 
 #include "mrm/controllers/factory.hpp"
@@ -23,15 +26,27 @@ PreparedRun prepare_run(const std::string& scenario_path, const std::string& con
   return p;
 }
 
-RunSummary execute_run(PreparedRun& run, const std::string& out_dir) {
-  OutputTransaction out(out_dir);
+RunSummary write_run(PreparedRun& run, OutputTransaction& out, const std::string& prefix) {
+  const std::string trajectory = prefix + "trajectory.csv";
   RunSummary summary;
   {
-    CsvTrajectoryWriter writer(out.temp_path("trajectory.csv"));
-    summary = run.sim->run(&writer);
-    if (!writer.ok()) throw std::runtime_error("could not write the trajectory in " + out_dir);
+    const std::string path = out.temp_path(trajectory);
+    std::unique_ptr<CsvTrajectoryWriter> writer;
+    try {
+      writer = std::make_unique<CsvTrajectoryWriter>(path);
+    } catch (const std::runtime_error&) {
+      throw std::runtime_error("cannot write " + out.dir() + "/" + trajectory + ": " + std::strerror(errno));
+    }
+    summary = run.sim->run(writer.get());
+    if (!writer->ok()) throw std::runtime_error("could not write " + out.dir() + "/" + trajectory);
   }
-  out.write_text("summary.json", summary_json_text(summary, *run.sim));
+  out.write_text(prefix + "summary.json", summary_json_text(summary, *run.sim));
+  return summary;
+}
+
+RunSummary execute_run(PreparedRun& run, const std::string& out_dir) {
+  OutputTransaction out(out_dir);
+  const RunSummary summary = write_run(run, out);
   out.commit();
   return summary;
 }

@@ -1,9 +1,10 @@
 #pragma once
 // Shared by `simulate` and `reproduce`: everything that can fail on bad input happens in
-// prepare_run(), before any output exists; execute_run() then writes DIR atomically.
+// prepare_run(), before any output exists; execute_run() then writes DIR as one transaction.
 #include <memory>
 #include <string>
 
+#include "mrm/output_transaction.hpp"
 #include "mrm/scenario.hpp"
 #include "mrm/simulator.hpp"
 
@@ -18,7 +19,12 @@ struct PreparedRun {
 // its own default gains (the scenario's gains belong to the scenario's controller).
 PreparedRun prepare_run(const std::string& scenario_path, const std::string& controller_override);
 
-// Runs and writes out_dir/trajectory.csv and out_dir/summary.json (atomically).
+// Runs and writes PREFIX/trajectory.csv and PREFIX/summary.json into the transaction (prefix ""
+// or ending in '/'). Messages name out.dir(), not the staging directory.
+RunSummary write_run(PreparedRun& run, OutputTransaction& out, const std::string& prefix = "");
+
+// write_run() into a transaction on out_dir, committed: DIR holds both files of this run, or is
+// left as it was.
 RunSummary execute_run(PreparedRun& run, const std::string& out_dir);
 
 }  // namespace mrm::app

@@ -1,10 +1,6 @@
 #include "mrm/output.hpp"
 
-#include <unistd.h>
-
 #include <charconv>
-#include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <system_error>
@@ -189,40 +185,6 @@ std::string summary_json_text(const RunSummary& s, const Simulator& sim) {
   j["joints"] = joints;
   j["units"] = {{"torques", "motor side, N m"}, {"errors", "rad, e = q - q_ref, every control instant"}};
   return j.dump(2) + "\n";
-}
-
-OutputTransaction::OutputTransaction(std::string dir) : dir_(std::move(dir)) {
-  namespace fs = std::filesystem;
-  if (!fs::exists(dir_)) {
-    fs::create_directories(dir_);
-    created_dir_ = true;
-  }
-}
-
-OutputTransaction::~OutputTransaction() {
-  if (committed_) return;
-  std::error_code ec;
-  for (const auto& [tmp, final_path] : files_) std::filesystem::remove(tmp, ec);
-  if (created_dir_ && std::filesystem::is_empty(dir_, ec)) std::filesystem::remove(dir_, ec);
-}
-
-std::string OutputTransaction::temp_path(const std::string& name) {
-  const std::string tmp = dir_ + "/." + name + ".tmp." + std::to_string(::getpid());
-  files_.emplace_back(tmp, dir_ + "/" + name);
-  return tmp;
-}
-
-void OutputTransaction::write_text(const std::string& name, const std::string& text) {
-  const std::string tmp = temp_path(name);
-  std::ofstream out(tmp, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw std::runtime_error("cannot write " + tmp);
-}
-
-void OutputTransaction::commit() {
-  for (const auto& [tmp, final_path] : files_) std::filesystem::rename(tmp, final_path);
-  committed_ = true;
 }
 
 }  // namespace mrm

@@ -1,6 +1,6 @@
 #pragma once
-// Run outputs: DIR/trajectory.csv and DIR/summary.json, both written atomically (to hidden
-// temporary files in DIR, renamed into place only when the whole run has finished).
+// Run outputs: DIR/trajectory.csv and DIR/summary.json, written through an OutputTransaction
+// (output_transaction.hpp): DIR shows both files of one run or neither.
 //
 // trajectory.csv columns: t, then for each joint j = 1..n: q{j} (rad), dq{j} (rad/s),
 // u{j} (commanded, motor side N m), tau{j} (applied, motor side N m), tau_s{j} (torque sensor,
@@ -17,6 +17,7 @@
 #include <thread>
 #include <vector>
 
+#include "mrm/output_transaction.hpp"
 #include "mrm/simulator.hpp"
 
 namespace mrm {
@@ -68,25 +69,5 @@ class CsvTrajectoryWriter final : public TrajectorySink {
 };
 
 std::string summary_json_text(const RunSummary& summary, const Simulator& sim);
-
-// Files created inside DIR under temporary names; commit() renames them all into place, and a
-// transaction destroyed without commit() removes them, leaving no partial output.
-class OutputTransaction {
- public:
-  explicit OutputTransaction(std::string dir);  // creates DIR if needed
-  ~OutputTransaction();
-  OutputTransaction(const OutputTransaction&) = delete;
-  OutputTransaction& operator=(const OutputTransaction&) = delete;
-  // Temporary path for the final file DIR/name.
-  std::string temp_path(const std::string& name);
-  void write_text(const std::string& name, const std::string& text);
-  void commit();
-
- private:
-  std::string dir_;
-  bool created_dir_ = false;
-  std::vector<std::pair<std::string, std::string>> files_;  // (temp, final)
-  bool committed_ = false;
-};
 
 }  // namespace mrm
