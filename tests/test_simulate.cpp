@@ -89,7 +89,9 @@ TEST(Simulate, NoTemporaryFilesAreLeftBehind) {
   std::vector<std::string> names;
   for (const auto& e : fs::directory_iterator(out)) names.push_back(e.path().filename().string());
   std::sort(names.begin(), names.end());
-  EXPECT_EQ(names, (std::vector<std::string>{"summary.json", "trajectory.csv"}));
+  EXPECT_EQ(names, (std::vector<std::string>{".mrm-output", "summary.json", "trajectory.csv"}));
+  for (const auto& e : fs::directory_iterator(out.parent_path()))  // no staging directory beside DIR
+    EXPECT_NE(e.path().filename().string().rfind(out.filename().string() + ".mrm-staging-", 0), 0u) << e.path();
   fs::remove_all(out);
 }
 
