@@ -33,16 +33,9 @@ std::string cli() {
   return v && *v ? std::string(v) : MRM_CLI;
 }
 
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 // The open-loop acceptance scenario with another duration, written into dir.
 std::string scenario(const mrm::test_support::TempDir& dir, const std::string& name, double duration) {
-  std::string text = read(std::string(MRM_FIXTURES_DIR) + "/open_loop_viscous.yaml");
+  std::string text = mrm::test_support::read_file(std::string(MRM_FIXTURES_DIR) + "/open_loop_viscous.yaml");
   const std::string robot = "robot: robots/";
   text.replace(text.find(robot), robot.size(), "robot: " + std::string(MRM_FIXTURES_DIR) + "/robots/");
   const std::string dur = "duration: 0.5";
@@ -105,7 +98,7 @@ std::string check_pair(const fs::path& dir, Pair& pair) {
     for (const auto& n : names) s += " " + n;
     return s;
   }
-  pair = {read(dir / "trajectory.csv"), read(dir / "summary.json")};
+  pair = {mrm::test_support::read_file(dir / "trajectory.csv"), mrm::test_support::read_file(dir / "summary.json")};
   const nlohmann::json j = nlohmann::json::parse(pair.summary, nullptr, false);
   if (j.is_discarded() || !j.contains("steps")) return "summary.json is not a complete summary";
   const long steps = j["steps"].get<long>();
@@ -123,6 +116,14 @@ std::string check_pair(const fs::path& dir, Pair& pair) {
   return "";
 }
 
+// A short complete run into out; its pair.
+Pair complete_run(const mrm::test_support::TempDir& tmp, const fs::path& out, const std::string& name) {
+  EXPECT_EQ(wait_for(start(scenario(tmp, name, 0.01), out)), 0);
+  Pair p;
+  EXPECT_EQ(check_pair(out, p), "");
+  return p;
+}
+
 long steps_of(const Pair& p) { return nlohmann::json::parse(p.summary)["steps"].get<long>(); }
 
 }  // namespace
@@ -130,9 +131,7 @@ long steps_of(const Pair& p) { return nlohmann::json::parse(p.summary)["steps"].
 TEST(OutputKill, EveryKillLeavesTheOldPairOrTheNewPair) {
   mrm::test_support::TempDir tmp("mrm_kill");
   const fs::path out = tmp.path() / "out";
-  ASSERT_EQ(wait_for(start(scenario(tmp, "first.yaml", 0.01), out)), 0);
-  Pair old;
-  ASSERT_EQ(check_pair(out, old), "");
+  Pair old = complete_run(tmp, out, "first.yaml");
 
   // Each run has its own duration (20 + i ms, steps = 200 + 10 i), so the summary says which run
   // wrote it. Kill moments are spread over [0, 1.2 x a run's wall time] so that some runs finish.
@@ -165,16 +164,14 @@ TEST(OutputKill, EveryKillLeavesTheOldPairOrTheNewPair) {
   std::printf("%d kills: %d left the old pair, %d the new pair (run %.0f us); %zu kill -9 leftovers beside DIR\n", kKills,
               kept_old, took_new, run_us, staging_dirs(tmp.path()).size());
   // The next complete run removes every leftover of the killed ones.
-  ASSERT_EQ(wait_for(start(scenario(tmp, "last.yaml", 0.01), out)), 0);
+  complete_run(tmp, out, "last.yaml");
   EXPECT_EQ(staging_dirs(tmp.path()), std::set<std::string>{});
 }
 
 TEST(OutputKill, SigtermAndSigintLeaveNoStagingDirectoryAndDirUnchanged) {
   mrm::test_support::TempDir tmp("mrm_kill");
   const fs::path out = tmp.path() / "out";
-  ASSERT_EQ(wait_for(start(scenario(tmp, "first.yaml", 0.01), out)), 0);
-  Pair before;
-  ASSERT_EQ(check_pair(out, before), "");
+  const Pair before = complete_run(tmp, out, "first.yaml");
   const std::string long_run = scenario(tmp, "long.yaml", 60.0);
   for (int sig : {SIGTERM, SIGINT}) {
     SCOPED_TRACE(sig);
@@ -199,8 +196,6 @@ TEST(OutputKill, TheNextRunRemovesWhatAKill9Left) {
   wait_for(pid);
   EXPECT_EQ(staging_dirs(tmp.path()).size(), 1u) << "kill -9 leaves its staging directory";
   EXPECT_FALSE(fs::exists(out));
-  ASSERT_EQ(wait_for(start(scenario(tmp, "short.yaml", 0.01), out)), 0);
+  complete_run(tmp, out, "short.yaml");
   EXPECT_EQ(staging_dirs(tmp.path()), std::set<std::string>{});
-  Pair now;
-  EXPECT_EQ(check_pair(out, now), "");
 }

@@ -19,19 +19,12 @@ using mrm::OutputTransaction;
 
 namespace {
 
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 // Every file under dir (relative generic paths) with its content.
 std::set<std::string> listing(const fs::path& dir) {
   std::set<std::string> out;
   if (!fs::exists(dir)) return out;
   for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (!e.is_directory()) out.insert(e.path().lexically_relative(dir).generic_string() + "=" + read(e.path()));
+    if (!e.is_directory()) out.insert(e.path().lexically_relative(dir).generic_string() + "=" + mrm::test_support::read_file(e.path()));
   return out;
 }
 
@@ -99,7 +92,7 @@ TEST(OutputTransaction, CommitReplacesTheWholeContent) {
   std::set<std::string> names;
   for (const auto& f : listing(dir)) names.insert(f.substr(0, f.find('=')));
   EXPECT_EQ(names, (std::set<std::string>{".mrm-output", "x.txt"}));  // figures/old.png went with the old content
-  EXPECT_EQ(read(dir / "x.txt"), "new");
+  EXPECT_EQ(mrm::test_support::read_file(dir / "x.txt"), "new");
   EXPECT_TRUE(staging_dirs(tmp.path()).empty());
 }
 
@@ -107,11 +100,11 @@ TEST(OutputTransaction, AnEmptyDirectoryIsReplacedAndASymbolicLinkIsFollowed) {
   mrm::test_support::TempDir tmp("mrm_tx");
   fs::create_directories(tmp.path() / "empty");
   commit_files(tmp.path() / "empty", {{"x.txt", "1"}});
-  EXPECT_EQ(read(tmp.path() / "empty" / "x.txt"), "1");
+  EXPECT_EQ(mrm::test_support::read_file(tmp.path() / "empty" / "x.txt"), "1");
   fs::create_directory_symlink("empty", tmp.path() / "link");
   commit_files(tmp.path() / "link", {{"x.txt", "2"}});
   EXPECT_TRUE(fs::is_symlink(tmp.path() / "link"));
-  EXPECT_EQ(read(tmp.path() / "empty" / "x.txt"), "2");
+  EXPECT_EQ(mrm::test_support::read_file(tmp.path() / "empty" / "x.txt"), "2");
 }
 
 TEST(OutputTransaction, RefusesADirectoryWithFilesItDidNotWrite) {
@@ -127,7 +120,7 @@ TEST(OutputTransaction, RefusesADirectoryWithFilesItDidNotWrite) {
     EXPECT_NE(std::string(e.what()).find("\"" + dir.string() + "\""), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("sub/notes.txt"), std::string::npos) << e.what();
   }
-  EXPECT_EQ(read(dir / "sub" / "notes.txt"), "mine");
+  EXPECT_EQ(mrm::test_support::read_file(dir / "sub" / "notes.txt"), "mine");
   EXPECT_TRUE(staging_dirs(tmp.path()).empty());
 
   // A directory we wrote, with a file added later: refused too.
@@ -152,8 +145,8 @@ TEST(OutputTransaction, AFileAddedWhileItRunsMakesCommitFailWithDirUnchanged) {
     std::ofstream(dir / "late.txt") << "user";
     EXPECT_THROW(tx.commit(), mrm::InputError);
   }
-  EXPECT_EQ(read(dir / "x.txt"), "old");
-  EXPECT_EQ(read(dir / "late.txt"), "user");
+  EXPECT_EQ(mrm::test_support::read_file(dir / "x.txt"), "old");
+  EXPECT_EQ(mrm::test_support::read_file(dir / "late.txt"), "user");
   EXPECT_TRUE(staging_dirs(tmp.path()).empty());
 }
 

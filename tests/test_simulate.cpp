@@ -10,16 +10,11 @@
 #include <string>
 #include <vector>
 
+#include "temp_dir.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 int run_cli(const std::string& args) {
   const std::string cmd = std::string(MRM_CLI) + " " + args + " > /dev/null 2>&1";
@@ -45,7 +40,7 @@ fs::path scratch(const std::string& name) {
 TEST(Simulate, AcceptanceFixtureRunsUnchanged) {
   const fs::path out = scratch("fixture");
   ASSERT_EQ(run_cli("simulate " + std::string(MRM_FIXTURES_DIR) + "/open_loop_viscous.yaml --out " + out.string()), 0);
-  const std::string csv = read(out / "trajectory.csv");
+  const std::string csv = mrm::test_support::read_file(out / "trajectory.csv");
   std::stringstream ss(csv);
   std::string header;
   std::getline(ss, header);
@@ -61,7 +56,7 @@ TEST(Simulate, AcceptanceFixtureRunsUnchanged) {
   EXPECT_NEAR(std::stod(rows.back()[0]), 0.5, 1e-12);
   EXPECT_NEAR(std::stod(rows.front()[1]), 0.1, 1e-15);  // initial q1
   EXPECT_NEAR(std::stod(rows[1][3]), 0.05 * std::sin(3 * 1e-3), 1e-15);  // u1 at t = 1 ms
-  const auto summary = nlohmann::json::parse(read(out / "summary.json"));
+  const auto summary = nlohmann::json::parse(mrm::test_support::read_file(out / "summary.json"));
   EXPECT_EQ(summary["steps"], 5000);
   EXPECT_EQ(summary["diverged"], false);
   EXPECT_TRUE(summary["diverged_at_s"].is_null());
@@ -74,8 +69,8 @@ TEST(Simulate, SameFileSameBits) {
   const std::string scenario = std::string(MRM_FIXTURES_DIR) + "/open_loop_viscous.yaml";
   ASSERT_EQ(run_cli("simulate " + scenario + " --out " + a.string()), 0);
   ASSERT_EQ(run_cli("simulate " + scenario + " --out " + b.string()), 0);
-  EXPECT_EQ(read(a / "trajectory.csv"), read(b / "trajectory.csv"));
-  auto ja = nlohmann::json::parse(read(a / "summary.json")), jb = nlohmann::json::parse(read(b / "summary.json"));
+  EXPECT_EQ(mrm::test_support::read_file(a / "trajectory.csv"), mrm::test_support::read_file(b / "trajectory.csv"));
+  auto ja = nlohmann::json::parse(mrm::test_support::read_file(a / "summary.json")), jb = nlohmann::json::parse(mrm::test_support::read_file(b / "summary.json"));
   ja.erase("wall_time_s");
   jb.erase("wall_time_s");
   EXPECT_EQ(ja, jb);
@@ -104,7 +99,7 @@ TEST(Simulate, DivergenceEndsTheRunWithExitCode3) {
                                 << "controller: {type: open_loop, torque: ['0.5', '0', '0']}\n";
   const fs::path out = dir / "out";
   ASSERT_EQ(run_cli("simulate " + (dir / "s.yaml").string() + " --out " + out.string()), 3);
-  const auto summary = nlohmann::json::parse(read(out / "summary.json"));
+  const auto summary = nlohmann::json::parse(mrm::test_support::read_file(out / "summary.json"));
   EXPECT_EQ(summary["diverged"], true);
   EXPECT_GT(summary["diverged_at_s"].get<double>(), 0.0);
   EXPECT_LT(summary["diverged_at_s"].get<double>(), 5.0);
