@@ -9,12 +9,6 @@ namespace mrm {
 
 namespace {
 constexpr std::size_t kBufferCapacity = 1 << 20;
-
-bool has_name(const std::vector<std::string>& names, const char* name) {
-  for (const auto& n : names)
-    if (n == name) return true;
-  return false;
-}
 }  // namespace
 
 CsvTrajectoryWriter::CsvTrajectoryWriter(const std::string& path, Formatting formatting) : formatting_(formatting) {
@@ -39,21 +33,13 @@ void CsvTrajectoryWriter::stop_formatter() noexcept {
 }
 
 void CsvTrajectoryWriter::begin(const Simulator& sim) {
-  diagnostic_names_ = sim.controller().diagnostic_names();
-  with_upsilon_ = has_name(diagnostic_names_, "omega_hat");
-  std::string h = "t";
-  for (int j = 1; j <= sim.dof(); ++j) {
-    const std::string s = std::to_string(j);
-    for (const char* c : {"q", "dq", "u", "tau", "tau_s", "d"}) h += std::string(",") + c + s;
-    if (sim.has_reference())
-      for (const char* c : {"q_ref", "dq_ref", "e"}) h += std::string(",") + c + s;
-    for (const auto& name : diagnostic_names_) h += "," + name + s;
-    if (with_upsilon_) h += ",upsilon" + s;
+  columns_def_ = TrajectoryColumns(sim);
+  columns_ = columns_def_.size();
+  for (std::size_t c = 0; c < columns_; ++c) {
+    if (c > 0) text_ += ',';
+    text_ += columns_def_.names()[c];
   }
-  text_ += h;
   text_ += '\n';
-  const std::size_t per_joint = 6 + (sim.has_reference() ? 3 : 0) + diagnostic_names_.size() + (with_upsilon_ ? 1 : 0);
-  columns_ = 1 + per_joint * static_cast<std::size_t>(sim.dof());
   filling_.assign(kRowsPerBlock * columns_, 0.0);
   pending_.assign(kRowsPerBlock * columns_, 0.0);
   filling_rows_ = pending_rows_ = 0;
@@ -67,29 +53,7 @@ void CsvTrajectoryWriter::begin(const Simulator& sim) {
 }
 
 void CsvTrajectoryWriter::row(const Simulator& sim) {
-  double* v = filling_.data() + filling_rows_ * columns_;
-  *v++ = sim.time();
-  const PlantState& x = sim.state();
-  const Model& model = sim.plant_model().model;
-  const int diagnostics = static_cast<int>(diagnostic_names_.size());
-  for (int i = 0; i < sim.dof(); ++i) {
-    *v++ = x.q[i];
-    *v++ = x.dq[i];
-    *v++ = sim.command()[i];
-    *v++ = sim.applied_torque()[i];
-    *v++ = sim.sensor_torque()[i];
-    *v++ = sim.disturbance()[i];
-    if (sim.has_reference()) {
-      *v++ = sim.q_ref()[i];
-      *v++ = sim.dq_ref()[i];
-      *v++ = x.q[i] - sim.q_ref()[i];
-    }
-    for (int k = 0; k < diagnostics; ++k) *v++ = sim.controller().diagnostic(k, i);
-    if (with_upsilon_) {
-      const JointModule& m = model.modules[static_cast<std::size_t>(i)];
-      *v++ = -sim.disturbance()[i] / (m.rotor_inertia * m.gear_ratio);
-    }
-  }
+  columns_def_.fill(sim, filling_.data() + filling_rows_ * columns_);
   if (++filling_rows_ == kRowsPerBlock) hand_over();
 }
 

@@ -2,12 +2,7 @@
 // Run outputs: DIR/trajectory.csv and DIR/summary.json, written through an OutputTransaction
 // (output_transaction.hpp): DIR shows both files of one run or neither.
 //
-// trajectory.csv columns: t, then for each joint j = 1..n: q{j} (rad), dq{j} (rad/s),
-// u{j} (commanded, motor side N m), tau{j} (applied, motor side N m), tau_s{j} (torque sensor,
-// joint side N m), d{j} (disturbance, motor side N m), and with a reference q_ref{j}, dq_ref{j},
-// e{j} = q - q_ref; then the controller's per-joint diagnostics (e.g. s{j}, omega_hat{j}) and,
-// when it has an observer (omega_hat), upsilon{j} = -d/(I_m gamma), the disturbance part of
-// the observer's target in rad/s^2 (paper Eq. 3).
+// trajectory.csv columns: see trajectory_columns.hpp (one definition for every sink).
 #include <atomic>
 #include <condition_variable>
 #include <cstdio>
@@ -19,6 +14,7 @@
 
 #include "mrm/output_transaction.hpp"
 #include "mrm/simulator.hpp"
+#include "mrm/trajectory_columns.hpp"
 
 namespace mrm {
 
@@ -54,8 +50,7 @@ class CsvTrajectoryWriter final : public TrajectorySink {
 
   std::FILE* file_ = nullptr;
   Formatting formatting_;
-  std::vector<std::string> diagnostic_names_;
-  bool with_upsilon_ = false;
+  TrajectoryColumns columns_def_;
   std::size_t columns_ = 0;
   std::vector<double> filling_, pending_;  // kRowsPerBlock x columns_ each
   std::size_t filling_rows_ = 0, pending_rows_ = 0;
