@@ -8,6 +8,11 @@ Sensors::Sensors(const SensorSpec& spec, int /*n*/) : spec_(spec), rng_(spec.see
   if (spec.encoder_counts_per_rev > 0) encoder_step_ = 2.0 * M_PI / static_cast<double>(spec.encoder_counts_per_rev);
 }
 
+void Sensors::reset() noexcept {
+  rng_.seed(spec_.seed);
+  normal_.reset();
+}
+
 double Sensors::noisy(double value, double stddev) noexcept {
   return stddev > 0.0 ? value + stddev * normal_(rng_) : value;
 }

@@ -94,6 +94,24 @@ PlantStatus Simulator::integrate() noexcept {
   return PlantStatus::ok;
 }
 
+void Simulator::reset() noexcept {
+  initial_state();
+  sensors_.reset();
+  sense();
+}
+
+PlantStatus Simulator::step(const Eigen::Ref<const Eigen::VectorXd>& u) noexcept {
+  u_ = u;
+  actuate();
+  const PlantStatus ps = integrate();
+  if (ps != PlantStatus::ok) return ps;
+  u_prev_ = u_;
+  ++k_;
+  t_ = static_cast<double>(k_) * dt_;
+  sense();
+  return PlantStatus::ok;
+}
+
 RunSummary Simulator::run(TrajectorySink* sink) {
   RunSummary summary;
   summary.has_reference = reference_.given();

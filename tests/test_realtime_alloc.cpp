@@ -80,3 +80,15 @@ TEST(RealTime, SimulateLoopAllocationsDoNotGrowWithTheNumberOfSteps) {
   std::printf("allocations per run: %ld (500 periods), %ld (10000 periods)\n", short_run, long_run);
   EXPECT_EQ(short_run, long_run);
 }
+
+TEST(RealTime, SimulatorStepAllocatesNothing) {
+  Scenario sc = load_scenario_file(std::string(MRM_FIXTURES_DIR) + "/open_loop_viscous.yaml");
+  sc.sensors.q_noise_std = 1e-4;  // the noisy path too
+  const ControllerContext ctx{sc.model, sc.simulation.control_period, sc.reference.given};
+  Simulator sim(sc, make_controller(sc.controller, ctx));
+  const Eigen::VectorXd u = Eigen::Vector3d(0.01, 0.05, 0.02);
+  const long before = g_allocations.load();
+  sim.reset();
+  for (int k = 0; k < 2000; ++k) ASSERT_EQ(sim.step(u), PlantStatus::ok);
+  EXPECT_EQ(g_allocations.load() - before, 0);
+}

@@ -14,6 +14,8 @@ class Sensors {
   // Writes the measured values; allocates nothing.
   void measure(const Eigen::VectorXd& q, const Eigen::VectorXd& dq, const Eigen::VectorXd& tau_s,
                Eigen::VectorXd& q_meas, Eigen::VectorXd& dq_meas, Eigen::VectorXd& tau_s_meas) noexcept;
+  // Restarts the noise sequence from the seed (as freshly constructed).
+  void reset() noexcept;
 
  private:
   double noisy(double value, double stddev) noexcept;

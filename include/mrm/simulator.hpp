@@ -9,6 +9,12 @@
 //   integrate : the plant advances `substeps` RK4 (or semi-implicit Euler) steps with u_k held
 // Divergence (a non-finite state or |dq| > max_speed) ends the run cleanly with diverged = true.
 // After construction, run() allocates nothing per step (the sink may buffer its output).
+//
+// Step by step (for torques computed outside, e.g. in Python): reset() puts the simulator at
+// t_0 with the sensors sampled, step(u) runs one control period with the given motor-side
+// command instead of the controller's (actuate, integrate, then sense at t_{k+1}). The same
+// stages in the same order as run(), so stepping with the commands run() issued reproduces its
+// states bitwise. The controller is not used in this mode.
 #include <Eigen/Core>
 #include <limits>
 #include <memory>
@@ -60,6 +66,15 @@ class Simulator {
 
   RunSummary run(TrajectorySink* sink = nullptr);
 
+  // Step mode: back to t = 0 in the scenario's initial state (sensor noise reseeded), the
+  // sensors sampled with the command held at zero. Allocates nothing.
+  void reset() noexcept;
+  // One control period [t_k, t_{k+1}) with u (size dof(), MOTOR side, N m) held; then the
+  // sensors are sampled at t_{k+1}. Returns the first integrator problem: the state is then
+  // not meaningful and t stays t_k (run() would stop there as diverged). Checking speeds
+  // against simulation.max_speed is the caller's part. Allocates, throws, locks, prints nothing.
+  PlantStatus step(const Eigen::Ref<const Eigen::VectorXd>& u) noexcept;
+
   // The state at the current instant t_k (valid inside TrajectorySink callbacks).
   int dof() const noexcept { return n_; }
   double time() const noexcept { return t_; }
@@ -73,6 +88,11 @@ class Simulator {
   const Eigen::VectorXd& q_ref() const noexcept { return q_ref_; }
   const Eigen::VectorXd& dq_ref() const noexcept { return dq_ref_; }
   const Eigen::VectorXd& ddq_ref() const noexcept { return ddq_ref_; }
+  // What the controller sees at t_k (after noise and quantization; equal to the true values
+  // with ideal sensors): rad, rad/s, N m joint side.
+  const Eigen::VectorXd& measured_q() const noexcept { return q_meas_; }
+  const Eigen::VectorXd& measured_dq() const noexcept { return dq_meas_; }
+  const Eigen::VectorXd& measured_tau_s() const noexcept { return tau_s_meas_; }
   const ArmController& controller() const noexcept { return *controller_; }
   const PlantModel& plant_model() const noexcept { return plant_; }
   const Scenario& scenario() const noexcept { return scenario_; }
