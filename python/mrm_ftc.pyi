@@ -1,0 +1,145 @@
+"""Type stubs for mrm_ftc, the Python module of the mrm C++ library (docs/python.md).
+
+SI units: rad, rad/s, s, N m. Torques are MOTOR side unless named tau_s (JOINT side).
+"""
+from os import PathLike
+from typing import Any, Mapping, Sequence, Union
+
+import numpy as np
+import numpy.typing as npt
+
+ScenarioArg = Union[str, PathLike[str], dict[str, Any]]
+FloatArray = npt.NDArray[np.float64]
+ArrayLike = Union[Sequence[float], npt.NDArray[Any]]
+
+class InputError(ValueError):
+    """Bad input; str(e) is the CLI's one-line message "FILE:LINE: KEY: EXPECTED[; got WHAT]"."""
+    file: str
+    """The file (or label) the value came from; "" when unknown."""
+    line: int
+    """1-based line in that file; 0 when unknown."""
+    key: str
+    """Dotted key path, e.g. "controller.gains.lambda"; "" when unknown."""
+    expected: str
+    """What was expected (the message's last part)."""
+    def __init__(self, message: str, file: str = ..., line: int = ..., key: str = ..., expected: str = ...) -> None: ...
+
+class SimulationResult:
+    """The outcome of simulate()."""
+    @property
+    def summary(self) -> dict[str, Any]:
+        """The content of summary.json (torques MOTOR side, N m; errors rad)."""
+    @property
+    def trajectory(self) -> dict[str, FloatArray]:
+        """The trajectory.csv columns as 1-D float64 arrays (t in s; q rad; dq rad/s; u, tau, d MOTOR side N m;
+        tau_s JOINT side N m; q_ref rad, dq_ref rad/s, e rad; controller diagnostics)."""
+
+def simulate(scenario: ScenarioArg, controller: str | None = None) -> SimulationResult:
+    """Run a scenario as `mrm-ftc simulate` does (bitwise the same numbers), without writing files.
+    controller: None = the scenario's, or a type from controller_types() with its default gains.
+    Raises InputError. Releases the GIL while running."""
+
+def controller_types() -> list[str]:
+    """The controller type names the factory knows."""
+
+class Simulator:
+    """A scenario's plant stepped one control period at a time with motor-side torques from the caller."""
+    def __init__(self, scenario: ScenarioArg) -> None:
+        """scenario: a path or a dict (as for simulate()). Starts reset(). Raises InputError."""
+    def reset(self) -> None:
+        """Back to t = 0 in the scenario's initial state (sensor noise restarted from its seed)."""
+    def step(self, u: ArrayLike) -> None:
+        """One control period with u (n values, MOTOR side, N m) held; then the sensors are sampled at the new t.
+        Raises RuntimeError if the integrator fails. Releases the GIL."""
+    @property
+    def n(self) -> int:
+        """Number of joints."""
+    @property
+    def t(self) -> float:
+        """Time t_k, s."""
+    @property
+    def k(self) -> int:
+        """Control periods stepped since reset()."""
+    @property
+    def control_period(self) -> float:
+        """The scenario's control period, s."""
+    @property
+    def q(self) -> FloatArray:
+        """Joint positions at t, rad (true)."""
+    @property
+    def dq(self) -> FloatArray:
+        """Joint velocities at t, rad/s (true)."""
+    @property
+    def tau_s(self) -> FloatArray:
+        """Torque-sensor torques at t, JOINT side, N m (true)."""
+    @property
+    def q_meas(self) -> FloatArray:
+        """Encoder positions as a controller sees them, rad."""
+    @property
+    def dq_meas(self) -> FloatArray:
+        """Measured joint velocities, rad/s."""
+    @property
+    def tau_s_meas(self) -> FloatArray:
+        """Measured torque-sensor torques, JOINT side, N m."""
+    @property
+    def has_reference(self) -> bool:
+        """Whether the scenario gives a reference."""
+    @property
+    def q_ref(self) -> FloatArray:
+        """Reference at t, rad."""
+    @property
+    def dq_ref(self) -> FloatArray:
+        """Reference velocity at t, rad/s."""
+    @property
+    def ddq_ref(self) -> FloatArray:
+        """Reference acceleration at t, rad/s^2."""
+
+class _Controller:
+    """The part JointController and ArmController share."""
+    def reset(self, signals: Mapping[str, Any]) -> None:
+        """Restart from these signals (numbers, or arrays of n: t s, q rad, dq rad/s, tau_s JOINT side N m,
+        q_ref, dq_ref, ddq_ref)."""
+    @property
+    def type(self) -> str:
+        """The controller type."""
+    @property
+    def status(self) -> str:
+        """The last update's status: "ok" or "non_finite"."""
+    @property
+    def control_period(self) -> float:
+        """The control period, s."""
+
+class JointController(_Controller):
+    """One joint module's (decentralized) controller; update() once per control period, u MOTOR side N m."""
+    def __init__(self, type: str, motor: Mapping[str, Any], gains: Mapping[str, float] | None = None,
+                 options: Mapping[str, bool | str] | None = None, control_period: float = 1e-4) -> None:
+        """motor: rotor_inertia (kg m^2, MOTOR side), gear_ratio, optional torque_limits [min, max] (N m, MOTOR side).
+        Raises InputError."""
+    def update(self, signals: Mapping[str, float], dt: float) -> float:
+        """One control period (dt s > 0); returns u, MOTOR side, N m."""
+    @property
+    def u(self) -> float:
+        """The last command, MOTOR side, N m."""
+    @property
+    def diagnostics(self) -> dict[str, float]:
+        """Internal signals after the last update (e.g. s; omega_hat rad/s)."""
+
+class ArmController(_Controller):
+    """A controller for the whole arm (any type, centralized ones included)."""
+    def __init__(self, type: str, robot: str, gains: Mapping[str, float | Sequence[float]] | None = None,
+                 options: Mapping[str, bool | str] | None = None, control_period: float = 1e-4) -> None:
+        """robot: a robot file's path or a shipped model's name. Raises InputError."""
+    def update(self, signals: Mapping[str, Any], dt: float) -> FloatArray:
+        """One control period (dt s > 0); returns u (n,), MOTOR side, N m."""
+    @property
+    def n(self) -> int:
+        """Number of joints."""
+    @property
+    def decentralized(self) -> bool:
+        """Whether each joint's command depends only on its own module's signals."""
+    @property
+    def u(self) -> FloatArray:
+        """The last command (n,), MOTOR side, N m."""
+    @property
+    def diagnostics(self) -> dict[str, FloatArray]:
+        """Per-joint internal signals after the last update."""
