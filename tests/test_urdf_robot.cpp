@@ -116,6 +116,13 @@ void expect_robot_error(const TempDir& dir, const InputError& e, int line, const
   expect_input_error(e, (dir.path() / "robot.yaml").string(), line, key, word);
 }
 
+// small_urdf() with `from` replaced by `to` fails to load with an error at `line`, `element`.
+void expect_broken_urdf(const std::string& from, const std::string& to, int line, const std::string& element,
+                        const std::string& word, const std::string& robot = small_robot()) {
+  TempDir dir;
+  expect_urdf_error(dir, load_error(dir, replace(small_urdf(), from, to), robot), line, element, word);
+}
+
 }  // namespace
 
 TEST(UrdfRobot, Ur5FixtureLoadsWithTheUrdfsNumbers) {
@@ -255,38 +262,26 @@ TEST(UrdfRobotBad, TipLinkRequiredWhereTheTreeBranches) {
 }
 
 TEST(UrdfRobotBad, MimicJointOnTheChain) {
-  TempDir dir;
-  const InputError e = load_error(
-      dir, replace(small_urdf(), "<axis xyz=\"0 0 1\"/>", "<axis xyz=\"0 0 1\"/><mimic joint=\"j1\"/>"), small_robot());
-  expect_urdf_error(dir, e, 21, "joint \"j2\"", "mimic");
+  expect_broken_urdf("<axis xyz=\"0 0 1\"/>", "<axis xyz=\"0 0 1\"/><mimic joint=\"j1\"/>", 21, "joint \"j2\"", "mimic");
 }
 
 TEST(UrdfRobotBad, LockedJointThatMimicsAModule) {
-  TempDir dir;
-  const InputError e = load_error(
-      dir, replace(small_urdf(), "<limit effort=\"1\" velocity=\"1\"/>", "<limit effort=\"1\" velocity=\"1\"/><mimic joint=\"j2\"/>"),
-      small_robot());
-  expect_urdf_error(dir, e, 28, "joint \"b\"", "would move");
+  expect_broken_urdf("<limit effort=\"1\" velocity=\"1\"/>", "<limit effort=\"1\" velocity=\"1\"/><mimic joint=\"j2\"/>", 28,
+                     "joint \"b\"", "would move");
 }
 
 TEST(UrdfRobotBad, MissingLink) {
-  TempDir dir;
-  const InputError e = load_error(dir, replace(small_urdf(), "<child link=\"l2\"/>", "<child link=\"l9\"/>"), small_robot());
-  expect_urdf_error(dir, e, 21, "joint \"j2\"", "l9");
+  expect_broken_urdf("<child link=\"l2\"/>", "<child link=\"l9\"/>", 21, "joint \"j2\"", "l9");
 }
 
 TEST(UrdfRobotBad, Cycle) {
-  TempDir dir;
-  const InputError e = load_error(
-      dir, replace(small_urdf(), "  <link name=\"tcp\"/>\n", "  <link name=\"tcp\"/>\n  <joint name=\"loop\" type=\"fixed\"><parent link=\"tcp\"/><child link=\"l1\"/></joint>\n"),
-      small_robot());
-  expect_urdf_error(dir, e, 38, "joint \"loop\"", "cycle");
+  expect_broken_urdf("  <link name=\"tcp\"/>\n",
+                     "  <link name=\"tcp\"/>\n  <joint name=\"loop\" type=\"fixed\"><parent link=\"tcp\"/><child link=\"l1\"/></joint>\n",
+                     38, "joint \"loop\"", "cycle");
 }
 
 TEST(UrdfRobotBad, NoMovableJointOnTheChain) {
-  TempDir dir;
-  const InputError e = load_error(dir, small_urdf(), small_robot("base_link: l2\n"));
-  expect_urdf_error(dir, e, 24, "link \"l2\"", "none");
+  expect_broken_urdf("", "", 24, "link \"l2\"", "none", small_robot("base_link: l2\n"));
 }
 
 TEST(UrdfRobotBad, ModuleWithoutMass) {
@@ -302,16 +297,11 @@ TEST(UrdfRobotBad, ModuleWithoutMass) {
 }
 
 TEST(UrdfRobotBad, MasslessLinkWithInertia) {
-  TempDir dir;
-  const InputError e = load_error(
-      dir, replace(small_urdf(), "<mass value=\"1\"/>\n      <inertia", "<mass value=\"0\"/>\n      <inertia"), small_robot());
-  expect_urdf_error(dir, e, 24, "link \"l2\"", "mass 0");
+  expect_broken_urdf("<mass value=\"1\"/>\n      <inertia", "<mass value=\"0\"/>\n      <inertia", 24, "link \"l2\"", "mass 0");
 }
 
 TEST(UrdfRobotBad, NegativeMass) {
-  TempDir dir;
-  const InputError e = load_error(dir, replace(small_urdf(), "<mass value=\"2\"/>", "<mass value=\"-2\"/>"), small_robot());
-  expect_urdf_error(dir, e, 11, "link \"l1\"", ">= 0");
+  expect_broken_urdf("<mass value=\"2\"/>", "<mass value=\"-2\"/>", 11, "link \"l1\"", ">= 0");
 }
 
 TEST(UrdfRobotBad, BrokenXmlAtItsLine) {

@@ -206,19 +206,29 @@ std::set<std::string> module_names(const mrm::Model& model) {
   return s;
 }
 
-TEST_P(UrdfArm, OpenLoopTrajectoryAgreesWithMuJoCosReadingOfTheUrdf) {
-  const Arm arm = GetParam();
+// What both readers are given: the copy of the arm's URDF, and our model of it (the robot file's
+// viscous variant).
+struct ComparedArm {
+  std::string copy;
+  mrm::Model model;
+};
+
+ComparedArm compared_arm(const Arm& arm) {
   const std::string dir = std::string(MRM_FIXTURES_DIR) + "/robots/";
   const mrm::Model original = mrm::load_robot_file(dir + arm.robot);
-  const std::string copy = mujoco_copy(read_file(dir + arm.urdf), module_names(original));
-
+  ComparedArm c;
+  c.copy = mujoco_copy(read_file(dir + arm.urdf), module_names(original));
   mrm::test_support::TempDir tmp("mrm_urdf");
-  tmp.write("copy.urdf", copy);
-  const mrm::Model model =
-      mrm::parse_robot_yaml(viscous_variant(read_file(dir + arm.robot), "copy.urdf"), (tmp.path() / "robot.yaml").string());
-  ASSERT_EQ(model.dof(), original.dof());
-  EXPECT_FALSE(model.rotor_coupling);
+  tmp.write("copy.urdf", c.copy);
+  c.model = mrm::parse_robot_yaml(viscous_variant(read_file(dir + arm.robot), "copy.urdf"), (tmp.path() / "robot.yaml").string());
+  EXPECT_EQ(c.model.dof(), original.dof());
+  EXPECT_FALSE(c.model.rotor_coupling);
+  return c;
+}
 
+TEST_P(UrdfArm, OpenLoopTrajectoryAgreesWithMuJoCosReadingOfTheUrdf) {
+  const Arm arm = GetParam();
+  const auto [copy, model] = compared_arm(arm);
   const MjModelPtr m = mujoco_reading(copy, model, arm.base_link);
   ASSERT_TRUE(m);
   const int n = model.dof();
@@ -261,13 +271,7 @@ TEST_P(UrdfArm, CopyForMuJoCoIsTheSameRobot) {
 // MuJoCo's own reading of the URDF (the same robot through two MuJoCo inputs).
 TEST_P(UrdfArm, ExportedMjcfAgreesWithMuJoCosReadingOfTheUrdf) {
   const Arm arm = GetParam();
-  const std::string dir = std::string(MRM_FIXTURES_DIR) + "/robots/";
-  const mrm::Model original = mrm::load_robot_file(dir + arm.robot);
-  const std::string copy = mujoco_copy(read_file(dir + arm.urdf), module_names(original));
-  mrm::test_support::TempDir tmp("mrm_urdf");
-  tmp.write("copy.urdf", copy);
-  const mrm::Model model =
-      mrm::parse_robot_yaml(viscous_variant(read_file(dir + arm.robot), "copy.urdf"), (tmp.path() / "robot.yaml").string());
+  const auto [copy, model] = compared_arm(arm);
   std::string error;
   const MjModelPtr exported = mrm_mujoco::load_mjcf(mrm::export_mjcf(model, kDt, "RK4"), error);
   ASSERT_TRUE(exported) << error;
