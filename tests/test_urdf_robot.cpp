@@ -348,3 +348,34 @@ TEST(UrdfRobotBad, CommandLineExitCodeTwoAndNoOutput) {
   EXPECT_EQ(std::count(message.begin(), message.end(), '\n'), 1) << message;
   EXPECT_NE(message.find("small.urdf:21: joint \"j2\":"), std::string::npos) << message;
 }
+
+// The shipped arms (models/ur5.yaml, models/panda.yaml) load by name, and their scenarios run
+// from the command line with the decentralized controllers. The bound is a sanity check that
+// the arm is tracked at all (measured: 1e-7 to 3e-4 rad, docs/arms.md), not a tuned target.
+TEST(UrdfRobot, ShippedArmScenariosRun) {
+  for (const std::string arm : {"ur5", "panda"}) {
+    SCOPED_TRACE(arm);
+    const mrm::Model m = mrm::load_robot_file(mrm::resolve_robot_path(arm, MRM_SOURCE_DIR + "/scenarios/x.yaml", 1));
+    EXPECT_EQ(m.dof(), arm == "ur5" ? 6 : 7);
+    const std::string scenario = MRM_SOURCE_DIR + "/scenarios/" + arm + "_fault.yaml";
+    for (const char* controller : {"nn_itsmc", "pid_smc", "nftsmc"}) {
+      const int status = std::system((MRM_CLI + " validate " + scenario + " --controller " + controller + " > /dev/null").c_str());
+      EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << controller;
+    }
+    TempDir dir;
+    const std::string out = (dir.path() / "out").string();
+    const int status = std::system((MRM_CLI + " simulate " + scenario + " --out " + out + " > /dev/null").c_str());
+    ASSERT_TRUE(WIFEXITED(status));
+    ASSERT_EQ(WEXITSTATUS(status), 0);
+    const std::string summary = read_file(out + "/summary.json");
+    EXPECT_NE(summary.find("\"diverged\": false"), std::string::npos) << summary;
+    std::size_t pos = 0;
+    int joints = 0;
+    while ((pos = summary.find("\"rmse_rad\": ", pos)) != std::string::npos) {
+      pos += 12;
+      EXPECT_LT(std::stod(summary.substr(pos)), 1e-2) << "joint " << joints + 1;
+      ++joints;
+    }
+    EXPECT_EQ(joints, m.dof());
+  }
+}

@@ -1,0 +1,34 @@
+# As panda_fault.yaml with a smaller disturbance (the ranking of the controllers turns on it,
+# docs/arms.md).
+# The paper's decentralized controllers on a 7-joint arm: the Franka Emika Panda
+# (models/panda.yaml, from its published URDF; hand and fingers carried by joint 7) tracking a
+# smooth trajectory about its "ready" pose [0, -pi/4, 0, -3pi/4, 0, pi/2, pi/4] with a motor-side
+# disturbance and two faults of the paper's kinds (Eq. 2: acceleration-domain fault functions).
+# Run: mrm-ftc simulate scenarios/panda_fault_small_disturbance.yaml --out out/panda [--controller pid_smc|nftsmc|...]
+# The controllers run with their default gains (chosen for the paper's study on mrm3); what that
+# gives on this arm is measured in docs/arms.md.
+robot: panda
+simulation:
+  duration: 10.0          # s
+  control_period: 1.0e-4  # s (10 kHz), zero-order hold
+  integrator: rk4
+  substeps: 1
+reference:                # rad; the arm starts on it (at the ready pose, at rest)
+  q: ["0.5*sin(0.8*t)",
+      "-0.7854 + 0.3*sin(0.6*t)",
+      "0.4*sin(0.7*t)",
+      "-2.3562 + 0.4*(cos(0.9*t) - 1)",
+      "0.5*sin(1.1*t)",
+      "1.5708 + 0.4*sin(1.2*t)",
+      "0.7854 + 0.6*sin(1.3*t)"]
+disturbance:              # motor side, N m: at most a sixth of the paper's (scenarios/panda_fault.yaml)
+  side: motor
+  torque: ["0.05*sin(t)", "0.05*sin(t) - 0.03*cos(t)^2", "0.04*sin(t)^2 - 0.03*cos(t)",
+           "0.03*sin(2*t)", "0.02*cos(t)", "0.02*sin(3*t)", "0.01*cos(2*t)"]
+controller:
+  type: nn_itsmc          # default gains; `--controller pid_smc|nftsmc` for the baselines
+output:
+  every: 10               # one row per ms
+faults:
+  - {type: additive, joint: 2, at: 4.0, domain: acceleration, expr: "1.5*sin(theta)"}   # rad/s^2
+  - {type: additive, joint: 4, at: 6.0, domain: acceleration, expr: "0.35*tau"}         # tau after saturation
