@@ -61,6 +61,10 @@ void PlantStep(benchmark::State& state, const std::string& robot_file) {
 }
 BENCHMARK_CAPTURE(PlantStep, mrm3_viscous, std::string(MRM_SOURCE_DIR) + "/tests/fixtures/robots/mrm3_viscous.yaml");
 BENCHMARK_CAPTURE(PlantStep, mrm3, std::string(MRM_SOURCE_DIR) + "/models/mrm3.yaml");
+BENCHMARK_CAPTURE(PlantStep, ur5, std::string(MRM_SOURCE_DIR) + "/models/ur5.yaml");            // URDF, coupling + Coulomb
+BENCHMARK_CAPTURE(PlantStep, ur5_viscous, std::string(MRM_SOURCE_DIR) + "/bench/ur5_viscous.yaml");
+BENCHMARK_CAPTURE(PlantStep, panda, std::string(MRM_SOURCE_DIR) + "/models/panda.yaml");
+BENCHMARK_CAPTURE(PlantStep, panda_viscous, std::string(MRM_SOURCE_DIR) + "/bench/panda_viscous.yaml");
 
 void PlantStepChain(benchmark::State& state) { run_plant_steps(state, mrm_bench::make_chain(static_cast<int>(state.range(0)))); }
 BENCHMARK(PlantStepChain)->Arg(3)->Arg(7)->Arg(14)->Arg(28)->Arg(56);
