@@ -379,3 +379,22 @@ TEST(UrdfRobot, ShippedArmScenariosRun) {
     EXPECT_EQ(joints, m.dof());
   }
 }
+
+// The URDF files are the published ones, unchanged: the shipped copies (models/urdf/) equal the
+// test fixtures, and these equal the acceptance fixtures where those are beside the checkout.
+TEST(UrdfRobot, UrdfCopiesAreUnchanged) {
+  const std::string acceptance = MRM_SOURCE_DIR + "/../shared/acceptance/robots/";
+  const bool have_acceptance = std::ifstream(acceptance + "urdf/panda.urdf").good();
+  for (const std::string f : {"urdf/ur5_robot.urdf", "urdf/panda.urdf", "urdf/LICENSE.panda", "urdf/LICENSE.example-robot-data"}) {
+    const std::string fixture = read_file(kRobots + f);
+    EXPECT_FALSE(fixture.empty()) << f;
+    EXPECT_EQ(read_file(MRM_SOURCE_DIR + "/models/" + f), fixture) << f;
+    if (have_acceptance) {
+      EXPECT_EQ(read_file(acceptance + f), fixture) << f;
+    }
+  }
+  if (have_acceptance) {
+    for (const std::string f : {"ur5.yaml", "panda.yaml"}) EXPECT_EQ(read_file(acceptance + f), read_file(kRobots + f)) << f;
+  }
+  if (!have_acceptance) GTEST_SKIP() << "no ../shared/acceptance beside the checkout; compared the copies only";
+}
