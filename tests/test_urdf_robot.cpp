@@ -30,12 +30,7 @@ class TempDir : public mrm::test_support::TempDir {
   TempDir() : mrm::test_support::TempDir("mrm_urdf_robot") {}
 };
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using mrm::test_support::read_file;
 
 // A small arm with what the fixtures leave out: a joint frame rotated by rpy, an axis along the
 // joint's x, a fixed child with a point mass, a branch with a revolute joint (locked: off the

@@ -46,12 +46,7 @@ using mrm_mujoco_test::Drive;
 using mrm_mujoco_test::kDt;
 using mrm_mujoco_test::TrajectoryDiff;
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using mrm::test_support::read_file;
 
 std::string num(double v) {
   char buf[64];
