@@ -393,3 +393,21 @@ TEST(UrdfRobot, UrdfCopiesAreUnchanged) {
   }
   if (!have_acceptance) GTEST_SKIP() << "no ../shared/acceptance beside the checkout; compared the copies only";
 }
+
+// `mrm-ftc export-mjcf` takes URDF robots like any robot file (MuJoCo compiles the output and
+// agrees with its own reading of the URDF: tests/mujoco/test_mujoco_urdf.cpp).
+TEST(UrdfRobot, ExportMjcfCommandTakesUrdfRobots) {
+  TempDir dir;
+  for (const std::string arm : {"ur5", "panda"}) {
+    const std::string out = (dir.path() / (arm + ".xml")).string();
+    const int status = std::system((MRM_CLI + " export-mjcf " + MRM_SOURCE_DIR + "/models/" + arm + ".yaml > " + out).c_str());
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 0) << arm;
+    const std::string xml = read_file(out);
+    EXPECT_EQ(xml.rfind("<mujoco model=\"" + arm + "\">", 0), 0u) << xml.substr(0, 200);
+    std::size_t joints = 0;
+    for (std::size_t p = xml.find("<joint name="); p != std::string::npos; p = xml.find("<joint name=", p + 1)) ++joints;
+    EXPECT_EQ(joints, arm == "ur5" ? 6u : 7u);
+    EXPECT_NE(xml.find(arm == "ur5" ? "name=\"wrist_3_joint\"" : "name=\"panda_joint7\""), std::string::npos);
+  }
+}
