@@ -12,6 +12,9 @@ option(MRM_BUILD_TESTS "Build the test suite" ON)
 option(MRM_BUILD_BENCH "Build the benchmarks (needs Google Benchmark; MuJoCo comparisons need libmujoco-dev)" ON)
 option(MRM_BUILD_EXAMPLES "Build the examples" ON)
 option(MRM_BUILD_PYTHON "Build the Python module mrm_ftc when pybind11 is found" ON)
+# Test build only: puts a heap allocation into plant_step and every controller update
+# (src/realtime_violation.hpp) so that scripts/check_realtime_tests.sh can show the real-time tests fail.
+option(MRM_TEST_INJECT_ALLOC "Deliberately break the real-time contract (to check the tests catch it)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -47,6 +50,9 @@ target_compile_options(mrm_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror
 file(GLOB MRM_SOURCES CONFIGURE_DEPENDS src/*.cpp src/io/*.cpp src/controllers/*.cpp)
 add_library(mrm ${MRM_SOURCES})
 add_library(mrm::mrm ALIAS mrm)
+if(MRM_TEST_INJECT_ALLOC)
+  target_compile_definitions(mrm PRIVATE MRM_TEST_INJECT_ALLOC)
+endif()
 target_include_directories(mrm PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)

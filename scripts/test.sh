@@ -10,6 +10,9 @@ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DMRM_BUILD_TESTS=ON -DMRM_BUI
 cmake --build "$build" -j"$(nproc)"
 ctest --test-dir "$build" --output-on-failure -j"$(nproc)"
 
+echo "== the real-time tests must fail on a build with a deliberate allocation"
+MRM_INJECT_BUILD_DIR="$build-inject" scripts/check_realtime_tests.sh
+
 echo "== benchmarks, once briefly (no timing is asserted)"
 shopt -s nullglob
 for b in "$build"/bench/bench_*; do

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include "realtime_violation.hpp"
 
 namespace mrm {
 
@@ -307,6 +308,7 @@ PlantStatus later_stage(const PlantModel& pm, PlantData& pd, double t, const Eig
 
 PlantStatus plant_step(const PlantModel& pm, PlantData& pd, PlantState& x, double t, double h,
                        const Eigen::VectorXd& u, Integrator integrator) noexcept {
+  MRM_REALTIME_VIOLATION_FOR_TESTS();
   if (integrator == Integrator::semi_implicit_euler) {
     const PlantStatus st = plant_forward(pm, pd, t, x.q, x.dq, u);
     if (st != PlantStatus::ok) return st;

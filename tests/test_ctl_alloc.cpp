@@ -1,51 +1,37 @@
-// After construction, reset() and update() of every controller allocate nothing. This file
-// replaces the global operator new/delete to count allocations (its own executable, so the
-// other tests are not affected).
+// After construction, reset() and update() of every controller allocate nothing, lock nothing,
+// print nothing and throw nothing. "Every controller" is the factory's list (controller_types()):
+// a new controller type is covered without editing this file. Counted at the C library level
+// (realtime_counter.hpp: malloc and friends, so Eigen's allocations are seen; mutexes; writes;
+// throws). scripts/check_realtime_tests.sh shows these tests fail when an allocation is added.
 #include <gtest/gtest.h>
 
-#include <atomic>
+#include <algorithm>
 #include <cmath>
-#include <cstdlib>
-#include <new>
+#include <set>
 
 #include "mrm/controllers/factory.hpp"
+#include "mrm/io/input_error.hpp"
+#include "realtime_counter.hpp"
 #include "test_ctl_support.hpp"
 
-namespace {
-std::atomic<long> g_allocations{0};
-std::atomic<bool> g_counting{false};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void* operator new(std::size_t size, std::align_val_t align) {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
-  const std::size_t a = static_cast<std::size_t>(align);
-  if (void* p = std::aligned_alloc(a, (size + a - 1) / a * a)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size, std::align_val_t align) { return operator new(size, align); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+namespace rt = mrm::test_support::rt;
 
 using namespace mrm;
 using namespace mrm::ctl_test;
 
 namespace {
 
-// Runs reset() and `steps` updates (with valid, invalid-period and non-finite inputs) while
-// counting allocations.
-long allocations_while_running(ArmController& c, int steps) {
+// A spec make_controller() can build for `type` with its default gains (open_loop has no
+// defaults: it needs its torque expressions).
+ControllerSpec buildable_spec(const std::string& type) {
+  ControllerSpec s = spec_of(type);
+  if (type == "open_loop") s.torque = {"0.05*sin(3*t)", "0.08*sin(2*t+1.5708)", "0.03*sin(5*t+0.5)"};
+  return s;
+}
+
+// Runs reset() and `steps` updates (with valid, invalid-period and non-finite inputs) inside a
+// counted region.
+rt::Counts counts_while_running(ArmController& c, int steps) {
   const int n = c.dof();
   Eigen::VectorXd q(n), dq(n), tau_s(n), qr(n), dqr(n), ddqr(n), u(n);
   q.setConstant(0.1);
@@ -54,8 +40,7 @@ long allocations_while_running(ArmController& c, int steps) {
   qr.setZero();
   dqr.setZero();
   ddqr.setZero();
-  g_allocations = 0;
-  g_counting = true;
+  rt::start();
   {
     ArmSignals in{0.0, q, dq, tau_s, qr, dqr, ddqr};
     c.reset(in);
@@ -82,54 +67,74 @@ long allocations_while_running(ArmController& c, int steps) {
       }
     }
   }
-  g_counting = false;
-  return g_allocations.load();
+  return rt::stop();
 }
 
 }  // namespace
 
-TEST(CtlAlloc, CounterWorks) {
-  g_allocations = 0;
-  g_counting = true;
-  auto* p = new std::vector<double>(100);
-  g_counting = false;
-  delete p;
-  EXPECT_GE(g_allocations.load(), 2);
+class EveryController : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryController, ResetAndUpdateNeverAllocateLockPrintOrThrow) {
+  for (bool coupling : {false, true}) {
+    SCOPED_TRACE(coupling ? "rotor coupling" : "no rotor coupling");
+    const Model model = three_joint_arm(coupling);
+    auto c = make_controller(buildable_spec(GetParam()), ControllerContext{model, 1e-4, true});
+    const rt::Counts counts = counts_while_running(*c, 2000);
+    EXPECT_TRUE(counts.none()) << counts;
+  }
 }
 
-TEST(CtlAlloc, NoControllerAllocatesInResetOrUpdate) {
-  const Model model = three_joint_arm(true);
-  for (const char* type : {"nn_itsmc", "pid_smc", "nftsmc", "pd_jtf", "computed_torque"}) {
-    SCOPED_TRACE(type);
-    auto c = make_controller(spec_of(type), ControllerContext{model, 1e-4, true});
-    EXPECT_EQ(allocations_while_running(*c, 2000), 0);
+INSTANTIATE_TEST_SUITE_P(Factory, EveryController, ::testing::ValuesIn(mrm::controller_types()),
+                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
+
+TEST(CtlAlloc, TheFactorysListIsExactlyWhatItBuilds) {
+  const std::vector<std::string> types = controller_types();
+  EXPECT_EQ(std::set<std::string>(types.begin(), types.end()).size(), types.size()) << "a type listed twice";
+  const Model model = three_joint_arm();
+  for (const auto& type : types) EXPECT_NO_THROW(make_controller(buildable_spec(type), ControllerContext{model, 1e-4, true})) << type;
+  // Anything else is refused, and the message offers exactly the list.
+  std::string list;
+  for (const auto& t : types) list += (list.empty() ? "" : ", ") + t;
+  for (const char* other : {"", "nn-itsmc", "PID_SMC", "open_loop ", "lqr"}) {
+    try {
+      make_controller(spec_of(other), ControllerContext{model, 1e-4, true});
+      ADD_FAILURE() << "built an unlisted type \"" << other << "\"";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.key(), "controller.type");
+      EXPECT_NE(std::string(e.what()).find("one of " + list + " (got"), std::string::npos) << e.what();
+    }
   }
-  // Variants: every ablation off, boundary layer, projection and leakage.
+}
+
+TEST(CtlAlloc, NnItsmcVariantsNeverAllocateLockPrintOrThrow) {
+  const Model model = three_joint_arm(true);
+  // Every ablation off, boundary layer, projection and leakage.
   ControllerSpec s = spec_of("nn_itsmc");
   for (const char* part : {"observer", "f_network", "p_network", "compensator", "super_twisting", "eps_adaptation"})
     add_option(s, part, "false");
   add_option(s, "switching", "saturation");
   auto c = make_controller(s, ControllerContext{model, 1e-4, true});
-  EXPECT_EQ(allocations_while_running(*c, 500), 0);
+  const rt::Counts ablated = counts_while_running(*c, 500);
+  EXPECT_TRUE(ablated.none()) << ablated;
   ControllerSpec s2 = spec_of("nn_itsmc");
   add_gain(s2, "leakage", {0.1});
   add_gain(s2, "eps_max", {1.0});
   add_gain(s2, "w_p_max", {1.0});
   auto c2 = make_controller(s2, ControllerContext{model, 1e-4, true});
-  EXPECT_EQ(allocations_while_running(*c2, 500), 0);
+  const rt::Counts bounded = counts_while_running(*c2, 500);
+  EXPECT_TRUE(bounded.none()) << bounded;
 }
 
-TEST(CtlAlloc, DiagnosticValuesDoNotAllocate) {
+TEST(CtlAlloc, DiagnosticValuesNeverAllocateLockPrintOrThrow) {
   const Model model = three_joint_arm();
   auto c = make_controller(spec_of("nn_itsmc"), ControllerContext{model, 1e-4, true});
   const int count = static_cast<int>(c->diagnostic_names().size());  // names may allocate (not real time)
-  allocations_while_running(*c, 10);
-  g_allocations = 0;
-  g_counting = true;
+  counts_while_running(*c, 10);
+  rt::start();
   double sum = 0.0;
   for (int k = 0; k < count; ++k)
     for (int j = 0; j < 3; ++j) sum += c->diagnostic(k, j);
-  g_counting = false;
-  EXPECT_EQ(g_allocations.load(), 0);
+  const rt::Counts counts = rt::stop();
+  EXPECT_TRUE(counts.none()) << counts;
   EXPECT_TRUE(std::isfinite(sum));
 }

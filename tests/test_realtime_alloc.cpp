@@ -1,36 +1,18 @@
-// Real-time contract: after construction, the plant step and the simulate loop allocate nothing
-// per step. Counts heap allocations by replacing the global operator new in this test binary.
+// Real-time contract: after construction, the plant step allocates, locks, prints and throws
+// nothing, and the simulate loop does none of these per step. Counted at the C library level
+// (realtime_counter.hpp: malloc and friends, so Eigen's allocations are seen).
+// scripts/check_realtime_tests.sh shows these tests fail when an allocation is added.
 #include <gtest/gtest.h>
-
-#include <atomic>
-#include <cstdlib>
-#include <new>
 
 #include "mrm/controllers/factory.hpp"
 #include "mrm/io/scenario_file.hpp"
 #include "mrm/output.hpp"
 #include "mrm/plant.hpp"
 #include "mrm/simulator.hpp"
+#include "realtime_counter.hpp"
 #include "test_support.hpp"
 
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+namespace rt = mrm::test_support::rt;
 
 using namespace mrm;
 
@@ -50,35 +32,54 @@ TEST(RealTime, PlantStepAllocatesNothingOver10000Steps) {
     PlantState x{Eigen::Vector3d(0.1, -0.2, 0.3), Eigen::Vector3d::Zero()};
     const Eigen::VectorXd u = Eigen::Vector3d(0.01, 0.05, 0.02);
     for (Integrator integrator : {Integrator::rk4, Integrator::semi_implicit_euler}) {
-      const long before = g_allocations.load();
-      for (int k = 0; k < 10000; ++k) ASSERT_EQ(plant_step(pm, pd, x, k * 1e-4, 1e-4, u, integrator), PlantStatus::ok);
-      EXPECT_EQ(g_allocations.load() - before, 0) << "coupling " << coupling;
+      int failures = 0;
+      rt::start();
+      for (int k = 0; k < 10000; ++k) failures += plant_step(pm, pd, x, k * 1e-4, 1e-4, u, integrator) != PlantStatus::ok;
+      const rt::Counts counts = rt::stop();
+      EXPECT_EQ(failures, 0);
+      EXPECT_TRUE(counts.none()) << counts << ", coupling " << coupling;
     }
   }
 }
 
 namespace {
-// Allocations made by one Simulator::run of the scenario with the given duration (construction
-// excluded), writing its trajectory to /dev/null.
-long allocations_of_run(double duration) {
+// What one Simulator::run of the scenario with the given duration does (construction excluded),
+// writing its trajectory to /dev/null or, without a sink, writing nothing.
+rt::Counts counts_of_run(double duration, bool with_writer) {
   Scenario sc = load_scenario_file(std::string(MRM_FIXTURES_DIR) + "/open_loop_viscous.yaml");
   sc.simulation.duration = duration;
   const ControllerContext ctx{sc.model, sc.simulation.control_period, sc.reference.given};
   Simulator sim(sc, make_controller(sc.controller, ctx));
   CsvTrajectoryWriter writer("/dev/null");
-  const long before = g_allocations.load();
-  const RunSummary s = sim.run(&writer);
-  const long used = g_allocations.load() - before;
+  rt::start();
+  const RunSummary s = sim.run(with_writer ? &writer : nullptr);
+  const rt::Counts counts = rt::stop();
   EXPECT_FALSE(s.diverged);
-  return used;
+  return counts;
 }
 }  // namespace
 
 TEST(RealTime, SimulateLoopAllocationsDoNotGrowWithTheNumberOfSteps) {
-  const long short_run = allocations_of_run(0.05);   // 500 periods
-  const long long_run = allocations_of_run(1.0);     // 10 000 periods
-  std::printf("allocations per run: %ld (500 periods), %ld (10000 periods)\n", short_run, long_run);
-  EXPECT_EQ(short_run, long_run);
+  // With the trajectory writer: its formatter thread locks and writes once per block of rows,
+  // so only allocations are compared. A first run is not counted: starting the first formatter
+  // thread allocates its stack's thread-local block, which later threads reuse (glibc's stack cache).
+  counts_of_run(0.01, true);
+  const rt::Counts short_run = counts_of_run(0.05, true);  // 500 periods
+  const rt::Counts long_run = counts_of_run(1.0, true);    // 10 000 periods
+  std::printf("with the writer: %s (500 periods); %s (10000 periods)\n", ::testing::PrintToString(short_run).c_str(),
+              ::testing::PrintToString(long_run).c_str());
+  EXPECT_EQ(short_run.allocations, long_run.allocations);
+}
+
+TEST(RealTime, SimulateLoopWithoutASinkDoesNothingPerStep) {
+  const rt::Counts short_run = counts_of_run(0.05, false);
+  const rt::Counts long_run = counts_of_run(1.0, false);
+  std::printf("without a sink: %s (500 periods); %s (10000 periods)\n", ::testing::PrintToString(short_run).c_str(),
+              ::testing::PrintToString(long_run).c_str());
+  EXPECT_EQ(short_run.allocations, long_run.allocations);
+  EXPECT_EQ(short_run.locks, long_run.locks);
+  EXPECT_EQ(short_run.writes, long_run.writes);
+  EXPECT_EQ(short_run.throws, long_run.throws);
 }
 
 TEST(RealTime, SimulatorStepAllocatesNothing) {

@@ -4,10 +4,16 @@
 #include <gtest/gtest.h>
 
 #include <charconv>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
+#include <future>
 #include <memory>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "mrm/controllers/factory.hpp"
@@ -111,15 +117,39 @@ TEST(TrajectoryWriter, WritesEveryRowInOrderAcrossBlocks) {
   }
 }
 
+namespace {
+// Threads of this process (entries of /proc/self/task).
+int thread_count() {
+  int n = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator("/proc/self/task")) ++n;
+  return n;
+}
+}  // namespace
+
 TEST(TrajectoryWriter, DestroyedWithoutEndStopsItsFormatter) {
-  // A run abandoned by an exception destroys the writer without end(): no hang, no crash.
+  // A run abandoned by an exception destroys the writer without end(): the destructor returns
+  // (no hang) and the formatter thread is gone (joined, not left running or detached).
   test_support::TempDir dir("mrm_writer");
   const std::unique_ptr<Simulator> owned = open_loop_simulator(1, -1);
   Simulator& sim = *owned;
-  CsvTrajectoryWriter writer((dir.path() / "x.csv").string());
-  writer.begin(sim);
-  for (std::size_t r = 0; r < 2 * CsvTrajectoryWriter::kRowsPerBlock + 3; ++r) writer.row(sim);
-  SUCCEED();
+  const int before = thread_count();
+  auto writer = std::make_unique<CsvTrajectoryWriter>((dir.path() / "x.csv").string());
+  writer->begin(sim);
+  for (std::size_t r = 0; r < 2 * CsvTrajectoryWriter::kRowsPerBlock + 3; ++r) writer->row(sim);
+  ASSERT_EQ(thread_count(), before + 1) << "the formatter thread should be running";
+  std::promise<void> destroyed;
+  std::future<void> done = destroyed.get_future();
+  std::thread destroyer([&] {
+    writer.reset();
+    destroyed.set_value();
+  });
+  if (done.wait_for(std::chrono::seconds(20)) != std::future_status::ready) {
+    ADD_FAILURE() << "the destructor did not return within 20 s";
+    std::fflush(nullptr);
+    std::_Exit(1);  // the destroyer thread still uses this frame: end here
+  }
+  destroyer.join();
+  EXPECT_EQ(thread_count(), before);
 }
 
 TEST(TrajectoryWriter, BothFormattingsWriteTheSameBytes) {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include "../realtime_violation.hpp"
 
 namespace mrm {
 
@@ -42,6 +43,7 @@ ComputedTorqueController::ComputedTorqueController(const Model& model, const std
 void ComputedTorqueController::reset(const ArmSignals& /*initial*/) noexcept {}
 
 ControlStatus ComputedTorqueController::update(const ArmSignals& in, double dt, Eigen::Ref<Eigen::VectorXd> u) noexcept {
+  MRM_REALTIME_VIOLATION_FOR_TESTS();
   if (!(std::isfinite(dt) && dt > 0.0)) return ControlStatus::invalid_period;
   // Same-size assignments into preallocated vectors: no allocation.
   q_ = in.q;

@@ -10,18 +10,30 @@
 
 namespace mrm {
 
+namespace {
+using ControllerMaker = std::unique_ptr<ArmController> (*)(const ControllerSpec&, const ControllerContext&);
+struct RegisteredController {
+  const char* type;
+  ControllerMaker make;
+};
+// The one list of controller types: make_controller() and controller_types() both read it.
+constexpr RegisteredController kControllers[] = {
+    {"open_loop", make_open_loop_controller}, {"nn_itsmc", make_nn_itsmc_controller},
+    {"pid_smc", make_pid_smc_controller},     {"nftsmc", make_nftsmc_controller},
+    {"pd_jtf", make_pd_jtf_controller},       {"computed_torque", make_computed_torque_controller},
+};
+}  // namespace
+
 std::vector<std::string> controller_types() {
-  return {"open_loop", "nn_itsmc", "pid_smc", "nftsmc", "pd_jtf", "computed_torque"};
+  std::vector<std::string> types;
+  for (const auto& c : kControllers) types.emplace_back(c.type);
+  return types;
 }
 
 std::unique_ptr<ArmController> make_controller(const ControllerSpec& spec, const ControllerContext& ctx) {
   if (ctx.model.dof() <= 0) throw InputError(spec.where, "a controller needs a robot with at least one joint");
-  if (spec.type == "open_loop") return make_open_loop_controller(spec, ctx);
-  if (spec.type == "nn_itsmc") return make_nn_itsmc_controller(spec, ctx);
-  if (spec.type == "pid_smc") return make_pid_smc_controller(spec, ctx);
-  if (spec.type == "nftsmc") return make_nftsmc_controller(spec, ctx);
-  if (spec.type == "pd_jtf") return make_pd_jtf_controller(spec, ctx);
-  if (spec.type == "computed_torque") return make_computed_torque_controller(spec, ctx);
+  for (const auto& c : kControllers)
+    if (spec.type == c.type) return c.make(spec, ctx);
   std::string list;
   for (const auto& t : controller_types()) list += (list.empty() ? "" : ", ") + t;
   throw InputError(spec.where, "a controller type: one of " + list + " (got \"" + spec.type + "\")");

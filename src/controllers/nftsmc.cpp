@@ -7,6 +7,7 @@
 
 #include "mrm/controllers/decentralized_factory.hpp"
 #include "mrm/controllers/jtf_model.hpp"
+#include "../realtime_violation.hpp"
 
 namespace mrm {
 
@@ -110,6 +111,7 @@ void NftsmcJointController::reset(const JointSignals& initial) noexcept {
 }
 
 ControlStatus NftsmcJointController::update(const JointSignals& in, double dt, double& u) noexcept {
+  MRM_REALTIME_VIOLATION_FOR_TESTS();
   if (!(std::isfinite(dt) && dt > 0.0)) return ControlStatus::invalid_period;
   const double e = in.q - in.q_ref;
   const double de = in.dq - in.dq_ref;

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "mrm/controllers/decentralized_factory.hpp"
+#include "../realtime_violation.hpp"
 
 namespace mrm {
 
@@ -107,6 +108,7 @@ void NnItsmcJointController::reset(const JointSignals& initial) noexcept {
 }
 
 ControlStatus NnItsmcJointController::update(const JointSignals& in, double dt, double& u) noexcept {
+  MRM_REALTIME_VIOLATION_FOR_TESTS();
   if (!(std::isfinite(dt) && dt > 0.0)) return ControlStatus::invalid_period;
   const NnItsmcGains& g = gains_;
 

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "mrm/io/input_error.hpp"
+#include "../realtime_violation.hpp"
 
 namespace mrm {
 
@@ -10,6 +11,7 @@ OpenLoopJoint::OpenLoopJoint(const std::string& torque_expression, const SourceL
     : torque_(torque_expression, std::vector<std::string>{"t"}, where) {}
 
 ControlStatus OpenLoopJoint::update(const JointSignals& in, double dt, double& u) noexcept {
+  MRM_REALTIME_VIOLATION_FOR_TESTS();
   if (!(dt > 0.0) || !std::isfinite(dt)) return ControlStatus::invalid_period;
   torque_.set(0, in.t);
   u = torque_.eval();

@@ -6,6 +6,7 @@
 
 #include "mrm/controllers/decentralized_factory.hpp"
 #include "mrm/controllers/jtf_model.hpp"
+#include "../realtime_violation.hpp"
 
 namespace mrm {
 
@@ -36,6 +37,7 @@ PdJtfJointController::PdJtfJointController(const PdJtfGains& gains)
 void PdJtfJointController::reset(const JointSignals& /*initial*/) noexcept {}
 
 ControlStatus PdJtfJointController::update(const JointSignals& in, double dt, double& u) noexcept {
+  MRM_REALTIME_VIOLATION_FOR_TESTS();
   if (!(std::isfinite(dt) && dt > 0.0)) return ControlStatus::invalid_period;
   const double a = in.ddq_ref - gains_.kd * (in.dq - in.dq_ref) - gains_.kp * (in.q - in.q_ref);
   const double command = jtf_command(B_, in.tau_s, gains_.gear_ratio, a);

@@ -6,6 +6,7 @@
 
 #include "mrm/controllers/decentralized_factory.hpp"
 #include "mrm/controllers/jtf_model.hpp"
+#include "../realtime_violation.hpp"
 
 namespace mrm {
 
@@ -46,6 +47,7 @@ void PidSmcJointController::reset(const JointSignals& initial) noexcept {
 }
 
 ControlStatus PidSmcJointController::update(const JointSignals& in, double dt, double& u) noexcept {
+  MRM_REALTIME_VIOLATION_FOR_TESTS();
   if (!(std::isfinite(dt) && dt > 0.0)) return ControlStatus::invalid_period;
   const PidSmcGains& g = gains_;
   const double e = in.q - in.q_ref;

@@ -22,7 +22,9 @@ struct ControllerContext {
 
 std::unique_ptr<ArmController> make_controller(const ControllerSpec& spec, const ControllerContext& ctx);
 
-// Registered controller types, for help texts and error messages.
+// The registered controller types, in the factory's order: exactly the types make_controller()
+// accepts (one table in factory.cpp). For help texts, error messages, and the tests that must
+// cover every controller.
 std::vector<std::string> controller_types();
 
 }  // namespace mrm

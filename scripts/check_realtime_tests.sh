@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# A guarantee is only as good as the test that would catch its violation. This builds the
+# library with a deliberate heap allocation (an Eigen::VectorXd) at the start of plant_step()
+# and of every controller's update() (-DMRM_TEST_INJECT_ALLOC=ON, src/realtime_violation.hpp)
+# and requires the real-time tests to FAIL: the plant-step and simulate-loop tests, and every
+# controller type of the factory's list. Exit 0 when they all fail as they must.
+# Cost: a second build of the library and two test executables (build-inject/, reused).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${MRM_INJECT_BUILD_DIR:-build-inject}
+launcher=()
+command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+mkdir -p "$build"
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DMRM_TEST_INJECT_ALLOC=ON -DMRM_BUILD_BENCH=OFF \
+  -DMRM_BUILD_EXAMPLES=OFF -DMRM_BUILD_PYTHON=OFF "${launcher[@]}" > "$build/configure.log"
+cmake --build "$build" -j"$(nproc)" --target test_realtime_alloc test_ctl_alloc > "$build/build.log"
+export MRM_SOURCE_DIR="$PWD"
+
+status=0
+# expect_failures EXE FILTER: every test that FILTER selects must fail.
+expect_failures() {
+  local exe=$1 filter=$2 listed failed
+  listed=$("$build/tests/$exe" --gtest_filter="$filter" --gtest_list_tests | grep -c '^  ' || true)
+  failed=$("$build/tests/$exe" --gtest_filter="$filter" 2>&1 | grep -c '^\[  FAILED  \] .* (' || true)
+  echo "$exe $filter: $failed of $listed tests fail with the injected allocation"
+  if [ "$listed" -eq 0 ] || [ "$failed" -ne "$listed" ]; then
+    echo "  ERROR: expected every one to fail"
+    status=1
+  fi
+}
+expect_failures test_realtime_alloc 'RealTime.PlantStep*:RealTime.SimulateLoop*'
+expect_failures test_ctl_alloc 'Factory/EveryController.*:CtlAlloc.NnItsmcVariants*'
+[ "$status" -eq 0 ] && echo "OK: the real-time tests catch a heap allocation in plant_step and in every controller's update"
+exit "$status"
