@@ -4,9 +4,12 @@
 
 #include <fmt/core.h>
 
+#include <sys/wait.h>
+
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -162,7 +165,12 @@ bool make_figures(const std::string& dir) {
   }
   const std::string script = data_dir("MRM_SCRIPTS_DIR", MRM_SCRIPTS_DIR, MRM_INSTALLED_SCRIPTS_DIR) + "/plot_figures.py";
   const std::string cmd = python + " '" + script + "' '" + dir + "' > /dev/null";  // it would name the staging dir
-  if (std::system(cmd.c_str()) != 0) {
+  const int status = std::system(cmd.c_str());
+  // Ctrl-C or a kill reaches the script too (std::system ignores SIGINT meanwhile): the user
+  // stopped the study, so it ends as if the signal had reached us, with nothing committed.
+  const int sig = WIFSIGNALED(status) ? WTERMSIG(status) : WIFEXITED(status) ? WEXITSTATUS(status) - 128 : 0;
+  if (sig == SIGINT || sig == SIGTERM || sig == SIGHUP) std::raise(sig);
+  if (status != 0) {
     fmt::print(stderr, "mrm-ftc reproduce: the figure script failed: {} {} DIR\n", python, script);
     return false;
   }
