@@ -82,14 +82,17 @@ TEST(RealTime, SimulateLoopWithoutASinkDoesNothingPerStep) {
   EXPECT_EQ(short_run.throws, long_run.throws);
 }
 
-TEST(RealTime, SimulatorStepAllocatesNothing) {
+TEST(RealTime, SimulatorStepNeverAllocatesLocksPrintsOrThrows) {
   Scenario sc = load_scenario_file(std::string(MRM_FIXTURES_DIR) + "/open_loop_viscous.yaml");
   sc.sensors.q_noise_std = 1e-4;  // the noisy path too
   const ControllerContext ctx{sc.model, sc.simulation.control_period, sc.reference.given};
   Simulator sim(sc, make_controller(sc.controller, ctx));
   const Eigen::VectorXd u = Eigen::Vector3d(0.01, 0.05, 0.02);
-  const long before = g_allocations.load();
+  int failures = 0;
+  rt::start();
   sim.reset();
-  for (int k = 0; k < 2000; ++k) ASSERT_EQ(sim.step(u), PlantStatus::ok);
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  for (int k = 0; k < 2000; ++k) failures += sim.step(u) != PlantStatus::ok;
+  const rt::Counts counts = rt::stop();
+  EXPECT_EQ(failures, 0);
+  EXPECT_TRUE(counts.none()) << counts;
 }
