@@ -8,7 +8,8 @@ import pytest
 from conftest import SOURCE_DIR
 
 EXAMPLES = SOURCE_DIR / "examples" / "python"
-OUTPUTS = {"paper_figure.py": ["errors_fault.png"], "external_torque_loop.py": ["external_loop.csv"]}
+OUTPUTS = {"paper_figure.py": ["errors_fault.png"], "external_torque_loop.py": ["external_loop.csv"],
+           "fault_sweep_pandas.py": ["fault_sweep.csv"]}
 
 
 def test_every_example_is_listed():
