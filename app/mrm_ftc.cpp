@@ -29,8 +29,8 @@ int run_simulate(const std::string& scenario_path, const std::string& out_dir, c
   mrm::app::PreparedRun p = mrm::app::prepare_run(scenario_path, controller);
   const mrm::RunSummary summary = mrm::app::execute_run(p, out_dir);
   fmt::print("{}: {} on {} ({} joints), {} periods of {} s, wall {:.3f} s\n", scenario_path,
-             p.scenario.controller.type, p.scenario.model.name, p.scenario.model.dof(), summary.steps,
-             p.scenario.simulation.control_period, summary.wall_time_s);
+             p.scenario().controller.type, p.scenario().model.name, p.scenario().model.dof(), summary.steps,
+             p.scenario().simulation.control_period, summary.wall_time_s);
   if (summary.has_reference)
     for (std::size_t i = 0; i < summary.joints.size(); ++i)
       fmt::print("  joint {}: rmse {:.3e} rad, max |e| {:.3e} rad, max |tau| {:.3f} N m\n", i + 1,
@@ -46,8 +46,8 @@ int run_simulate(const std::string& scenario_path, const std::string& out_dir, c
 int run_validate(const std::string& scenario_path, const std::string& controller) {
   const mrm::app::PreparedRun p = mrm::app::prepare_run(scenario_path, controller);
   fmt::print("{}: valid ({} joints, robot {}, controller {}, {} s at {} s per period)\n", scenario_path,
-             p.scenario.model.dof(), p.scenario.model.name, p.scenario.controller.type,
-             p.scenario.simulation.duration, p.scenario.simulation.control_period);
+             p.scenario().model.dof(), p.scenario().model.name, p.scenario().controller.type,
+             p.scenario().simulation.duration, p.scenario().simulation.control_period);
   return 0;
 }
 

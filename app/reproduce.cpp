@@ -217,9 +217,9 @@ int run_reproduce(const std::string& out_dir, int jobs_wanted, const char* /*arg
 
   write_tables(out, jobs);
   nlohmann::json manifest;
-  manifest["dof"] = jobs.front().run.scenario.model.dof();
+  manifest["dof"] = jobs.front().run.scenario().model.dof();
   manifest["rated_limits_Nm"] = nlohmann::json::array();
-  for (const auto& m : jobs.front().run.scenario.model.modules)
+  for (const auto& m : jobs.front().run.scenario().model.modules)
     manifest["rated_limits_Nm"].push_back({m.rated_torque_min, m.rated_torque_max});
   manifest["controllers"] = std::vector<std::string>(std::begin(kControllers), std::end(kControllers));
   manifest["scenarios"] = nlohmann::json::array();
@@ -227,7 +227,7 @@ int run_reproduce(const std::string& out_dir, int jobs_wanted, const char* /*arg
     const Job* job = nullptr;
     for (const auto& j : jobs)
       if (j.scenario == sc.name) job = &j;
-    manifest["scenarios"].push_back({{"name", sc.name}, {"file", sc.file}, {"fault_times", fault_times(job->run.scenario)}});
+    manifest["scenarios"].push_back({{"name", sc.name}, {"file", sc.file}, {"fault_times", fault_times(job->run.scenario())}});
   }
   out.write_text("manifest.json", manifest.dump(2) + "\n");
 

@@ -5,25 +5,14 @@
 #include <memory>
 #include <stdexcept>
 
-#include "mrm/controllers/factory.hpp"
 #include "mrm/io/scenario_file.hpp"
 #include "mrm/output.hpp"
+#include "mrm/run.hpp"
 
 namespace mrm::app {
 
 PreparedRun prepare_run(const std::string& scenario_path, const std::string& controller_override) {
-  PreparedRun p;
-  p.scenario = load_scenario_file(scenario_path);
-  if (!controller_override.empty() && controller_override != p.scenario.controller.type) {
-    ControllerSpec spec;
-    spec.type = controller_override;
-    spec.where = {"command line", 0, "--controller"};
-    p.scenario.controller = spec;
-  }
-  const ControllerContext ctx{p.scenario.model, p.scenario.simulation.control_period, p.scenario.reference.given};
-  auto controller = make_controller(p.scenario.controller, ctx);
-  p.sim = std::make_unique<Simulator>(p.scenario, std::move(controller));
-  return p;
+  return PreparedRun{make_simulator(load_scenario_file(scenario_path), controller_override)};
 }
 
 RunSummary write_run(PreparedRun& run, OutputTransaction& out, const std::string& prefix) {

@@ -11,12 +11,12 @@
 namespace mrm::app {
 
 struct PreparedRun {
-  Scenario scenario;
   std::unique_ptr<Simulator> sim;
+  const Scenario& scenario() const { return sim->scenario(); }  // as run (controller included)
 };
 
-// Loads the scenario; `controller_override` (may be empty) runs another controller type with
-// its own default gains (the scenario's gains belong to the scenario's controller).
+// Loads the scenario and builds its run (make_simulator); `controller_override` (may be empty)
+// runs another controller type with its own default gains.
 PreparedRun prepare_run(const std::string& scenario_path, const std::string& controller_override);
 
 // Runs and writes PREFIX/trajectory.csv and PREFIX/summary.json into the transaction (prefix ""

@@ -21,11 +21,11 @@
 #include <vector>
 
 #include "chain_model.hpp"
-#include "mrm/controllers/factory.hpp"
 #include "mrm/dynamics.hpp"
 #include "mrm/io/robot_file.hpp"
 #include "mrm/io/scenario_file.hpp"
 #include "mrm/plant.hpp"
+#include "mrm/run.hpp"
 #include "mrm/simulator.hpp"
 
 namespace {
@@ -120,8 +120,8 @@ BENCHMARK(ArticulatedBodyCoupled)->Arg(3)->Arg(7)->Arg(56);
 void ClosedLoopPeriod(benchmark::State& state) {
   mrm::Scenario sc = mrm::load_scenario_file(std::string(MRM_SOURCE_DIR) + "/scenarios/paper_no_fault.yaml");
   sc.simulation.duration = 0.1;
-  const mrm::ControllerContext ctx{sc.model, sc.simulation.control_period, sc.reference.given};
-  mrm::Simulator sim(sc, mrm::make_controller(sc.controller, ctx));
+  const auto simulator = mrm::make_simulator(sc);
+  mrm::Simulator& sim = *simulator;
   long periods = 0;
   for (auto _ : state) {
     const mrm::RunSummary s = sim.run(nullptr);

@@ -32,12 +32,12 @@
 
 #include "chain_model.hpp"
 #include "mujoco_support.hpp"
-#include "mrm/controllers/factory.hpp"
 #include "mrm/io/robot_file.hpp"
 #include "mrm/io/scenario_file.hpp"
 #include "mrm/mjcf.hpp"
 #include "mrm/model.hpp"
 #include "mrm/plant.hpp"
+#include "mrm/run.hpp"
 #include "mrm/simulator.hpp"
 
 namespace {
@@ -196,8 +196,8 @@ int closed_loop(const std::string& scenario_path, const mrm::Model& robot, const
     return 2;
   }
   sc.simulation.duration = steps * sc.simulation.control_period;
-  const mrm::ControllerContext ctx{sc.model, sc.simulation.control_period, sc.reference.given};
-  mrm::Simulator sim(sc, mrm::make_controller(sc.controller, ctx));
+  const auto simulator = mrm::make_simulator(sc);
+  mrm::Simulator& sim = *simulator;
   MujocoTimer mujoco(m, robot.dof(), steps);
   std::vector<double> ours, theirs, ratio;
   for (int r = 0; r < reps; ++r) {

@@ -1,12 +1,12 @@
-// Running a scenario from the library: load, build the controller, simulate, read the summary.
+// Running a scenario from the library: load, build the run (controller and simulator), simulate,
+// read the summary.
 // The same as `mrm-ftc simulate`, without files written; a starting point for sweeps (each
 // episode owns its Simulator, so episodes can run on separate threads).
 #include <cstdio>
 
-#include "mrm/controllers/factory.hpp"
 #include "mrm/io/input_error.hpp"
 #include "mrm/io/scenario_file.hpp"
-#include "mrm/simulator.hpp"
+#include "mrm/run.hpp"
 
 int main(int argc, char** argv) {
   if (argc != 2) {
@@ -15,9 +15,7 @@ int main(int argc, char** argv) {
   }
   try {
     const mrm::Scenario scenario = mrm::load_scenario_file(argv[1]);
-    const mrm::ControllerContext ctx{scenario.model, scenario.simulation.control_period, scenario.reference.given};
-    mrm::Simulator sim(scenario, mrm::make_controller(scenario.controller, ctx));
-    const mrm::RunSummary summary = sim.run();
+    const mrm::RunSummary summary = mrm::make_simulator(scenario)->run();
     std::printf("%s: %ld periods, diverged: %s\n", argv[1], summary.steps, summary.diverged ? "yes" : "no");
     for (std::size_t j = 0; j < summary.joints.size(); ++j) {
       if (summary.has_reference)

@@ -2,7 +2,10 @@
 
 #include <muParser.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <string>
 
 #include "mrm/io/input_error.hpp"
 
@@ -14,15 +17,18 @@ struct Expression::Impl {
 
 namespace {
 void compile(mu::Parser& parser, const std::string& text, const std::vector<VariableBinding>& bindings,
-             const SourceLocation& where) {
+             const SourceLocation& where, const std::vector<NamedConstant>& constants) {
   try {
-    parser.DefineConst("pi", M_PI);
+    define_expression_constants(parser, constants);
     for (const auto& b : bindings) parser.DefineVar(b.name, b.address);
     parser.SetExpr(text);
     (void)parser.Eval();  // parses and builds the bytecode now; later evals only run it
   } catch (const mu::Parser::exception_type& e) {
     std::string allowed;
     for (const auto& b : bindings) allowed += (allowed.empty() ? "" : ", ") + b.name;
+    std::string params;
+    for (const auto& c : constants) params += (params.empty() ? "" : ", ") + c.name;
+    if (!params.empty()) allowed += (allowed.empty() ? "the parameters " : " and the parameters ") + params;
     const std::string problem = e.GetCode() == mu::ecUNASSIGNABLE_TOKEN
                                     ? "unknown variable or function \"" + e.GetToken() + "\""
                                     : e.GetMsg();
@@ -33,17 +39,17 @@ void compile(mu::Parser& parser, const std::string& text, const std::vector<Vari
 }  // namespace
 
 Expression::Expression(const std::string& text, const std::vector<std::string>& variables,
-                       const SourceLocation& where)
+                       const SourceLocation& where, const std::vector<NamedConstant>& constants)
     : text_(text), vars_(variables.size(), 0.0), impl_(std::make_unique<Impl>()) {
   std::vector<VariableBinding> bindings;
   for (std::size_t k = 0; k < variables.size(); ++k) bindings.push_back({variables[k], &vars_[k]});
-  compile(impl_->parser, text, bindings, where);
+  compile(impl_->parser, text, bindings, where, constants);
 }
 
 Expression::Expression(const std::string& text, const std::vector<VariableBinding>& bindings,
-                       const SourceLocation& where)
+                       const SourceLocation& where, const std::vector<NamedConstant>& constants)
     : text_(text), impl_(std::make_unique<Impl>()) {
-  compile(impl_->parser, text, bindings, where);
+  compile(impl_->parser, text, bindings, where, constants);
 }
 
 Expression::~Expression() = default;
@@ -56,6 +62,23 @@ double Expression::eval() const noexcept {
   } catch (...) {
     return std::nan("");
   }
+}
+
+void define_expression_constants(mu::Parser& parser, const std::vector<NamedConstant>& constants) {
+  parser.DefineConst("pi", M_PI);
+  for (const NamedConstant& c : constants) parser.DefineConst(c.name, c.value);
+}
+
+bool is_reserved_expression_name(const std::string& name) {
+  for (const char* var : {"dtheta", "theta", "tau"}) {  // with or without a joint number
+    const std::size_t n = std::char_traits<char>::length(var);
+    if (name.compare(0, n, var) == 0 &&
+        std::all_of(name.begin() + static_cast<std::ptrdiff_t>(n), name.end(), [](unsigned char c) { return std::isdigit(c); }))
+      return true;
+  }
+  if (name == "t" || name == "pi") return true;
+  const mu::Parser builtins;
+  return builtins.GetConst().count(name) > 0 || builtins.GetFunDef().count(name) > 0;
 }
 
 std::vector<std::string> plant_expression_variables(int dof) {

@@ -34,11 +34,12 @@ std::vector<VariableBinding> joint_bindings(PlantData& pd, int i, int n) {
 
 // The variable slots that `text` reads, from muParser's own parse of it (so that the memo below
 // sees every variable the bytecode reads). Disabled when the parse reports anything unexpected.
-PlantData::ExpressionMemo make_memo(const std::string& text, const std::vector<VariableBinding>& bindings) {
+PlantData::ExpressionMemo make_memo(const std::string& text, const std::vector<VariableBinding>& bindings,
+                                    const std::vector<NamedConstant>& constants) {
   PlantData::ExpressionMemo memo;
   try {
     mu::Parser parser;
-    parser.DefineConst("pi", M_PI);  // as Expression does
+    define_expression_constants(parser, constants);  // as Expression does
     for (const VariableBinding& b : bindings) parser.DefineVar(b.name, b.address);
     parser.SetExpr(text);
     for (const auto& [name, address] : parser.GetUsedVar()) {
@@ -227,16 +228,16 @@ PlantData::PlantData(const PlantModel& pm) : dyn(pm.model) {
       where.key = "disturbance.torque[" + std::to_string(i) + "]";
       const std::string& text = pm.disturbance.torque[static_cast<std::size_t>(i)];
       const std::vector<VariableBinding> bindings = joint_bindings(*this, i, n);
-      disturbance_expr.emplace_back(text, bindings, where);
-      disturbance_memo.push_back(make_memo(text, bindings));
+      disturbance_expr.emplace_back(text, bindings, where, pm.parameters);
+      disturbance_memo.push_back(make_memo(text, bindings, pm.parameters));
     }
   }
   for (const FaultSpec& f : pm.faults) {
     if (f.type == FaultType::additive) {
       fault_expr_index.push_back(static_cast<int>(fault_expr.size()));
       const std::vector<VariableBinding> bindings = joint_bindings(*this, f.joint, n);
-      fault_expr.emplace_back(f.expr, bindings, f.where);
-      fault_memo.push_back(make_memo(f.expr, bindings));
+      fault_expr.emplace_back(f.expr, bindings, f.where, pm.parameters);
+      fault_memo.push_back(make_memo(f.expr, bindings, pm.parameters));
     } else {
       fault_expr_index.push_back(-1);
     }

@@ -11,14 +11,15 @@ constexpr double kD1[4] = {4.0 / 5.0, -1.0 / 5.0, 4.0 / 105.0, -1.0 / 280.0};
 constexpr double kD2[5] = {-205.0 / 72.0, 8.0 / 5.0, -1.0 / 5.0, 8.0 / 315.0, -1.0 / 560.0};
 }  // namespace
 
-Reference::Reference(const ReferenceSpec& spec, int n) : given_(spec.given), n_(n) {
+Reference::Reference(const ReferenceSpec& spec, int n, const std::vector<NamedConstant>& constants)
+    : given_(spec.given), n_(n) {
   if (!given_) return;
   const std::vector<VariableBinding> bindings{{"t", time_.get()}};
   auto compile = [&](const std::vector<std::string>& texts, const char* key, std::vector<Expression>& out) {
     for (std::size_t i = 0; i < texts.size(); ++i) {
       SourceLocation where = spec.where;
       where.key = std::string("reference.") + key + "[" + std::to_string(i) + "]";
-      out.emplace_back(texts[i], bindings, where);
+      out.emplace_back(texts[i], bindings, where, constants);
     }
   };
   compile(spec.q, "q", q_);

@@ -7,9 +7,9 @@ namespace mrm {
 
 Simulator::Simulator(const Scenario& scenario, std::unique_ptr<ArmController> controller)
     : scenario_(scenario),
-      plant_{scenario.model, scenario.disturbance, scenario.faults},
+      plant_{scenario.model, scenario.disturbance, scenario.faults, scenario.parameters},
       pd_(plant_),
-      reference_(scenario.reference, scenario.model.dof()),
+      reference_(scenario.reference, scenario.model.dof(), scenario.parameters),
       sensors_(scenario.sensors, scenario.model.dof()),
       controller_(std::move(controller)),
       n_(scenario.model.dof()),

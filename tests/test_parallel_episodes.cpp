@@ -5,8 +5,8 @@
 #include <thread>
 #include <vector>
 
-#include "mrm/controllers/factory.hpp"
 #include "mrm/io/scenario_file.hpp"
+#include "mrm/run.hpp"
 #include "mrm/simulator.hpp"
 
 using namespace mrm;
@@ -16,13 +16,7 @@ namespace {
 RunSummary episode(const std::string& controller) {
   Scenario sc = load_scenario_file(std::string(MRM_SOURCE_DIR) + "/scenarios/paper_fault.yaml");
   sc.simulation.duration = 1.0;
-  if (controller != sc.controller.type) {
-    sc.controller = ControllerSpec{};
-    sc.controller.type = controller;
-  }
-  const ControllerContext ctx{sc.model, sc.simulation.control_period, sc.reference.given};
-  Simulator sim(sc, make_controller(sc.controller, ctx));
-  return sim.run();
+  return make_simulator(sc, controller)->run();
 }
 
 }  // namespace

@@ -4,10 +4,10 @@
 // scripts/check_realtime_tests.sh shows these tests fail when an allocation is added.
 #include <gtest/gtest.h>
 
-#include "mrm/controllers/factory.hpp"
 #include "mrm/io/scenario_file.hpp"
 #include "mrm/output.hpp"
 #include "mrm/plant.hpp"
+#include "mrm/run.hpp"
 #include "mrm/simulator.hpp"
 #include "realtime_counter.hpp"
 #include "test_support.hpp"
@@ -48,8 +48,8 @@ namespace {
 rt::Counts counts_of_run(double duration, bool with_writer) {
   Scenario sc = load_scenario_file(std::string(MRM_FIXTURES_DIR) + "/open_loop_viscous.yaml");
   sc.simulation.duration = duration;
-  const ControllerContext ctx{sc.model, sc.simulation.control_period, sc.reference.given};
-  Simulator sim(sc, make_controller(sc.controller, ctx));
+  const auto simulator = make_simulator(sc);
+  Simulator& sim = *simulator;
   CsvTrajectoryWriter writer("/dev/null");
   rt::start();
   const RunSummary s = sim.run(with_writer ? &writer : nullptr);
@@ -85,8 +85,8 @@ TEST(RealTime, SimulateLoopWithoutASinkDoesNothingPerStep) {
 TEST(RealTime, SimulatorStepNeverAllocatesLocksPrintsOrThrows) {
   Scenario sc = load_scenario_file(std::string(MRM_FIXTURES_DIR) + "/open_loop_viscous.yaml");
   sc.sensors.q_noise_std = 1e-4;  // the noisy path too
-  const ControllerContext ctx{sc.model, sc.simulation.control_period, sc.reference.given};
-  Simulator sim(sc, make_controller(sc.controller, ctx));
+  const auto simulator = make_simulator(sc);
+  Simulator& sim = *simulator;
   const Eigen::VectorXd u = Eigen::Vector3d(0.01, 0.05, 0.02);
   int failures = 0;
   rt::start();

@@ -9,9 +9,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "mrm/controllers/factory.hpp"
 #include "mrm/io/scenario_file.hpp"
-#include "mrm/simulator.hpp"
+#include "mrm/run.hpp"
 
 using namespace mrm;
 
@@ -52,15 +51,10 @@ struct Outcome {
 
 Outcome run(const std::string& scenario_file, const std::string& controller) {
   Scenario sc = load_scenario_file(std::string(MRM_SOURCE_DIR) + "/scenarios/" + scenario_file);
-  if (controller != sc.controller.type) {
-    sc.controller = ControllerSpec{};
-    sc.controller.type = controller;
-  }
   sc.output.every = 1;
-  const ControllerContext ctx{sc.model, sc.simulation.control_period, sc.reference.given};
-  Simulator sim(sc, make_controller(sc.controller, ctx));
+  const auto sim = make_simulator(sc, controller);
   LimitChecker checker(sc);
-  Outcome o{sim.run(&checker), 0};
+  Outcome o{sim->run(&checker), 0};
   o.violations = checker.violations;
   return o;
 }

@@ -16,9 +16,9 @@
 #include <thread>
 #include <vector>
 
-#include "mrm/controllers/factory.hpp"
 #include "mrm/io/scenario_file.hpp"
 #include "mrm/output.hpp"
+#include "mrm/run.hpp"
 #include "mrm/simulator.hpp"
 #include "temp_dir.hpp"
 
@@ -66,8 +66,7 @@ std::unique_ptr<Simulator> open_loop_simulator(int every, long periods) {
   Scenario sc = load_scenario_file(std::string(MRM_FIXTURES_DIR) + "/open_loop_viscous.yaml");
   sc.output.every = every;
   if (periods >= 0) sc.simulation.duration = static_cast<double>(periods) * sc.simulation.control_period;
-  const ControllerContext ctx{sc.model, sc.simulation.control_period, sc.reference.given};
-  return std::make_unique<Simulator>(sc, make_controller(sc.controller, ctx));
+  return make_simulator(sc);
 }
 
 std::vector<std::string> split(const std::string& line) {

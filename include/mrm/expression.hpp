@@ -8,6 +8,10 @@
 
 #include "mrm/scenario.hpp"
 
+namespace mu {
+class Parser;
+}
+
 namespace mrm {
 
 // Binds a variable name to a double that the caller owns and writes before eval().
@@ -18,14 +22,17 @@ struct VariableBinding {
 
 class Expression {
  public:
-  // Compiles `text` over the named variables (all start at 0). The constant pi is known (and muParser's _pi, _e).
+  // Compiles `text` over the named variables (all start at 0). The constant pi is known (and muParser's _pi, _e),
+  // and so are `constants` (a scenario's parameters).
   // Throws InputError at `where` if the text does not parse, names an unknown variable or does
   // not evaluate to a finite number at all-zero inputs... (only parse errors; a NaN at zero inputs
   // is allowed, e.g. 1/t).
-  Expression(const std::string& text, const std::vector<std::string>& variables, const SourceLocation& where);
+  Expression(const std::string& text, const std::vector<std::string>& variables, const SourceLocation& where,
+             const std::vector<NamedConstant>& constants = {});
   // Same, over variables that live outside (e.g. a plant's state buffer shared by many
   // expressions, so that one write serves all). The addresses must outlive the Expression.
-  Expression(const std::string& text, const std::vector<VariableBinding>& bindings, const SourceLocation& where);
+  Expression(const std::string& text, const std::vector<VariableBinding>& bindings, const SourceLocation& where,
+             const std::vector<NamedConstant>& constants = {});
   ~Expression();
   Expression(Expression&&) noexcept;
   Expression& operator=(Expression&&) noexcept;
@@ -49,5 +56,13 @@ class Expression {
 // Variable names a plant expression (disturbance, fault) may use, in slot order:
 // t, theta, dtheta, tau (the joint's own), then theta1..thetaN, dtheta1..dthetaN.
 std::vector<std::string> plant_expression_variables(int dof);
+
+// Defines pi and `constants` in a muParser parser (every parser of user expressions uses it, so
+// that they all know the same names).
+void define_expression_constants(mu::Parser& parser, const std::vector<NamedConstant>& constants);
+
+// Whether `name` is taken in expressions: a variable (t, theta, dtheta, tau, thetaN, dthetaN,
+// tauN for any N), pi, or one of muParser's built-in constants and functions.
+bool is_reserved_expression_name(const std::string& name);
 
 }  // namespace mrm

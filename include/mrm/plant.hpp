@@ -42,6 +42,7 @@ struct PlantModel {
   Model model;
   DisturbanceSpec disturbance;       // expressions as text; compiled into PlantData
   std::vector<FaultSpec> faults;     // in file order; applied in that order
+  std::vector<NamedConstant> parameters = {};  // the scenario's parameters, known to every expression
 };
 
 struct PlantState {

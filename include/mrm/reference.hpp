@@ -14,8 +14,9 @@ namespace mrm {
 
 class Reference {
  public:
-  // Compiles the expressions (throws InputError on a bad one). n = the robot's joint count.
-  Reference(const ReferenceSpec& spec, int n);
+  // Compiles the expressions (throws InputError on a bad one). n = the robot's joint count;
+  // `constants`: the scenario's parameters.
+  Reference(const ReferenceSpec& spec, int n, const std::vector<NamedConstant>& constants = {});
   bool given() const noexcept { return given_; }
   // q_d, dq_d, ddq_d at time t (each of size n; zero when the scenario has no reference).
   void evaluate(double t, Eigen::VectorXd& q, Eigen::VectorXd& dq, Eigen::VectorXd& ddq) const noexcept;

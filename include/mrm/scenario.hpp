@@ -16,6 +16,12 @@ struct SourceLocation {
   std::string key;   // dotted path, e.g. "controller.gains.lambda"
 };
 
+// A scenario's named parameter (`parameters:`): a constant every expression of the file may use.
+struct NamedConstant {
+  std::string name;
+  double value = 0.0;
+};
+
 enum class Integrator { rk4, semi_implicit_euler };
 
 struct SimulationSettings {
@@ -105,6 +111,7 @@ struct Scenario {
   std::string file;               // the scenario file's path
   std::string robot_source;       // path of the robot file, or the shipped model's name
   Model model;
+  std::vector<NamedConstant> parameters;  // in file order; compiled into every expression
   SimulationSettings simulation;
   InitialState initial_state;
   ReferenceSpec reference;

@@ -7,8 +7,9 @@
 
 namespace mrm {
 
-OpenLoopJoint::OpenLoopJoint(const std::string& torque_expression, const SourceLocation& where)
-    : torque_(torque_expression, std::vector<std::string>{"t"}, where) {}
+OpenLoopJoint::OpenLoopJoint(const std::string& torque_expression, const SourceLocation& where,
+                             const std::vector<NamedConstant>& constants)
+    : torque_(torque_expression, std::vector<std::string>{"t"}, where, constants) {}
 
 ControlStatus OpenLoopJoint::update(const JointSignals& in, double dt, double& u) noexcept {
   MRM_REALTIME_VIOLATION_FOR_TESTS();
@@ -35,7 +36,7 @@ std::unique_ptr<ArmController> make_open_loop_controller(const ControllerSpec& s
   for (int i = 0; i < n; ++i) {
     SourceLocation where = spec.where;
     where.key = "controller.torque[" + std::to_string(i) + "]";
-    joints.push_back(std::make_unique<OpenLoopJoint>(spec.torque[static_cast<std::size_t>(i)], where));
+    joints.push_back(std::make_unique<OpenLoopJoint>(spec.torque[static_cast<std::size_t>(i)], where, ctx.parameters));
   }
   return std::make_unique<DecentralizedController>(std::move(joints));
 }

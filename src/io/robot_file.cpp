@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "mrm/io/input_error.hpp"
+#include "key_paths.hpp"
 #include "robot_parts.hpp"
 #include "yaml_reader.hpp"
 
@@ -94,8 +95,10 @@ std::vector<std::string> shipped_model_names() {
 
 }  // namespace
 
-Model parse_robot_yaml(const std::string& text, const std::string& file) {
-  const Value top = io::parse_document(text, file, "robot file", "name, gravity, rotor_coupling, modules (or urdf)");
+Model parse_robot_yaml(const std::string& text, const std::string& file, const std::vector<ScenarioOverride>& overrides) {
+  const Value top =
+      io::apply_overrides(io::parse_document(text, file, "robot file", "name, gravity, rotor_coupling, modules (or urdf)"),
+                          overrides, io::OverrideTarget::robot_file);
   const Map any(top, "a map with keys name, gravity, rotor_coupling, modules (or urdf)");
   if (any.has("urdf")) return io::read_urdf_robot(any, file);  // the URDF form (urdf_robot.cpp)
   const Map m(top, {"name", "gravity", "rotor_coupling", "modules", "urdf"},
@@ -107,7 +110,7 @@ Model parse_robot_yaml(const std::string& text, const std::string& file) {
     JointModule mod = read_module(mv);
     for (std::size_t k = 0; k < model.modules.size(); ++k)
       if (model.modules[k].name == mod.name)
-        throw InputError(file, mv.line(), mv.key() + ".name",
+        throw InputError(mv.file(), mv.line(), mv.key() + ".name",
                          "a module name not used before; modules[" + std::to_string(k) + "] is also named \"" +
                              mod.name + "\"");
     model.modules.push_back(std::move(mod));
@@ -115,7 +118,9 @@ Model parse_robot_yaml(const std::string& text, const std::string& file) {
   return model;
 }
 
-Model load_robot_file(const std::string& path) { return parse_robot_yaml(io::read_text_file(path, "robot file"), path); }
+Model load_robot_file(const std::string& path, const std::vector<ScenarioOverride>& overrides) {
+  return parse_robot_yaml(io::read_text_file(path, "robot file"), path, overrides);
+}
 
 std::string shipped_models_dir() {
   if (const char* env = std::getenv("MRM_MODELS_DIR"); env != nullptr && *env != '\0') return env;
@@ -126,10 +131,15 @@ std::string shipped_models_dir() {
 }
 
 std::string resolve_robot_path(const std::string& value, const std::string& scenario_file, int line) {
+  return resolve_robot_path(value, std::filesystem::path(scenario_file).parent_path().string(),
+                            SourceLocation{scenario_file, line, "robot"});
+}
+
+std::string resolve_robot_path(const std::string& value, const std::string& base_dir, const SourceLocation& where) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (!value.empty()) {
-    const fs::path p = (fs::path(scenario_file).parent_path() / value).lexically_normal();
+    const fs::path p = (fs::path(base_dir) / value).lexically_normal();
     if (fs::is_regular_file(p, ec)) return p.string();
     if (value.find('/') == std::string::npos && value.find('\\') == std::string::npos) {
       const fs::path m = fs::path(shipped_models_dir()) / (value + ".yaml");
@@ -137,7 +147,7 @@ std::string resolve_robot_path(const std::string& value, const std::string& scen
     }
   }
   const std::vector<std::string> names = shipped_model_names();
-  throw InputError(scenario_file, line, "robot",
+  throw InputError(where,
                    "a robot file path relative to the scenario, or a shipped model name (" +
                        (names.empty() ? std::string("none found in ") + shipped_models_dir() : io::join(names)) +
                        "); got \"" + value + "\", which is neither");

@@ -1,11 +1,14 @@
 #include "mrm/io/scenario_file.hpp"
 
+#include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 
 #include "mrm/expression.hpp"
 #include "mrm/io/input_error.hpp"
 #include "mrm/io/robot_file.hpp"
+#include "key_paths.hpp"
 #include "yaml_reader.hpp"
 
 namespace mrm {
@@ -30,6 +33,31 @@ std::string per_joint(int dof, const std::string& what, const std::string& unit 
 }
 
 const std::vector<std::string> kTimeOnly{"t"};
+
+bool is_identifier(const std::string& s) {
+  const auto word = [](unsigned char c) { return std::isalnum(c) || c == '_'; };
+  return !s.empty() && (std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_') &&
+         std::all_of(s.begin(), s.end(), word);
+}
+
+// `parameters: {name: number, ...}`: constants that every expression of the file may use.
+std::vector<NamedConstant> read_parameters(const Map& top) {
+  std::vector<NamedConstant> params;
+  auto v = top.get("parameters");
+  if (!v) return params;
+  const Map m(*v, "a map of named constants (name: number), e.g. {A: 0.3, B: 0.2}");
+  for (const auto& e : m.entries()) {
+    const SourceLocation at{e.value.file(), e.key_line, e.value.key()};
+    if (!is_identifier(e.name))
+      throw InputError(at, "a parameter name: a letter or _, then letters, digits or _; got \"" + e.name + "\"");
+    if (is_reserved_expression_name(e.name))
+      throw InputError(at, "a parameter name that no expression uses otherwise; \"" + e.name +
+                               "\" is an expression variable (t, theta, dtheta, tau, theta1.., dtheta1.., tau1..) "
+                               "or a built-in constant or function (pi, _e, sin, min, ...)");
+    params.push_back(NamedConstant{e.name, io::read_number(e.value)});
+  }
+  return params;
+}
 
 void read_simulation(const Map& top, SimulationSettings& sim) {
   const Map m(top.require("simulation", "a map {duration, control_period, integrator, substeps, max_speed}"),
@@ -64,23 +92,23 @@ void read_initial_state(const Map& top, int dof, InitialState& init) {
     init.dq.assign(static_cast<std::size_t>(dof), 0.0);
 }
 
-void read_reference(const Map& top, int dof, ReferenceSpec& ref) {
+void read_reference(const Map& top, int dof, const std::vector<NamedConstant>& params, ReferenceSpec& ref) {
   auto v = top.get("reference");
   if (!v) return;
   const Map m(*v, {"q", "dq", "ddq"}, "a map {q: [...], dq: [...], ddq: [...]}");
   ref.given = true;
   ref.where = v->where();
   const std::string e = per_joint(dof, "expressions of t");
-  ref.q = io::read_expressions(m.require("q", e + " (rad)"), dof, kTimeOnly, e + " (rad)");
-  if (auto dq = m.get("dq")) ref.dq = io::read_expressions(*dq, dof, kTimeOnly, e + " (rad/s)");
+  ref.q = io::read_expressions(m.require("q", e + " (rad)"), dof, kTimeOnly, e + " (rad)", params);
+  if (auto dq = m.get("dq")) ref.dq = io::read_expressions(*dq, dof, kTimeOnly, e + " (rad/s)", params);
   if (auto ddq = m.get("ddq")) {
     if (ref.dq.empty())
       ddq->fail("only together with reference.dq (give both, or neither and they are computed from q)");
-    ref.ddq = io::read_expressions(*ddq, dof, kTimeOnly, e + " (rad/s^2)");
+    ref.ddq = io::read_expressions(*ddq, dof, kTimeOnly, e + " (rad/s^2)", params);
   }
 }
 
-void read_disturbance(const Map& top, int dof, DisturbanceSpec& dist) {
+void read_disturbance(const Map& top, int dof, const std::vector<NamedConstant>& params, DisturbanceSpec& dist) {
   auto v = top.get("disturbance");
   if (!v) return;
   const Map m(*v, {"side", "torque"}, "a map {side: motor|joint, torque: [...]}");
@@ -90,10 +118,10 @@ void read_disturbance(const Map& top, int dof, DisturbanceSpec& dist) {
                   ? DisturbanceSide::motor
                   : DisturbanceSide::joint;
   const std::string e = per_joint(dof, "expressions of t, theta, dtheta, tau, theta1.., dtheta1..", "N m");
-  dist.torque = io::read_expressions(m.require("torque", e), dof, plant_expression_variables(dof), e);
+  dist.torque = io::read_expressions(m.require("torque", e), dof, plant_expression_variables(dof), e, params);
 }
 
-void read_faults(const Map& top, int dof, std::vector<FaultSpec>& faults) {
+void read_faults(const Map& top, int dof, const std::vector<NamedConstant>& params, std::vector<FaultSpec>& faults) {
   auto v = top.get("faults");
   if (!v) return;
   const std::string what = "a list of faults (maps with keys type, joint, at, ...)";
@@ -144,7 +172,7 @@ void read_faults(const Map& top, int dof, std::vector<FaultSpec>& faults) {
                        : FaultDomain::torque;
         f.expr = io::read_expression(
             m.require("expr", "an expression of t, theta, dtheta, tau, theta1.., dtheta1.. (rad/s^2 or N m motor side)"),
-            plant_expression_variables(dof));
+            plant_expression_variables(dof), params);
         break;
       case FaultType::loss_of_effectiveness:
         f.fraction = io::read_number(m.require("fraction", "a finite number in [0, 1]"), Range::unit_interval);
@@ -183,7 +211,7 @@ void read_sensors(const Map& top, SensorSpec& s) {
     s.encoder_counts_per_rev = static_cast<long>(io::read_integer(*x, 0, "counts per joint revolution"));
 }
 
-void read_controller(const Map& top, int dof, ControllerSpec& c) {
+void read_controller(const Map& top, int dof, const std::vector<NamedConstant>& params, ControllerSpec& c) {
   const std::string what = "a map {type, torque, gains, options}";
   const Map m(top.require("controller", what), {"type", "torque", "gains", "options"}, what);
   const Value tv = m.require("type", "a controller type (a word, e.g. open_loop, nn_itsmc)");
@@ -195,7 +223,7 @@ void read_controller(const Map& top, int dof, ControllerSpec& c) {
   if (auto t = m.get("torque")) {
     if (c.type != "open_loop")
       t->fail("only for the open_loop controller (this controller is \"" + c.type + "\"; remove controller.torque)");
-    c.torque = io::read_expressions(*t, dof, kTimeOnly, te);
+    c.torque = io::read_expressions(*t, dof, kTimeOnly, te, params);
   } else if (c.type == "open_loop") {
     throw InputError(m.where_of("torque"), "missing; the open_loop controller needs " + te);
   }
@@ -235,33 +263,61 @@ void read_output(const Map& top, OutputSettings& out) {
   if (auto e = m.get("every")) out.every = static_cast<int>(io::read_integer(*e, 1, "control periods"));
 }
 
-}  // namespace
-
-Scenario load_scenario_file(const std::string& path) {
-  const std::string keys = "robot, simulation, initial_state, reference, disturbance, faults, sensors, controller, output";
-  const Value top = io::parse_document(io::read_text_file(path, "scenario file"), path, "scenario file", keys);
+Scenario read_scenario(const std::string& text, const std::string& file_label, const std::string& base_dir,
+                       const std::vector<ScenarioOverride>& overrides) {
+  const std::string keys =
+      "robot, parameters, simulation, initial_state, reference, disturbance, faults, sensors, controller, output";
+  const Value doc = io::parse_document(text, file_label, "scenario file", keys);
+  const Value top = io::apply_overrides(doc, overrides, io::OverrideTarget::scenario);
   const Map m(top,
-              {"robot", "simulation", "initial_state", "reference", "disturbance", "faults", "sensors", "controller",
-               "output"},
+              {"robot", "parameters", "simulation", "initial_state", "reference", "disturbance", "faults", "sensors",
+               "controller", "output"},
               "a map with keys " + keys);
   Scenario s;
-  s.file = path;
+  s.file = file_label;
 
   const std::string rexp = "a robot file path relative to the scenario, or a shipped model name (e.g. mrm3)";
   const Value rv = m.require("robot", rexp);
   s.robot_source = io::read_string(rv, rexp);
-  s.model = load_robot_file(resolve_robot_path(s.robot_source, path, rv.line()));
+  s.model = load_robot_file(resolve_robot_path(s.robot_source, base_dir, rv.where()), overrides);
   const int dof = s.model.dof();
 
+  s.parameters = read_parameters(m);
   read_simulation(m, s.simulation);
   read_initial_state(m, dof, s.initial_state);
-  read_reference(m, dof, s.reference);
-  read_disturbance(m, dof, s.disturbance);
-  read_faults(m, dof, s.faults);
+  read_reference(m, dof, s.parameters, s.reference);
+  read_disturbance(m, dof, s.parameters, s.disturbance);
+  read_faults(m, dof, s.parameters, s.faults);
   read_sensors(m, s.sensors);
-  read_controller(m, dof, s.controller);
+  read_controller(m, dof, s.parameters, s.controller);
   read_output(m, s.output);
   return s;
+}
+
+}  // namespace
+
+Scenario load_scenario_text(const std::string& text, const std::string& file_label, const std::string& base_dir,
+                            const std::vector<ScenarioOverride>& overrides) {
+  try {
+    return read_scenario(text, file_label, base_dir, overrides);
+  } catch (const InputError& e) {
+    // An overridden value's own problems are already at its override. Any other problem that
+    // the overrides caused (e.g. a control_period that no longer divides the duration) is the
+    // overrides' too: it is reported at the first one's place, naming the file's key and them all.
+    if (overrides.empty()) throw;
+    for (const ScenarioOverride& ov : overrides)
+      if (e.file() == ov.where.file && e.line() == ov.where.line) throw;
+    std::string with;
+    for (const ScenarioOverride& ov : overrides) with += (with.empty() ? "" : ", ") + ov.path + " = " + ov.yaml;
+    const SourceLocation at{overrides.front().where.file, overrides.front().where.line, e.key()};
+    throw InputError(at, e.expected() + " (" + e.file() + (e.line() > 0 ? ":" + std::to_string(e.line()) : "") +
+                             ", with " + with + ")");
+  }
+}
+
+Scenario load_scenario_file(const std::string& path, const std::vector<ScenarioOverride>& overrides) {
+  return load_scenario_text(io::read_text_file(path, "scenario file"), path,
+                            std::filesystem::path(path).parent_path().string(), overrides);
 }
 
 }  // namespace mrm

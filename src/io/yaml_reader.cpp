@@ -102,8 +102,24 @@ void Value::fail_got(const std::string& expected) const { fail(expected + "; got
 
 Value Value::element(std::size_t i) const {
   const YAML::Node n = node_[i];
-  const int l = mark_line(n);
-  return Value(n, file_, key_ + "[" + std::to_string(i) + "]", l > 0 ? l : line_);
+  return child(n, key_ + "[" + std::to_string(i) + "]", mark_line(n));
+}
+
+Value Value::child(const YAML::Node& n, std::string key, int mark) const {
+  Value c(n, file_, std::move(key), mark > 0 ? mark : line_, pins_);
+  if (pinned_) {
+    c.line_ = line_;
+    c.pinned_ = true;
+  } else if (pins_) {
+    for (const Pin& p : *pins_)
+      if (p.path == c.key_) {
+        c.file_ = p.where.file;
+        c.line_ = p.where.line;
+        c.key_ = p.where.key;
+        c.pinned_ = true;
+      }
+  }
+  return c;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -170,7 +186,9 @@ void Map::read() {
                          "each key once; already given on line " + std::to_string(e.key_line));
     // Scalars report their own line; maps, lists and empty values the line of their key.
     const int line = (val.IsScalar() && mark_line(val) > 0) ? mark_line(val) : key_line;
-    entries_.push_back(Entry{name, Value(val, self_.file(), key, line), key_line});
+    Value v = self_.child(val, key, line);
+    const int at = v.pinned() ? v.line() : key_line;
+    entries_.push_back(Entry{name, std::move(v), at});
   }
 }
 
@@ -181,7 +199,7 @@ void Map::restrict_keys(const std::vector<std::string>& allowed, const std::stri
     const std::string s = suggestion(e.name, allowed);
     if (!s.empty()) msg += " (did you mean \"" + s + "\"?)";
     msg += "; expected one of: " + join(allowed);
-    throw InputError(self_.file(), e.key_line, e.value.key(), msg);
+    throw InputError(e.value.file(), e.key_line, e.value.key(), msg);
   }
 }
 
@@ -308,17 +326,18 @@ Eigen::Vector3d read_vector3(const Value& v, const std::string& unit, const std:
   return Eigen::Vector3d(x[0], x[1], x[2]);
 }
 
-std::string read_expression(const Value& v, const std::vector<std::string>& variables) {
+std::string read_expression(const Value& v, const std::vector<std::string>& variables,
+                            const std::vector<NamedConstant>& constants) {
   const std::string text = read_string(v, "an expression (text, e.g. \"0.1*sin(2*t)\")");
-  Expression compiled(text, variables, v.where());  // throws InputError at v when invalid
+  Expression compiled(text, variables, v.where(), constants);  // throws InputError at v when invalid
   (void)compiled;
   return text;
 }
 
 std::vector<std::string> read_expressions(const Value& v, int n, const std::vector<std::string>& variables,
-                                          const std::string& expected) {
+                                          const std::string& expected, const std::vector<NamedConstant>& constants) {
   std::vector<std::string> out;
-  for (const Value& e : read_list(v, n, expected)) out.push_back(read_expression(e, variables));
+  for (const Value& e : read_list(v, n, expected)) out.push_back(read_expression(e, variables, constants));
   return out;
 }
 

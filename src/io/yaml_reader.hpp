@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -17,17 +18,27 @@
 
 namespace mrm::io {
 
+// A value that an override put (or a map it created) in the tree: it and everything under it
+// are reported at `where` (the override's file and line; its key path replaces `path`).
+struct Pin {
+  std::string path;      // the key as this document's Values name it, e.g. "modules[2].link.mass"
+  SourceLocation where;
+};
+using Pins = std::vector<Pin>;
+
 // A YAML value and its location.
 class Value {
  public:
-  Value(YAML::Node node, std::string file, std::string key, int line)
-      : node_(std::move(node)), file_(std::move(file)), key_(std::move(key)), line_(line) {}
+  Value(YAML::Node node, std::string file, std::string key, int line,
+        std::shared_ptr<const Pins> pins = nullptr)
+      : node_(std::move(node)), file_(std::move(file)), key_(std::move(key)), line_(line), pins_(std::move(pins)) {}
 
   const YAML::Node& node() const noexcept { return node_; }
   const std::string& file() const noexcept { return file_; }
   const std::string& key() const noexcept { return key_; }
   int line() const noexcept { return line_; }
   SourceLocation where() const { return SourceLocation{file_, line_, key_}; }
+  bool pinned() const noexcept { return pinned_; }
 
   bool is_null() const { return !node_.IsDefined() || node_.IsNull(); }
   bool is_map() const { return node_.IsMap(); }
@@ -43,12 +54,17 @@ class Value {
 
   // The i-th element of a list value.
   Value element(std::size_t i) const;
+  // The value `n` under this one, named `key`, whose own mark is on `mark_line` (0: none). It is
+  // located at the mark unless it (or this value) is pinned by an override.
+  Value child(const YAML::Node& n, std::string key, int mark_line) const;
 
  private:
   YAML::Node node_;
   std::string file_;
   std::string key_;
   int line_;
+  std::shared_ptr<const Pins> pins_;  // the document's overridden keys (null: none)
+  bool pinned_ = false;               // this value is (under) an override: children keep its place
 };
 
 // Parses YAML text into its single document. Empty text, broken YAML, several documents or a
@@ -117,11 +133,13 @@ std::vector<double> read_numbers(const Value& v, int n, Range range, const std::
                                  const std::string& expected);
 Eigen::Vector3d read_vector3(const Value& v, const std::string& unit, const std::string& expected);
 
-// A list of n expressions, each compiled over `variables` to validate it (error at the
-// element's line). Returns the texts.
+// A list of n expressions, each compiled over `variables` and `constants` (the scenario's
+// parameters) to validate it (error at the element's line). Returns the texts.
 std::vector<std::string> read_expressions(const Value& v, int n, const std::vector<std::string>& variables,
-                                          const std::string& expected);
-std::string read_expression(const Value& v, const std::vector<std::string>& variables);
+                                          const std::string& expected,
+                                          const std::vector<NamedConstant>& constants = {});
+std::string read_expression(const Value& v, const std::vector<std::string>& variables,
+                            const std::vector<NamedConstant>& constants = {});
 
 // "a, b, c"
 std::string join(const std::vector<std::string>& words, const std::string& sep = ", ");

@@ -18,6 +18,7 @@ struct ControllerContext {
                              // only centralized controllers keep the whole model.
   double control_period;     // s
   bool has_reference;        // whether the scenario gives a reference
+  std::vector<NamedConstant> parameters = {};  // the scenario's parameters (open_loop's torque expressions)
 };
 
 std::unique_ptr<ArmController> make_controller(const ControllerSpec& spec, const ControllerContext& ctx);

@@ -11,7 +11,8 @@ namespace mrm {
 
 class OpenLoopJoint final : public JointController {
  public:
-  OpenLoopJoint(const std::string& torque_expression, const SourceLocation& where);
+  OpenLoopJoint(const std::string& torque_expression, const SourceLocation& where,
+                const std::vector<NamedConstant>& constants = {});
   void reset(const JointSignals&) noexcept override {}
   ControlStatus update(const JointSignals& in, double dt, double& u) noexcept override;
 

@@ -1,7 +1,9 @@
 #pragma once
 // Robot files (YAML): see docs/file_formats.md and ../shared/acceptance/robots/mrm3_viscous.yaml.
 #include <string>
+#include <vector>
 
+#include "mrm/io/overrides.hpp"
 #include "mrm/model.hpp"
 
 namespace mrm {
@@ -9,10 +11,13 @@ namespace mrm {
 // Loads and checks a robot file. Unknown keys, wrong types, non-finite numbers, non-positive
 // masses, non-positive-definite or triangle-inequality-violating inertias, zero axes, reversed
 // limits... throw InputError naming file, line and key.
-Model load_robot_file(const std::string& path);
+// Of `overrides`, those whose path starts with "robot." apply (without that prefix: a scenario's
+// overrides are passed on as they are); see load_scenario_file.
+Model load_robot_file(const std::string& path, const std::vector<ScenarioOverride>& overrides = {});
 
 // Parses a robot description from YAML text; `file` names it in messages.
-Model parse_robot_yaml(const std::string& text, const std::string& file);
+Model parse_robot_yaml(const std::string& text, const std::string& file,
+                       const std::vector<ScenarioOverride>& overrides = {});
 
 // Directory of the models shipped with mrm-ftc (models/*.yaml), e.g. "mrm3".
 std::string shipped_models_dir();
@@ -20,5 +25,7 @@ std::string shipped_models_dir();
 // Resolves a scenario's `robot:` value: a path relative to the scenario file's directory, or
 // the name of a shipped model. Throws InputError when neither exists.
 std::string resolve_robot_path(const std::string& value, const std::string& scenario_file, int line);
+// The same against the directory `base_dir`; errors at `where` (the scenario's robot key).
+std::string resolve_robot_path(const std::string& value, const std::string& base_dir, const SourceLocation& where);
 
 }  // namespace mrm
