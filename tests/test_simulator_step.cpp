@@ -4,9 +4,8 @@
 
 #include <vector>
 
-#include "mrm/controllers/factory.hpp"
 #include "mrm/io/scenario_file.hpp"
-#include "mrm/simulator.hpp"
+#include "mrm/run.hpp"
 
 using namespace mrm;
 
@@ -28,18 +27,14 @@ class Recorder final : public TrajectorySink {
   void end(const Simulator&) override {}
 };
 
-std::unique_ptr<Simulator> make(const Scenario& sc) {
-  const ControllerContext ctx{sc.model, sc.simulation.control_period, sc.reference.given};
-  return std::make_unique<Simulator>(sc, make_controller(sc.controller, ctx));
-}
 
 void expect_steps_reproduce_run(Scenario sc) {
   sc.output.every = 1;
   Recorder rec;
-  const RunSummary summary = make(sc)->run(&rec);
+  const RunSummary summary = make_simulator(sc)->run(&rec);
   ASSERT_FALSE(summary.diverged);
   ASSERT_EQ(static_cast<long>(rec.rows.size()), summary.steps + 1);
-  auto sim = make(sc);
+  auto sim = make_simulator(sc);
   for (int pass = 0; pass < 2; ++pass) {  // the second pass after reset() repeats the first
     sim->reset();
     for (std::size_t k = 0; k < rec.rows.size(); ++k) {
