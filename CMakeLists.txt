@@ -24,6 +24,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
 # URDF robots (src/io/urdf_robot.cpp): Debian's liburdfdom-dev ships urdfdom-config.cmake.
 find_package(urdfdom REQUIRED)
+find_package(Boost 1.74 REQUIRED)  # Boost.Math (header-only): the campaign statistics
 
 # MuJoCo (Debian libmujoco-dev) is the independent reference simulator for tests and benchmarks.
 # Debian's mujocoConfig.cmake names a qhull include directory that its -dev package does not
@@ -56,7 +57,7 @@ endif()
 target_include_directories(mrm PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(mrm PUBLIC Eigen3::Eigen PRIVATE yaml-cpp muparser::muparser nlohmann_json::nlohmann_json fmt::fmt urdfdom::urdfdom_model mrm_warnings)
+target_link_libraries(mrm PUBLIC Eigen3::Eigen PRIVATE Boost::headers yaml-cpp muparser::muparser nlohmann_json::nlohmann_json fmt::fmt urdfdom::urdfdom_model mrm_warnings)
 include(GNUInstallDirs)
 # The data directories are compiled into the one file that reads each (not the whole target), so
 # that every other object file is the same in any checkout (and a compiler cache can share it).
@@ -64,10 +65,22 @@ set_source_files_properties(src/io/robot_file.cpp PROPERTIES COMPILE_DEFINITIONS
   "MRM_MODELS_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/models\";MRM_INSTALLED_MODELS_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/mrm/models\"")
 set_target_properties(mrm PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-add_executable(mrm-ftc app/mrm_ftc.cpp app/reproduce.cpp app/run_scenario.cpp)
+add_executable(mrm-ftc app/mrm_ftc.cpp app/reproduce.cpp app/run_scenario.cpp app/data_paths.cpp app/campaign.cpp
+               app/campaign_progress.cpp)
 target_link_libraries(mrm-ftc PRIVATE mrm CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt mrm_warnings)
+# MPI (optional): `mpirun -n R mrm-ftc campaign ...` spreads a campaign's episodes over R ranks.
+find_package(MPI COMPONENTS CXX)
+if(MPI_CXX_FOUND)
+  target_sources(mrm-ftc PRIVATE app/campaign_mpi.cpp)
+  target_link_libraries(mrm-ftc PRIVATE MPI::MPI_CXX)
+else()
+  target_sources(mrm-ftc PRIVATE app/campaign_no_mpi.cpp)
+  message(STATUS "MPI not found: campaigns run on threads only (install libopenmpi-dev for mpirun)")
+endif()
 set_source_files_properties(app/reproduce.cpp PROPERTIES COMPILE_DEFINITIONS
-  "MRM_SCRIPTS_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/scripts\";MRM_SCENARIOS_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/scenarios\";MRM_INSTALLED_SCRIPTS_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/mrm/scripts\";MRM_INSTALLED_SCENARIOS_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/mrm/scenarios\"")
+  "MRM_SCENARIOS_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/scenarios\";MRM_INSTALLED_SCENARIOS_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/mrm/scenarios\"")
+set_source_files_properties(app/data_paths.cpp PROPERTIES COMPILE_DEFINITIONS
+  "MRM_SCRIPTS_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/scripts\";MRM_INSTALLED_SCRIPTS_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/mrm/scripts\"")
 
 # The Python module: Debian's interpreter and its pybind11 (python3-pybind11, pybind11-dev).
 if(MRM_BUILD_PYTHON)

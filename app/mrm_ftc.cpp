@@ -10,6 +10,7 @@
 #include "mrm/io/input_error.hpp"
 #include "mrm/io/robot_file.hpp"
 #include "mrm/mjcf.hpp"
+#include "campaign.hpp"
 #include "mrm/output_transaction.hpp"
 #include "reproduce.hpp"
 #include "run_scenario.hpp"
@@ -68,6 +69,7 @@ int main(int argc, char** argv) {
       "  mrm-ftc simulate scenarios/paper_fault.yaml --out out/pid --controller pid_smc\n"
       "  mrm-ftc validate scenarios/paper_fault.yaml\n"
       "  mrm-ftc reproduce --out out/reproduction\n"
+      "  mrm-ftc campaign scenarios/campaigns/fault_robustness.yaml --out out/robustness\n"
       "  mrm-ftc export-mjcf models/mrm3.yaml > mrm3.xml\n"
       "Exit codes: 0 ok, 1 error, 2 bad input, 3 diverged.");
   app.require_subcommand(1);
@@ -101,6 +103,21 @@ int main(int argc, char** argv) {
   reproduce->add_option("--jobs", jobs, "Parallel runs (default: the number of cores)")->check(CLI::NonNegativeNumber);
   reproduce->footer("Example: mrm-ftc reproduce --out out/reproduction");
 
+  mrm::app::CampaignCommand campaign_cmd;
+  auto* campaign = app.add_subcommand("campaign", "Run a campaign: many episodes with drawn or swept parameters, "
+                                                  "each with every listed controller; write DIR/episodes.csv, "
+                                                  "DIR/summary.json, DIR/summary.md and DIR/figures/");
+  campaign->add_option("file", campaign_cmd.file, "Campaign file (YAML, docs/campaigns.md)")->required();
+  campaign->add_option("--out", campaign_cmd.out_dir, "Output directory (replaced as a whole when the campaign ends)")
+      ->required();
+  campaign->add_option("--workers", campaign_cmd.workers, "Threads (default: the hardware threads; 1 per rank under mpirun)")
+      ->check(CLI::PositiveNumber);
+  campaign->add_flag("--resume", campaign_cmd.resume,
+                     "Continue an interrupted run into the same DIR: only unfinished episodes run again");
+  campaign->add_flag("--no-figures", campaign_cmd.no_figures, "Skip DIR/figures/ (everything else is the same)");
+  campaign->footer("Example: mrm-ftc campaign scenarios/campaigns/fault_robustness.yaml --out out/robustness --workers 2\n"
+                   "Under MPI: mpirun -n 4 mrm-ftc campaign FILE --out DIR (rank 0 writes DIR)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -117,6 +134,7 @@ int main(int argc, char** argv) {
     if (*validate) return run_validate(validate_scenario, validate_controller);
     if (*export_mjcf) return run_export_mjcf(robot, timestep, integrator);
     if (*reproduce) return mrm::app::run_reproduce(reproduce_out, jobs, argv[0]);
+    if (*campaign) return mrm::app::run_campaign_command(campaign_cmd);
   } catch (const mrm::InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitBadInput;

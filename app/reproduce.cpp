@@ -4,12 +4,9 @@
 
 #include <fmt/core.h>
 
-#include <sys/wait.h>
-
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -20,6 +17,7 @@
 #include <thread>
 #include <vector>
 
+#include "data_paths.hpp"
 #include "mrm/output.hpp"
 #include "run_scenario.hpp"
 
@@ -53,26 +51,6 @@ const std::map<std::string, std::map<std::string, std::vector<double>>> kPaperRm
     {"fault", {{"pid_smc", {0.0286, 0.3072, 0.0028}}, {"nftsmc", {0.0138, 0.2997, 0.0013}},
                {"nn_itsmc", {0.00073, 0.00055, 0.000081}}}},
 };
-
-// $name if set; else the source tree's directory when built in place; else the installed one.
-std::string data_dir(const char* name, const char* in_source, const char* installed) {
-  if (const char* v = std::getenv(name); v && *v) return v;
-  std::error_code ec;
-  return std::filesystem::is_directory(in_source, ec) ? in_source : installed;
-}
-
-// An interpreter that can import what the plotting script needs, or "" when none can.
-std::string find_python() {
-  std::vector<std::string> candidates;
-  if (const char* p = std::getenv("MRM_PYTHON"); p && *p) candidates.emplace_back(p);
-  candidates.emplace_back("/usr/bin/python3");
-  candidates.emplace_back("python3");
-  for (const auto& c : candidates) {
-    const std::string cmd = c + " -c 'import matplotlib, numpy' > /dev/null 2>&1";
-    if (std::system(cmd.c_str()) == 0) return c;
-  }
-  return "";
-}
 
 struct Job {
   std::string scenario, controller, prefix;  // prefix: "SCENARIO/CONTROLLER/" inside DIR
@@ -153,30 +131,6 @@ void write_tables(OutputTransaction& out, const std::vector<Job>& jobs) {
                  table_md(jobs, false, "Sensitivity: the paper's disturbances read on the joint side (RMSE, rad)"));
 }
 
-// Makes the figures from the runs in dir (the transaction's staging directory); false with a
-// message on stderr when they could not be made.
-bool make_figures(const std::string& dir) {
-  const std::string python = find_python();
-  if (python.empty()) {
-    fmt::print(stderr,
-               "mrm-ftc reproduce: figures NOT made: no python3 that can import matplotlib and numpy was found "
-               "(tried $MRM_PYTHON, /usr/bin/python3, python3 on PATH; install Debian python3-matplotlib)\n");
-    return false;
-  }
-  const std::string script = data_dir("MRM_SCRIPTS_DIR", MRM_SCRIPTS_DIR, MRM_INSTALLED_SCRIPTS_DIR) + "/plot_figures.py";
-  const std::string cmd = python + " '" + script + "' '" + dir + "' > /dev/null";  // it would name the staging dir
-  const int status = std::system(cmd.c_str());
-  // Ctrl-C or a kill reaches the script too (std::system ignores SIGINT meanwhile): the user
-  // stopped the study, so it ends as if the signal had reached us, with nothing committed.
-  const int sig = WIFSIGNALED(status) ? WTERMSIG(status) : WIFEXITED(status) ? WEXITSTATUS(status) - 128 : 0;
-  if (sig == SIGINT || sig == SIGTERM || sig == SIGHUP) std::raise(sig);
-  if (status != 0) {
-    fmt::print(stderr, "mrm-ftc reproduce: the figure script failed: {} {} DIR\n", python, script);
-    return false;
-  }
-  return true;
-}
-
 }  // namespace
 
 int run_reproduce(const std::string& out_dir, int jobs_wanted, const char* /*argv0*/) {
@@ -243,7 +197,7 @@ int run_reproduce(const std::string& out_dir, int jobs_wanted, const char* /*arg
   std::fflush(stdout);
 
   // Without figures the runs and tables are still written (and the exit code says 1).
-  const bool figures = make_figures(out.staging_dir());
+  const bool figures = run_figure_script("mrm-ftc reproduce", "plot_figures.py", out.staging_dir());
   out.commit();
   if (!figures) return 1;
   const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -40,3 +40,11 @@ add_test(NAME plot_campaign_script
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plot_campaign_check.sh ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/plot_campaign_scratch)
 set_tests_properties(plot_campaign_script PROPERTIES SKIP_RETURN_CODE 77)
+
+# The campaign's MPI path on 2 local ranks: the same bytes as the threaded run.
+if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
+  add_test(NAME campaign_mpi
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign_mpi.sh $<TARGET_FILE:mrm-ftc> ${MPIEXEC_EXECUTABLE}
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/campaign_mpi_scratch)
+  set_tests_properties(campaign_mpi PROPERTIES TIMEOUT 600)
+endif()

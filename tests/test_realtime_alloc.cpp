@@ -4,12 +4,13 @@
 // scripts/check_realtime_tests.sh shows these tests fail when an allocation is added.
 #include <gtest/gtest.h>
 
+#include "mrm/campaign.hpp"
 #include "mrm/io/scenario_file.hpp"
 #include "mrm/output.hpp"
 #include "mrm/plant.hpp"
 #include "mrm/run.hpp"
 #include "mrm/simulator.hpp"
-#include "realtime_counter.hpp"
+#include "mrm/campaign.hpp"
 #include "test_support.hpp"
 
 namespace rt = mrm::test_support::rt;
@@ -95,4 +96,28 @@ TEST(RealTime, SimulatorStepNeverAllocatesLocksPrintsOrThrows) {
   const rt::Counts counts = rt::stop();
   EXPECT_EQ(failures, 0);
   EXPECT_TRUE(counts.none()) << counts;
+}
+
+// A campaign episode (load the drawn scenario, build, run every controller with the after-fault
+// statistics sink, keep the row) allocates the same for 500 as for 5000 periods a run.
+TEST(RealTime, CampaignEpisodeAllocationsDoNotGrowWithTheNumberOfSteps) {
+  test_support::TempDir dir("alloc_campaign");
+  const std::string file = dir.write("c.yaml", "base: " + std::string(MRM_FIXTURES_DIR) +
+                                                   "/campaign_base.yaml\ncontrollers: [nn_itsmc, pid_smc]\n"
+                                                   "grid:\n  simulation.duration: [0.05, 0.5]\n"
+                                                   "  faults[0].at: [0.01]\n");
+  const CampaignSpec spec = load_campaign_file(file);
+  rt::Counts used[2];
+  for (long e = 0; e < 2; ++e) {
+    rt::start();
+    const auto rows = run_episode(spec, e);
+    used[e] = rt::stop();
+    ASSERT_EQ(rows.size(), 2u);
+  }
+  std::printf("a campaign episode: %s (500 periods); %s (5000 periods)\n", ::testing::PrintToString(used[0]).c_str(),
+              ::testing::PrintToString(used[1]).c_str());
+  EXPECT_EQ(used[0].allocations, used[1].allocations);
+  EXPECT_EQ(used[0].locks, used[1].locks);
+  EXPECT_EQ(used[0].writes, used[1].writes);
+  EXPECT_EQ(used[0].throws, used[1].throws);
 }

@@ -1,0 +1,137 @@
+// MPI distribution of a campaign's episodes (built when CMake finds MPI).
+#include "campaign_mpi.hpp"
+
+#include <mpi.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+namespace mrm::app {
+namespace {
+
+constexpr int kTagAsk = 1;   // worker -> 0: the first request (no payload)
+constexpr int kTagRows = 2;  // worker -> 0: an episode's rows (and a request for the next)
+constexpr int kTagWork = 3;  // 0 -> worker: an episode index, or -1 = stop
+// Rank 0 polls for messages instead of blocking in MPI_Recv, which in OpenMPI spins a core that
+// rank 0's own episode thread needs.
+constexpr auto kPollInterval = std::chrono::microseconds(200);
+
+// [episode, then per controller: controller index, metrics...]
+std::size_t message_size(const CampaignSpec& spec, int dof) {
+  return 1 + spec.controllers.size() * (1 + metric_columns(dof).size());
+}
+
+void pack(const std::vector<EpisodeRow>& rows, std::vector<double>& buf) {
+  buf.clear();
+  buf.push_back(static_cast<double>(rows.front().episode));
+  for (const auto& r : rows) {
+    buf.push_back(static_cast<double>(r.controller));
+    buf.insert(buf.end(), r.metrics.begin(), r.metrics.end());
+  }
+}
+
+std::vector<EpisodeRow> unpack(const std::vector<double>& buf, std::size_t controllers, std::size_t width) {
+  std::vector<EpisodeRow> rows(controllers);
+  std::size_t k = 1;
+  for (auto& r : rows) {
+    r.episode = static_cast<long>(buf[0]);
+    r.controller = static_cast<std::size_t>(buf[k++]);
+    r.metrics.assign(buf.begin() + static_cast<long>(k), buf.begin() + static_cast<long>(k + width));
+    k += width;
+  }
+  return rows;
+}
+
+void serve(const CampaignSpec& spec, int dof, int rank) {
+  std::vector<double> buf;
+  MPI_Send(nullptr, 0, MPI_DOUBLE, 0, kTagAsk, MPI_COMM_WORLD);
+  for (;;) {
+    long long episode = -1;
+    MPI_Recv(&episode, 1, MPI_LONG_LONG, 0, kTagWork, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    if (episode < 0) return;
+    try {
+      pack(run_episode(spec, static_cast<long>(episode)), buf);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "mrm-ftc campaign (rank %d): episode %lld: %s\n", rank, episode, e.what());
+      MPI_Abort(MPI_COMM_WORLD, 1);
+    }
+    if (buf.size() != message_size(spec, dof)) {
+      std::fprintf(stderr, "mrm-ftc campaign: episode %lld has another joint count\n", episode);
+      MPI_Abort(MPI_COMM_WORLD, 1);
+    }
+    MPI_Send(buf.data(), static_cast<int>(buf.size()), MPI_DOUBLE, 0, kTagRows, MPI_COMM_WORLD);
+  }
+}
+
+}  // namespace
+
+MpiSession::MpiSession() {
+  if (!launched_by_mpi()) return;
+  int provided = 0;
+  MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
+  initialized_ = true;
+  if (provided < MPI_THREAD_FUNNELED) {
+    MPI_Finalize();
+    throw std::runtime_error("MPI does not provide MPI_THREAD_FUNNELED");
+  }
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+  MPI_Comm_size(MPI_COMM_WORLD, &size_);
+}
+
+MpiSession::~MpiSession() {
+  if (initialized_) MPI_Finalize();
+}
+
+void mpi_run_episodes(const MpiSession& mpi, const CampaignSpec& spec, int dof, int workers,
+                      const std::vector<long>& todo, const std::function<void(std::vector<EpisodeRow>&&)>& done) {
+  if (mpi.rank() != 0) return serve(spec, dof, mpi.rank());
+  std::atomic<std::size_t> next{0};
+  auto take = [&]() -> long {
+    const std::size_t i = next++;
+    return i < todo.size() ? todo[i] : -1;
+  };
+  std::mutex m;
+  auto locked_done = [&](std::vector<EpisodeRow>&& rows) {
+    std::lock_guard<std::mutex> lock(m);
+    done(std::move(rows));
+  };
+  std::exception_ptr local_error;
+  std::thread local([&] {
+    try {
+      run_episodes(spec, workers, take, locked_done);
+    } catch (...) {
+      local_error = std::current_exception();
+    }
+  });
+  const std::size_t width = metric_columns(dof).size();
+  std::vector<double> buf(message_size(spec, dof));
+  int active = mpi.size() - 1;
+  while (active > 0) {
+    int flag = 0;
+    MPI_Status st;
+    MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st);
+    if (!flag) {
+      std::this_thread::sleep_for(kPollInterval);
+      continue;
+    }
+    if (st.MPI_TAG == kTagRows) {
+      MPI_Recv(buf.data(), static_cast<int>(buf.size()), MPI_DOUBLE, st.MPI_SOURCE, kTagRows, MPI_COMM_WORLD,
+               MPI_STATUS_IGNORE);
+      locked_done(unpack(buf, spec.controllers.size(), width));
+    } else {
+      MPI_Recv(nullptr, 0, MPI_DOUBLE, st.MPI_SOURCE, st.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    }
+    long long episode = local_error ? -1 : take();
+    MPI_Send(&episode, 1, MPI_LONG_LONG, st.MPI_SOURCE, kTagWork, MPI_COMM_WORLD);
+    if (episode < 0) --active;
+  }
+  local.join();
+  if (local_error) std::rethrow_exception(local_error);
+}
+
+}  // namespace mrm::app

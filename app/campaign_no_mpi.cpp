@@ -1,0 +1,21 @@
+// Built when CMake finds no MPI: campaigns run on threads only.
+#include <stdexcept>
+
+#include "campaign_mpi.hpp"
+
+namespace mrm::app {
+
+MpiSession::MpiSession() {
+  if (launched_by_mpi())
+    throw std::runtime_error("started by mpirun, but this mrm-ftc was built without MPI (install libopenmpi-dev "
+                             "and rebuild): every rank would run the whole campaign");
+}
+
+MpiSession::~MpiSession() = default;
+
+void mpi_run_episodes(const MpiSession&, const CampaignSpec&, int, int, const std::vector<long>&,
+                      const std::function<void(std::vector<EpisodeRow>&&)>&) {
+  throw std::logic_error("mpi_run_episodes without MPI");
+}
+
+}  // namespace mrm::app

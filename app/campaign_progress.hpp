@@ -1,0 +1,23 @@
+#pragma once
+// Progress of a campaign on stderr: a bar redrawn in place when stderr is a terminal (episodes
+// done, rate, ETA), otherwise a plain line every few seconds (logs, batch jobs).
+#include <chrono>
+#include <string>
+
+namespace mrm::app {
+
+class Progress {
+ public:
+  // `total` episodes, of which `already` were finished before (resume): the rate counts new ones.
+  Progress(long total, long already);
+  void episode_done();  // not thread-safe: call under the caller's lock
+  void finish();        // the last line (ends the bar with a newline)
+
+ private:
+  void print(bool final_line);
+  long total_, done_, already_;
+  bool tty_;
+  std::chrono::steady_clock::time_point start_, last_;
+};
+
+}  // namespace mrm::app

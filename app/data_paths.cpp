@@ -1,0 +1,56 @@
+#include "data_paths.hpp"
+
+#include <fmt/core.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <vector>
+
+namespace mrm::app {
+
+std::string data_dir(const char* env_name, const char* in_source, const char* installed) {
+  if (const char* v = std::getenv(env_name); v && *v) return v;
+  std::error_code ec;
+  return std::filesystem::is_directory(in_source, ec) ? in_source : installed;
+}
+
+std::string scripts_dir() { return data_dir("MRM_SCRIPTS_DIR", MRM_SCRIPTS_DIR, MRM_INSTALLED_SCRIPTS_DIR); }
+
+namespace {
+std::string find_python() {
+  std::vector<std::string> candidates;
+  if (const char* p = std::getenv("MRM_PYTHON"); p && *p) candidates.emplace_back(p);
+  candidates.emplace_back("/usr/bin/python3");
+  candidates.emplace_back("python3");
+  for (const auto& c : candidates) {
+    const std::string cmd = c + " -c 'import matplotlib, numpy' > /dev/null 2>&1";
+    if (std::system(cmd.c_str()) == 0) return c;
+  }
+  return "";
+}
+}  // namespace
+
+bool run_figure_script(const std::string& who, const std::string& script, const std::string& dir) {
+  const std::string path = scripts_dir() + "/" + script;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    fmt::print(stderr, "{}: figures NOT made: {} is missing\n", who, path);
+    return false;
+  }
+  const std::string python = find_python();
+  if (python.empty()) {
+    fmt::print(stderr,
+               "{}: figures NOT made: no python3 that can import matplotlib and numpy was found (tried $MRM_PYTHON, "
+               "/usr/bin/python3, python3 on PATH; install Debian python3-matplotlib)\n",
+               who);
+    return false;
+  }
+  const std::string cmd = python + " '" + path + "' '" + dir + "' > /dev/null";
+  if (std::system(cmd.c_str()) != 0) {
+    fmt::print(stderr, "{}: the figure script failed: {} {} DIR\n", who, python, path);
+    return false;
+  }
+  return true;
+}
+
+}  // namespace mrm::app

@@ -1,0 +1,207 @@
+// Campaigns: parsing, draws, the runner and the command line's guarantees (docs/campaigns.md).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "mrm/campaign.hpp"
+#include "mrm/io/input_error.hpp"
+#include "temp_dir.hpp"
+
+using namespace mrm;
+using test_support::read_file;
+using test_support::TempDir;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string replaced(std::string s, const std::string& from, const std::string& to) {
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) s.replace(at, from.size(), to);
+  return s;
+}
+
+// The acceptance base scenario, shortened to `duration` s, written into dir as base.yaml.
+std::string short_base(const TempDir& dir, const std::string& duration = "0.2") {
+  std::string text = read_file(MRM_FIXTURES_DIR + "/campaign_base.yaml");
+  text = replaced(text, "duration: 2.0", "duration: " + duration);
+  text = replaced(text, "robot: robots/", "robot: " + MRM_FIXTURES_DIR + "/robots/");
+  return dir.write("base.yaml", text);
+}
+
+// A Monte Carlo campaign on the short base: every distribution kind.
+std::string monte_carlo(const TempDir& dir, int episodes, const std::string& extra = "") {
+  short_base(dir);
+  return dir.write("campaign.yaml", "base: base.yaml\n"
+                                    "controllers: [nn_itsmc, pid_smc]\n"
+                                    "episodes: " + std::to_string(episodes) + "\n"
+                                    "seed: 2026\n"
+                                    "vary:\n"
+                                    "  faults[0].joint: { choice: [1, 2, 3] }\n"
+                                    "  faults[0].at: { uniform: [0.05, 0.15] }\n"
+                                    "  faults[0].fraction: { normal: [0.3, 0.2, 0.0, 0.6] }\n"
+                                    "  parameters.A: { uniform: [0.1, 0.4] }\n"
+                                    "  robot.modules[2].link.mass: { uniform: [0.6, 1.2] }\n"
+                                    "  sensors.noise.q: { log_uniform: [1.0e-6, 1.0e-4] }\n" + extra);
+}
+
+std::string message_of(const std::string& file) {
+  try {
+    load_campaign_file(file);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(Campaign, AcceptanceFixturesParse) {
+  const CampaignSpec mc = load_campaign_file(MRM_FIXTURES_DIR + "/campaigns/fault_robustness.yaml");
+  EXPECT_EQ(mc.episode_count(), 40);
+  EXPECT_EQ(mc.controllers, (std::vector<std::string>{"nn_itsmc", "pid_smc", "nftsmc"}));
+  EXPECT_EQ(mc.parameter_columns(),
+            (std::vector<std::string>{"faults[0].joint", "faults[0].at", "faults[0].fraction", "parameters.A",
+                                      "robot.modules[2].link.mass", "sensors.noise.q"}));
+  const CampaignSpec grid = load_campaign_file(MRM_FIXTURES_DIR + "/campaigns/gain_grid.yaml");
+  EXPECT_EQ(grid.episode_count(), 6);
+  // Cartesian product, the last path fastest.
+  EXPECT_EQ(episode_values(grid, 0), (std::vector<std::string>{"20", "0.0"}));
+  EXPECT_EQ(episode_values(grid, 1), (std::vector<std::string>{"20", "0.3"}));
+  EXPECT_EQ(episode_values(grid, 5), (std::vector<std::string>{"500", "0.3"}));
+  // Every drawn scenario of both fixtures loads and builds.
+  EXPECT_EQ(validate_campaign(mc, 2), 3);
+  EXPECT_EQ(validate_campaign(grid, 2), 3);
+}
+
+TEST(Campaign, DrawsArePinnedAndDependOnSeedAndEpisodeOnly) {
+  TempDir dir("campaign");
+  const CampaignSpec a = load_campaign_file(monte_carlo(dir, 10));
+  const CampaignSpec b = load_campaign_file(monte_carlo(dir, 1000));
+  for (long e : {0L, 3L, 9L}) EXPECT_EQ(episode_values(a, e), episode_values(b, e));
+  // The exact values: SplitMix64 + std::mt19937_64 (specified by the standard) and this
+  // library's transforms. Any change of algorithm (e.g. std::uniform_real_distribution, which
+  // differs between standard libraries) changes them. Checked against an independent Python
+  // implementation of SplitMix64, mt19937_64 and the transforms (statistics.NormalDist.inv_cdf).
+  EXPECT_EQ(episode_values(a, 0), (std::vector<std::string>{"1", "0.11625943006561981", "0.13696389540199716",
+                                                            "0.319850211429097", "0.9680341447577179",
+                                                            "2.982716416556748e-05"}));
+  for (long e = 0; e < 1000; ++e) {
+    const auto v = episode_values(b, e);
+    const double at = std::stod(v[1]), frac = std::stod(v[2]), noise = std::stod(v[5]);
+    ASSERT_TRUE(v[0] == "1" || v[0] == "2" || v[0] == "3");
+    ASSERT_TRUE(at >= 0.05 && at <= 0.15) << at;
+    ASSERT_TRUE(frac >= 0.0 && frac <= 0.6) << frac;
+    ASSERT_TRUE(noise >= 1e-6 && noise <= 1e-4) << noise;
+  }
+}
+
+TEST(Campaign, BadFilesNameTheLineAndThePath) {
+  TempDir dir("campaign");
+  short_base(dir);
+  auto msg = [&](const std::string& text) { return message_of(dir.write("c.yaml", "base: base.yaml\n" + text)); };
+  EXPECT_EQ(msg("controllers: [pid_smc]\nseed: 1\nvary:\n  faults[0].at: { uniform: [2, 1] }\n"),
+            dir.path().string() + "/c.yaml:5: vary.faults[0].at.uniform: a list [a, b] of 2 finite numbers with a < b; got [2, 1]");
+  EXPECT_NE(msg("controllers: [pid_smc]\nseeds: 1\n").find("c.yaml:3: seeds: unknown key"), std::string::npos);
+  EXPECT_NE(msg("controllers: [pid_smc]\nseeds: 1\n").find("did you mean \"seed\""), std::string::npos);
+  EXPECT_NE(msg("controllers: [pid_smc]\nvary:\n  faults[0].at: { uniform: [0, 1] }\n").find("seed: missing"),
+            std::string::npos);
+  EXPECT_NE(msg("controllers: [pid_smc]\nseed: 1\nvary:\n  faults[0].at: { gauss: [0, 1] }\n").find("c.yaml:5"),
+            std::string::npos);
+  EXPECT_NE(msg("controllers: [pid_smx]\n").find("did you mean \"pid_smc\""), std::string::npos);
+  EXPECT_NE(msg("controllers: [pid_smc]\ngrid:\n  controller.type: [pid_smc]\n").find("c.yaml:4: controller.type: "),
+            std::string::npos);
+  EXPECT_NE(msg("controllers: [pid_smc]\nseed: 1\nvary:\n  x: { log_uniform: [0, 1] }\n").find("0 < a < b"),
+            std::string::npos);
+}
+
+TEST(Campaign, ADrawTheScenarioCannotTakeIsReportedAtTheCampaignLine) {
+  TempDir dir("campaign");
+  short_base(dir);
+  // A word for a number, a path that does not exist, a fraction beyond 1 in some episode.
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"grid:\n  faults[0].at: [soon]\n", "c.yaml:4: faults[0].at: "},
+      {"grid:\n  faults[3].at: [0.1]\n", "c.yaml:4: faults[3].at: "},
+      {"grid:\n  faults[0]..at: [0.1]\n", "c.yaml:4: faults[0]..at: a key path"},
+      {"grid:\n  robot.modules[2].link.mass: [heavy]\n", "c.yaml:4: robot.modules[2].link.mass: "},
+      {"seed: 1\nepisodes: 50\nvary:\n  faults[0].fraction: { uniform: [0.5, 1.5] }\n", "c.yaml:6: faults[0].fraction: "},
+  };
+  for (const auto& [text, where] : cases) {
+    const CampaignSpec spec = load_campaign_file(dir.write("c.yaml", "base: base.yaml\ncontrollers: [pid_smc]\n" + text));
+    try {
+      validate_campaign(spec, 2);
+      ADD_FAILURE() << "no error for " << text;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(dir.path().string() + "/" + where), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(Campaign, TheTableIsTheSameBytesForOneOrTwoWorkers) {
+  TempDir dir("campaign");
+  const CampaignSpec spec = load_campaign_file(monte_carlo(dir, 6));
+  CampaignOptions one, two;
+  one.workers = 1;
+  two.workers = 2;
+  const CampaignResult r1 = run_campaign(spec, one);
+  const CampaignResult r2 = run_campaign(spec, two);
+  ASSERT_EQ(r1.rows.size(), 12u);
+  EXPECT_EQ(episodes_csv(spec, r1), episodes_csv(spec, r2));
+  EXPECT_EQ(summary_json(spec, r1), summary_json(spec, r2));
+  // Finished rows handed in are kept, not rerun: the same table.
+  CampaignOptions resumed;
+  resumed.workers = 2;
+  resumed.finished.assign(r1.rows.begin(), r1.rows.begin() + 6);
+  long ran = 0;
+  resumed.on_episode = [&](const std::vector<EpisodeRow>&) { ++ran; };
+  EXPECT_EQ(episodes_csv(spec, run_campaign(spec, resumed)), episodes_csv(spec, r1));
+  EXPECT_EQ(ran, 3);
+}
+
+TEST(Campaign, ADivergingEpisodeIsARow) {
+  TempDir dir("campaign");
+  short_base(dir);
+  // max_speed 1e-3 rad/s: the arm "diverges" by the simulator's criterion in its first period.
+  const CampaignSpec spec = load_campaign_file(
+      dir.write("c.yaml", "base: base.yaml\ncontrollers: [pid_smc, nn_itsmc]\ngrid:\n  simulation.max_speed: [1000, 1.0e-3]\n"));
+  const CampaignResult r = run_campaign(spec, {});
+  ASSERT_EQ(r.rows.size(), 4u);
+  const auto cols = metric_columns(3);
+  const std::size_t div = cols.size() - 2, at = cols.size() - 1;
+  EXPECT_EQ(r.rows[0].metrics[div], 0.0);
+  EXPECT_TRUE(std::isnan(r.rows[0].metrics[at]));
+  EXPECT_EQ(r.rows[2].metrics[div], 1.0);
+  EXPECT_EQ(r.rows[3].metrics[div], 1.0);
+  EXPECT_GT(r.rows[2].metrics[at], 0.0);
+  EXPECT_NE(summary_json(spec, r).find("\"divergence_rate\": 0.5"), std::string::npos);
+}
+
+TEST(Campaign, StatisticsOfAKnownTable) {
+  TempDir dir("campaign");
+  short_base(dir);
+  const CampaignSpec spec = load_campaign_file(
+      dir.write("c.yaml", "base: base.yaml\ncontrollers: [pid_smc, nn_itsmc]\nepisodes: 10\n"));
+  // Hand-made rows: nn_itsmc has the smaller total in 9 of 10 episodes, pid_smc diverges in 2.
+  const std::size_t width = metric_columns(3).size();
+  std::vector<EpisodeRow> rows;
+  for (long e = 0; e < 10; ++e)
+    for (std::size_t c = 0; c < 2; ++c) {
+      EpisodeRow r{e, c, std::vector<double>(width, 0.0)};
+      r.metrics[width - 3] = c == 0 ? 1.0 + e : (e == 0 ? 5.0 : 0.5);
+      r.metrics[width - 2] = (c == 0 && e >= 8) ? 1.0 : 0.0;
+      r.metrics[width - 1] = (c == 0 && e >= 8) ? 0.1 : NAN;
+      rows.push_back(r);
+    }
+  const std::string json = summary_json(spec, assemble_result(spec, 3, rows));
+  // Divergence 2/10, Clopper-Pearson [0.02521, 0.5561].
+  EXPECT_NE(json.find("\"diverged\": 2"), std::string::npos);
+  EXPECT_NE(json.find("0.025210"), std::string::npos) << json;
+  EXPECT_NE(json.find("0.556") , std::string::npos);
+  // a = pid_smc wins 1 of 10 (episode 0: 1 < 5); exact sign test p = 2 * 11/1024.
+  EXPECT_NE(json.find("\"a_wins\": 1"), std::string::npos);
+  EXPECT_NE(json.find("\"sign_test_p\": 0.021484375"), std::string::npos) << json;
+  // rmse_total of pid_smc over its 8 non-diverged episodes 1..8: median 4.5, max 8.
+  EXPECT_NE(json.find("\"median\": 4.5"), std::string::npos);
+}
