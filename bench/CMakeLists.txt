@@ -18,3 +18,6 @@ if(MRM_HAVE_MUJOCO)
     target_compile_definitions(${name} PRIVATE MRM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   endforeach()
 endif()
+# Campaign throughput on threads (a plain program; docs/performance.md has the commands).
+add_executable(campaign_bench ${CMAKE_CURRENT_SOURCE_DIR}/campaign_bench.cpp)
+target_link_libraries(campaign_bench PRIVATE mrm fmt::fmt mrm_warnings)
