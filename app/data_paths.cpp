@@ -1,7 +1,9 @@
 #include "data_paths.hpp"
 
 #include <fmt/core.h>
+#include <sys/wait.h>
 
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <vector>
@@ -46,7 +48,12 @@ bool run_figure_script(const std::string& who, const std::string& script, const 
     return false;
   }
   const std::string cmd = python + " '" + path + "' '" + dir + "' > /dev/null";
-  if (std::system(cmd.c_str()) != 0) {
+  const int status = std::system(cmd.c_str());
+  // Ctrl-C or a kill reaches the script too (std::system ignores SIGINT meanwhile): the user
+  // stopped the command, so it ends as if the signal had reached us, with nothing committed.
+  const int sig = WIFSIGNALED(status) ? WTERMSIG(status) : WIFEXITED(status) ? WEXITSTATUS(status) - 128 : 0;
+  if (sig == SIGINT || sig == SIGTERM || sig == SIGHUP) std::raise(sig);
+  if (status != 0) {
     fmt::print(stderr, "{}: the figure script failed: {} {} DIR\n", who, python, path);
     return false;
   }
