@@ -28,7 +28,7 @@ expect_failures() {
     status=1
   fi
 }
-expect_failures test_realtime_alloc 'RealTime.PlantStep*:RealTime.SimulateLoop*:RealTime.SimulatorStep*'
+expect_failures test_realtime_alloc 'RealTime.PlantStep*:RealTime.SimulateLoop*:RealTime.SimulatorStep*:RealTime.CampaignEpisode*'
 expect_failures test_ctl_alloc 'Factory/EveryController.*:CtlAlloc.NnItsmcVariants*'
 [ "$status" -eq 0 ] && echo "OK: the real-time tests catch a heap allocation in plant_step and in every controller's update"
 exit "$status"

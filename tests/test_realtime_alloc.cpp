@@ -10,7 +10,8 @@
 #include "mrm/plant.hpp"
 #include "mrm/run.hpp"
 #include "mrm/simulator.hpp"
-#include "mrm/campaign.hpp"
+#include "realtime_counter.hpp"
+#include "temp_dir.hpp"
 #include "test_support.hpp"
 
 namespace rt = mrm::test_support::rt;
