@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "common.hpp"
+#include "mrm/run.hpp"
 #include "mrm/plant.hpp"
 
 namespace mrm::python {
@@ -12,7 +13,7 @@ class PySimulator {
  public:
   explicit PySimulator(const py::object& scenario_arg) {
     const Scenario scenario = load_scenario_arg(scenario_arg);
-    sim_ = make_simulator_for(scenario, "");
+    sim_ = make_simulator(scenario, "");
     u_ = Eigen::VectorXd::Zero(sim_->dof());
     sim_->reset();
   }
