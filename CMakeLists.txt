@@ -15,6 +15,7 @@ option(MRM_BUILD_PYTHON "Build the Python module mrm_ftc when pybind11 is found"
 # Test build only: puts a heap allocation into plant_step and every controller update
 # (src/realtime_violation.hpp) so that scripts/check_realtime_tests.sh can show the real-time tests fail.
 option(MRM_TEST_INJECT_ALLOC "Deliberately break the real-time contract (to check the tests catch it)" OFF)
+include(cmake/sanitizers.cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -40,6 +41,11 @@ else()
   set(MRM_HAVE_MUJOCO OFF)
   message(WARNING "MuJoCo (libmujoco-dev) not found: the independent-reference tests and comparisons are not built")
 endif()
+
+# GCC in ISO C++ mode never fuses a*b + c into one rounding; clang does by default (-ffp-contract=on,
+# and folds such constants exactly), which moves results by an ulp and breaks exact checks.
+# Off, so that a clang build (the sanitizer and fuzz builds) computes what the GCC build computes.
+add_compile_options($<$<CXX_COMPILER_ID:Clang>:-ffp-contract=off>)
 
 # Warnings as errors for the project's own targets only.
 add_library(mrm_warnings INTERFACE)
@@ -111,6 +117,9 @@ if(MRM_BUILD_EXAMPLES)
 endif()
 if(MRM_HAVE_PYTHON)
   add_subdirectory(python)
+endif()
+if(MRM_BUILD_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 include(CMakePackageConfigHelpers)

@@ -1,7 +1,25 @@
 #include "mrm/io/input_error.hpp"
 
+#include <fmt/format.h>
+
 namespace mrm {
 namespace {
+// The message is one line, but the user text it quotes (an expression, a key, a value) may hold
+// line breaks or other control characters (found by fuzz_expression): they are shown escaped.
+std::string one_line(const std::string& m) {
+  std::string out;
+  out.reserve(m.size());
+  for (const char c : m) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '\n') out += "\\n";
+    else if (c == '\r') out += "\\r";
+    else if (c == '\t') out += "\\t";
+    else if (u < 0x20 || u == 0x7f) out += fmt::format("\\x{:02x}", u);
+    else out += c;
+  }
+  return out;
+}
+
 std::string format_input_error(const std::string& file, int line, const std::string& key, const std::string& expected) {
   std::string m;
   m.reserve(file.size() + key.size() + expected.size() + 32);
@@ -10,7 +28,7 @@ std::string format_input_error(const std::string& file, int line, const std::str
   m.append(": ");
   if (!key.empty()) m.append(key).append(": ");
   m.append(expected);
-  return m;
+  return one_line(m);
 }
 }  // namespace
 

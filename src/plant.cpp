@@ -42,7 +42,9 @@ PlantData::ExpressionMemo make_memo(const std::string& text, const std::vector<V
     define_expression_constants(parser, constants);  // as Expression does
     for (const VariableBinding& b : bindings) parser.DefineVar(b.name, b.address);
     parser.SetExpr(text);
-    for (const auto& [name, address] : parser.GetUsedVar()) {
+    for (const auto& used : parser.GetUsedVar()) {
+      const std::string& name = used.first;  // not a structured binding: clang 14 cannot capture one
+      double* const address = used.second;
       const auto it = std::find_if(bindings.begin(), bindings.end(), [&](const VariableBinding& b) { return b.name == name; });
       if (it == bindings.end() || it->address != address) return memo;  // not one of ours: no reuse
       memo.inputs.push_back(address);

@@ -5,11 +5,31 @@ include(GoogleTest)
 # directory (test_paths.hpp), not from compiled-in strings.
 set(MRM_TEST_ENV MRM_SOURCE_DIR=${PROJECT_SOURCE_DIR})
 
+# The tests that run threads (the trajectory writer's formatter thread, episodes on parallel
+# threads, and through mrm-ftc: simulate's writer, reproduce's pool). Under ThreadSanitizer
+# (MRM_SANITIZE=thread) only these are built: the others run no second thread.
+set(MRM_THREADED_TESTS test_trajectory_writer test_parallel_episodes test_simulate test_study)
+set(MRM_ONLY_THREADED_TESTS OFF)
+if(MRM_SANITIZE MATCHES "thread")
+  set(MRM_ONLY_THREADED_TESTS ON)
+endif()
+
 # Every tests/test_*.cpp is its own executable (so a test that replaces operator new to count
 # allocations cannot disturb the others).
 file(GLOB MRM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(src ${MRM_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
+  if(MRM_ONLY_THREADED_TESTS AND NOT name IN_LIST MRM_THREADED_TESTS)
+    continue()
+  endif()
+  # A test that replaces the C library's malloc or pthread functions (realtime_counter.hpp) cannot
+  # run under a sanitizer, whose runtime replaces the same functions: not built there.
+  if(NOT MRM_SANITIZE STREQUAL "")
+    file(READ ${src} test_source)
+    if(test_source MATCHES "realtime_counter\\.hpp")
+      continue()
+    endif()
+  endif()
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE mrm GTest::gtest GTest::gtest_main yaml-cpp nlohmann_json::nlohmann_json mrm_warnings)
   target_compile_options(${name} PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/test_paths.hpp)
@@ -18,7 +38,7 @@ foreach(src ${MRM_TEST_SOURCES})
 endforeach()
 
 # MuJoCo is the independent reference simulator: tests named test_mujoco_*.cpp live in mujoco/.
-if(MRM_HAVE_MUJOCO)
+if(MRM_HAVE_MUJOCO AND NOT MRM_ONLY_THREADED_TESTS)
   file(GLOB MRM_MJ_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mujoco/test_*.cpp)
   foreach(src ${MRM_MJ_TEST_SOURCES})
     get_filename_component(name ${src} NAME_WE)
@@ -31,20 +51,22 @@ if(MRM_HAVE_MUJOCO)
 endif()
 
 # Bad input through the command line: exit code 2, one message, no output directory.
-add_test(NAME cli_bad_input
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh $<TARGET_FILE:mrm-ftc>
-                 ${CMAKE_CURRENT_BINARY_DIR}/cli_bad_input_scratch)
+if(NOT MRM_ONLY_THREADED_TESTS)
+  add_test(NAME cli_bad_input
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh $<TARGET_FILE:mrm-ftc>
+                   ${CMAKE_CURRENT_BINARY_DIR}/cli_bad_input_scratch)
 
-# The campaign figure script on a small episode table (skipped without numpy/matplotlib).
-add_test(NAME plot_campaign_script
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plot_campaign_check.sh ${PROJECT_SOURCE_DIR}
-                 ${CMAKE_CURRENT_BINARY_DIR}/plot_campaign_scratch)
-set_tests_properties(plot_campaign_script PROPERTIES SKIP_RETURN_CODE 77)
+  # The campaign figure script on a small episode table (skipped without numpy/matplotlib).
+  add_test(NAME plot_campaign_script
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plot_campaign_check.sh ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/plot_campaign_scratch)
+  set_tests_properties(plot_campaign_script PROPERTIES SKIP_RETURN_CODE 77)
 
-# The campaign's MPI path on 2 local ranks: the same bytes as the threaded run.
-if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
-  add_test(NAME campaign_mpi
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign_mpi.sh $<TARGET_FILE:mrm-ftc> ${MPIEXEC_EXECUTABLE}
-                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/campaign_mpi_scratch)
-  set_tests_properties(campaign_mpi PROPERTIES TIMEOUT 600)
+  # The campaign's MPI path on 2 local ranks: the same bytes as the threaded run.
+  if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
+    add_test(NAME campaign_mpi
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign_mpi.sh $<TARGET_FILE:mrm-ftc> ${MPIEXEC_EXECUTABLE}
+                     ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/campaign_mpi_scratch)
+    set_tests_properties(campaign_mpi PROPERTIES TIMEOUT 600)
+  endif()
 endif()

@@ -267,6 +267,20 @@ TEST(ScenarioFileBad, ExpressionThatDoesNotParse) {
                         "reference.q[1]", "valid expression");
 }
 
+TEST(ScenarioFileBad, TheMessageIsOneLineWhateverTheTextItQuotes) {
+  // An expression with line breaks and a control character (YAML escapes in a quoted string).
+  TempDir dir;
+  const std::string p = dir.write("scenario.yaml", replace(good_scenario(), "\"0.01*t\"", "\"0.01*(t\\n\\r\\x01\""));
+  try {
+    (void)mrm::load_scenario_file(p);
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.find_first_of("\n\r\x01"), std::string::npos) << what;
+    EXPECT_NE(what.find("0.01*(t\\n\\r\\x01"), std::string::npos) << what;
+  }
+}
+
 TEST(ScenarioFileBad, ExpressionNamingAnUnknownVariable) {
   // theta is a plant variable, not allowed in a reference or an open-loop torque (only t)
   expect_scenario_error(replace(good_scenario(), "\"0\",", "\"theta\","), 9, "controller.torque[1]",

@@ -20,6 +20,9 @@ namespace py = pybind11;
 // it relative to the working directory). Throws InputError.
 Scenario load_scenario_arg(const py::object& scenario);
 
+// A ready simulator for the scenario; controller empty = the scenario's controller.
+std::unique_ptr<Simulator> make_simulator_for(const Scenario& scenario, const std::string& controller);
+
 // A fresh 1-D float64 array holding a copy of v.
 py::array_t<double> to_array(const Eigen::VectorXd& v);
 

@@ -1,7 +1,13 @@
-// A scenario argument (path or dict) -> a Scenario.
+// A scenario argument (path or dict) -> a Scenario, and the simulator built from it.
+#include <unistd.h>
+
+#include <cstdint>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
 
 #include "common.hpp"
+#include "mrm/controllers/factory.hpp"
 #include "mrm/io/scenario_file.hpp"
 
 namespace mrm::python {
@@ -10,12 +16,37 @@ Scenario load_scenario_arg(const py::object& scenario) {
   if (py::isinstance<py::dict>(scenario)) {
     // The dict as JSON (a subset of YAML; floats in shortest round-trip form, so every number
     // reaches the loader exactly), indented so that a message's line points into
-    // json.dumps(scenario, indent=2); relative paths resolve against the working directory.
+    // json.dumps(scenario, indent=2).
     const std::string text = py::module_::import("json").attr("dumps")(scenario, py::arg("indent") = 2).cast<std::string>();
-    return load_scenario_text(text, "<dict>", std::filesystem::current_path().string());
+    // TEMPORARY until load_scenario_text lands (interfaces.md item 1): a hidden file in the
+    // working directory, so that relative paths resolve against it.
+    const std::string path = ".mrm_ftc_scenario_" + std::to_string(::getpid()) + "_" +
+                             std::to_string(reinterpret_cast<std::uintptr_t>(&text)) + ".json";
+    {
+      std::ofstream out(path, std::ios::binary);
+      out << text;
+    }
+    struct Remove {
+      std::string p;
+      ~Remove() { std::remove(p.c_str()); }
+    } remove{path};
+    return load_scenario_file(path);
   }
   const std::string path = py::str(py::module_::import("os").attr("fspath")(scenario)).cast<std::string>();
   return load_scenario_file(path);
+}
+
+std::unique_ptr<Simulator> make_simulator_for(const Scenario& scenario_in, const std::string& controller) {
+  // TEMPORARY until make_simulator lands (interfaces.md item 2); the same as the CLI's --controller.
+  Scenario scenario = scenario_in;
+  if (!controller.empty() && controller != scenario.controller.type) {
+    ControllerSpec spec;
+    spec.type = controller;
+    spec.where = {"mrm_ftc", 0, "controller"};
+    scenario.controller = spec;
+  }
+  const ControllerContext ctx{scenario.model, scenario.simulation.control_period, scenario.reference.given};
+  return std::make_unique<Simulator>(scenario, make_controller(scenario.controller, ctx));
 }
 
 py::array_t<double> to_array(const Eigen::VectorXd& v) {

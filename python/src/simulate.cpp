@@ -4,7 +4,6 @@
 #include <vector>
 
 #include "common.hpp"
-#include "mrm/run.hpp"
 #include "mrm/output.hpp"
 #include "mrm/trajectory_columns.hpp"
 
@@ -54,7 +53,7 @@ struct SimulationResult {
 
 SimulationResult simulate(const py::object& scenario_arg, const std::optional<std::string>& controller) {
   const Scenario scenario = load_scenario_arg(scenario_arg);
-  std::unique_ptr<Simulator> sim = make_simulator(scenario, controller.value_or(""));
+  std::unique_ptr<Simulator> sim = make_simulator_for(scenario, controller.value_or(""));
   const long periods = std::lround(scenario.simulation.duration / scenario.simulation.control_period);
   ArraySink sink(static_cast<std::size_t>(periods / scenario.output.every + 1));
   RunSummary summary;

@@ -3,7 +3,6 @@
 #include <stdexcept>
 
 #include "common.hpp"
-#include "mrm/run.hpp"
 #include "mrm/plant.hpp"
 
 namespace mrm::python {
@@ -13,7 +12,7 @@ class PySimulator {
  public:
   explicit PySimulator(const py::object& scenario_arg) {
     const Scenario scenario = load_scenario_arg(scenario_arg);
-    sim_ = make_simulator(scenario, "");
+    sim_ = make_simulator_for(scenario, "");
     u_ = Eigen::VectorXd::Zero(sim_->dof());
     sim_->reset();
   }

@@ -1,0 +1,9 @@
+robot: robots/mrm3_viscous.yaml
+simulation:
+  duration: 0.01
+  control_period: 1.0e-4
+initial_state:
+  q: [0.1, .nan, 0.3]
+controller:
+  type: open_loop
+  torque: ["0.05*sin(3*t)", "0", "0"]

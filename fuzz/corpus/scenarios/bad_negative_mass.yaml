@@ -1,0 +1,7 @@
+robot: robots/bad_negative_mass.yaml
+simulation:
+  duration: 0.01
+  control_period: 1.0e-4
+controller:
+  type: open_loop
+  torque: ["0.05*sin(3*t)", "0", "0"]

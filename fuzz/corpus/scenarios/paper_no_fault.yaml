@@ -1,0 +1,19 @@
+robot: mrm3
+simulation:
+  duration: 20.0          # s
+  control_period: 1.0e-4  # s (10 kHz), zero-order hold
+  integrator: rk4
+  substeps: 1
+reference:                # Eq. (33), rad; derivatives computed
+  q: ["0.6*sin(1.5*t) + 0.5*sin(0.5*t)",
+      "0.5*sin(0.4*t) + 0.5*(cos(2*t) - 1)",
+      "0.6*sin(2*t) - 0.4*sin(t)"]
+disturbance:              # tau_d of the paper, motor side as Eq. (2) writes tau_id, N m
+  side: motor
+  torque: ["0.3*sin(t)",
+           "0.3*sin(t) - 0.2*cos(t)^2",
+           "0.3*sin(t)^2 - 0.2*cos(t)"]
+controller:
+  type: nn_itsmc          # paper gains by default; `--controller pid_smc|nftsmc` for the baselines
+output:
+  every: 10               # one row per ms

@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# The test suite again under the sanitizers (clang-14), after scripts/test.sh; CI runs both.
+#  1. AddressSanitizer + UndefinedBehaviorSanitizer: every test and example (not the benchmarks),
+#     and the same build's libFuzzer targets, each for MRM_FUZZ_SECONDS (default 30) seconds.
+#  2. ThreadSanitizer: the tests that run threads (MRM_THREADED_TESTS in tests/CMakeLists.txt).
+# Any sanitizer report fails the run (-fno-sanitize-recover=all; halt_on_error). docs/fuzzing.md.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/install_deps.sh
+jobs=$(nproc)
+launcher=()
+if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
+# -O1 with line tables: readable reports at a fraction of a debug build's time; assertions stay on.
+common=(-DCMAKE_BUILD_TYPE=Sanitize "-DCMAKE_CXX_FLAGS_SANITIZE=-O1 -gline-tables-only"
+        -DMRM_BUILD_BENCH=OFF -DMRM_BUILD_PYTHON=OFF "${launcher[@]}")
+# (The Python module is left out: an instrumented module cannot load into Debian's python3.)
+export CC=clang-14 CXX=clang++-14
+supp="$PWD/scripts/sanitizer_suppressions"
+# (detect_stack_use_after_return is left off: it made the suite 40% slower.)
+export ASAN_OPTIONS="detect_leaks=1:check_initialization_order=1:strict_init_order=1"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
+export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"
+
+asan=${MRM_ASAN_BUILD_DIR:-build-asan}
+echo "== AddressSanitizer + UndefinedBehaviorSanitizer: the test suite ($asan)"
+cmake -S . -B "$asan" "${common[@]}" -DMRM_BUILD_FUZZ=ON -DMRM_SANITIZE=address,undefined
+cmake --build "$asan" -j"$jobs"
+ctest --test-dir "$asan" --output-on-failure -j"$jobs"
+echo "== libFuzzer targets, briefly"
+scripts/fuzz.sh "$asan" "${MRM_FUZZ_SECONDS:-30}"
+
+tsan=${MRM_TSAN_BUILD_DIR:-build-tsan}
+echo "== ThreadSanitizer: the tests that run threads ($tsan)"
+cmake -S . -B "$tsan" "${common[@]}" -DMRM_SANITIZE=thread -DMRM_BUILD_EXAMPLES=OFF
+cmake --build "$tsan" -j"$jobs"
+# Study's other cases run one simulator on the main thread: under TSan they would only cost time.
+ctest --test-dir "$tsan" --output-on-failure -j"$jobs" \
+  -E '^Study\.(NoControllerDiverges|EveryControllerTracks|UnderTheMotorSideDisturbance)'
+
