@@ -39,6 +39,15 @@ def simulate(scenario: ScenarioArg, controller: str | None = None) -> Simulation
     controller: None = the scenario's, or a type from controller_types() with its default gains.
     Raises InputError. Releases the GIL while running."""
 
+def campaign(file: str | PathLike[str], workers: int | None = None) -> dict[str, Any]:
+    """Run a campaign file (docs/campaigns.md); its episode table as a dict of columns in the order of the
+    CLI's episodes.csv, ready for pandas.DataFrame: 'episode' (int64 array), 'controller' (list of str), one
+    column per grid/vary key path (float64 array, or list of str for words), then per joint j rmse{j},
+    max_abs_e{j} (rad), max_abs_tau{j} (applied, MOTOR side, N m), saturated_fraction{j},
+    u_total_variation{j} (MOTOR side, N m), rmse_after_fault{j} (rad), and rmse_total (rad), diverged (0/1),
+    diverged_at_s (s); NaN where not applicable. workers: threads (None = all cores); the same table for any
+    number. Writes no files. Raises InputError. Releases the GIL while running."""
+
 def controller_types() -> list[str]:
     """The controller type names the factory knows."""
 

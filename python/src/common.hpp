@@ -31,5 +31,6 @@ void bind_input_error(py::module_& m);
 void bind_simulate(py::module_& m);
 void bind_simulator(py::module_& m);
 void bind_controllers(py::module_& m);
+void bind_campaign(py::module_& m);
 
 }  // namespace mrm::python

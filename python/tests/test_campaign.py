@@ -1,0 +1,64 @@
+"""mrm_ftc.campaign gives the CLI's episode table: the same columns in the same order, the same
+numbers bitwise (episodes.csv holds shortest round-trip text), for any number of workers."""
+import csv
+import math
+import subprocess
+
+import pytest
+
+import mrm_ftc
+from conftest import FIXTURES, cli_path
+
+
+def cli_table(campaign_file, out_dir):
+    subprocess.run([cli_path(), "campaign", str(campaign_file), "--out", str(out_dir), "--no-figures",
+                    "--workers", "1"], check=True, capture_output=True)
+    with open(out_dir / "episodes.csv", newline="") as f:
+        rows = list(csv.reader(f))
+    return rows[0], rows[1:]
+
+
+def test_gain_grid_equals_cli(tmp_path):
+    campaign_file = FIXTURES / "campaigns" / "gain_grid.yaml"
+    header, rows = cli_table(campaign_file, tmp_path / "out")
+    table = mrm_ftc.campaign(str(campaign_file), workers=2)
+    assert list(table.keys()) == header
+    assert len(rows) == 6  # 3 switching gains x 2 fault fractions, one controller
+    for name in header:
+        column = table[name]
+        assert len(column) == len(rows)
+        for r, row in enumerate(rows):
+            cli = row[header.index(name)]
+            value = column[r]
+            if isinstance(value, str):
+                assert value == cli, name
+            elif cli == "":
+                assert math.isnan(float(value)), name
+            else:
+                assert float(value) == float(cli), name
+    assert list(table["controller"]) == ["pid_smc"] * 6
+    assert [float(x) for x in table["controller.gains.k_switch"]] == [20, 20, 100, 100, 500, 500]
+
+
+def test_workers_do_not_change_the_table():
+    campaign_file = FIXTURES / "campaigns" / "gain_grid.yaml"
+    a = mrm_ftc.campaign(campaign_file, workers=1)
+    b = mrm_ftc.campaign(campaign_file, workers=2)
+    assert list(a) == list(b)
+    for name in a:
+        assert [str(x) for x in a[name]] == [str(x) for x in b[name]], name
+
+
+def test_bad_campaign_raises_input_error(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(f"base: {FIXTURES / 'campaign_base.yaml'}\ncontrollers: [pid_smc]\ngrid:\n"
+                   "  faults[0].fraction: [0.5, 2.0]\n")
+    with pytest.raises(mrm_ftc.InputError) as e:
+        mrm_ftc.campaign(str(bad))
+    assert "faults[0].fraction" in str(e.value)
+    assert e.value.file == str(bad) and e.value.line == 4
+
+
+def test_workers_must_be_positive():
+    with pytest.raises(ValueError):
+        mrm_ftc.campaign(str(FIXTURES / "campaigns" / "gain_grid.yaml"), workers=0)
