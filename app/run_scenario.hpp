@@ -1,5 +1,5 @@
 #pragma once
-// Shared by `simulate` and `reproduce`: everything that can fail on bad input happens in
+// `simulate` and `validate`: everything that can fail on bad input happens in
 // prepare_run(), before any output exists; execute_run() then writes DIR as one transaction.
 #include <memory>
 #include <string>
@@ -19,11 +19,7 @@ struct PreparedRun {
 // runs another controller type with its own default gains.
 PreparedRun prepare_run(const std::string& scenario_path, const std::string& controller_override);
 
-// Runs and writes PREFIX/trajectory.csv and PREFIX/summary.json into the transaction (prefix ""
-// or ending in '/'). Messages name out.dir(), not the staging directory.
-RunSummary write_run(PreparedRun& run, OutputTransaction& out, const std::string& prefix = "");
-
-// write_run() into a transaction on out_dir, committed: DIR holds both files of this run, or is
+// mrm::write_run() into a transaction on out_dir, committed: DIR holds both files of this run, or is
 // left as it was.
 RunSummary execute_run(PreparedRun& run, const std::string& out_dir);
 

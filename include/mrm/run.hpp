@@ -4,6 +4,7 @@
 #include <memory>
 #include <string>
 
+#include "mrm/output_transaction.hpp"
 #include "mrm/scenario.hpp"
 #include "mrm/simulator.hpp"
 
@@ -14,5 +15,10 @@ namespace mrm {
 // (the scenario's gains belong to its own controller). Throws InputError: an unknown type, a bad
 // gain, an expression that does not compile.
 std::unique_ptr<Simulator> make_simulator(const Scenario& scenario, const std::string& controller_type = "");
+
+// Runs `sim` and writes PREFIX/trajectory.csv and PREFIX/summary.json into the transaction
+// (prefix "" or ending in '/'); `simulate` and studies write their runs here. Messages name
+// out.dir(), not the staging directory. Throws std::runtime_error when a file cannot be written.
+RunSummary write_run(Simulator& sim, OutputTransaction& out, const std::string& prefix = "");
 
 }  // namespace mrm
