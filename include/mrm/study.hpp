@@ -1,0 +1,80 @@
+#pragma once
+// A study: a set of scenarios, each run with each of a set of controllers, whose RMSE is tabled
+// beside published numbers (the paper's Table 1) and whose runs the figure script draws. The
+// paper's study is scenarios/paper_study.yaml, run by `mrm-ftc reproduce`; the file format is in
+// docs/file_formats.md ("Study file").
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mrm/scenario.hpp"
+#include "mrm/simulator.hpp"
+
+namespace mrm {
+
+struct StudyController {
+  std::string type;   // a controller type (controller_types()); runs with its default gains
+  std::string title;  // its row label in the tables, e.g. "PID-SMC"
+};
+
+struct StudyTable {
+  std::string name;   // writes NAME.csv and NAME.md
+  std::string title;  // the Markdown heading
+};
+
+struct StudyScenario {
+  std::string name;   // the runs' directory DIR/NAME/CONTROLLER and its name in the tables
+  std::string file;   // as written in the study (shown in the tables and the manifest)
+  std::string path;   // resolved against the study file's directory
+  std::string title;  // its section heading in the table
+  std::string table;  // the StudyTable it belongs to
+  std::string paper;  // the published column it is compared with ("" = none)
+  Scenario scenario;  // loaded and checked
+};
+
+// One figure that scripts/plot_figures.py draws from the runs (it reads them from the study file).
+struct StudyFigure {
+  std::string name;        // DIR/NAME.png and DIR/NAME.svg
+  std::string kind;        // observer (Fig. 2), tracking, errors or inputs
+  std::string scenario;    // a StudyScenario name
+  std::string controller;  // observer only: whose observer (a StudyController type)
+  std::string title;
+};
+
+struct Study {
+  std::string file;
+  std::vector<StudyController> controllers;  // in table order
+  std::vector<StudyTable> tables;
+  std::vector<StudyScenario> scenarios;      // in run and table order
+  // published RMSE (rad): column -> controller type -> one value per joint
+  std::map<std::string, std::map<std::string, std::vector<double>>> published;
+  std::vector<StudyFigure> figures;
+};
+
+// Loads and checks a study file and every scenario it names. Throws InputError.
+Study load_study_file(const std::string& path);
+
+struct StudyRun {
+  std::string scenario, controller;  // names
+  RunSummary summary;
+};
+
+// Called after the runs, tables and manifest are written and before they are committed, with
+// the transaction's staging directory (which becomes DIR) and the runs; `mrm-ftc reproduce`
+// draws the figures there. Its result is StudyResult::finished.
+using StudyFinish = std::function<bool(const std::string& staging_dir, const std::vector<StudyRun>& runs)>;
+
+struct StudyResult {
+  std::vector<StudyRun> runs;  // scenario-major, controllers in the study's order
+  bool finished = true;        // what `finish` returned
+};
+
+// Runs every scenario with every controller (its default gains) on `workers` threads (0 = one
+// per core) and writes out_dir as one transaction (OutputTransaction): SCENARIO/CONTROLLER/
+// {trajectory.csv,summary.json}, each table's NAME.csv and NAME.md, and manifest.json (what the
+// figure script reads). Bad input throws InputError before anything is written.
+StudyResult run_study(const Study& study, const std::string& out_dir, int workers = 0, const StudyFinish& finish = {});
+
+}  // namespace mrm
