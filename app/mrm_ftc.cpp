@@ -96,10 +96,11 @@ int main(int argc, char** argv) {
   export_mjcf->add_option("--integrator", integrator, "MuJoCo integrator")->check(CLI::IsMember({"RK4", "Euler"}));
   export_mjcf->footer("Example: mrm-ftc export-mjcf models/mrm3.yaml --timestep 1e-4 > mrm3.xml");
 
-  std::string reproduce_out;
+  std::string reproduce_out, study_file;
   int jobs = 0;
-  auto* reproduce = app.add_subcommand("reproduce", "Rerun the paper's simulation study: Table 1 and Figures 2-7");
+  auto* reproduce = app.add_subcommand("reproduce", "Rerun the paper's simulation study (or another study file): Table 1 and Figures 2-7");
   reproduce->add_option("--out", reproduce_out, "Output directory: new, empty, or written by mrm-ftc; replaced as a whole")->required();
+  reproduce->add_option("--study", study_file, "Study file (YAML; default: the paper's, " + mrm::app::default_study_file() + ")");
   reproduce->add_option("--jobs", jobs, "Parallel runs (default: the number of cores)")->check(CLI::NonNegativeNumber);
   reproduce->footer("Example: mrm-ftc reproduce --out out/reproduction");
 
@@ -133,7 +134,7 @@ int main(int argc, char** argv) {
     if (*simulate) return run_simulate(scenario, out_dir, controller);
     if (*validate) return run_validate(validate_scenario, validate_controller);
     if (*export_mjcf) return run_export_mjcf(robot, timestep, integrator);
-    if (*reproduce) return mrm::app::run_reproduce(reproduce_out, jobs, argv[0]);
+    if (*reproduce) return mrm::app::run_reproduce(reproduce_out, study_file, jobs);
     if (*campaign) return mrm::app::run_campaign_command(campaign_cmd);
   } catch (const mrm::InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());

@@ -1,10 +1,12 @@
 #!/usr/bin/env python3
-"""Figures 2-7 of the paper's simulation study from an `mrm-ftc reproduce` output directory.
+"""The figures of a study (the paper's: Figures 2-7) from an `mrm-ftc reproduce` output directory.
 
-Usage: plot_figures.py DIR
-Reads DIR/manifest.json (written by mrm-ftc reproduce) and DIR/<scenario>/<controller>/trajectory.csv,
-writes DIR/fig2_... to DIR/fig7_... as PNG and SVG. Needs numpy and matplotlib (Debian
-python3-numpy, python3-matplotlib).
+Usage: plot_figures.py DIR STUDY
+Reads the figures (name, kind, scenario, title) from the study file STUDY (the paper's:
+scenarios/paper_study.yaml; mrm-ftc reproduce has checked it), and DIR/manifest.json and
+DIR/<scenario>/<controller>/trajectory.csv, written by `mrm-ftc reproduce --study STUDY --out DIR`;
+writes each figure as DIR/<name>.png and DIR/<name>.svg. Needs numpy, matplotlib and PyYAML
+(Debian python3-numpy, python3-matplotlib, python3-yaml).
 """
 import json
 import multiprocessing
@@ -12,14 +14,12 @@ import os
 import sys
 
 import matplotlib
+import yaml
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-TITLE2 = ("Fig. 2: disturbance and its estimate (no fault). The observer estimates the lumped\n"
-          "uncertainty (disturbance, unlearned friction and coupling, saturation not yet in Gamma_hat, the torque\n"
-          "sensor's one-period lag, minus the switching term of Eq. 17), not the disturbance alone")
 LABELS = {"pid_smc": "PID-SMC", "nftsmc": "NFTSMC", "nn_itsmc": "proposed (NN-ITSMC)"}
 STYLES = {"pid_smc": dict(color="tab:blue", lw=1.0), "nftsmc": dict(color="tab:green", lw=1.0),
           "nn_itsmc": dict(color="tab:red", lw=1.2)}
@@ -86,9 +86,10 @@ def run_data(out, scenario, controller):
     return _CACHE[key]
 
 
-def fig2(out, manifest):
+def observer_figure(out, manifest, scenario, controller, title, name):
+    """The true lumped disturbance against the observer's estimate (the paper's Fig. 2)."""
     n = manifest["dof"]
-    d = run_data(out, "no_fault", "nn_itsmc")
+    d = run_data(out, scenario, controller)
     fig, axes = plt.subplots(n, 1, figsize=(8, 2.3 * n), sharex=True)
     axes = np.atleast_1d(axes)
     for j in range(1, n + 1):
@@ -97,10 +98,10 @@ def fig2(out, manifest):
         ax.plot(d["t"], d[f"omega_hat{j}"], color="tab:red", lw=1.0, ls="--", label=r"$\hat\Omega$ (observer, Eq. 17)")
         ax.set_ylabel(f"joint {j} (rad/s²)")
         ax.grid(True, alpha=0.3)
-    axes[0].set_title(TITLE2, fontsize=9)
+    axes[0].set_title(title, fontsize=9)
     axes[0].legend(loc="upper right", fontsize=8)
     axes[-1].set_xlabel("t (s)")
-    save(fig, out, "fig2_disturbance_estimate")
+    save(fig, out, name)
 
 
 def per_joint(out, manifest, scenario, key, ylabel, title, name, **kw):
@@ -111,26 +112,21 @@ def per_joint(out, manifest, scenario, key, ylabel, title, name, **kw):
     save(per_joint_figure(runs, manifest["dof"], key, ylabel, title, faults, **kw), out, name)
 
 
-def tasks(manifest):
-    names = {sc["name"] for sc in manifest["scenarios"]}
-    t = [(fig2, ()),
-         (per_joint, ("no_fault", "q", "q (rad)", "Fig. 3: tracking without fault", "fig3_tracking_no_fault"),
-          {"reference": True}),
-         (per_joint, ("no_fault", "e", "|e| (rad)", "Fig. 4: tracking errors without fault", "fig4_errors_no_fault"),
-          {"log_abs": True}),
-         (per_joint, ("no_fault", "u", "u (N m, motor)", "Fig. 5: control inputs without fault", "fig5_inputs_no_fault"),
-          {"with_rated": True})]
-    if "no_fault_joint_side" in names:
-        t.append((per_joint, ("no_fault_joint_side", "e", "|e| (rad)",
-                              "Fig. 4 (sensitivity): errors without fault, disturbance on the joint side",
-                              "fig4_errors_no_fault_joint_side"), {"log_abs": True}))
-    for name in ("fault", "fault_physical", "fault_joint_side"):
-        if name in names:
-            t.append((per_joint, (name, "e", "|e| (rad)", f"Fig. 6: tracking errors with fault ({name})",
-                                  f"fig6_errors_{name}"), {"log_abs": True}))
-            t.append((per_joint, (name, "u", "u (N m, motor)", f"Fig. 7: control inputs with fault ({name})",
-                                  f"fig7_inputs_{name}"), {"with_rated": True}))
-    return [(f, a, k[0] if k else {}) for f, a, *k in t]
+# Per-joint figure kinds: the trajectory column, the axis label and how it is drawn.
+KINDS = {"tracking": ("q", "q (rad)", {"reference": True}),
+         "errors": ("e", "|e| (rad)", {"log_abs": True}),
+         "inputs": ("u", "u (N m, motor)", {"with_rated": True})}
+
+
+def tasks(figures):
+    t = []
+    for f in figures:
+        if f["kind"] == "observer":
+            t.append((observer_figure, (f["scenario"], f["controller"], f["title"], f["name"]), {}))
+        else:
+            key, ylabel, kwargs = KINDS[f["kind"]]
+            t.append((per_joint, (f["scenario"], key, ylabel, f["title"], f["name"]), dict(kwargs)))
+    return t
 
 
 def run_task(job):
@@ -139,13 +135,15 @@ def run_task(job):
 
 
 def main():
-    if len(sys.argv) != 2:
+    if len(sys.argv) != 3:
         print(__doc__, file=sys.stderr)
         return 2
-    out = sys.argv[1]
+    out, study = sys.argv[1], sys.argv[2]
     with open(os.path.join(out, "manifest.json")) as f:
         manifest = json.load(f)
-    jobs = [(out, manifest, t) for t in tasks(manifest)]
+    with open(study) as f:
+        figures = yaml.safe_load(f).get("figures", [])
+    jobs = [(out, manifest, t) for t in tasks(figures)]
     workers = max(1, min(len(jobs), os.cpu_count() or 1))
     if workers == 1:
         for job in jobs:
