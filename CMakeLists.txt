@@ -54,7 +54,7 @@ add_library(mrm_warnings INTERFACE)
 target_compile_options(mrm_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror
   $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
-file(GLOB MRM_SOURCES CONFIGURE_DEPENDS src/*.cpp src/io/*.cpp src/controllers/*.cpp)
+file(GLOB MRM_SOURCES CONFIGURE_DEPENDS src/*.cpp src/io/*.cpp src/controllers/*.cpp src/plant/*.cpp)
 add_library(mrm ${MRM_SOURCES})
 add_library(mrm::mrm ALIAS mrm)
 if(MRM_TEST_INJECT_ALLOC)

@@ -16,13 +16,21 @@ struct Expression::Impl {
 };
 
 namespace {
-void compile(mu::Parser& parser, const std::string& text, const std::vector<VariableBinding>& bindings,
-             const SourceLocation& where, const std::vector<NamedConstant>& constants) {
+// Compiles and returns the variables the text reads.
+std::vector<VariableBinding> compile(mu::Parser& parser, const std::string& text,
+                                     const std::vector<VariableBinding>& bindings, const SourceLocation& where,
+                                     const std::vector<NamedConstant>& constants) {
   try {
     define_expression_constants(parser, constants);
     for (const auto& b : bindings) parser.DefineVar(b.name, b.address);
     parser.SetExpr(text);
-    (void)parser.Eval();  // parses and builds the bytecode now; later evals only run it
+    (void)parser.Eval();  // parses first, so that a parse error is reported as the evaluation sees it
+    std::vector<VariableBinding> reads;
+    for (const auto& [name, address] : parser.GetUsedVar()) reads.push_back({name, address});
+    // GetUsedVar() parses again and leaves the parser in its parse-on-eval mode: this Eval builds
+    // the bytecode again now, so that later evals only run it (and allocate nothing).
+    (void)parser.Eval();
+    return reads;
   } catch (const mu::Parser::exception_type& e) {
     std::string allowed;
     for (const auto& b : bindings) allowed += (allowed.empty() ? "" : ", ") + b.name;
@@ -43,13 +51,13 @@ Expression::Expression(const std::string& text, const std::vector<std::string>& 
     : text_(text), vars_(variables.size(), 0.0), impl_(std::make_unique<Impl>()) {
   std::vector<VariableBinding> bindings;
   for (std::size_t k = 0; k < variables.size(); ++k) bindings.push_back({variables[k], &vars_[k]});
-  compile(impl_->parser, text, bindings, where, constants);
+  reads_ = compile(impl_->parser, text, bindings, where, constants);
 }
 
 Expression::Expression(const std::string& text, const std::vector<VariableBinding>& bindings,
                        const SourceLocation& where, const std::vector<NamedConstant>& constants)
     : text_(text), impl_(std::make_unique<Impl>()) {
-  compile(impl_->parser, text, bindings, where, constants);
+  reads_ = compile(impl_->parser, text, bindings, where, constants);
 }
 
 Expression::~Expression() = default;

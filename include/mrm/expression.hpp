@@ -45,10 +45,15 @@ class Expression {
   // NaN/inf, which the caller checks).
   double eval() const noexcept;
   const std::string& text() const noexcept { return text_; }
+  // The variables the text reads (muParser's list at compile time, in its order: by name), each
+  // with the address eval() reads it from: a slot of slots() or a bound address. Lets a caller
+  // reuse a value while these inputs are unchanged.
+  const std::vector<VariableBinding>& reads() const noexcept { return reads_; }
 
  private:
   std::string text_;
   std::vector<double> vars_;
+  std::vector<VariableBinding> reads_;
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -23,8 +23,13 @@
 // RK4 stage of plant_step after plant_forward at the same (q, dq) (the simulator's sensor
 // sample) and plant_actuate with the same (t, q, dq, u) (its record of the applied torque)
 // costs only the solve. The results are exactly those of a fresh evaluation (as long as nothing
-// but these functions writes into PlantData). Within plant_step, the stages after the first
+// but these functions writes into PlantData's outputs). Within plant_step, the stages after the first
 // skip the saturation when there are no faults and no disturbance (it depends on u only).
+//
+// Sources, one job each (src/plant/): plant_data.cpp (construction), expression_memo.cpp (the
+// reuse of an expression's value), actuation.cpp (actuate + disturb), dynamics_stage.cpp
+// (friction, factorization and solve, and the reuse of the (q, dq) part), integrator.cpp
+// (plant_forward, RK4, semi-implicit Euler), diagnostics.cpp (system matrix, energy).
 #include <Eigen/Core>
 #include <vector>
 
@@ -50,13 +55,60 @@ struct PlantState {
   Eigen::VectorXd dq;   // n, rad/s
 };
 
-struct PlantData {
+class PlantData;
+
+namespace detail {
+// A compiled expression's value, reused while the variables it reads (Expression::reads()) hold
+// bitwise the same values, e.g. a disturbance of t alone at the two RK4 stages at t + h/2.
+struct ExpressionMemo {
+  std::vector<const double*> inputs;  // the variable slots the expression reads
+  std::vector<double> last;           // their values at the last evaluation
+  double value = 0.0;
+  bool valid = false;
+};
+
+// PlantData's private state: per-joint constants, the compiled expressions and their variables,
+// the keys of the reuse (the inputs of the last evaluation of each part) and the integrator's
+// workspace. Only the plant's own functions reach it (src/plant/internal.hpp).
+struct PlantInternal {
+  Eigen::VectorXd gear, rotor, armature;     // n: gamma, I_m, I_m gamma^2
+  Eigen::VectorXd kappa;                     // n: gamma I_m with rotor_coupling true, else 0
+  std::vector<unsigned char> friction_kind;  // n: 0 viscous only, 1 no Stribeck term, 2 full
+
+  bool state_valid = false;                  // the (q, dq) part holds state_q, state_dq
+  Eigen::VectorXd state_q, state_dq;
+  bool actuation_valid = false;              // actuate + disturb hold actuation_t/q/dq/u
+  double actuation_t = 0.0;
+  Eigen::VectorXd actuation_q, actuation_dq, actuation_u;  // q, dq kept only if expressions_read_state
+  bool expressions_read_state = false;       // some expression reads theta or dtheta
+
+  // Integrator workspace: RK4's k1 + 2 k2 + 2 k3 + k4 for q and dq, and the stage state.
+  Eigen::VectorXd rk4_sum_q, rk4_sum_dq;
+  PlantState stage;
+
+  // Variables of the compiled expressions, written once per evaluation (see
+  // plant_expression_variables()): time, and per joint theta, dtheta, tau (after saturation).
+  double expr_t = 0.0;
+  Eigen::VectorXd expr_theta, expr_dtheta, expr_tau;
+  std::vector<Expression> disturbance_expr;  // n, or empty when the scenario has none
+  std::vector<int> fault_expr_index;         // per fault: index into fault_expr, or -1
+  std::vector<Expression> fault_expr;
+  std::vector<ExpressionMemo> disturbance_memo, fault_memo;  // parallel to the two above
+};
+
+struct PlantAccess;  // defined in src/plant/internal.hpp
+}  // namespace detail
+
+class PlantData {
+ public:
   // Compiles the model's expressions; throws InputError on a bad expression. Sizes everything.
-  // Not copyable or movable: compiled expressions hold the addresses of the expr_* buffers.
+  // Not copyable or movable: compiled expressions hold the addresses of their variables here.
   explicit PlantData(const PlantModel& pm);
   PlantData(const PlantData&) = delete;
   PlantData& operator=(const PlantData&) = delete;
 
+  // The outputs below are for reading: they are written by the plant functions, and a reused
+  // part (see above) leaves its outputs as they are. The reuse keys are private.
   DynamicsData dyn;                 // kinematics, M or the ABA workspace: written by the dynamics stage
 
   // Written by the actuate stage (motor side, N m unless said):
@@ -73,40 +125,10 @@ struct PlantData {
   Eigen::VectorXd ddq;              // n, rad/s^2
   Eigen::VectorXd tau_s;            // n, JOINT side: what each torque sensor measures
   Eigen::VectorXd joint_force;      // n, link side gamma .* (tau - d - f + I_m gamma phi), N m
-  // Internal: per-joint constants and the keys of the reuse described above (the inputs of the
-  // last evaluation of each part). Do not write.
-  Eigen::VectorXd gear, rotor, armature;   // n: gamma, I_m, I_m gamma^2
-  Eigen::VectorXd kappa;                   // n: gamma I_m with rotor_coupling true, else 0
-  std::vector<unsigned char> friction_kind;  // n: 0 viscous only, 1 no Stribeck term, 2 full
-  bool state_valid = false;         // the (q, dq) part holds state_q, state_dq
-  Eigen::VectorXd state_q, state_dq;
-  bool actuation_valid = false;     // actuate + disturb hold actuation_t/q/dq/u
-  double actuation_t = 0.0;
-  Eigen::VectorXd actuation_q, actuation_dq, actuation_u;  // q, dq kept only if expressions_read_state
-  bool expressions_read_state = false;  // some expression reads theta or dtheta (set at construction)
 
-  // Integrator workspace: RK4's k1 + 2 k2 + 2 k3 + k4 for q and dq, and the stage state.
-  Eigen::VectorXd rk4_sum_q, rk4_sum_dq, zero;
-  PlantState stage;
-
-  // Variables of the compiled expressions, written once per evaluation (see
-  // plant_expression_variables()): time, and per joint theta, dtheta, tau (after saturation).
-  double expr_t = 0.0;
-  Eigen::VectorXd expr_theta, expr_dtheta, expr_tau;
-  std::vector<Expression> disturbance_expr;   // n, or empty when the scenario has none
-  std::vector<int> fault_expr_index;          // per fault: index into fault_expr, or -1
-  std::vector<Expression> fault_expr;
-  // Internal: each expression's value is reused while the variables it uses (found when it is
-  // compiled) hold bitwise the same values, e.g. a disturbance of t alone at the two RK4 stages
-  // at t + h/2. Parallel to disturbance_expr and fault_expr.
-  struct ExpressionMemo {
-    std::vector<const double*> inputs;  // the variable slots the expression reads
-    std::vector<double> last;           // their values at the last evaluation
-    double value = 0.0;
-    bool valid = false;
-    bool enabled = false;               // false: evaluate every time
-  };
-  std::vector<ExpressionMemo> disturbance_memo, fault_memo;
+ private:
+  friend struct detail::PlantAccess;
+  detail::PlantInternal internal_;
 };
 
 // All stages at (t, q, dq) with held command u (motor side, N m). Fills pd.ddq, pd.tau_s, ...

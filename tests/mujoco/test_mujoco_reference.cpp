@@ -1,4 +1,4 @@
-// Independent-reference checks: OUR dynamics and plant (src/dynamics.cpp, src/plant.cpp) against
+// Independent-reference checks: OUR dynamics and plant (src/dynamics.cpp, src/plant/) against
 // MuJoCo (libmujoco 2.2.2), on models MuJoCo represents exactly (viscous friction only,
 // rotor_coupling: false). See docs/mujoco_reference.md.
 //

@@ -1,0 +1,118 @@
+// The plant's actuate and disturb stages (true limits, saturation, faults, disturbance) and the
+// reuse of their outputs at the same (t, q, dq, u): plant_actuate().
+#include <algorithm>
+#include <cstring>
+
+#include "expression_memo.hpp"
+#include "internal.hpp"
+
+namespace mrm {
+
+namespace {
+
+bool active(const FaultSpec& f, double t) noexcept { return t >= f.at; }
+
+// Stage "actuate": true limits, saturation, actuator faults, applied torque; and phi (Eq. 2).
+void actuate(const PlantModel& pm, PlantData& pd, double t, const Eigen::VectorXd& u) noexcept {
+  detail::PlantInternal& in = detail::internal(pd);
+  const int n = pm.model.dof();
+  for (int i = 0; i < n; ++i) {
+    const JointModule& m = pm.model.modules[static_cast<std::size_t>(i)];
+    pd.limit_min[i] = m.rated_torque_min;
+    pd.limit_max[i] = m.rated_torque_max;
+  }
+  if (pm.faults.empty()) {
+    // Without faults phi and failed stay zero, and tau is tau_sat (already within the limits).
+    for (int i = 0; i < n; ++i) {
+      const double v = std::clamp(u[i], pd.limit_min[i], pd.limit_max[i]);
+      pd.tau_sat[i] = v;
+      pd.tau[i] = v;
+      in.expr_tau[i] = v;
+    }
+    return;
+  }
+  for (const FaultSpec& f : pm.faults)  // a later torque_limits fault replaces an earlier one
+    if (f.type == FaultType::torque_limits && active(f, t)) {
+      pd.limit_min[f.joint] = f.limit_min;
+      pd.limit_max[f.joint] = f.limit_max;
+    }
+  for (int i = 0; i < n; ++i) pd.tau_sat[i] = std::clamp(u[i], pd.limit_min[i], pd.limit_max[i]);
+  pd.tau = pd.tau_sat;
+  in.expr_tau = pd.tau_sat;
+  pd.phi.setZero();
+  std::fill(pd.failed.begin(), pd.failed.end(), 0);
+  for (std::size_t k = 0; k < pm.faults.size(); ++k) {
+    const FaultSpec& f = pm.faults[k];
+    if (!active(f, t)) continue;
+    const int i = f.joint;
+    switch (f.type) {
+      case FaultType::loss_of_effectiveness: pd.tau[i] *= 1.0 - f.fraction; break;
+      case FaultType::bias: pd.tau[i] += f.torque; break;
+      case FaultType::failure: pd.failed[static_cast<std::size_t>(i)] = 1; break;
+      case FaultType::torque_limits: break;  // handled above
+      case FaultType::additive: {
+        const auto e = static_cast<std::size_t>(in.fault_expr_index[k]);
+        const double value = detail::eval_memo(in.fault_expr[e], in.fault_memo[e]);
+        if (f.domain == FaultDomain::torque)
+          pd.tau[i] += value;
+        else
+          pd.phi[i] += value;
+        break;
+      }
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    // The actuator cannot exceed its true limits, whatever fault acts inside it.
+    pd.tau[i] = pd.failed[static_cast<std::size_t>(i)] ? 0.0 : std::clamp(pd.tau[i], pd.limit_min[i], pd.limit_max[i]);
+  }
+}
+
+// Stage "disturb": motor-side disturbance torque.
+void disturb(const PlantModel& pm, PlantData& pd) noexcept {
+  detail::PlantInternal& in = detail::internal(pd);
+  if (in.disturbance_expr.empty()) return;  // d stays zero
+  for (int i = 0; i < pm.model.dof(); ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const double value = detail::eval_memo(in.disturbance_expr[k], in.disturbance_memo[k]);
+    pd.d[i] = pm.disturbance.side == DisturbanceSide::joint
+                  ? value / pm.model.modules[static_cast<std::size_t>(i)].gear_ratio
+                  : value;
+  }
+}
+
+}  // namespace
+
+void plant_actuate(const PlantModel& pm, PlantData& pd, double t, const Eigen::VectorXd& q,
+                   const Eigen::VectorXd& dq, const Eigen::VectorXd& u) noexcept {
+  detail::PlantInternal& in = detail::internal(pd);
+  const bool has_expr = !in.disturbance_expr.empty() || !in.fault_expr.empty();
+  if (!has_expr && pm.faults.empty()) {  // saturation only: cheaper than any reuse check
+    actuate(pm, pd, t, u);
+    return;
+  }
+  // The outputs depend on u, t, and on (q, dq) only through expressions that read them.
+  // Bitwise comparisons: equal bits give equal outputs (+0 and -0 are not taken as the same).
+  const auto bytes = static_cast<std::size_t>(pm.model.dof()) * sizeof(double);
+  const bool reads_state = in.expressions_read_state;
+  if (in.actuation_valid && t == in.actuation_t && std::memcmp(u.data(), in.actuation_u.data(), bytes) == 0 &&
+      (!reads_state || (std::memcmp(q.data(), in.actuation_q.data(), bytes) == 0 &&
+                        std::memcmp(dq.data(), in.actuation_dq.data(), bytes) == 0)))
+    return;  // the same inputs: pd already holds the outputs
+  in.actuation_valid = false;
+  if (has_expr) {
+    in.expr_t = t;
+    std::memcpy(in.expr_theta.data(), q.data(), bytes);
+    std::memcpy(in.expr_dtheta.data(), dq.data(), bytes);
+  }
+  actuate(pm, pd, t, u);
+  disturb(pm, pd);
+  std::memcpy(in.actuation_u.data(), u.data(), bytes);
+  in.actuation_t = t;
+  if (reads_state) {
+    std::memcpy(in.actuation_q.data(), q.data(), bytes);
+    std::memcpy(in.actuation_dq.data(), dq.data(), bytes);
+  }
+  in.actuation_valid = true;
+}
+
+}  // namespace mrm
