@@ -1,5 +1,8 @@
 // The articulated-body algorithm (Featherstone) for the chain with each joint's reflected rotor
-// inertia added to its D_i: O(n) forward dynamics for rotor_coupling false (docs/model.md).
+// inertia added to its D_i: O(n) forward dynamics in two variants (docs/model.md):
+// aba_factor/aba_solve for rotor_coupling false, and aba_factor_coupled/aba_solve_coupled for
+// rotor_coupling true (Eq. 1's rotor terms; the second half of this file). Both share the
+// kinematics pass, the force pass and the helpers below.
 #include <cmath>
 
 #include "dynamics_kernels.hpp"

@@ -9,10 +9,14 @@
 //   F_hat = W_f^T Phi(q, dq),  p_hat = W_p^T Phi(|s|),  Gamma_hat = W_G^T Phi(q_d, dq_d)
 //                                                                  (Eq. 12, 15, 23; N m for Gamma)
 //   Omega_hat = vartheta + sigma s                                        (Eq. 17)
-//   w     = -mu sig^a1(chi) - (p_hat + eps_hat) sw(s) - (k1 sig^1/2(s) + xi)
-//   c     : c + nu sig^a2(c) = w       (the chi_dot the law asks for, decision (a))
-//   u     = tau_s/gamma - Gamma_hat + B^-1 (ddq_d - lambda de + c - F_hat - Omega_hat)
-//                                          (Eq. 25-27 with decisions (a), (b); MOTOR side, N m)
+//   r     = (p_hat + eps_hat) sw(s) + k1 sig^1/2(s) + xi                 (rad/s^2; Eq. 26-27)
+//   c     : c + nu sig^a2(c) = -mu sig^a1(chi)   (the chi_dot of the sliding manifold, decision (a))
+//   u     = tau_s/gamma - Gamma_hat + B^-1 (ddq_d - lambda de + c - F_hat - Omega_hat - r)
+//                     (Eq. 25-27 with decisions (a), (b); MOTOR side, N m; control_law_eq25_manifold)
+// That is the default (loop_resolution: manifold). The alternative loop_resolution: full puts r
+// inside the c-equation, c + nu sig^a2(c) = -mu sig^a1(chi) - r, and then
+// u = tau_s/gamma - Gamma_hat + B^-1 (ddq_d - lambda de + c - F_hat - Omega_hat) (control_law_eq25);
+// docs/controllers.md, decision (a), says why the default is the manifold law.
 // then the states advance by explicit Euler over dt with the values at t_k and this u:
 //   vartheta_dot = -sigma [ B (u + Gamma_hat) + p_hat sw(s) - B tau_s/gamma + F_hat - ddq_d
 //                          + lambda de + mu sig^a1(chi) + nu sig^a2(c) + Omega_hat ]   (Eq. 17, (c))
@@ -79,9 +83,9 @@ struct NnItsmcOptions {
   LoopResolution loop_resolution = LoopResolution::manifold;
 };
 
-// One joint of the proposed controller: the law in the file comment above,
-//   u = tau_s/gamma - Gamma_hat + B^-1 (ddq_d - lambda de + c - F_hat - Omega_hat),
-// computed from the states at t_k, after which the states advance to t_{k+1}.
+// One joint of the proposed controller: the law in the file comment above (the manifold law
+// unless options.loop_resolution is full), computed from the states at t_k, after which the
+// states advance to t_{k+1}.
 class NnItsmcJointController final : public JointController {
  public:
   // Throws std::invalid_argument if gains.validate() fails (the factory reports InputError first).

@@ -7,7 +7,8 @@
 // Eq. 5 as printed has no minus sign in the exponent; that would make every activation >= 1 and
 // grow without bound away from the centres, which is not a Gaussian receptive field and not what
 // RBF approximation theory (or the paper's own "Gaussian function") means. The minus sign is
-// restored here (tests/test_ctl_rbf.cpp checks Phi_j <= 1, = 1 at its centre).
+// restored here (tests/test_ctl_nn_itsmc_parts.cpp, CtlRbf.GaussianHasNegativeExponent, checks
+// Phi_j <= 1, = 1 at its centre).
 //
 // Fast path of Eq. 5 (the paper's layout: node j centred at (c_j, ..., c_j), c_j = c_0 + j h):
 // with d = x - c_0 (each component), S1 = sum d_i, S2 = sum d_i^2, k = 1/(2 b^2), n = Inputs,

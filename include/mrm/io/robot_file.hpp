@@ -1,5 +1,7 @@
 #pragma once
-// Robot files (YAML): see docs/file_formats.md and ../shared/acceptance/robots/mrm3_viscous.yaml.
+// Robot files (YAML; a robot file may instead name a URDF, key `urdf`): see docs/file_formats.md;
+// examples are models/mrm3.yaml and tests/fixtures/robots/ (mrm3_viscous.yaml there is a copy of
+// the acceptance fixture).
 #include <string>
 #include <vector>
 

@@ -1,5 +1,6 @@
 #pragma once
-// Scenario files (YAML): see docs/file_formats.md and ../shared/acceptance/open_loop_viscous.yaml.
+// Scenario files (YAML): see docs/file_formats.md; an example is tests/fixtures/open_loop_viscous.yaml
+// (a copy of the acceptance fixture), and the paper study's are in scenarios/.
 #include <string>
 #include <vector>
 
