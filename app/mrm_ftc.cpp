@@ -2,7 +2,7 @@
 // output files), 3 the simulation diverged (outputs written, summary says when), 1 other errors.
 #include <CLI/CLI.hpp>
 #include <cstdio>
-#include <fmt/core.h>
+#include <fmt/format.h>
 #include <iostream>
 #include <string>
 
@@ -20,11 +20,7 @@ namespace {
 constexpr int kExitBadInput = 2;
 constexpr int kExitDiverged = 3;
 
-std::string controller_list() {
-  std::string s;
-  for (const auto& t : mrm::controller_types()) s += (s.empty() ? "" : ", ") + t;
-  return s;
-}
+std::string controller_list() { return fmt::format("{}", fmt::join(mrm::controller_types(), ", ")); }
 
 int run_simulate(const std::string& scenario_path, const std::string& out_dir, const std::string& controller) {
   mrm::app::PreparedRun p = mrm::app::prepare_run(scenario_path, controller);

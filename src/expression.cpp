@@ -2,12 +2,16 @@
 
 #include <muParser.h>
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <ranges>
 #include <string>
 
 #include "mrm/io/input_error.hpp"
+#include "mrm/io/words.hpp"
 
 namespace mrm {
 
@@ -16,6 +20,21 @@ struct Expression::Impl {
 };
 
 namespace {
+// Expressions must be pure: muParser's assignments (=, +=, -=, *=, /=) would write a variable
+// that other expressions read. Every '=' that is not part of ==, <=, >= or != is one.
+bool assigns(const std::string& text) {
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] != '=') continue;
+    if (i + 1 < text.size() && text[i + 1] == '=') {
+      ++i;  // ==
+      continue;
+    }
+    if (i > 0 && (text[i - 1] == '<' || text[i - 1] == '>' || text[i - 1] == '!')) continue;
+    return true;
+  }
+  return false;
+}
+
 // Compiles and returns the variables the text reads.
 std::vector<VariableBinding> compile(mu::Parser& parser, const std::string& text,
                                      const std::vector<VariableBinding>& bindings, const SourceLocation& where,
@@ -23,8 +42,11 @@ std::vector<VariableBinding> compile(mu::Parser& parser, const std::string& text
   try {
     define_expression_constants(parser, constants);
     for (const auto& b : bindings) parser.DefineVar(b.name, b.address);
+    if (assigns(text)) throw mu::ParserError("assignment ('=', '+=', ...) is not allowed: expressions are pure (compare with ==)");
     parser.SetExpr(text);
     (void)parser.Eval();  // parses first, so that a parse error is reported as the evaluation sees it
+    // muParser's top-level comma gives several results ("1,2"); a function's argument commas do not.
+    if (parser.GetNumResults() != 1) throw mu::ParserError("a single value, not a list (',' separates only a function's arguments)");
     std::vector<VariableBinding> reads;
     for (const auto& [name, address] : parser.GetUsedVar()) reads.push_back({name, address});
     // GetUsedVar() parses again and leaves the parser in its parse-on-eval mode: this Eval builds
@@ -32,16 +54,15 @@ std::vector<VariableBinding> compile(mu::Parser& parser, const std::string& text
     (void)parser.Eval();
     return reads;
   } catch (const mu::Parser::exception_type& e) {
-    std::string allowed;
-    for (const auto& b : bindings) allowed += (allowed.empty() ? "" : ", ") + b.name;
-    std::string params;
-    for (const auto& c : constants) params += (params.empty() ? "" : ", ") + c.name;
+    std::string allowed = fmt::format("{}", fmt::join(bindings | std::views::transform(&VariableBinding::name), ", "));
+    const std::string params = fmt::format("{}", fmt::join(constants | std::views::transform(&NamedConstant::name), ", "));
     if (!params.empty()) allowed += (allowed.empty() ? "the parameters " : " and the parameters ") + params;
     const std::string problem = e.GetCode() == mu::ecUNASSIGNABLE_TOKEN
-                                    ? "unknown variable or function \"" + e.GetToken() + "\""
-                                    : e.GetMsg();
-    throw InputError(where, "a valid expression of " + (allowed.empty() ? std::string("no variables") : allowed) +
-                                "; \"" + text + "\": " + problem);
+                                    ? "unknown variable or function \"" + excerpt(e.GetToken()) + "\""
+                                    : excerpt(e.GetMsg(), 2 * kExcerptChars);  // it may quote a long token
+    throw InputError(where, "a valid expression of " +
+                                (allowed.empty() ? std::string("no variables") : allowed) +
+                                "; \"" + excerpt(text) + "\": " + problem);
   }
 }
 }  // namespace

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "mrm/io/words.hpp"
+
 namespace mrm {
 namespace {
 // The message is one line, but the user text it quotes (an expression, a key, a value) may hold
@@ -26,7 +28,7 @@ std::string format_input_error(const std::string& file, int line, const std::str
   m.append(file.empty() ? "<input>" : file.c_str());
   if (line > 0) m.append(":").append(std::to_string(line));
   m.append(": ");
-  if (!key.empty()) m.append(key).append(": ");
+  if (!key.empty()) m.append(excerpt(key)).append(": ");  // a key is user text too (an unknown key)
   m.append(expected);
   return one_line(m);
 }

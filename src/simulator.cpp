@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
 
 namespace mrm {
 
@@ -14,6 +15,9 @@ Simulator::Simulator(const Scenario& scenario, std::unique_ptr<ArmController> co
       controller_(std::move(controller)),
       n_(scenario.model.dof()),
       dt_(scenario.simulation.control_period) {
+  const double periods = std::round(scenario.simulation.duration / dt_);
+  if (!(periods >= 0.0 && periods <= kMaxRunSteps))
+    throw std::invalid_argument("Simulator: duration / control_period must be a period count from 0 to 1e12");
   for (Eigen::VectorXd* v : {&u_, &u_prev_, &tau_, &tau_s_, &d_, &q_ref_, &dq_ref_, &ddq_ref_, &q_meas_, &dq_meas_,
                              &tau_s_meas_, &sum_sq_error_, &x_.q, &x_.dq})
     *v = Eigen::VectorXd::Zero(n_);

@@ -34,7 +34,17 @@ foreach(src ${MRM_TEST_SOURCES})
   target_link_libraries(${name} PRIVATE mrm GTest::gtest GTest::gtest_main yaml-cpp nlohmann_json::nlohmann_json mrm_warnings)
   target_compile_options(${name} PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/test_paths.hpp)
   add_dependencies(${name} mrm-ftc)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "${MRM_TEST_ENV}")
+  # LoadScale.* tests run below, on their own with a tighter TIMEOUT.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-LoadScale.*"
+                       PROPERTIES TIMEOUT 600 ENVIRONMENT "${MRM_TEST_ENV}")
+endforeach()
+
+# Loading cost: maps of 200k keys, which the quadratic loaders of the past needed minutes for. The
+# 120 s TIMEOUT is the check (about 6 times what the linear loader needed on a loaded 2-core
+# machine, under a third of what the quadratic one needed); no time is measured in the tests.
+foreach(name test_scenario_file test_ctl_gains)
+  add_test(NAME ${name}.LoadScale COMMAND ${name} --gtest_filter=LoadScale.*)
+  set_tests_properties(${name}.LoadScale PROPERTIES TIMEOUT 120 ENVIRONMENT "${MRM_TEST_ENV}")
 endforeach()
 
 # MuJoCo is the independent reference simulator: tests named test_mujoco_*.cpp live in mujoco/.

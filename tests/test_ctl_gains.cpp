@@ -166,6 +166,18 @@ TEST(CtlGains, InvalidValues) {
   ControllerSpec s = spec_of("pd_jtf");
   add_gain(s, "kp", {std::nan("")}, 18);
   expect_input_error(s, 18, "controller.gains.kp", "NaN");
+  // The unbounded default of a bound cannot be written in a file (.inf is rejected there): the
+  // message says to leave the gain out instead.
+  for (const char* g : {"eps_max", "w_p_max"}) {
+    s = spec_of("nn_itsmc");
+    add_gain(s, g, {-1.0}, 19);
+    expect_input_error(s, 19, std::string("controller.gains.") + g, "leave the gain out");
+    try {
+      build(s);
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()).find(".inf"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(CtlGains, UnknownNamesAndWrongLengths) {
@@ -227,4 +239,50 @@ TEST(CtlOptions, AblationOptionReachesTheJoints) {
   for (int k = 0; k < 100; ++k) ASSERT_EQ(c->update(in, 1e-4, u), ControlStatus::ok);
   const int omega = diagnostic_index(*c, "omega_hat");
   for (int i = 0; i < 3; ++i) EXPECT_EQ(c->diagnostic(omega, i), 0.0);
+}
+
+TEST(CtlOptions, LongNamesAndValuesAreCutInMessages) {
+  const std::string big(5'000'000, 'x');
+  const auto expect_short = [](const ControllerSpec& spec, const std::string& fragment) {
+    try {
+      build(spec);
+      ADD_FAILURE() << "no InputError";
+    } catch (const InputError& e) {
+      const std::string w = e.what();
+      EXPECT_LT(w.size(), 300u) << w.substr(0, 400);
+      EXPECT_NE(w.find("..."), std::string::npos) << w.substr(0, 400);
+      EXPECT_NE(w.find(fragment), std::string::npos) << w.substr(0, 400);
+    }
+  };
+  expect_short(spec_of(big), "a controller type");
+  ControllerSpec s = spec_of("nn_itsmc");
+  add_option(s, "observer", big);
+  expect_short(s, "true or false");
+  s = spec_of("nn_itsmc");
+  add_option(s, "switching", big);
+  expect_short(s, "sign | saturation");
+  s = spec_of("pid_smc");
+  add_gain(s, big, {1.0});  // its key, controller.gains.xxx..., is cut too
+  expect_short(s, "a gain of the pid_smc controller");
+  s = spec_of("nn_itsmc");
+  add_gain(s, big, {1.0});
+  add_gain(s, big, {2.0});
+  expect_short(s, "given twice");
+}
+
+// 200k gains and 200k options built in code (the scenario loader's duplicate check does not
+// guard these): the reader's own duplicate check and lookups once compared every name with every
+// other (minutes); indexed, this is linear. Runs under its own ctest TIMEOUT of 120 s
+// (tests/CMakeLists.txt), which only a near-linear reader meets.
+TEST(LoadScale, GainReaderTakesHugeMapsInLinearTime) {
+  constexpr int kNames = 200'000;
+  ControllerSpec s = spec_of("pid_smc");
+  for (int i = 0; i < kNames; ++i) add_gain(s, "g" + std::to_string(i), {1.0}, 10);
+  for (int i = 0; i < kNames; ++i) add_option(s, "o" + std::to_string(i), "on", 20);
+  add_gain(s, "kp", {2.0}, 30);  // a known gain after all of them is still found
+  expect_input_error(s, 10, "controller.gains.g0", "a gain of the pid_smc controller");
+  s.gains.erase(s.gains.begin(), s.gains.begin() + kNames);
+  expect_input_error(s, 20, "controller.options.o0", "an option of the pid_smc controller");
+  add_gain(s, "kp", {3.0}, 31);  // the duplicate comes last
+  expect_input_error(s, 31, "controller.gains.kp", "given twice");
 }

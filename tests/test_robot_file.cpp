@@ -296,6 +296,44 @@ TEST(RobotFileBad, DuplicateModuleName) {
   expect_error(parse_error(two), 13, "modules[1].name", "not used before");
 }
 
+// The same boolean words as controller options (bool_from_word), nothing else.
+TEST(RobotFile, BooleansAreTheWordsOfEveryFile) {
+  for (const char* yes : {"true", "True", "TRUE", "yes", "Yes", "on", "ON"})
+    EXPECT_TRUE(mrm::parse_robot_yaml(replace(good_robot(), "rotor_coupling: true", std::string("rotor_coupling: ") + yes),
+                                      "ok.yaml")
+                    .rotor_coupling)
+        << yes;
+  for (const char* no : {"false", "False", "no", "NO", "off", "Off"})
+    EXPECT_FALSE(mrm::parse_robot_yaml(replace(good_robot(), "rotor_coupling: true", std::string("rotor_coupling: ") + no),
+                                       "ok.yaml")
+                     .rotor_coupling)
+        << no;
+  for (const char* bad : {"1", "0", "y", "n", "\"true\"", "truee"})
+    expect_error(parse_error(replace(good_robot(), "rotor_coupling: true", std::string("rotor_coupling: ") + bad)), 3,
+                 "rotor_coupling", "true or false (or yes/no, on/off)");
+}
+
+TEST(RobotFileBad, LongNamesAndPathsAreCutInMessages) {
+  const std::string big(5'000'000, 'x');
+  const auto expect_short = [](const InputError& e, const std::string& fragment) {
+    const std::string w = e.what();
+    EXPECT_LT(w.size(), 300u) << w.substr(0, 400);
+    EXPECT_NE(w.find("..."), std::string::npos) << w.substr(0, 400);
+    EXPECT_NE(w.find(fragment), std::string::npos) << w.substr(0, 400);
+  };
+  const std::string module = "  - name: " + big + "\n    joint: { axis: [0, 1, 0] }\n"
+                             "    link: { mass: 1, com: [0, 0, 0], inertia: [1, 1, 1, 0, 0, 0] }\n"
+                             "    motor: { rotor_inertia: 1, gear_ratio: 1, torque_limits: [-1, 1] }\n";
+  expect_short(parse_error(good_robot() + module + module), "not used before");
+  expect_short(parse_error(good_robot() + "? " + big + "\n: red\n"), "unknown key");  // explicit: > 1024 chars
+  try {
+    (void)mrm::resolve_robot_path(big, "dir/scenario.yaml", 4);
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    expect_short(e, "shipped model name");
+  }
+}
+
 TEST(RobotFileBad, MissingFile) {
   try {
     (void)mrm::load_robot_file("/nonexistent/dir/robot.yaml");

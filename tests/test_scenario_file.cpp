@@ -7,13 +7,17 @@
 #include "input_error_checks.hpp"
 #include "temp_dir.hpp"
 
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <optional>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 
 #include "mrm/io/input_error.hpp"
 #include "mrm/io/robot_file.hpp"
@@ -52,7 +56,31 @@ void expect_error(const InputError& e, const std::string& file, int line, const 
   mrm::test_support::expect_input_error(e, file, line, key, word);
 }
 
-// Writes `text` as scenario.yaml in a fresh temp dir and expects the load to fail there.
+int run_cli(const std::string& args) {
+  const std::string cmd = std::string(MRM_CLI) + " " + args + " > /dev/null 2>&1";
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// `validate` and `simulate` agree on what is valid: for a file the loader rejects, both exit
+// with 2, and simulate leaves no output directory and nothing else in `dir`.
+void expect_cli_rejects(const std::string& path, const fs::path& dir) {
+  const auto listing = [&] {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+  };
+  const std::vector<std::string> before = listing();
+  const int validated = run_cli("validate '" + path + "'");
+  const int simulated = run_cli("simulate '" + path + "' --out '" + (dir / "out").string() + "'");
+  EXPECT_EQ(validated, 2) << path;
+  EXPECT_EQ(simulated, 2) << path;
+  EXPECT_EQ(listing(), before) << "simulate left files beside " << path;
+}
+
+// Writes `text` as scenario.yaml in a fresh temp dir and expects the load to fail there, and
+// the command line's validate and simulate to reject it too.
 void expect_scenario_error(const std::string& text, int line, const std::string& key, const std::string& word) {
   TempDir dir;
   const std::string p = dir.write("scenario.yaml", text);
@@ -62,6 +90,7 @@ void expect_scenario_error(const std::string& text, int line, const std::string&
   } catch (const InputError& e) {
     expect_error(e, p, line, key, word);
   }
+  expect_cli_rejects(p, dir.path());
 }
 
 mrm::Scenario load_text(const std::string& text) {
@@ -235,7 +264,7 @@ TEST(ScenarioFileBad, WrongType) {
                         "simulation.integrator", "rk4");
   expect_scenario_error("robot: [mrm3]\nsimulation: {duration: 1}\ncontroller: {type: x}\n", 1, "robot", "robot file");
   expect_scenario_error(good_scenario() + "faults: {type: failure}\n", 10, "faults", "list of faults");
-  expect_scenario_error(good_scenario() + "output: {every: 0}\n", 10, "output.every", ">= 1");
+  expect_scenario_error(good_scenario() + "output: {every: 0}\n", 10, "output.every", "from 1 to");
 }
 
 TEST(ScenarioFileBad, NaN) {
@@ -372,6 +401,194 @@ TEST(ScenarioFileBad, EmptyFile) {
   expect_scenario_error("\n# nothing here\n", 0, "", "empty");
 }
 
+// ---- integers: each must fit the field that holds it (nothing is cut to fit) ----
+
+TEST(ScenarioFileBad, IntegersOutsideTheirFieldsRange) {
+  // output.every and simulation.substeps are int: 4294967297 would wrap to 1, 2147483648 to < 0.
+  for (const char* v : {"4294967296", "4294967297", "2147483648", "9223372036854775808"})
+    expect_scenario_error(good_scenario() + "output: {every: " + v + "}\n", 10, "output.every",
+                          "an integer from 1 to 2147483647");
+  expect_scenario_error(replace(good_scenario(), "  control_period: 1.0e-4\n", "  substeps: 2147483648\n"), 4,
+                        "simulation.substeps", "from 1 to 2147483647");
+  expect_scenario_error(good_scenario() + "sensors: {encoder_counts_per_rev: 9223372036854775808}\n", 10,
+                        "sensors.encoder_counts_per_rev", "from 0 to 9223372036854775807");
+  expect_scenario_error(good_scenario() + "sensors: {seed: 18446744073709551616}\n", 10, "sensors.seed",
+                        "18446744073709551615");
+  expect_scenario_error(good_scenario() + "faults: [{type: failure, joint: 4294967297, at: 0}]\n", 10,
+                        "faults[0].joint", "from 1 to 3");
+  expect_scenario_error(good_scenario() + "output: {every: 1e3}\n", 10, "output.every", "integer");
+}
+
+TEST(ScenarioFile, IntegersAtTheEndsOfTheirRangeLoad) {
+  const mrm::Scenario s = load_text(good_scenario() +
+                                    "sensors: {seed: 18446744073709551615, encoder_counts_per_rev: 9223372036854775807}\n"
+                                    "output: {every: 2147483647}\n");
+  EXPECT_EQ(s.output.every, 2147483647);
+  EXPECT_EQ(s.sensors.encoder_counts_per_rev, 9223372036854775807L);
+  EXPECT_EQ(load_text(replace(good_scenario(), "duration: 0.01", "duration: 0.0001\n  substeps: 2147483647\n"
+                                                                 "  allow_long: true"))
+                .simulation.substeps,
+            2147483647);
+}
+
+// ---- timing: a run's length is bounded, and checked at load time ----
+
+TEST(ScenarioFileBad, AbsurdTiming) {
+  const std::string steps = "plant steps (duration / control_period x substeps)";
+  // More plant steps than the counters and the time arithmetic can hold: an error even with allow_long.
+  for (const char* d : {"1e16", "1e9", "1.0e300"})
+    expect_scenario_error(replace(good_scenario(), "duration: 0.01", std::string("duration: ") + d +
+                                                                         "\n  allow_long: true"),
+                          3, "simulation.duration", "at most 1e+12 " + steps);
+  // Periods too short to hold the reference's difference grid, down to a denormal.
+  for (const char* p : {"5e-324", "1e-12", "9.9e-7"})
+    expect_scenario_error(replace(good_scenario(), "control_period: 1.0e-4", std::string("control_period: ") + p), 4,
+                          "simulation.control_period", "a number >= 1e-06 (s)");
+  // Long runs need the opt-in: 1e9 periods, or 1e2 periods x 2e6 substeps.
+  expect_scenario_error(replace(good_scenario(), "duration: 0.01", "duration: 1e5"), 3, "simulation.duration",
+                        "at most 1e+08 " + steps + " unless simulation.allow_long is true; got 1e+09");
+  expect_scenario_error(replace(good_scenario(), "duration: 0.01", "duration: 0.01\n  substeps: 2000000"), 3,
+                        "simulation.duration", "allow_long");
+  expect_scenario_error(replace(good_scenario(), "duration: 0.01", "duration: 1e5\n  allow_long: maybe"), 4,
+                        "simulation.allow_long", "true or false");
+}
+
+TEST(ScenarioFile, LongRunsLoadWithTheOptIn) {
+  // Exactly at the limit no opt-in is needed; beyond it allow_long: true is.
+  EXPECT_EQ(load_text(replace(good_scenario(), "duration: 0.01", "duration: 1e4")).simulation.duration, 1e4);
+  const mrm::Scenario s = load_text(replace(good_scenario(), "duration: 0.01", "duration: 1e5\n  allow_long: true"));
+  EXPECT_TRUE(s.simulation.allow_long);
+  EXPECT_EQ(s.simulation.duration, 1e5);
+  EXPECT_FALSE(load_text(good_scenario()).simulation.allow_long);
+  EXPECT_EQ(load_text(replace(good_scenario(), "control_period: 1.0e-4", "control_period: 1.0e-6")).simulation.control_period,
+            1e-6);
+}
+
+// ---- expressions are pure: no assignment, no top-level comma ----
+
+TEST(ScenarioFileBad, ExpressionsThatAssignOrListSeveralValues) {
+  // A disturbance that writes theta2 would change what joint 2's expressions read.
+  expect_scenario_error(good_scenario() + "disturbance:\n  side: motor\n  torque: [\"0*(theta2=1)\", \"0\", \"0\"]\n",
+                        12, "disturbance.torque[0]", "assignment");
+  expect_scenario_error(replace(good_scenario(), "\"0.01*t\"", "\"t=5\""), 9, "controller.torque[2]", "assignment");
+  expect_scenario_error(replace(good_scenario(), "\"0.01*t\"", "\"t+=5\""), 9, "controller.torque[2]", "assignment");
+  expect_scenario_error(good_scenario() + "reference: {q: [\"t\", \"(t=1)*0\", \"0\"]}\n", 10, "reference.q[1]",
+                        "pure");
+  expect_scenario_error(good_scenario() + "faults:\n  - {type: additive, joint: 1, at: 0, domain: torque, expr: "
+                                          "\"dtheta1=0\"}\n",
+                        11, "faults[0].expr", "assignment");
+  expect_scenario_error(replace(good_scenario(), "\"0.01*t\"", "\"1,2\""), 9, "controller.torque[2]",
+                        "a single value, not a list");
+  expect_scenario_error(replace(good_scenario(), "\"0.01*t\"", "\"sin(t), cos(t)\""), 9, "controller.torque[2]",
+                        "a single value");
+}
+
+TEST(ScenarioFile, ComparisonsAndFunctionArgumentsStayLegal) {
+  const std::string e = "min(t, 2) + max(t, 1, 0) + (t <= 1) + (t >= 1) + (t != 1) + (t == 1) + (t < 1 ? 1 : 0)";
+  const mrm::Scenario s = load_text(replace(good_scenario(), "\"0.01*t\"", "\"" + e + "\""));
+  EXPECT_EQ(s.controller.torque[2], e);
+}
+
+// ---- loading cost and message length ----
+
+// Writes text into a fresh file and returns the InputError its load throws.
+InputError load_error(const TempDir& dir, const std::string& text) {
+  const std::string p = dir.write("scenario.yaml", text);
+  try {
+    (void)mrm::load_scenario_file(p);
+  } catch (const InputError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no InputError";
+  return InputError(p, 0, "", "");
+}
+
+TEST(ScenarioFileBad, LongKeysAndValuesAreCutInMessages) {
+  TempDir dir;
+  const std::string big(5'000'000, 'x');
+  const auto expect_short = [](const InputError& e, const std::string& word) {
+    const std::string w = e.what();
+    EXPECT_LT(w.size(), 300u) << w.substr(0, 400);
+    EXPECT_NE(w.find("..."), std::string::npos) << w.substr(0, 400);
+    EXPECT_NE(w.find(word), std::string::npos) << w.substr(0, 400);
+  };
+  // (a key longer than 1024 characters must be explicit, "? KEY", in YAML)
+  expect_short(load_error(dir, replace(good_scenario(), "  duration: 0.01", "  ? " + big + "\n  : 1\n  duration: 0.01")),
+               "unknown key");
+  expect_short(load_error(dir, good_scenario() + "output: {every: " + big + "}\n"), "integer");
+  expect_short(load_error(dir, replace(good_scenario(), "  control_period: 1.0e-4\n", "  integrator: " + big + "\n")),
+               "rk4");
+  expect_short(load_error(dir, replace(good_scenario(), "\"0.01*t\"", "\"" + big + "\"")), "valid expression");
+  expect_short(load_error(dir, replace(good_scenario(), "\"0.01*t\"", "\"t+" + big + "\"")), "valid expression");
+  expect_short(load_error(dir, replace(good_scenario(), "robot: mrm3", "robot: " + big)), "robot file path");
+  expect_short(load_error(dir, replace(good_scenario(), "type: open_loop", "type: " + big)), "open_loop");
+}
+
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define MRM_SANITIZED_BUILD 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || __has_feature(memory_sanitizer)
+#define MRM_SANITIZED_BUILD 1
+#endif
+#endif
+
+// The "did you mean" search on an 8 MB word runs in a child process whose address space is
+// capped at its current size + 256 MB: the whole edit-distance table it once built needs about
+// 600 MB for a word this long (10 GB for 50 MB), the bounded search almost nothing.
+TEST(ScenarioFileBad, SuggestionForAHugeWordNeedsNoMemoryInProportionToIt) {
+#ifdef MRM_SANITIZED_BUILD
+  GTEST_SKIP() << "sanitizers reserve far more address space than the cap";
+#else
+  TempDir dir;
+  const std::string big(8'000'000, 'r');
+  const std::string as_value = dir.write("value.yaml", replace(good_scenario(), "  control_period: 1.0e-4\n",
+                                                               "  integrator: " + big + "\n"));
+  const std::string as_key = dir.write("key.yaml", replace(good_scenario(), "  duration: 0.01",
+                                                           "  ? " + big + "\n  : 1\n  duration: 0.01"));
+  const auto load_capped = [](const std::string& path) {
+    std::ifstream status("/proc/self/status");
+    long vm_kb = 0;
+    for (std::string l; std::getline(status, l);)
+      if (l.rfind("VmSize:", 0) == 0) vm_kb = std::stol(l.substr(7));
+    const rlim_t cap = static_cast<rlim_t>(vm_kb) * 1024 + (256ull << 20);
+    const rlimit r{cap, cap};
+    if (vm_kb == 0 || setrlimit(RLIMIT_AS, &r) != 0) std::_Exit(10);
+    try {
+      (void)mrm::load_scenario_file(path);
+      std::_Exit(11);
+    } catch (const InputError& e) {
+      std::_Exit(std::string(e.what()).size() < 300 ? 0 : 12);
+    } catch (const std::bad_alloc&) {
+      std::_Exit(13);
+    }
+  };
+  EXPECT_EXIT(load_capped(as_value), ::testing::ExitedWithCode(0), "");
+  EXPECT_EXIT(load_capped(as_key), ::testing::ExitedWithCode(0), "");
+#endif
+}
+
+// 200k keys in controller.gains (and 200k controller options): the duplicate-key check once
+// compared every key with every earlier one (2e10 comparisons per map: minutes); with a hash
+// index the load is linear. This test runs under its own ctest TIMEOUT of 120 s
+// (tests/CMakeLists.txt), which only a near-linear loader meets.
+TEST(LoadScale, HugeGainAndOptionMapsLoadInLinearTime) {
+  constexpr int kKeys = 200'000;
+  std::string gains, options;
+  gains.reserve(16 * kKeys);
+  for (int i = 0; i < kKeys; ++i) gains += "    g" + std::to_string(i) + ": 1\n";
+  for (int i = 0; i < kKeys; ++i) options += "    o" + std::to_string(i) + ": on\n";
+  const std::string head = replace(good_scenario(), "type: open_loop", "type: pid_smc");
+  const std::string pid = replace(head, "  torque: [\"0.05*sin(3*t)\", \"0\", \"0.01*t\"]\n", "");
+  const mrm::Scenario s = load_text(pid + "  gains:\n" + gains + "  options:\n" + options);
+  ASSERT_EQ(s.controller.gains.size(), static_cast<std::size_t>(kKeys));
+  ASSERT_EQ(s.controller.options.size(), static_cast<std::size_t>(kKeys));
+  EXPECT_EQ(s.controller.gains.back().name, "g" + std::to_string(kKeys - 1));
+  // A duplicate as the very last key is still found, at its own line.
+  TempDir dir;
+  const InputError e = load_error(dir, pid + "  gains:\n" + gains + "    g0: 2\n");
+  expect_error(e, (dir.path() / "scenario.yaml").string(), 10 + kKeys, "controller.gains.g0", "already given on line 10");
+}
+
 // Every tests/fixtures/bad/*.yaml scenario (the CLI script runs the same files) fails with the
 // file, line, key and word its header comments give (# expect-file/-line/-key/-word: ...).
 TEST(ScenarioFileBad, FixtureFilesFailAsDocumented) {
@@ -408,5 +625,5 @@ TEST(ScenarioFileBad, FixtureFilesFailAsDocumented) {
       EXPECT_NE(std::string(e.what()).find(entry.path().filename().string()), std::string::npos) << e.what();
     }
   }
-  EXPECT_GE(count, 14);
+  EXPECT_GE(count, 22);
 }

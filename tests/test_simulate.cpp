@@ -10,6 +10,10 @@
 #include <string>
 #include <vector>
 
+#include "mrm/controllers/factory.hpp"
+#include "mrm/io/scenario_file.hpp"
+#include "mrm/output.hpp"
+#include "mrm/simulator.hpp"
 #include "temp_dir.hpp"
 
 namespace fs = std::filesystem;
@@ -117,4 +121,25 @@ TEST(Simulate, BadInputLeavesNoOutputAndExits2) {
   EXPECT_FALSE(fs::exists(out));
   EXPECT_EQ(run_cli("simulate --no-such-flag"), 2);
   fs::remove_all(dir);
+}
+
+// A Scenario built in code skips the loader's timing checks: the simulator itself refuses a
+// period count that does not fit (1e16 s once ran "0 periods" and wrote null statistics), and a
+// run of 0 periods still records t = 0, so no statistic is ever null.
+TEST(Simulate, NoSummaryStatisticIsNullForAnyPeriodCount) {
+  mrm::Scenario sc = mrm::load_scenario_file(std::string(MRM_FIXTURES_DIR) + "/open_loop_viscous.yaml");
+  const mrm::ControllerContext ctx{sc.model, sc.simulation.control_period, sc.reference.given};
+  for (const double duration : {1e16, 1e300, -1.0, std::nan("")}) {
+    sc.simulation.duration = duration;
+    EXPECT_THROW(mrm::Simulator(sc, mrm::make_controller(sc.controller, ctx)), std::invalid_argument) << duration;
+  }
+  sc.simulation.duration = 0.0;
+  mrm::Simulator sim(sc, mrm::make_controller(sc.controller, ctx));
+  const mrm::RunSummary summary = sim.run(nullptr);
+  EXPECT_EQ(summary.steps, 0);
+  // (rmse and diverged_at are null by design here: no reference, no divergence)
+  const auto json = nlohmann::json::parse(mrm::summary_json_text(summary, sim));
+  for (const auto& joint : json["joints"])
+    for (const char* metric : {"max_abs_tau_Nm", "saturated_fraction", "u_total_variation_Nm"})
+      EXPECT_TRUE(joint[metric].is_number()) << metric << " in " << json.dump();
 }

@@ -30,7 +30,14 @@ struct SimulationSettings {
   Integrator integrator = Integrator::rk4;
   int substeps = 1;             // plant integration steps per control period, >= 1
   double max_speed = 1.0e3;     // rad/s; any |dq| beyond it (or a non-finite state) = diverged
+  bool allow_long = false;      // a run of more than kLongRunSteps plant steps needs this set
 };
+
+// Bounds on a run's timing, checked when a scenario is loaded (docs/file_formats.md, simulation).
+// The plant steps of a run are duration / control_period x substeps.
+inline constexpr double kMinControlPeriod = 1e-6;  // s; the reference's difference grid has 1e-2 s / period samples
+inline constexpr double kLongRunSteps = 1e8;       // more plant steps than this only with allow_long
+inline constexpr double kMaxRunSteps = 1e12;       // never more: every step stays > 1e-12 of the run's end time
 
 struct InitialState {
   bool given = false;           // false: the arm starts on the reference (or at rest at 0)

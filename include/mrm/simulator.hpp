@@ -61,7 +61,10 @@ class TrajectorySink {
 
 class Simulator {
  public:
-  // Compiles the scenario's expressions and sizes everything; throws InputError.
+  // Compiles the scenario's expressions and sizes everything; throws InputError, and
+  // std::invalid_argument when duration / control_period is not a period count from 0 to
+  // kMaxRunSteps (the scenario loader reports that at the file's line; a Scenario built in
+  // code gets this), so that run() always records at least the instant t = 0.
   Simulator(const Scenario& scenario, std::unique_ptr<ArmController> controller);
 
   RunSummary run(TrajectorySink* sink = nullptr);

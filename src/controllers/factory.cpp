@@ -1,5 +1,7 @@
 #include "mrm/controllers/factory.hpp"
 
+#include <fmt/format.h>
+
 #include "mrm/controllers/computed_torque.hpp"
 #include "mrm/controllers/nftsmc.hpp"
 #include "mrm/controllers/nn_itsmc.hpp"
@@ -7,6 +9,7 @@
 #include "mrm/controllers/pd_jtf.hpp"
 #include "mrm/controllers/pid_smc.hpp"
 #include "mrm/io/input_error.hpp"
+#include "mrm/io/words.hpp"
 
 namespace mrm {
 
@@ -34,9 +37,8 @@ std::unique_ptr<ArmController> make_controller(const ControllerSpec& spec, const
   if (ctx.model.dof() <= 0) throw InputError(spec.where, "a controller needs a robot with at least one joint");
   for (const auto& c : kControllers)
     if (spec.type == c.type) return c.make(spec, ctx);
-  std::string list;
-  for (const auto& t : controller_types()) list += (list.empty() ? "" : ", ") + t;
-  throw InputError(spec.where, "a controller type: one of " + list + " (got \"" + spec.type + "\")");
+  throw InputError(spec.where, fmt::format("a controller type: one of {} (got \"{}\")", fmt::join(controller_types(), ", "),
+                                           excerpt(spec.type)));
 }
 
 }  // namespace mrm

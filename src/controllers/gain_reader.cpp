@@ -1,22 +1,17 @@
 #include "mrm/controllers/gain_reader.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
-#include <cstdio>
+#include <fmt/format.h>
+
+#include "mrm/io/words.hpp"
 
 namespace mrm {
 namespace {
 
-std::string join(const std::vector<std::string>& names) {
-  std::string out;
-  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out.empty() ? std::string("(none)") : out;
-}
-
-std::string lowercase(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
+// "a, b, c", or "(none)"
+std::string name_list(const std::vector<std::string>& names) {
+  return names.empty() ? std::string("(none)") : fmt::format("{}", fmt::join(names, ", "));
 }
 
 }  // namespace
@@ -25,20 +20,17 @@ GainReader::GainReader(const ControllerSpec& spec, std::string controller_type, 
     : spec_(spec), type_(std::move(controller_type)), dof_(dof) {
   // A name given twice is ambiguous (the scenario parser rejects duplicate keys already; this
   // guards specs built in code).
-  for (std::size_t a = 0; a < spec_.gains.size(); ++a)
-    for (std::size_t b = 0; b < a; ++b)
-      if (spec_.gains[a].name == spec_.gains[b].name)
-        throw InputError(spec_.gains[a].where, "gain \"" + spec_.gains[a].name + "\" given twice");
-  for (std::size_t a = 0; a < spec_.options.size(); ++a)
-    for (std::size_t b = 0; b < a; ++b)
-      if (spec_.options[a].name == spec_.options[b].name)
-        throw InputError(spec_.options[a].where, "option \"" + spec_.options[a].name + "\" given twice");
+  for (const GainEntry& g : spec_.gains)
+    if (!gain_by_name_.try_emplace(g.name, &g).second)
+      throw InputError(g.where, "gain \"" + excerpt(g.name) + "\" given twice");
+  for (const OptionEntry& o : spec_.options)
+    if (!option_by_name_.try_emplace(o.name, &o).second)
+      throw InputError(o.where, "option \"" + excerpt(o.name) + "\" given twice");
 }
 
 const GainEntry* GainReader::find_gain(const std::string& name) const noexcept {
-  for (const auto& g : spec_.gains)
-    if (g.name == name) return &g;
-  return nullptr;
+  const auto it = gain_by_name_.find(name);
+  return it == gain_by_name_.end() ? nullptr : it->second;
 }
 
 const GainEntry* GainReader::take_gain(const char* name) {
@@ -60,30 +52,24 @@ double GainReader::value_for(const GainEntry& entry, int joint) const noexcept {
 
 const OptionEntry* GainReader::take_option(const char* name) {
   known_options_.emplace_back(name);
-  for (const auto& o : spec_.options)
-    if (o.name == name) return &o;
-  return nullptr;
+  const auto it = option_by_name_.find(name);
+  return it == option_by_name_.end() ? nullptr : it->second;
 }
 
 bool GainReader::read_bool(const char* name, bool default_value) {
   const OptionEntry* o = take_option(name);
   if (!o) return default_value;
-  const std::string v = lowercase(o->value);
-  if (v == "true" || v == "yes" || v == "on") return true;
-  if (v == "false" || v == "no" || v == "off") return false;
-  throw InputError(o->where, "true or false (or yes/no, on/off); got \"" + o->value + "\"");
+  if (const std::optional<bool> b = bool_from_word(o->value)) return *b;
+  throw InputError(o->where, "true or false (or yes/no, on/off); got \"" + excerpt(o->value) + "\"");
 }
 
 std::string GainReader::read_word(const char* name, std::initializer_list<const char*> allowed,
                                   const char* default_value) {
   const OptionEntry* o = take_option(name);
   if (!o) return default_value;
-  std::string list;
-  for (const char* a : allowed) {
+  for (const char* a : allowed)
     if (o->value == a) return o->value;
-    list += (list.empty() ? "" : " | ") + std::string(a);
-  }
-  throw InputError(o->where, "one of " + list + "; got \"" + o->value + "\"");
+  throw InputError(o->where, fmt::format("one of {}; got \"{}\"", fmt::join(allowed, " | "), excerpt(o->value)));
 }
 
 void GainReader::reject_unknown() const {
@@ -94,13 +80,13 @@ void GainReader::reject_unknown() const {
     if (known(known_gains_, g.name)) continue;
     if (known(known_options_, g.name))
       throw InputError(g.where, "\"" + g.name + "\" is an option of " + type_ + ": put it under controller.options");
-    throw InputError(g.where, "a gain of the " + type_ + " controller: one of " + join(known_gains_));
+    throw InputError(g.where, "a gain of the " + type_ + " controller: one of " + name_list(known_gains_));
   }
   for (const auto& o : spec_.options) {
     if (known(known_options_, o.name)) continue;
     if (known(known_gains_, o.name))
       throw InputError(o.where, "\"" + o.name + "\" is a gain of " + type_ + ": put it under controller.gains");
-    throw InputError(o.where, "an option of the " + type_ + " controller: one of " + join(known_options_));
+    throw InputError(o.where, "an option of the " + type_ + " controller: one of " + name_list(known_options_));
   }
 }
 
@@ -109,10 +95,7 @@ void GainReader::fail(const GainProblem& problem, int joint) const {
   if (!entry && !problem.other.empty()) entry = find_gain(problem.other);
   if (entry) {
     // The entry's key already names the gain.
-    std::string what = problem.expected;
-    char got[64];
-    std::snprintf(got, sizeof got, "%.17g", value_for(*entry, joint));
-    what += std::string("; got ") + got;
+    std::string what = fmt::format("{}; got {:.17g}", problem.expected, value_for(*entry, joint));
     if (entry->values.size() > 1) what += " (joint " + std::to_string(joint + 1) + ")";
     throw InputError(entry->where, what);
   }

@@ -68,8 +68,8 @@ GainProblem NnItsmcGains::validate() const {
   if (!std::isfinite(rbf_centre_min)) return {"rbf_centre_min", "a finite number", ""};
   if (!(rbf_centre_max > rbf_centre_min) || !std::isfinite(rbf_centre_max))
     return {"rbf_centre_max", "a finite number > rbf_centre_min", "rbf_centre_min"};
-  if (!(w_p_max > 0.0)) return {"w_p_max", "a number > 0 (.inf: no bound)", ""};
-  if (!(eps_max > 0.0)) return {"eps_max", "a number > 0 (.inf: no bound)", ""};
+  if (!(w_p_max > 0.0)) return {"w_p_max", "a number > 0 (leave the gain out for no bound)", ""};
+  if (!(eps_max > 0.0)) return {"eps_max", "a number > 0 (leave the gain out for no bound)", ""};
   return {};
 }
 

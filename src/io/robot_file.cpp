@@ -5,10 +5,12 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <sstream>
+#include <fmt/format.h>
+#include <unordered_map>
 
 #include "mrm/io/input_error.hpp"
 #include "key_paths.hpp"
+#include "mrm/io/words.hpp"
 #include "robot_parts.hpp"
 #include "yaml_reader.hpp"
 
@@ -26,15 +28,13 @@ using io::Value;
 using io::kAxisNormTolerance;
 using io::kTriangleTolerance;
 
-std::string num(double x) { return io::short_number(x); }
-
 Eigen::Vector3d read_axis(const Map& joint) {
   const Value v = joint.require("axis", "a unit vector [x, y, z] (the joint axis, previous joint's frame)");
   const Eigen::Vector3d a = io::read_vector3(v, "", "a unit vector [x, y, z]");
   const double n = a.norm();
   if (n == 0.0) v.fail("a non-zero unit vector [x, y, z]; got the zero vector");
   if (std::abs(n - 1.0) > kAxisNormTolerance)
-    v.fail("a unit vector [x, y, z] (norm 1 within 1e-6); got norm " + num(n));
+    v.fail("a unit vector [x, y, z] (norm 1 within 1e-6); got norm " + io::short_number(n));
   return a / n;
 }
 
@@ -47,7 +47,7 @@ Eigen::Matrix3d read_inertia(const Value& v) {
        e[4], e[5], e[2];
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(I, Eigen::EigenvaluesOnly);
   const Eigen::Vector3d p = es.eigenvalues();  // ascending
-  const std::string moments = "principal moments are " + num(p[0]) + ", " + num(p[1]) + ", " + num(p[2]);
+  const std::string moments = "principal moments are " + io::short_number(p[0]) + ", " + io::short_number(p[1]) + ", " + io::short_number(p[2]);
   if (es.info() != Eigen::Success || !(p[0] > 0.0))
     v.fail("a positive definite inertia tensor " + what + "; its " + moments);
   if (p[0] + p[1] < p[2] - kTriangleTolerance * p.sum())
@@ -106,13 +106,14 @@ Model parse_robot_yaml(const std::string& text, const std::string& file, const s
   Model model;
   io::read_robot_header(m, model);
   const std::string mods = "a non-empty list of modules (maps with keys name, joint, link, motor, friction)";
+  std::unordered_map<std::string, std::size_t> first_with_name;  // linear in the number of modules
   for (const Value& mv : io::read_list(m.require("modules", mods), -1, mods)) {
     JointModule mod = read_module(mv);
-    for (std::size_t k = 0; k < model.modules.size(); ++k)
-      if (model.modules[k].name == mod.name)
-        throw InputError(mv.file(), mv.line(), mv.key() + ".name",
-                         "a module name not used before; modules[" + std::to_string(k) + "] is also named \"" +
-                             mod.name + "\"");
+    const auto [at, fresh] = first_with_name.try_emplace(mod.name, model.modules.size());
+    if (!fresh)
+      throw InputError(mv.file(), mv.line(), mv.key() + ".name",
+                       "a module name not used before; modules[" + std::to_string(at->second) +
+                           "] is also named \"" + excerpt(mod.name) + "\"");
     model.modules.push_back(std::move(mod));
   }
   return model;
@@ -150,17 +151,12 @@ std::string resolve_robot_path(const std::string& value, const std::string& base
   throw InputError(where,
                    "a robot file path relative to the scenario, or a shipped model name (" +
                        (names.empty() ? std::string("none found in ") + shipped_models_dir() : io::join(names)) +
-                       "); got \"" + value + "\", which is neither");
+                       "); got \"" + excerpt(value) + "\", which is neither");
 }
 
 namespace io {
 
-std::string short_number(double x) {
-  std::ostringstream s;
-  s.precision(6);
-  s << x;
-  return s.str();
-}
+std::string short_number(double x) { return fmt::format("{:.6g}", x); }
 
 void read_robot_header(const Map& m, Model& model) {
   model.name = read_string(m.require("name", "a string (the robot's name)"), "a string (the robot's name)");

@@ -1,5 +1,7 @@
 #include "mrm/io/scenario_file.hpp"
 
+#include <fmt/format.h>
+
 #include <cctype>
 #include <cmath>
 #include <filesystem>
@@ -9,6 +11,7 @@
 #include "mrm/io/input_error.hpp"
 #include "mrm/io/robot_file.hpp"
 #include "key_paths.hpp"
+#include "mrm/io/words.hpp"
 #include "yaml_reader.hpp"
 
 namespace mrm {
@@ -17,13 +20,6 @@ namespace {
 using io::Map;
 using io::Range;
 using io::Value;
-
-std::string num(double x) {
-  std::ostringstream s;
-  s.precision(10);
-  s << x;
-  return s.str();
-}
 
 // "a list of 3 numbers, one per joint (rad)"
 std::string per_joint(int dof, const std::string& what, const std::string& unit = "") {
@@ -60,23 +56,34 @@ std::vector<NamedConstant> read_parameters(const Map& top) {
 }
 
 void read_simulation(const Map& top, SimulationSettings& sim) {
-  const Map m(top.require("simulation", "a map {duration, control_period, integrator, substeps, max_speed}"),
-              {"duration", "control_period", "integrator", "substeps", "max_speed"},
-              "a map {duration, control_period, integrator, substeps, max_speed}");
+  const std::string what = "a map {duration, control_period, integrator, substeps, max_speed, allow_long}";
+  const Map m(top.require("simulation", what),
+              {"duration", "control_period", "integrator", "substeps", "max_speed", "allow_long"}, what);
   const Value dv = m.require("duration", "a finite number > 0 (s)");
   sim.duration = io::read_number(dv, Range::positive, "s");
-  if (auto v = m.get("control_period")) sim.control_period = io::read_number(*v, Range::positive, "s");
+  if (auto v = m.get("control_period")) {
+    sim.control_period = io::read_number(*v, Range::positive, "s");
+    if (!(sim.control_period >= kMinControlPeriod)) v->fail_got(fmt::format("a number >= {:g} (s)", kMinControlPeriod));
+  }
   if (auto v = m.get("integrator"))
     sim.integrator = io::read_choice(*v, {"rk4", "semi_implicit_euler"}) == "rk4" ? Integrator::rk4
                                                                                    : Integrator::semi_implicit_euler;
-  if (auto v = m.get("substeps")) sim.substeps = static_cast<int>(io::read_integer(*v, 1));
+  if (auto v = m.get("substeps")) sim.substeps = io::read_integer<int>(*v, 1);
   if (auto v = m.get("max_speed")) sim.max_speed = io::read_number(*v, Range::positive, "rad/s");
+  if (auto v = m.get("allow_long")) sim.allow_long = io::read_bool(*v);
 
+  // The run's length is checked here, so that `validate` rejects what `simulate` could not finish.
   const double periods = sim.duration / sim.control_period;
+  const double steps = periods * sim.substeps;
+  const std::string counted = "plant steps (duration / control_period x substeps)";
+  if (!(steps <= kMaxRunSteps)) dv.fail(fmt::format("at most {:g} {}; got {:.3g}", kMaxRunSteps, counted, steps));
   const double whole = std::round(periods);
   if (whole < 1.0 || std::abs(periods - whole) > 1e-9 * whole)
-    dv.fail("a whole number (>= 1) of control periods of " + num(sim.control_period) +
-            " s; duration / control_period = " + num(periods));
+    dv.fail(fmt::format("a whole number (>= 1) of control periods of {:.10g} s; duration / control_period = {:.10g}",
+                        sim.control_period, periods));
+  if (whole * sim.substeps > kLongRunSteps && !sim.allow_long)
+    dv.fail(fmt::format("at most {:g} {} unless simulation.allow_long is true; got {:.3g}", kLongRunSteps, counted,
+                        whole * sim.substeps));
 }
 
 void read_initial_state(const Map& top, int dof, InitialState& init) {
@@ -154,14 +161,14 @@ void read_faults(const Map& top, int dof, const std::vector<NamedConstant>& para
 
     const std::string jexp = "a joint number from 1 to " + std::to_string(dof) + " (joints are numbered from 1)";
     const Value jv = m.require("joint", jexp);
-    long long j = 0;
+    int j = 0;
     try {
-      j = io::read_integer(jv, 1);
+      j = io::read_integer<int>(jv, 1);
     } catch (const InputError&) {
       jv.fail_got(jexp);
     }
     if (j > dof) jv.fail_got(jexp);
-    f.joint = static_cast<int>(j - 1);
+    f.joint = j - 1;
     f.at = io::read_number(m.require("at", "a finite number >= 0 (s)"), Range::non_negative, "s");
 
     switch (f.type) {
@@ -185,7 +192,7 @@ void read_faults(const Map& top, int dof, const std::vector<NamedConstant>& para
         const std::string lim = "a list [min, max] of 2 numbers with min < max (N m, motor side)";
         const Value lv = m.require("limits", lim);
         const std::vector<double> l = io::read_numbers(lv, 2, Range::any, "N m", lim);
-        if (!(l[0] < l[1])) lv.fail(lim + "; got min " + num(l[0]) + " >= max " + num(l[1]));
+        if (!(l[0] < l[1])) lv.fail(fmt::format("{}; got min {:.10g} >= max {:.10g}", lim, l[0], l[1]));
         f.limit_min = l[0];
         f.limit_max = l[1];
         break;
@@ -208,7 +215,7 @@ void read_sensors(const Map& top, SensorSpec& s) {
   }
   if (auto x = m.get("seed")) s.seed = io::read_unsigned(*x);
   if (auto x = m.get("encoder_counts_per_rev"))
-    s.encoder_counts_per_rev = static_cast<long>(io::read_integer(*x, 0, "counts per joint revolution"));
+    s.encoder_counts_per_rev = io::read_integer<long>(*x, 0, "counts per joint revolution");
 }
 
 void read_controller(const Map& top, int dof, const std::vector<NamedConstant>& params, ControllerSpec& c) {
@@ -222,7 +229,8 @@ void read_controller(const Map& top, int dof, const std::vector<NamedConstant>& 
   const std::string te = per_joint(dof, "expressions of t", "N m, motor side");
   if (auto t = m.get("torque")) {
     if (c.type != "open_loop")
-      t->fail("only for the open_loop controller (this controller is \"" + c.type + "\"; remove controller.torque)");
+      t->fail("only for the open_loop controller (this controller is \"" + excerpt(c.type) +
+              "\"; remove controller.torque)");
     c.torque = io::read_expressions(*t, dof, kTimeOnly, te, params);
   } else if (c.type == "open_loop") {
     throw InputError(m.where_of("torque"), "missing; the open_loop controller needs " + te);
@@ -260,7 +268,7 @@ void read_output(const Map& top, OutputSettings& out) {
   auto v = top.get("output");
   if (!v) return;
   const Map m(*v, {"every"}, "a map {every}");
-  if (auto e = m.get("every")) out.every = static_cast<int>(io::read_integer(*e, 1, "control periods"));
+  if (auto e = m.get("every")) out.every = io::read_integer<int>(*e, 1, "control periods");
 }
 
 Scenario read_scenario(const std::string& text, const std::string& file_label, const std::string& base_dir,

@@ -8,7 +8,10 @@
 #include <sstream>
 #include <system_error>
 
+#include <fmt/format.h>
+
 #include "mrm/expression.hpp"
+#include "mrm/io/words.hpp"
 
 namespace mrm::io {
 namespace {
@@ -45,20 +48,26 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
   return d[n][m];
 }
 
-// The allowed key closest to `name`, or "" when none is close.
+}  // namespace
+
 std::string suggestion(std::string_view name, const std::vector<std::string>& allowed) {
+  // The distance is at least the difference in length, so a word whose length differs by more
+  // than the limit is never close: skipping it bounds the table to (limit + |a|) x |a| cells.
+  const std::size_t limit = std::max<std::size_t>(1, std::min<std::size_t>(3, name.size() / 3));
   std::string best;
   std::size_t best_d = 0;
   for (const auto& a : allowed) {
+    if (std::max(name.size(), a.size()) - std::min(name.size(), a.size()) > limit) continue;
     const std::size_t d = edit_distance(name, a);
     if (best.empty() || d < best_d) {
       best = a;
       best_d = d;
     }
   }
-  const std::size_t limit = std::max<std::size_t>(1, std::min<std::size_t>(3, name.size() / 3));
   return (!best.empty() && best_d <= limit) ? best : std::string();
 }
+
+namespace {
 
 std::string range_text(Range r) {
   switch (r) {
@@ -78,9 +87,7 @@ std::string with_unit(std::string text, const std::string& unit) {
 }  // namespace
 
 std::string join(const std::vector<std::string>& words, const std::string& sep) {
-  std::string s;
-  for (const auto& w : words) s += (s.empty() ? "" : sep) + w;
-  return s;
+  return fmt::format("{}", fmt::join(words, sep));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -90,8 +97,7 @@ std::string Value::describe() const {
   if (is_null()) return "nothing";
   if (node_.IsMap()) return "a map";
   if (node_.IsSequence()) return "a list";
-  std::string text = node_.Scalar();
-  if (text.size() > 40) text = text.substr(0, 37) + "...";
+  const std::string text = excerpt(node_.Scalar());
   if (is_quoted(node_)) return "the quoted string \"" + text + "\"";
   return text;
 }
@@ -180,10 +186,10 @@ void Map::read() {
                                                                std::string(k.IsMap() ? "map" : k.IsSequence() ? "list" : "null"));
     const std::string name = k.Scalar();
     const std::string key = child_key(self_.key(), name);
-    for (const auto& e : entries_)
-      if (e.name == name)
-        throw InputError(self_.file(), key_line, key,
-                         "each key once; already given on line " + std::to_string(e.key_line));
+    const auto [at, fresh] = index_.try_emplace(name, entries_.size());
+    if (!fresh)
+      throw InputError(self_.file(), key_line, key,
+                       "each key once; already given on line " + std::to_string(entries_[at->second].key_line));
     // Scalars report their own line; maps, lists and empty values the line of their key.
     const int line = (val.IsScalar() && mark_line(val) > 0) ? mark_line(val) : key_line;
     Value v = self_.child(val, key, line);
@@ -203,14 +209,12 @@ void Map::restrict_keys(const std::vector<std::string>& allowed, const std::stri
   }
 }
 
-bool Map::has(std::string_view name) const {
-  return std::any_of(entries_.begin(), entries_.end(), [&](const Entry& e) { return e.name == name; });
-}
+bool Map::has(std::string_view name) const { return index_.find(std::string(name)) != index_.end(); }
 
 std::optional<Value> Map::get(std::string_view name) const {
-  for (const auto& e : entries_)
-    if (e.name == name) return e.value;
-  return std::nullopt;
+  const auto it = index_.find(std::string(name));
+  if (it == index_.end()) return std::nullopt;
+  return entries_[it->second].value;
 }
 
 SourceLocation Map::where_of(std::string_view name) const {
@@ -260,10 +264,11 @@ bool parse_int(const Value& v, Int& out) {
 }
 }  // namespace
 
-long long read_integer(const Value& v, long long min_value, const std::string& unit) {
-  const std::string expected = with_unit("an integer >= " + std::to_string(min_value), unit);
+long long read_integer_in(const Value& v, long long min_value, long long max_value, const std::string& unit) {
+  const std::string expected =
+      with_unit("an integer from " + std::to_string(min_value) + " to " + std::to_string(max_value), unit);
   long long x = 0;
-  if (!parse_int(v, x) || x < min_value) v.fail_got(expected);
+  if (!parse_int(v, x) || x < min_value || x > max_value) v.fail_got(expected);
   return x;
 }
 
@@ -275,12 +280,9 @@ std::uint64_t read_unsigned(const Value& v) {
 }
 
 bool read_bool(const Value& v) {
-  if (v.is_scalar() && !v.is_null() && !is_quoted(v.node())) {
-    const std::string& s = v.node().Scalar();
-    if (s == "true" || s == "True" || s == "TRUE") return true;
-    if (s == "false" || s == "False" || s == "FALSE") return false;
-  }
-  v.fail_got("true or false");
+  if (v.is_scalar() && !v.is_null() && !is_quoted(v.node()))
+    if (const std::optional<bool> b = bool_from_word(v.node().Scalar())) return *b;
+  v.fail_got("true or false (or yes/no, on/off)");
 }
 
 std::string read_string(const Value& v, const std::string& expected) {

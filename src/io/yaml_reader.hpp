@@ -6,10 +6,12 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -106,8 +108,15 @@ class Map {
  private:
   void read();
   Value self_;
-  std::vector<Entry> entries_;
+  std::vector<Entry> entries_;                          // in file order
+  std::unordered_map<std::string, std::size_t> index_;  // name -> entry: a map of n keys loads in O(n)
 };
+
+// The word of `allowed` closest to `name` (edit distance, case-insensitive) if it is close
+// enough to suggest ("did you mean"), else "". Words whose length differs from `name`'s by more
+// than the distance limit (at most 3) are skipped unread, so the work is bounded by the allowed
+// words' lengths, whatever the length of `name`.
+std::string suggestion(std::string_view name, const std::vector<std::string>& allowed);
 
 // ---- scalar readers (each throws InputError at the value's location) ----
 
@@ -116,7 +125,15 @@ enum class Range { any, positive, non_negative, unit_interval };
 // A finite number (plain YAML scalar; quoted strings, .nan, .inf are errors). `unit` (may be
 // empty) is shown in messages, e.g. "kg".
 double read_number(const Value& v, Range range = Range::any, const std::string& unit = "");
-long long read_integer(const Value& v, long long min_value, const std::string& unit = "");
+// An integer in [min_value, max_value] (plain YAML scalar, no fraction or exponent).
+long long read_integer_in(const Value& v, long long min_value, long long max_value, const std::string& unit = "");
+// An integer from min_value up to the largest value of Int, the type of the field it goes into:
+// nothing is cut to fit (read_integer<int>(v, 1) rejects 4294967297).
+template <class Int>
+Int read_integer(const Value& v, Int min_value, const std::string& unit = "") {
+  static_assert(std::numeric_limits<Int>::max() <= std::numeric_limits<long long>::max());
+  return static_cast<Int>(read_integer_in(v, min_value, std::numeric_limits<Int>::max(), unit));
+}
 std::uint64_t read_unsigned(const Value& v);
 bool read_bool(const Value& v);
 // Any non-null scalar, as written.
@@ -141,7 +158,7 @@ std::vector<std::string> read_expressions(const Value& v, int n, const std::vect
 std::string read_expression(const Value& v, const std::vector<std::string>& variables,
                             const std::vector<NamedConstant>& constants = {});
 
-// "a, b, c"
+// "a, b, c" (fmt::join, the one way the loaders list words)
 std::string join(const std::vector<std::string>& words, const std::string& sep = ", ");
 
 }  // namespace mrm::io

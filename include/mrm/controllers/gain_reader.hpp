@@ -2,8 +2,8 @@
 // Reads a controller's gains and options from a ControllerSpec, the way every controller does:
 //  - each gain has a default per joint (the controller's Gains struct); `controller.gains.NAME`
 //    overrides it with one number for all joints or a list of exactly one number per joint;
-//  - options (`controller.options.NAME`) are booleans (true/false, yes/no, on/off) or words
-//    from a fixed list;
+//  - options (`controller.options.NAME`) are booleans (bool_from_word: true/false, yes/no,
+//    on/off, as everywhere in the files) or words from a fixed list;
 //  - a gain or option that the controller never asked for, a list of the wrong length, a
 //    repeated name, a bad word, and a value that the Gains struct's validate() rejects are all
 //    InputError at the offending entry's file, line and key.
@@ -12,6 +12,8 @@
 #include <cstddef>
 #include <initializer_list>
 #include <string>
+#include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "mrm/io/input_error.hpp"
@@ -53,7 +55,7 @@ class GainReader {
     }
   }
 
-  // A boolean option: true/false, yes/no, on/off (any case). Absent: default_value.
+  // A boolean option (bool_from_word: true/false, yes/no, on/off, any case). Absent: default_value.
   bool read_bool(const char* name, bool default_value);
   // A word option that must be one of `allowed`. Absent: default_value.
   std::string read_word(const char* name, std::initializer_list<const char*> allowed, const char* default_value);
@@ -79,6 +81,9 @@ class GainReader {
   std::string type_;
   int dof_;
   std::vector<std::string> known_gains_, known_options_;
+  // Name -> entry of spec_ (whose names the views point into): a map of n names is read in O(n).
+  std::unordered_map<std::string_view, const GainEntry*> gain_by_name_;
+  std::unordered_map<std::string_view, const OptionEntry*> option_by_name_;
 };
 
 // One Gains struct per joint, at its defaults, with each joint's nominal rotor inertia and gear
