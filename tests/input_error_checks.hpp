@@ -21,6 +21,14 @@ inline void expect_input_error(const InputError& e, const std::string& file, int
   EXPECT_EQ(w.rfind(file, 0), 0u) << w;
 }
 
+// A message about a huge key or value: one short line (under 300 characters), with the user's
+// text cut ("...") and `fragment` still in it.
+inline void expect_short_message(const std::string& what, const std::string& fragment) {
+  EXPECT_LT(what.size(), 300u) << what.substr(0, 400);
+  EXPECT_NE(what.find("..."), std::string::npos) << what.substr(0, 400);
+  EXPECT_NE(what.find(fragment), std::string::npos) << what.substr(0, 400);
+}
+
 // `text` with the first occurrence of `from` replaced by `to` (a test failure if absent).
 inline std::string replace(std::string text, const std::string& from, const std::string& to) {
   const auto pos = text.find(from);

@@ -8,6 +8,7 @@
 #include "mrm/controllers/factory.hpp"
 #include "mrm/controllers/nn_itsmc.hpp"
 #include "mrm/controllers/pid_smc.hpp"
+#include "input_error_checks.hpp"
 #include "mrm/io/input_error.hpp"
 #include "test_ctl_support.hpp"
 
@@ -248,10 +249,7 @@ TEST(CtlOptions, LongNamesAndValuesAreCutInMessages) {
       build(spec);
       ADD_FAILURE() << "no InputError";
     } catch (const InputError& e) {
-      const std::string w = e.what();
-      EXPECT_LT(w.size(), 300u) << w.substr(0, 400);
-      EXPECT_NE(w.find("..."), std::string::npos) << w.substr(0, 400);
-      EXPECT_NE(w.find(fragment), std::string::npos) << w.substr(0, 400);
+      mrm::test_support::expect_short_message(e.what(), fragment);
     }
   };
   expect_short(spec_of(big), "a controller type");

@@ -316,10 +316,7 @@ TEST(RobotFile, BooleansAreTheWordsOfEveryFile) {
 TEST(RobotFileBad, LongNamesAndPathsAreCutInMessages) {
   const std::string big(5'000'000, 'x');
   const auto expect_short = [](const InputError& e, const std::string& fragment) {
-    const std::string w = e.what();
-    EXPECT_LT(w.size(), 300u) << w.substr(0, 400);
-    EXPECT_NE(w.find("..."), std::string::npos) << w.substr(0, 400);
-    EXPECT_NE(w.find(fragment), std::string::npos) << w.substr(0, 400);
+    mrm::test_support::expect_short_message(e.what(), fragment);
   };
   const std::string module = "  - name: " + big + "\n    joint: { axis: [0, 1, 0] }\n"
                              "    link: { mass: 1, com: [0, 0, 0], inertia: [1, 1, 1, 0, 0, 0] }\n"

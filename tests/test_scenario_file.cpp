@@ -507,10 +507,7 @@ TEST(ScenarioFileBad, LongKeysAndValuesAreCutInMessages) {
   TempDir dir;
   const std::string big(5'000'000, 'x');
   const auto expect_short = [](const InputError& e, const std::string& word) {
-    const std::string w = e.what();
-    EXPECT_LT(w.size(), 300u) << w.substr(0, 400);
-    EXPECT_NE(w.find("..."), std::string::npos) << w.substr(0, 400);
-    EXPECT_NE(w.find(word), std::string::npos) << w.substr(0, 400);
+    mrm::test_support::expect_short_message(e.what(), word);
   };
   // (a key longer than 1024 characters must be explicit, "? KEY", in YAML)
   expect_short(load_error(dir, replace(good_scenario(), "  duration: 0.01", "  ? " + big + "\n  : 1\n  duration: 0.01")),
