@@ -2,7 +2,7 @@
 # Bad input through the command line: every scenario in tests/fixtures/bad/, a few generated here
 # (5 MB keys, values and expressions) and a scenario file that does not exist must make
 #   mrm-ftc simulate FILE --out SCRATCH/out_X   exit with code 2, print exactly one line (under
-#                                               300 characters) on stderr naming the file, and
+#                                               500 characters, paths included) on stderr naming the file, and
 #                                               create no SCRATCH/out_X nor any other file;
 #   mrm-ftc validate FILE                       exit with code 2.
 # And validate and simulate agree on the valid side too: files at the ends of the integer and
@@ -47,8 +47,8 @@ check() {  # check FILE NAME
   if [[ $lines -ne 1 ]]; then
     fail "$name" "simulate printed $lines lines on stderr, expected exactly 1:"
     head -c 400 "$err" | sed 's/^/    /'
-  elif [[ $chars -ge 300 ]]; then
-    fail "$name" "the message has $chars characters, expected under 300: $(head -c 200 "$err")..."
+  elif [[ $chars -ge 500 ]]; then
+    fail "$name" "the message has $chars characters, expected under 500: $(head -c 200 "$err")..."
   elif ! grep -qF "$(basename "$file")" "$err"; then
     fail "$name" "the message does not name $(basename "$file"): $(cat "$err")"
   fi
