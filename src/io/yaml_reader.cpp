@@ -186,10 +186,10 @@ void Map::read() {
                                                                std::string(k.IsMap() ? "map" : k.IsSequence() ? "list" : "null"));
     const std::string name = k.Scalar();
     const std::string key = child_key(self_.key(), name);
-    const auto [at, fresh] = index_.try_emplace(name, entries_.size());
+    const auto [seen, fresh] = index_.try_emplace(name, entries_.size());
     if (!fresh)
       throw InputError(self_.file(), key_line, key,
-                       "each key once; already given on line " + std::to_string(entries_[at->second].key_line));
+                       "each key once; already given on line " + std::to_string(entries_[seen->second].key_line));
     // Scalars report their own line; maps, lists and empty values the line of their key.
     const int line = (val.IsScalar() && mark_line(val) > 0) ? mark_line(val) : key_line;
     Value v = self_.child(val, key, line);
