@@ -53,7 +53,8 @@ py::dict campaign(const py::object& file, std::optional<int> workers) {
     const EpisodeRow& row = result.rows[r];
     episode[r] = row.episode;
     controller.append(py::str(result.controllers[row.controller]));
-    values[r] = episode_values(spec, row.episode);
+    // An episode's values are the same for all its controllers' rows (they come first, in order).
+    values[r] = row.controller == 0 ? episode_values(spec, row.episode) : values[r - 1];
     for (std::size_t m = 0; m < metrics.size(); ++m) metric_values[m][r] = row.metrics[m];
   }
   py::dict table;

@@ -18,12 +18,11 @@ def cli_table(campaign_file, out_dir):
     return rows[0], rows[1:]
 
 
-def test_gain_grid_equals_cli(tmp_path):
-    campaign_file = FIXTURES / "campaigns" / "gain_grid.yaml"
-    header, rows = cli_table(campaign_file, tmp_path / "out")
+def check_equals_cli(campaign_file, out_dir):
+    """Every column of mrm_ftc.campaign's table equals the CLI's episodes.csv; returns the table."""
+    header, rows = cli_table(campaign_file, out_dir)
     table = mrm_ftc.campaign(str(campaign_file), workers=2)
     assert list(table.keys()) == header
-    assert len(rows) == 6  # 3 switching gains x 2 fault fractions, one controller
     for name in header:
         column = table[name]
         assert len(column) == len(rows)
@@ -36,8 +35,26 @@ def test_gain_grid_equals_cli(tmp_path):
                 assert math.isnan(float(value)), name
             else:
                 assert float(value) == float(cli), name
+    return table
+
+
+def test_gain_grid_equals_cli(tmp_path):
+    table = check_equals_cli(FIXTURES / "campaigns" / "gain_grid.yaml", tmp_path / "out")
+    assert len(table["episode"]) == 6  # 3 switching gains x 2 fault fractions, one controller
     assert list(table["controller"]) == ["pid_smc"] * 6
     assert [float(x) for x in table["controller.gains.k_switch"]] == [20, 20, 100, 100, 500, 500]
+
+
+def test_paired_controllers_share_each_episodes_draws(tmp_path):
+    # Two controllers per episode: every row of an episode carries that episode's drawn values.
+    campaign_file = tmp_path / "paired.yaml"
+    campaign_file.write_text(f"base: {FIXTURES / 'campaign_base.yaml'}\ncontrollers: [pid_smc, nftsmc]\n"
+                             "episodes: 3\nseed: 7\nvary:\n  faults[0].at: {uniform: [0.2, 1.5]}\n"
+                             "  simulation.duration: {choice: [0.2, 0.3]}\n")
+    table = check_equals_cli(campaign_file, tmp_path / "out")
+    assert list(table["controller"]) == ["pid_smc", "nftsmc"] * 3
+    at = [float(x) for x in table["faults[0].at"]]
+    assert at[0] == at[1] and at[2] == at[3] and at[4] == at[5] and len(set(at)) == 3
 
 
 def test_workers_do_not_change_the_table():
