@@ -65,13 +65,21 @@ target_include_directories(mrm PUBLIC
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(mrm PUBLIC Eigen3::Eigen PRIVATE Boost::headers yaml-cpp muparser::muparser nlohmann_json::nlohmann_json fmt::fmt urdfdom::urdfdom_model mrm_warnings)
 include(GNUInstallDirs)
-# The data directories are compiled into the one file that reads each (not the whole target), so
-# that every other object file is the same in any checkout (and a compiler cache can share it).
-set_source_files_properties(src/io/robot_file.cpp PROPERTIES COMPILE_DEFINITIONS
-  "MRM_MODELS_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/models\";MRM_INSTALLED_MODELS_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/mrm/models\"")
+# Shipped data (models/, scenarios/, scripts/) is found next to the program (mrm/data_dirs.hpp):
+# the build tree gets the installed layout BUILD/share/mrm/* as links to the source directories,
+# so that no source path is compiled into anything; only the configured install directory is,
+# as the last resort for programs of one's own (and only into the one file that reads it, so that
+# every other object file is the same in any checkout and a compiler cache can share it).
+set_source_files_properties(src/data_dirs.cpp PROPERTIES COMPILE_DEFINITIONS
+  "MRM_INSTALLED_DATA_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/mrm\"")
+target_link_libraries(mrm PRIVATE ${CMAKE_DL_LIBS})
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/mrm)
+foreach(kind models scenarios scripts)
+  file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${kind} ${CMAKE_BINARY_DIR}/share/mrm/${kind} SYMBOLIC)
+endforeach()
 set_target_properties(mrm PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-add_executable(mrm-ftc app/mrm_ftc.cpp app/reproduce.cpp app/run_scenario.cpp app/data_paths.cpp app/campaign.cpp
+add_executable(mrm-ftc app/mrm_ftc.cpp app/reproduce.cpp app/run_scenario.cpp app/campaign.cpp
                app/campaign_progress.cpp)
 target_link_libraries(mrm-ftc PRIVATE mrm CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt mrm_warnings)
 # MPI (optional): `mpirun -n R mrm-ftc campaign ...` spreads a campaign's episodes over R ranks.
@@ -83,10 +91,6 @@ else()
   target_sources(mrm-ftc PRIVATE app/campaign_no_mpi.cpp)
   message(STATUS "MPI not found: campaigns run on threads only (install libopenmpi-dev for mpirun)")
 endif()
-set_source_files_properties(app/reproduce.cpp PROPERTIES COMPILE_DEFINITIONS
-  "MRM_SCENARIOS_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/scenarios\";MRM_INSTALLED_SCENARIOS_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/mrm/scenarios\"")
-set_source_files_properties(app/data_paths.cpp PROPERTIES COMPILE_DEFINITIONS
-  "MRM_SCRIPTS_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/scripts\";MRM_INSTALLED_SCRIPTS_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/mrm/scripts\"")
 
 # The Python module: Debian's interpreter and its pybind11 (python3-pybind11, pybind11-dev).
 if(MRM_BUILD_PYTHON)

@@ -9,7 +9,7 @@
 
 #include "campaign_mpi.hpp"
 #include "campaign_progress.hpp"
-#include "data_paths.hpp"
+#include "mrm/figure_script.hpp"
 #include "mrm/campaign.hpp"
 #include "mrm/campaign_journal.hpp"
 #include "mrm/io/input_error.hpp"

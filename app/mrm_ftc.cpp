@@ -12,6 +12,7 @@
 #include "mrm/mjcf.hpp"
 #include "campaign.hpp"
 #include "mrm/output_transaction.hpp"
+#include "mrm/study.hpp"
 #include "reproduce.hpp"
 #include "run_scenario.hpp"
 
@@ -96,7 +97,7 @@ int main(int argc, char** argv) {
   int jobs = 0;
   auto* reproduce = app.add_subcommand("reproduce", "Rerun the paper's simulation study (or another study file): Table 1 and Figures 2-7");
   reproduce->add_option("--out", reproduce_out, "Output directory: new, empty, or written by mrm-ftc; replaced as a whole")->required();
-  reproduce->add_option("--study", study_file, "Study file (YAML; default: the paper's, " + mrm::app::default_study_file() + ")");
+  reproduce->add_option("--study", study_file, "Study file (YAML; default: the paper's, " + mrm::default_study_file() + ")");
   reproduce->add_option("--jobs", jobs, "Parallel runs (default: the number of cores)")->check(CLI::NonNegativeNumber);
   reproduce->footer("Example: mrm-ftc reproduce --out out/reproduction");
 

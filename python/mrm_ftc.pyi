@@ -48,6 +48,14 @@ def campaign(file: str | PathLike[str], workers: int | None = None) -> dict[str,
     diverged_at_s (s); NaN where not applicable. workers: threads (None = all cores); the same table for any
     number. Writes no files. Raises InputError. Releases the GIL while running."""
 
+def reproduce(out: str | PathLike[str], study: str | PathLike[str] | None = None,
+              workers: int | None = None) -> dict[str, Any]:
+    """Rerun a study as `mrm-ftc reproduce --out OUT [--study STUDY]` does (the same files; by default the paper's,
+    scenarios/paper_study.yaml). Returns {'study', 'out', 'runs': [{'scenario', 'controller', 'rmse_rad' (rad,
+    per joint), 'diverged'}], 'figures': bool (False when no Python with matplotlib, numpy and yaml was found)}.
+    workers: threads (None = all cores). Bad input raises InputError before anything is written.
+    Releases the GIL while running."""
+
 def controller_types() -> list[str]:
     """The controller type names the factory knows."""
 

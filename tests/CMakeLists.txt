@@ -66,6 +66,14 @@ if(NOT MRM_ONLY_THREADED_TESTS)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh $<TARGET_FILE:mrm-ftc>
                    ${CMAKE_CURRENT_BINARY_DIR}/cli_bad_input_scratch)
 
+  # The installed CLI, library (find_package(mrm)) and Python module, used from a fresh prefix:
+  # no installed file names the source or build tree. Not under sanitizers (a program of one's
+  # own would have to link their runtimes too) or the deliberately broken test build.
+  if(MRM_SANITIZE STREQUAL "" AND NOT MRM_TEST_INJECT_ALLOC)
+    add_test(NAME install_use COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_check.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+    set_tests_properties(install_use PROPERTIES TIMEOUT 600)
+  endif()
+
   # The campaign figure script on a small episode table (skipped without numpy/matplotlib).
   add_test(NAME plot_campaign_script
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plot_campaign_check.sh ${PROJECT_SOURCE_DIR}

@@ -1,14 +1,14 @@
 #!/usr/bin/env python3
-"""A fault sweep analysed with pandas: the paper's fault-free scenario with one loss-of-effectiveness
-fault on joint 2 (fraction rho of its torque lost from t = 1 s), swept over rho, run with the three
-controllers on threads (simulate() releases the GIL), the per-joint RMSE gathered in a DataFrame.
+"""A fault sweep analysed with pandas: the campaign file fault_sweep.yaml (a loss-of-effectiveness
+fault on joint 2 at t = 1 s, its fraction rho swept, the three controllers paired), run by
+mrm_ftc.campaign (C++ threads, the GIL released), its episode table as a DataFrame.
 
 Usage: fault_sweep_pandas.py [--out DIR] [--duration S] [--workers N]
-Writes DIR/fault_sweep.csv (one row per run) and prints RMSE of joint 2 (rad) per controller and rho.
+Writes DIR/fault_sweep.csv (the episode table) and prints the RMSE of joint 2 (rad) per controller and rho.
+--duration shortens the runs (and moves the fault to min(1 s, S/2)) through a copy of the campaign
+file whose grid pins simulation.duration and faults[0].at.
 """
 import argparse
-import concurrent.futures
-import copy
 import os
 import pathlib
 
@@ -17,39 +17,36 @@ import yaml
 
 import mrm_ftc
 
-SCENARIOS = pathlib.Path(__file__).resolve().parents[2] / "scenarios"
-FRACTIONS = [0.0, 0.2, 0.4, 0.6, 0.8]
-CONTROLLERS = ["pid_smc", "nftsmc", "nn_itsmc"]
+HERE = pathlib.Path(__file__).resolve().parent
+CAMPAIGN = HERE / "fault_sweep.yaml"
+
+
+def campaign_file(out, duration):
+    """The shipped campaign, or a copy in OUT with its duration and fault onset pinned by one-value grids."""
+    if duration is None:
+        return CAMPAIGN
+    spec = yaml.safe_load(CAMPAIGN.read_text())
+    spec["base"] = str(HERE / spec["base"])
+    spec["grid"] = {"simulation.duration": [duration], "faults[0].at": [min(1.0, duration / 2)], **spec["grid"]}
+    path = pathlib.Path(out) / "fault_sweep_campaign.yaml"
+    path.write_text(yaml.safe_dump(spec, sort_keys=False))
+    return path
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", default="out/python_fault_sweep")
-    ap.add_argument("--duration", type=float, default=3.0, help="s")
-    ap.add_argument("--workers", type=int, default=os.cpu_count())
+    ap.add_argument("--duration", type=float, default=None, help="s (default: the base scenario's 3 s)")
+    ap.add_argument("--workers", type=int, default=None, help="threads (default: all cores)")
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)
-    base = yaml.safe_load((SCENARIOS / "paper_no_fault.yaml").read_text())
-    base["simulation"]["duration"] = args.duration
-    fault_at = min(1.0, args.duration / 2)
-
-    def run(rho, controller):
-        s = copy.deepcopy(base)
-        s["faults"] = [{"type": "loss_of_effectiveness", "joint": 2, "at": fault_at, "fraction": rho}]
-        r = mrm_ftc.simulate(s, controller=controller)
-        row = {"fraction": rho, "controller": controller, "diverged": r.summary["diverged"]}
-        for j in r.summary["joints"]:
-            row[f"rmse{j['joint']}"] = j["rmse_rad"]
-            row[f"max_abs_tau{j['joint']}"] = j["max_abs_tau_Nm"]
-        return row
-
-    with concurrent.futures.ThreadPoolExecutor(max_workers=args.workers) as pool:
-        rows = list(pool.map(lambda rc: run(*rc), [(rho, c) for rho in FRACTIONS for c in CONTROLLERS]))
-    df = pd.DataFrame(rows)
+    df = pd.DataFrame(mrm_ftc.campaign(campaign_file(args.out, args.duration), workers=args.workers))
     path = os.path.join(args.out, "fault_sweep.csv")
     df.to_csv(path, index=False)
-    table = df.pivot(index="fraction", columns="controller", values="rmse2")[CONTROLLERS]
-    print(f"RMSE of joint 2 (rad), fault at t = {fault_at} s on joint 2, rho = fraction of its torque lost:")
+    controllers = list(dict.fromkeys(df["controller"]))
+    table = df.pivot(index="faults[0].fraction", columns="controller", values="rmse2")[controllers]
+    table.index.name = "rho"
+    print("RMSE of joint 2 (rad), rho = fraction of joint 2's torque lost from the fault onset:")
     print(table.to_string(float_format=lambda x: f"{x:.3e}"))
     print(f"diverged runs: {int(df['diverged'].sum())} of {len(df)}")
     print(f"wrote {path}")

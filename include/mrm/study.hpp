@@ -77,4 +77,17 @@ struct StudyResult {
 // figure script reads). Bad input throws InputError before anything is written.
 StudyResult run_study(const Study& study, const std::string& out_dir, int workers = 0, const StudyFinish& finish = {});
 
+// The paper's study: shipped_data_dir("scenarios")/paper_study.yaml (mrm/data_dirs.hpp).
+std::string default_study_file();
+
+// What `mrm-ftc reproduce` and mrm_ftc.reproduce do: loads the study file (bad input throws
+// InputError before anything is written), runs it as run_study does, calls `on_runs` with the study
+// and its runs, then draws the study's figures with scripts/plot_figures.py into the staging directory,
+// so that runs, tables, manifest and figures appear in out_dir together. When the figures cannot
+// be made (no Python with matplotlib, numpy and yaml; the script failed) the rest is still
+// written and StudyResult::finished is false (the message is on stderr).
+using StudyRunsDone = std::function<void(const Study& study, const std::vector<StudyRun>& runs)>;
+StudyResult reproduce_study(const std::string& study_file, const std::string& out_dir, int workers = 0,
+                            const StudyRunsDone& on_runs = {});
+
 }  // namespace mrm

@@ -32,5 +32,6 @@ void bind_simulate(py::module_& m);
 void bind_simulator(py::module_& m);
 void bind_controllers(py::module_& m);
 void bind_campaign(py::module_& m);
+void bind_reproduce(py::module_& m);
 
 }  // namespace mrm::python

@@ -11,4 +11,5 @@ PYBIND11_MODULE(mrm_ftc, m) {
   mrm::python::bind_simulator(m);
   mrm::python::bind_controllers(m);
   mrm::python::bind_campaign(m);
+  mrm::python::bind_reproduce(m);
 }

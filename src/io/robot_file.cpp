@@ -8,15 +8,12 @@
 #include <fmt/format.h>
 #include <unordered_map>
 
+#include "mrm/data_dirs.hpp"
 #include "mrm/io/input_error.hpp"
 #include "key_paths.hpp"
 #include "mrm/io/words.hpp"
 #include "robot_parts.hpp"
 #include "yaml_reader.hpp"
-
-#ifndef MRM_MODELS_DIR
-#define MRM_MODELS_DIR "models"
-#endif
 
 namespace mrm {
 namespace {
@@ -123,13 +120,7 @@ Model load_robot_file(const std::string& path, const std::vector<ScenarioOverrid
   return parse_robot_yaml(io::read_text_file(path, "robot file"), path, overrides);
 }
 
-std::string shipped_models_dir() {
-  if (const char* env = std::getenv("MRM_MODELS_DIR"); env != nullptr && *env != '\0') return env;
-  // The source tree's models/ when built in place; the installed copy otherwise.
-  std::error_code ec;
-  if (std::filesystem::is_directory(MRM_MODELS_DIR, ec)) return MRM_MODELS_DIR;
-  return MRM_INSTALLED_MODELS_DIR;
-}
+std::string shipped_models_dir() { return shipped_data_dir("models"); }
 
 std::string resolve_robot_path(const std::string& value, const std::string& scenario_file, int line) {
   return resolve_robot_path(value, std::filesystem::path(scenario_file).parent_path().string(),

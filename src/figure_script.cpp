@@ -1,4 +1,4 @@
-#include "data_paths.hpp"
+#include "mrm/figure_script.hpp"
 
 #include <fmt/core.h>
 #include <sys/wait.h>
@@ -8,15 +8,9 @@
 #include <filesystem>
 #include <vector>
 
-namespace mrm::app {
+#include "mrm/data_dirs.hpp"
 
-std::string data_dir(const char* env_name, const char* in_source, const char* installed) {
-  if (const char* v = std::getenv(env_name); v && *v) return v;
-  std::error_code ec;
-  return std::filesystem::is_directory(in_source, ec) ? in_source : installed;
-}
-
-std::string scripts_dir() { return data_dir("MRM_SCRIPTS_DIR", MRM_SCRIPTS_DIR, MRM_INSTALLED_SCRIPTS_DIR); }
+namespace mrm {
 
 namespace {
 std::string find_python(const std::string& modules) {
@@ -34,7 +28,7 @@ std::string find_python(const std::string& modules) {
 
 bool run_figure_script(const std::string& who, const std::string& script, const std::string& dir,
                        const std::vector<std::string>& args, const std::string& modules) {
-  const std::string path = scripts_dir() + "/" + script;
+  const std::string path = shipped_data_dir("scripts") + "/" + script;
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
     fmt::print(stderr, "{}: figures NOT made: {} is missing\n", who, path);
@@ -67,4 +61,4 @@ bool run_figure_script(const std::string& who, const std::string& script, const 
   return true;
 }
 
-}  // namespace mrm::app
+}  // namespace mrm
