@@ -37,6 +37,7 @@ void Simulator::initial_state() {
     x_.q = q_ref_;  // without a reference both are zero: the arm starts at rest at q = 0
     x_.dq = dq_ref_;
   }
+  sensors_.reset();  // the noise sequence restarts with the run (a second run() repeats the first)
   u_.setZero();
   u_prev_.setZero();
   sum_sq_error_.setZero();
@@ -100,7 +101,6 @@ PlantStatus Simulator::integrate() noexcept {
 
 void Simulator::reset() noexcept {
   initial_state();
-  sensors_.reset();
   sense();
 }
 

@@ -68,3 +68,28 @@ TEST(SimulatorStep, ClosedLoopCommandsWithFaultsAndNoiseReproduceTheRun) {
   sc.sensors.seed = 3;
   expect_steps_reproduce_run(sc);
 }
+
+TEST(SimulatorStep, RunAgainRepeatsTheRunNoiseIncluded) {
+  // run() starts from the scenario's initial state with the sensor noise restarted: a second
+  // run(), or a run() after stepping, gives the first run's trajectory bitwise.
+  Scenario sc = load_scenario_file(std::string(MRM_SOURCE_DIR) + "/scenarios/paper_fault.yaml");
+  sc.simulation.duration = 0.1;
+  sc.output.every = 1;
+  sc.sensors.q_noise_std = 1e-5;
+  sc.sensors.seed = 3;
+  auto sim = make_simulator(sc);
+  Recorder first, second, after_steps;
+  sim->run(&first);
+  sim->run(&second);
+  sim->reset();
+  for (int k = 0; k < 10; ++k) ASSERT_EQ(sim->step(first.rows[static_cast<std::size_t>(k)].u), PlantStatus::ok);
+  sim->run(&after_steps);
+  for (const Recorder* again : {&second, &after_steps}) {
+    ASSERT_EQ(again->rows.size(), first.rows.size());
+    for (std::size_t k = 0; k < first.rows.size(); ++k) {
+      ASSERT_TRUE(again->rows[k].q == first.rows[k].q) << k;
+      ASSERT_TRUE(again->rows[k].q_meas == first.rows[k].q_meas) << k;
+      ASSERT_TRUE(again->rows[k].u == first.rows[k].u) << k;
+    }
+  }
+}

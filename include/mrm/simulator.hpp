@@ -67,6 +67,8 @@ class Simulator {
   // code gets this), so that run() always records at least the instant t = 0.
   Simulator(const Scenario& scenario, std::unique_ptr<ArmController> controller);
 
+  // The whole run from t = 0 in the scenario's initial state, sensor noise restarted: calling it
+  // again (or after stepping) repeats it bitwise.
   RunSummary run(TrajectorySink* sink = nullptr);
 
   // Step mode: back to t = 0 in the scenario's initial state (sensor noise reseeded), the
@@ -101,7 +103,7 @@ class Simulator {
   const Scenario& scenario() const noexcept { return scenario_; }
 
  private:
-  void initial_state();
+  void initial_state();  // t = 0, the initial state, noise restarted, the run's sums cleared
   void sense() noexcept;
   ControlStatus control() noexcept;
   void actuate() noexcept;
