@@ -26,6 +26,8 @@ find_package(fmt REQUIRED)
 # URDF robots (src/io/urdf_robot.cpp): Debian's liburdfdom-dev ships urdfdom-config.cmake.
 find_package(urdfdom REQUIRED)
 find_package(Boost 1.74 REQUIRED)  # Boost.Math (header-only): the campaign statistics
+# pagmo2 (Debian libpagmo-dev): the optimisers of `mrm-ftc tune` (src/tuning_optimizer.cpp).
+find_package(Pagmo REQUIRED)
 
 # MuJoCo (Debian libmujoco-dev) is the independent reference simulator for tests and benchmarks.
 # Debian's mujocoConfig.cmake names a qhull include directory that its -dev package does not
@@ -63,7 +65,7 @@ endif()
 target_include_directories(mrm PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(mrm PUBLIC Eigen3::Eigen PRIVATE Boost::headers yaml-cpp muparser::muparser nlohmann_json::nlohmann_json fmt::fmt urdfdom::urdfdom_model mrm_warnings)
+target_link_libraries(mrm PUBLIC Eigen3::Eigen PRIVATE Boost::headers yaml-cpp muparser::muparser nlohmann_json::nlohmann_json fmt::fmt urdfdom::urdfdom_model Pagmo::pagmo mrm_warnings)
 include(GNUInstallDirs)
 # Shipped data (models/, scenarios/, scripts/) is found next to the program (mrm/data_dirs.hpp):
 # the build tree gets the installed layout BUILD/share/mrm/* as links to the source directories,
@@ -80,7 +82,7 @@ endforeach()
 set_target_properties(mrm PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_executable(mrm-ftc app/mrm_ftc.cpp app/reproduce.cpp app/run_scenario.cpp app/campaign.cpp
-               app/campaign_progress.cpp)
+               app/campaign_progress.cpp app/tune.cpp)
 target_link_libraries(mrm-ftc PRIVATE mrm CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt mrm_warnings)
 # MPI (optional): `mpirun -n R mrm-ftc campaign ...` spreads a campaign's episodes over R ranks.
 find_package(MPI COMPONENTS CXX)
@@ -133,7 +135,7 @@ install(TARGETS mrm mrm_warnings EXPORT mrmTargets
 install(TARGETS mrm-ftc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/mrm DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY models scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/mrm)
-install(PROGRAMS scripts/plot_figures.py scripts/plot_campaign.py DESTINATION ${CMAKE_INSTALL_DATADIR}/mrm/scripts)
+install(PROGRAMS scripts/plot_figures.py scripts/plot_campaign.py scripts/plot_tuning.py DESTINATION ${CMAKE_INSTALL_DATADIR}/mrm/scripts)
 install(EXPORT mrmTargets NAMESPACE mrm:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mrm)
 configure_package_config_file(cmake/mrmConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/mrmConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mrm)

@@ -15,6 +15,7 @@
 #include "mrm/study.hpp"
 #include "reproduce.hpp"
 #include "run_scenario.hpp"
+#include "tune.hpp"
 
 namespace {
 
@@ -67,6 +68,7 @@ int main(int argc, char** argv) {
       "  mrm-ftc validate scenarios/paper_fault.yaml\n"
       "  mrm-ftc reproduce --out out/reproduction\n"
       "  mrm-ftc campaign scenarios/campaigns/fault_robustness.yaml --out out/robustness\n"
+      "  mrm-ftc tune scenarios/fair_comparison/tuning.yaml --out out/tuning\n"
       "  mrm-ftc export-mjcf models/mrm3.yaml > mrm3.xml\n"
       "Exit codes: 0 ok, 1 error, 2 bad input, 3 diverged.");
   app.require_subcommand(1);
@@ -116,6 +118,16 @@ int main(int argc, char** argv) {
   campaign->footer("Example: mrm-ftc campaign scenarios/campaigns/fault_robustness.yaml --out out/robustness --workers 2\n"
                    "Under MPI: mpirun -n 4 mrm-ftc campaign FILE --out DIR (rank 0 writes DIR)");
 
+  mrm::app::TuneCommand tune_cmd;
+  auto* tune = app.add_subcommand("tune", "Tune controller gains with one evaluation budget for all (pagmo2) on "
+                                          "campaign-drawn training episodes, then judge them on held-out campaigns; "
+                                          "write DIR/history.csv, DIR/<controller>/tuned.yaml, DIR/held_out/, DIR/figures/");
+  tune->add_option("file", tune_cmd.file, "Tuning file (YAML, docs/tuning.md)")->required();
+  tune->add_option("--out", tune_cmd.out_dir, "Output directory (replaced as a whole at the end)")->required();
+  tune->add_option("--workers", tune_cmd.workers, "Threads (default: the hardware threads)")->check(CLI::PositiveNumber);
+  tune->add_flag("--no-figures", tune_cmd.no_figures, "Skip the figures (everything else is the same)");
+  tune->footer("Example: mrm-ftc tune scenarios/fair_comparison/tuning.yaml --out out/tuning --workers 2");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -133,6 +145,7 @@ int main(int argc, char** argv) {
     if (*export_mjcf) return run_export_mjcf(robot, timestep, integrator);
     if (*reproduce) return mrm::app::run_reproduce(reproduce_out, study_file, jobs);
     if (*campaign) return mrm::app::run_campaign_command(campaign_cmd);
+    if (*tune) return mrm::app::run_tune_command(tune_cmd);
   } catch (const mrm::InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return kExitBadInput;

@@ -3,7 +3,7 @@
 set -euo pipefail
 packages=(build-essential cmake pkg-config libeigen3-dev libyaml-cpp-dev libmuparser-dev libcli11-dev
           nlohmann-json3-dev libfmt-dev googletest libgtest-dev libgmock-dev libbenchmark-dev libmujoco-dev liburdfdom-dev
-          libboost-math-dev libopenmpi-dev openmpi-bin
+          libboost-math-dev libpagmo-dev libopenmpi-dev openmpi-bin
           python3 python3-matplotlib python3-numpy
           python3-dev pybind11-dev python3-pybind11 python3-pytest python3-pandas python3-yaml
           clang-14 libclang-rt-14-dev)

@@ -17,13 +17,6 @@
 namespace mrm {
 namespace {
 
-std::uint64_t splitmix64(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
-
 // [0, 1) with 53 random bits: k * 2^-53.
 double unit_closed_open(std::uint64_t bits) { return static_cast<double>(bits >> 11) * 0x1.0p-53; }
 // (0, 1): (k + 1/2) * 2^-53, for the normal quantile (never 0 or 1).
@@ -77,24 +70,27 @@ std::vector<std::string> episode_values(const CampaignSpec& spec, long episode) 
 
 Scenario episode_scenario(const CampaignSpec& spec, long episode, std::size_t controller) {
   const std::vector<std::string> values = episode_values(spec, episode);
+  const CampaignController& entry = spec.controllers[controller];
   std::vector<ScenarioOverride> overrides;
   overrides.reserve(values.size() + 1);
+  // A block replaces the base's controller before the drawn values apply (a controller.* path
+  // edits the entry's block); a plain type only sets the type (docs/campaigns.md, controllers).
+  if (!entry.block.empty()) overrides.push_back({"controller", entry.block, entry.where});
   for (std::size_t i = 0; i < spec.grid.size(); ++i) overrides.push_back({spec.grid[i].path, values[i], spec.grid[i].where});
   for (std::size_t i = 0; i < spec.vary.size(); ++i)
     overrides.push_back({spec.vary[i].path, values[spec.grid.size() + i], spec.vary[i].where});
-  SourceLocation cw = spec.controllers_where;
-  cw.key = "controllers[" + std::to_string(controller) + "]";
-  overrides.push_back({"controller.type", spec.controllers[controller], cw});
+  if (entry.block.empty()) overrides.push_back({"controller.type", entry.type, entry.where});
   try {
     return load_scenario_file(spec.base, overrides);
   } catch (const InputError& e) {
     // Say which episode's draws the scenario could not take.
     std::string drawn;
+    const std::size_t first = entry.block.empty() ? 0 : 1;
     for (std::size_t i = 0; i < values.size(); ++i)
-      drawn += (drawn.empty() ? "" : ", ") + overrides[i].path + " = " + values[i];
+      drawn += (drawn.empty() ? "" : ", ") + overrides[first + i].path + " = " + values[i];
     throw InputError(e.file(), e.line(), e.key(),
-                     e.expected() + " (episode " + std::to_string(episode) + ", controller " +
-                         spec.controllers[controller] + (drawn.empty() ? "" : ": " + drawn) + ")");
+                     e.expected() + " (episode " + std::to_string(episode) + ", controller " + entry.name +
+                         (drawn.empty() ? "" : ": " + drawn) + ")");
   }
 }
 

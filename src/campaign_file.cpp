@@ -125,6 +125,12 @@ long CampaignSpec::grid_points() const {
   return n;
 }
 
+std::vector<std::string> CampaignSpec::controller_names() const {
+  std::vector<std::string> names;
+  for (const auto& c : controllers) names.push_back(c.name);
+  return names;
+}
+
 std::vector<std::string> CampaignSpec::parameter_columns() const {
   std::vector<std::string> c;
   for (const auto& g : grid) c.push_back(g.path);
@@ -148,11 +154,16 @@ CampaignSpec load_campaign_file(const std::string& path) {
   const std::string cexp = "a non-empty list of controller types (" + io::join(controller_types()) + ")";
   const Value cv = m.require("controllers", cexp);
   spec.controllers_where = cv.where();
-  for (const Value& v : io::read_list(cv, -1, cexp)) {
-    const std::string c = io::read_choice(v, controller_types());
+  const std::vector<Value> entries = io::read_list(cv, -1, cexp);
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const Value& v = entries[i];
+    CampaignController c;
+    c.type = c.name = io::read_choice(v, controller_types());
+    c.where = cv.where();
+    c.where.key = "controllers[" + std::to_string(i) + "]";
     for (const auto& prev : spec.controllers)
-      if (prev == c) v.fail("each controller once; \"" + c + "\" is listed twice");
-    spec.controllers.push_back(c);
+      if (prev.name == c.name) v.fail("each controller once; \"" + c.name + "\" is listed twice");
+    spec.controllers.push_back(std::move(c));
   }
 
   if (auto v = m.get("episodes"))

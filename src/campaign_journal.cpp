@@ -33,7 +33,7 @@ bool checked_body(const std::string& line, std::string& body) {
 }
 
 std::string header(const CampaignSpec& spec, int dof) {
-  return fmt::format("mrm-campaign-journal 1 {:016x} {} {}", spec.fingerprint, dof, fmt::join(spec.controllers, ","));
+  return fmt::format("mrm-campaign-journal 1 {:016x} {} {}", spec.fingerprint, dof, fmt::join(spec.controller_names(), ","));
 }
 
 bool parse_row(const std::string& body, std::size_t width, std::size_t controllers, EpisodeRow& row) {

@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "campaign_internal.hpp"
 #include "mrm/campaign.hpp"
 #include "mrm/io/input_error.hpp"
 #include "mrm/run.hpp"
@@ -69,9 +70,9 @@ std::vector<double> metrics_of(const RunSummary& s, const AfterFaultSink& after,
   return m;
 }
 
-// `workers` threads run body(i) for each i from next() (< 0: none left). The first exception
-// stops the others from taking more and is rethrown.
-void pool(int workers, const std::function<long()>& next, const std::function<void(long)>& body) {
+}  // namespace
+
+void parallel_for(int workers, const std::function<long()>& next, const std::function<void(long)>& body) {
   const int n = workers > 0 ? workers : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::atomic<bool> stop{false};
   std::exception_ptr error;
@@ -92,8 +93,6 @@ void pool(int workers, const std::function<long()>& next, const std::function<vo
   if (error) std::rethrow_exception(error);
 }
 
-}  // namespace
-
 std::vector<std::string> metric_columns(int dof) {
   std::vector<std::string> c;
   for (int j = 1; j <= dof; ++j)
@@ -107,16 +106,18 @@ std::vector<std::string> metric_columns(int dof) {
 std::vector<EpisodeRow> run_episode(const CampaignSpec& spec, long episode) {
   std::vector<EpisodeRow> rows;
   rows.reserve(spec.controllers.size());
-  for (std::size_t c = 0; c < spec.controllers.size(); ++c) {
-    Scenario sc = episode_scenario(spec, episode, c);
-    sc.output.every = 1;  // AfterFaultSink sees every control instant
-    const double onset = earliest_fault(sc);
-    const std::unique_ptr<Simulator> sim = make_simulator(sc);
-    AfterFaultSink after(onset, sc.model.dof());
-    const RunSummary summary = sim->run(&after);
-    rows.push_back({episode, c, metrics_of(summary, after, !sc.faults.empty())});
-  }
+  for (std::size_t c = 0; c < spec.controllers.size(); ++c)
+    rows.push_back({episode, c, run_metrics(episode_scenario(spec, episode, c))});
   return rows;
+}
+
+std::vector<double> run_metrics(Scenario sc) {
+  sc.output.every = 1;  // AfterFaultSink sees every control instant
+  const double onset = earliest_fault(sc);
+  const std::unique_ptr<Simulator> sim = make_simulator(sc);
+  AfterFaultSink after(onset, sc.model.dof());
+  const RunSummary summary = sim->run(&after);
+  return metrics_of(summary, after, !sc.faults.empty());
 }
 
 int validate_campaign(const CampaignSpec& spec, int workers) {
@@ -126,7 +127,7 @@ int validate_campaign(const CampaignSpec& spec, int workers) {
   std::mutex m;
   std::exception_ptr bad;
   std::vector<int> dofs(static_cast<std::size_t>(n), 0);
-  pool(workers, [&] { const long i = next++; return i < n ? i : -1; },
+  parallel_for(workers, [&] { const long i = next++; return i < n ? i : -1; },
        [&](long e) {
          if (e > first_bad.load()) return;
          try {
@@ -155,7 +156,7 @@ int validate_campaign(const CampaignSpec& spec, int workers) {
 void run_episodes(const CampaignSpec& spec, int workers, const std::function<long()>& next,
                   const std::function<void(std::vector<EpisodeRow>&&)>& done) {
   std::mutex m;
-  pool(workers, next, [&](long e) {
+  parallel_for(workers, next, [&](long e) {
     std::vector<EpisodeRow> rows = run_episode(spec, e);
     std::lock_guard<std::mutex> lock(m);
     done(std::move(rows));
@@ -174,7 +175,7 @@ CampaignResult assemble_result(const CampaignSpec& spec, int dof, std::vector<Ep
     if (rows[i].episode != static_cast<long>(i / nc) || rows[i].controller != i % nc || rows[i].metrics.size() != width)
       throw std::logic_error("campaign: rows missing or repeated");
   CampaignResult r;
-  r.controllers = spec.controllers;
+  r.controllers = spec.controller_names();
   r.parameter_columns = spec.parameter_columns();
   r.dof = dof;
   r.episodes = n;

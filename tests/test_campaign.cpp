@@ -61,7 +61,7 @@ std::string message_of(const std::string& file) {
 TEST(Campaign, AcceptanceFixturesParse) {
   const CampaignSpec mc = load_campaign_file(MRM_FIXTURES_DIR + "/campaigns/fault_robustness.yaml");
   EXPECT_EQ(mc.episode_count(), 40);
-  EXPECT_EQ(mc.controllers, (std::vector<std::string>{"nn_itsmc", "pid_smc", "nftsmc"}));
+  EXPECT_EQ(mc.controller_names(), (std::vector<std::string>{"nn_itsmc", "pid_smc", "nftsmc"}));
   EXPECT_EQ(mc.parameter_columns(),
             (std::vector<std::string>{"faults[0].joint", "faults[0].at", "faults[0].fraction", "parameters.A",
                                       "robot.modules[2].link.mass", "sensors.noise.q"}));

@@ -28,10 +28,21 @@ struct CampaignAxis {
   SourceLocation where;             // the campaign file, the entry's line, the path
 };
 
+// One `controllers` entry: a plain type (its default gains; the base's controller gains and
+// options and any controller.* path of grid/vary apply), or a controller block (type, preset,
+// gains, options) that replaces the base's `controller:` (grid/vary controller.* paths still
+// apply on top).
+struct CampaignController {
+  std::string name;   // the rows' `controller` column; unique in the campaign; default the type
+  std::string type;
+  std::string block;  // the block as YAML text (a flow map); empty for a plain type
+  SourceLocation where;
+};
+
 struct CampaignSpec {
   std::string file;                      // the campaign file
   std::string base;                      // the base scenario file (resolved against the campaign file)
-  std::vector<std::string> controllers;  // controller types, in the file's order
+  std::vector<CampaignController> controllers;  // in the file's order
   SourceLocation controllers_where;
   long episodes_per_point = 1;           // `episodes`: draws per grid point
   std::uint64_t seed = 0;
@@ -45,6 +56,7 @@ struct CampaignSpec {
   long episode_count() const { return grid_points() * episodes_per_point; }
   // The grid paths then the vary paths: the parameter columns of episodes.csv.
   std::vector<std::string> parameter_columns() const;
+  std::vector<std::string> controller_names() const;
 };
 
 // Parses and checks a campaign file (strict: unknown keys, types, ranges; InputError
@@ -60,6 +72,10 @@ std::vector<std::string> episode_values(const CampaignSpec& spec, long episode);
 Scenario episode_scenario(const CampaignSpec& spec, long episode, std::size_t controller);
 
 // ---- results ----
+
+// Runs a loaded scenario without trajectory output (output.every is set to 1 for the metrics) and
+// returns its row of metrics (metric_columns order). A diverging run is a row with diverged = 1.
+std::vector<double> run_metrics(Scenario scenario);
 
 // The metric columns of one row, in order (per joint j = 1..dof unless noted):
 //   rmse{j}, max_abs_e{j} (rad), max_abs_tau{j} (N m, applied, motor side),

@@ -1,0 +1,14 @@
+# Fair comparison (docs/fair_comparison.md), fault class "additive": the tuner's training episodes.
+# `controllers` are the defaults (not used by the tuner, which runs its own candidates).
+base: base_additive.yaml
+controllers: [nn_itsmc, pid_smc, nftsmc]
+episodes: 3
+seed: 101
+vary:
+  parameters.F1: { uniform: [0.5, 3.0] }                # rad/s^2: phi_1 = F1 sin(theta) on joint 1 (paper 1.5)
+  parameters.F2: { uniform: [0.1, 0.6] }                # rad/s^2 per N m: phi_2 = F2 tau on joint 2 (paper 0.35)
+  faults[0].at: { uniform: [0.2, 1.0] }                 # s
+  faults[1].at: { uniform: [0.6, 1.5] }                 # s
+  parameters.A: { uniform: [0.1, 0.4] }                  # N m, motor side (the paper: 0.3)
+  robot.modules[2].link.mass: { uniform: [0.6, 1.2] }   # kg: payload on the last link (nominal 0.8)
+  sensors.noise.q: { log_uniform: [1.0e-6, 1.0e-4] }    # rad, encoder noise

@@ -1,0 +1,29 @@
+#pragma once
+// Private helpers shared by the tuner's source files (not installed).
+#include <array>
+#include <vector>
+
+#include "mrm/tuning.hpp"
+
+namespace mrm {
+
+// The training episodes of every class, in class then episode order, each loaded once (the
+// candidates only replace the controller).
+std::vector<Scenario> training_scenarios(const TuningSpec& spec);
+
+// Each candidate x (decision vector in [0, 1]^n) of controller c run on every training episode;
+// the (candidate, episode) runs are spread over `workers` threads, the costs summed in episode
+// order afterwards, so the result does not depend on `workers`.
+std::vector<Evaluation> evaluate_candidates(const TuningSpec& spec, const TuningController& c,
+                                            const std::vector<Scenario>& episodes,
+                                            const std::vector<std::vector<double>>& xs, int workers);
+
+// docs/tuning.md "The objective": one episode's cost from its metric row (metric_columns(dof)).
+double episode_cost_single(const std::vector<double>& metrics, int dof, double duration, const TuningObjective& o);
+std::array<double, 2> episode_cost_pareto(const std::vector<double>& metrics, int dof, double duration,
+                                          const TuningObjective& o);
+
+// A controller block as YAML: flow style on one line (campaign entries) or block style (tuned.yaml).
+std::string controller_block_yaml(const ControllerSpec& spec, bool flow);
+
+}  // namespace mrm
