@@ -1,6 +1,5 @@
 #pragma once
 // Private helpers shared by the tuner's source files (not installed).
-#include <array>
 #include <vector>
 
 #include "mrm/tuning.hpp"
@@ -17,11 +16,6 @@ std::vector<Scenario> training_scenarios(const TuningSpec& spec);
 std::vector<Evaluation> evaluate_candidates(const TuningSpec& spec, const TuningController& c,
                                             const std::vector<Scenario>& episodes,
                                             const std::vector<std::vector<double>>& xs, int workers);
-
-// docs/tuning.md "The objective": one episode's cost from its metric row (metric_columns(dof)).
-double episode_cost_single(const std::vector<double>& metrics, int dof, double duration, const TuningObjective& o);
-std::array<double, 2> episode_cost_pareto(const std::vector<double>& metrics, int dof, double duration,
-                                          const TuningObjective& o);
 
 // A controller block as YAML: flow style on one line (campaign entries) or block style (tuned.yaml).
 std::string controller_block_yaml(const ControllerSpec& spec, bool flow);

@@ -1,5 +1,6 @@
 // The tuning objective (docs/tuning.md "The objective"): candidates' gains from their decision
 // vectors, each candidate run on every training episode, and the penalised costs.
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 
@@ -23,11 +24,10 @@ struct MetricIndex {
   }
 };
 
-// (2 - t_d / T) in [1, 2]: a divergence costs more than any capped finished episode, and an
+// 2 - t_d / (2T) in [1.5, 2]: a divergence costs more than any capped finished episode, and an
 // earlier one more than a later one.
 double divergence_factor(double diverged_at, double duration) {
-  const double f = std::isfinite(diverged_at) ? 2.0 - std::clamp(diverged_at / duration, 0.0, 1.0) : 2.0;
-  return f;
+  return std::isfinite(diverged_at) ? 2.0 - 0.5 * std::clamp(diverged_at / duration, 0.0, 1.0) : 2.0;
 }
 
 double capped(double x, double cap) { return std::isfinite(x) ? std::min(x, cap) : cap; }
@@ -48,7 +48,8 @@ std::vector<double> gains_of(const TuningController& c, const std::vector<double
     const double u = std::clamp(x[i], 0.0, 1.0);
     g[i] = t.scale == TuningScale::log ? std::exp(std::log(t.lo) + (std::log(t.hi) - std::log(t.lo)) * u)
                                        : t.lo + (t.hi - t.lo) * u;
-    g[i] = std::clamp(g[i], t.lo, t.hi);  // against rounding at the ends
+    // The ends exactly (an optimiser that forces bounds often sits on them), nothing beyond.
+    g[i] = u == 0.0 ? t.lo : u == 1.0 ? t.hi : std::clamp(g[i], t.lo, t.hi);
   }
   return g;
 }

@@ -92,7 +92,10 @@ ControllerTuning tune_one(const TuningSpec& spec, std::size_t index, const std::
   const TuningController& c = spec.controllers[index];
   auto ctx = std::make_shared<Context>(Context{spec, c, episodes, workers, {}, {}});
   ctx->history.reserve(static_cast<std::size_t>(spec.budget));
-  if (on_progress) ctx->on_batch = [&](long done) { on_progress(index, done); };
+  if (on_progress) {
+    on_progress(index, 0);
+    ctx->on_batch = [&](long done) { on_progress(index, done); };
+  }
   // Two independent 32-bit seeds per controller (pagmo takes unsigned) from (seed, controller index).
   const std::uint64_t h = splitmix64(spec.seed ^ splitmix64(index + 1));
   const auto pop_seed = static_cast<unsigned>(h & 0xffffffffu), algo_seed = static_cast<unsigned>(h >> 32);

@@ -9,6 +9,7 @@
 // (each (candidate, episode) run is independent, and the costs are summed in episode order once
 // all are done), and pagmo's algorithms are seeded from the tuning seed: the outputs are the same
 // bytes for any number of workers.
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -39,15 +40,21 @@ enum class ObjectiveForm { single, pareto };
 
 // docs/tuning.md "The objective". Per training episode (duration T, total RMSE r in rad, total
 // variation of u summed over the joints V in N m, so V/T in N m/s):
-//   single: min(r + chattering_weight V/T, rmse_cap); diverged at t_d: rmse_cap (2 - t_d/T)
-//   pareto: (min(r, rmse_cap), min(V/T, tv_cap)); diverged: (rmse_cap, tv_cap) x (2 - t_d/T)
-// summed over the episodes; gains the controller rejects cost 2 rmse_cap (and 2 tv_cap) per episode.
+//   single: min(r + chattering_weight V/T, rmse_cap); diverged at t_d: rmse_cap (2 - t_d/(2T))
+//   pareto: (min(r, rmse_cap), min(V/T, tv_cap)); diverged: (rmse_cap, tv_cap) x (2 - t_d/(2T))
+// summed over the episodes; gains the controller rejects cost 2 rmse_cap (and 2 tv_cap) per
+// episode. So a diverged episode costs at least 1.5 times what any finished one can.
 struct TuningObjective {
   ObjectiveForm form = ObjectiveForm::single;
   double chattering_weight = 1e-6;  // rad per N m/s
   double rmse_cap = 100.0;          // rad
   double tv_cap = 1e6;              // N m/s
 };
+
+// One episode's cost from its metric row (metric_columns(dof) order; T = duration in s).
+double episode_cost_single(const std::vector<double>& metrics, int dof, double duration, const TuningObjective& o);
+std::array<double, 2> episode_cost_pareto(const std::vector<double>& metrics, int dof, double duration,
+                                          const TuningObjective& o);
 
 struct TuningAlgorithm {
   std::string name = "cmaes";  // cmaes, pso_gen, sade (single); nsga2 (pareto)
@@ -106,7 +113,8 @@ struct TuningResult {
 };
 
 // Runs the tuning of every controller in turn; `workers` threads evaluate each batch of
-// candidates x training episodes. on_progress(controller, evaluations done) after each batch.
+// candidates x training episodes. on_progress(controller, evaluations done): with 0 as each
+// controller starts, then after each batch.
 TuningResult run_tuning(const TuningSpec& spec, int workers,
                         const std::function<void(std::size_t, long)>& on_progress = {});
 

@@ -1,0 +1,39 @@
+# The fair comparison's tuning (docs/fair_comparison.md; the file format: docs/tuning.md).
+# Every controller gets the same budget of objective evaluations, the same algorithm and the same
+# training episodes: 3 per fault class, drawn by the training campaigns; the verdict comes from the
+# held-out campaigns (the same distributions, another seed), which the tuner never sees.
+# The search ranges and why: docs/fair_comparison.md "Search ranges".
+training:
+  no_fault: training_no_fault.yaml
+  loss_of_effectiveness: training_loss_of_effectiveness.yaml
+  additive: training_additive.yaml
+held_out:
+  no_fault: held_out_no_fault.yaml
+  loss_of_effectiveness: held_out_loss_of_effectiveness.yaml
+  additive: held_out_additive.yaml
+budget: 1000                      # objective evaluations per controller
+seed: 2026
+algorithm: { name: cmaes, population: 20 }
+objective: { form: single, chattering_weight: 1.0e-6, rmse_cap: 100 }
+controllers:
+  - type: pid_smc                 # kd stays 10 (the paper's): only kp/kd and ki/kd shape the surface
+    tune:
+      kp: { range: [1, 10000], scale: log }         # 1/s
+      ki: { range: [0.1, 100000], scale: log }      # 1/s^2
+      k_switch: { range: [1, 10000], scale: log }   # rad/s^2
+  - type: nftsmc                  # p/q stays 5/3 (the paper's)
+    tune:
+      beta: { range: [1, 10000], scale: log }       # (rad/s)^(p/q) / rad
+      alpha: { range: [0.01, 100], scale: log }     # rad^(lambda-1)
+      lambda: { range: [1, 3] }                     # exponent of e
+      k: { range: [1, 10000], scale: log }          # rad/s^2
+  - type: nn_itsmc                # provisional ranges until docs/nn_itsmc_ranges.md
+    tune:
+      lambda: { range: [1, 100], scale: log }       # 1/s
+      mu: { range: [0.1, 100], scale: log }
+      nu: { range: [0.1, 30], scale: log }
+      sigma: { range: [1, 200], scale: log }        # 1/s
+      k1: { range: [0.1, 200], scale: log }
+      k2: { range: [0.1, 200], scale: log }
+      xi_p: { range: [1, 10000], scale: log }
+      psi: { range: [1, 10000], scale: log }

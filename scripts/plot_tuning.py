@@ -1,0 +1,100 @@
+#!/usr/bin/env python3
+"""Figures of an `mrm-ftc tune` output directory.
+
+Usage: plot_tuning.py DIR [--figures OUT]
+Reads DIR/history.csv (one row per objective evaluation: controller, evaluation, objective
+[, objective2], gains) and DIR/tuning.json, and writes into OUT (default DIR/figures), as PNG and SVG:
+  convergence   the best objective so far against the evaluations, every controller on one plot
+                (log axis); for the two-objective form the best rmse + chattering_weight x total
+                variation, the number the tuner picks tuned.yaml by
+  fronts        two-objective form only: each controller's Pareto front (DIR/<controller>/front.csv),
+                total RMSE against total variation of u, both summed over the training episodes
+Needs numpy and matplotlib (Debian python3-numpy, python3-matplotlib).
+"""
+import csv
+import json
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+LABELS = {"pid_smc": "PID-SMC", "nftsmc": "NFTSMC", "nn_itsmc": "proposed (NN-ITSMC)"}
+COLORS = {"pid_smc": "tab:blue", "nftsmc": "tab:green", "nn_itsmc": "tab:red"}
+FALLBACK_COLORS = ["tab:orange", "tab:purple", "tab:brown", "tab:pink", "tab:olive", "tab:cyan"]
+
+
+def fail(message):
+    print(f"plot_tuning.py: {message}", file=sys.stderr)
+    sys.exit(2)
+
+
+def read_rows(path):
+    try:
+        with open(path, newline="") as f:
+            return list(csv.DictReader(f))
+    except OSError as e:
+        fail(f"{path}: cannot read ({e.strerror})")
+
+
+def save(fig, out_dir, name):
+    fig.tight_layout()
+    for ext in ("png", "svg"):
+        fig.savefig(os.path.join(out_dir, f"{name}.{ext}"), dpi=130)
+    plt.close(fig)
+
+
+def main(argv):
+    args = argv[1:]
+    if len(args) not in (1, 3) or args[0].startswith("-") or (len(args) == 3 and args[1] != "--figures"):
+        fail("usage: plot_tuning.py DIR [--figures OUT]")
+    run_dir = args[0]
+    out_dir = args[2] if len(args) == 3 else os.path.join(run_dir, "figures")
+    os.makedirs(out_dir, exist_ok=True)
+    with open(os.path.join(run_dir, "tuning.json")) as f:
+        tuning = json.load(f)
+    rows = read_rows(os.path.join(run_dir, "history.csv"))
+    pareto = tuning["objective"]["form"] == "pareto"
+    w = tuning["objective"]["chattering_weight"]
+    ctls = list(tuning["controllers"].keys())
+    color = {c: COLORS.get(tuning["controllers"][c]["type"], FALLBACK_COLORS[k % len(FALLBACK_COLORS)])
+             for k, c in enumerate(ctls)}
+
+    fig, ax = plt.subplots(figsize=(6.4, 4.0))
+    for c in ctls:
+        mine = [r for r in rows if r["controller"] == c]
+        f = np.array([float(r["objective"]) + (w * float(r["objective2"]) if pareto else 0.0) for r in mine])
+        ax.plot(np.arange(1, len(f) + 1), np.minimum.accumulate(f), color=color[c],
+                label=LABELS.get(c, c) if c == tuning["controllers"][c]["type"] else c)
+    ax.set_yscale("log")
+    ax.set_xlabel("objective evaluations")
+    ax.set_ylabel("best objective so far" + (" (rmse + w TV)" if pareto else "") + " over the training episodes")
+    ax.set_title(f"Convergence: {tuning['algorithm']['name']}, {tuning['budget']} evaluations per controller",
+                 fontsize=10)
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    save(fig, out_dir, "convergence")
+
+    if pareto:
+        fig, ax = plt.subplots(figsize=(6.4, 4.0))
+        for c in ctls:
+            front = sorted(read_rows(os.path.join(run_dir, c, "front.csv")), key=lambda r: float(r["total_variation"]))
+            x = [float(r["total_variation"]) for r in front]
+            y = [float(r["rmse"]) for r in front]
+            ax.step(x, y, where="post", color=color[c], alpha=0.5)
+            ax.plot(x, y, "o", color=color[c], label=LABELS.get(c, c), markersize=4)
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("total variation of u, summed over the training episodes (N m/s, motor side)")
+        ax.set_ylabel("total RMSE, summed (rad)")
+        ax.set_title("Pareto fronts (NSGA-II), equal budget", fontsize=10)
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=8)
+        save(fig, out_dir, "fronts")
+
+
+if __name__ == "__main__":
+    main(sys.argv)

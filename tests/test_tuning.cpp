@@ -1,0 +1,204 @@
+// Equal-budget tuning (mrm/tuning.hpp, `mrm-ftc tune`): the fast case of tests/fixtures/tuning/
+// (2 controllers, 2 training episodes of 0.3 s, 16 evaluations each, 4 held-out episodes).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <map>
+
+#include "input_error_checks.hpp"
+#include "mrm/campaign.hpp"
+#include "mrm/io/input_error.hpp"
+#include "mrm/io/scenario_file.hpp"
+#include "mrm/tuning.hpp"
+#include "temp_dir.hpp"
+
+using namespace mrm;
+using mrm::test_support::expect_input_error;
+using mrm::test_support::read_file;
+using mrm::test_support::replace;
+using mrm::test_support::TempDir;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kDir = MRM_FIXTURES_DIR + "/tuning";
+
+// The fixture's files copied into dir (the base's robot path made absolute), tune.yaml as `tune`.
+void write_case(const TempDir& dir, const std::string& tune, const std::string& train = read_file(kDir + "/train.yaml"),
+                const std::string& held = read_file(kDir + "/held.yaml")) {
+  dir.write("base.yaml", replace(read_file(kDir + "/base.yaml"), "../../../models/", MRM_SOURCE_DIR + "/models/"));
+  dir.write("train.yaml", train);
+  dir.write("held.yaml", held);
+  dir.write("tune.yaml", tune);
+}
+
+// Every regular file under root (relative path -> bytes).
+std::map<std::string, std::string> files_under(const fs::path& root) {
+  std::map<std::string, std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(root))
+    if (e.is_regular_file()) out[fs::relative(e.path(), root).string()] = read_file(e.path());
+  return out;
+}
+
+int run_cli(const std::string& args, const fs::path& dir) {
+  const std::string cmd = "'" + MRM_CLI + "' tune " + args + " > '" + (dir / "stdout.txt").string() + "' 2> '" +
+                          (dir / "stderr.txt").string() + "'";
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+}  // namespace
+
+TEST(Tuning, TheFixtureLoads) {
+  const TuningSpec s = load_tuning_file(kDir + "/tune.yaml");
+  ASSERT_EQ(s.controllers.size(), 2u);
+  EXPECT_EQ(s.controllers[0].name, "pid_smc");
+  EXPECT_EQ(s.controllers[1].name, "nftsmc_fast");
+  EXPECT_EQ(s.budget, 16);
+  EXPECT_EQ(s.generations(), 1);
+  EXPECT_EQ(s.training_episodes(), 2);
+  EXPECT_EQ(s.dof, 3);
+  ASSERT_EQ(s.held_out.size(), 1u);
+  EXPECT_EQ(s.held_out[0].name, "loss_of_effectiveness");
+}
+
+TEST(Tuning, LogAndLinearRangesMapTheUnitInterval) {
+  TuningController c;
+  c.tuned = {{"a", 10.0, 1000.0, TuningScale::log, {}}, {"b", -1.0, 3.0, TuningScale::linear, {}}};
+  const auto mid = gains_of(c, {0.5, 0.5});
+  EXPECT_NEAR(mid[0], 100.0, 1e-12);
+  EXPECT_DOUBLE_EQ(mid[1], 1.0);
+  EXPECT_EQ(gains_of(c, {0.0, 1.0}), (std::vector<double>{10.0, 3.0}));
+  EXPECT_EQ(gains_of(c, {1.0, 0.0}), (std::vector<double>{1000.0, -1.0}));
+}
+
+// Metric rows built by hand (metric_columns(1): rmse1, max_abs_e1, max_abs_tau1,
+// saturated_fraction1, u_total_variation1, rmse_after_fault1, rmse_total, diverged, diverged_at_s).
+TEST(Tuning, ADivergedEpisodeCostsMoreThanAnyFinishedOne) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  TuningObjective o;
+  const std::vector<double> good{0.01, 0, 0, 0, 2000.0, nan, 0.01, 0, nan};
+  EXPECT_DOUBLE_EQ(episode_cost_single(good, 1, 2.0, o), 0.01 + 1e-6 * 1000.0);  // TV per second
+  const std::vector<double> awful{1e9, 0, 0, 0, 1e12, nan, 1e9, 0, nan};
+  EXPECT_EQ(episode_cost_single(awful, 1, 2.0, o), o.rmse_cap);  // capped
+  // Diverged at the very end with a tiny error up to then: still 1.5 times the cap.
+  const std::vector<double> late{1e-9, 0, 0, 0, 0.0, nan, 1e-9, 1, 2.0};
+  EXPECT_EQ(episode_cost_single(late, 1, 2.0, o), 1.5 * o.rmse_cap);
+  const std::vector<double> early{1e-9, 0, 0, 0, 0.0, nan, 1e-9, 1, 0.0};
+  EXPECT_EQ(episode_cost_single(early, 1, 2.0, o), 2.0 * o.rmse_cap);
+  const auto p = episode_cost_pareto(late, 1, 2.0, o);
+  EXPECT_EQ(p[0], 1.5 * o.rmse_cap);
+  EXPECT_EQ(p[1], 1.5 * o.tv_cap);
+  const auto q = episode_cost_pareto(good, 1, 2.0, o);
+  EXPECT_EQ(q[0], 0.01);
+  EXPECT_EQ(q[1], 1000.0);
+}
+
+// tuned.yaml pasted into the base scenario in place of its controller block gives, on the
+// training episodes, exactly the objective the tuner recorded for its best evaluation.
+TEST(Tuning, TunedYamlIsAControllerBlockAScenarioUsesAsItIs) {
+  const TuningSpec spec = load_tuning_file(kDir + "/tune.yaml");
+  const TuningResult result = run_tuning(spec, 2);
+  for (std::size_t c = 0; c < spec.controllers.size(); ++c) {
+    const ControllerTuning& t = result.controllers[c];
+    ASSERT_EQ(t.history.size(), 16u);
+    TempDir dir("tuning_yaml");
+    std::string base = replace(read_file(kDir + "/base.yaml"), "../../../models/", MRM_SOURCE_DIR + "/models/");
+    base = replace(base, "controller: { type: nn_itsmc }\n", "");
+    dir.write("base.yaml", base + tuned_yaml(spec, result, c));
+    dir.write("train.yaml", replace(read_file(kDir + "/train.yaml"), "controllers: [pid_smc]",
+                                    "controllers: [" + spec.controllers[c].spec.type + "]"));
+    const CampaignSpec campaign = load_campaign_file((dir.path() / "train.yaml").string());
+    const CampaignResult rows = run_campaign(campaign, CampaignOptions{});
+    double objective = 0.0;
+    for (const auto& row : rows.rows) objective += episode_cost_single(row.metrics, 3, 0.3, spec.objective);
+    EXPECT_EQ(objective, t.history[t.best].objectives[0]) << spec.controllers[c].name;
+    for (const auto& ev : t.history) EXPECT_GE(ev.objectives[0], objective);
+  }
+}
+
+// The outputs are the same bytes for 1 and 2 workers; another seed gives another history.
+TEST(TuningCli, SameBytesForOneOrTwoWorkersAndTheSeedMatters) {
+  TempDir dir("tuning_cli");
+  write_case(dir, read_file(kDir + "/tune.yaml"));
+  const std::string tune = (dir.path() / "tune.yaml").string();
+  ASSERT_EQ(run_cli("'" + tune + "' --out '" + (dir.path() / "w1").string() + "' --workers 1 --no-figures", dir.path()), 0)
+      << read_file(dir.path() / "stderr.txt");
+  ASSERT_EQ(run_cli("'" + tune + "' --out '" + (dir.path() / "w2").string() + "' --workers 2 --no-figures", dir.path()), 0)
+      << read_file(dir.path() / "stderr.txt");
+  const auto a = files_under(dir.path() / "w1"), b = files_under(dir.path() / "w2");
+  for (const char* f : {"history.csv", "tuning.json", "pid_smc/tuned.yaml", "nftsmc_fast/tuned.yaml",
+                        "held_out/loss_of_effectiveness/episodes.csv", "held_out/loss_of_effectiveness/summary.json"})
+    EXPECT_TRUE(a.count(f)) << f;
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(std::count(a.at("history.csv").begin(), a.at("history.csv").end(), '\n'), 1 + 2 * 16);
+  // The held-out table has the file's controller and each tuned one.
+  EXPECT_NE(a.at("held_out/loss_of_effectiveness/episodes.csv").find("\n0,nftsmc_fast_tuned,"), std::string::npos);
+
+  write_case(dir, replace(read_file(kDir + "/tune.yaml"), "seed: 3", "seed: 4"));
+  ASSERT_EQ(run_cli("'" + tune + "' --out '" + (dir.path() / "s4").string() + "' --workers 2 --no-figures", dir.path()), 0);
+  const auto c = files_under(dir.path() / "s4");
+  EXPECT_NE(c.at("history.csv"), a.at("history.csv"));
+}
+
+TEST(TuningCli, TheTwoObjectiveFormWritesFronts) {
+  TempDir dir("tuning_pareto");
+  std::string t = replace(read_file(kDir + "/tune.yaml"), "algorithm: { name: cmaes, population: 8 }",
+                          "objective: { form: pareto }\nalgorithm: { name: nsga2, population: 8 }");
+  write_case(dir, replace(t, "held_out: { loss_of_effectiveness: held.yaml }\n", ""));
+  ASSERT_EQ(run_cli("'" + (dir.path() / "tune.yaml").string() + "' --out '" + (dir.path() / "out").string() +
+                        "' --workers 2 --no-figures", dir.path()), 0)
+      << read_file(dir.path() / "stderr.txt");
+  const auto out = files_under(dir.path() / "out");
+  EXPECT_EQ(out.at("history.csv").substr(0, 45), "controller,evaluation,objective,objective2,kp");
+  const std::string& front = out.at("pid_smc/front.csv");
+  EXPECT_EQ(front.rfind("evaluation,rmse,total_variation,kp,k_switch\n", 0), 0u) << front;
+  EXPECT_GE(std::count(front.begin(), front.end(), '\n'), 2);
+}
+
+// Bad tuning files: one line FILE:LINE: KEY: EXPECTED, exit 2, no DIR.
+TEST(TuningFile, BadFilesAreOneMessageAtTheirLine) {
+  struct Case {
+    std::string file, from, to;
+    int line;
+    std::string key, word;
+  };
+  const std::string tune = read_file(kDir + "/tune.yaml");
+  const std::vector<Case> cases{
+      {"tune.yaml", "budget: 16", "budget: 17", 5, "budget", "multiple of the population"},
+      {"tune.yaml", "budget: 16", "budget: 8", 5, "budget", "at least 2 populations"},
+      {"tune.yaml", "budget: 16", "budgett: 16", 5, "budgett", "did you mean"},
+      {"tune.yaml", "range: [10, 1000], scale: log", "range: [0, 1000], scale: log", 11, "controllers[0].tune.kp.range", "0 < lo"},
+      {"tune.yaml", "range: [10, 1000], scale: log", "range: [1000, 10], scale: linear", 11, "controllers[0].tune.kp.range", "lo < hi"},
+      {"tune.yaml", "kp: { range", "kpp: { range", 11, "controllers[0].tune.kpp", "kp"},
+      {"tune.yaml", "k: { range", "lambda: { range", 17, "controllers[1].tune.lambda", "not also fixed"},
+      {"tune.yaml", "name: cmaes, population: 8", "name: nsga2, population: 8", 7, "algorithm.name", "single objective"},
+      {"tune.yaml", "name: cmaes, population: 8", "name: cmaes, population: 4", 7, "algorithm.population", "at least 5"},
+      {"tune.yaml", "name: nftsmc_fast", "name: pid_smc", 13, "controllers[1]", "not used before"},
+      {"held.yaml", "seed: 6", "seed: 5", 4, "held_out.loss_of_effectiveness", "another seed"},
+      {"held.yaml", "uniform: [0.0, 0.6]", "uniform: [0.0, 0.5]", 4, "held_out.loss_of_effectiveness", "the same"},
+      {"train.yaml", "parameters.A:", "controller.gains.kp:", 9, "controller.gains.kp", "outside controller"},
+  };
+  for (const Case& k : cases) {
+    SCOPED_TRACE(k.file + ": " + k.to);
+    TempDir dir("tuning_bad");
+    const std::string train = read_file(kDir + "/train.yaml"), held = read_file(kDir + "/held.yaml");
+    write_case(dir, k.file == "tune.yaml" ? replace(tune, k.from, k.to) : tune,
+               k.file == "train.yaml" ? replace(train, k.from, k.to) : train,
+               k.file == "held.yaml" ? replace(held, k.from, k.to) : held);
+    const std::string tune_path = (dir.path() / "tune.yaml").string();
+    const std::string blamed = (dir.path() / (k.key.rfind("held_out", 0) == 0 ? "tune.yaml" : k.file)).string();
+    try {
+      load_tuning_file(tune_path);
+      ADD_FAILURE() << "accepted";
+    } catch (const InputError& e) {
+      expect_input_error(e, blamed, k.line, k.key, k.word);
+    }
+    EXPECT_EQ(run_cli("'" + tune_path + "' --out '" + (dir.path() / "out").string() + "'", dir.path()), 2);
+    const std::string err = read_file(dir.path() / "stderr.txt");
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+    EXPECT_FALSE(fs::exists(dir.path() / "out"));
+  }
+}
