@@ -6,7 +6,7 @@
 #include <thread>
 
 #include "campaign_progress.hpp"
-#include "data_paths.hpp"
+#include "mrm/figure_script.hpp"
 #include "mrm/campaign.hpp"
 #include "mrm/output_transaction.hpp"
 #include "mrm/tuning.hpp"

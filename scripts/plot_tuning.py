@@ -16,15 +16,10 @@ import json
 import os
 import sys
 
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-LABELS = {"pid_smc": "PID-SMC", "nftsmc": "NFTSMC", "nn_itsmc": "proposed (NN-ITSMC)"}
-COLORS = {"pid_smc": "tab:blue", "nftsmc": "tab:green", "nn_itsmc": "tab:red"}
-FALLBACK_COLORS = ["tab:orange", "tab:purple", "tab:brown", "tab:pink", "tab:olive", "tab:cyan"]
+# The campaign figures' names, colours and helpers (the same script directory).
+from plot_campaign import COLORS, FALLBACK_COLORS, LABELS, plt, save
 
 
 def fail(message):
@@ -38,13 +33,6 @@ def read_rows(path):
             return list(csv.DictReader(f))
     except OSError as e:
         fail(f"{path}: cannot read ({e.strerror})")
-
-
-def save(fig, out_dir, name):
-    fig.tight_layout()
-    for ext in ("png", "svg"):
-        fig.savefig(os.path.join(out_dir, f"{name}.{ext}"), dpi=130)
-    plt.close(fig)
 
 
 def main(argv):
