@@ -11,14 +11,7 @@ using namespace mrm;
 
 namespace {
 
-FaultSpec fault(FaultType type, int joint, double at) {
-  FaultSpec f;
-  f.type = type;
-  f.joint = joint;
-  f.at = at;
-  f.where = {"test", 0, "faults"};
-  return f;
-}
+FaultSpec fault(FaultKind kind, int joint, double at) { return {joint, at, std::move(kind), {"test", 0, "faults"}}; }
 
 struct Fixture {
   explicit Fixture(std::vector<FaultSpec> faults, DisturbanceSpec dist = {})
@@ -31,7 +24,7 @@ struct Fixture {
 }  // namespace
 
 TEST(Faults, FailureRemovesAllTorqueFromItsStartOn) {
-  Fixture f({fault(FaultType::failure, 1, 2.0)});
+  Fixture f({fault(ActuatorFailure{}, 1, 2.0)});
   const Eigen::VectorXd u = Eigen::Vector3d(0.1, 0.2, -0.3);
   plant_actuate(f.pm, f.pd, 1.999, f.q, f.dq, u);
   EXPECT_DOUBLE_EQ(f.pd.tau[1], 0.2);
@@ -42,8 +35,7 @@ TEST(Faults, FailureRemovesAllTorqueFromItsStartOn) {
 }
 
 TEST(Faults, LossOfEffectivenessScalesTheSaturatedTorque) {
-  FaultSpec loe = fault(FaultType::loss_of_effectiveness, 2, 0.0);
-  loe.fraction = 0.35;
+  FaultSpec loe = fault(LossOfEffectiveness{.fraction = 0.35}, 2, 0.0);
   Fixture f({loe});
   plant_actuate(f.pm, f.pd, 0.0, f.q, f.dq, Eigen::Vector3d(0.1, 0.2, -0.3));
   EXPECT_DOUBLE_EQ(f.pd.tau[2], 0.65 * -0.3);
@@ -52,9 +44,7 @@ TEST(Faults, LossOfEffectivenessScalesTheSaturatedTorque) {
 }
 
 TEST(Faults, TorqueLimitsFaultCapsAsymmetrically) {
-  FaultSpec lim = fault(FaultType::torque_limits, 0, 1.0);
-  lim.limit_min = -0.2;
-  lim.limit_max = 0.3;
+  FaultSpec lim = fault(TorqueLimitsFault{.limit_min = -0.2, .limit_max = 0.3}, 0, 1.0);
   Fixture f({lim});
   plant_actuate(f.pm, f.pd, 0.5, f.q, f.dq, Eigen::Vector3d(0.45, 0, 0));
   EXPECT_DOUBLE_EQ(f.pd.tau[0], 0.45);  // rated limits before the fault
@@ -66,11 +56,8 @@ TEST(Faults, TorqueLimitsFaultCapsAsymmetrically) {
 }
 
 TEST(Faults, BiasAndAdditiveTorqueAddInsideTheLimits) {
-  FaultSpec bias = fault(FaultType::bias, 0, 0.0);
-  bias.torque = 0.05;
-  FaultSpec add = fault(FaultType::additive, 1, 0.0);
-  add.domain = FaultDomain::torque;
-  add.expr = "0.1*sin(theta) + 0.5*tau";
+  FaultSpec bias = fault(BiasFault{.torque = 0.05}, 0, 0.0);
+  FaultSpec add = fault(AdditiveFault{.domain = FaultDomain::torque, .expr = "0.1*sin(theta) + 0.5*tau"}, 1, 0.0);
   Fixture f({bias, add});
   plant_actuate(f.pm, f.pd, 0.0, f.q, f.dq, Eigen::Vector3d(0.1, 0.2, 0.0));
   EXPECT_DOUBLE_EQ(f.pd.tau[0], 0.15);
@@ -82,9 +69,7 @@ TEST(Faults, BiasAndAdditiveTorqueAddInsideTheLimits) {
 TEST(Faults, AccelerationDomainFaultEntersAsInEquation2) {
   // Eq. (2) adds phi to the joint's acceleration equation; in the coupled system the change of
   // q'' is A^{-1} (I_m gamma^2 phi e_i).
-  FaultSpec add = fault(FaultType::additive, 0, 0.0);
-  add.domain = FaultDomain::acceleration;
-  add.expr = "1.5*sin(theta)";
+  FaultSpec add = fault(AdditiveFault{.domain = FaultDomain::acceleration, .expr = "1.5*sin(theta)"}, 0, 0.0);
   Fixture with({add});
   Fixture without({});
   const Eigen::VectorXd u = Eigen::Vector3d(0.1, 0.05, -0.02);
@@ -106,7 +91,7 @@ TEST(Faults, FaultActsFromTheFirstIntegratorStageAtOrAfterItsStart) {
   // t+h does not.
   const double h = 1e-3;
   auto step_with_failure_at = [&](double at) {
-    Fixture f({fault(FaultType::failure, 0, at)});
+    Fixture f({fault(ActuatorFailure{}, 0, at)});
     PlantState x{f.q, f.dq};
     EXPECT_EQ(plant_step(f.pm, f.pd, x, 0.0, h, Eigen::Vector3d(0.3, 0, 0), Integrator::rk4), PlantStatus::ok);
     return x.dq[0];
@@ -128,16 +113,10 @@ TEST(Faults, JointSideDisturbanceIsDividedByTheGearRatio) {
 }
 
 TEST(Faults, AppliedTorqueNeverExceedsTheTrueLimits) {
-  FaultSpec lim = fault(FaultType::torque_limits, 1, 0.3);
-  lim.limit_min = -0.3;
-  lim.limit_max = 0.1;
-  FaultSpec bias = fault(FaultType::bias, 1, 0.1);
-  bias.torque = 0.4;
-  FaultSpec add = fault(FaultType::additive, 0, 0.2);
-  add.domain = FaultDomain::torque;
-  add.expr = "3*sin(40*t)";
-  FaultSpec loe = fault(FaultType::loss_of_effectiveness, 2, 0.0);
-  loe.fraction = 0.5;
+  FaultSpec lim = fault(TorqueLimitsFault{.limit_min = -0.3, .limit_max = 0.1}, 1, 0.3);
+  FaultSpec bias = fault(BiasFault{.torque = 0.4}, 1, 0.1);
+  FaultSpec add = fault(AdditiveFault{.domain = FaultDomain::torque, .expr = "3*sin(40*t)"}, 0, 0.2);
+  FaultSpec loe = fault(LossOfEffectiveness{.fraction = 0.5}, 2, 0.0);
   Fixture f({lim, bias, add, loe});
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-2.0, 2.0), t(0.0, 1.0);
@@ -154,9 +133,7 @@ TEST(Faults, AppliedTorqueNeverExceedsTheTrueLimits) {
 TEST(Faults, ReuseOfTheActuationSeesAChangeOfTheStateAnExpressionReads) {
   // plant_actuate reuses its outputs when t, u and, for expressions that read them, q and dq
   // are unchanged: a new q must reach an expression of theta2 (another joint's angle) ...
-  FaultSpec add = fault(FaultType::additive, 0, 0.0);
-  add.domain = FaultDomain::torque;
-  add.expr = "0.1*theta2";
+  FaultSpec add = fault(AdditiveFault{.domain = FaultDomain::torque, .expr = "0.1*theta2"}, 0, 0.0);
   Fixture f({add});
   const Eigen::VectorXd u = Eigen::Vector3d(0.1, 0.0, 0.0);
   plant_actuate(f.pm, f.pd, 0.5, f.q, f.dq, u);

@@ -22,12 +22,7 @@ TEST(RealTime, PlantStepAllocatesNothingOver10000Steps) {
   for (bool coupling : {false, true}) {
     Model model = test_support::mrm3();
     model.rotor_coupling = coupling;
-    FaultSpec add;
-    add.type = FaultType::additive;
-    add.joint = 0;
-    add.at = 0.2;
-    add.domain = FaultDomain::acceleration;
-    add.expr = "1.5*sin(theta)";
+    const FaultSpec add{0, 0.2, AdditiveFault{.domain = FaultDomain::acceleration, .expr = "1.5*sin(theta)"}, {}};
     DisturbanceSpec dist{true, DisturbanceSide::motor, {"0.3*sin(t)", "0.3*sin(t)-0.2*cos(t)^2", "0.3*sin(t)^2-0.2*cos(t)"}, {}};
     PlantModel pm{model, dist, {add}};
     PlantData pd(pm);

@@ -200,23 +200,25 @@ TEST(ScenarioFile, EveryKeyIsRead) {
   EXPECT_EQ(s.disturbance.torque[2], "tau + theta1 + dtheta3");
 
   ASSERT_EQ(s.faults.size(), 6u);
-  EXPECT_EQ(s.faults[0].type, mrm::FaultType::additive);
+  const auto* add0 = std::get_if<mrm::AdditiveFault>(&s.faults[0].kind);
+  ASSERT_NE(add0, nullptr);
   EXPECT_EQ(s.faults[0].joint, 0);
   EXPECT_DOUBLE_EQ(s.faults[0].at, 0.5);
-  EXPECT_EQ(s.faults[0].domain, mrm::FaultDomain::acceleration);
-  EXPECT_EQ(s.faults[0].expr, "sin(t)");
+  EXPECT_EQ(add0->domain, mrm::FaultDomain::acceleration);
+  EXPECT_EQ(add0->expr, "sin(t)");
   EXPECT_EQ(s.faults[0].where.line, 17);
   EXPECT_EQ(s.faults[0].where.key, "faults[0]");
-  EXPECT_EQ(s.faults[1].domain, mrm::FaultDomain::torque);
-  EXPECT_EQ(s.faults[2].type, mrm::FaultType::loss_of_effectiveness);
-  EXPECT_DOUBLE_EQ(s.faults[2].fraction, 0.4);
-  EXPECT_EQ(s.faults[3].type, mrm::FaultType::bias);
+  ASSERT_TRUE(std::holds_alternative<mrm::AdditiveFault>(s.faults[1].kind));
+  EXPECT_EQ(std::get<mrm::AdditiveFault>(s.faults[1].kind).domain, mrm::FaultDomain::torque);
+  ASSERT_TRUE(std::holds_alternative<mrm::LossOfEffectiveness>(s.faults[2].kind));
+  EXPECT_DOUBLE_EQ(std::get<mrm::LossOfEffectiveness>(s.faults[2].kind).fraction, 0.4);
+  ASSERT_TRUE(std::holds_alternative<mrm::BiasFault>(s.faults[3].kind));
   EXPECT_EQ(s.faults[3].joint, 2);
-  EXPECT_DOUBLE_EQ(s.faults[3].torque, -0.02);
-  EXPECT_EQ(s.faults[4].type, mrm::FaultType::torque_limits);
-  EXPECT_DOUBLE_EQ(s.faults[4].limit_min, -0.2);
-  EXPECT_DOUBLE_EQ(s.faults[4].limit_max, 0.3);
-  EXPECT_EQ(s.faults[5].type, mrm::FaultType::failure);
+  EXPECT_DOUBLE_EQ(std::get<mrm::BiasFault>(s.faults[3].kind).torque, -0.02);
+  ASSERT_TRUE(std::holds_alternative<mrm::TorqueLimitsFault>(s.faults[4].kind));
+  EXPECT_DOUBLE_EQ(std::get<mrm::TorqueLimitsFault>(s.faults[4].kind).limit_min, -0.2);
+  EXPECT_DOUBLE_EQ(std::get<mrm::TorqueLimitsFault>(s.faults[4].kind).limit_max, 0.3);
+  EXPECT_TRUE(std::holds_alternative<mrm::ActuatorFailure>(s.faults[5].kind));
 
   EXPECT_DOUBLE_EQ(s.sensors.q_noise_std, 1e-4);
   EXPECT_DOUBLE_EQ(s.sensors.dq_noise_std, 1e-3);

@@ -52,7 +52,7 @@ TEST(ScenarioOverrides, ReplaceValuesOfTheScenarioAndOfItsRobot) {
                                 at_line(8, "reference.q", "[\"0\", \"sin(t)\", \"B\"]")});
   EXPECT_EQ(s.faults[0].at, 0.35);
   EXPECT_EQ(s.faults[0].joint, 2);
-  EXPECT_EQ(s.faults[0].fraction, 0.0);  // the rest of the fault is the file's
+  EXPECT_EQ(std::get<mrm::LossOfEffectiveness>(s.faults[0].kind).fraction, 0.0);  // the rest of the fault is the file's
   EXPECT_EQ(s.parameters[0].value, 0.125);
   EXPECT_EQ(s.parameters[1].value, 0.2);
   EXPECT_EQ(s.controller.type, "pid_smc");

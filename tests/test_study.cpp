@@ -28,9 +28,9 @@ class LimitChecker final : public TrajectorySink {
       const JointModule& m = sc_.model.modules[static_cast<std::size_t>(i)];
       double lo = m.rated_torque_min, hi = m.rated_torque_max;
       for (const auto& f : sc_.faults)
-        if (f.type == FaultType::torque_limits && f.joint == i && sim.time() >= f.at) {
-          lo = f.limit_min;
-          hi = f.limit_max;
+        if (const auto* lim = std::get_if<TorqueLimitsFault>(&f.kind); lim && f.joint == i && sim.time() >= f.at) {
+          lo = lim->limit_min;
+          hi = lim->limit_max;
         }
       const double tau = sim.applied_torque()[i];
       if (tau < lo || tau > hi) ++violations;

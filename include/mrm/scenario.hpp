@@ -1,8 +1,10 @@
 #pragma once
 // Everything a scenario file says, parsed and checked, before anything is compiled or run.
 // Expressions stay text here; the plant and the simulator compile them once (muParser).
+#include <array>
 #include <cstdint>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "mrm/model.hpp"
@@ -64,19 +66,53 @@ struct DisturbanceSpec {
   SourceLocation where;
 };
 
-enum class FaultType { additive, loss_of_effectiveness, bias, torque_limits, failure };
+// One struct per fault type: `type` is its name in files, `keys` its file keys beside type,
+// joint and at. A new fault is one struct here (added to FaultKind), its reader in
+// src/io/scenario_file.cpp and what it does in the plant's actuate stage (src/plant/actuation.cpp).
 enum class FaultDomain { acceleration, torque };
 
+// phi (rad/s^2, acceleration domain, Eq. 2) or a motor-side torque (N m) added, an expression.
+struct AdditiveFault {
+  static constexpr const char* type = "additive";
+  static constexpr std::array keys{"domain", "expr"};
+  FaultDomain domain = FaultDomain::acceleration;
+  std::string expr;
+};
+
+// tau <- (1 - rho) tau.
+struct LossOfEffectiveness {
+  static constexpr const char* type = "loss_of_effectiveness";
+  static constexpr std::array keys{"fraction"};
+  double fraction = 0.0;  // rho in [0, 1]
+};
+
+// A constant motor-side torque added.
+struct BiasFault {
+  static constexpr const char* type = "bias";
+  static constexpr std::array keys{"torque"};
+  double torque = 0.0;  // N m, motor side
+};
+
+// New TRUE motor-side limits (a later one on the same joint replaces an earlier one).
+struct TorqueLimitsFault {
+  static constexpr const char* type = "torque_limits";
+  static constexpr std::array keys{"limits"};
+  double limit_min = 0.0;  // N m
+  double limit_max = 0.0;
+};
+
+// The actuator applies no torque at all.
+struct ActuatorFailure {
+  static constexpr const char* type = "failure";
+  static constexpr std::array<const char*, 0> keys{};
+};
+
+using FaultKind = std::variant<AdditiveFault, LossOfEffectiveness, BiasFault, TorqueLimitsFault, ActuatorFailure>;
+
 struct FaultSpec {
-  FaultType type = FaultType::additive;
   int joint = 0;                 // 0-based here (1-based in files)
   double at = 0.0;               // s; active from the first integrator stage with time >= at
-  FaultDomain domain = FaultDomain::acceleration;  // additive only
-  std::string expr;              // additive only: phi (rad/s^2) or a motor-side torque (N m)
-  double fraction = 0.0;         // loss_of_effectiveness: rho in [0, 1], tau <- (1 - rho) tau
-  double torque = 0.0;           // bias: motor-side N m added
-  double limit_min = 0.0;        // torque_limits: new TRUE motor-side limits, N m
-  double limit_max = 0.0;
+  FaultKind kind;
   SourceLocation where;
 };
 

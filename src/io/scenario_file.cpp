@@ -6,6 +6,8 @@
 #include <cmath>
 #include <filesystem>
 #include <sstream>
+#include <utility>
+#include <variant>
 
 #include "mrm/expression.hpp"
 #include "mrm/io/input_error.hpp"
@@ -128,36 +130,77 @@ void read_disturbance(const Map& top, int dof, const std::vector<NamedConstant>&
   dist.torque = io::read_expressions(m.require("torque", e), dof, plant_expression_variables(dof), e, params);
 }
 
+// The fields of each fault type beyond type, joint and at (its `keys`).
+void read_fault_fields(const Map& m, int dof, const std::vector<NamedConstant>& params, AdditiveFault& f) {
+  f.domain = io::read_choice(m.require("domain", "one of: acceleration, torque"), {"acceleration", "torque"}) ==
+                     "acceleration"
+                 ? FaultDomain::acceleration
+                 : FaultDomain::torque;
+  f.expr = io::read_expression(
+      m.require("expr", "an expression of t, theta, dtheta, tau, theta1.., dtheta1.. (rad/s^2 or N m motor side)"),
+      plant_expression_variables(dof), params);
+}
+void read_fault_fields(const Map& m, int, const std::vector<NamedConstant>&, LossOfEffectiveness& f) {
+  f.fraction = io::read_number(m.require("fraction", "a finite number in [0, 1]"), Range::unit_interval);
+}
+void read_fault_fields(const Map& m, int, const std::vector<NamedConstant>&, BiasFault& f) {
+  f.torque = io::read_number(m.require("torque", "a finite number (N m, motor side)"), Range::any, "N m, motor side");
+}
+void read_fault_fields(const Map& m, int, const std::vector<NamedConstant>&, TorqueLimitsFault& f) {
+  const std::string lim = "a list [min, max] of 2 numbers with min < max (N m, motor side)";
+  const Value lv = m.require("limits", lim);
+  const std::vector<double> l = io::read_numbers(lv, 2, Range::any, "N m", lim);
+  if (!(l[0] < l[1])) lv.fail(fmt::format("{}; got min {:.10g} >= max {:.10g}", lim, l[0], l[1]));
+  f.limit_min = l[0];
+  f.limit_max = l[1];
+}
+void read_fault_fields(const Map&, int, const std::vector<NamedConstant>&, ActuatorFailure&) {}
+
+// The FaultKind alternative whose `type` is `name` (one of fault_type_names()).
+template <std::size_t I = 0>
+FaultKind fault_of_type(const std::string& name) {
+  using F = std::variant_alternative_t<I, FaultKind>;
+  if constexpr (I + 1 < std::variant_size_v<FaultKind>)
+    if (name != F::type) return fault_of_type<I + 1>(name);
+  return F{};
+}
+
+// FaultKind's type names, and all their keys, in its order.
+template <std::size_t... I>
+std::vector<std::string> fault_type_names(std::index_sequence<I...>) {
+  return {std::variant_alternative_t<I, FaultKind>::type...};
+}
+template <std::size_t... I>
+std::vector<std::string> fault_type_keys(std::index_sequence<I...>) {
+  std::vector<std::string> v;
+  (v.insert(v.end(), std::variant_alternative_t<I, FaultKind>::keys.begin(),
+            std::variant_alternative_t<I, FaultKind>::keys.end()),
+   ...);
+  return v;
+}
+
 void read_faults(const Map& top, int dof, const std::vector<NamedConstant>& params, std::vector<FaultSpec>& faults) {
   auto v = top.get("faults");
   if (!v) return;
   const std::string what = "a list of faults (maps with keys type, joint, at, ...)";
   if (!v->is_list()) v->fail_got(what);
-  const std::vector<std::string> types{"additive", "loss_of_effectiveness", "bias", "torque_limits", "failure"};
+  constexpr auto kinds = std::make_index_sequence<std::variant_size_v<FaultKind>>();
+  const std::vector<std::string> types = fault_type_names(kinds);
   for (const Value& fv : io::read_list(*v, static_cast<int>(v->node().size()), what)) {
     const Map m(fv, "a fault: a map with keys type, joint, at, ...");
     FaultSpec f;
     f.where = fv.where();
-    if (!m.has("type"))
-      m.restrict_keys({"type", "joint", "at", "domain", "expr", "fraction", "torque", "limits"});
-    const std::string type = io::read_choice(m.require("type", "one of: " + io::join(types)), types);
     std::vector<std::string> allowed{"type", "joint", "at"};
-    if (type == "additive") {
-      f.type = FaultType::additive;
-      allowed.insert(allowed.end(), {"domain", "expr"});
-    } else if (type == "loss_of_effectiveness") {
-      f.type = FaultType::loss_of_effectiveness;
-      allowed.push_back("fraction");
-    } else if (type == "bias") {
-      f.type = FaultType::bias;
-      allowed.push_back("torque");
-    } else if (type == "torque_limits") {
-      f.type = FaultType::torque_limits;
-      allowed.push_back("limits");
-    } else {
-      f.type = FaultType::failure;
+    if (!m.has("type")) {
+      std::vector<std::string> all = allowed;
+      for (const std::string& k : fault_type_keys(kinds)) all.push_back(k);
+      m.restrict_keys(all);
     }
-    m.restrict_keys(allowed, "of " + std::string(type == "additive" ? "an " : "a ") + type + " fault");
+    const std::string type = io::read_choice(m.require("type", "one of: " + io::join(types)), types);
+    f.kind = fault_of_type(type);
+    std::visit([&](const auto& k) { allowed.insert(allowed.end(), k.keys.begin(), k.keys.end()); }, f.kind);
+    m.restrict_keys(allowed, std::string(std::string("aeiou").find(type[0]) != std::string::npos ? "of an " : "of a ") +
+                                 type + " fault");
 
     const std::string jexp = "a joint number from 1 to " + std::to_string(dof) + " (joints are numbered from 1)";
     const Value jv = m.require("joint", jexp);
@@ -171,34 +214,7 @@ void read_faults(const Map& top, int dof, const std::vector<NamedConstant>& para
     f.joint = j - 1;
     f.at = io::read_number(m.require("at", "a finite number >= 0 (s)"), Range::non_negative, "s");
 
-    switch (f.type) {
-      case FaultType::additive:
-        f.domain = io::read_choice(m.require("domain", "one of: acceleration, torque"), {"acceleration", "torque"}) ==
-                           "acceleration"
-                       ? FaultDomain::acceleration
-                       : FaultDomain::torque;
-        f.expr = io::read_expression(
-            m.require("expr", "an expression of t, theta, dtheta, tau, theta1.., dtheta1.. (rad/s^2 or N m motor side)"),
-            plant_expression_variables(dof), params);
-        break;
-      case FaultType::loss_of_effectiveness:
-        f.fraction = io::read_number(m.require("fraction", "a finite number in [0, 1]"), Range::unit_interval);
-        break;
-      case FaultType::bias:
-        f.torque = io::read_number(m.require("torque", "a finite number (N m, motor side)"), Range::any,
-                                   "N m, motor side");
-        break;
-      case FaultType::torque_limits: {
-        const std::string lim = "a list [min, max] of 2 numbers with min < max (N m, motor side)";
-        const Value lv = m.require("limits", lim);
-        const std::vector<double> l = io::read_numbers(lv, 2, Range::any, "N m", lim);
-        if (!(l[0] < l[1])) lv.fail(fmt::format("{}; got min {:.10g} >= max {:.10g}", lim, l[0], l[1]));
-        f.limit_min = l[0];
-        f.limit_max = l[1];
-        break;
-      }
-      case FaultType::failure: break;
-    }
+    std::visit([&](auto& k) { read_fault_fields(m, dof, params, k); }, f.kind);
     faults.push_back(std::move(f));
   }
 }

@@ -2,6 +2,7 @@
 // reuse of their outputs at the same (t, q, dq, u): plant_actuate().
 #include <algorithm>
 #include <cstring>
+#include <variant>
 
 #include "expression_memo.hpp"
 #include "internal.hpp"
@@ -11,6 +12,12 @@ namespace mrm {
 namespace {
 
 bool active(const FaultSpec& f, double t) noexcept { return t >= f.at; }
+
+// One callable from several lambdas, for std::visit: what each fault type does.
+template <class... F>
+struct Overloaded : F... {
+  using F::operator()...;
+};
 
 // Stage "actuate": true limits, saturation, actuator faults, applied torque; and phi (Eq. 2).
 void actuate(const PlantModel& pm, PlantData& pd, double t, const Eigen::VectorXd& u) noexcept {
@@ -32,9 +39,9 @@ void actuate(const PlantModel& pm, PlantData& pd, double t, const Eigen::VectorX
     return;
   }
   for (const FaultSpec& f : pm.faults)  // a later torque_limits fault replaces an earlier one
-    if (f.type == FaultType::torque_limits && active(f, t)) {
-      pd.limit_min[f.joint] = f.limit_min;
-      pd.limit_max[f.joint] = f.limit_max;
+    if (const auto* lim = std::get_if<TorqueLimitsFault>(&f.kind); lim && active(f, t)) {
+      pd.limit_min[f.joint] = lim->limit_min;
+      pd.limit_max[f.joint] = lim->limit_max;
     }
   for (int i = 0; i < n; ++i) pd.tau_sat[i] = std::clamp(u[i], pd.limit_min[i], pd.limit_max[i]);
   pd.tau = pd.tau_sat;
@@ -45,21 +52,21 @@ void actuate(const PlantModel& pm, PlantData& pd, double t, const Eigen::VectorX
     const FaultSpec& f = pm.faults[k];
     if (!active(f, t)) continue;
     const int i = f.joint;
-    switch (f.type) {
-      case FaultType::loss_of_effectiveness: pd.tau[i] *= 1.0 - f.fraction; break;
-      case FaultType::bias: pd.tau[i] += f.torque; break;
-      case FaultType::failure: pd.failed[static_cast<std::size_t>(i)] = 1; break;
-      case FaultType::torque_limits: break;  // handled above
-      case FaultType::additive: {
-        const auto e = static_cast<std::size_t>(in.fault_expr_index[k]);
-        const double value = detail::eval_memo(in.fault_expr[e], in.fault_memo[e]);
-        if (f.domain == FaultDomain::torque)
-          pd.tau[i] += value;
-        else
-          pd.phi[i] += value;
-        break;
-      }
-    }
+    std::visit(Overloaded{
+                   [&](const LossOfEffectiveness& l) { pd.tau[i] *= 1.0 - l.fraction; },
+                   [&](const BiasFault& b) { pd.tau[i] += b.torque; },
+                   [&](const ActuatorFailure&) { pd.failed[static_cast<std::size_t>(i)] = 1; },
+                   [&](const TorqueLimitsFault&) {},  // applied above, before the saturation
+                   [&](const AdditiveFault& a) {
+                     const auto e = static_cast<std::size_t>(in.fault_expr_index[k]);
+                     const double value = detail::eval_memo(in.fault_expr[e], in.fault_memo[e]);
+                     if (a.domain == FaultDomain::torque)
+                       pd.tau[i] += value;
+                     else
+                       pd.phi[i] += value;
+                   },
+               },
+               f.kind);
   }
   for (int i = 0; i < n; ++i) {
     // The actuator cannot exceed its true limits, whatever fault acts inside it.

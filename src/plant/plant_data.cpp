@@ -57,9 +57,9 @@ PlantData::PlantData(const PlantModel& pm) : dyn(pm.model) {
     }
   }
   for (const FaultSpec& f : pm.faults) {
-    if (f.type == FaultType::additive) {
+    if (const auto* add = std::get_if<AdditiveFault>(&f.kind)) {
       in.fault_expr_index.push_back(static_cast<int>(in.fault_expr.size()));
-      in.fault_expr.emplace_back(f.expr, joint_bindings(in, f.joint, n), f.where, pm.parameters);
+      in.fault_expr.emplace_back(add->expr, joint_bindings(in, f.joint, n), f.where, pm.parameters);
       in.fault_memo.push_back(detail::make_memo(in.fault_expr.back()));
     } else {
       in.fault_expr_index.push_back(-1);
