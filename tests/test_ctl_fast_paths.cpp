@@ -340,15 +340,20 @@ TEST(CtlFastPaths, NftsmcControllerIsTheLiteralLaw) {
 // ---- The assembled nn_itsmc: fast paths against the generic ones ----------------------------
 
 TEST(CtlFastPaths, NnItsmcMatchesItsGenericPaths) {
-  // alpha1 = 3 and alpha2 = 5/3 take the multiplications and the polynomial solver; one ulp
-  // away from them, std::pow and the generic solver. Fed the same signals (no plant, so no
-  // feedback amplifies the differences), the commands agree to round-off.
-  NnItsmcGains fast_gains, generic_gains;
-  generic_gains.alpha1 = std::nextafter(3.0, 4.0);
-  generic_gains.alpha2 = std::nextafter(5.0 / 3.0, 2.0);
-  ASSERT_EQ(FixedPower(generic_gains.alpha1).denominator(), 0);
-  ASSERT_EQ(FixedPower(generic_gains.alpha2).denominator(), 0);
-  for (LoopResolution resolution : {LoopResolution::manifold, LoopResolution::full}) {
+  // alpha1 = 3 (the paper's) or 1/2 (the default) and alpha2 = 5/3 take the multiplications, the
+  // square root and the polynomial solver; one ulp away from them, std::pow and the generic
+  // solver. Fed the same signals (no plant, so no feedback amplifies the differences), the
+  // commands agree to round-off.
+  const NnItsmcGains presets[] = {NnItsmcGains::paper(), NnItsmcGains{}};
+  for (int run = 0; run < 4; ++run) {
+    const NnItsmcGains& fast_gains = presets[run / 2];
+    const LoopResolution resolution = run % 2 == 0 ? LoopResolution::manifold : LoopResolution::full;
+    NnItsmcGains generic_gains = fast_gains;
+    generic_gains.alpha1 = std::nextafter(fast_gains.alpha1, 4.0);
+    generic_gains.alpha2 = std::nextafter(5.0 / 3.0, 2.0);
+    ASSERT_NE(FixedPower(fast_gains.alpha1).denominator(), 0);
+    ASSERT_EQ(FixedPower(generic_gains.alpha1).denominator(), 0);
+    ASSERT_EQ(FixedPower(generic_gains.alpha2).denominator(), 0);
     NnItsmcOptions options;
     options.loop_resolution = resolution;
     options.switching = Switching::saturation;  // no sgn flip from a 1e-16 difference in s
@@ -381,6 +386,8 @@ TEST(CtlFastPaths, NnItsmcMatchesItsGenericPaths) {
         ASSERT_NEAR(fast.diagnostic(d), generic.diagnostic(d), 1e-12 * (1.0 + std::abs(generic.diagnostic(d))))
             << fast.diagnostic_name(d) << " k = " << k;
     }
-    RecordProperty(resolution == LoopResolution::manifold ? "worst_manifold" : "worst_full", sci(worst));
+    RecordProperty(std::string(fast_gains.alpha1 == 3.0 ? "paper_" : "default_") +
+                       (resolution == LoopResolution::manifold ? "worst_manifold" : "worst_full"),
+                   sci(worst));
   }
 }

@@ -73,7 +73,8 @@ TEST(CtlFactory, NnItsmcDiagnosticNames) {
     EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
 }
 
-TEST(CtlGains, DefaultsAreThePapersAndTheModulesOwnMotor) {
+TEST(CtlGains, DefaultsAreTheEngineeredOnesAndTheModulesOwnMotor) {
+  // docs/controllers.md, "Engineered defaults"; the paper's values are NnItsmcGains::paper().
   Model m = three_joint_arm();
   m.modules[1].rotor_inertia = 5.0e-5;
   m.modules[2].gear_ratio = 51.0;
@@ -82,18 +83,26 @@ TEST(CtlGains, DefaultsAreThePapersAndTheModulesOwnMotor) {
   EXPECT_EQ(g0.lambda, 10.0);
   EXPECT_EQ(g0.mu, 10.0);
   EXPECT_EQ(g0.nu, 3.0);
-  EXPECT_EQ(g0.alpha1, 3.0);
+  EXPECT_EQ(g0.alpha1, 0.5);
   EXPECT_DOUBLE_EQ(g0.alpha2, 5.0 / 3.0);
   EXPECT_EQ(g0.sigma, 15.0);
   EXPECT_EQ(g0.k1, 15.0);
   EXPECT_EQ(g0.k2, 10.0);
-  EXPECT_EQ(g0.xi_f, 0.003);
-  EXPECT_EQ(g0.xi_p, 500.0);
+  EXPECT_EQ(g0.xi_f, 250.0);
+  EXPECT_EQ(g0.xi_p, 1500.0);
   EXPECT_EQ(g0.xi_gamma, 0.003);
   EXPECT_EQ(g0.psi, 100.0);
   EXPECT_EQ(g0.rbf_width, 3.0);
   EXPECT_EQ(g0.rbf_centre_min, -2.0);
   EXPECT_EQ(g0.rbf_centre_max, 2.0);
+  EXPECT_EQ(g0.p_width, 0.25);
+  EXPECT_EQ(g0.p_centre_min, 0.0);
+  EXPECT_EQ(g0.p_centre_max, 1.0);
+  EXPECT_EQ(g0.leakage, 1.0);
+  EXPECT_EQ(g0.w_f_max, 35.0);
+  EXPECT_EQ(g0.w_p_max, 25.0);
+  EXPECT_EQ(g0.w_gamma_max, 0.12);
+  EXPECT_EQ(g0.eps_max, 70.0);
   EXPECT_EQ(g0.rotor_inertia, 3.45e-5);
   EXPECT_EQ(g0.gear_ratio, 101.0);
   // Each joint copies only its own module's nominal motor.
@@ -124,11 +133,15 @@ TEST(CtlGains, Eq9ExponentConditions) {
   s = spec_of("nn_itsmc");
   add_gain(s, "alpha2", {1.0}, 12);
   expect_input_error(s, 12, "controller.gains.alpha2", "1 < alpha2 < 2");
-  // alpha1 must exceed alpha2: reported at alpha1 (the entry the scenario set).
+  // alpha1 > 0 (any alpha1 > 0 makes the surface's dynamics stable; the paper's alpha1 > alpha2
+  // is not needed, docs/controllers.md "Engineered defaults" (a)): 1.5 < alpha2 is accepted.
+  s = spec_of("nn_itsmc");
+  add_gain(s, "alpha1", {0.0}, 13);
+  expect_input_error(s, 13, "controller.gains.alpha1", "> 0");
   s = spec_of("nn_itsmc");
   add_gain(s, "alpha1", {1.5}, 13);
-  expect_input_error(s, 13, "controller.gains.alpha1", "alpha1 > alpha2");
-  // ... or at alpha2 if only alpha2 was set.
+  EXPECT_NO_THROW(build(s));
+  // A bad alpha2 is reported at alpha2 (joint 1) whatever alpha1 is.
   s = spec_of("nn_itsmc");
   add_gain(s, "alpha2", {1.0, 1.5, 1.9}, 14);
   add_gain(s, "alpha1", {3.0, 3.0, 3.0}, 15);
@@ -150,6 +163,9 @@ TEST(CtlGains, InvalidValues) {
       {"nn_itsmc", "gear_ratio", -101.0, "> 0"},   {"nn_itsmc", "leakage", -0.1, ">= 0"},
       {"nn_itsmc", "eps_max", 0.0, "> 0"},         {"nn_itsmc", "boundary_layer", 0.0, "> 0"},
       {"nn_itsmc", "rbf_centre_max", -3.0, "rbf_centre_min"},
+      {"nn_itsmc", "p_width", 0.0, "> 0"},         {"nn_itsmc", "p_centre_max", -3.0, "p_centre_min"},
+      {"nn_itsmc", "w_f_max", 0.0, "> 0"},         {"nn_itsmc", "w_gamma_max", -1.0, "> 0"},
+      {"nn_itsmc", "alpha1", -0.5, "> 0"},
       {"nn_itsmc", "lambda", INFINITY, "finite"},
       {"pid_smc", "kd", 0.0, "> 0"},               {"pid_smc", "kp", -1.0, ">= 0"},
       {"pid_smc", "k_switch", -1.0, ">= 0"},       {"nftsmc", "p", 7.0, "1 < p/q < 2"},
@@ -169,7 +185,7 @@ TEST(CtlGains, InvalidValues) {
   expect_input_error(s, 18, "controller.gains.kp", "NaN");
   // The unbounded default of a bound cannot be written in a file (.inf is rejected there): the
   // message says to leave the gain out instead.
-  for (const char* g : {"eps_max", "w_p_max"}) {
+  for (const char* g : {"eps_max", "w_p_max", "w_f_max", "w_gamma_max"}) {
     s = spec_of("nn_itsmc");
     add_gain(s, g, {-1.0}, 19);
     expect_input_error(s, 19, std::string("controller.gains.") + g, "leave the gain out");

@@ -125,8 +125,9 @@ TEST(CtlNnItsmc, DecisionA_SurfaceIntegralUsesTheCommandedChiDot) {
 TEST(CtlNnItsmc, DecisionC_ObserverIsFedTheOwnCommandPlusGammaHat) {
   // vartheta = Omega_hat - sigma s. With B tau := B (u + Gamma_hat) the observer's increment is
   // exactly dt sigma (eps_hat sgn(s) + k1 sig^1/2(s) + xi) (the nu sig^a2 and mu terms cancel);
-  // had it used u alone, it would differ by dt sigma B Gamma_hat.
-  NnItsmcGains g;
+  // had it used u alone, it would differ by dt sigma B Gamma_hat. The paper's gains: without
+  // leakage and projection eps_hat's step can be undone exactly below.
+  const NnItsmcGains g = NnItsmcGains::paper();
   NnItsmcJointController c(g, NnItsmcOptions{});
   bool first = true;
   double vartheta_next_expected = 0.0, max_gamma = 0.0;

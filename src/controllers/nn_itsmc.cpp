@@ -1,6 +1,7 @@
 #include "mrm/controllers/nn_itsmc.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -19,9 +20,9 @@ bool non_negative_finite(double x) { return x >= 0.0 && std::isfinite(x); }
 
 }  // namespace
 
-const std::array<GainField<NnItsmcGains>, 21>& NnItsmcGains::fields() {
+const std::array<GainField<NnItsmcGains>, 26>& NnItsmcGains::fields() {
   using G = NnItsmcGains;
-  static const std::array<GainField<G>, 21> f = {{
+  static const std::array<GainField<G>, 26> f = {{
       {"lambda", &G::lambda, "1/s"},
       {"mu", &G::mu, ""},
       {"nu", &G::nu, ""},
@@ -33,6 +34,9 @@ const std::array<GainField<NnItsmcGains>, 21>& NnItsmcGains::fields() {
       {"rbf_width", &G::rbf_width, ""},
       {"rbf_centre_min", &G::rbf_centre_min, ""},
       {"rbf_centre_max", &G::rbf_centre_max, ""},
+      {"p_width", &G::p_width, "rad/s"},
+      {"p_centre_min", &G::p_centre_min, "rad/s"},
+      {"p_centre_max", &G::p_centre_max, "rad/s"},
       {"xi_f", &G::xi_f, ""},
       {"xi_p", &G::xi_p, ""},
       {"xi_gamma", &G::xi_gamma, ""},
@@ -40,11 +44,27 @@ const std::array<GainField<NnItsmcGains>, 21>& NnItsmcGains::fields() {
       {"rotor_inertia", &G::rotor_inertia, "kg m^2"},
       {"gear_ratio", &G::gear_ratio, ""},
       {"leakage", &G::leakage, "1/s"},
-      {"w_p_max", &G::w_p_max, ""},
-      {"eps_max", &G::eps_max, ""},
+      {"w_f_max", &G::w_f_max, "rad/s^2"},
+      {"w_p_max", &G::w_p_max, "rad/s^2"},
+      {"w_gamma_max", &G::w_gamma_max, "N m"},
+      {"eps_max", &G::eps_max, "rad/s^2"},
       {"boundary_layer", &G::boundary_layer, "rad/s"},
   }};
   return f;
+}
+
+NnItsmcGains NnItsmcGains::paper() {
+  constexpr double kNoBound = std::numeric_limits<double>::infinity();
+  NnItsmcGains g;
+  g.alpha1 = 3.0;
+  g.p_width = 3.0;  // the one layout of all three networks: centres [-2 -1 0 1 2], width 3
+  g.p_centre_min = -2.0;
+  g.p_centre_max = 2.0;
+  g.xi_f = 0.003;
+  g.xi_p = 500.0;
+  g.leakage = 0.0;
+  g.w_f_max = g.w_p_max = g.w_gamma_max = g.eps_max = kNoBound;
+  return g;
 }
 
 GainProblem NnItsmcGains::validate() const {
@@ -53,7 +73,7 @@ GainProblem NnItsmcGains::validate() const {
     double value;
   } positives[] = {{"lambda", lambda}, {"mu", mu},   {"nu", nu},
                    {"sigma", sigma},   {"k1", k1},   {"k2", k2},
-                   {"rbf_width", rbf_width}, {"rotor_inertia", rotor_inertia}, {"gear_ratio", gear_ratio},
+                   {"rbf_width", rbf_width}, {"p_width", p_width}, {"rotor_inertia", rotor_inertia}, {"gear_ratio", gear_ratio},
                    {"boundary_layer", boundary_layer}};
   for (const auto& p : positives)
     if (!positive_finite(p.value)) return {p.name, "a finite number > 0", ""};
@@ -64,12 +84,17 @@ GainProblem NnItsmcGains::validate() const {
   for (const auto& r : rates)
     if (!non_negative_finite(r.value)) return {r.name, "a finite number >= 0", ""};
   if (!(alpha2 > 1.0 && alpha2 < 2.0)) return {"alpha2", "1 < alpha2 < 2 (Eq. 9)", ""};
-  if (!(alpha1 > alpha2) || !std::isfinite(alpha1)) return {"alpha1", "a finite alpha1 > alpha2 (Eq. 9)", "alpha2"};
+  if (!positive_finite(alpha1)) return {"alpha1", "a finite number > 0", ""};
   if (!std::isfinite(rbf_centre_min)) return {"rbf_centre_min", "a finite number", ""};
   if (!(rbf_centre_max > rbf_centre_min) || !std::isfinite(rbf_centre_max))
     return {"rbf_centre_max", "a finite number > rbf_centre_min", "rbf_centre_min"};
-  if (!(w_p_max > 0.0)) return {"w_p_max", "a number > 0 (leave the gain out for no bound)", ""};
-  if (!(eps_max > 0.0)) return {"eps_max", "a number > 0 (leave the gain out for no bound)", ""};
+  if (!std::isfinite(p_centre_min)) return {"p_centre_min", "a finite number", ""};
+  if (!(p_centre_max > p_centre_min) || !std::isfinite(p_centre_max))
+    return {"p_centre_max", "a finite number > p_centre_min", "p_centre_min"};
+  if (!(w_f_max > 0.0)) return {"w_f_max", "a number > 0 (for no bound: preset paper, and leave the gain out)", ""};
+  if (!(w_p_max > 0.0)) return {"w_p_max", "a number > 0 (for no bound: preset paper, and leave the gain out)", ""};
+  if (!(w_gamma_max > 0.0)) return {"w_gamma_max", "a number > 0 (for no bound: preset paper, and leave the gain out)", ""};
+  if (!(eps_max > 0.0)) return {"eps_max", "a number > 0 (for no bound: preset paper, and leave the gain out)", ""};
   return {};
 }
 
@@ -88,7 +113,7 @@ NnItsmcJointController::NnItsmcJointController(const NnItsmcGains& gains, const 
       alpha2_(gains.alpha2),
       switching_{options.switching, gains.boundary_layer},
       f_net_(RbfBasis<2>::diagonal(gains.rbf_centre_min, gains.rbf_centre_max, gains.rbf_width)),
-      p_net_(RbfBasis<1>::diagonal(gains.rbf_centre_min, gains.rbf_centre_max, gains.rbf_width)),
+      p_net_(RbfBasis<1>::diagonal(gains.p_centre_min, gains.p_centre_max, gains.p_width)),
       gamma_net_(RbfBasis<2>::diagonal(gains.rbf_centre_min, gains.rbf_centre_max, gains.rbf_width)),
       observer_(gains.sigma),
       twisting_(gains.k1, gains.k2) {}
@@ -156,14 +181,13 @@ ControlStatus NnItsmcJointController::update(const JointSignals& in, double dt, 
                                                         f_hat_, in.ddq_ref, g.lambda, de, g.mu, g.nu, powers);
     observer_.advance(dt, bracket, omega_hat_);
   }
-  constexpr double kUnbounded = std::numeric_limits<double>::infinity();
   if (options_.f_network)
-    f_net_.adapt(itsmc::weight_rate_f_eq29(g.xi_f, s_, f_net_.activations()), 0.0, kUnbounded, dt);
+    f_net_.adapt(itsmc::weight_rate_f_eq29(g.xi_f, s_, f_net_.activations()), g.leakage, g.w_f_max, dt);
   if (options_.p_network)
     p_net_.adapt(itsmc::weight_rate_p_eq30(g.xi_p, s_, p_net_.activations()), g.leakage, g.w_p_max, dt);
   if (options_.compensator)
-    gamma_net_.adapt(itsmc::weight_rate_gamma_eq31(g.xi_gamma, B_, s_, gamma_net_.activations()), 0.0, kUnbounded,
-                     dt);
+    gamma_net_.adapt(itsmc::weight_rate_gamma_eq31(g.xi_gamma, B_, s_, gamma_net_.activations()), g.leakage,
+                     g.w_gamma_max, dt);
   if (options_.eps_adaptation)
     eps_hat_ = itsmc::euler_step_with_leakage(eps_hat_, itsmc::switching_bound_rate_eq32(g.psi, s_), g.leakage,
                                               g.eps_max, dt);

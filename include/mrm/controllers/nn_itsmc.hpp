@@ -22,7 +22,7 @@
 //                          + lambda de + mu sig^a1(chi) + nu sig^a2(c) + Omega_hat ]   (Eq. 17, (c))
 //   W_f_dot = xi_f s Phi_f,  W_p_dot = xi_p |s| Phi_p,  W_G_dot = xi_G B s Phi_G,
 //   eps_hat_dot = Psi |s|,   xi_dot = k2 sw(s)                                   (Eq. 29-32, 27)
-// (with optional leakage / projection on W_p and eps_hat, decision (d)).
+// (with optional leakage / projection on W_f, W_p, W_Gamma and eps_hat, decision (d)).
 // docs/controllers.md gives the equation-to-function table and the reasons for (a)-(e).
 #include <array>
 #include <limits>
@@ -36,32 +36,45 @@
 
 namespace mrm {
 
+// Defaults: the engineered values of docs/controllers.md, "Engineered defaults" (each derived
+// there, with the measurement that shows the paper's value defeats its own part); paper() holds
+// the paper's literal values (preset: paper). Units of s: rad/s; of F_hat, p_hat, eps_hat: rad/s^2.
 struct NnItsmcGains {
   double lambda = 10.0;          // 1/s, Eq. 7
   double mu = 10.0;              // Eq. 9 (unit (rad/s)^(1-a1) / s)
   double nu = 3.0;               // Eq. 9 (unit (rad/s^2)^(1-a2))
-  double alpha1 = 3.0;           // Eq. 9, alpha1 > alpha2
+  double alpha1 = 0.5;           // Eq. 9; < 1: terminal near chi = 0 (paper: 3, weak there), (a)
   double alpha2 = 5.0 / 3.0;     // Eq. 9, 1 < alpha2 < 2
   double sigma = 15.0;           // 1/s, observer gain, Eq. 17
   double k1 = 15.0;              // super-twisting, Eq. 27
   double k2 = 10.0;              // super-twisting, Eq. 27
-  double rbf_width = 3.0;        // b of Eq. 5 (all three networks)
-  double rbf_centre_min = -2.0;  // centres evenly spaced over [min, max], 5 nodes
+  double rbf_width = 3.0;        // b of Eq. 5 (the F and Gamma networks)
+  double rbf_centre_min = -2.0;  // their centres, evenly spaced over [min, max], 5 nodes
   double rbf_centre_max = 2.0;
-  double xi_f = 0.003;           // Eq. 29
-  double xi_p = 500.0;           // Eq. 30
+  double p_width = 0.25;         // the p network's b and centres, over the |s| >= 0 it sees (rad/s),
+  double p_centre_min = 0.0;     // spacing = width (paper: [-2, 2] and 3, rank 1 on its inputs), (c)
+  double p_centre_max = 1.0;
+  double xi_f = 250.0;           // Eq. 29; = xi_gamma B^2 (paper: 0.003, no measurable effect), (b)
+  double xi_p = 1500.0;          // Eq. 30; the paper's 500 x |Phi_p(0)|^2 ratio of the layouts, (c)
   double xi_gamma = 0.003;       // Eq. 31
   double psi = 100.0;            // Eq. 32
   double rotor_inertia = 3.45e-5;  // kg m^2, I_m (default: the module's)
   double gear_ratio = 101.0;       // gamma (default: the module's)
-  double leakage = 0.0;          // 1/s, sigma-modification of W_p and eps_hat (decision (d))
-  double w_p_max = std::numeric_limits<double>::infinity();  // projection bound on each W_p
-  double eps_max = std::numeric_limits<double>::infinity();  // projection bound on eps_hat
+  // Decision (d), anti-windup (paper: none): sigma-modification of W_f, W_p, W_Gamma and eps_hat,
+  // and projections that keep every estimate within the rated authority B u_rated = 144 rad/s^2
+  // (0.5 N m) of the shipped modules. A bound of +inf (paper()) is no projection.
+  double leakage = 1.0;          // 1/s
+  double w_f_max = 35.0;         // per W_f weight: |F_hat| <= 35 x 4.07 = 142 rad/s^2
+  double w_p_max = 25.0;         // per W_p weight: p_hat <= 25 x 2.48 = 62 rad/s^2
+  double w_gamma_max = 0.12;     // per W_Gamma weight, N m: |Gamma_hat| <= 0.12 x 4.07 = 0.49 N m
+  double eps_max = 70.0;         // eps_hat, rad/s^2 (p_hat + eps_hat <= 132 < 144)
   double boundary_layer = 0.01;  // same unit as s (rad/s); used only with switching: saturation
 
+  // The paper's literal values (Section 5; leakage 0, no projection), as before the defaults changed.
+  static NnItsmcGains paper();
   // Empty when valid (Eq. 9's exponent conditions, positive gains, rates >= 0, width > 0...).
   GainProblem validate() const;
-  static const std::array<GainField<NnItsmcGains>, 21>& fields();
+  static const std::array<GainField<NnItsmcGains>, 26>& fields();
 };
 
 enum class LoopResolution { manifold, full };
