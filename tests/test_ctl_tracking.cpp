@@ -6,9 +6,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
+#include <map>
+#include <string>
 
 #include "mrm/controllers/factory.hpp"
+#include "mrm/controllers/nn_itsmc.hpp"
 #include "test_ctl_support.hpp"
 
 using namespace mrm;
@@ -27,6 +31,19 @@ TrackingResult track(const ControllerSpec& spec, const std::function<double(doub
   std::printf("%-40s max|e| %.3e  rms %.3e  max|u| %.3e  TV(u) %.3e\n", spec.type.c_str(), r.max_error_after_settle,
               r.rms_error_after_settle, r.max_abs_u, r.u_total_variation);
   return r;
+}
+
+// nn_itsmc with the paper's literal values, NnItsmcGains::paper(), every gain given (a file
+// cannot give an unbounded projection: 1e300 stands for none, the same numbers), `changes` on top.
+ControllerSpec paper_nn_itsmc(const std::map<std::string, double>& changes = {}) {
+  ControllerSpec s = spec_of("nn_itsmc");
+  NnItsmcGains g = NnItsmcGains::paper();
+  for (const auto& f : NnItsmcGains::fields()) {
+    if (f.member == &NnItsmcGains::rotor_inertia || f.member == &NnItsmcGains::gear_ratio) continue;
+    const auto changed = changes.find(f.name);
+    add_gain(s, f.name, {changed != changes.end() ? changed->second : std::min(g.*(f.member), 1e300)});
+  }
+  return s;
 }
 
 void expect_healthy(const TrackingResult& r) {
@@ -84,25 +101,32 @@ TEST(CtlTracking, NnItsmcEveryAblationStaysStable) {
 }
 
 TEST(CtlTracking, NnItsmcDecisionE_BoundaryLayerRemovesChattering) {
-  ControllerSpec sat = spec_of("nn_itsmc");
+  // The paper's laws: p_hat drifts up, so sgn chatters ever harder (measured TV 1e2 x the
+  // boundary layer's).
+  ControllerSpec sat = paper_nn_itsmc();
   add_option(sat, "switching", "saturation");
   const TrackingResult smooth = track(sat);
-  const TrackingResult sign = track(spec_of("nn_itsmc"));
+  const TrackingResult sign = track(paper_nn_itsmc());
   expect_healthy(smooth);
   EXPECT_LT(smooth.max_error_after_settle, 0.05);
   EXPECT_LT(smooth.u_total_variation, 0.01 * sign.u_total_variation);
+  // The defaults' leakage already keeps p_hat down; the boundary layer still divides the total
+  // variation by about 20 (measured 2.3 vs 44 N m).
+  ControllerSpec sat_default = spec_of("nn_itsmc");
+  add_option(sat_default, "switching", "saturation");
+  const TrackingResult smooth_default = track(sat_default);
+  expect_healthy(smooth_default);
+  EXPECT_LT(smooth_default.u_total_variation, 0.1 * track(spec_of("nn_itsmc")).u_total_variation);
 }
 
 TEST(CtlTracking, NnItsmcDecisionD_DriftAndItsRemedies) {
   const int eps = 7, p = 5;
-  // The literal Eq. 32 only grows eps_hat.
-  const TrackingResult literal = track(spec_of("nn_itsmc"));
+  // The literal Eq. 32 (the paper's values: no leakage, no bound) only grows eps_hat.
+  const TrackingResult literal = track(paper_nn_itsmc());
   for (std::size_t i = 1; i < literal.diag.size(); ++i) ASSERT_GE(literal.diag[i][eps], literal.diag[i - 1][eps]);
   EXPECT_GT(literal.diag.back()[eps], 0.0);
   // Projection bounds hold.
-  ControllerSpec bounded = spec_of("nn_itsmc");
-  add_gain(bounded, "eps_max", {1e-5});
-  add_gain(bounded, "w_p_max", {1e-4});
+  const ControllerSpec bounded = paper_nn_itsmc({{"eps_max", 1e-5}, {"w_p_max", 1e-4}});
   const TrackingResult b = track(bounded);
   expect_healthy(b);
   for (const auto& d : b.diag) {
@@ -110,8 +134,7 @@ TEST(CtlTracking, NnItsmcDecisionD_DriftAndItsRemedies) {
     ASSERT_LE(d[p], 5 * 1e-4);  // p_hat = W_p^T Phi with |W_p,j| <= w_p_max, Phi_j <= 1
   }
   // Leakage keeps eps_hat below the literal law's value.
-  ControllerSpec leaky = spec_of("nn_itsmc");
-  add_gain(leaky, "leakage", {5.0});
+  const ControllerSpec leaky = paper_nn_itsmc({{"leakage", 5.0}});
   const TrackingResult l = track(leaky);
   expect_healthy(l);
   EXPECT_LT(l.diag.back()[eps], 0.5 * literal.diag.back()[eps]);
