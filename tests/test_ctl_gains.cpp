@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <iterator>
 #include <string>
+#include <utility>
 
 #include "mrm/controllers/factory.hpp"
 #include "mrm/controllers/nn_itsmc.hpp"
@@ -80,31 +82,21 @@ TEST(CtlGains, DefaultsAreTheEngineeredOnesAndTheModulesOwnMotor) {
   m.modules[2].gear_ratio = 51.0;
   auto c = make_controller(spec_of("nn_itsmc"), ControllerContext{m, 1e-4, true});
   const NnItsmcGains& g0 = nn_joint(*c, 0).gains();
-  EXPECT_EQ(g0.lambda, 10.0);
-  EXPECT_EQ(g0.mu, 10.0);
-  EXPECT_EQ(g0.nu, 3.0);
-  EXPECT_EQ(g0.alpha1, 0.5);
-  EXPECT_DOUBLE_EQ(g0.alpha2, 5.0 / 3.0);
-  EXPECT_EQ(g0.sigma, 15.0);
-  EXPECT_EQ(g0.k1, 15.0);
-  EXPECT_EQ(g0.k2, 10.0);
-  EXPECT_EQ(g0.xi_f, 250.0);
-  EXPECT_EQ(g0.xi_p, 1500.0);
-  EXPECT_EQ(g0.xi_gamma, 0.003);
-  EXPECT_EQ(g0.psi, 100.0);
-  EXPECT_EQ(g0.rbf_width, 3.0);
-  EXPECT_EQ(g0.rbf_centre_min, -2.0);
-  EXPECT_EQ(g0.rbf_centre_max, 2.0);
-  EXPECT_EQ(g0.p_width, 0.25);
-  EXPECT_EQ(g0.p_centre_min, 0.0);
-  EXPECT_EQ(g0.p_centre_max, 1.0);
-  EXPECT_EQ(g0.leakage, 1.0);
-  EXPECT_EQ(g0.w_f_max, 35.0);
-  EXPECT_EQ(g0.w_p_max, 25.0);
-  EXPECT_EQ(g0.w_gamma_max, 0.12);
-  EXPECT_EQ(g0.eps_max, 70.0);
-  EXPECT_EQ(g0.rotor_inertia, 3.45e-5);
-  EXPECT_EQ(g0.gear_ratio, 101.0);
+  const std::pair<const char*, double> expected[] = {
+      {"lambda", 10.0},     {"mu", 10.0},        {"nu", 3.0},          {"alpha1", 0.5},
+      {"alpha2", 5.0 / 3},  {"sigma", 15.0},     {"k1", 15.0},         {"k2", 10.0},
+      {"xi_f", 250.0},      {"xi_p", 1500.0},    {"xi_gamma", 0.003},  {"psi", 100.0},
+      {"rbf_width", 3.0},   {"rbf_centre_min", -2.0}, {"rbf_centre_max", 2.0},
+      {"p_width", 0.25},    {"p_centre_min", 0.0},    {"p_centre_max", 1.0},
+      {"leakage", 1.0},     {"w_f_max", 35.0},   {"w_p_max", 25.0},    {"w_gamma_max", 0.12},
+      {"eps_max", 70.0},    {"rotor_inertia", 3.45e-5}, {"gear_ratio", 101.0}, {"boundary_layer", 0.01}};
+  ASSERT_EQ(std::size(expected), NnItsmcGains::fields().size());
+  for (const auto& [name, value] : expected) {
+    const auto f = std::find_if(NnItsmcGains::fields().begin(), NnItsmcGains::fields().end(),
+                                [&](const auto& field) { return std::string(field.name) == name; });
+    ASSERT_NE(f, NnItsmcGains::fields().end()) << name;
+    EXPECT_EQ(g0.*(f->member), value) << name;
+  }
   // Each joint copies only its own module's nominal motor.
   EXPECT_EQ(nn_joint(*c, 1).gains().rotor_inertia, 5.0e-5);
   EXPECT_EQ(nn_joint(*c, 1).gains().gear_ratio, 101.0);
