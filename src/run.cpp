@@ -9,17 +9,26 @@
 
 namespace mrm {
 
-std::unique_ptr<Simulator> make_simulator(const Scenario& scenario, const std::string& controller_type) {
-  if (!controller_type.empty() && controller_type != scenario.controller.type) {
-    Scenario other = scenario;
-    other.controller = ControllerSpec{};
-    other.controller.type = controller_type;
-    other.controller.where = {"command line", 0, "--controller"};
-    return make_simulator(other);
-  }
+namespace {
+std::unique_ptr<Simulator> build(const Scenario& scenario) {
   const ControllerContext ctx{scenario.model, scenario.simulation.control_period, scenario.reference.given,
                               scenario.parameters};
   return std::make_unique<Simulator>(scenario, make_controller(scenario.controller, ctx));
+}
+}  // namespace
+
+std::unique_ptr<Simulator> make_simulator(const Scenario& scenario, const std::string& controller_type) {
+  if (controller_type.empty() || controller_type == scenario.controller.type) return build(scenario);
+  ControllerSpec spec;
+  spec.type = controller_type;
+  spec.where = {"command line", 0, "--controller"};
+  return make_simulator(scenario, spec);
+}
+
+std::unique_ptr<Simulator> make_simulator(const Scenario& scenario, const ControllerSpec& controller) {
+  Scenario other = scenario;
+  other.controller = controller;
+  return build(other);
 }
 
 RunSummary write_run(Simulator& sim, OutputTransaction& out, const std::string& prefix) {

@@ -45,8 +45,8 @@ std::string table_csv(const Study& study, const std::vector<Job>& jobs, const st
   for (const auto& job : jobs) {
     if (job.scenario->table != table) continue;
     for (std::size_t j = 0; j < job.summary.joints.size(); ++j) {
-      const double paper = published_rmse(study, job.scenario->paper, job.controller->type, j);
-      csv += fmt::format("{},{},{},{},{}\n", job.scenario->name, job.controller->type, j + 1,
+      const double paper = published_rmse(study, job.scenario->paper, job.controller->spec.type, j);
+      csv += fmt::format("{},{},{},{},{}\n", job.scenario->name, job.controller->name, j + 1,
                          job.summary.diverged ? std::string("nan") : fmt::format("{}", job.summary.joints[j].rmse),
                          std::isnan(paper) ? std::string() : fmt::format("{}", paper));
     }
@@ -75,7 +75,7 @@ std::string table_md(const Study& study, const std::vector<Job>& jobs, const Stu
       for (std::size_t j = 0; j < job->summary.joints.size(); ++j) {
         const double ours = job->summary.joints[j].rmse;
         std::string cell = job->summary.diverged ? std::string("diverged") : fmt_num(ours);
-        const double paper = published_rmse(study, sc.paper, ctl.type, j);
+        const double paper = published_rmse(study, sc.paper, ctl.spec.type, j);
         if (!std::isnan(paper))
           cell += fmt::format(" / {} ({}×)", fmt_num(paper), job->summary.diverged ? "-" : fmt_num(ours / paper));
         md += " " + cell + " |";
@@ -95,7 +95,7 @@ std::string manifest_json(const Study& study) {
   manifest["rated_limits_Nm"] = nlohmann::json::array();
   for (const auto& m : model.modules) manifest["rated_limits_Nm"].push_back({m.rated_torque_min, m.rated_torque_max});
   manifest["controllers"] = nlohmann::json::array();
-  for (const auto& c : study.controllers) manifest["controllers"].push_back(c.type);
+  for (const auto& c : study.controllers) manifest["controllers"].push_back(c.name);
   manifest["scenarios"] = nlohmann::json::array();
   for (const auto& sc : study.scenarios)
     manifest["scenarios"].push_back({{"name", sc.name}, {"file", sc.file}, {"fault_times", fault_times(sc.scenario)}});
@@ -109,7 +109,7 @@ StudyResult run_study(const Study& study, const std::string& out_dir, int worker
   std::vector<Job> jobs;
   for (const auto& sc : study.scenarios)
     for (const auto& ctl : study.controllers)
-      jobs.push_back(Job{&sc, &ctl, sc.name + "/" + ctl.type + "/", make_simulator(sc.scenario, ctl.type), {}, {}});
+      jobs.push_back(Job{&sc, &ctl, sc.name + "/" + ctl.name + "/", make_simulator(sc.scenario, ctl.spec), {}, {}});
   if (jobs.empty()) throw std::logic_error("run_study: a study without runs");
   // One transaction for the whole study: runs, tables, manifest and what `finish` adds appear together.
   OutputTransaction out(out_dir);
@@ -132,7 +132,7 @@ StudyResult run_study(const Study& study, const std::string& out_dir, int worker
   for (auto& t : pool) t.join();
   for (const auto& job : jobs)
     if (!job.error.empty())
-      throw std::runtime_error(job.scenario->name + "/" + job.controller->type + ": " + job.error);
+      throw std::runtime_error(job.scenario->name + "/" + job.controller->name + ": " + job.error);
 
   for (const auto& table : study.tables) {
     out.write_text(table.name + ".csv", table_csv(study, jobs, table.name));
@@ -141,7 +141,7 @@ StudyResult run_study(const Study& study, const std::string& out_dir, int worker
   out.write_text("manifest.json", manifest_json(study));
 
   StudyResult result;
-  for (auto& job : jobs) result.runs.push_back(StudyRun{job.scenario->name, job.controller->type, job.summary});
+  for (auto& job : jobs) result.runs.push_back(StudyRun{job.scenario->name, job.controller->name, job.summary});
   if (finish) result.finished = finish(out.staging_dir(), result.runs);
   out.commit();
   return result;

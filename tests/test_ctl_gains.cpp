@@ -4,10 +4,13 @@
 
 #include <algorithm>
 #include <iterator>
+#include <limits>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "mrm/controllers/factory.hpp"
+#include "mrm/controllers/nftsmc.hpp"
 #include "mrm/controllers/nn_itsmc.hpp"
 #include "mrm/controllers/pid_smc.hpp"
 #include "input_error_checks.hpp"
@@ -291,4 +294,81 @@ TEST(LoadScale, GainReaderTakesHugeMapsInLinearTime) {
   expect_input_error(s, 20, "controller.options.o0", "an option of the pid_smc controller");
   add_gain(s, "kp", {3.0}, 31);  // the duplicate comes last
   expect_input_error(s, 31, "controller.gains.kp", "given twice");
+}
+
+namespace {
+// A Gains struct whose two presets differ, to see which one a spec starts from.
+struct TwoPresets {
+  double k = 1.0;
+  double rotor_inertia = 0.0;
+  double gear_ratio = 0.0;
+  static TwoPresets paper() {
+    TwoPresets g;
+    g.k = 2.0;
+    return g;
+  }
+};
+}  // namespace
+
+TEST(CtlPresets, PaperStartsFromPaperAndDefaultFromTheDefaults) {
+  ControllerSpec s = spec_of("pid_smc");
+  EXPECT_EQ(s.preset, "default");
+  EXPECT_EQ(preset_gains<TwoPresets>(s).k, 1.0);
+  EXPECT_EQ(preset_with_module_motor<TwoPresets>(s, arm())[1].k, 1.0);
+  s.preset = "paper";
+  EXPECT_EQ(preset_gains<TwoPresets>(s).k, 2.0);
+  const std::vector<TwoPresets> per_joint = preset_with_module_motor<TwoPresets>(s, arm());
+  ASSERT_EQ(per_joint.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(per_joint[i].k, 2.0);
+    EXPECT_EQ(per_joint[i].rotor_inertia, arm().modules[i].rotor_inertia);
+    EXPECT_EQ(per_joint[i].gear_ratio, arm().modules[i].gear_ratio);
+  }
+}
+
+// The paper's literal values (Section 5; k = 20 read as rad/s^2 where the paper gives no unit),
+// whatever the engineered defaults become.
+TEST(CtlPresets, ThePaperPresetHoldsThePapersValues) {
+  const PidSmcGains pid = PidSmcGains::paper();
+  EXPECT_EQ(pid.kp, 230.0);
+  EXPECT_EQ(pid.ki, 98.0);
+  EXPECT_EQ(pid.kd, 10.0);
+  EXPECT_EQ(pid.k_switch, 20.0);
+  EXPECT_EQ(pid.boundary_layer, 0.05);
+  const NftsmcGains nft = NftsmcGains::paper();
+  EXPECT_EQ(nft.beta, 35.0);
+  EXPECT_EQ(nft.p, 5.0);
+  EXPECT_EQ(nft.q, 3.0);
+  EXPECT_EQ(nft.lambda, 7.0 / 5.0);
+  EXPECT_EQ(nft.alpha, 1.0);
+  EXPECT_EQ(nft.k, 20.0);
+  EXPECT_EQ(nft.boundary_layer, 1e-3);
+  EXPECT_FALSE(pid.validate());
+  EXPECT_FALSE(nft.validate());
+
+  // A built nn_itsmc with preset paper carries them (it shows its gains); an override still wins.
+  ControllerSpec s = spec_of("nn_itsmc");
+  s.preset = "paper";
+  add_gain(s, "sigma", {30.0});
+  auto c = build(s);
+  const NnItsmcGains& g = nn_joint(*c, 1).gains();
+  const NnItsmcGains paper = NnItsmcGains::paper();
+  for (const auto& f : NnItsmcGains::fields()) {
+    const std::string name = f.name;
+    if (name == "sigma" || name == "rotor_inertia" || name == "gear_ratio") continue;
+    EXPECT_EQ(g.*(f.member), paper.*(f.member)) << name;
+  }
+  EXPECT_EQ(g.alpha1, 3.0);
+  EXPECT_EQ(g.xi_f, 0.003);
+  EXPECT_EQ(g.sigma, 30.0);
+  EXPECT_EQ(g.rotor_inertia, arm().modules[1].rotor_inertia);
+  // Every type builds with either preset.
+  for (const std::string& type : controller_types()) {
+    if (type == "open_loop") continue;
+    for (const char* preset : {"default", "paper"}) {
+      ControllerSpec t = spec_of(type);
+      t.preset = preset;
+      EXPECT_NO_THROW(build(t)) << type << " " << preset;
+    }
+  }
 }

@@ -63,3 +63,30 @@ TEST(MakeSimulator, BadInputIsAnInputError) {
     mrm::test_support::expect_input_error(e, "scenario.yaml", 5, "controller.gains.k_switch", ">= 0");
   }
 }
+
+// make_simulator(scenario, spec): a study's or campaign's controller entry replaces the
+// scenario's controller, with the entry's own gains and preset, and its errors at its own lines.
+TEST(MakeSimulator, AControllerSpecReplacesTheScenariosController) {
+  const mrm::Scenario with_gain = scenario();
+  const mrm::Scenario nftsmc = scenario(mrm::test_support::replace(kScenario, "{type: pid_smc, gains: {k_switch: 400}}",
+                                                                   "{type: nftsmc, preset: paper}"));
+  // The scenario's own controller block, given as a spec to another scenario, runs the same.
+  const auto sim = mrm::make_simulator(nftsmc, with_gain.controller);
+  EXPECT_EQ(sim->scenario().controller.type, "pid_smc");
+  EXPECT_EQ(sim->scenario().controller.preset, "default");
+  EXPECT_EQ(tau1(sim->run()), tau1(mrm::make_simulator(with_gain)->run()));
+  // The spec's gain matters (the default k_switch differs from 400).
+  mrm::ControllerSpec plain = with_gain.controller;
+  plain.gains.clear();
+  EXPECT_NE(tau1(mrm::make_simulator(nftsmc, plain)->run()), tau1(mrm::make_simulator(with_gain)->run()));
+  // A bad gain in the spec is reported at the spec's entry.
+  mrm::ControllerSpec bad = with_gain.controller;
+  bad.gains[0].values = {-1.0};
+  bad.gains[0].where = {"study.yaml", 7, "controllers[1].gains.k_switch"};
+  try {
+    (void)mrm::make_simulator(nftsmc, bad);
+    ADD_FAILURE() << "no InputError";
+  } catch (const mrm::InputError& e) {
+    mrm::test_support::expect_input_error(e, "study.yaml", 7, "controllers[1].gains.k_switch", ">= 0");
+  }
+}

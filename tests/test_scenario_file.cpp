@@ -367,6 +367,22 @@ TEST(ScenarioFileBad, SectionRules) {
                         "controller.options.fast", "single value");
 }
 
+// controller.preset: absent = default; paper; anything else, or a preset on open_loop (no
+// gains), is an error at the preset's line.
+TEST(ScenarioFile, ControllerPreset) {
+  const std::string pid = "robot: mrm3\nsimulation: {duration: 1}\ncontroller:\n  type: pid_smc\n";
+  EXPECT_EQ(load_text(pid).controller.preset, "default");
+  EXPECT_EQ(load_text(pid + "  preset: default\n").controller.preset, "default");
+  const mrm::Scenario paper = load_text(pid + "  preset: paper\n  gains: {kd: 5}\n");
+  EXPECT_EQ(paper.controller.preset, "paper");
+  ASSERT_EQ(paper.controller.gains.size(), 1u);
+  EXPECT_EQ(paper.controller.where.key, "controller.type");
+  expect_scenario_error(pid + "  preset: papr\n", 5, "controller.preset", "did you mean \"paper\"");
+  expect_scenario_error(pid + "  preset: [paper]\n", 5, "controller.preset", "one of");
+  expect_scenario_error(good_scenario() + "  preset: paper\n", 10, "controller.preset", "no preset for the open_loop");
+  expect_scenario_error(pid + "  presets: paper\n", 5, "controller.presets", "did you mean \"preset\"");
+}
+
 TEST(ScenarioFileBad, ErrorsInTheRobotFileNameTheRobotFile) {
   TempDir dir;
   const std::string robot = dir.write("robots/arm.yaml", "name: arm\nmodules: []\n");

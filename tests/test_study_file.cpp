@@ -159,3 +159,55 @@ TEST(StudyFile, BadStudiesFailBeforeAnythingRuns) {
              "figures[0].controller", "errors figure");
   expect_bad(replace(kStudy, "kind: errors", "kind: error"), 12, "figures[0].kind", "did you mean");
 }
+
+// Controller entries: a plain type (its defaults) or a block {type, preset, gains, options} with
+// a name (its runs' directory, its name in the CSV and the manifest) and a title (its row).
+TEST(StudyFile, ControllerEntriesAreTypesOrNamedBlocks) {
+  const std::string entries =
+      "controllers:\n"                                                                           // 1
+      "  - nftsmc\n"                                                                             // 2
+      "  - { type: nftsmc, name: nftsmc_k150, title: \"NFTSMC, k = 150\", gains: { k: 150 } }\n"   // 3
+      "  - { type: nn_itsmc, preset: paper, name: ours.paper, title: Ours }\n";                  // 4
+  const std::string text = replace(kStudy, kStudy.substr(0, kStudy.find("tables:")), entries);
+  TempDir dir;
+  const mrm::Study study = mrm::load_study_file(write_study(dir, replace(text, "controller: nn_itsmc", "controller: ours.paper")));
+  ASSERT_EQ(study.controllers.size(), 3u);
+  EXPECT_EQ(study.controllers[0].name, "nftsmc");
+  EXPECT_EQ(study.controllers[0].title, "nftsmc");
+  EXPECT_EQ(study.controllers[0].spec.preset, "default");
+  EXPECT_EQ(study.controllers[1].spec.type, "nftsmc");
+  ASSERT_EQ(study.controllers[1].spec.gains.size(), 1u);
+  EXPECT_EQ(study.controllers[1].spec.gains[0].where.key, "controllers[1].gains.k");
+  EXPECT_EQ(study.controllers[1].spec.where.key, "controllers[1].type");
+  EXPECT_EQ(study.controllers[2].spec.preset, "paper");
+  EXPECT_EQ(study.figures[1].controller, "ours.paper");
+
+  const fs::path out = dir.path() / "out";
+  const mrm::StudyResult result = mrm::run_study(study, out.string(), 2);
+  ASSERT_EQ(result.runs.size(), 6u);
+  EXPECT_EQ(result.runs[1].controller, "nftsmc_k150");
+  for (const char* ctl : {"nftsmc", "nftsmc_k150", "ours.paper"}) EXPECT_TRUE(fs::exists(out / "calm" / ctl / "summary.json")) << ctl;
+  // The entry's gain reached its runs: k = 150 tracks differently from the default k.
+  EXPECT_NE(result.runs[0].summary.joints[0].rmse, result.runs[1].summary.joints[0].rmse);
+  const std::string csv = read(out / "rmse.csv");
+  // Both nftsmc entries are compared with the published nftsmc values.
+  EXPECT_NE(csv.find("calm,nftsmc,1,"), std::string::npos) << csv;
+  const std::size_t row = csv.find("calm,nftsmc_k150,2,");
+  ASSERT_NE(row, std::string::npos) << csv;
+  const std::string line = csv.substr(row, csv.find('\n', row) - row);
+  EXPECT_EQ(line.substr(line.size() - 6), ",0.002") << line;
+  const std::string md = read(out / "rmse.md");
+  EXPECT_NE(md.find("| NFTSMC, k = 150 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| Ours |"), std::string::npos) << md;
+  const nlohmann::json manifest = nlohmann::json::parse(read(out / "manifest.json"));
+  EXPECT_EQ(manifest["controllers"], (nlohmann::json{"nftsmc", "nftsmc_k150", "ours.paper"}));
+
+  const std::string bad = replace(text, "controller: nn_itsmc", "controller: ours.paper");
+  expect_bad(replace(bad, "name: nftsmc_k150", "name: nftsmc"), 3, "controllers[1].name", "not used before");
+  expect_bad(replace(bad, "  - nftsmc\n", "  - nftsmc\n  - nftsmc\n"), 3, "controllers[1]", "not used before");
+  expect_bad(replace(bad, "preset: paper", "preset: literal"), 4, "controllers[2].preset", "one of: default, paper");
+  expect_bad(replace(bad, "name: ours.paper", "name: ../ours"), 4, "controllers[2].name", "directory name");
+  expect_bad(replace(bad, "gains: { k: 150 }", "gain: { k: 150 }"), 3, "controllers[1].gain", "did you mean \"gains\"");
+  expect_bad(replace(bad, "  - nftsmc\n", "  - nftsmcc\n"), 2, "controllers[0]", "did you mean");
+  expect_bad(replace(bad, "controller: ours.paper", "controller: nn_itsmc"), 14, "figures[1].controller", "one of");
+}

@@ -16,6 +16,11 @@ namespace mrm {
 // gain, an expression that does not compile.
 std::unique_ptr<Simulator> make_simulator(const Scenario& scenario, const std::string& controller_type = "");
 
+// A ready simulator for the scenario with `controller` (type, preset, gains, options) instead of
+// the scenario's own controller (a study's or a campaign's controller entry). Throws InputError
+// like the above, at the spec's locations.
+std::unique_ptr<Simulator> make_simulator(const Scenario& scenario, const ControllerSpec& controller);
+
 // Runs `sim` and writes PREFIX/trajectory.csv and PREFIX/summary.json into the transaction
 // (prefix "" or ending in '/'); `simulate` and studies write their runs here. Messages name
 // out.dir(), not the staging directory. Throws std::runtime_error when a file cannot be written.

@@ -138,8 +138,14 @@ struct OptionEntry {
   SourceLocation where;
 };
 
+// Where a controller's gains start before `gains` overrides them (docs/file_formats.md, controller):
+// default = the engineered defaults (each Gains struct's default-constructed values), paper = the
+// paper's literal values (each Gains struct's paper()).
+inline constexpr const char* kControllerPresets[] = {"default", "paper"};
+
 struct ControllerSpec {
   std::string type;                    // open_loop, nn_itsmc, pid_smc, nftsmc, pd_jtf, computed_torque
+  std::string preset = "default";      // one of kControllerPresets
   std::vector<std::string> torque;     // open_loop: motor-side N m, one expression of t per joint
   std::vector<GainEntry> gains;
   std::vector<OptionEntry> options;

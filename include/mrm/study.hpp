@@ -14,9 +14,12 @@
 
 namespace mrm {
 
+// One controller entry: a plain type (its default gains) or a controller block with a name.
 struct StudyController {
-  std::string type;   // a controller type (controller_types()); runs with its default gains
-  std::string title;  // its row label in the tables, e.g. "PID-SMC"
+  std::string name;       // its runs' directory DIR/SCENARIO/NAME and its name in the CSV tables
+                          // and the manifest; unique in the study (default: the type)
+  std::string title;      // its row label in the Markdown tables, e.g. "PID-SMC" (default: the name)
+  ControllerSpec spec;    // type, preset, gains, options (read_controller_block)
 };
 
 struct StudyTable {
@@ -39,7 +42,7 @@ struct StudyFigure {
   std::string name;        // DIR/NAME.png and DIR/NAME.svg
   std::string kind;        // observer (Fig. 2), tracking, errors or inputs
   std::string scenario;    // a StudyScenario name
-  std::string controller;  // observer only: whose observer (a StudyController type)
+  std::string controller;  // observer only: whose observer (a StudyController name)
   std::string title;
 };
 
@@ -48,7 +51,8 @@ struct Study {
   std::vector<StudyController> controllers;  // in table order
   std::vector<StudyTable> tables;
   std::vector<StudyScenario> scenarios;      // in run and table order
-  // published RMSE (rad): column -> controller type -> one value per joint
+  // published RMSE (rad): column -> controller type -> one value per joint (every entry of that
+  // type is compared with it)
   std::map<std::string, std::map<std::string, std::vector<double>>> published;
   std::vector<StudyFigure> figures;
 };
@@ -71,7 +75,7 @@ struct StudyResult {
   bool finished = true;        // what `finish` returned
 };
 
-// Runs every scenario with every controller (its default gains) on `workers` threads (0 = one
+// Runs every scenario with every controller entry (its spec) on `workers` threads (0 = one
 // per core) and writes out_dir as one transaction (OutputTransaction): SCENARIO/CONTROLLER/
 // {trajectory.csv,summary.json}, each table's NAME.csv and NAME.md, and manifest.json (what the
 // figure script reads). Bad input throws InputError before anything is written.

@@ -7,7 +7,7 @@
 #include <fstream>
 
 #include "common.hpp"
-#include "mrm/controllers/factory.hpp"
+#include "mrm/run.hpp"
 #include "mrm/io/scenario_file.hpp"
 
 namespace mrm::python {
@@ -36,17 +36,13 @@ Scenario load_scenario_arg(const py::object& scenario) {
   return load_scenario_file(path);
 }
 
-std::unique_ptr<Simulator> make_simulator_for(const Scenario& scenario_in, const std::string& controller) {
-  // TEMPORARY until make_simulator lands (interfaces.md item 2); the same as the CLI's --controller.
-  Scenario scenario = scenario_in;
-  if (!controller.empty() && controller != scenario.controller.type) {
-    ControllerSpec spec;
-    spec.type = controller;
-    spec.where = {"mrm_ftc", 0, "controller"};
-    scenario.controller = spec;
-  }
-  const ControllerContext ctx{scenario.model, scenario.simulation.control_period, scenario.reference.given};
-  return std::make_unique<Simulator>(scenario, make_controller(scenario.controller, ctx));
+std::unique_ptr<Simulator> make_simulator_for(const Scenario& scenario, const std::string& controller) {
+  if (controller.empty() || controller == scenario.controller.type) return make_simulator(scenario);
+  // Another type, with its default gains (as the CLI's --controller).
+  ControllerSpec spec;
+  spec.type = controller;
+  spec.where = {"mrm_ftc", 0, "controller"};
+  return make_simulator(scenario, spec);
 }
 
 py::array_t<double> to_array(const Eigen::VectorXd& v) {

@@ -81,7 +81,7 @@ std::unique_ptr<ArmController> make_computed_torque_controller(const ControllerS
   require_reference(spec, ctx.has_reference);
   const int n = ctx.model.dof();
   GainReader reader(spec, "computed_torque", n);
-  std::vector<ComputedTorqueGains> gains(static_cast<std::size_t>(n));
+  std::vector<ComputedTorqueGains> gains(static_cast<std::size_t>(n), preset_gains<ComputedTorqueGains>(spec));
   reader.apply(ComputedTorqueGains::fields(), gains);
   reader.reject_unknown();
   for (int i = 0; i < n; ++i)

@@ -27,6 +27,18 @@ const std::array<GainField<NftsmcGains>, 9>& NftsmcGains::fields() {
   return f;
 }
 
+NftsmcGains NftsmcGains::paper() {
+  NftsmcGains g;
+  g.beta = 35.0;
+  g.p = 5.0;
+  g.q = 3.0;
+  g.lambda = 7.0 / 5.0;
+  g.alpha = 1.0;
+  g.k = 20.0;  // rad/s^2 at the joint: the paper's unit-less k = 20 read literally
+  g.boundary_layer = 1e-3;
+  return g;
+}
+
 GainProblem NftsmcGains::validate() const {
   auto positive = [](double x) { return std::isfinite(x) && x > 0.0; };
   if (!positive(beta)) return {"beta", "a finite number > 0", ""};

@@ -24,6 +24,16 @@ const std::array<GainField<PidSmcGains>, 7>& PidSmcGains::fields() {
   return f;
 }
 
+PidSmcGains PidSmcGains::paper() {
+  PidSmcGains g;
+  g.kp = 230.0;
+  g.ki = 98.0;
+  g.kd = 10.0;
+  g.k_switch = 20.0;  // rad/s^2 at the joint: the paper's unit-less k = 20 read literally
+  g.boundary_layer = 0.05;
+  return g;
+}
+
 GainProblem PidSmcGains::validate() const {
   auto bad = [](double x, bool allow_zero) { return !std::isfinite(x) || (allow_zero ? x < 0.0 : x <= 0.0); };
   if (bad(kp, true)) return {"kp", "a finite number >= 0", ""};

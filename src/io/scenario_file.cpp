@@ -234,52 +234,6 @@ void read_sensors(const Map& top, SensorSpec& s) {
     s.encoder_counts_per_rev = io::read_integer<long>(*x, 0, "counts per joint revolution");
 }
 
-void read_controller(const Map& top, int dof, const std::vector<NamedConstant>& params, ControllerSpec& c) {
-  const std::string what = "a map {type, torque, gains, options}";
-  const Map m(top.require("controller", what), {"type", "torque", "gains", "options"}, what);
-  const Value tv = m.require("type", "a controller type (a word, e.g. open_loop, nn_itsmc)");
-  c.type = io::read_string(tv, "a controller type (a word, e.g. open_loop, nn_itsmc)");
-  c.where = tv.where();
-  c.where.key = "controller.type";
-
-  const std::string te = per_joint(dof, "expressions of t", "N m, motor side");
-  if (auto t = m.get("torque")) {
-    if (c.type != "open_loop")
-      t->fail("only for the open_loop controller (this controller is \"" + excerpt(c.type) +
-              "\"; remove controller.torque)");
-    c.torque = io::read_expressions(*t, dof, kTimeOnly, te, params);
-  } else if (c.type == "open_loop") {
-    throw InputError(m.where_of("torque"), "missing; the open_loop controller needs " + te);
-  }
-
-  if (auto gv = m.get("gains")) {
-    const Map g(*gv, "a map of gains (name: number, or name: [one number per joint])");
-    for (const auto& e : g.entries()) {
-      GainEntry ge;
-      ge.name = e.name;
-      ge.where = e.value.where();
-      const std::string gexp = "a number (all joints) or a non-empty list of numbers (one per joint)";
-      if (e.value.is_list())
-        ge.values = io::read_numbers(e.value, -1, Range::any, "", gexp);
-      else if (e.value.is_scalar() && !e.value.is_null())
-        ge.values.push_back(io::read_number(e.value));
-      else
-        e.value.fail_got(gexp);
-      c.gains.push_back(std::move(ge));
-    }
-  }
-  if (auto ov = m.get("options")) {
-    const Map o(*ov, "a map of options (name: true/false, a word or a number)");
-    for (const auto& e : o.entries()) {
-      OptionEntry oe;
-      oe.name = e.name;
-      oe.where = e.value.where();
-      oe.value = io::read_string(e.value, "a single value (true/false, a word or a number)");
-      c.options.push_back(std::move(oe));
-    }
-  }
-}
-
 void read_output(const Map& top, OutputSettings& out) {
   auto v = top.get("output");
   if (!v) return;
@@ -313,12 +267,70 @@ Scenario read_scenario(const std::string& text, const std::string& file_label, c
   read_disturbance(m, dof, s.parameters, s.disturbance);
   read_faults(m, dof, s.parameters, s.faults);
   read_sensors(m, s.sensors);
-  read_controller(m, dof, s.parameters, s.controller);
+  s.controller = read_controller_block(m.require("controller", "a map {type, preset, torque, gains, options}"), dof,
+                                       s.parameters);
   read_output(m, s.output);
   return s;
 }
 
 }  // namespace
+
+ControllerSpec read_controller_block(const Value& block, int dof, const std::vector<NamedConstant>& params,
+                                     const std::vector<std::string>& extra_keys) {
+  std::vector<std::string> keys{"type", "preset", "torque", "gains", "options"};
+  keys.insert(keys.end(), extra_keys.begin(), extra_keys.end());
+  const std::string what = "a map {" + io::join(keys) + "}";
+  const Map m(block, keys, what);
+  ControllerSpec c;
+  const Value tv = m.require("type", "a controller type (a word, e.g. open_loop, nn_itsmc)");
+  c.type = io::read_string(tv, "a controller type (a word, e.g. open_loop, nn_itsmc)");
+  c.where = tv.where();
+  c.where.key = block.key() + ".type";
+
+  if (auto pv = m.get("preset")) {
+    c.preset = io::read_choice(*pv, {std::begin(kControllerPresets), std::end(kControllerPresets)});
+    if (c.type == "open_loop" && c.preset != "default")
+      pv->fail("no preset for the open_loop controller (it has no gains; remove " + pv->key() + ")");
+  }
+
+  const std::string te = per_joint(dof, "expressions of t", "N m, motor side");
+  if (auto t = m.get("torque")) {
+    if (c.type != "open_loop")
+      t->fail("only for the open_loop controller (this controller is \"" + excerpt(c.type) + "\"; remove " +
+              t->key() + ")");
+    c.torque = io::read_expressions(*t, dof, kTimeOnly, te, params);
+  } else if (c.type == "open_loop") {
+    throw InputError(m.where_of("torque"), "missing; the open_loop controller needs " + te);
+  }
+
+  if (auto gv = m.get("gains")) {
+    const Map g(*gv, "a map of gains (name: number, or name: [one number per joint])");
+    for (const auto& e : g.entries()) {
+      GainEntry ge;
+      ge.name = e.name;
+      ge.where = e.value.where();
+      const std::string gexp = "a number (all joints) or a non-empty list of numbers (one per joint)";
+      if (e.value.is_list())
+        ge.values = io::read_numbers(e.value, -1, Range::any, "", gexp);
+      else if (e.value.is_scalar() && !e.value.is_null())
+        ge.values.push_back(io::read_number(e.value));
+      else
+        e.value.fail_got(gexp);
+      c.gains.push_back(std::move(ge));
+    }
+  }
+  if (auto ov = m.get("options")) {
+    const Map o(*ov, "a map of options (name: true/false, a word or a number)");
+    for (const auto& e : o.entries()) {
+      OptionEntry oe;
+      oe.name = e.name;
+      oe.where = e.value.where();
+      oe.value = io::read_string(e.value, "a single value (true/false, a word or a number)");
+      c.options.push_back(std::move(oe));
+    }
+  }
+  return c;
+}
 
 Scenario load_scenario_text(const std::string& text, const std::string& file_label, const std::string& base_dir,
                             const std::vector<ScenarioOverride>& overrides) {

@@ -1,4 +1,7 @@
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
+#include <optional>
 #include <set>
 
 #include "mrm/controllers/factory.hpp"
@@ -24,18 +27,40 @@ void unique(const Value& v, const std::string& name, std::set<std::string>& name
   if (!names.insert(name).second) v.fail("a name not used before in the list; got \"" + name + "\" again");
 }
 
-std::vector<StudyController> read_controllers(const Map& top) {
-  const std::string what = "a list of controllers ({type, title}), one table row each";
+// A run directory's name: letters, digits, '_', '-' and '.', not "." or "..".
+std::string read_directory_name(const Value& v, const std::string& what) {
+  const std::string name = io::read_string(v, what);
+  const auto ok = [](unsigned char c) { return std::isalnum(c) || c == '_' || c == '-' || c == '.'; };
+  if (name == "." || name == ".." || !std::all_of(name.begin(), name.end(), ok))
+    v.fail_got(what + ": letters, digits, _, - and . (a directory name)");
+  return name;
+}
+
+// controllers: a list of entries, each a controller type (its default gains) or a controller
+// block {type, preset, gains, options} with a name and a title. dof: the study's robot size
+// (open_loop's torque list).
+std::vector<StudyController> read_controllers(const Map& top, int dof) {
+  const std::string what =
+      "a list of controllers, one table row each: a type, or a map {type, preset, gains, options, name, title}";
   std::vector<StudyController> out;
   std::set<std::string> seen;
   const std::vector<std::string> types = controller_types();
   for (const Value& v : io::read_list(top.require("controllers", what), -1, what)) {
-    const Map m(v, {"type", "title"}, "a controller: a map {type, title}");
     StudyController c;
-    const Value tv = m.require("type", "a controller type");
-    c.type = io::read_choice(tv, types);
-    unique(tv, c.type, seen);
-    c.title = io::read_string(m.require("title", "its row label in the tables (text)"));
+    if (v.is_map()) {
+      const Map any(v, "a controller: a type, or a map {type, preset, gains, options, name, title}");
+      if (auto tv = any.get("type")) (void)io::read_choice(*tv, types);
+      c.spec = read_controller_block(v, dof, {}, {"name", "title"});
+      const std::optional<Value> nv = any.get("name");
+      c.name = nv ? read_directory_name(*nv, "the entry's name") : c.spec.type;
+      unique(nv ? *nv : *any.get("type"), c.name, seen);
+      c.title = any.has("title") ? io::read_string(*any.get("title"), "its row label in the tables (text)") : c.name;
+    } else {
+      c.spec.type = io::read_choice(v, types);
+      c.spec.where = v.where();
+      c.name = c.title = c.spec.type;
+      unique(v, c.name, seen);
+    }
     out.push_back(std::move(c));
   }
   return out;
@@ -79,7 +104,6 @@ Study load_study_file(const std::string& path) {
   const Map m(top, {"controllers", "tables", "scenarios", "published", "figures"}, "a map with keys " + keys);
   Study study;
   study.file = path;
-  study.controllers = read_controllers(m);
   study.tables = read_tables(m);
   study.published = read_published(m);
 
@@ -120,6 +144,8 @@ Study load_study_file(const std::string& path) {
               std::to_string(scenario.model.dof()));
     study.scenarios.push_back(std::move(sc));
   }
+  // After the scenarios: an entry's block is read for the study's robot size.
+  study.controllers = read_controllers(m, dof);
 
   if (auto fv = m.get("figures")) {
     const std::string fwhat = "a list of figures ({name, kind, scenario, controller, title})";
@@ -135,9 +161,9 @@ Study load_study_file(const std::string& path) {
       fig.kind = io::read_choice(f.require("kind", "one of: " + io::join(kFigureKinds)), kFigureKinds);
       fig.scenario = io::read_choice(f.require("scenario", "the name of one of the scenarios"), scenario_names);
       if (fig.kind == "observer") {
-        std::vector<std::string> types;
-        for (const auto& c : study.controllers) types.push_back(c.type);
-        fig.controller = io::read_choice(f.require("controller", "the controller whose observer is drawn"), types);
+        std::vector<std::string> names;
+        for (const auto& c : study.controllers) names.push_back(c.name);
+        fig.controller = io::read_choice(f.require("controller", "the name of the controller whose observer is drawn"), names);
       } else {
         f.restrict_keys({"name", "kind", "scenario", "title"}, "of a " + fig.kind + " figure (it draws every controller)");
       }

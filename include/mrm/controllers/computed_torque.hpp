@@ -27,6 +27,8 @@ struct ComputedTorqueGains {
   double kp = 900.0;  // 1/s^2
   double kd = 60.0;   // 1/s
 
+  // Not in the paper: its preset `paper` is these defaults.
+  static ComputedTorqueGains paper() { return {}; }
   GainProblem validate() const;
   static const std::array<GainField<ComputedTorqueGains>, 2>& fields();
 };

@@ -1,6 +1,6 @@
 #pragma once
 // The shape every decentralized controller's factory shares: per-joint gains start from the
-// paper's defaults with each module's own motor (rotor inertia, gear ratio), the scenario's
+// spec's preset (the defaults, or the paper's values) with each module's own motor (rotor inertia, gear ratio), the scenario's
 // `controller.gains` override them, the controller reads its options, unknown names are
 // rejected, every joint's gains are validated (InputError at the overriding entry), and one
 // JointController is built per module.
@@ -21,7 +21,7 @@ std::unique_ptr<ArmController> make_decentralized(const ControllerSpec& spec, co
   require_reference(spec, ctx.has_reference);
   const int n = ctx.model.dof();
   GainReader reader(spec, type, n);
-  std::vector<Gains> gains = defaults_with_module_motor<Gains>(ctx.model);
+  std::vector<Gains> gains = preset_with_module_motor<Gains>(spec, ctx.model);
   reader.apply(Gains::fields(), gains);
   const auto options = read_options(reader);
   reader.reject_unknown();

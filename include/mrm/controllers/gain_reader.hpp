@@ -86,11 +86,18 @@ class GainReader {
   std::unordered_map<std::string_view, const OptionEntry*> option_by_name_;
 };
 
-// One Gains struct per joint, at its defaults, with each joint's nominal rotor inertia and gear
-// ratio copied from ITS OWN module only (G needs members rotor_inertia and gear_ratio).
+// The gains a spec's preset starts from: G::paper() for `preset: paper`, else the engineered
+// defaults G{} (the parser admits no other preset).
 template <class G>
-std::vector<G> defaults_with_module_motor(const Model& model) {
-  std::vector<G> gains(model.modules.size());
+G preset_gains(const ControllerSpec& spec) {
+  return spec.preset == "paper" ? G::paper() : G{};
+}
+
+// One Gains struct per joint, at the spec's preset, with each joint's nominal rotor inertia and
+// gear ratio copied from ITS OWN module only (G needs members rotor_inertia and gear_ratio).
+template <class G>
+std::vector<G> preset_with_module_motor(const ControllerSpec& spec, const Model& model) {
+  std::vector<G> gains(model.modules.size(), preset_gains<G>(spec));
   for (std::size_t i = 0; i < gains.size(); ++i) {
     gains[i].rotor_inertia = model.modules[i].rotor_inertia;
     gains[i].gear_ratio = model.modules[i].gear_ratio;

@@ -32,6 +32,9 @@ struct NftsmcGains {
   double rotor_inertia = 3.45e-5;  // kg m^2 (default: the module's)
   double gear_ratio = 101.0;       // (default: the module's)
 
+  // The paper's values (beta, p, q, lambda, k = 20 read as rad/s^2) and alpha = 1, boundary
+  // layer 1e-3 where it is silent.
+  static NftsmcGains paper();
   GainProblem validate() const;
   static const std::array<GainField<NftsmcGains>, 9>& fields();
 };

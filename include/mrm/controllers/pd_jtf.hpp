@@ -22,6 +22,8 @@ struct PdJtfGains {
   double rotor_inertia = 3.45e-5;  // kg m^2 (default: the module's)
   double gear_ratio = 101.0;       // (default: the module's)
 
+  // Not in the paper: its preset `paper` is these defaults.
+  static PdJtfGains paper() { return {}; }
   GainProblem validate() const;
   static const std::array<GainField<PdJtfGains>, 4>& fields();
 };

@@ -28,6 +28,9 @@ struct PidSmcGains {
   double rotor_inertia = 3.45e-5;  // kg m^2 (default: the module's)
   double gear_ratio = 101.0;       // (default: the module's)
 
+  // The paper's values (kp, ki, kd) and, for what the paper leaves out, the values this library
+  // shipped before its defaults were engineered (k_switch = NFTSMC's k = 20 read as rad/s^2).
+  static PidSmcGains paper();
   GainProblem validate() const;
   static const std::array<GainField<PidSmcGains>, 7>& fields();
 };
