@@ -73,21 +73,19 @@ Scenario episode_scenario(const CampaignSpec& spec, long episode, std::size_t co
   const CampaignController& entry = spec.controllers[controller];
   std::vector<ScenarioOverride> overrides;
   overrides.reserve(values.size() + 1);
-  // A block replaces the base's controller before the drawn values apply (a controller.* path
-  // edits the entry's block); a plain type only sets the type (docs/campaigns.md, controllers).
-  if (!entry.block.empty()) overrides.push_back({"controller", entry.block, entry.where});
   for (std::size_t i = 0; i < spec.grid.size(); ++i) overrides.push_back({spec.grid[i].path, values[i], spec.grid[i].where});
   for (std::size_t i = 0; i < spec.vary.size(); ++i)
     overrides.push_back({spec.vary[i].path, values[spec.grid.size() + i], spec.vary[i].where});
-  if (entry.block.empty()) overrides.push_back({"controller.type", entry.type, entry.where});
+  overrides.push_back({"controller.type", entry.spec.type, entry.where});
   try {
-    return load_scenario_file(spec.base, overrides);
+    Scenario sc = load_scenario_file(spec.base, overrides);
+    if (entry.block) sc.controller = entry.spec;  // the whole block replaces the base's
+    return sc;
   } catch (const InputError& e) {
     // Say which episode's draws the scenario could not take.
     std::string drawn;
-    const std::size_t first = entry.block.empty() ? 0 : 1;
     for (std::size_t i = 0; i < values.size(); ++i)
-      drawn += (drawn.empty() ? "" : ", ") + overrides[first + i].path + " = " + values[i];
+      drawn += (drawn.empty() ? "" : ", ") + overrides[i].path + " = " + values[i];
     throw InputError(e.file(), e.line(), e.key(),
                      e.expected() + " (episode " + std::to_string(episode) + ", controller " + entry.name +
                          (drawn.empty() ? "" : ": " + drawn) + ")");

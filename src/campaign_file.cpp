@@ -158,7 +158,7 @@ CampaignSpec load_campaign_file(const std::string& path) {
   for (std::size_t i = 0; i < entries.size(); ++i) {
     const Value& v = entries[i];
     CampaignController c;
-    c.type = c.name = io::read_choice(v, controller_types());
+    c.spec.type = c.name = io::read_choice(v, controller_types());
     c.where = cv.where();
     c.where.key = "controllers[" + std::to_string(i) + "]";
     for (const auto& prev : spec.controllers)

@@ -17,7 +17,4 @@ std::vector<Evaluation> evaluate_candidates(const TuningSpec& spec, const Tuning
                                             const std::vector<Scenario>& episodes,
                                             const std::vector<std::vector<double>>& xs, int workers);
 
-// A controller block as YAML: flow style on one line (campaign entries) or block style (tuned.yaml).
-std::string controller_block_yaml(const ControllerSpec& spec, bool flow);
-
 }  // namespace mrm

@@ -40,30 +40,26 @@ ControllerSpec tuned_spec(const TuningSpec& spec, const TuningResult& result, st
   return spec_with(spec.controllers[c], t.history[t.best].gains);
 }
 
-}  // namespace
-
-std::string controller_block_yaml(const ControllerSpec& s, bool flow) {
+// tuned.yaml's block: `controller:` with type, gains and options.
+std::string controller_block_yaml(const ControllerSpec& s) {
   std::vector<std::string> parts{"type: " + s.type};
   auto map_of = [&](const std::string& key, const std::vector<std::string>& entries) {
     if (entries.empty()) return;
-    if (flow) {
-      parts.push_back(fmt::format("{}: {{{}}}", key, fmt::join(entries, ", ")));
-    } else {
-      std::string b = key + ":";
-      for (const auto& e : entries) b += "\n    " + e;
-      parts.push_back(b);
-    }
+    std::string b = key + ":";
+    for (const auto& e : entries) b += "\n    " + e;
+    parts.push_back(b);
   };
   std::vector<std::string> gains, options;
   for (const auto& g : s.gains) gains.push_back(g.name + ": " + gain_values_yaml(g.values));
   for (const auto& o : s.options) options.push_back(o.name + ": " + scalar_yaml(o.value));
   map_of("gains", gains);
   map_of("options", options);
-  if (flow) return fmt::format("{{{}}}", fmt::join(parts, ", "));
   std::string out = "controller:\n";
   for (const auto& p : parts) out += "  " + p + "\n";
   return out;
 }
+
+}  // namespace
 
 std::string history_csv(const TuningSpec& spec, const TuningResult& result) {
   const std::vector<std::string> cols = gain_columns(spec);
@@ -96,7 +92,7 @@ std::string tuned_yaml(const TuningSpec& spec, const TuningResult& result, std::
   return fmt::format(
       "# mrm-ftc tune {}: {}, evaluation {} of {} ({}), objective {} over {} training episodes ({} diverged)\n{}",
       spec.file, spec.controllers[c].name, t.best + 1, t.history.size(), spec.algorithm.name, objective,
-      spec.training_episodes(), best.diverged, controller_block_yaml(tuned_spec(spec, result, c), false));
+      spec.training_episodes(), best.diverged, controller_block_yaml(tuned_spec(spec, result, c)));
 }
 
 std::string front_csv(const TuningSpec& spec, const TuningResult& result, std::size_t c) {
@@ -135,7 +131,11 @@ std::string tuning_json(const TuningSpec& spec, const TuningResult& result) {
     const Evaluation& best = t.history[t.best];
     Json gains = Json::object();
     for (std::size_t k = 0; k < best.gains.size(); ++k) gains[spec.controllers[c].tuned[k].name] = best.gains[k];
+    Json ranges = Json::array();
+    for (const auto& g : spec.controllers[c].tuned)
+      ranges.push_back({{"gain", g.name}, {"range", {g.lo, g.hi}}, {"scale", g.scale == TuningScale::log ? "log" : "linear"}});
     cs[spec.controllers[c].name] = {{"type", spec.controllers[c].spec.type},
+                                    {"tuned", ranges},
                                     {"evaluations", t.history.size()},
                                     {"invalid_evaluations", invalid},
                                     {"best_evaluation", t.best + 1},
@@ -153,10 +153,9 @@ CampaignSpec held_out_campaign(const TuningSpec& spec, const TuningResult& resul
   for (std::size_t c = 0; c < spec.controllers.size(); ++c) {
     CampaignController e;
     e.name = spec.controllers[c].name + "_tuned";
-    const ControllerSpec tuned = tuned_spec(spec, result, c);
-    e.type = tuned.type;
-    e.block = controller_block_yaml(tuned, true);
-    e.where = SourceLocation{spec.file, 0, "controllers[" + std::to_string(c) + "]"};
+    e.spec = tuned_spec(spec, result, c);
+    e.block = true;
+    e.where = e.spec.where;
     s.controllers.push_back(std::move(e));
   }
   return s;

@@ -30,12 +30,12 @@ struct CampaignAxis {
 
 // One `controllers` entry: a plain type (its default gains; the base's controller gains and
 // options and any controller.* path of grid/vary apply), or a controller block (type, preset,
-// gains, options) that replaces the base's `controller:` (grid/vary controller.* paths still
-// apply on top).
+// gains, options) that replaces the base's `controller:` (a campaign with a block entry has no
+// grid/vary path under controller.).
 struct CampaignController {
-  std::string name;   // the rows' `controller` column; unique in the campaign; default the type
-  std::string type;
-  std::string block;  // the block as YAML text (a flow map); empty for a plain type
+  std::string name;     // the rows' `controller` column; unique in the campaign; default the type
+  ControllerSpec spec;  // a plain type: spec.type only
+  bool block = false;   // spec is a whole controller block
   SourceLocation where;
 };
 

@@ -3,7 +3,7 @@
 base: base_no_fault.yaml
 controllers: [nn_itsmc, pid_smc, nftsmc]
 episodes: 40
-seed: 202
+seed: 201
 vary:
   parameters.A: { uniform: [0.1, 0.4] }                  # N m, motor side (the paper: 0.3)
   robot.modules[2].link.mass: { uniform: [0.6, 1.2] }   # kg: payload on the last link (nominal 0.8)

@@ -3,7 +3,7 @@
 base: base_additive.yaml
 controllers: [nn_itsmc, pid_smc, nftsmc]
 episodes: 3
-seed: 101
+seed: 103
 vary:
   parameters.F1: { uniform: [0.5, 3.0] }                # rad/s^2: phi_1 = F1 sin(theta) on joint 1 (paper 1.5)
   parameters.F2: { uniform: [0.1, 0.6] }                # rad/s^2 per N m: phi_2 = F2 tau on joint 2 (paper 0.35)

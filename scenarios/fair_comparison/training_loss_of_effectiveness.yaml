@@ -3,7 +3,7 @@
 base: base_loss_of_effectiveness.yaml
 controllers: [nn_itsmc, pid_smc, nftsmc]
 episodes: 3
-seed: 101
+seed: 102
 vary:
   faults[0].joint: { choice: [1, 2, 3] }
   faults[0].at: { uniform: [0.2, 1.5] }                 # s

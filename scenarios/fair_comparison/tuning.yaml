@@ -27,13 +27,19 @@ controllers:
       alpha: { range: [0.01, 100], scale: log }     # rad^(lambda-1)
       lambda: { range: [1, 3] }                     # exponent of e
       k: { range: [1, 10000], scale: log }          # rad/s^2
-  - type: nn_itsmc                # provisional ranges until docs/nn_itsmc_ranges.md
+  - type: nn_itsmc                # the nn-params engineer's ranges (docs/controllers.md "Tuning ranges")
     tune:
-      lambda: { range: [1, 100], scale: log }       # 1/s
-      mu: { range: [0.1, 100], scale: log }
-      nu: { range: [0.1, 30], scale: log }
-      sigma: { range: [1, 200], scale: log }        # 1/s
-      k1: { range: [0.1, 200], scale: log }
-      k2: { range: [0.1, 200], scale: log }
-      xi_p: { range: [1, 10000], scale: log }
-      psi: { range: [1, 10000], scale: log }
+      lambda: { range: [2, 50], scale: log }        # 1/s
+      mu: { range: [1, 100], scale: log }
+      nu: { range: [0.3, 30], scale: log }
+      sigma: { range: [3, 300], scale: log }        # 1/s, observer bandwidth
+      k1: { range: [1, 100], scale: log }
+      k2: { range: [1, 300], scale: log }
+      rbf_width: { range: [0.5, 6], scale: log }
+      xi_f: { range: [1, 10000], scale: log }
+      xi_p: { range: [10, 10000], scale: log }
+      xi_gamma: { range: [1.0e-4, 0.1], scale: log }
+      psi: { range: [1, 1000], scale: log }
+      leakage: { range: [0.01, 10], scale: log }    # 1/s
+      w_p_max: { range: [2, 60], scale: log }       # rad/s^2 per weight
+      eps_max: { range: [5, 140], scale: log }      # rad/s^2
