@@ -188,6 +188,20 @@ def main(argv):
         w(f"- {c}: " + ", ".join(f"{r['gain']} in [{r['range'][0]:g}, {r['range'][1]:g}] ({r['scale']})"
                                  for r in info["tuned"]))
     w("")
+    w("Why these ranges. **pid_smc**: on the surface s = kp e + ki ∫e + kd ė = 0 the error obeys "
+      "kd ë + kp ė + ki e = 0, so only kp/kd and ki/kd shape the sliding dynamics: kd stays at the paper's 10 and "
+      "kp, ki span decades around the paper's 230 and 98 on a log scale (surface bandwidths from far below to "
+      "above what the 10 kHz loop and the 0.5 N m limit can follow). **k_switch and nftsmc's k** span 1 to "
+      "10,000 rad/s²: from far below the reaching condition (the paper's 0.3 N m disturbance is about 86 rad/s² "
+      "on the motor side, docs/controllers.md) to far above the torque limit's equivalent (0.5 N m, about "
+      "143 rad/s²), so a law that cannot reject the disturbance and a bang-bang law are both in the search "
+      "space and the objective (with its chattering term) decides. **nftsmc** keeps the paper's p/q = 5/3 "
+      "(the law needs 1 < p/q < 2); beta and alpha weight the ė and e terms over four decades, lambda >= 1 as "
+      "the law requires. **nn_itsmc**: the ranges of the `nn-params` task (docs/controllers.md, \"Tuning "
+      "ranges\"), every default inside. No controller tunes its switching function (all keep the paper's sign "
+      "function) or the module's rotor inertia and gear ratio (the model, not gains). The budget is the same "
+      "for every controller whatever the number of its gains, so the proposed controller searches a larger "
+      "space with the same number of evaluations: that is part of what equal budget means.\n")
     if "convergence.png" in figs:
         w(f"![best objective against evaluations]({rel}/convergence.png)\n")
 
