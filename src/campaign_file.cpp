@@ -116,6 +116,38 @@ std::string robot_file_of(const Scenario& base) {
   return fs::is_regular_file(p, ec) ? p.string() : std::string();
 }
 
+// The `controllers` entries: a plain type, or a block (the scenario loader's reader, for the
+// base's joints and parameters) with an optional name. Names are unique.
+void read_controllers(const std::vector<Value>& entries, const Scenario& base, CampaignSpec& spec) {
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const Value& v = entries[i];
+    CampaignController c;
+    c.where = v.where();
+    if (v.is_map()) {
+      c.spec = read_controller_block(v, base.model.dof(), base.parameters, {"name"});
+      c.block = true;
+      const Map m(v, "a controller block");
+      c.name = m.has("name") ? io::read_string(*m.get("name"), "the entry's name (its rows' controller column)")
+                             : c.spec.type;
+    } else {
+      c.spec.type = c.name = io::read_choice(v, controller_types());
+      c.where.key = "controllers[" + std::to_string(i) + "]";
+    }
+    for (const auto& prev : spec.controllers)
+      if (prev.name == c.name) v.fail("each name once; \"" + c.name + "\" is listed twice (give the entry a name)");
+    if (c.name.find_first_of(",\"\n\r") != std::string::npos) v.fail_got("a name without commas, quotes or line breaks");
+    spec.controllers.push_back(std::move(c));
+  }
+  // A block is the whole controller: a drawn or swept controller.* path would have no block to edit.
+  for (const auto& c : spec.controllers)
+    if (c.block)
+      for (const auto* axes : {&spec.grid, &spec.vary})
+        for (const auto& a : *axes)
+          if (a.path.rfind("controller.", 0) == 0)
+            throw InputError(a.where, "a path outside controller (controller " + c.name +
+                                          " is a whole block; list plain types to vary their gains)");
+}
+
 }  // namespace
 
 
@@ -151,19 +183,14 @@ CampaignSpec load_campaign_file(const std::string& path) {
   spec.base = base_rel.is_absolute() ? base_rel.string()
                                      : (std::filesystem::path(path).parent_path() / base_rel).lexically_normal().string();
 
-  const std::string cexp = "a non-empty list of controller types (" + io::join(controller_types()) + ")";
+  const std::string cexp = "a non-empty list of controllers: a type (" + io::join(controller_types()) +
+                           ") or a map {name, type, preset, gains, options}";
   const Value cv = m.require("controllers", cexp);
   spec.controllers_where = cv.where();
   const std::vector<Value> entries = io::read_list(cv, -1, cexp);
-  for (std::size_t i = 0; i < entries.size(); ++i) {
-    const Value& v = entries[i];
-    CampaignController c;
-    c.spec.type = c.name = io::read_choice(v, controller_types());
-    c.where = cv.where();
-    c.where.key = "controllers[" + std::to_string(i) + "]";
-    for (const auto& prev : spec.controllers)
-      if (prev.name == c.name) v.fail("each controller once; \"" + c.name + "\" is listed twice");
-    spec.controllers.push_back(std::move(c));
+  for (const Value& v : entries) {  // the types now; a block's rest once the base is loaded (its joints)
+    if (!v.is_map()) (void)io::read_choice(v, controller_types());
+    else if (auto tv = Map(v, "a controller block").get("type")) (void)io::read_choice(*tv, controller_types());
   }
 
   if (auto v = m.get("episodes"))
@@ -189,6 +216,7 @@ CampaignSpec load_campaign_file(const std::string& path) {
   const Scenario base = load_scenario_file(spec.base, {});
   if (!base.reference.given)
     throw InputError(bv.where(), "a base scenario with a reference (the campaign's metrics are tracking errors)");
+  read_controllers(entries, base, spec);
   std::uint64_t h = fnv1a64(text);
   h = fnv1a64(io::read_text_file(spec.base, "scenario file"), h);
   const std::string robot = robot_file_of(base);

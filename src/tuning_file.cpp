@@ -105,23 +105,6 @@ void check_held_out(const std::vector<TuningCampaign>& training, const std::vect
                      "one held-out campaign per training class (" + std::to_string(training.size()) + ")");
 }
 
-// PROVISIONAL until the scenario loader's read_controller_block lands (interfaces.md 2).
-ControllerSpec read_block(const Map& m) {
-  ControllerSpec c;
-  const Value tv = m.require("type", "a controller type");
-  c.type = io::read_choice(tv, controller_types());
-  c.where = tv.where();
-  if (auto gv = m.get("gains")) {
-    const Map g(*gv, "a map of gains (name: number)");
-    for (const auto& e : g.entries()) c.gains.push_back({e.name, {io::read_number(e.value)}, e.value.where()});
-  }
-  if (auto ov = m.get("options")) {
-    const Map o(*ov, "a map of options (name: word)");
-    for (const auto& e : o.entries()) c.options.push_back({e.name, io::read_string(e.value), e.value.where()});
-  }
-  return c;
-}
-
 TunedGain read_tuned(const Map::Entry& e) {
   TunedGain g;
   g.name = e.name;
@@ -139,11 +122,13 @@ TunedGain read_tuned(const Map::Entry& e) {
   return g;
 }
 
-TuningController read_controller(const Value& v) {
-  const std::string what = "a controller: a map {name, type, preset, gains, options, tune}";
-  const Map m(v, {"name", "type", "gains", "options", "tune"}, what);
+// An entry: a controller block (the scenario loader's reader) with a name and the tuned gains.
+TuningController read_controller(const Value& v, int dof, const std::vector<NamedConstant>& params) {
+  const Map m(v, {"name", "type", "preset", "torque", "gains", "options", "tune"},
+              "a controller: a map {name, type, preset, gains, options, tune}");
+  if (auto tv = m.get("type")) (void)io::read_choice(*tv, controller_types());
   TuningController c;
-  c.spec = read_block(m);
+  c.spec = read_controller_block(v, dof, params, {"name", "tune"});
   c.name = c.spec.type;
   if (auto nv = m.get("name")) c.name = read_name(*nv, "a name (its output directory and rows)");
   const std::string texp = "a non-empty map of gain: {range: [lo, hi], scale: linear | log}";
@@ -220,15 +205,7 @@ TuningSpec load_tuning_file(const std::string& path) {
     bv.fail("a multiple of the population (" + std::to_string(pop) + ") of at least 2 populations (the first "
             "one and one generation); got " + std::to_string(s.budget));
 
-  const std::string cexp = "a non-empty list of controllers to tune";
-  std::set<std::string> names;
-  for (const Value& v : io::read_list(m.require("controllers", cexp), -1, cexp)) {
-    TuningController c = read_controller(v);
-    if (!names.insert(c.name).second) v.fail("a name not used before in the list; got \"" + c.name + "\" again");
-    s.controllers.push_back(std::move(c));
-  }
-
-  // Every class has the same joints; each controller builds at the middle of its ranges.
+  // Every class has the same joints (the controller blocks are read for that many).
   for (const auto* set : {&s.training, &s.held_out})
     for (const auto& c : *set) {
       const int dof = validate_campaign(c.spec, 0);
@@ -238,6 +215,15 @@ TuningSpec load_tuning_file(const std::string& path) {
                                       s.training.front().name + "); got " + std::to_string(dof));
     }
   Scenario first = episode_scenario(s.training.front().spec, 0, 0);
+
+  const std::string cexp = "a non-empty list of controllers to tune";
+  std::set<std::string> names;
+  for (const Value& v : io::read_list(m.require("controllers", cexp), -1, cexp)) {
+    TuningController c = read_controller(v, s.dof, first.parameters);
+    if (!names.insert(c.name).second) v.fail("a name not used before in the list; got \"" + c.name + "\" again");
+    s.controllers.push_back(std::move(c));
+  }
+  // Each controller builds at the middle of its ranges.
   for (const auto& c : s.controllers) {
     first.controller = spec_with(c, gains_of(c, std::vector<double>(c.tuned.size(), 0.5)));
     make_simulator(first);

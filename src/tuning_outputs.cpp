@@ -42,7 +42,7 @@ ControllerSpec tuned_spec(const TuningSpec& spec, const TuningResult& result, st
 
 // tuned.yaml's block: `controller:` with type, gains and options.
 std::string controller_block_yaml(const ControllerSpec& s) {
-  std::vector<std::string> parts{"type: " + s.type};
+  std::vector<std::string> parts{"type: " + s.type, "preset: " + s.preset};
   auto map_of = [&](const std::string& key, const std::vector<std::string>& entries) {
     if (entries.empty()) return;
     std::string b = key + ":";

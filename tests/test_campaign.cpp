@@ -205,3 +205,60 @@ TEST(Campaign, StatisticsOfAKnownTable) {
   // rmse_total of pid_smc over its 8 non-diverged episodes 1..8: median 4.5, max 8.
   EXPECT_NE(json.find("\"median\": 4.5"), std::string::npos);
 }
+
+// A controller entry may be a named block (interfaces 2): it replaces the base's controller, its
+// rows carry its name, and it runs exactly what a base with that block runs under a plain type.
+TEST(Campaign, NamedBlockEntriesRunTheirOwnGains) {
+  TempDir dir("campaign");
+  short_base(dir);
+  const std::string vary = "episodes: 2\nseed: 4\nvary:\n  parameters.A: { uniform: [0.1, 0.4] }\n";
+  const CampaignSpec blocks = load_campaign_file(dir.write(
+      "c.yaml", "base: base.yaml\ncontrollers:\n  - pid_smc\n  - { name: pid_k150, type: pid_smc, gains: { k_switch: 150 } }\n" + vary));
+  ASSERT_EQ(blocks.controller_names(), (std::vector<std::string>{"pid_smc", "pid_k150"}));
+  const CampaignResult r = run_campaign(blocks, {});
+  EXPECT_NE(episodes_csv(blocks, r).find("\n1,pid_k150,"), std::string::npos);
+
+  std::string base = read_file(dir.path() / "base.yaml");
+  dir.write("base150.yaml", replaced(base, "controller: { type: nn_itsmc }", "controller: { type: pid_smc, gains: { k_switch: 150 } }"));
+  const CampaignSpec plain = load_campaign_file(dir.write("p.yaml", "base: base150.yaml\ncontrollers: [pid_smc]\n" + vary));
+  const CampaignResult p = run_campaign(plain, {});
+  ASSERT_EQ(p.rows.size(), 2u);
+  auto same = [](const std::vector<double>& a, const std::vector<double>& b) {  // bitwise, NaN = NaN
+    return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](double x, double y) {
+             return x == y || (std::isnan(x) && std::isnan(y));
+           });
+  };
+  for (std::size_t e = 0; e < 2; ++e) {
+    EXPECT_TRUE(same(r.rows[2 * e + 1].metrics, p.rows[e].metrics)) << e;
+    EXPECT_FALSE(same(r.rows[2 * e].metrics, p.rows[e].metrics)) << e;
+  }
+}
+
+TEST(Campaign, BadBlockEntriesAreReportedAtTheirLine) {
+  TempDir dir("campaign");
+  short_base(dir);
+  const std::string head = "base: base.yaml\ncontrollers:\n  - pid_smc\n";
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"  - { type: pid_smc, gains: { k_switch: 150 } }\n", "c.yaml:4: controllers[1]: each name once"},
+      {"  - { name: x, type: pid_smk }\n", "c.yaml:4: controllers[1].type: "},
+      {"  - { name: x, type: pid_smc, preset: papr }\n", "c.yaml:4: controllers[1].preset: "},
+      {"  - { name: x, type: pid_smc, colour: red }\n", "c.yaml:4: controllers[1].colour: "},
+  };
+  for (const auto& [entry, where] : cases) {
+    const std::string m = message_of(dir.write("c.yaml", head + entry));
+    EXPECT_NE(m.find(dir.path().string() + "/" + where), std::string::npos) << m;
+  }
+  // An unknown gain is found when the episodes are built, at the block's own line.
+  const CampaignSpec spec = load_campaign_file(dir.write("c.yaml", head + "  - name: x\n    type: pid_smc\n    gains: { k_swich: 150 }\n"));
+  try {
+    validate_campaign(spec, 1);
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(dir.path().string() + "/c.yaml:6: controllers[1].gains.k_swich: "), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("k_switch"), std::string::npos) << e.what();
+  }
+  // A block with a drawn controller.* path: refused.
+  EXPECT_NE(message_of(dir.write("c.yaml", head + "  - { name: x, type: pid_smc }\nseed: 1\nvary:\n  controller.gains.kp: { uniform: [1, 2] }\n"))
+                .find("c.yaml:7: controller.gains.kp: a path outside controller"),
+            std::string::npos);
+}
