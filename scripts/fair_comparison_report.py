@@ -166,7 +166,8 @@ def main(argv):
     w("- **Held-out verdict**: per fault class a campaign with the training campaign's base and distributions and "
       "another seed (" + ", ".join(f"`{c}`: {n_held[c]} episodes, seed {held[c].summary['seed']}" for c in classes) +
       "), run with each controller's **default** gains (the names without a suffix) and its **tuned** gains "
-      "(`_tuned`). Paired on every episode (the same draws for every controller).")
+      "(`_tuned`), and where the held-out file lists them, the paper's gains (`_paper`, preset: paper). Paired on "
+      "every episode (the same draws for every controller).")
     w(f"- **Verdict rule**: a claim \"X is better than Y\" **holds** when X has the smaller total RMSE in more "
       f"held-out episodes than Y and the exact sign test gives p < {ALPHA} (a diverged run loses to a finished "
       f"one); **reversed** when Y wins that way; **not shown** otherwise. Tuned is compared with tuned: that is "
@@ -219,7 +220,8 @@ def main(argv):
         w("")
         w("| a | b | a better | b better | ties | sign test p | Wilcoxon p (n) |")
         w("|---|---|---|---|---|---|---|")
-        shown = [(P, N), (P, F), (F, N)] + [(t, t + "_tuned") for t in by_type.keys() if t in h.summary["controllers"]]
+        shown = [(P, N), (P, F), (F, N)] + [(t, t + "_tuned") for t in by_type.keys() if t in h.summary["controllers"]] + \
+            [(t + "_paper", t + "_tuned") for t in by_type.keys() if t + "_paper" in h.summary["controllers"]]
         for a, b in shown:
             aw, bw, ties, sp, wp, wn = h.pair(a, b)
             w(f"| {a} | {b} | {aw} | {bw} | {ties} | {pval(sp)} | {pval(wp)} ({wn}) |")
@@ -244,12 +246,14 @@ def main(argv):
         claims.append(("Without fault all three methods track well", "**holds**" if not bad else
                        "**does not hold** for " + ", ".join(bad), nums))
         # the defaults too: the paper compares its tuned controller with baselines it did not tune
-        dbad = [t for t in ("nn_itsmc", "pid_smc", "nftsmc") if t in nf.summary["controllers"] and
-                not (nf.stats(t)["median"] < GOOD_TRACKING and nf.stats(t)["diverged"] == 0)]
-        claims.append(("(the same with the shipped default gains)", "**holds**" if not dbad else
-                       "**does not hold** for " + ", ".join(dbad),
-                       "; ".join(f"{t}: median {g3(nf.stats(t)['median'])} rad" for t in ("nn_itsmc", "pid_smc", "nftsmc")
-                                 if t in nf.summary["controllers"])))
+        for suffix, which in (("", "the shipped default gains"), ("_paper", "the paper's gains (preset: paper)")):
+            names = [t + suffix for t in ("nn_itsmc", "pid_smc", "nftsmc") if t + suffix in nf.summary["controllers"]]
+            if not names:
+                continue
+            dbad = [t for t in names if not (nf.stats(t)["median"] < GOOD_TRACKING and nf.stats(t)["diverged"] == 0)]
+            claims.append((f"(the same with {which}, untuned)", "**holds**" if not dbad else
+                           "**does not hold** for " + ", ".join(dbad),
+                           "; ".join(f"{t}: median {g3(nf.stats(t)['median'])} rad" for t in names)))
         for x, y, text in [(F, N, "Without fault NFTSMC tracks better than PID-SMC"),
                            (P, F, "Without fault the proposed controller tracks better than NFTSMC"),
                            (P, N, "Without fault the proposed controller tracks better than PID-SMC")]:

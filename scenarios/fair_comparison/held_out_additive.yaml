@@ -1,7 +1,14 @@
 # Fair comparison (docs/fair_comparison.md), fault class "additive": the held-out verdict: the training campaign's base and distributions, another seed.
-# `controllers` are the defaults (the tuner adds each tuned controller as NAME_tuned).
+# `controllers`: each controller with its default gains and with the paper's (preset: paper); the
+# tuner adds each tuned controller as NAME_tuned.
 base: base_additive.yaml
-controllers: [nn_itsmc, pid_smc, nftsmc]
+controllers:
+  - nn_itsmc
+  - pid_smc
+  - nftsmc
+  - { name: nn_itsmc_paper, type: nn_itsmc, preset: paper }
+  - { name: pid_smc_paper, type: pid_smc, preset: paper }
+  - { name: nftsmc_paper, type: nftsmc, preset: paper }
 episodes: 40
 seed: 203
 vary:
