@@ -27,19 +27,25 @@ controllers:
       alpha: { range: [0.01, 100], scale: log }     # rad^(lambda-1)
       lambda: { range: [1, 3] }                     # exponent of e
       k: { range: [1, 10000], scale: log }          # rad/s^2
-  - type: nn_itsmc                # the nn-params engineer's ranges (docs/controllers.md "Tuning ranges")
+  - type: nn_itsmc                # the nn-params task's ranges (docs/controllers.md "Tuning ranges"); [default]
     tune:
-      lambda: { range: [2, 50], scale: log }        # 1/s
-      mu: { range: [1, 100], scale: log }
-      nu: { range: [0.3, 30], scale: log }
-      sigma: { range: [3, 300], scale: log }        # 1/s, observer bandwidth
-      k1: { range: [1, 100], scale: log }
-      k2: { range: [1, 300], scale: log }
-      rbf_width: { range: [0.5, 6], scale: log }
-      xi_f: { range: [1, 10000], scale: log }
-      xi_p: { range: [10, 10000], scale: log }
-      xi_gamma: { range: [1.0e-4, 0.1], scale: log }
-      psi: { range: [1, 1000], scale: log }
-      leakage: { range: [0.01, 10], scale: log }    # 1/s
-      w_p_max: { range: [2, 60], scale: log }       # rad/s^2 per weight
-      eps_max: { range: [5, 140], scale: log }      # rad/s^2
+      lambda: { range: [2, 50], scale: log }        # [10] 1/s
+      mu: { range: [1, 100], scale: log }           # [10]
+      nu: { range: [0.3, 30], scale: log }          # [3]
+      alpha1: { range: [0.3, 1.2] }                 # [0.5] < 1 terminal; below ~0.3 the discrete chatter band (mu dt/2)^(1/(1-a1)) grows
+      alpha2: { range: [1.1, 1.9] }                 # [5/3] the paper's 1 < alpha2 < 2
+      sigma: { range: [3, 300], scale: log }        # [15] 1/s, observer bandwidth (sigma dt << 1)
+      k1: { range: [1, 100], scale: log }           # [15]
+      k2: { range: [1, 300], scale: log }           # [10]
+      rbf_width: { range: [0.5, 6], scale: log }    # [3] F and Gamma networks
+      p_width: { range: [0.05, 1], scale: log }     # [0.25] rad/s
+      p_centre_max: { range: [0.1, 3], scale: log } # [1] rad/s
+      xi_f: { range: [1, 1e4], scale: log }         # [250]
+      xi_p: { range: [10, 1e4], scale: log }        # [1500]
+      xi_gamma: { range: [1e-4, 0.1], scale: log }  # [0.003]
+      psi: { range: [1, 1000], scale: log }         # [100]
+      leakage: { range: [0.01, 10], scale: log }    # [1] 1/s
+      w_f_max: { range: [5, 140], scale: log }      # [35] rad/s^2 per weight
+      w_p_max: { range: [2, 60], scale: log }       # [25] rad/s^2 per weight
+      w_gamma_max: { range: [0.01, 0.5], scale: log }# [0.12] N m per weight
+      eps_max: { range: [5, 140], scale: log }      # [70] rad/s^2
