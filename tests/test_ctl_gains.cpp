@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <iterator>
 #include <limits>
 #include <string>
 #include <utility>
@@ -78,6 +77,35 @@ TEST(CtlFactory, NnItsmcDiagnosticNames) {
     EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
 }
 
+namespace {
+// Every nn_itsmc gain, by name, against `expected` (which must name them all).
+void expect_nn_itsmc_gains(const NnItsmcGains& g, const std::vector<std::pair<const char*, double>>& expected) {
+  ASSERT_EQ(expected.size(), NnItsmcGains::fields().size());
+  for (const auto& [name, value] : expected) {
+    const auto f = std::find_if(NnItsmcGains::fields().begin(), NnItsmcGains::fields().end(),
+                                [&](const auto& field) { return std::string(field.name) == name; });
+    ASSERT_NE(f, NnItsmcGains::fields().end()) << name;
+    EXPECT_EQ(g.*(f->member), value) << name;
+  }
+}
+}  // namespace
+
+TEST(CtlGains, NnItsmcPaperPresetIsThePapersSection5) {
+  // lambda 10, mu 10, nu 3, alpha1 3, alpha2 5/3, sigma 15, k1 15, k2 10, centres [-2 .. 2] and
+  // width 3 for every network, xi_f 0.003, xi_p 500, xi_Gamma 0.003, Psi 100, I_m 3.45e-5,
+  // gamma 101; no leakage, no projection (the paper has none).
+  constexpr double kNone = std::numeric_limits<double>::infinity();
+  expect_nn_itsmc_gains(NnItsmcGains::paper(),
+                        {{"lambda", 10.0},     {"mu", 10.0},        {"nu", 3.0},          {"alpha1", 3.0},
+                         {"alpha2", 5.0 / 3},  {"sigma", 15.0},     {"k1", 15.0},         {"k2", 10.0},
+                         {"xi_f", 0.003},      {"xi_p", 500.0},     {"xi_gamma", 0.003},  {"psi", 100.0},
+                         {"rbf_width", 3.0},   {"rbf_centre_min", -2.0}, {"rbf_centre_max", 2.0},
+                         {"p_width", 3.0},     {"p_centre_min", -2.0},   {"p_centre_max", 2.0},
+                         {"leakage", 0.0},     {"w_f_max", kNone},  {"w_p_max", kNone},   {"w_gamma_max", kNone},
+                         {"eps_max", kNone},   {"rotor_inertia", 3.45e-5}, {"gear_ratio", 101.0},
+                         {"boundary_layer", 0.01}});
+}
+
 TEST(CtlGains, DefaultsAreTheEngineeredOnesAndTheModulesOwnMotor) {
   // docs/controllers.md, "Engineered defaults"; the paper's values are NnItsmcGains::paper().
   Model m = three_joint_arm();
@@ -85,21 +113,14 @@ TEST(CtlGains, DefaultsAreTheEngineeredOnesAndTheModulesOwnMotor) {
   m.modules[2].gear_ratio = 51.0;
   auto c = make_controller(spec_of("nn_itsmc"), ControllerContext{m, 1e-4, true});
   const NnItsmcGains& g0 = nn_joint(*c, 0).gains();
-  const std::pair<const char*, double> expected[] = {
-      {"lambda", 10.0},     {"mu", 10.0},        {"nu", 3.0},          {"alpha1", 0.5},
-      {"alpha2", 5.0 / 3},  {"sigma", 15.0},     {"k1", 15.0},         {"k2", 10.0},
-      {"xi_f", 250.0},      {"xi_p", 1500.0},    {"xi_gamma", 0.003},  {"psi", 100.0},
-      {"rbf_width", 3.0},   {"rbf_centre_min", -2.0}, {"rbf_centre_max", 2.0},
-      {"p_width", 0.25},    {"p_centre_min", 0.0},    {"p_centre_max", 1.0},
-      {"leakage", 1.0},     {"w_f_max", 35.0},   {"w_p_max", 25.0},    {"w_gamma_max", 0.12},
-      {"eps_max", 70.0},    {"rotor_inertia", 3.45e-5}, {"gear_ratio", 101.0}, {"boundary_layer", 0.01}};
-  ASSERT_EQ(std::size(expected), NnItsmcGains::fields().size());
-  for (const auto& [name, value] : expected) {
-    const auto f = std::find_if(NnItsmcGains::fields().begin(), NnItsmcGains::fields().end(),
-                                [&](const auto& field) { return std::string(field.name) == name; });
-    ASSERT_NE(f, NnItsmcGains::fields().end()) << name;
-    EXPECT_EQ(g0.*(f->member), value) << name;
-  }
+  expect_nn_itsmc_gains(g0, {{"lambda", 10.0},     {"mu", 10.0},        {"nu", 3.0},          {"alpha1", 0.5},
+                             {"alpha2", 5.0 / 3},  {"sigma", 15.0},     {"k1", 15.0},         {"k2", 10.0},
+                             {"xi_f", 250.0},      {"xi_p", 1500.0},    {"xi_gamma", 0.003},  {"psi", 100.0},
+                             {"rbf_width", 3.0},   {"rbf_centre_min", -2.0}, {"rbf_centre_max", 2.0},
+                             {"p_width", 0.25},    {"p_centre_min", 0.0},    {"p_centre_max", 1.0},
+                             {"leakage", 1.0},     {"w_f_max", 35.0},   {"w_p_max", 25.0},    {"w_gamma_max", 0.12},
+                             {"eps_max", 70.0},    {"rotor_inertia", 3.45e-5}, {"gear_ratio", 101.0},
+                             {"boundary_layer", 0.01}});
   // Each joint copies only its own module's nominal motor.
   EXPECT_EQ(nn_joint(*c, 1).gains().rotor_inertia, 5.0e-5);
   EXPECT_EQ(nn_joint(*c, 1).gains().gear_ratio, 101.0);

@@ -6,13 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <algorithm>
 #include <cstdio>
 #include <map>
 #include <string>
 
 #include "mrm/controllers/factory.hpp"
-#include "mrm/controllers/nn_itsmc.hpp"
 #include "test_ctl_support.hpp"
 
 using namespace mrm;
@@ -33,16 +31,11 @@ TrackingResult track(const ControllerSpec& spec, const std::function<double(doub
   return r;
 }
 
-// nn_itsmc with the paper's literal values, NnItsmcGains::paper(), every gain given (a file
-// cannot give an unbounded projection: 1e300 stands for none, the same numbers), `changes` on top.
+// nn_itsmc with `preset: paper` (the paper's literal values, NnItsmcGains::paper()) and `changes`.
 ControllerSpec paper_nn_itsmc(const std::map<std::string, double>& changes = {}) {
   ControllerSpec s = spec_of("nn_itsmc");
-  NnItsmcGains g = NnItsmcGains::paper();
-  for (const auto& f : NnItsmcGains::fields()) {
-    if (f.member == &NnItsmcGains::rotor_inertia || f.member == &NnItsmcGains::gear_ratio) continue;
-    const auto changed = changes.find(f.name);
-    add_gain(s, f.name, {changed != changes.end() ? changed->second : std::min(g.*(f.member), 1e300)});
-  }
+  s.preset = "paper";
+  for (const auto& [name, value] : changes) add_gain(s, name, {value});
   return s;
 }
 
