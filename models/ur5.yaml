@@ -3,7 +3,7 @@
 # `friction`, `joints` overrides by URDF joint name. Motor quantities are motor side. The motors
 # are the benchmark arm's (mrm3): rotor 3.45e-5 kg m^2, gear 101, so +-2 N m motor side is
 # +-202 N m at the joint (the UR5's rated 150 N m shoulder and 28 N m wrist torques are in the
-# URDF's <limit effort>, unused here; see docs/arms.md). Same as ../shared/acceptance/robots/ur5.yaml.
+# URDF's <limit effort>, unused here; see docs/arms.md). Same as the acceptance fixture tests/fixtures/robots/ur5.yaml.
 name: ur5
 urdf: urdf/ur5_robot.urdf          # relative to this file
 base_link: base_link
