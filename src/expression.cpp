@@ -7,8 +7,9 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <ranges>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "mrm/io/input_error.hpp"
 #include "mrm/io/words.hpp"
@@ -35,6 +36,16 @@ bool assigns(const std::string& text) {
   return false;
 }
 
+// "a, b, c": the items' names. (A loop, not std::views::transform: clang 14 cannot compile
+// libstdc++ 12's <ranges>, and the sanitizer and fuzz builds use clang 14.)
+template <class Named>
+std::string names(const std::vector<Named>& items) {
+  std::vector<std::string_view> v;
+  v.reserve(items.size());
+  for (const Named& i : items) v.emplace_back(i.name);
+  return fmt::format("{}", fmt::join(v, ", "));
+}
+
 // Compiles and returns the variables the text reads.
 std::vector<VariableBinding> compile(mu::Parser& parser, const std::string& text,
                                      const std::vector<VariableBinding>& bindings, const SourceLocation& where,
@@ -54,8 +65,8 @@ std::vector<VariableBinding> compile(mu::Parser& parser, const std::string& text
     (void)parser.Eval();
     return reads;
   } catch (const mu::Parser::exception_type& e) {
-    std::string allowed = fmt::format("{}", fmt::join(bindings | std::views::transform(&VariableBinding::name), ", "));
-    const std::string params = fmt::format("{}", fmt::join(constants | std::views::transform(&NamedConstant::name), ", "));
+    std::string allowed = names(bindings);
+    const std::string params = names(constants);
     if (!params.empty()) allowed += (allowed.empty() ? "the parameters " : " and the parameters ") + params;
     const std::string problem = e.GetCode() == mu::ecUNASSIGNABLE_TOKEN
                                     ? "unknown variable or function \"" + excerpt(e.GetToken()) + "\""
