@@ -414,6 +414,32 @@ TEST(ScenarioFileBad, BrokenYaml) {
                         "valid YAML");
 }
 
+// yaml-cpp 0.7 never consumes a token that cannot start a node (a leading ','): its LoadAll() then
+// collects null documents until memory runs out (found by fuzz_scenario_loader and
+// fuzz_robot_loader; the inputs are in fuzz/corpus/). Each load runs in a child process that an
+// alarm kills after 20 s, so that the old endless loop fails the test instead of hanging it.
+TEST(ScenarioFileBad, ATokenThatCannotStartANodeIsAnErrorNotAnEndlessLoad) {
+  const auto load_in_time = [](const std::string& text, bool robot) {
+    ::alarm(20);
+    try {
+      if (robot)
+        (void)mrm::parse_robot_yaml(text, "robot.yaml");
+      else
+        (void)mrm::load_scenario_text(text, "scenario.yaml", ".");
+      std::_Exit(11);
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      std::_Exit(what.find(":1: valid YAML (a node; got a token that cannot start one)") != std::string::npos ? 0 : 12);
+    }
+  };
+  for (const std::string& text : {std::string(","), std::string(",obot: robots/mrm3_visco 1.0e!4\ninitial_ 2.0e-dq\n"),
+                                 std::string(",\xfc")}) {
+    SCOPED_TRACE(text);
+    EXPECT_EXIT(load_in_time(text, false), ::testing::ExitedWithCode(0), "");
+    EXPECT_EXIT(load_in_time(text, true), ::testing::ExitedWithCode(0), "");
+  }
+}
+
 TEST(ScenarioFileBad, EmptyFile) {
   expect_scenario_error("", 0, "", "empty");
   expect_scenario_error("\n# nothing here\n", 0, "", "empty");

@@ -4,11 +4,14 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <fstream>
 #include <sstream>
 #include <system_error>
 
 #include <fmt/format.h>
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
 
 #include "mrm/expression.hpp"
 #include "mrm/io/words.hpp"
@@ -131,10 +134,56 @@ Value Value::child(const YAML::Node& n, std::string key, int mark) const {
 // ---------------------------------------------------------------------------------------------
 // Documents and files
 
+namespace {
+
+// Walks a stream's documents without building them, to stop where yaml-cpp 0.7's LoadAll() never
+// would: a token that cannot start a node (e.g. a file that is just ",") is not consumed, so the
+// parser reports a null document at that token again and again, and LoadAll() collects them
+// until memory runs out (yaml-cpp issue #1040, fixed upstream by PR #1319, not in Debian's 0.7).
+// A null document at the same place as the one before is that token.
+class StuckTokenGuard final : public YAML::EventHandler {
+ public:
+  explicit StuckTokenGuard(const std::string& file) : file_(file) {}
+  void OnDocumentStart(const YAML::Mark&) override { node_seen_ = false; }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& m, YAML::anchor_t) override {
+    if (!node_seen_ && last_null_root_ && last_null_root_->pos == m.pos)
+      throw InputError(file_, m.line + 1, "", "valid YAML (a node; got a token that cannot start one)");
+    if (!node_seen_) last_null_root_ = m;
+    node_seen_ = true;
+  }
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override { node_seen_ = true; }
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {
+    node_seen_ = true;
+  }
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    node_seen_ = true;
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    node_seen_ = true;
+  }
+  void OnMapEnd() override {}
+
+ private:
+  const std::string& file_;
+  bool node_seen_ = false;                     // the current document's root has been reported
+  std::optional<YAML::Mark> last_null_root_;   // where the last null document's root was
+};
+
+}  // namespace
+
 Value parse_document(const std::string& text, const std::string& file, const std::string& what,
                      const std::string& keys) {
   std::vector<YAML::Node> docs;
   try {
+    {
+      std::istringstream in(text);
+      YAML::Parser parser(in);
+      StuckTokenGuard guard(file);
+      while (parser.HandleNextDocument(guard)) {
+      }
+    }
     docs = YAML::LoadAll(text);
   } catch (const YAML::Exception& e) {
     throw InputError(file, e.mark.is_null() ? 0 : e.mark.line + 1, "", "valid YAML (" + e.msg + ")");
