@@ -18,6 +18,8 @@ template <class... F>
 struct Overloaded : F... {
   using F::operator()...;
 };
+template <class... F>
+Overloaded(F...) -> Overloaded<F...>;  // clang before 17 does not deduce an aggregate's arguments
 
 // Stage "actuate": true limits, saturation, actuator faults, applied torque; and phi (Eq. 2).
 void actuate(const PlantModel& pm, PlantData& pd, double t, const Eigen::VectorXd& u) noexcept {
