@@ -1,11 +1,26 @@
 # The paper's simulation study (Section 5): what `mrm-ftc reproduce` runs, tables and draws
 # (docs/reproduction.md; the format: docs/file_formats.md "Study file"). Each scenario runs once
-# with each controller, with that controller's default gains; scenario files are relative to this
+# with each controller entry (its preset, gains and options); scenario files are relative to this
 # file. All scenarios of a study are on robots with the same number of joints.
-controllers:                                 # the tables' rows, in this order
-  - { type: pid_smc, title: PID-SMC }
-  - { type: nftsmc, title: NFTSMC }
-  - { type: nn_itsmc, title: Proposed }
+controllers:                                 # the tables' rows, in this order: per controller the
+                                             # paper's literal gains, the other reading of its
+                                             # unit-less k = 20 (N m, motor side), and the default
+  - { type: pid_smc, preset: paper, name: pid_smc_paper, title: "PID-SMC, paper (k = 20 rad/s^2)" }
+  - name: pid_smc_paper_Nm
+    type: pid_smc
+    preset: paper
+    options: { switching_gain_unit: motor_torque }
+    title: "PID-SMC, paper, k = 20 N m (motor side)"
+  - { type: pid_smc, title: "PID-SMC, default (k = 117 rad/s^2)" }
+  - { type: nftsmc, preset: paper, name: nftsmc_paper, title: "NFTSMC, paper (k = 20 rad/s^2)" }
+  - name: nftsmc_paper_Nm
+    type: nftsmc
+    preset: paper
+    options: { switching_gain_unit: motor_torque }
+    title: "NFTSMC, paper, k = 20 N m (motor side)"
+  - { type: nftsmc, title: "NFTSMC, default (k = 117 rad/s^2)" }
+  - { type: nn_itsmc, preset: paper, name: nn_itsmc_paper, title: "Proposed, paper" }
+  - { type: nn_itsmc, title: "Proposed, default" }
 tables:                                      # each writes NAME.csv and NAME.md
   - { name: table1, title: "Table 1: RMSE of each control method (rad)" }
   - name: sensitivity_disturbance_side
@@ -42,28 +57,33 @@ figures:                                     # drawn by scripts/plot_figures.py 
     scenario: no_fault
     controller: nn_itsmc
     title: "Fig. 2: disturbance and its estimate (no fault). The observer estimates the lumped\nuncertainty (disturbance, unlearned friction and coupling, saturation not yet in Gamma_hat, the torque\nsensor's one-period lag, minus the switching term of Eq. 17), not the disturbance alone"
-  - { name: fig3_tracking_no_fault, kind: tracking, scenario: no_fault, title: "Fig. 3: tracking without fault" }
-  - { name: fig4_errors_no_fault, kind: errors, scenario: no_fault, title: "Fig. 4: tracking errors without fault" }
-  - { name: fig5_inputs_no_fault, kind: inputs, scenario: no_fault, title: "Fig. 5: control inputs without fault" }
+  - { name: fig3_tracking_no_fault, kind: tracking, scenario: no_fault, title: "Fig. 3: tracking without fault", controllers: [pid_smc, nftsmc, nn_itsmc] }
+  - { name: fig4_errors_no_fault, kind: errors, scenario: no_fault, title: "Fig. 4: tracking errors without fault", controllers: [pid_smc, nftsmc, nn_itsmc] }
+  - { name: fig5_inputs_no_fault, kind: inputs, scenario: no_fault, title: "Fig. 5: control inputs without fault", controllers: [pid_smc, nftsmc, nn_itsmc] }
   - name: fig4_errors_no_fault_joint_side
     kind: errors
+    controllers: [pid_smc, nftsmc, nn_itsmc]
     scenario: no_fault_joint_side
     title: "Fig. 4 (sensitivity): errors without fault, disturbance on the joint side"
-  - { name: fig6_errors_fault, kind: errors, scenario: fault, title: "Fig. 6: tracking errors with fault (fault)" }
-  - { name: fig7_inputs_fault, kind: inputs, scenario: fault, title: "Fig. 7: control inputs with fault (fault)" }
+  - { name: fig6_errors_fault, kind: errors, scenario: fault, title: "Fig. 6: tracking errors with fault (fault)", controllers: [pid_smc, nftsmc, nn_itsmc] }
+  - { name: fig7_inputs_fault, kind: inputs, scenario: fault, title: "Fig. 7: control inputs with fault (fault)", controllers: [pid_smc, nftsmc, nn_itsmc] }
   - name: fig6_errors_fault_physical
     kind: errors
+    controllers: [pid_smc, nftsmc, nn_itsmc]
     scenario: fault_physical
     title: "Fig. 6: tracking errors with fault (fault_physical)"
   - name: fig7_inputs_fault_physical
     kind: inputs
+    controllers: [pid_smc, nftsmc, nn_itsmc]
     scenario: fault_physical
     title: "Fig. 7: control inputs with fault (fault_physical)"
   - name: fig6_errors_fault_joint_side
     kind: errors
+    controllers: [pid_smc, nftsmc, nn_itsmc]
     scenario: fault_joint_side
     title: "Fig. 6: tracking errors with fault (fault_joint_side)"
   - name: fig7_inputs_fault_joint_side
     kind: inputs
+    controllers: [pid_smc, nftsmc, nn_itsmc]
     scenario: fault_joint_side
     title: "Fig. 7: control inputs with fault (fault_joint_side)"

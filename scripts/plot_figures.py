@@ -104,8 +104,8 @@ def observer_figure(out, manifest, scenario, controller, title, name):
     save(fig, out, name)
 
 
-def per_joint(out, manifest, scenario, key, ylabel, title, name, **kw):
-    runs = {c: run_data(out, scenario, c) for c in manifest["controllers"]}
+def per_joint(out, manifest, scenario, key, ylabel, title, name, controllers=None, **kw):
+    runs = {c: run_data(out, scenario, c) for c in (controllers or manifest["controllers"])}
     faults = {sc["name"]: sc["fault_times"] for sc in manifest["scenarios"]}[scenario]
     if kw.pop("with_rated", False):
         kw["rated"] = manifest["rated_limits_Nm"]
@@ -125,7 +125,8 @@ def tasks(figures):
             t.append((observer_figure, (f["scenario"], f["controller"], f["title"], f["name"]), {}))
         else:
             key, ylabel, kwargs = KINDS[f["kind"]]
-            t.append((per_joint, (f["scenario"], key, ylabel, f["title"], f["name"]), dict(kwargs)))
+            t.append((per_joint, (f["scenario"], key, ylabel, f["title"], f["name"]),
+                      dict(kwargs, controllers=f.get("controllers"))))
     return t
 
 

@@ -53,6 +53,19 @@ DynamicsData::DynamicsData(const Model& model) : n(model.dof()) {
 }
 
 
+double rotor_coupling_acceleration(const DynamicsData& data, int i, const Eigen::VectorXd& ddq,
+                                   const Eigen::VectorXd& dq) noexcept {
+  double coupling = 0.0;
+  for (int j = 0; j < i; ++j) {
+    coupling += data.z[static_cast<std::size_t>(i)].dot(data.z[static_cast<std::size_t>(j)]) * ddq[j];
+    for (int k = 0; k < j; ++k)
+      coupling += data.z[static_cast<std::size_t>(i)].dot(
+                      data.z[static_cast<std::size_t>(k)].cross(data.z[static_cast<std::size_t>(j)])) *
+                  dq[k] * dq[j];
+  }
+  return coupling;
+}
+
 void forward_kinematics(const Model& model, DynamicsData& d, const Eigen::VectorXd& q) noexcept {
   M3 Rp{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
   V3 pp{0, 0, 0};

@@ -45,7 +45,7 @@ TEST(CtlPdJtf, LawFormula) {
 }
 
 TEST(CtlPidSmc, LawFormulaAndIntegral) {
-  PidSmcGains g;  // kp 230, ki 98, kd 10, k_switch 20
+  PidSmcGains g = PidSmcGains::paper();  // kp 230, ki 98, kd 10, k_switch 20
   PidSmcJointController c(g, Switching::sign);
   const JointSignals in = make_signals(0.1, -0.2, 3.0, 0.05, 0.1, 0.7);
   c.reset(in);
@@ -81,7 +81,7 @@ TEST(CtlPidSmc, SlidingVariableDecreasesAtTheSwitchingRate) {
 }
 
 TEST(CtlNftsmc, NonsingularAtZeroVelocityError) {
-  NftsmcGains g;  // beta 35, p 5, q 3, lambda 7/5, k 20
+  NftsmcGains g = NftsmcGains::paper();  // beta 35, p 5, q 3, lambda 7/5, k 20
   for (double e : {0.0, 1e-300, -0.3, 0.2}) {
     for (double de : {0.0, -0.0, 1e-300, -1e-12, 0.5}) {
       const double s = nftsmc_surface(g, e, de);
@@ -105,7 +105,7 @@ TEST(CtlNftsmc, NonsingularAtZeroVelocityError) {
 }
 
 TEST(CtlNftsmc, SurfaceFormulaAndReachingIdentity) {
-  NftsmcGains g;
+  NftsmcGains g = NftsmcGains::paper();  // k = 20 in the formula below
   const double e = -0.04, de = 0.3;
   EXPECT_NEAR(nftsmc_surface(g, e, de), e - std::pow(0.04, 1.4) + std::pow(0.3, 5.0 / 3.0) / 35.0, 1e-15);
   // With e_dd = the law's acceleration (no model error), s_dot = -(p/(q beta)) |de|^(p/q - 1) k sw(s):

@@ -31,10 +31,18 @@ TrackingResult track(const ControllerSpec& spec, const std::function<double(doub
   return r;
 }
 
-// nn_itsmc with `preset: paper` (the paper's literal values, NnItsmcGains::paper()) and `changes`.
-ControllerSpec paper_nn_itsmc(const std::map<std::string, double>& changes = {}) {
-  ControllerSpec s = spec_of("nn_itsmc");
+// `type` with `preset: paper` (the paper's literal values). The baselines are pinned on this
+// file's plant with the paper's k = 20 rad/s^2; the defaults' k = 117 rad/s^2 is checked against
+// its bound in test_switching_bound.cpp.
+ControllerSpec paper_spec(const std::string& type) {
+  ControllerSpec s = spec_of(type);
   s.preset = "paper";
+  return s;
+}
+
+// nn_itsmc with `preset: paper` (NnItsmcGains::paper()) and `changes`.
+ControllerSpec paper_nn_itsmc(const std::map<std::string, double>& changes = {}) {
+  ControllerSpec s = paper_spec("nn_itsmc");
   for (const auto& [name, value] : changes) add_gain(s, name, {value});
   return s;
 }
@@ -134,10 +142,10 @@ TEST(CtlTracking, NnItsmcDecisionD_DriftAndItsRemedies) {
 }
 
 TEST(CtlTracking, PidSmc) {
-  const TrackingResult r = track(spec_of("pid_smc"));
+  const TrackingResult r = track(paper_spec("pid_smc"));
   expect_healthy(r);
   EXPECT_LT(r.max_error_after_settle, 1e-4);
-  ControllerSpec sat = spec_of("pid_smc");
+  ControllerSpec sat = paper_spec("pid_smc");
   add_option(sat, "switching", "saturation");
   const TrackingResult smooth = track(sat);
   expect_healthy(smooth);
@@ -146,10 +154,10 @@ TEST(CtlTracking, PidSmc) {
 }
 
 TEST(CtlTracking, Nftsmc) {
-  const TrackingResult r = track(spec_of("nftsmc"));
+  const TrackingResult r = track(paper_spec("nftsmc"));
   expect_healthy(r);
   EXPECT_LT(r.max_error_after_settle, 2e-6);
-  ControllerSpec sat = spec_of("nftsmc");
+  ControllerSpec sat = paper_spec("nftsmc");
   add_option(sat, "switching", "saturation");
   const TrackingResult smooth = track(sat);
   expect_healthy(smooth);

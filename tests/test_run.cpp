@@ -23,7 +23,7 @@ mrm::Scenario scenario(const std::string& text = kScenario) {
   return mrm::load_scenario_text(text, "scenario.yaml", ".");
 }
 
-double tau1(const mrm::RunSummary& s) { return s.joints[0].max_abs_tau; }
+double rmse1(const mrm::RunSummary& s) { return s.joints[0].rmse; }
 
 }  // namespace
 
@@ -32,10 +32,10 @@ TEST(MakeSimulator, RunsTheScenariosControllerWithItsGains) {
   const auto sim = mrm::make_simulator(sc);
   EXPECT_EQ(sim->scenario().controller.type, "pid_smc");
   ASSERT_EQ(sim->scenario().controller.gains.size(), 1u);
-  const double with_gain = tau1(sim->run());
-  // Naming the scenario's own type changes nothing; the gain matters (default k_switch = 20).
-  EXPECT_EQ(tau1(mrm::make_simulator(sc, "pid_smc")->run()), with_gain);
-  const double default_gain = tau1(mrm::make_simulator(scenario(mrm::test_support::replace(kScenario, ", gains: {k_switch: 400}", "")))->run());
+  const double with_gain = rmse1(sim->run());
+  // Naming the scenario's own type changes nothing; the gain matters (default k_switch = 117).
+  EXPECT_EQ(rmse1(mrm::make_simulator(sc, "pid_smc")->run()), with_gain);
+  const double default_gain = rmse1(mrm::make_simulator(scenario(mrm::test_support::replace(kScenario, ", gains: {k_switch: 400}", "")))->run());
   EXPECT_NE(default_gain, with_gain);
 }
 
@@ -74,11 +74,11 @@ TEST(MakeSimulator, AControllerSpecReplacesTheScenariosController) {
   const auto sim = mrm::make_simulator(nftsmc, with_gain.controller);
   EXPECT_EQ(sim->scenario().controller.type, "pid_smc");
   EXPECT_EQ(sim->scenario().controller.preset, "default");
-  EXPECT_EQ(tau1(sim->run()), tau1(mrm::make_simulator(with_gain)->run()));
+  EXPECT_EQ(rmse1(sim->run()), rmse1(mrm::make_simulator(with_gain)->run()));
   // The spec's gain matters (the default k_switch differs from 400).
   mrm::ControllerSpec plain = with_gain.controller;
   plain.gains.clear();
-  EXPECT_NE(tau1(mrm::make_simulator(nftsmc, plain)->run()), tau1(mrm::make_simulator(with_gain)->run()));
+  EXPECT_NE(rmse1(mrm::make_simulator(nftsmc, plain)->run()), rmse1(mrm::make_simulator(with_gain)->run()));
   // A bad gain in the spec is reported at the spec's entry.
   mrm::ControllerSpec bad = with_gain.controller;
   bad.gains[0].values = {-1.0};

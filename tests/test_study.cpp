@@ -89,15 +89,24 @@ TEST(Study, EveryControllerTracksWhenTheDisturbanceIsReadOnTheJointSide) {
   }
 }
 
-TEST(Study, UnderTheMotorSideDisturbanceOnlyTheObserverBasedAndModelBasedControllersTrack) {
-  // Eq. (2) as written puts 0.3 N m on the motor side: about 87 rad/s^2 on the joint, over four
-  // times the switching gain (20 rad/s^2) of the paper's baselines. Measured RMSE (rad):
-  // nn_itsmc 2.2e-3, pd_jtf 7.6e-2, computed_torque 7.1e-2, pid_smc 2.9, nftsmc 4.4.
+TEST(Study, UnderTheMotorSideDisturbanceTheBaselinesTrackOnlyAboveTheirBound) {
+  // Eq. (2) as written puts 0.3 N m on the motor side: up to 97.5 rad/s^2 on the joint
+  // (switching_bound.hpp), over four times the paper's literal switching gain (20 rad/s^2, preset
+  // paper), under the defaults' 117 rad/s^2. Measured RMSE (rad, worst joint), 20 s: nn_itsmc
+  // (defaults) a few 1e-4 .. 1e-3, pd_jtf 7.6e-2, computed_torque 7.1e-2; pid_smc 2.1e-4 and
+  // nftsmc 7.3e-6 with their defaults, 2.9 and 4.4 with the paper's k.
   EXPECT_LT(worst_rmse(run("paper_no_fault.yaml", "nn_itsmc").summary), 5e-3);
   EXPECT_LT(worst_rmse(run("paper_no_fault.yaml", "pd_jtf").summary), 0.1);
   EXPECT_LT(worst_rmse(run("paper_no_fault.yaml", "computed_torque").summary), 0.1);
-  EXPECT_GT(worst_rmse(run("paper_no_fault.yaml", "pid_smc").summary), 0.5);
-  EXPECT_GT(worst_rmse(run("paper_no_fault.yaml", "nftsmc").summary), 0.5);
+  EXPECT_LT(worst_rmse(run("paper_no_fault.yaml", "pid_smc").summary), 1e-3);
+  EXPECT_LT(worst_rmse(run("paper_no_fault.yaml", "nftsmc").summary), 1e-4);
+  Scenario sc = load_scenario_file(std::string(MRM_SOURCE_DIR) + "/scenarios/paper_no_fault.yaml");
+  for (const char* type : {"pid_smc", "nftsmc"}) {
+    ControllerSpec paper;
+    paper.type = type;
+    paper.preset = "paper";
+    EXPECT_GT(worst_rmse(make_simulator(sc, paper)->run()), 0.5) << type;
+  }
 }
 
 TEST(Study, ReproduceWritesTablesRunsAndFigures) {
@@ -115,8 +124,8 @@ TEST(Study, ReproduceWritesTablesRunsAndFigures) {
     ++rows;
     if (line.back() != ',') ++with_paper;
   }
-  EXPECT_EQ(rows, 27);        // 3 scenarios x 3 controllers x 3 joints
-  EXPECT_EQ(with_paper, 18);  // fault_physical has no paper column
+  EXPECT_EQ(rows, 72);        // 3 scenarios x 8 controller entries x 3 joints
+  EXPECT_EQ(with_paper, 48);  // fault_physical has no paper column
   for (const char* fig : {"fig2_disturbance_estimate", "fig3_tracking_no_fault", "fig4_errors_no_fault",
                           "fig5_inputs_no_fault", "fig6_errors_fault", "fig7_inputs_fault"})
     for (const char* ext : {".png", ".svg"}) EXPECT_TRUE(fs::exists(out / (std::string(fig) + ext))) << fig << ext;

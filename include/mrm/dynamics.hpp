@@ -73,6 +73,13 @@ struct DynamicsData {
 // 1/256 rad cell: an absolute error below 2.3e-16, a deterministic function of q.
 void forward_kinematics(const Model& model, DynamicsData& data, const Eigen::VectorXd& q) noexcept;
 
+// Eq. (1)'s rotor coupling of joint i, rad/s^2: sum_{j<i} z_i^T z_j ddq_j + sum_{k<j<i}
+// z_i^T (z_k x z_j) dq_k dq_j, the acceleration of link i-1 about z_i that module i's rotor
+// feels besides gamma_i ddq_i (times I_m it is a motor-side torque). Reads data.z
+// (forward_kinematics()).
+double rotor_coupling_acceleration(const DynamicsData& data, int i, const Eigen::VectorXd& ddq,
+                                   const Eigen::VectorXd& dq) noexcept;
+
 // Inverse dynamics (link side): tau = M(q) ddq + C(q,dq) dq + g_scale * G(q), N m at the joints.
 // Uses the kinematics already in data (call forward_kinematics first).
 void rnea(const Model& model, DynamicsData& data, const Eigen::VectorXd& dq, const Eigen::VectorXd& ddq,

@@ -43,6 +43,7 @@ struct StudyFigure {
   std::string kind;        // observer (Fig. 2), tracking, errors or inputs
   std::string scenario;    // a StudyScenario name
   std::string controller;  // observer only: whose observer (a StudyController name)
+  std::vector<std::string> controllers;  // the others: the entries drawn (names; empty = all)
   std::string title;
 };
 

@@ -57,15 +57,7 @@ ControlStatus ComputedTorqueController::update(const ArmSignals& in, double dt, 
     double motor = m.rotor_inertia * gamma * a_[i] + friction_torque(m.friction, dq_[i]);  // motor side
     if (model_.rotor_coupling) {
       // Eq. (1): the rotor also turns with the preceding joints.
-      double coupling = 0.0;
-      for (int j = 0; j < i; ++j) {
-        coupling += data_.z[static_cast<std::size_t>(i)].dot(data_.z[static_cast<std::size_t>(j)]) * a_[j];
-        for (int k = 0; k < j; ++k)
-          coupling += data_.z[static_cast<std::size_t>(i)].dot(
-                          data_.z[static_cast<std::size_t>(k)].cross(data_.z[static_cast<std::size_t>(j)])) *
-                      dq_[k] * dq_[j];
-      }
-      motor += m.rotor_inertia * coupling;
+      motor += m.rotor_inertia * rotor_coupling_acceleration(data_, i, a_, dq_);
     }
     u[i] = motor + tau_[i] / gamma;
   }

@@ -136,9 +136,11 @@ ControlStatus NftsmcJointController::update(const JointSignals& in, double dt, d
 }
 
 std::unique_ptr<ArmController> make_nftsmc_controller(const ControllerSpec& spec, const ControllerContext& ctx) {
-  return make_decentralized<NftsmcGains>(spec, ctx, "nftsmc", read_switching, [](const NftsmcGains& g, Switching sw) {
-    return std::make_unique<NftsmcJointController>(g, sw);
-  });
+  return make_decentralized<NftsmcGains>(spec, ctx, "nftsmc", read_sliding_mode_options,
+                                        [](NftsmcGains g, const SlidingModeOptions& o) {
+                                          g.k = o.joint_acceleration(g.k, jtf_input_gain(g.rotor_inertia, g.gear_ratio));
+                                          return std::make_unique<NftsmcJointController>(g, o.switching);
+                                        });
 }
 
 }  // namespace mrm

@@ -79,9 +79,11 @@ double PidSmcJointController::diagnostic(int k) const noexcept {
 }
 
 std::unique_ptr<ArmController> make_pid_smc_controller(const ControllerSpec& spec, const ControllerContext& ctx) {
-  return make_decentralized<PidSmcGains>(spec, ctx, "pid_smc", read_switching, [](const PidSmcGains& g, Switching sw) {
-    return std::make_unique<PidSmcJointController>(g, sw);
-  });
+  return make_decentralized<PidSmcGains>(spec, ctx, "pid_smc", read_sliding_mode_options,
+                                         [](PidSmcGains g, const SlidingModeOptions& o) {
+                                           g.k_switch = o.joint_acceleration(g.k_switch, jtf_input_gain(g.rotor_inertia, g.gear_ratio));
+                                           return std::make_unique<PidSmcJointController>(g, o.switching);
+                                         });
 }
 
 }  // namespace mrm

@@ -148,13 +148,13 @@ Study load_study_file(const std::string& path) {
   study.controllers = read_controllers(m, dof);
 
   if (auto fv = m.get("figures")) {
-    const std::string fwhat = "a list of figures ({name, kind, scenario, controller, title})";
+    const std::string fwhat = "a list of figures ({name, kind, scenario, controller or controllers, title})";
     std::set<std::string> seen;
     std::vector<std::string> scenario_names;
     for (const auto& sc : study.scenarios) scenario_names.push_back(sc.name);
     for (const Value& v : io::read_list(*fv, -1, fwhat)) {
-      const Map f(v, {"name", "kind", "scenario", "controller", "title"},
-                  "a figure: a map {name, kind, scenario, controller, title}");
+      const Map f(v, {"name", "kind", "scenario", "controller", "controllers", "title"},
+                  "a figure: a map {name, kind, scenario, controller or controllers, title}");
       StudyFigure fig;
       fig.name = read_name(f, "the figure's file name (a word)");
       unique(*f.get("name"), fig.name, seen);
@@ -164,8 +164,18 @@ Study load_study_file(const std::string& path) {
         std::vector<std::string> names;
         for (const auto& c : study.controllers) names.push_back(c.name);
         fig.controller = io::read_choice(f.require("controller", "the name of the controller whose observer is drawn"), names);
+        f.restrict_keys({"name", "kind", "scenario", "controller", "title"}, "of an observer figure (it draws one controller)");
       } else {
-        f.restrict_keys({"name", "kind", "scenario", "title"}, "of a " + fig.kind + " figure (it draws every controller)");
+        f.restrict_keys({"name", "kind", "scenario", "title", "controllers"}, "of a " + fig.kind + " figure");
+        std::vector<std::string> names;
+        for (const auto& c : study.controllers) names.push_back(c.name);
+        if (auto cv = f.get("controllers")) {
+          std::set<std::string> drawn;
+          for (const Value& c : io::read_list(*cv, -1, "a list of controller names (the entries drawn)")) {
+            fig.controllers.push_back(io::read_choice(c, names));
+            unique(c, fig.controllers.back(), drawn);
+          }
+        }
       }
       fig.title = io::read_string(f.require("title", "the figure's title (text)"));
       study.figures.push_back(std::move(fig));

@@ -38,6 +38,27 @@ inline Switching read_switching(GainReader& reader) {
                                                                                  : Switching::saturation;
 }
 
+// The options of the two JTF sliding-mode baselines (pid_smc, nftsmc): `switching` as above, and
+// `switching_gain_unit`, the unit of their switching gain k, which the paper leaves open
+// (docs/controllers.md, "The switching gain's bound"):
+//   joint_acceleration (default): k in rad/s^2 at the joint, used as it is;
+//   motor_torque: k in N m on the motor side, i.e. k B = k / (I_m gamma) rad/s^2 through the
+//   module's nominal motor.
+struct SlidingModeOptions {
+  Switching switching = Switching::sign;
+  bool gain_is_motor_torque = false;
+  // k in the law's unit (rad/s^2 at the joint), for nominal input gain B = 1/(I_m gamma).
+  double joint_acceleration(double k, double B) const noexcept { return gain_is_motor_torque ? k * B : k; }
+};
+
+inline SlidingModeOptions read_sliding_mode_options(GainReader& reader) {
+  SlidingModeOptions o;
+  o.switching = read_switching(reader);
+  o.gain_is_motor_torque = reader.read_word("switching_gain_unit", {"joint_acceleration", "motor_torque"},
+                                            "joint_acceleration") == "motor_torque";
+  return o;
+}
+
 // A controller's last step: a finite command is issued; a non-finite one becomes 0 and false.
 inline bool accept_command(double command, double& u) noexcept {
   const bool finite = std::isfinite(command);

@@ -10,7 +10,8 @@
 //   a = ddq_d - (q beta/p) sig^(2-p/q)(de) (1 + (lambda/alpha) |e|^(lambda-1)) - k sw(s)
 //   u = tau_s/gamma + B^-1 a                                                  (MOTOR side, N m)
 // so that s_dot = -(p/(q beta)) |de|^(p/q-1) (k sw(s) - model error).
-// Paper gains: beta = 35, p = 5, q = 3, lambda = 7/5, k = 20; alpha is not given (default 1).
+// Paper gains: beta = 35, p = 5, q = 3, lambda = 7/5, k = 20 (no unit; paper()); alpha is not
+// given (1). The default k meets the reaching condition (docs/controllers.md).
 #include <array>
 #include <memory>
 
@@ -27,7 +28,9 @@ struct NftsmcGains {
   double q = 3.0;                // (paper)
   double lambda = 7.0 / 5.0;     // exponent of e (paper)
   double alpha = 1.0;            // rad^(lambda-1), weight 1/alpha of sig^lambda(e) (not in the paper)
-  double k = 20.0;               // rad/s^2, switching gain (paper)
+  double k = 117.0;              // rad/s^2, switching gain: 1.2 x the bound of what it must reject
+                                 // on the shipped arms under the paper's disturbance (97.5 rad/s^2;
+                                 // switching_bound.hpp); the paper's unit-less 20 is paper()
   double boundary_layer = 1e-3;  // rad (unit of s); only with switching: saturation
   double rotor_inertia = 3.45e-5;  // kg m^2 (default: the module's)
   double gear_ratio = 101.0;       // (default: the module's)
@@ -72,6 +75,7 @@ class NftsmcLaw {
 // s = e + (1/alpha) sig^lambda(e) + (1/beta) sig^(p/q)(de).
 class NftsmcJointController final : public JointController {
  public:
+  // gains.k in rad/s^2 at the joint (the factory converts a motor-side k).
   NftsmcJointController(const NftsmcGains& gains, Switching switching);
   void reset(const JointSignals& initial) noexcept override;
   ControlStatus update(const JointSignals& in, double dt, double& u) noexcept override;

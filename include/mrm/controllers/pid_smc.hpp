@@ -23,7 +23,9 @@ struct PidSmcGains {
   double kp = 230.0;             // 1/s (paper)
   double ki = 98.0;              // 1/s^2 (paper)
   double kd = 10.0;              // dimensionless (paper)
-  double k_switch = 20.0;        // rad/s^2, switching gain (not in the paper; = NFTSMC's k)
+  double k_switch = 117.0;       // rad/s^2, switching gain (not in the paper): 1.2 x the bound of
+                                 // what it must reject on the shipped arms under the paper's
+                                 // disturbance (97.5 rad/s^2; switching_bound.hpp, docs/controllers.md)
   double boundary_layer = 0.05;  // unit of s (rad/s); only with switching: saturation
   double rotor_inertia = 3.45e-5;  // kg m^2 (default: the module's)
   double gear_ratio = 101.0;       // (default: the module's)
@@ -38,6 +40,7 @@ struct PidSmcGains {
 // u = tau_s/gamma + B^-1 (ddq_d - (kp de + ki e)/kd - k_switch sw(s)),  s = kp e + ki int(e) + kd de.
 class PidSmcJointController final : public JointController {
  public:
+  // gains.k_switch in rad/s^2 at the joint (the factory converts a motor-side k_switch).
   PidSmcJointController(const PidSmcGains& gains, Switching switching);
   void reset(const JointSignals& initial) noexcept override;
   ControlStatus update(const JointSignals& in, double dt, double& u) noexcept override;
