@@ -11,7 +11,7 @@ held_out:
   no_fault: held_out_no_fault.yaml
   loss_of_effectiveness: held_out_loss_of_effectiveness.yaml
   additive: held_out_additive.yaml
-budget: 400                       # objective evaluations per controller (docs/performance.md: why not 1000 here)
+budget: 1000                      # objective evaluations per controller, the same for all (issue 10: at least 1,000)
 seed: 2026
 algorithm: { name: cmaes, population: 20 }
 objective: { form: single, chattering_weight: 1.0e-6, rmse_cap: 100 }
