@@ -19,14 +19,14 @@ namespace fs = std::filesystem;
 // /proc/self/exe (dladdr may give argv[0], relative to a working directory since left).
 fs::path own_binary_dir() {
   std::error_code ec;
-  Dl_info info{};
-  if (dladdr(reinterpret_cast<void*>(&own_binary_dir), &info) != 0 && info.dli_fname != nullptr) {
-    const fs::path self = fs::canonical("/proc/self/exe", ec);
-    const fs::path object = fs::path(info.dli_fname).is_absolute() ? fs::canonical(info.dli_fname, ec) : self;
-    if (!object.empty()) return object.parent_path();
-  }
   const fs::path self = fs::canonical("/proc/self/exe", ec);
-  return ec ? fs::path() : self.parent_path();
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<void*>(&own_binary_dir), &info) != 0 && info.dli_fname != nullptr &&
+      fs::path(info.dli_fname).is_absolute()) {
+    const fs::path object = fs::canonical(info.dli_fname, ec);
+    if (!ec) return object.parent_path();
+  }
+  return self.empty() ? fs::path() : self.parent_path();
 }
 
 // The nearest ANCESTOR/share/mrm of the binary's directory (itself included, 4 levels up).

@@ -17,11 +17,12 @@ std::unique_ptr<Simulator> build(const Scenario& scenario) {
 }
 }  // namespace
 
-std::unique_ptr<Simulator> make_simulator(const Scenario& scenario, const std::string& controller_type) {
+std::unique_ptr<Simulator> make_simulator(const Scenario& scenario, const std::string& controller_type,
+                                          const SourceLocation& where) {
   if (controller_type.empty() || controller_type == scenario.controller.type) return build(scenario);
   ControllerSpec spec;
   spec.type = controller_type;
-  spec.where = {"command line", 0, "--controller"};
+  spec.where = where;
   return make_simulator(scenario, spec);
 }
 

@@ -37,12 +37,8 @@ Scenario load_scenario_arg(const py::object& scenario) {
 }
 
 std::unique_ptr<Simulator> make_simulator_for(const Scenario& scenario, const std::string& controller) {
-  if (controller.empty() || controller == scenario.controller.type) return make_simulator(scenario);
-  // Another type, with its default gains (as the CLI's --controller).
-  ControllerSpec spec;
-  spec.type = controller;
-  spec.where = {"mrm_ftc", 0, "controller"};
-  return make_simulator(scenario, spec);
+  // Another type runs with its default gains (as the CLI's --controller); errors name the argument.
+  return make_simulator(scenario, controller, SourceLocation{"mrm_ftc", 0, "controller"});
 }
 
 py::array_t<double> to_array(const Eigen::VectorXd& v) {
