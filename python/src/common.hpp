@@ -17,7 +17,9 @@ namespace mrm::python {
 namespace py = pybind11;
 
 // `scenario` is a path (str or os.PathLike) or a dict with the scenario file's schema (paths in
-// it relative to the working directory). Throws InputError.
+// it relative to the working directory). Throws InputError; for a dict, its file is kDictLabel
+// and its lines are those of json.dumps(scenario, indent=2).
+inline constexpr const char* kDictLabel = "<scenario dict>";
 Scenario load_scenario_arg(const py::object& scenario);
 
 // A ready simulator for the scenario; controller empty = the scenario's controller.

@@ -1,11 +1,4 @@
 // A scenario argument (path or dict) -> a Scenario, and the simulator built from it.
-#include <unistd.h>
-
-#include <cstdint>
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
-
 #include "common.hpp"
 #include "mrm/run.hpp"
 #include "mrm/io/scenario_file.hpp"
@@ -18,19 +11,9 @@ Scenario load_scenario_arg(const py::object& scenario) {
     // reaches the loader exactly), indented so that a message's line points into
     // json.dumps(scenario, indent=2).
     const std::string text = py::module_::import("json").attr("dumps")(scenario, py::arg("indent") = 2).cast<std::string>();
-    // TEMPORARY until load_scenario_text lands (interfaces.md item 1): a hidden file in the
-    // working directory, so that relative paths resolve against it.
-    const std::string path = ".mrm_ftc_scenario_" + std::to_string(::getpid()) + "_" +
-                             std::to_string(reinterpret_cast<std::uintptr_t>(&text)) + ".json";
-    {
-      std::ofstream out(path, std::ios::binary);
-      out << text;
-    }
-    struct Remove {
-      std::string p;
-      ~Remove() { std::remove(p.c_str()); }
-    } remove{path};
-    return load_scenario_file(path);
+    // Loaded from memory: nothing is written; relative paths resolve against the working
+    // directory, and messages name the dict by kDictLabel with lines of the indented JSON.
+    return load_scenario_text(text, kDictLabel, "");
   }
   const std::string path = py::str(py::module_::import("os").attr("fspath")(scenario)).cast<std::string>();
   return load_scenario_file(path);

@@ -66,3 +66,28 @@ def test_dict_error_names_the_key(monkeypatch):
 def test_input_error_can_be_raised_and_caught_as_value_error():
     with pytest.raises(ValueError):
         raise mrm_ftc.InputError("f.yaml:3: a.b: a number", "f.yaml", 3, "a.b", "a number")
+
+
+def test_dict_is_loaded_without_writing_a_file(monkeypatch, tmp_path):
+    # A dict scenario is read from memory: the working directory stays as it was, even when it
+    # cannot be written, and the message names the dict, not a file.
+    import yaml
+    d = yaml.safe_load((FIXTURES / "open_loop_viscous.yaml").read_text())
+    d["robot"] = str(FIXTURES / d["robot"])
+    d["simulation"]["duration"] = "fast"
+    work = tmp_path / "read_only"
+    work.mkdir()
+    work.chmod(0o555)
+    monkeypatch.chdir(work)
+    try:
+        with pytest.raises(mrm_ftc.InputError) as e:
+            mrm_ftc.simulate(d)
+        assert e.value.file == "<scenario dict>"
+        assert list(work.iterdir()) == []
+        del d["simulation"]["duration"]
+        d["simulation"]["duration"] = 0.01
+        r = mrm_ftc.simulate(d)
+        assert r.summary["scenario"] == "<scenario dict>"
+        assert list(work.iterdir()) == []
+    finally:
+        work.chmod(0o755)
