@@ -1,4 +1,4 @@
-# SENSITIVITY VARIANT of paper_no_fault.yaml: pid_smc with its switching gain k_switch raised from 20 to 150 rad/s^2,
+# SENSITIVITY VARIANT of paper_no_fault.yaml: pid_smc with its switching gain k_switch raised from the paper's 20 to 150 rad/s^2 (the default is 117),
 # so that the sliding condition holds against the paper's disturbance read on the motor side
 # (docs/reproduction.md). Not the paper's gain.
 robot: mrm3
@@ -18,6 +18,6 @@ disturbance:              # tau_d of the paper, motor side as Eq. (2) writes tau
            "0.3*sin(t)^2 - 0.2*cos(t)"]
 controller:
   type: pid_smc
-  gains: {k_switch: 150}       # rad/s^2: above the disturbance bound (0.36 N m motor side = 105 rad/s^2)
+  gains: {k_switch: 150}       # rad/s^2: above the switching bound, at most 97.5 on mrm3 (disturbance 1/3 N m motor side = 95.7, plus friction; docs/controllers.md)
 output:
   every: 10               # one row per ms

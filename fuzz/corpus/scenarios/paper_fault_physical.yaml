@@ -14,7 +14,7 @@ disturbance:              # tau_d of the paper, motor side as Eq. (2) writes tau
            "0.3*sin(t) - 0.2*cos(t)^2",
            "0.3*sin(t)^2 - 0.2*cos(t)"]
 controller:
-  type: nn_itsmc          # paper gains by default; `--controller pid_smc|nftsmc` for the baselines
+  type: nn_itsmc          # engineered defaults (`preset: paper`: the paper's); `--controller pid_smc|nftsmc` for the baselines
 output:
   every: 10               # one row per ms
 faults:

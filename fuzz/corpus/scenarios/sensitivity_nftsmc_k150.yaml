@@ -15,6 +15,6 @@ disturbance:              # tau_d of the paper, motor side as Eq. (2) writes tau
            "0.3*sin(t)^2 - 0.2*cos(t)"]
 controller:
   type: nftsmc
-  gains: {k: 150}       # rad/s^2: above the disturbance bound (0.36 N m motor side = 105 rad/s^2)
+  gains: {k: 150}       # rad/s^2: above the switching bound, at most 97.5 on mrm3 (disturbance 1/3 N m motor side = 95.7, plus friction; docs/controllers.md)
 output:
   every: 10               # one row per ms
