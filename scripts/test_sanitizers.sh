@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The test suite again under the sanitizers (clang-14), after scripts/test.sh; CI runs both.
+# The test suite again under the sanitizers (clang-14), after scripts/test.sh; CI (.ci/run) runs both.
 #  1. AddressSanitizer + UndefinedBehaviorSanitizer: every test and example (not the benchmarks),
 #     and the same build's libFuzzer targets, each for MRM_FUZZ_SECONDS (default 30) seconds.
 #  2. ThreadSanitizer: the tests that run threads (MRM_THREADED_TESTS in tests/CMakeLists.txt).
@@ -30,6 +30,8 @@ ctest --test-dir "$asan" --output-on-failure -j"$jobs"
 echo "== libFuzzer targets, briefly"
 scripts/fuzz.sh "$asan" "${MRM_FUZZ_SECONDS:-30}"
 
+echo "== ASan + UBSan part done after $((SECONDS / 60)) min $((SECONDS % 60)) s"
+
 tsan=${MRM_TSAN_BUILD_DIR:-build-tsan}
 echo "== ThreadSanitizer: the tests that run threads ($tsan)"
 cmake -S . -B "$tsan" "${common[@]}" -DMRM_SANITIZE=thread -DMRM_BUILD_EXAMPLES=OFF
@@ -37,4 +39,4 @@ cmake --build "$tsan" -j"$jobs"
 # Study's other cases run one simulator on the main thread: under TSan they would only cost time.
 ctest --test-dir "$tsan" --output-on-failure -j"$jobs" \
   -E '^Study\.(NoControllerDiverges|EveryControllerTracks|UnderTheMotorSideDisturbance)'
-
+echo "== sanitizer builds done after $((SECONDS / 60)) min $((SECONDS % 60)) s"

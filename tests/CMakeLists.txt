@@ -6,9 +6,11 @@ include(GoogleTest)
 set(MRM_TEST_ENV MRM_SOURCE_DIR=${PROJECT_SOURCE_DIR})
 
 # The tests that run threads (the trajectory writer's formatter thread, episodes on parallel
-# threads, and through mrm-ftc: simulate's writer, reproduce's pool). Under ThreadSanitizer
-# (MRM_SANITIZE=thread) only these are built: the others run no second thread.
-set(MRM_THREADED_TESTS test_trajectory_writer test_parallel_episodes test_simulate test_study)
+# threads, campaigns, studies and tuning on their worker pools, and through mrm-ftc: simulate's writer,
+# reproduce's, campaign's and tune's pools). Under ThreadSanitizer (MRM_SANITIZE=thread) only
+# these are built: the others run no second thread.
+set(MRM_THREADED_TESTS test_trajectory_writer test_parallel_episodes test_simulate test_study test_study_file
+                       test_campaign test_campaign_cli test_tuning)
 set(MRM_ONLY_THREADED_TESTS OFF)
 if(MRM_SANITIZE MATCHES "thread")
   set(MRM_ONLY_THREADED_TESTS ON)
