@@ -81,7 +81,10 @@ namespace {
 // Every nn_itsmc gain, by name, against `expected` (which must name them all).
 void expect_nn_itsmc_gains(const NnItsmcGains& g, const std::vector<std::pair<const char*, double>>& expected) {
   ASSERT_EQ(expected.size(), NnItsmcGains::fields().size());
-  for (const auto& [name, value] : expected) {
+  for (const auto& entry : expected) {
+    // (Not a structured binding: clang 14, the sanitizer builds' compiler, cannot capture one.)
+    const char* name = entry.first;
+    const double value = entry.second;
     const auto f = std::find_if(NnItsmcGains::fields().begin(), NnItsmcGains::fields().end(),
                                 [&](const auto& field) { return std::string(field.name) == name; });
     ASSERT_NE(f, NnItsmcGains::fields().end()) << name;
