@@ -35,6 +35,11 @@ foreach(src ${MRM_TEST_SOURCES})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE mrm GTest::gtest GTest::gtest_main yaml-cpp nlohmann_json::nlohmann_json mrm_warnings)
   target_compile_options(${name} PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/test_paths.hpp)
+  # Tests of memory use (peak RSS, address-space caps) skip under a sanitizer: its runtime's
+  # shadow memory and quarantine are not the program's.
+  if(NOT MRM_SANITIZE STREQUAL "")
+    target_compile_definitions(${name} PRIVATE MRM_SANITIZED_BUILD=1)
+  endif()
   add_dependencies(${name} mrm-ftc)
   # LoadScale.* tests run below, on their own with a tighter TIMEOUT.
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-LoadScale.*"

@@ -21,6 +21,12 @@ vary:
   sensors.noise.q: { log_uniform: [1.0e-6, 1.0e-4] }
 YAML
 flags=()
+if [ -n "${LSAN_OPTIONS:-}" ]; then
+  # Under LeakSanitizer (scripts/test_sanitizers.sh): OpenMPI's components stay loaded and stacks
+  # are unwound fully, so that its own finalize-time leaks are attributed to its libraries and
+  # suppressed by name (scripts/sanitizer_suppressions/lsan.supp), and any of ours still fails.
+  export OMPI_MCA_mca_base_component_disable_dlclose=1 LSAN_OPTIONS="$LSAN_OPTIONS:fast_unwind_on_malloc=0"
+fi
 [ "$(id -u)" -eq 0 ] && flags+=(--allow-run-as-root)
 flags+=(--oversubscribe)
 "$cli" campaign "$scratch/c.yaml" --out "$scratch/threads" --workers 2 --no-figures > /dev/null

@@ -138,6 +138,9 @@ TEST(CampaignCli, AnInvalidDrawStopsBeforeAnythingIsWritten) {
 TEST(CampaignCli, PeakMemoryDoesNotGrowWithTheNumberOfEpisodes) {
   // 200 and 2000 episodes of 5 ms (50 periods): the per-episode scenario and simulator are
   // freed; what remains per episode is its row of metrics (~30 numbers).
+#ifdef MRM_SANITIZED_BUILD
+  GTEST_SKIP() << "AddressSanitizer's quarantine keeps freed memory resident: RSS is not the program's";
+#endif
   TempDir dir("campaign_cli");
   write_base(dir, "0.005");
   long rss[2] = {0, 0};

@@ -565,14 +565,6 @@ TEST(ScenarioFileBad, LongKeysAndValuesAreCutInMessages) {
   expect_short(load_error(dir, replace(good_scenario(), "type: open_loop", "type: " + big)), "open_loop");
 }
 
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-#define MRM_SANITIZED_BUILD 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || __has_feature(memory_sanitizer)
-#define MRM_SANITIZED_BUILD 1
-#endif
-#endif
-
 // The "did you mean" search on an 8 MB word runs in a child process whose address space is
 // capped at its current size + 256 MB: the whole edit-distance table it once built needs about
 // 600 MB for a word this long (10 GB for 50 MB), the bounded search almost nothing.

@@ -18,6 +18,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <set>
@@ -122,7 +123,22 @@ urdf::ModelInterfaceSharedPtr parse_urdf(const UrdfText& u) {
     console_bridge::restorePreviousOutputHandler();
   }
   if (!model) fail_parse(u, collect.errors);
-  return model;
+  // urdfdom's links own their children (shared_ptr), so a file whose joints form a cycle (which
+  // urdfdom accepts; check_is_tree rejects it) gives a model that never frees its links. The
+  // returned pointer's owner breaks those links when the last copy goes.
+  struct LinkCycleBreaker {
+    urdf::ModelInterfaceSharedPtr model;
+    ~LinkCycleBreaker() {
+      if (!model) return;
+      for (auto& [name, link] : model->links_) {
+        link->child_links.clear();
+        link->child_joints.clear();
+      }
+    }
+  };
+  auto owner = std::make_shared<LinkCycleBreaker>();
+  owner->model = std::move(model);
+  return urdf::ModelInterfaceSharedPtr(owner, owner->model.get());
 }
 
 // ---------------------------------------------------------------------------------------------
