@@ -26,7 +26,10 @@ asan=${MRM_ASAN_BUILD_DIR:-build-asan}
 echo "== AddressSanitizer + UndefinedBehaviorSanitizer: the test suite ($asan)"
 cmake -S . -B "$asan" "${common[@]}" -DMRM_BUILD_FUZZ=ON -DMRM_SANITIZE=address,undefined
 cmake --build "$asan" -j"$jobs"
-ctest --test-dir "$asan" --output-on-failure -j"$jobs"
+# The full paper study (Study.ReproduceWritesTablesRunsAndFigures: every run of 20 s; 293 s
+# under ASan) is left to the Release suite; StudyFile.ATwoJointStudyRunsAndTablesEveryJoint runs a
+# small study through the same reproduce code here.
+ctest --test-dir "$asan" --output-on-failure -j"$jobs" -E '^Study\.ReproduceWritesTablesRunsAndFigures$'
 echo "== libFuzzer targets, briefly"
 scripts/fuzz.sh "$asan" "${MRM_FUZZ_SECONDS:-30}"
 

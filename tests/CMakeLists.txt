@@ -50,6 +50,9 @@ endforeach()
 # 120 s TIMEOUT is the check (about 6 times what the linear loader needed on a loaded 2-core
 # machine, under a third of what the quadratic one needed); no time is measured in the tests.
 foreach(name test_scenario_file test_ctl_gains)
+  if(NOT TARGET ${name})  # (not built under ThreadSanitizer: they run no second thread)
+    continue()
+  endif()
   add_test(NAME ${name}.LoadScale COMMAND ${name} --gtest_filter=LoadScale.*)
   set_tests_properties(${name}.LoadScale PROPERTIES TIMEOUT 120 ENVIRONMENT "${MRM_TEST_ENV}")
 endforeach()

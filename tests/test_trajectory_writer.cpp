@@ -131,6 +131,9 @@ TEST(TrajectoryWriter, DestroyedWithoutEndStopsItsFormatter) {
   test_support::TempDir dir("mrm_writer");
   const std::unique_ptr<Simulator> owned = open_loop_simulator(1, -1);
   Simulator& sim = *owned;
+  // A first thread, joined: ThreadSanitizer's runtime starts its own background thread with the
+  // process's first thread, and it must be counted in `before`.
+  std::thread([] {}).join();
   const int before = thread_count();
   auto writer = std::make_unique<CsvTrajectoryWriter>((dir.path() / "x.csv").string());
   writer->begin(sim);
