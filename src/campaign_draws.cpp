@@ -76,7 +76,9 @@ Scenario episode_scenario(const CampaignSpec& spec, long episode, std::size_t co
   for (std::size_t i = 0; i < spec.grid.size(); ++i) overrides.push_back({spec.grid[i].path, values[i], spec.grid[i].where});
   for (std::size_t i = 0; i < spec.vary.size(); ++i)
     overrides.push_back({spec.vary[i].path, values[spec.grid.size() + i], spec.vary[i].where});
-  overrides.push_back({"controller.type", entry.spec.type, entry.where});
+  // A plain type edits the base's controller; a block replaces it whole after loading (so the
+  // base's own controller block is never read as the entry's type).
+  if (!entry.block) overrides.push_back({"controller.type", entry.spec.type, entry.where});
   try {
     Scenario sc = load_scenario_file(spec.base, overrides);
     if (entry.block) sc.controller = entry.spec;  // the whole block replaces the base's

@@ -234,6 +234,23 @@ TEST(Campaign, NamedBlockEntriesRunTheirOwnGains) {
   }
 }
 
+TEST(Campaign, ABlockEntryReplacesABaseControllerOfAnotherShape) {
+  // The base's controller is open_loop with its torque list: a block entry of another type
+  // replaces it whole (a plain type would edit it, and nn_itsmc takes no torque).
+  TempDir dir("campaign");
+  short_base(dir);
+  const std::string base = read_file(dir.path() / "base.yaml");
+  dir.write("open.yaml", replaced(base, "controller: { type: nn_itsmc }",
+                                  "controller: { type: open_loop, torque: [\"0\", \"0\", \"0\"] }"));
+  const CampaignSpec spec = load_campaign_file(dir.write(
+      "c.yaml", "base: open.yaml\ncontrollers: [{ name: nn, type: nn_itsmc, preset: paper }]\nepisodes: 2\nseed: 1\n"
+                "vary:\n  parameters.A: { uniform: [0.1, 0.4] }\n"));
+  const CampaignResult r = run_campaign(spec, {});
+  ASSERT_EQ(r.rows.size(), 2u);
+  EXPECT_EQ(episode_scenario(spec, 0, 0).controller.type, "nn_itsmc");
+  EXPECT_EQ(episode_scenario(spec, 0, 0).controller.preset, "paper");
+}
+
 TEST(Campaign, BadBlockEntriesAreReportedAtTheirLine) {
   TempDir dir("campaign");
   short_base(dir);
