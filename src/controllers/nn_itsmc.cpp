@@ -68,19 +68,19 @@ NnItsmcGains NnItsmcGains::paper() {
 }
 
 GainProblem NnItsmcGains::validate() const {
-  const struct {
+  struct Named {
     const char* name;
     double value;
-  } positives[] = {{"lambda", lambda}, {"mu", mu},   {"nu", nu},
-                   {"sigma", sigma},   {"k1", k1},   {"k2", k2},
-                   {"rbf_width", rbf_width}, {"p_width", p_width}, {"rotor_inertia", rotor_inertia}, {"gear_ratio", gear_ratio},
-                   {"boundary_layer", boundary_layer}};
+  };
+  const Named positives[] = {{"lambda", lambda},       {"mu", mu},
+                             {"nu", nu},               {"sigma", sigma},
+                             {"k1", k1},               {"k2", k2},
+                             {"rbf_width", rbf_width}, {"p_width", p_width},
+                             {"rotor_inertia", rotor_inertia}, {"gear_ratio", gear_ratio},
+                             {"boundary_layer", boundary_layer}};
   for (const auto& p : positives)
     if (!positive_finite(p.value)) return {p.name, "a finite number > 0", ""};
-  const struct {
-    const char* name;
-    double value;
-  } rates[] = {{"xi_f", xi_f}, {"xi_p", xi_p}, {"xi_gamma", xi_gamma}, {"psi", psi}, {"leakage", leakage}};
+  const Named rates[] = {{"xi_f", xi_f}, {"xi_p", xi_p}, {"xi_gamma", xi_gamma}, {"psi", psi}, {"leakage", leakage}};
   for (const auto& r : rates)
     if (!non_negative_finite(r.value)) return {r.name, "a finite number >= 0", ""};
   if (!(alpha2 > 1.0 && alpha2 < 2.0)) return {"alpha2", "1 < alpha2 < 2 (Eq. 9)", ""};
@@ -91,10 +91,9 @@ GainProblem NnItsmcGains::validate() const {
   if (!std::isfinite(p_centre_min)) return {"p_centre_min", "a finite number", ""};
   if (!(p_centre_max > p_centre_min) || !std::isfinite(p_centre_max))
     return {"p_centre_max", "a finite number > p_centre_min", "p_centre_min"};
-  if (!(w_f_max > 0.0)) return {"w_f_max", "a number > 0 (for no bound: preset paper, and leave the gain out)", ""};
-  if (!(w_p_max > 0.0)) return {"w_p_max", "a number > 0 (for no bound: preset paper, and leave the gain out)", ""};
-  if (!(w_gamma_max > 0.0)) return {"w_gamma_max", "a number > 0 (for no bound: preset paper, and leave the gain out)", ""};
-  if (!(eps_max > 0.0)) return {"eps_max", "a number > 0 (for no bound: preset paper, and leave the gain out)", ""};
+  const Named bounds[] = {{"w_f_max", w_f_max}, {"w_p_max", w_p_max}, {"w_gamma_max", w_gamma_max}, {"eps_max", eps_max}};
+  for (const auto& b : bounds)  // +inf (no projection) passes
+    if (!(b.value > 0.0)) return {b.name, "a number > 0 (for no bound: preset paper, and leave the gain out)", ""};
   return {};
 }
 

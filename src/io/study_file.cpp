@@ -150,8 +150,9 @@ Study load_study_file(const std::string& path) {
   if (auto fv = m.get("figures")) {
     const std::string fwhat = "a list of figures ({name, kind, scenario, controller or controllers, title})";
     std::set<std::string> seen;
-    std::vector<std::string> scenario_names;
+    std::vector<std::string> scenario_names, controller_names;
     for (const auto& sc : study.scenarios) scenario_names.push_back(sc.name);
+    for (const auto& c : study.controllers) controller_names.push_back(c.name);
     for (const Value& v : io::read_list(*fv, -1, fwhat)) {
       const Map f(v, {"name", "kind", "scenario", "controller", "controllers", "title"},
                   "a figure: a map {name, kind, scenario, controller or controllers, title}");
@@ -161,18 +162,15 @@ Study load_study_file(const std::string& path) {
       fig.kind = io::read_choice(f.require("kind", "one of: " + io::join(kFigureKinds)), kFigureKinds);
       fig.scenario = io::read_choice(f.require("scenario", "the name of one of the scenarios"), scenario_names);
       if (fig.kind == "observer") {
-        std::vector<std::string> names;
-        for (const auto& c : study.controllers) names.push_back(c.name);
-        fig.controller = io::read_choice(f.require("controller", "the name of the controller whose observer is drawn"), names);
+        fig.controller = io::read_choice(f.require("controller", "the name of the controller whose observer is drawn"),
+                                         controller_names);
         f.restrict_keys({"name", "kind", "scenario", "controller", "title"}, "of an observer figure (it draws one controller)");
       } else {
         f.restrict_keys({"name", "kind", "scenario", "title", "controllers"}, "of a " + fig.kind + " figure");
-        std::vector<std::string> names;
-        for (const auto& c : study.controllers) names.push_back(c.name);
         if (auto cv = f.get("controllers")) {
           std::set<std::string> drawn;
           for (const Value& c : io::read_list(*cv, -1, "a list of controller names (the entries drawn)")) {
-            fig.controllers.push_back(io::read_choice(c, names));
+            fig.controllers.push_back(io::read_choice(c, controller_names));
             unique(c, fig.controllers.back(), drawn);
           }
         }
