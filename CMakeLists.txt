@@ -26,7 +26,7 @@ find_package(fmt REQUIRED)
 # URDF robots (src/io/urdf_robot.cpp): Debian's liburdfdom-dev ships urdfdom-config.cmake.
 find_package(urdfdom REQUIRED)
 find_package(Boost 1.74 REQUIRED)  # Boost.Math (header-only): the campaign statistics
-# pagmo2 (Debian libpagmo-dev): the optimisers of `mrm-ftc tune` (src/tuning_optimizer.cpp).
+# pagmo2 (Debian libpagmo-dev): the optimisers of `mrm-ftc tune` (src/tuning/optimizer.cpp).
 find_package(Pagmo REQUIRED)
 
 # MuJoCo (Debian libmujoco-dev) is the independent reference simulator for tests and benchmarks.
@@ -56,41 +56,84 @@ add_library(mrm_warnings INTERFACE)
 target_compile_options(mrm_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror
   $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
-file(GLOB MRM_SOURCES CONFIGURE_DEPENDS src/*.cpp src/io/*.cpp src/controllers/*.cpp src/plant/*.cpp)
-add_library(mrm ${MRM_SOURCES})
+# ---- The library, in layers (docs/architecture.md): each target links only the ones below it. ----
+#   mrm::core         source locations, InputError, text helpers, data directories, the thread pool
+#   mrm::controllers  the joint-controller interfaces and the paper's laws: Eigen alone
+#   mrm::sim          multibody, plant (muParser for expressions), simulation
+#   mrm::io           every file loader (yaml-cpp, urdfdom)
+#   mrm::experiments  output, campaign, tuning, study (nlohmann-json, Boost.Math, pagmo2)
+#   mrm::mrm          all of them
+# The version, in one place (this file's project()), for the code: mrm/version.hpp.
+configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/mrm/version.hpp @ONLY)
+set(MRM_LAYER_TARGETS mrm_core mrm_controllers mrm_sim mrm_io mrm_experiments)
+function(mrm_add_layer target export_name)
+  set(sources)
+  foreach(dir ${ARGN})
+    file(GLOB dir_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${dir}/*.cpp)
+    list(APPEND sources ${dir_sources})
+  endforeach()
+  add_library(${target} STATIC ${sources})
+  add_library(mrm::${export_name} ALIAS ${target})
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${export_name} POSITION_INDEPENDENT_CODE ON)
+  target_include_directories(${target} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
+    $<INSTALL_INTERFACE:include>)
+  target_link_libraries(${target} PRIVATE $<BUILD_INTERFACE:mrm_warnings>)
+  if(MRM_TEST_INJECT_ALLOC)
+    target_compile_definitions(${target} PRIVATE MRM_TEST_INJECT_ALLOC)
+  endif()
+endfunction()
+
+mrm_add_layer(mrm_core core core)
+target_link_libraries(mrm_core PRIVATE fmt::fmt ${CMAKE_DL_LIBS})
+mrm_add_layer(mrm_controllers controllers controllers)
+target_link_libraries(mrm_controllers PUBLIC Eigen3::Eigen)
+mrm_add_layer(mrm_sim sim multibody plant simulation)
+target_link_libraries(mrm_sim PUBLIC mrm_core mrm_controllers Eigen3::Eigen PRIVATE muparser::muparser fmt::fmt)
+mrm_add_layer(mrm_io io io)
+target_link_libraries(mrm_io PUBLIC mrm_sim PRIVATE yaml-cpp urdfdom::urdfdom_model Boost::headers fmt::fmt)
+mrm_add_layer(mrm_experiments experiments output campaign tuning study)
+target_link_libraries(mrm_experiments PUBLIC mrm_io
+  PRIVATE nlohmann_json::nlohmann_json Boost::headers Pagmo::pagmo fmt::fmt)
+add_library(mrm INTERFACE)
 add_library(mrm::mrm ALIAS mrm)
-if(MRM_TEST_INJECT_ALLOC)
-  target_compile_definitions(mrm PRIVATE MRM_TEST_INJECT_ALLOC)
-endif()
-target_include_directories(mrm PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>)
-target_link_libraries(mrm PUBLIC Eigen3::Eigen PRIVATE Boost::headers yaml-cpp muparser::muparser nlohmann_json::nlohmann_json fmt::fmt urdfdom::urdfdom_model Pagmo::pagmo mrm_warnings)
+target_link_libraries(mrm INTERFACE mrm_experiments)
+
 include(GNUInstallDirs)
-# Shipped data (models/, scenarios/, scripts/) is found next to the program (mrm/data_dirs.hpp):
+# Shipped data (models/, scenarios/, scripts/) is found next to the program (mrm/core/data_dirs.hpp):
 # the build tree gets the installed layout BUILD/share/mrm/* as links to the source directories,
 # so that no source path is compiled into anything; only the configured install directory is,
 # as the last resort for programs of one's own (and only into the one file that reads it, so that
 # every other object file is the same in any checkout and a compiler cache can share it).
-set_source_files_properties(src/data_dirs.cpp PROPERTIES COMPILE_DEFINITIONS
+set_source_files_properties(src/core/data_dirs.cpp PROPERTIES COMPILE_DEFINITIONS
   "MRM_INSTALLED_DATA_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/mrm\"")
-target_link_libraries(mrm PRIVATE ${CMAKE_DL_LIBS})
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/mrm)
 foreach(kind models scenarios scripts)
   file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${kind} ${CMAKE_BINARY_DIR}/share/mrm/${kind} SYMBOLIC)
 endforeach()
-set_target_properties(mrm PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-add_executable(mrm-ftc app/mrm_ftc.cpp app/reproduce.cpp app/run_scenario.cpp app/campaign.cpp
-               app/campaign_progress.cpp app/tune.cpp)
+# The layer check (cmake/check_layers.cmake): no header or source includes a layer above its own,
+# nor a third-party library its layer does not link. Run at every build, so that an upward include
+# fails the build; tests/CMakeLists.txt checks that a deliberate one does.
+add_custom_target(mrm_layer_check ALL
+  COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_layers.cmake
+  COMMENT "Checking that every include runs downwards (cmake/check_layers.cmake)" VERBATIM)
+foreach(layer ${MRM_LAYER_TARGETS})
+  add_dependencies(${layer} mrm_layer_check)
+endforeach()
+
+add_executable(mrm-ftc app/main.cpp app/commands/simulate.cpp app/commands/validate.cpp app/commands/export_mjcf.cpp
+               app/commands/run_scenario.cpp app/commands/reproduce.cpp app/commands/campaign.cpp
+               app/commands/progress.cpp app/commands/tune.cpp)
 target_link_libraries(mrm-ftc PRIVATE mrm CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt mrm_warnings)
 # MPI (optional): `mpirun -n R mrm-ftc campaign ...` spreads a campaign's episodes over R ranks.
 find_package(MPI COMPONENTS CXX)
 if(MPI_CXX_FOUND)
-  target_sources(mrm-ftc PRIVATE app/campaign_mpi.cpp)
+  target_sources(mrm-ftc PRIVATE app/commands/campaign_mpi.cpp)
   target_link_libraries(mrm-ftc PRIVATE MPI::MPI_CXX)
 else()
-  target_sources(mrm-ftc PRIVATE app/campaign_no_mpi.cpp)
+  target_sources(mrm-ftc PRIVATE app/commands/campaign_no_mpi.cpp)
   message(STATUS "MPI not found: campaigns run on threads only (install libopenmpi-dev for mpirun)")
 endif()
 
@@ -129,14 +172,20 @@ if(MRM_BUILD_FUZZ)
 endif()
 
 include(CMakePackageConfigHelpers)
-install(TARGETS mrm mrm_warnings EXPORT mrmTargets
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+# Installed as components of find_package(mrm), one export set each (cmake/mrmConfig.cmake.in):
+# find_package(mrm COMPONENTS controllers) finds Eigen and nothing else.
+foreach(layer core controllers sim io experiments)
+  install(TARGETS mrm_${layer} EXPORT mrm-${layer}-targets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(EXPORT mrm-${layer}-targets NAMESPACE mrm:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mrm)
+endforeach()
+install(TARGETS mrm EXPORT mrm-mrm-targets)
+install(EXPORT mrm-mrm-targets NAMESPACE mrm:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mrm)
 install(TARGETS mrm-ftc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/mrm DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/mrm/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mrm)
 install(DIRECTORY models scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/mrm)
 install(PROGRAMS scripts/plot_figures.py scripts/plot_campaign.py scripts/plot_tuning.py DESTINATION ${CMAKE_INSTALL_DATADIR}/mrm/scripts)
-install(EXPORT mrmTargets NAMESPACE mrm:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mrm)
 configure_package_config_file(cmake/mrmConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/mrmConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mrm)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/mrmConfigVersion.cmake COMPATIBILITY SameMajorVersion)

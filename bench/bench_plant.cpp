@@ -21,12 +21,12 @@
 #include <vector>
 
 #include "chain_model.hpp"
-#include "mrm/dynamics.hpp"
+#include "mrm/multibody/dynamics.hpp"
 #include "mrm/io/robot_file.hpp"
 #include "mrm/io/scenario_file.hpp"
-#include "mrm/plant.hpp"
-#include "mrm/run.hpp"
-#include "mrm/simulator.hpp"
+#include "mrm/plant/plant.hpp"
+#include "mrm/simulation/run.hpp"
+#include "mrm/simulation/simulator.hpp"
 
 namespace {
 

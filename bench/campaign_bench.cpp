@@ -13,8 +13,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "mrm/campaign.hpp"
-#include "mrm/run.hpp"
+#include "mrm/campaign/campaign.hpp"
+#include "mrm/simulation/run.hpp"
 
 namespace {
 using Clock = std::chrono::steady_clock;

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "mrm/model.hpp"
+#include "mrm/multibody/model.hpp"
 
 namespace mrm_bench {
 

@@ -34,11 +34,11 @@
 #include "mujoco_support.hpp"
 #include "mrm/io/robot_file.hpp"
 #include "mrm/io/scenario_file.hpp"
-#include "mrm/mjcf.hpp"
-#include "mrm/model.hpp"
-#include "mrm/plant.hpp"
-#include "mrm/run.hpp"
-#include "mrm/simulator.hpp"
+#include "mrm/io/mjcf.hpp"
+#include "mrm/multibody/model.hpp"
+#include "mrm/plant/plant.hpp"
+#include "mrm/simulation/run.hpp"
+#include "mrm/simulation/simulator.hpp"
 
 namespace {
 

@@ -4,9 +4,9 @@
 // episode owns its Simulator, so episodes can run on separate threads).
 #include <cstdio>
 
-#include "mrm/io/input_error.hpp"
+#include "mrm/core/input_error.hpp"
 #include "mrm/io/scenario_file.hpp"
-#include "mrm/run.hpp"
+#include "mrm/simulation/run.hpp"
 
 int main(int argc, char** argv) {
   if (argc != 2) {

@@ -1,7 +1,9 @@
 # libFuzzer targets (clang; configured through MRM_BUILD_FUZZ, cmake/sanitizers.cmake). The
 # library is instrumented for coverage so that the fuzzer is guided by the loaders' branches;
 # yaml-cpp and muParser are Debian's (not instrumented). scripts/fuzz.sh runs them.
-target_compile_options(mrm PRIVATE -fsanitize=fuzzer-no-link)
+foreach(layer ${MRM_LAYER_TARGETS})
+  target_compile_options(${layer} PRIVATE -fsanitize=fuzzer-no-link)
+endforeach()
 
 foreach(name fuzz_scenario_loader fuzz_robot_loader fuzz_expression)
   add_executable(${name} ${name}.cpp)

@@ -11,7 +11,7 @@
 
 #include "fuzz_support.hpp"
 #include "mrm/io/scenario_file.hpp"
-#include "mrm/run.hpp"
+#include "mrm/simulation/run.hpp"
 
 #ifndef MRM_FUZZ_CORPUS_DIR
 #error "MRM_FUZZ_CORPUS_DIR (fuzz/corpus) is set by fuzz/CMakeLists.txt"

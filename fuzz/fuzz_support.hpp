@@ -8,7 +8,7 @@
 #include <cstring>
 #include <string>
 
-#include "mrm/io/input_error.hpp"
+#include "mrm/core/input_error.hpp"
 
 namespace mrm_fuzz {
 

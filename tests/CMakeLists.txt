@@ -98,3 +98,8 @@ if(NOT MRM_ONLY_THREADED_TESTS)
     set_tests_properties(campaign_mpi PROPERTIES TIMEOUT 600)
   endif()
 endif()
+
+# The layer check passes on the tree and fails on deliberate violations (an upward include, a
+# library the layer does not link, a file outside the layers).
+add_test(NAME layer_check_red COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layer_check_red.sh ${PROJECT_SOURCE_DIR}
+                                      ${CMAKE_CURRENT_BINARY_DIR}/layer_check_scratch)

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "mrm/io/input_error.hpp"
+#include "mrm/core/input_error.hpp"
 
 namespace mrm::test_support {
 

@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "mrm/campaign.hpp"
-#include "mrm/io/input_error.hpp"
+#include "mrm/campaign/campaign.hpp"
+#include "mrm/core/input_error.hpp"
 #include "temp_dir.hpp"
 
 using namespace mrm;

@@ -7,7 +7,7 @@
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 
-#include "mrm/dynamics.hpp"
+#include "mrm/multibody/dynamics.hpp"
 #include "test_support.hpp"
 
 using namespace mrm;

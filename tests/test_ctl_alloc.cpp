@@ -9,8 +9,8 @@
 #include <cmath>
 #include <set>
 
-#include "mrm/controllers/factory.hpp"
-#include "mrm/io/input_error.hpp"
+#include "mrm/simulation/controller_factory.hpp"
+#include "mrm/core/input_error.hpp"
 #include "realtime_counter.hpp"
 #include "test_ctl_support.hpp"
 

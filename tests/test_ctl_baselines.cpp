@@ -4,12 +4,12 @@
 
 #include <cmath>
 
-#include "mrm/controllers/computed_torque.hpp"
+#include "mrm/simulation/computed_torque.hpp"
 #include "mrm/controllers/jtf_model.hpp"
 #include "mrm/controllers/nftsmc.hpp"
 #include "mrm/controllers/pd_jtf.hpp"
 #include "mrm/controllers/pid_smc.hpp"
-#include "mrm/plant.hpp"
+#include "mrm/plant/plant.hpp"
 #include "test_ctl_support.hpp"
 
 using namespace mrm;

@@ -8,12 +8,13 @@
 #include <utility>
 #include <vector>
 
-#include "mrm/controllers/factory.hpp"
+#include "mrm/simulation/controller_factory.hpp"
+#include "mrm/simulation/gain_reader.hpp"
 #include "mrm/controllers/nftsmc.hpp"
 #include "mrm/controllers/nn_itsmc.hpp"
 #include "mrm/controllers/pid_smc.hpp"
 #include "input_error_checks.hpp"
-#include "mrm/io/input_error.hpp"
+#include "mrm/core/input_error.hpp"
 #include "test_ctl_support.hpp"
 
 using namespace mrm;

@@ -15,7 +15,7 @@
 
 #include "mrm/controllers/nn_itsmc.hpp"
 #include "mrm/io/scenario_file.hpp"
-#include "mrm/simulator.hpp"
+#include "mrm/simulation/simulator.hpp"
 #include "test_ctl_support.hpp"
 
 using namespace mrm;

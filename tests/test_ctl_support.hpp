@@ -14,10 +14,10 @@
 #include <string>
 #include <vector>
 
-#include "mrm/controller.hpp"
-#include "mrm/controllers/factory.hpp"
-#include "mrm/model.hpp"
-#include "mrm/scenario.hpp"
+#include "mrm/controllers/arm_controller.hpp"
+#include "mrm/simulation/controller_factory.hpp"
+#include "mrm/multibody/model.hpp"
+#include "mrm/simulation/scenario.hpp"
 
 namespace mrm::ctl_test {
 

@@ -10,7 +10,7 @@
 #include <map>
 #include <string>
 
-#include "mrm/controllers/factory.hpp"
+#include "mrm/simulation/controller_factory.hpp"
 #include "test_ctl_support.hpp"
 
 using namespace mrm;

@@ -1,11 +1,11 @@
-// Where shipped data is found (mrm/data_dirs.hpp): the kind's own variable, then MRM_DATA_DIR,
+// Where shipped data is found (mrm/core/data_dirs.hpp): the kind's own variable, then MRM_DATA_DIR,
 // then BUILD/share/mrm beside the program (links to the source tree's directories).
 #include <gtest/gtest.h>
 #include <stdlib.h>
 
 #include <filesystem>
 
-#include "mrm/data_dirs.hpp"
+#include "mrm/core/data_dirs.hpp"
 #include "mrm/io/robot_file.hpp"
 
 namespace fs = std::filesystem;

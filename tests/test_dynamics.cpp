@@ -5,8 +5,8 @@
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 
-#include "mrm/dynamics.hpp"
-#include "mrm/plant.hpp"
+#include "mrm/multibody/dynamics.hpp"
+#include "mrm/plant/plant.hpp"
 #include "test_support.hpp"
 
 using namespace mrm;

@@ -4,7 +4,7 @@
 
 #include <algorithm>
 
-#include "mrm/expression.hpp"
+#include "mrm/plant/expression.hpp"
 
 using namespace mrm;
 

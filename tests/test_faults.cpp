@@ -4,7 +4,7 @@
 #include <Eigen/Dense>
 #include <random>
 
-#include "mrm/plant.hpp"
+#include "mrm/plant/plant.hpp"
 #include "test_support.hpp"
 
 using namespace mrm;

@@ -10,8 +10,8 @@
 #include <sstream>
 #include <string>
 
-#include "mrm/io/input_error.hpp"
-#include "mrm/output_transaction.hpp"
+#include "mrm/core/input_error.hpp"
+#include "mrm/output/output_transaction.hpp"
 #include "temp_dir.hpp"
 
 namespace fs = std::filesystem;

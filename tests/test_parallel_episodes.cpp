@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "mrm/io/scenario_file.hpp"
-#include "mrm/run.hpp"
-#include "mrm/simulator.hpp"
+#include "mrm/simulation/run.hpp"
+#include "mrm/simulation/simulator.hpp"
 
 using namespace mrm;
 

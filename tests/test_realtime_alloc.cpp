@@ -4,12 +4,12 @@
 // scripts/check_realtime_tests.sh shows these tests fail when an allocation is added.
 #include <gtest/gtest.h>
 
-#include "mrm/campaign.hpp"
+#include "mrm/campaign/campaign.hpp"
 #include "mrm/io/scenario_file.hpp"
-#include "mrm/output.hpp"
-#include "mrm/plant.hpp"
-#include "mrm/run.hpp"
-#include "mrm/simulator.hpp"
+#include "mrm/output/run_output.hpp"
+#include "mrm/plant/plant.hpp"
+#include "mrm/simulation/run.hpp"
+#include "mrm/simulation/simulator.hpp"
 #include "realtime_counter.hpp"
 #include "temp_dir.hpp"
 #include "test_support.hpp"

@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "mrm/io/input_error.hpp"
-#include "mrm/reference.hpp"
+#include "mrm/core/input_error.hpp"
+#include "mrm/simulation/reference.hpp"
 
 using namespace mrm;
 

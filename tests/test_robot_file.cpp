@@ -11,7 +11,7 @@
 #include <string>
 #include <unistd.h>
 
-#include "mrm/io/input_error.hpp"
+#include "mrm/core/input_error.hpp"
 #include "mrm/io/robot_file.hpp"
 
 namespace fs = std::filesystem;

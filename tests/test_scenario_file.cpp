@@ -19,7 +19,7 @@
 #include <sstream>
 #include <string>
 
-#include "mrm/io/input_error.hpp"
+#include "mrm/core/input_error.hpp"
 #include "mrm/io/robot_file.hpp"
 #include "mrm/io/scenario_file.hpp"
 

@@ -6,9 +6,9 @@
 #include <string>
 
 #include "input_error_checks.hpp"
-#include "mrm/io/input_error.hpp"
+#include "mrm/core/input_error.hpp"
 #include "mrm/io/scenario_file.hpp"
-#include "mrm/run.hpp"
+#include "mrm/simulation/run.hpp"
 
 using mrm::InputError;
 using mrm::test_support::replace;

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "mrm/sensors.hpp"
+#include "mrm/simulation/sensors.hpp"
 
 using namespace mrm;
 

@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "mrm/controllers/factory.hpp"
+#include "mrm/simulation/controller_factory.hpp"
 #include "mrm/io/scenario_file.hpp"
-#include "mrm/output.hpp"
-#include "mrm/simulator.hpp"
+#include "mrm/output/run_output.hpp"
+#include "mrm/simulation/simulator.hpp"
 #include "temp_dir.hpp"
 
 namespace fs = std::filesystem;

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "mrm/io/scenario_file.hpp"
-#include "mrm/run.hpp"
+#include "mrm/simulation/run.hpp"
 
 using namespace mrm;
 

@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "mrm/io/scenario_file.hpp"
-#include "mrm/run.hpp"
+#include "mrm/simulation/run.hpp"
 
 using namespace mrm;
 

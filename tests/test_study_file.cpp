@@ -10,8 +10,8 @@
 #include <string>
 
 #include "input_error_checks.hpp"
-#include "mrm/io/input_error.hpp"
-#include "mrm/study.hpp"
+#include "mrm/core/input_error.hpp"
+#include "mrm/study/study.hpp"
 #include "temp_dir.hpp"
 
 namespace fs = std::filesystem;

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "mrm/io/robot_file.hpp"
-#include "mrm/model.hpp"
+#include "mrm/multibody/model.hpp"
 
 namespace mrm::test_support {
 

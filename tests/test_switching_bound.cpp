@@ -1,5 +1,5 @@
 // The switching gains of the JTF sliding-mode baselines (pid_smc, nftsmc) against what their
-// switching term must reject (mrm/controllers/switching_bound.hpp, docs/controllers.md "The
+// switching term must reject (mrm/simulation/switching_bound.hpp, docs/controllers.md "The
 // switching gain's bound"): the bound is computed from the model and the scenario, the defaults
 // exceed it with a 20 % margin on every shipped arm, and a gain below it fails to track.
 #include <gtest/gtest.h>
@@ -9,9 +9,9 @@
 
 #include "mrm/controllers/nftsmc.hpp"
 #include "mrm/controllers/pid_smc.hpp"
-#include "mrm/controllers/switching_bound.hpp"
+#include "mrm/simulation/switching_bound.hpp"
 #include "mrm/io/scenario_file.hpp"
-#include "mrm/run.hpp"
+#include "mrm/simulation/run.hpp"
 
 namespace {
 

@@ -17,9 +17,9 @@
 #include <vector>
 
 #include "mrm/io/scenario_file.hpp"
-#include "mrm/output.hpp"
-#include "mrm/run.hpp"
-#include "mrm/simulator.hpp"
+#include "mrm/output/run_output.hpp"
+#include "mrm/simulation/run.hpp"
+#include "mrm/simulation/simulator.hpp"
 #include "temp_dir.hpp"
 
 using namespace mrm;

@@ -1,4 +1,4 @@
-// Equal-budget tuning (mrm/tuning.hpp, `mrm-ftc tune`): the fast case of tests/fixtures/tuning/
+// Equal-budget tuning (mrm/tuning/tuning.hpp, `mrm-ftc tune`): the fast case of tests/fixtures/tuning/
 // (2 controllers, 2 training episodes of 0.3 s, 16 evaluations each, 4 held-out episodes).
 #include <gtest/gtest.h>
 
@@ -8,10 +8,10 @@
 #include <map>
 
 #include "input_error_checks.hpp"
-#include "mrm/campaign.hpp"
-#include "mrm/io/input_error.hpp"
+#include "mrm/campaign/campaign.hpp"
+#include "mrm/core/input_error.hpp"
 #include "mrm/io/scenario_file.hpp"
-#include "mrm/tuning.hpp"
+#include "mrm/tuning/tuning.hpp"
 #include "temp_dir.hpp"
 
 using namespace mrm;

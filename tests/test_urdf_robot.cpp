@@ -13,7 +13,7 @@
 #include <string>
 
 #include "input_error_checks.hpp"
-#include "mrm/io/input_error.hpp"
+#include "mrm/core/input_error.hpp"
 #include "mrm/io/robot_file.hpp"
 #include "temp_dir.hpp"
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "common.hpp"
-#include "mrm/campaign.hpp"
+#include "mrm/campaign/campaign.hpp"
 
 namespace mrm::python {
 namespace {

@@ -9,8 +9,8 @@
 #include <memory>
 #include <string>
 
-#include "mrm/scenario.hpp"
-#include "mrm/simulator.hpp"
+#include "mrm/simulation/scenario.hpp"
+#include "mrm/simulation/simulator.hpp"
 
 namespace mrm::python {
 

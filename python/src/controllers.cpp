@@ -3,8 +3,8 @@
 #include <cmath>
 
 #include "common.hpp"
-#include "mrm/controllers/factory.hpp"
-#include "mrm/io/input_error.hpp"
+#include "mrm/simulation/controller_factory.hpp"
+#include "mrm/core/input_error.hpp"
 #include "mrm/io/robot_file.hpp"
 
 namespace mrm::python {

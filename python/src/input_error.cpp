@@ -3,7 +3,7 @@
 #include <pybind11/eval.h>
 
 #include "common.hpp"
-#include "mrm/io/input_error.hpp"
+#include "mrm/core/input_error.hpp"
 
 namespace mrm::python {
 namespace {

@@ -3,7 +3,7 @@
 #include <optional>
 
 #include "common.hpp"
-#include "mrm/study.hpp"
+#include "mrm/study/study.hpp"
 
 namespace mrm::python {
 namespace {

@@ -1,6 +1,6 @@
 // A scenario argument (path or dict) -> a Scenario, and the simulator built from it.
 #include "common.hpp"
-#include "mrm/run.hpp"
+#include "mrm/simulation/run.hpp"
 #include "mrm/io/scenario_file.hpp"
 
 namespace mrm::python {

@@ -4,8 +4,8 @@
 #include <vector>
 
 #include "common.hpp"
-#include "mrm/output.hpp"
-#include "mrm/trajectory_columns.hpp"
+#include "mrm/output/run_output.hpp"
+#include "mrm/simulation/trajectory_columns.hpp"
 
 namespace mrm::python {
 namespace {

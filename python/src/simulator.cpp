@@ -3,7 +3,7 @@
 #include <stdexcept>
 
 #include "common.hpp"
-#include "mrm/plant.hpp"
+#include "mrm/plant/plant.hpp"
 
 namespace mrm::python {
 namespace {

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "mrm/controllers/decentralized_factory.hpp"
+#include "mrm/controllers/command.hpp"
 #include "mrm/controllers/jtf_model.hpp"
 #include "../realtime_violation.hpp"
 
@@ -133,14 +133,6 @@ ControlStatus NftsmcJointController::update(const JointSignals& in, double dt, d
   const double command = jtf_command(B_, in.tau_s, gains_.gear_ratio, a);
   if (!accept_command(command, u)) return ControlStatus::non_finite;
   return ControlStatus::ok;
-}
-
-std::unique_ptr<ArmController> make_nftsmc_controller(const ControllerSpec& spec, const ControllerContext& ctx) {
-  return make_decentralized<NftsmcGains>(spec, ctx, "nftsmc", read_sliding_mode_options,
-                                        [](NftsmcGains g, const SlidingModeOptions& o) {
-                                          g.k = o.joint_acceleration(g.k, jtf_input_gain(g.rotor_inertia, g.gear_ratio));
-                                          return std::make_unique<NftsmcJointController>(g, o.switching);
-                                        });
 }
 
 }  // namespace mrm

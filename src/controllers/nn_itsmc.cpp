@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "mrm/controllers/decentralized_factory.hpp"
+#include "mrm/controllers/command.hpp"
 #include "../realtime_violation.hpp"
 
 namespace mrm {
@@ -214,27 +214,6 @@ double NnItsmcJointController::diagnostic(int k) const noexcept {
     case 9: return surface_.integral();
     default: return 0.0;
   }
-}
-
-std::unique_ptr<ArmController> make_nn_itsmc_controller(const ControllerSpec& spec, const ControllerContext& ctx) {
-  auto read_options = [](GainReader& reader) {
-    NnItsmcOptions options;
-    options.observer = reader.read_bool("observer", true);
-    options.f_network = reader.read_bool("f_network", true);
-    options.p_network = reader.read_bool("p_network", true);
-    options.compensator = reader.read_bool("compensator", true);
-    options.super_twisting = reader.read_bool("super_twisting", true);
-    options.eps_adaptation = reader.read_bool("eps_adaptation", true);
-    options.switching = read_switching(reader);
-    options.loop_resolution = reader.read_word("loop_resolution", {"manifold", "full"}, "manifold") == "manifold"
-                                  ? LoopResolution::manifold
-                                  : LoopResolution::full;
-    return options;
-  };
-  return make_decentralized<NnItsmcGains>(spec, ctx, "nn_itsmc", read_options,
-                                          [](const NnItsmcGains& g, const NnItsmcOptions& o) {
-                                            return std::make_unique<NnItsmcJointController>(g, o);
-                                          });
 }
 
 }  // namespace mrm

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "mrm/controllers/decentralized_factory.hpp"
+#include "mrm/controllers/command.hpp"
 #include "mrm/controllers/jtf_model.hpp"
 #include "../realtime_violation.hpp"
 
@@ -43,13 +43,6 @@ ControlStatus PdJtfJointController::update(const JointSignals& in, double dt, do
   const double command = jtf_command(B_, in.tau_s, gains_.gear_ratio, a);
   if (!accept_command(command, u)) return ControlStatus::non_finite;
   return ControlStatus::ok;
-}
-
-std::unique_ptr<ArmController> make_pd_jtf_controller(const ControllerSpec& spec, const ControllerContext& ctx) {
-  struct NoOptions {};
-  return make_decentralized<PdJtfGains>(
-      spec, ctx, "pd_jtf", [](GainReader&) { return NoOptions{}; },
-      [](const PdJtfGains& g, NoOptions) { return std::make_unique<PdJtfJointController>(g); });
 }
 
 }  // namespace mrm

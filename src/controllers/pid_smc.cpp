@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "mrm/controllers/decentralized_factory.hpp"
+#include "mrm/controllers/command.hpp"
 #include "mrm/controllers/jtf_model.hpp"
 #include "../realtime_violation.hpp"
 
@@ -76,14 +76,6 @@ const char* PidSmcJointController::diagnostic_name(int k) const noexcept {
 
 double PidSmcJointController::diagnostic(int k) const noexcept {
   return k == 0 ? s_ : (k == 1 ? integral_e_ : 0.0);
-}
-
-std::unique_ptr<ArmController> make_pid_smc_controller(const ControllerSpec& spec, const ControllerContext& ctx) {
-  return make_decentralized<PidSmcGains>(spec, ctx, "pid_smc", read_sliding_mode_options,
-                                         [](PidSmcGains g, const SlidingModeOptions& o) {
-                                           g.k_switch = o.joint_acceleration(g.k_switch, jtf_input_gain(g.rotor_inertia, g.gear_ratio));
-                                           return std::make_unique<PidSmcJointController>(g, o.switching);
-                                         });
 }
 
 }  // namespace mrm

@@ -8,10 +8,10 @@
 #include <fmt/format.h>
 #include <unordered_map>
 
-#include "mrm/data_dirs.hpp"
-#include "mrm/io/input_error.hpp"
+#include "mrm/core/data_dirs.hpp"
+#include "mrm/core/input_error.hpp"
 #include "key_paths.hpp"
-#include "mrm/io/words.hpp"
+#include "mrm/core/words.hpp"
 #include "robot_parts.hpp"
 #include "yaml_reader.hpp"
 

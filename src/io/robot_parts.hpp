@@ -4,7 +4,7 @@
 #include <Eigen/Core>
 #include <string>
 
-#include "mrm/model.hpp"
+#include "mrm/multibody/model.hpp"
 #include "yaml_reader.hpp"
 
 namespace mrm::io {

@@ -9,11 +9,11 @@
 #include <utility>
 #include <variant>
 
-#include "mrm/expression.hpp"
-#include "mrm/io/input_error.hpp"
+#include "mrm/plant/expression.hpp"
+#include "mrm/core/input_error.hpp"
 #include "mrm/io/robot_file.hpp"
 #include "key_paths.hpp"
-#include "mrm/io/words.hpp"
+#include "mrm/core/words.hpp"
 #include "yaml_reader.hpp"
 
 namespace mrm {

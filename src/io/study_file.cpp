@@ -4,10 +4,10 @@
 #include <optional>
 #include <set>
 
-#include "mrm/controllers/factory.hpp"
-#include "mrm/io/input_error.hpp"
+#include "mrm/simulation/controller_factory.hpp"
+#include "mrm/core/input_error.hpp"
 #include "mrm/io/scenario_file.hpp"
-#include "mrm/study.hpp"
+#include "mrm/io/study_file.hpp"
 #include "yaml_reader.hpp"
 
 namespace mrm {

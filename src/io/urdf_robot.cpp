@@ -25,7 +25,7 @@
 #include <string>
 #include <vector>
 
-#include "mrm/io/input_error.hpp"
+#include "mrm/core/input_error.hpp"
 #include "robot_parts.hpp"
 #include "yaml_reader.hpp"
 

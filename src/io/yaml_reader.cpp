@@ -13,8 +13,8 @@
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/parser.h>
 
-#include "mrm/expression.hpp"
-#include "mrm/io/words.hpp"
+#include "mrm/plant/expression.hpp"
+#include "mrm/core/words.hpp"
 
 namespace mrm::io {
 namespace {

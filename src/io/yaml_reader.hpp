@@ -15,8 +15,8 @@
 #include <utility>
 #include <vector>
 
-#include "mrm/io/input_error.hpp"
-#include "mrm/scenario.hpp"
+#include "mrm/core/input_error.hpp"
+#include "mrm/simulation/scenario.hpp"
 
 namespace mrm::io {
 

@@ -1,9 +1,9 @@
 #pragma once
 // The reuse of a plant expression's value while the variables it reads are unchanged
-// (detail::ExpressionMemo in mrm/plant.hpp). Inline: eval_memo runs per joint at every stage.
+// (detail::ExpressionMemo in mrm/plant/plant.hpp). Inline: eval_memo runs per joint at every stage.
 #include <cstring>
 
-#include "mrm/plant.hpp"
+#include "mrm/plant/plant.hpp"
 
 namespace mrm::detail {
 

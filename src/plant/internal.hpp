@@ -1,6 +1,6 @@
 #pragma once
 // The plant functions' door to PlantData's private state (not installed).
-#include "mrm/plant.hpp"
+#include "mrm/plant/plant.hpp"
 
 namespace mrm::detail {
 

@@ -1,4 +1,4 @@
-// Independent-reference checks: OUR dynamics and plant (src/dynamics.cpp, src/plant/) against
+// Independent-reference checks: OUR dynamics and plant (src/multibody/dynamics.cpp, src/plant/) against
 // MuJoCo (libmujoco 2.2.2), on models MuJoCo represents exactly (viscous friction only,
 // rotor_coupling: false). See docs/mujoco_reference.md.
 //
@@ -21,11 +21,11 @@
 #include <string>
 #include <vector>
 
-#include "mrm/dynamics.hpp"
+#include "mrm/multibody/dynamics.hpp"
 #include "mrm/io/robot_file.hpp"
-#include "mrm/mjcf.hpp"
-#include "mrm/model.hpp"
-#include "mrm/plant.hpp"
+#include "mrm/io/mjcf.hpp"
+#include "mrm/multibody/model.hpp"
+#include "mrm/plant/plant.hpp"
 #include "chain_model.hpp"
 #include "mujoco_support.hpp"
 #include "trajectory_compare.hpp"

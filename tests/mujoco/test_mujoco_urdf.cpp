@@ -30,10 +30,10 @@
 #include <string>
 
 #include "../temp_dir.hpp"
-#include "mrm/dynamics.hpp"
+#include "mrm/multibody/dynamics.hpp"
 #include "mrm/io/robot_file.hpp"
-#include "mrm/mjcf.hpp"
-#include "mrm/model.hpp"
+#include "mrm/io/mjcf.hpp"
+#include "mrm/multibody/model.hpp"
 #include "mujoco_support.hpp"
 #include "trajectory_compare.hpp"
 

@@ -7,8 +7,8 @@
 #include <cmath>
 
 #include "chain_model.hpp"
-#include "mrm/model.hpp"
-#include "mrm/plant.hpp"
+#include "mrm/multibody/model.hpp"
+#include "mrm/plant/plant.hpp"
 #include "mujoco_support.hpp"
 
 namespace mrm_mujoco_test {

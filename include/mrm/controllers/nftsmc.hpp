@@ -13,11 +13,9 @@
 // Paper gains: beta = 35, p = 5, q = 3, lambda = 7/5, k = 20 (no unit; paper()); alpha is not
 // given (1). The default k meets the reaching condition (docs/controllers.md).
 #include <array>
-#include <memory>
 
-#include "mrm/controller.hpp"
-#include "mrm/controllers/factory.hpp"
-#include "mrm/controllers/gain_reader.hpp"
+#include "mrm/controllers/gains.hpp"
+#include "mrm/controllers/joint_controller.hpp"
 #include "mrm/controllers/sliding_math.hpp"
 
 namespace mrm {
@@ -91,6 +89,5 @@ class NftsmcJointController final : public JointController {
   double s_ = 0.0;
 };
 
-std::unique_ptr<ArmController> make_nftsmc_controller(const ControllerSpec& spec, const ControllerContext& ctx);
 
 }  // namespace mrm

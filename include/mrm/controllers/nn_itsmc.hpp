@@ -26,12 +26,10 @@
 // docs/controllers.md gives the equation-to-function table and the reasons for (a)-(e).
 #include <array>
 #include <limits>
-#include <memory>
 #include <vector>
 
-#include "mrm/controller.hpp"
-#include "mrm/controllers/factory.hpp"
-#include "mrm/controllers/gain_reader.hpp"
+#include "mrm/controllers/gains.hpp"
+#include "mrm/controllers/joint_controller.hpp"
 #include "mrm/controllers/nn_itsmc_parts.hpp"
 
 namespace mrm {
@@ -131,6 +129,5 @@ class NnItsmcJointController final : public JointController {
   double chi_ = 0.0, s_ = 0.0, chi_dot_cmd_ = 0.0, f_hat_ = 0.0, p_hat_ = 0.0, gamma_hat_ = 0.0, omega_hat_ = 0.0;
 };
 
-std::unique_ptr<ArmController> make_nn_itsmc_controller(const ControllerSpec& spec, const ControllerContext& ctx);
 
 }  // namespace mrm

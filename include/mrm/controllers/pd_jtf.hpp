@@ -8,11 +8,9 @@
 // (Chosen over the plain u = tau_s/gamma - (kp e + kd de)/gamma because that form's bandwidth
 // depends on the unknown link inertia and its gains would have to change with gamma and I_m.)
 #include <array>
-#include <memory>
 
-#include "mrm/controller.hpp"
-#include "mrm/controllers/factory.hpp"
-#include "mrm/controllers/gain_reader.hpp"
+#include "mrm/controllers/gains.hpp"
+#include "mrm/controllers/joint_controller.hpp"
 
 namespace mrm {
 
@@ -40,6 +38,5 @@ class PdJtfJointController final : public JointController {
   double B_;
 };
 
-std::unique_ptr<ArmController> make_pd_jtf_controller(const ControllerSpec& spec, const ControllerContext& ctx);
 
 }  // namespace mrm

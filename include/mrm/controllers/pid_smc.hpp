@@ -10,11 +10,9 @@
 // so that s_dot = -kd k_switch sw(s) + kd (model error). sw = sgn (default) or sat(s/phi).
 // int(e) advances by explicit Euler after the command is computed.
 #include <array>
-#include <memory>
 
-#include "mrm/controller.hpp"
-#include "mrm/controllers/factory.hpp"
-#include "mrm/controllers/gain_reader.hpp"
+#include "mrm/controllers/gains.hpp"
+#include "mrm/controllers/joint_controller.hpp"
 #include "mrm/controllers/sliding_math.hpp"
 
 namespace mrm {
@@ -56,6 +54,5 @@ class PidSmcJointController final : public JointController {
   double s_ = 0.0;
 };
 
-std::unique_ptr<ArmController> make_pid_smc_controller(const ControllerSpec& spec, const ControllerContext& ctx);
 
 }  // namespace mrm

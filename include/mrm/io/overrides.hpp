@@ -4,7 +4,7 @@
 // validated exactly like a file written that way. Key paths: docs/file_formats.md "Key paths".
 #include <string>
 
-#include "mrm/scenario.hpp"
+#include "mrm/core/source_location.hpp"
 
 namespace mrm {
 

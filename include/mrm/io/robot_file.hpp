@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "mrm/io/overrides.hpp"
-#include "mrm/model.hpp"
+#include "mrm/multibody/model.hpp"
 
 namespace mrm {
 

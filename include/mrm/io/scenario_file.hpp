@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "mrm/io/overrides.hpp"
-#include "mrm/scenario.hpp"
+#include "mrm/simulation/scenario.hpp"
 
 namespace mrm {
 

@@ -3,7 +3,7 @@
 #include <cstdio>
 
 #include "mrm/io/scenario_file.hpp"
-#include "mrm/run.hpp"
+#include "mrm/simulation/run.hpp"
 
 int main(int argc, char** argv) {
   if (argc != 2) return 2;

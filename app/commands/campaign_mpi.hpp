@@ -1,0 +1,40 @@
+#pragma once
+// Campaigns across processes (MPI, optional at build time). The binary runs without mpirun: MPI
+// is initialized only when the environment says mpirun/mpiexec started this process. Under
+// `mpirun -n R`, rank 0 hands out episode indices one at a time to whichever rank asks (and
+// runs episodes itself on its own threads meanwhile); the others send back each episode's rows.
+// Only rank 0 writes anything.
+#include <functional>
+#include <vector>
+
+#include "mrm/campaign/campaign.hpp"
+
+namespace mrm::app {
+
+// Whether mpirun/mpiexec started this process (OpenMPI, MPICH or PMIx environment variables).
+bool launched_by_mpi();
+
+// MPI_Init_thread (MPI_THREAD_FUNNELED: only the main thread calls MPI) when launched_by_mpi(),
+// MPI_Finalize at the end; rank 0 of 1 otherwise. Throws when launched by mpirun but built
+// without MPI (every rank would run the whole campaign).
+class MpiSession {
+ public:
+  MpiSession();
+  ~MpiSession();
+  MpiSession(const MpiSession&) = delete;
+  MpiSession& operator=(const MpiSession&) = delete;
+  int rank() const noexcept { return rank_; }
+  int size() const noexcept { return size_; }
+
+ private:
+  int rank_ = 0, size_ = 1;
+  bool initialized_ = false;
+};
+
+// Rank 0: runs the episodes `todo` on `workers` local threads and on the other ranks, calling
+// done() for each finished episode (one call at a time, from any thread). Other ranks: run what
+// rank 0 hands out until it says stop. Needs size() > 1.
+void mpi_run_episodes(const MpiSession& mpi, const CampaignSpec& spec, int dof, int workers,
+                      const std::vector<long>& todo, const std::function<void(std::vector<EpisodeRow>&&)>& done);
+
+}  // namespace mrm::app

@@ -1,0 +1,51 @@
+#pragma once
+// The joint controller interface: what one module's controller sees and does.
+//
+// Decentralization is enforced by types: a JointController is handed a JointSignals, which holds
+// only what module i's own electronics can measure or know: its own joint position and velocity,
+// its own torque-sensor reading, its reference, its own clock and the command it issued last.
+// It never sees the applied torque, the true saturation limits, the fault state, the
+// disturbance or another joint's signals. DecentralizedController runs one JointController per
+// module and is the only code that slices the arm's signals.
+//
+// Real-time contract: after construction, reset() and update() allocate nothing, throw nothing,
+// lock nothing and print nothing.
+
+namespace mrm {
+
+enum class ControlStatus {
+  ok = 0,
+  invalid_period,   // dt not finite or <= 0: the command is left unchanged
+  non_finite,       // the law produced NaN/inf (reported, command set to 0)
+};
+
+const char* to_string(ControlStatus s) noexcept;
+
+// What one joint module's controller may see at a control instant.
+struct JointSignals {
+  double t = 0.0;        // s, the module's own clock
+  double q = 0.0;        // rad, own encoder
+  double dq = 0.0;       // rad/s, own velocity estimate
+  double tau_s = 0.0;    // N m, JOINT side: own torque sensor (reducer output to link)
+  double q_ref = 0.0;    // rad
+  double dq_ref = 0.0;   // rad/s
+  double ddq_ref = 0.0;  // rad/s^2
+  double u_prev = 0.0;   // N m, MOTOR side: the command this controller issued last period
+};
+
+class JointController {
+ public:
+  virtual ~JointController() = default;
+  // Called once before the first update with the signals at t = 0 (u_prev = 0).
+  virtual void reset(const JointSignals& initial) noexcept = 0;
+  // One control period. dt (s) is the time since the previous update (the control period);
+  // must be finite and > 0, else returns invalid_period and leaves u untouched.
+  // u: MOTOR-side torque command, N m.
+  virtual ControlStatus update(const JointSignals& in, double dt, double& u) noexcept = 0;
+  // Optional internal signals (e.g. the sliding variable s), written beside the trajectory.
+  virtual int diagnostic_count() const noexcept { return 0; }
+  virtual const char* diagnostic_name(int /*k*/) const noexcept { return ""; }
+  virtual double diagnostic(int /*k*/) const noexcept { return 0.0; }
+};
+
+}  // namespace mrm

@@ -1,0 +1,73 @@
+#pragma once
+// A campaign file (docs/campaigns.md) as parsed and checked: the base scenario, the controllers,
+// the grid and the drawn parameters. The campaign layer (mrm/campaign/campaign.hpp) runs it.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "mrm/core/source_location.hpp"
+#include "mrm/simulation/controller_spec.hpp"
+#include "mrm/simulation/scenario.hpp"
+
+namespace mrm {
+
+// One `vary` or `grid` entry: a scenario key path and what it takes.
+struct CampaignAxis {
+  enum class Kind { uniform, log_uniform, normal, choice, grid };
+  std::string path;                 // e.g. "faults[0].at", "robot.modules[2].link.mass"
+  Kind kind = Kind::grid;
+  double a = 0.0, b = 0.0;          // uniform/log_uniform: [a, b]; normal: mean a, standard deviation b
+  double lo = 0.0, hi = 0.0;        // normal only: truncation bounds (-inf, +inf when not truncated)
+  std::vector<std::string> values;  // choice / grid: each value as YAML text
+  SourceLocation where;             // the campaign file, the entry's line, the path
+};
+
+// One `controllers` entry: a plain type (its default gains; the base's controller gains and
+// options and any controller.* path of grid/vary apply), or a controller block (type, preset,
+// gains, options) that replaces the base's `controller:` (a campaign with a block entry has no
+// grid/vary path under controller.).
+struct CampaignController {
+  std::string name;     // the rows' `controller` column; unique in the campaign; default the type
+  ControllerSpec spec;  // a plain type: spec.type only
+  bool block = false;   // spec is a whole controller block
+  SourceLocation where;
+};
+
+struct CampaignSpec {
+  std::string file;                      // the campaign file
+  std::string base;                      // the base scenario file (resolved against the campaign file)
+  std::vector<CampaignController> controllers;  // in the file's order
+  SourceLocation controllers_where;
+  long episodes_per_point = 1;           // `episodes`: draws per grid point
+  std::uint64_t seed = 0;
+  std::vector<CampaignAxis> grid;        // file order; the last one varies fastest
+  std::vector<CampaignAxis> vary;        // file order
+  // A hash of the bytes of the campaign file, the base scenario and its robot file: a journal
+  // written for other bytes is refused on resume.
+  std::uint64_t fingerprint = 0;
+
+  long grid_points() const;
+  long episode_count() const { return grid_points() * episodes_per_point; }
+  // The grid paths then the vary paths: the parameter columns of episodes.csv.
+  std::vector<std::string> parameter_columns() const;
+  std::vector<std::string> controller_names() const;
+};
+
+// Parses and checks a campaign file (strict: unknown keys, types, ranges; InputError
+// FILE:LINE: KEY: EXPECTED). Does not load the scenario (see validate_campaign).
+CampaignSpec load_campaign_file(const std::string& path);
+
+// Episode e's parameter values as YAML/CSV text, in parameter_columns() order. Pure function of
+// (spec, e).
+std::vector<std::string> episode_values(const CampaignSpec& spec, long episode);
+
+// The episode's scenario for the spec's controller number `controller`, loaded and checked
+// (throws InputError at the campaign file's line and path on a draw the scenario cannot take).
+Scenario episode_scenario(const CampaignSpec& spec, long episode, std::size_t controller);
+
+// Loads every episode's scenario with every controller and builds its simulator (then drops
+// it), on `workers` threads; throws the InputError of the lowest failing episode. Nothing runs.
+// Returns the robot's joint count (the same in every episode, or an InputError).
+int validate_campaign(const CampaignSpec& spec, int workers);
+
+}  // namespace mrm

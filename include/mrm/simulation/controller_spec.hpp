@@ -1,0 +1,39 @@
+#pragma once
+// A controller as a scenario file names it: its type, preset, gains and options, each with
+// where it was written. The controller factory (controller_factory.hpp) builds it.
+#include <string>
+#include <vector>
+
+#include "mrm/core/source_location.hpp"
+
+namespace mrm {
+
+// One controller gain as written in `controller.gains`: a scalar (all joints) or one per joint.
+struct GainEntry {
+  std::string name;
+  std::vector<double> values;
+  SourceLocation where;
+};
+
+// One boolean or word option in `controller.options` (ablation switches, variants).
+struct OptionEntry {
+  std::string name;
+  std::string value;
+  SourceLocation where;
+};
+
+// Where a controller's gains start before `gains` overrides them (docs/file_formats.md, controller):
+// default = the engineered defaults (each Gains struct's default-constructed values), paper = the
+// paper's literal values (each Gains struct's paper()).
+inline constexpr const char* kControllerPresets[] = {"default", "paper"};
+
+struct ControllerSpec {
+  std::string type;                 // open_loop, nn_itsmc, pid_smc, nftsmc, pd_jtf, computed_torque
+  std::string preset = "default";   // one of kControllerPresets
+  std::vector<std::string> torque;  // open_loop: motor-side N m, one expression of t per joint
+  std::vector<GainEntry> gains;
+  std::vector<OptionEntry> options;
+  SourceLocation where;
+};
+
+}  // namespace mrm

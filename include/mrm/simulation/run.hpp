@@ -1,0 +1,25 @@
+#pragma once
+// One way to build a run: every caller (the CLI's simulate and reproduce, studies, campaigns,
+// examples, tests) turns a scenario into a simulator here, so that they all run the same thing.
+#include <memory>
+#include <string>
+
+#include "mrm/simulation/scenario.hpp"
+#include "mrm/simulation/simulator.hpp"
+
+namespace mrm {
+
+// A ready simulator for the scenario; controller_type empty (or the scenario's own type) = the
+// scenario's controller with its gains and options, otherwise that type with its default gains
+// (the scenario's gains belong to its own controller). Throws InputError: an unknown type, a bad
+// gain, an expression that does not compile; an unknown type is reported at `where` (the
+// command line's --controller by default; the Python module names its own argument).
+std::unique_ptr<Simulator> make_simulator(const Scenario& scenario, const std::string& controller_type = "",
+                                          const SourceLocation& where = {"command line", 0, "--controller"});
+
+// A ready simulator for the scenario with `controller` (type, preset, gains, options) instead of
+// the scenario's own controller (a study's or a campaign's controller entry). Throws InputError
+// like the above, at the spec's locations.
+std::unique_ptr<Simulator> make_simulator(const Scenario& scenario, const ControllerSpec& controller);
+
+}  // namespace mrm

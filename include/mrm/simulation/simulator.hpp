@@ -1,0 +1,129 @@
+#pragma once
+// The closed-loop simulator: a fixed-step loop over control periods, each run as explicit stages
+// (like MuJoCo's mj_step1/mj_step2):
+//   sense     : torque sensors at t_k (dynamics with the command still held from t_{k-1}),
+//               encoders; sensor noise/quantization; the reference at t_k
+//   control   : u_k from the controller (zero-order hold over [t_k, t_{k+1}))
+//   actuate   : what the actuators apply at t_k (saturation, faults), for the record
+//   record    : statistics at every instant, a trajectory row every `output.every` periods
+//   integrate : the plant advances `substeps` RK4 (or semi-implicit Euler) steps with u_k held
+// Divergence (a non-finite state or |dq| > max_speed) ends the run cleanly with diverged = true.
+// After construction, run() allocates nothing per step (the sink may buffer its output).
+//
+// Step by step (for torques computed outside, e.g. in Python): reset() puts the simulator at
+// t_0 with the sensors sampled, step(u) runs one control period with the given motor-side
+// command instead of the controller's (actuate, integrate, then sense at t_{k+1}). The same
+// stages in the same order as run(), so stepping with the commands run() issued reproduces its
+// states bitwise. The controller is not used in this mode.
+#include <Eigen/Core>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mrm/controllers/arm_controller.hpp"
+#include "mrm/plant/plant.hpp"
+#include "mrm/simulation/reference.hpp"
+#include "mrm/simulation/scenario.hpp"
+#include "mrm/simulation/sensors.hpp"
+
+namespace mrm {
+
+struct JointStats {
+  double rmse = 0.0;                // rad, over every control instant (needs a reference)
+  double max_abs_error = 0.0;       // rad
+  double max_abs_tau = 0.0;         // N m, applied, motor side
+  double saturated_fraction = 0.0;  // fraction of control instants with the command beyond the true limits
+  double u_total_variation = 0.0;   // N m, sum |u_k - u_{k-1}| (a chattering index)
+};
+
+struct RunSummary {
+  long steps = 0;                   // control periods integrated
+  double duration = 0.0;            // s, simulated
+  bool has_reference = false;
+  bool diverged = false;
+  double diverged_at = std::numeric_limits<double>::quiet_NaN();  // s
+  std::string diverged_reason;
+  std::vector<JointStats> joints;
+  double wall_time_s = 0.0;           // s: the loop and the sink (begin to end, output finished)
+};
+
+class Simulator;
+
+// Receives the simulator's state at the instants it records (see Simulator accessors).
+class TrajectorySink {
+ public:
+  virtual ~TrajectorySink() = default;
+  virtual void begin(const Simulator& sim) = 0;
+  virtual void row(const Simulator& sim) = 0;
+  virtual void end(const Simulator& sim) = 0;
+};
+
+class Simulator {
+ public:
+  // Compiles the scenario's expressions and sizes everything; throws InputError, and
+  // std::invalid_argument when duration / control_period is not a period count from 0 to
+  // kMaxRunSteps (the scenario loader reports that at the file's line; a Scenario built in
+  // code gets this), so that run() always records at least the instant t = 0.
+  Simulator(const Scenario& scenario, std::unique_ptr<ArmController> controller);
+
+  // The whole run from t = 0 in the scenario's initial state, sensor noise restarted: calling it
+  // again (or after stepping) repeats it bitwise.
+  RunSummary run(TrajectorySink* sink = nullptr);
+
+  // Step mode: back to t = 0 in the scenario's initial state (sensor noise reseeded), the
+  // sensors sampled with the command held at zero. Allocates nothing.
+  void reset() noexcept;
+  // One control period [t_k, t_{k+1}) with u (size dof(), MOTOR side, N m) held; then the
+  // sensors are sampled at t_{k+1}. Returns the first integrator problem: the state is then
+  // not meaningful and t stays t_k (run() would stop there as diverged). Checking speeds
+  // against simulation.max_speed is the caller's part. Allocates, throws, locks, prints nothing.
+  PlantStatus step(const Eigen::Ref<const Eigen::VectorXd>& u) noexcept;
+
+  // The state at the current instant t_k (valid inside TrajectorySink callbacks).
+  int dof() const noexcept { return n_; }
+  double time() const noexcept { return t_; }
+  long step_index() const noexcept { return k_; }
+  const PlantState& state() const noexcept { return x_; }
+  const Eigen::VectorXd& command() const noexcept { return u_; }            // u_k, motor side
+  const Eigen::VectorXd& applied_torque() const noexcept { return tau_; }   // tau at t_k, motor side
+  const Eigen::VectorXd& sensor_torque() const noexcept { return tau_s_; }  // tau_s at t_k (true), joint side
+  const Eigen::VectorXd& disturbance() const noexcept { return d_; }        // d at t_k, motor side
+  bool has_reference() const noexcept { return reference_.given(); }
+  const Eigen::VectorXd& q_ref() const noexcept { return q_ref_; }
+  const Eigen::VectorXd& dq_ref() const noexcept { return dq_ref_; }
+  const Eigen::VectorXd& ddq_ref() const noexcept { return ddq_ref_; }
+  // What the controller sees at t_k (after noise and quantization; equal to the true values
+  // with ideal sensors): rad, rad/s, N m joint side.
+  const Eigen::VectorXd& measured_q() const noexcept { return q_meas_; }
+  const Eigen::VectorXd& measured_dq() const noexcept { return dq_meas_; }
+  const Eigen::VectorXd& measured_tau_s() const noexcept { return tau_s_meas_; }
+  const ArmController& controller() const noexcept { return *controller_; }
+  const PlantModel& plant_model() const noexcept { return plant_; }
+  const Scenario& scenario() const noexcept { return scenario_; }
+
+ private:
+  void initial_state();  // t = 0, the initial state, noise restarted, the run's sums cleared
+  void sense() noexcept;
+  ControlStatus control() noexcept;
+  void actuate() noexcept;
+  void record(RunSummary& summary) noexcept;
+  PlantStatus integrate() noexcept;
+
+  Scenario scenario_;
+  PlantModel plant_;
+  PlantData pd_;
+  Reference reference_;
+  Sensors sensors_;
+  std::unique_ptr<ArmController> controller_;
+  int n_ = 0;
+  long k_ = 0;
+  double t_ = 0.0, dt_ = 0.0;
+  PlantState x_;
+  Eigen::VectorXd u_, u_prev_, tau_, tau_s_, d_, q_ref_, dq_ref_, ddq_ref_;
+  Eigen::VectorXd q_meas_, dq_meas_, tau_s_meas_;
+  Eigen::VectorXd sum_sq_error_;
+  std::vector<long> saturated_count_;
+};
+
+}  // namespace mrm

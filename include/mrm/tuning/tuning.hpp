@@ -1,0 +1,66 @@
+#pragma once
+// Equal-budget tuning of controller gains (docs/tuning.md): per listed controller, the gains to
+// tune with their bounds and scale, an objective over the training episodes drawn by campaign
+// files, one pagmo2 algorithm, ONE budget of objective evaluations for every controller, a seed.
+// Then, optionally, the held-out verdict: held-out campaigns (the same distributions, another
+// seed) run with their own controllers plus each tuned one.
+//
+// Determinism: a candidate's objective depends on its gains and the training episodes alone
+// (each (candidate, episode) run is independent, and the costs are summed in episode order once
+// all are done), and pagmo's algorithms are seeded from the tuning seed: the outputs are the same
+// bytes for any number of workers.
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "mrm/campaign/campaign.hpp"
+#include "mrm/io/tuning_file.hpp"
+#include "mrm/simulation/scenario.hpp"
+
+namespace mrm {
+
+// One episode's cost from its metric row (metric_columns(dof) order; T = duration in s).
+double episode_cost_single(const std::vector<double>& metrics, int dof, double duration, const TuningObjective& o);
+std::array<double, 2> episode_cost_pareto(const std::vector<double>& metrics, int dof, double duration,
+                                          const TuningObjective& o);
+
+struct Evaluation {
+  std::vector<double> gains;       // gains_of order
+  std::vector<double> objectives;  // 1 (single) or 2 (pareto: total RMSE, total variation)
+  long diverged = 0;               // training episodes that diverged
+  bool invalid = false;            // the controller rejected these gains
+};
+
+struct ControllerTuning {
+  std::vector<Evaluation> history;  // in evaluation order
+  std::size_t best = 0;             // index into history: the least objective (pareto: of the
+                                    // front's points, the least rmse + chattering_weight tv)
+  std::vector<std::size_t> front;   // pareto: the final population's non-dominated points, by rmse
+};
+
+struct TuningResult {
+  std::vector<ControllerTuning> controllers;  // TuningSpec::controllers order
+};
+
+// Runs the tuning of every controller in turn; `workers` threads evaluate each batch of
+// candidates x training episodes. on_progress(controller, evaluations done): with 0 as each
+// controller starts, then after each batch.
+TuningResult run_tuning(const TuningSpec& spec, int workers,
+                        const std::function<void(std::size_t, long)>& on_progress = {});
+
+// The held-out campaign of class k: its own controllers, then NAME_tuned per tuned controller.
+CampaignSpec held_out_campaign(const TuningSpec& spec, const TuningResult& result, std::size_t k);
+
+// ---- output texts (deterministic functions of the spec and result) ----
+// DIR/history.csv: controller,evaluation,objective[,objective2],<every tuned gain name>
+std::string history_csv(const TuningSpec& spec, const TuningResult& result);
+// DIR/<controller>/tuned.yaml: a `controller:` block a scenario can use as it is.
+std::string tuned_yaml(const TuningSpec& spec, const TuningResult& result, std::size_t controller);
+// DIR/<controller>/front.csv (pareto): rmse,total_variation,<gains> per front point.
+std::string front_csv(const TuningSpec& spec, const TuningResult& result, std::size_t controller);
+// DIR/tuning.json: the spec's essentials and each controller's best.
+std::string tuning_json(const TuningSpec& spec, const TuningResult& result);
+
+}  // namespace mrm

@@ -1,0 +1,286 @@
+// A campaign's output texts: episodes.csv, summary.json and summary.md (docs/campaigns.md says
+// what each statistic means). Distributions come from Boost.Math.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <boost/math/distributions/binomial.hpp>
+#include <boost/math/distributions/normal.hpp>
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "mrm/core/number_text.hpp"
+#include "mrm/campaign/campaign.hpp"
+
+namespace mrm {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+struct Stats {
+  std::size_t n = 0;
+  double mean = NAN, median = NAN, p95 = NAN, max = NAN;
+};
+
+// Linear interpolation between order statistics (numpy's default, "type 7").
+double quantile_sorted(const std::vector<double>& x, double p) {
+  const double h = (static_cast<double>(x.size()) - 1.0) * p;
+  const auto lo = static_cast<std::size_t>(std::floor(h));
+  const std::size_t hi = std::min(lo + 1, x.size() - 1);
+  return x[lo] + (h - static_cast<double>(lo)) * (x[hi] - x[lo]);
+}
+
+Stats stats_of(std::vector<double> x) {
+  Stats s;
+  s.n = x.size();
+  if (x.empty()) return s;
+  double sum = 0.0;
+  for (double v : x) sum += v;
+  s.mean = sum / static_cast<double>(x.size());
+  std::sort(x.begin(), x.end());
+  s.median = quantile_sorted(x, 0.5);
+  s.p95 = quantile_sorted(x, 0.95);
+  s.max = x.back();
+  return s;
+}
+
+Json number(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }
+
+struct Columns {
+  std::vector<std::string> names;
+  std::size_t rmse_total, diverged, diverged_at;
+  explicit Columns(int dof) : names(metric_columns(dof)) {
+    auto at = [&](const char* n) { return static_cast<std::size_t>(std::find(names.begin(), names.end(), n) - names.begin()); };
+    rmse_total = at("rmse_total");
+    diverged = at("diverged");
+    diverged_at = at("diverged_at_s");
+  }
+};
+
+// Metric k of controller c over the episodes it applies to: diverged_at_s over the diverged
+// episodes, every other metric over the episodes that did not diverge (finite values only).
+Stats metric_stats(const CampaignResult& r, const Columns& cols, std::size_t c, std::size_t k) {
+  std::vector<double> x;
+  for (const auto& row : r.rows) {
+    if (row.controller != c) continue;
+    const bool diverged = row.metrics[cols.diverged] != 0.0;
+    if (k == cols.diverged || (k == cols.diverged_at) != diverged) continue;
+    if (std::isfinite(row.metrics[k])) x.push_back(row.metrics[k]);
+  }
+  return stats_of(std::move(x));
+}
+
+struct Divergence {
+  long episodes = 0, diverged = 0;
+  double rate = NAN, lo = NAN, hi = NAN;  // Clopper-Pearson 95 % interval
+};
+
+Divergence divergence(const CampaignResult& r, const Columns& cols, std::size_t c) {
+  Divergence d;
+  for (const auto& row : r.rows)
+    if (row.controller == c) {
+      ++d.episodes;
+      if (row.metrics[cols.diverged] != 0.0) ++d.diverged;
+    }
+  if (d.episodes == 0) return d;
+  using B = boost::math::binomial_distribution<double>;
+  const auto n = static_cast<double>(d.episodes), k = static_cast<double>(d.diverged);
+  d.rate = k / n;
+  d.lo = d.diverged == 0 ? 0.0 : B::find_lower_bound_on_p(n, k, 0.025);
+  d.hi = d.diverged == d.episodes ? 1.0 : B::find_upper_bound_on_p(n, k, 0.025);
+  return d;
+}
+
+struct Pair {
+  std::size_t a = 0, b = 0;
+  long a_wins = 0, b_wins = 0, ties = 0;
+  double win_rate = NAN;    // a_wins / (a_wins + b_wins)
+  double sign_p = NAN;      // two-sided exact sign test on the wins
+  long wilcoxon_n = 0;      // episodes where neither diverged and the totals differ
+  double wilcoxon_p = NAN;  // two-sided signed-rank test, normal approximation
+};
+
+// Wilcoxon signed-rank test of the differences d (none zero): average ranks for ties of |d|,
+// normal approximation with tie and continuity corrections.
+double wilcoxon_p(const std::vector<double>& d) {
+  const std::size_t n = d.size();
+  if (n == 0) return NAN;
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) { return std::abs(d[i]) < std::abs(d[j]); });
+  double w_plus = 0.0, tie_term = 0.0;
+  for (std::size_t i = 0; i < n;) {
+    std::size_t j = i;
+    while (j + 1 < n && std::abs(d[order[j + 1]]) == std::abs(d[order[i]])) ++j;
+    const double rank = (static_cast<double>(i + j) + 2.0) / 2.0;  // average of ranks i+1 .. j+1
+    const double t = static_cast<double>(j - i + 1);
+    tie_term += t * t * t - t;
+    for (std::size_t k = i; k <= j; ++k)
+      if (d[order[k]] > 0) w_plus += rank;
+    i = j + 1;
+  }
+  const double nn = static_cast<double>(n);
+  const double mean = nn * (nn + 1.0) / 4.0;
+  const double var = nn * (nn + 1.0) * (2.0 * nn + 1.0) / 24.0 - tie_term / 48.0;
+  if (!(var > 0.0)) return 1.0;
+  const double diff = w_plus - mean;
+  const double z = (std::abs(diff) - 0.5) / std::sqrt(var);
+  if (z <= 0.0) return 1.0;
+  return std::min(1.0, 2.0 * boost::math::cdf(boost::math::complement(boost::math::normal_distribution<double>(), z)));
+}
+
+// Paired comparison on the total RMSE: a wins an episode when it did not diverge and b diverged
+// or had a larger total; both diverged or equal totals are ties (left out of both tests).
+Pair compare(const CampaignResult& r, const Columns& cols, std::size_t a, std::size_t b) {
+  Pair p;
+  p.a = a;
+  p.b = b;
+  const std::size_t nc = r.controllers.size();
+  std::vector<double> diffs;
+  for (long e = 0; e < r.episodes; ++e) {
+    const auto& ra = r.rows[static_cast<std::size_t>(e) * nc + a].metrics;
+    const auto& rb = r.rows[static_cast<std::size_t>(e) * nc + b].metrics;
+    const bool da = ra[cols.diverged] != 0.0, db = rb[cols.diverged] != 0.0;
+    const double ta = ra[cols.rmse_total], tb = rb[cols.rmse_total];
+    if (da && db) ++p.ties;
+    else if (da) ++p.b_wins;
+    else if (db) ++p.a_wins;
+    else if (ta < tb) ++p.a_wins;
+    else if (tb < ta) ++p.b_wins;
+    else ++p.ties;
+    if (!da && !db && ta != tb) diffs.push_back(ta - tb);
+  }
+  const long decided = p.a_wins + p.b_wins;
+  if (decided > 0) {
+    p.win_rate = static_cast<double>(p.a_wins) / static_cast<double>(decided);
+    const boost::math::binomial_distribution<double> bin(static_cast<double>(decided), 0.5);
+    p.sign_p = std::min(1.0, 2.0 * boost::math::cdf(bin, static_cast<double>(std::min(p.a_wins, p.b_wins))));
+  }
+  p.wilcoxon_n = static_cast<long>(diffs.size());
+  p.wilcoxon_p = wilcoxon_p(diffs);
+  return p;
+}
+
+std::vector<Pair> all_pairs(const CampaignResult& r, const Columns& cols) {
+  std::vector<Pair> pairs;
+  for (std::size_t a = 0; a < r.controllers.size(); ++a)
+    for (std::size_t b = a + 1; b < r.controllers.size(); ++b) pairs.push_back(compare(r, cols, a, b));
+  return pairs;
+}
+
+// A CSV field: NaN (not applicable) is empty; text with a comma or quote is quoted.
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char ch : s) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+  return q + "\"";
+}
+
+std::string g4(double x) { return std::isfinite(x) ? fmt::format("{:.4g}", x) : std::string("-"); }
+
+}  // namespace
+
+std::string episodes_csv(const CampaignSpec& spec, const CampaignResult& r) {
+  std::string out = "episode,controller";
+  for (const auto& p : r.parameter_columns) out += "," + csv_field(p);
+  for (const auto& m : metric_columns(r.dof)) out += "," + m;
+  out += '\n';
+  std::vector<std::string> values;
+  for (const auto& row : r.rows) {
+    if (row.controller == 0) values = episode_values(spec, row.episode);
+    out += std::to_string(row.episode);
+    out += ',';
+    out += r.controllers[row.controller];
+    for (const auto& v : values) out += "," + csv_field(v);
+    for (double x : row.metrics) {
+      out += ',';
+      if (!std::isnan(x)) out += fmt_number(x);
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+std::string summary_json(const CampaignSpec& spec, const CampaignResult& r) {
+  const Columns cols(r.dof);
+  Json j;
+  j["campaign"] = spec.file;
+  j["base"] = spec.base;
+  j["seed"] = spec.seed;
+  j["episodes"] = r.episodes;
+  j["dof"] = r.dof;
+  j["controllers"] = r.controllers;
+  j["parameters"] = r.parameter_columns;
+  j["notes"] = {
+      {"rmse_total", "root-sum-square over the joints of rmse{j} (rad)"},
+      {"metrics", "over the episodes that did not diverge (diverged_at_s: over those that did); p95 by linear "
+                  "interpolation between order statistics"},
+      {"divergence_rate_ci95", "Clopper-Pearson exact 95 % interval"},
+      {"pairs", "a wins an episode if it did not diverge and b diverged or had a larger rmse_total; ties (both "
+                "diverged, or equal) are left out; sign test: exact two-sided binomial; Wilcoxon: signed-rank on "
+                "rmse_total differences where neither diverged, normal approximation with tie and continuity "
+                "corrections"}};
+  Json per = Json::object();
+  for (std::size_t c = 0; c < r.controllers.size(); ++c) {
+    const Divergence d = divergence(r, cols, c);
+    Json jc;
+    jc["episodes"] = d.episodes;
+    jc["diverged"] = d.diverged;
+    jc["divergence_rate"] = number(d.rate);
+    jc["divergence_rate_ci95"] = {number(d.lo), number(d.hi)};
+    Json m = Json::object();
+    for (std::size_t k = 0; k < cols.names.size(); ++k) {
+      if (k == cols.diverged) continue;
+      const Stats s = metric_stats(r, cols, c, k);
+      m[cols.names[k]] = {{"n", s.n}, {"mean", number(s.mean)}, {"median", number(s.median)},
+                          {"p95", number(s.p95)}, {"max", number(s.max)}};
+    }
+    jc["metrics"] = std::move(m);
+    per[r.controllers[c]] = std::move(jc);
+  }
+  j["per_controller"] = std::move(per);
+  Json pairs = Json::array();
+  for (const Pair& p : all_pairs(r, cols))
+    pairs.push_back({{"a", r.controllers[p.a]}, {"b", r.controllers[p.b]}, {"a_wins", p.a_wins},
+                     {"b_wins", p.b_wins}, {"ties", p.ties}, {"a_win_rate", number(p.win_rate)},
+                     {"sign_test_p", number(p.sign_p)}, {"wilcoxon_n", p.wilcoxon_n},
+                     {"wilcoxon_p", number(p.wilcoxon_p)}});
+  j["pairs"] = std::move(pairs);
+  return j.dump(2) + "\n";
+}
+
+std::string summary_md(const CampaignSpec& spec, const CampaignResult& r) {
+  const Columns cols(r.dof);
+  std::string md = fmt::format(
+      "# Campaign `{}`\n\n{} episodes of `{}`, each run with {}; {} joints. Generated by `mrm-ftc campaign`; "
+      "see docs/campaigns.md for what each number means.\n",
+      spec.file, r.episodes, spec.base, fmt::format("{}", fmt::join(r.controllers, ", ")), r.dof);
+  md += "\n## Divergence\n\n| controller | diverged | rate | 95 % CI (Clopper-Pearson) |\n|---|---|---|---|\n";
+  for (std::size_t c = 0; c < r.controllers.size(); ++c) {
+    const Divergence d = divergence(r, cols, c);
+    md += fmt::format("| {} | {} / {} | {} | [{}, {}] |\n", r.controllers[c], d.diverged, d.episodes, g4(d.rate),
+                      g4(d.lo), g4(d.hi));
+  }
+  const auto pairs = all_pairs(r, cols);
+  if (!pairs.empty()) {
+    md += "\n## Paired comparisons on the total RMSE\n\n"
+          "| a | b | a wins | b wins | ties | a's win rate | sign test p | Wilcoxon p (n) |\n"
+          "|---|---|---|---|---|---|---|---|\n";
+    for (const Pair& p : pairs)
+      md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} ({}) |\n", r.controllers[p.a], r.controllers[p.b],
+                        p.a_wins, p.b_wins, p.ties, g4(p.win_rate), g4(p.sign_p), g4(p.wilcoxon_p), p.wilcoxon_n);
+  }
+  for (std::size_t c = 0; c < r.controllers.size(); ++c) {
+    md += fmt::format("\n## {}\n\nOver the episodes that did not diverge (diverged_at_s: those that did).\n\n"
+                      "| metric | n | mean | median | p95 | max |\n|---|---|---|---|---|---|\n",
+                      r.controllers[c]);
+    for (std::size_t k = 0; k < cols.names.size(); ++k) {
+      if (k == cols.diverged) continue;
+      const Stats s = metric_stats(r, cols, c, k);
+      md += fmt::format("| {} | {} | {} | {} | {} | {} |\n", cols.names[k], s.n, g4(s.mean), g4(s.median), g4(s.p95),
+                        g4(s.max));
+    }
+  }
+  return md;
+}
+
+}  // namespace mrm

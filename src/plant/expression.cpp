@@ -1,0 +1,131 @@
+#include "mrm/plant/expression.hpp"
+
+#include <muParser.h>
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "mrm/core/input_error.hpp"
+#include "mrm/core/words.hpp"
+
+namespace mrm {
+
+struct Expression::Impl {
+  mu::Parser parser;
+};
+
+namespace {
+// Expressions must be pure: muParser's assignments (=, +=, -=, *=, /=) would write a variable
+// that other expressions read. Every '=' that is not part of ==, <=, >= or != is one.
+bool assigns(const std::string& text) {
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] != '=') continue;
+    if (i + 1 < text.size() && text[i + 1] == '=') {
+      ++i;  // ==
+      continue;
+    }
+    if (i > 0 && (text[i - 1] == '<' || text[i - 1] == '>' || text[i - 1] == '!')) continue;
+    return true;
+  }
+  return false;
+}
+
+// "a, b, c": the items' names. (A loop, not std::views::transform: clang 14 cannot compile
+// libstdc++ 12's <ranges>, and the sanitizer and fuzz builds use clang 14.)
+template <class Named>
+std::string names(const std::vector<Named>& items) {
+  std::vector<std::string_view> v;
+  v.reserve(items.size());
+  for (const Named& i : items) v.emplace_back(i.name);
+  return fmt::format("{}", fmt::join(v, ", "));
+}
+
+// Compiles and returns the variables the text reads.
+std::vector<VariableBinding> compile(mu::Parser& parser, const std::string& text,
+                                     const std::vector<VariableBinding>& bindings, const SourceLocation& where,
+                                     const std::vector<NamedConstant>& constants) {
+  try {
+    define_expression_constants(parser, constants);
+    for (const auto& b : bindings) parser.DefineVar(b.name, b.address);
+    if (assigns(text)) throw mu::ParserError("assignment ('=', '+=', ...) is not allowed: expressions are pure (compare with ==)");
+    parser.SetExpr(text);
+    (void)parser.Eval();  // parses first, so that a parse error is reported as the evaluation sees it
+    // muParser's top-level comma gives several results ("1,2"); a function's argument commas do not.
+    if (parser.GetNumResults() != 1) throw mu::ParserError("a single value, not a list (',' separates only a function's arguments)");
+    std::vector<VariableBinding> reads;
+    for (const auto& [name, address] : parser.GetUsedVar()) reads.push_back({name, address});
+    // GetUsedVar() parses again and leaves the parser in its parse-on-eval mode: this Eval builds
+    // the bytecode again now, so that later evals only run it (and allocate nothing).
+    (void)parser.Eval();
+    return reads;
+  } catch (const mu::Parser::exception_type& e) {
+    std::string allowed = names(bindings);
+    const std::string params = names(constants);
+    if (!params.empty()) allowed += (allowed.empty() ? "the parameters " : " and the parameters ") + params;
+    const std::string problem = e.GetCode() == mu::ecUNASSIGNABLE_TOKEN
+                                    ? "unknown variable or function \"" + excerpt(e.GetToken()) + "\""
+                                    : excerpt(e.GetMsg(), 2 * kExcerptChars);  // it may quote a long token
+    throw InputError(where, "a valid expression of " +
+                                (allowed.empty() ? std::string("no variables") : allowed) +
+                                "; \"" + excerpt(text) + "\": " + problem);
+  }
+}
+}  // namespace
+
+Expression::Expression(const std::string& text, const std::vector<std::string>& variables,
+                       const SourceLocation& where, const std::vector<NamedConstant>& constants)
+    : text_(text), vars_(variables.size(), 0.0), impl_(std::make_unique<Impl>()) {
+  std::vector<VariableBinding> bindings;
+  for (std::size_t k = 0; k < variables.size(); ++k) bindings.push_back({variables[k], &vars_[k]});
+  reads_ = compile(impl_->parser, text, bindings, where, constants);
+}
+
+Expression::Expression(const std::string& text, const std::vector<VariableBinding>& bindings,
+                       const SourceLocation& where, const std::vector<NamedConstant>& constants)
+    : text_(text), impl_(std::make_unique<Impl>()) {
+  reads_ = compile(impl_->parser, text, bindings, where, constants);
+}
+
+Expression::~Expression() = default;
+Expression::Expression(Expression&&) noexcept = default;
+Expression& Expression::operator=(Expression&&) noexcept = default;
+
+double Expression::eval() const noexcept {
+  try {
+    return impl_->parser.Eval();
+  } catch (...) {
+    return std::nan("");
+  }
+}
+
+void define_expression_constants(mu::Parser& parser, const std::vector<NamedConstant>& constants) {
+  parser.DefineConst("pi", M_PI);
+  for (const NamedConstant& c : constants) parser.DefineConst(c.name, c.value);
+}
+
+bool is_reserved_expression_name(const std::string& name) {
+  for (const char* var : {"dtheta", "theta", "tau"}) {  // with or without a joint number
+    const std::size_t n = std::char_traits<char>::length(var);
+    if (name.compare(0, n, var) == 0 &&
+        std::all_of(name.begin() + static_cast<std::ptrdiff_t>(n), name.end(), [](unsigned char c) { return std::isdigit(c); }))
+      return true;
+  }
+  if (name == "t" || name == "pi") return true;
+  const mu::Parser builtins;
+  return builtins.GetConst().count(name) > 0 || builtins.GetFunDef().count(name) > 0;
+}
+
+std::vector<std::string> plant_expression_variables(int dof) {
+  std::vector<std::string> v{"t", "theta", "dtheta", "tau"};
+  for (int j = 1; j <= dof; ++j) v.push_back("theta" + std::to_string(j));
+  for (int j = 1; j <= dof; ++j) v.push_back("dtheta" + std::to_string(j));
+  return v;
+}
+
+}  // namespace mrm

@@ -1,0 +1,168 @@
+#include "mrm/simulation/simulator.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+namespace mrm {
+
+Simulator::Simulator(const Scenario& scenario, std::unique_ptr<ArmController> controller)
+    : scenario_(scenario),
+      plant_{scenario.model, scenario.disturbance, scenario.faults, scenario.parameters},
+      pd_(plant_),
+      reference_(scenario.reference, scenario.model.dof(), scenario.parameters),
+      sensors_(scenario.sensors, scenario.model.dof()),
+      controller_(std::move(controller)),
+      n_(scenario.model.dof()),
+      dt_(scenario.simulation.control_period) {
+  const double periods = std::round(scenario.simulation.duration / dt_);
+  if (!(periods >= 0.0 && periods <= kMaxRunSteps))
+    throw std::invalid_argument("Simulator: duration / control_period must be a period count from 0 to 1e12");
+  for (Eigen::VectorXd* v : {&u_, &u_prev_, &tau_, &tau_s_, &d_, &q_ref_, &dq_ref_, &ddq_ref_, &q_meas_, &dq_meas_,
+                             &tau_s_meas_, &sum_sq_error_, &x_.q, &x_.dq})
+    *v = Eigen::VectorXd::Zero(n_);
+  saturated_count_.assign(static_cast<std::size_t>(n_), 0);
+  reference_.prepare_grid(dt_);  // the reference's sample cache, sized once
+}
+
+void Simulator::initial_state() {
+  k_ = 0;
+  t_ = 0.0;
+  reference_.evaluate_at_step(0, dt_, q_ref_, dq_ref_, ddq_ref_);
+  const InitialState& init = scenario_.initial_state;
+  if (init.given) {
+    x_.q = Eigen::Map<const Eigen::VectorXd>(init.q.data(), n_);
+    x_.dq = Eigen::Map<const Eigen::VectorXd>(init.dq.data(), n_);
+  } else {
+    x_.q = q_ref_;  // without a reference both are zero: the arm starts at rest at q = 0
+    x_.dq = dq_ref_;
+  }
+  sensors_.reset();  // the noise sequence restarts with the run (a second run() repeats the first)
+  u_.setZero();
+  u_prev_.setZero();
+  sum_sq_error_.setZero();
+  std::fill(saturated_count_.begin(), saturated_count_.end(), 0);
+}
+
+void Simulator::sense() noexcept {
+  // The torque sensors see the torque of the command held so far (u_{k-1}); the new command
+  // comes after the sample. The kinematics and factorization at x_k computed here are reused by
+  // the first integrator stage (PlantData keys them on (q, dq)), and actuate()'s evaluation at
+  // (t_k, x_k, u_k) by its actuation: that stage costs only a solve.
+  plant_forward(plant_, pd_, t_, x_.q, x_.dq, u_prev_);
+  tau_s_ = pd_.tau_s;
+  reference_.evaluate_at_step(k_, dt_, q_ref_, dq_ref_, ddq_ref_);
+  sensors_.measure(x_.q, x_.dq, tau_s_, q_meas_, dq_meas_, tau_s_meas_);
+}
+
+ControlStatus Simulator::control() noexcept {
+  const ArmSignals signals{t_, q_meas_, dq_meas_, tau_s_meas_, q_ref_, dq_ref_, ddq_ref_};
+  if (k_ == 0) controller_->reset(signals);
+  return controller_->update(signals, dt_, u_);
+}
+
+void Simulator::actuate() noexcept {
+  plant_actuate(plant_, pd_, t_, x_.q, x_.dq, u_);
+  tau_ = pd_.tau;
+  d_ = pd_.d;
+}
+
+void Simulator::record(RunSummary& summary) noexcept {
+  for (int i = 0; i < n_; ++i) {
+    JointStats& js = summary.joints[static_cast<std::size_t>(i)];
+    if (reference_.given()) {
+      const double e = x_.q[i] - q_ref_[i];
+      sum_sq_error_[i] += e * e;
+      js.max_abs_error = std::max(js.max_abs_error, std::abs(e));
+    }
+    js.max_abs_tau = std::max(js.max_abs_tau, std::abs(tau_[i]));
+    if (pd_.tau_sat[i] != u_[i]) ++saturated_count_[static_cast<std::size_t>(i)];
+    if (k_ > 0) js.u_total_variation += std::abs(u_[i] - u_prev_[i]);
+  }
+}
+
+PlantStatus Simulator::integrate() noexcept {
+  // Substep s spans [t_k + s h, t_k + (s + 1) h], the last one ending exactly at t_{k+1} =
+  // (k + 1) dt: its length is the difference of its two ends (exact, by Sterbenz's lemma, as the
+  // ends are within a factor of two), so the last RK4 stage's time t + h is bitwise t_{k+1}, the
+  // next sensor sample's time, and an expression of t alone evaluated there is reused.
+  const int substeps = scenario_.simulation.substeps;
+  const double h = dt_ / substeps;
+  const double t_next = static_cast<double>(k_ + 1) * dt_;
+  double t_begin = t_;
+  for (int s = 0; s < substeps; ++s) {
+    const double t_end = s + 1 == substeps ? t_next : t_ + (s + 1) * h;
+    const PlantStatus st = plant_step(plant_, pd_, x_, t_begin, t_end - t_begin, u_, scenario_.simulation.integrator);
+    if (st != PlantStatus::ok) return st;
+    t_begin = t_end;
+  }
+  return PlantStatus::ok;
+}
+
+void Simulator::reset() noexcept {
+  initial_state();
+  sense();
+}
+
+PlantStatus Simulator::step(const Eigen::Ref<const Eigen::VectorXd>& u) noexcept {
+  u_ = u;
+  actuate();
+  const PlantStatus ps = integrate();
+  if (ps != PlantStatus::ok) return ps;
+  u_prev_ = u_;
+  ++k_;
+  t_ = static_cast<double>(k_) * dt_;
+  sense();
+  return PlantStatus::ok;
+}
+
+RunSummary Simulator::run(TrajectorySink* sink) {
+  RunSummary summary;
+  summary.has_reference = reference_.given();
+  summary.joints.assign(static_cast<std::size_t>(n_), JointStats{});
+  const long periods = std::lround(scenario_.simulation.duration / dt_);
+  const int every = scenario_.output.every;
+  const double max_speed = scenario_.simulation.max_speed;
+  initial_state();
+  const auto wall_start = std::chrono::steady_clock::now();  // the loop and the trajectory output
+  if (sink) sink->begin(*this);
+  long instants = 0;
+  for (k_ = 0; k_ <= periods; ++k_) {
+    t_ = static_cast<double>(k_) * dt_;
+    sense();
+    const ControlStatus cs = control();
+    actuate();
+    record(summary);
+    ++instants;
+    if (sink && k_ % every == 0) sink->row(*this);
+    if (cs == ControlStatus::non_finite) {
+      summary.diverged = true;
+      summary.diverged_at = t_;
+      summary.diverged_reason = "the controller produced a non-finite command";
+      break;
+    }
+    if (k_ == periods) break;
+    const PlantStatus ps = integrate();
+    u_prev_ = u_;
+    summary.steps = k_ + 1;
+    const bool too_fast = x_.dq.cwiseAbs().maxCoeff() > max_speed;
+    if (ps != PlantStatus::ok || too_fast || !x_.q.allFinite()) {
+      summary.diverged = true;
+      summary.diverged_at = static_cast<double>(k_ + 1) * dt_;
+      summary.diverged_reason = ps != PlantStatus::ok ? std::string("plant: ") + to_string(ps)
+                                                      : "joint speed beyond simulation.max_speed";
+      break;
+    }
+  }
+  if (sink) sink->end(*this);  // a sink may finish its output here (CsvTrajectoryWriter's formatter)
+  summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  summary.duration = static_cast<double>(summary.steps) * dt_;
+  for (int i = 0; i < n_; ++i) {
+    JointStats& js = summary.joints[static_cast<std::size_t>(i)];
+    js.rmse = reference_.given() ? std::sqrt(sum_sq_error_[i] / static_cast<double>(instants)) : 0.0;
+    js.saturated_fraction = static_cast<double>(saturated_count_[static_cast<std::size_t>(i)]) / static_cast<double>(instants);
+  }
+  return summary;
+}
+
+}  // namespace mrm

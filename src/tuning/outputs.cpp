@@ -1,0 +1,164 @@
+// The tuner's output texts (docs/tuning.md "Outputs") and the held-out campaigns built from its
+// result. Numbers are shortest round-trip text, so a tuned gain reads back as the same double.
+#include <fmt/format.h>
+
+#include <nlohmann/json.hpp>
+
+#include "mrm/core/number_text.hpp"
+#include "internal.hpp"
+
+namespace mrm {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// Every tuned gain name over all controllers, in order of first appearance: history.csv's columns.
+std::vector<std::string> gain_columns(const TuningSpec& spec) {
+  std::vector<std::string> cols;
+  for (const auto& c : spec.controllers)
+    for (const auto& g : c.tuned)
+      if (std::find(cols.begin(), cols.end(), g.name) == cols.end()) cols.push_back(g.name);
+  return cols;
+}
+
+std::string gain_values_yaml(const std::vector<double>& v) {
+  if (v.size() == 1) return fmt_number(v[0]);
+  std::string s = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + fmt_number(v[i]);
+  return s + "]";
+}
+
+// A word or number as a YAML scalar; anything else double-quoted (JSON escapes are valid YAML).
+std::string scalar_yaml(const std::string& s) {
+  bool plain = !s.empty();
+  for (const char c : s) plain = plain && (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '-');
+  return plain ? s : Json(s).dump();
+}
+
+ControllerSpec tuned_spec(const TuningSpec& spec, const TuningResult& result, std::size_t c) {
+  const ControllerTuning& t = result.controllers[c];
+  return spec_with(spec.controllers[c], t.history[t.best].gains);
+}
+
+// tuned.yaml's block: `controller:` with type, gains and options.
+std::string controller_block_yaml(const ControllerSpec& s) {
+  std::vector<std::string> parts{"type: " + s.type, "preset: " + s.preset};
+  auto map_of = [&](const std::string& key, const std::vector<std::string>& entries) {
+    if (entries.empty()) return;
+    std::string b = key + ":";
+    for (const auto& e : entries) b += "\n    " + e;
+    parts.push_back(b);
+  };
+  std::vector<std::string> gains, options;
+  for (const auto& g : s.gains) gains.push_back(g.name + ": " + gain_values_yaml(g.values));
+  for (const auto& o : s.options) options.push_back(o.name + ": " + scalar_yaml(o.value));
+  map_of("gains", gains);
+  map_of("options", options);
+  std::string out = "controller:\n";
+  for (const auto& p : parts) out += "  " + p + "\n";
+  return out;
+}
+
+}  // namespace
+
+std::string history_csv(const TuningSpec& spec, const TuningResult& result) {
+  const std::vector<std::string> cols = gain_columns(spec);
+  const bool pareto = spec.objective.form == ObjectiveForm::pareto;
+  std::string out = pareto ? "controller,evaluation,objective,objective2" : "controller,evaluation,objective";
+  for (const auto& g : cols) out += "," + g;
+  out += "\n";
+  for (std::size_t c = 0; c < spec.controllers.size(); ++c) {
+    const TuningController& tc = spec.controllers[c];
+    for (std::size_t i = 0; i < result.controllers[c].history.size(); ++i) {
+      const Evaluation& ev = result.controllers[c].history[i];
+      out += fmt::format("{},{}", tc.name, i + 1);
+      for (double f : ev.objectives) out += "," + fmt_number(f);
+      for (const auto& g : cols) {
+        out += ",";
+        for (std::size_t k = 0; k < tc.tuned.size(); ++k)
+          if (tc.tuned[k].name == g) out += fmt_number(ev.gains[k]);
+      }
+      out += "\n";
+    }
+  }
+  return out;
+}
+
+std::string tuned_yaml(const TuningSpec& spec, const TuningResult& result, std::size_t c) {
+  const ControllerTuning& t = result.controllers[c];
+  const Evaluation& best = t.history[t.best];
+  std::string objective;
+  for (double f : best.objectives) objective += (objective.empty() ? "" : ", ") + fmt_number(f);
+  return fmt::format(
+      "# mrm-ftc tune {}: {}, evaluation {} of {} ({}), objective {} over {} training episodes ({} diverged)\n{}",
+      spec.file, spec.controllers[c].name, t.best + 1, t.history.size(), spec.algorithm.name, objective,
+      spec.training_episodes(), best.diverged, controller_block_yaml(tuned_spec(spec, result, c)));
+}
+
+std::string front_csv(const TuningSpec& spec, const TuningResult& result, std::size_t c) {
+  const TuningController& tc = spec.controllers[c];
+  std::string out = "evaluation,rmse,total_variation";
+  for (const auto& g : tc.tuned) out += "," + g.name;
+  out += "\n";
+  for (std::size_t i : result.controllers[c].front) {
+    const Evaluation& ev = result.controllers[c].history[i];
+    out += fmt::format("{},{},{}", i + 1, fmt_number(ev.objectives[0]), fmt_number(ev.objectives[1]));
+    for (double g : ev.gains) out += "," + fmt_number(g);
+    out += "\n";
+  }
+  return out;
+}
+
+std::string tuning_json(const TuningSpec& spec, const TuningResult& result) {
+  Json j;
+  j["file"] = spec.file;
+  j["algorithm"] = {{"name", spec.algorithm.name}, {"population", spec.algorithm.population}, {"generations", spec.generations()}};
+  j["budget"] = spec.budget;
+  j["seed"] = spec.seed;
+  j["objective"] = {{"form", spec.objective.form == ObjectiveForm::pareto ? "pareto" : "single"},
+                    {"chattering_weight", spec.objective.chattering_weight},
+                    {"rmse_cap", spec.objective.rmse_cap},
+                    {"tv_cap", spec.objective.tv_cap}};
+  Json classes = Json::array();
+  for (const auto& t : spec.training)
+    classes.push_back({{"class", t.name}, {"campaign", t.spec.file}, {"episodes", t.spec.episode_count()}, {"seed", t.spec.seed}});
+  j["training"] = classes;
+  Json cs = Json::object();
+  for (std::size_t c = 0; c < spec.controllers.size(); ++c) {
+    const ControllerTuning& t = result.controllers[c];
+    long invalid = 0;
+    for (const auto& ev : t.history) invalid += ev.invalid;
+    const Evaluation& best = t.history[t.best];
+    Json gains = Json::object();
+    for (std::size_t k = 0; k < best.gains.size(); ++k) gains[spec.controllers[c].tuned[k].name] = best.gains[k];
+    Json ranges = Json::array();
+    for (const auto& g : spec.controllers[c].tuned)
+      ranges.push_back({{"gain", g.name}, {"range", {g.lo, g.hi}}, {"scale", g.scale == TuningScale::log ? "log" : "linear"}});
+    cs[spec.controllers[c].name] = {{"type", spec.controllers[c].spec.type},
+                                    {"tuned", ranges},
+                                    {"evaluations", t.history.size()},
+                                    {"invalid_evaluations", invalid},
+                                    {"best_evaluation", t.best + 1},
+                                    {"best_objective", best.objectives},
+                                    {"best_diverged_episodes", best.diverged},
+                                    {"best_gains", gains},
+                                    {"front_size", t.front.size()}};
+  }
+  j["controllers"] = cs;
+  return j.dump(2) + "\n";
+}
+
+CampaignSpec held_out_campaign(const TuningSpec& spec, const TuningResult& result, std::size_t k) {
+  CampaignSpec s = spec.held_out[k].spec;
+  for (std::size_t c = 0; c < spec.controllers.size(); ++c) {
+    CampaignController e;
+    e.name = spec.controllers[c].name + "_tuned";
+    e.spec = tuned_spec(spec, result, c);
+    e.block = true;
+    e.where = e.spec.where;
+    s.controllers.push_back(std::move(e));
+  }
+  return s;
+}
+
+}  // namespace mrm
