@@ -29,8 +29,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   std::vector<std::pair<std::unique_ptr<Command>, CLI::App*>> commands;
-  for (auto make : {simulate_command, validate_command, export_mjcf_command, reproduce_command, campaign_command,
-                    tune_command}) {
+  for (auto make :
+       {simulate_command, validate_command, export_mjcf_command, reproduce_command, campaign_command, tune_command}) {
     std::unique_ptr<Command> c = make();
     CLI::App* sub = c->define(app);
     commands.emplace_back(std::move(c), sub);

@@ -21,9 +21,9 @@
 #include <vector>
 
 #include "chain_model.hpp"
-#include "mrm/multibody/dynamics.hpp"
 #include "mrm/io/robot_file.hpp"
 #include "mrm/io/scenario_file.hpp"
+#include "mrm/multibody/dynamics.hpp"
 #include "mrm/plant/plant.hpp"
 #include "mrm/simulation/run.hpp"
 #include "mrm/simulation/simulator.hpp"
@@ -61,12 +61,14 @@ void PlantStep(benchmark::State& state, const std::string& robot_file) {
 }
 BENCHMARK_CAPTURE(PlantStep, mrm3_viscous, std::string(MRM_SOURCE_DIR) + "/tests/fixtures/robots/mrm3_viscous.yaml");
 BENCHMARK_CAPTURE(PlantStep, mrm3, std::string(MRM_SOURCE_DIR) + "/models/mrm3.yaml");
-BENCHMARK_CAPTURE(PlantStep, ur5, std::string(MRM_SOURCE_DIR) + "/models/ur5.yaml");            // URDF, coupling + Coulomb
+BENCHMARK_CAPTURE(PlantStep, ur5, std::string(MRM_SOURCE_DIR) + "/models/ur5.yaml");  // URDF, coupling + Coulomb
 BENCHMARK_CAPTURE(PlantStep, ur5_viscous, std::string(MRM_SOURCE_DIR) + "/bench/ur5_viscous.yaml");
 BENCHMARK_CAPTURE(PlantStep, panda, std::string(MRM_SOURCE_DIR) + "/models/panda.yaml");
 BENCHMARK_CAPTURE(PlantStep, panda_viscous, std::string(MRM_SOURCE_DIR) + "/bench/panda_viscous.yaml");
 
-void PlantStepChain(benchmark::State& state) { run_plant_steps(state, mrm_bench::make_chain(static_cast<int>(state.range(0)))); }
+void PlantStepChain(benchmark::State& state) {
+  run_plant_steps(state, mrm_bench::make_chain(static_cast<int>(state.range(0))));
+}
 BENCHMARK(PlantStepChain)->Arg(3)->Arg(7)->Arg(14)->Arg(28)->Arg(56);
 
 void PlantStepChainCoupled(benchmark::State& state) {
@@ -89,7 +91,8 @@ void run_articulated_body(benchmark::State& state, bool coupled) {
   constexpr int kStates = 1024;
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> uq(-M_PI, M_PI), udq(-2.0, 2.0), ut(-5.0, 5.0);
-  std::vector<Eigen::VectorXd> q(kStates, Eigen::VectorXd(n)), dq(kStates, Eigen::VectorXd(n)), tau(kStates, Eigen::VectorXd(n));
+  std::vector<Eigen::VectorXd> q(kStates, Eigen::VectorXd(n)), dq(kStates, Eigen::VectorXd(n)),
+      tau(kStates, Eigen::VectorXd(n));
   for (int s = 0; s < kStates; ++s)
     for (int i = 0; i < n; ++i) {
       q[static_cast<std::size_t>(s)][i] = uq(rng);
@@ -131,8 +134,8 @@ void ClosedLoopPeriod(benchmark::State& state) {
     }
     periods += s.steps;
   }
-  state.counters["period"] = benchmark::Counter(static_cast<double>(periods),
-                                                benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["period"] =
+      benchmark::Counter(static_cast<double>(periods), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(ClosedLoopPeriod)->Unit(benchmark::kMillisecond);
 

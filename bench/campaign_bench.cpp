@@ -39,9 +39,12 @@ int main(int argc, char** argv) {
   int rounds = 3;
   for (int i = 2; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
-    if (a == "--episodes") episodes = std::atol(argv[i + 1]);
-    else if (a == "--rounds") rounds = std::atoi(argv[i + 1]);
-    else if (a == "--single") single = std::atol(argv[i + 1]);
+    if (a == "--episodes")
+      episodes = std::atol(argv[i + 1]);
+    else if (a == "--rounds")
+      rounds = std::atoi(argv[i + 1]);
+    else if (a == "--single")
+      single = std::atol(argv[i + 1]);
   }
   mrm::CampaignSpec spec = mrm::load_campaign_file(argv[1]);
   spec.episodes_per_point = std::max(1L, episodes / spec.grid_points());
@@ -86,12 +89,12 @@ int main(int argc, char** argv) {
     sum_eff1 += eff1;
     sum_eff2 += eff2;
     sum_cpu_eff2 += cpu_eff2;
-    fmt::print("round {}: run: load {:.2f} ms + build {:.2f} ms + loop {:.1f} ms CPU (set-up {:.2f} %); "
-               "episode {:.3f} s wall, {:.3f} s CPU; 1 worker {:.2f} episodes/s (wall efficiency {:.1f} %), "
-               "2 workers {:.2f} episodes/s (wall efficiency {:.1f} %, CPU per episode vs the loop {:.1f} %)\n",
-               r + 1, 1e3 * load / runs, 1e3 * build / runs, 1e3 * loop / runs, 100.0 * (load + build) / (load + build + loop),
-               per_episode_wall, per_episode_cpu, n / wall[0], 100.0 * eff1, n / wall[1], 100.0 * eff2,
-               100.0 * cpu_eff2);
+    fmt::print(
+        "round {}: run: load {:.2f} ms + build {:.2f} ms + loop {:.1f} ms CPU (set-up {:.2f} %); "
+        "episode {:.3f} s wall, {:.3f} s CPU; 1 worker {:.2f} episodes/s (wall efficiency {:.1f} %), "
+        "2 workers {:.2f} episodes/s (wall efficiency {:.1f} %, CPU per episode vs the loop {:.1f} %)\n",
+        r + 1, 1e3 * load / runs, 1e3 * build / runs, 1e3 * loop / runs, 100.0 * (load + build) / (load + build + loop),
+        per_episode_wall, per_episode_cpu, n / wall[0], 100.0 * eff1, n / wall[1], 100.0 * eff2, 100.0 * cpu_eff2);
     std::fflush(stdout);
   }
   fmt::print("mean: wall efficiency 1 worker {:.1f} %, 2 workers {:.1f} %; CPU efficiency 2 workers {:.1f} %\n",

@@ -48,10 +48,17 @@ inline mrm::Model make_chain(int n, bool rotor_coupling = false) {
 inline void open_loop_torque(double t, Eigen::VectorXd& u) {
   for (int i = 0; i < u.size(); ++i) {
     switch (i) {
-      case 0: u[i] = 0.05 * std::sin(3 * t); break;
-      case 1: u[i] = 0.08 * std::sin(2 * t + 1.5708); break;
-      case 2: u[i] = 0.03 * std::sin(5 * t + 0.5); break;
-      default: u[i] = 0.02 * std::sin((1 + i % 4) * t + 0.3 * i);
+      case 0:
+        u[i] = 0.05 * std::sin(3 * t);
+        break;
+      case 1:
+        u[i] = 0.08 * std::sin(2 * t + 1.5708);
+        break;
+      case 2:
+        u[i] = 0.03 * std::sin(5 * t + 0.5);
+        break;
+      default:
+        u[i] = 0.02 * std::sin((1 + i % 4) * t + 0.3 * i);
     }
   }
 }

@@ -31,14 +31,14 @@
 #include <vector>
 
 #include "chain_model.hpp"
-#include "mujoco_support.hpp"
+#include "mrm/io/mjcf.hpp"
 #include "mrm/io/robot_file.hpp"
 #include "mrm/io/scenario_file.hpp"
-#include "mrm/io/mjcf.hpp"
 #include "mrm/multibody/model.hpp"
 #include "mrm/plant/plant.hpp"
 #include "mrm/simulation/run.hpp"
 #include "mrm/simulation/simulator.hpp"
+#include "mujoco_support.hpp"
 
 namespace {
 
@@ -100,7 +100,7 @@ Agreement compare(const mrm::Model& model, const mjModel* m) {
 }
 
 struct Timing {
-  Stats ours, mujoco, ratio;   // ns per RK4 step; ratio ours/MuJoCo per repetition
+  Stats ours, mujoco, ratio;     // ns per RK4 step; ratio ours/MuJoCo per repetition
   Stats coupled, coupled_ratio;  // ours with rotor_coupling true (when asked)
 };
 
@@ -216,24 +216,30 @@ int closed_loop(const std::string& scenario_path, const mrm::Model& robot, const
   std::printf("closed loop: %s (%s, controller %s, %d periods of %g s per repetition, no trajectory file)\n",
               scenario_path.c_str(), sc.model.name.c_str(), sc.controller.type.c_str(), steps,
               sc.simulation.control_period);
-  std::printf("one closed-loop period (%d reps): ours %.0f ns [%.0f..%.0f], MuJoCo open-loop RK4 step (%s) %.0f ns "
-              "[%.0f..%.0f], ours/MuJoCo = %.3f [%.3f..%.3f]\n",
-              reps, o.median, o.min, o.max, robot.name.c_str(), t.median, t.min, t.max, q.median, q.min, q.max);
+  std::printf(
+      "one closed-loop period (%d reps): ours %.0f ns [%.0f..%.0f], MuJoCo open-loop RK4 step (%s) %.0f ns "
+      "[%.0f..%.0f], ours/MuJoCo = %.3f [%.3f..%.3f]\n",
+      reps, o.median, o.min, o.max, robot.name.c_str(), t.median, t.min, t.max, q.median, q.min, q.max);
   return 0;
 }
 
 MjModelPtr mujoco_model(const mrm::Model& model) {
   const std::string xml = mrm::export_mjcf(model, kDt, "RK4");
   if (xml.find("NOT REPRESENTED") != std::string::npos)
-    std::printf("note: the model has physics MuJoCo cannot represent (see the MJCF comments); a difference is expected\n");
+    std::printf(
+        "note: the model has physics MuJoCo cannot represent (see the MJCF comments); a difference is expected\n");
   return load_mjcf(xml);
 }
 
 int growth(int steps, int reps) {
   const int sizes[] = {3, 7, 14, 28, 56};
-  std::printf("RK4 step, dt = %g s, median [min..max] of %d repetitions of %d steps (ns); ratio: median of per-repetition ratios\n\n",
-              kDt, reps, steps);
-  std::printf("| n | ours | MuJoCo | ours/MuJoCo | ours, rotor_coupling true | coupled/MuJoCo | max abs q difference (0.5 s) |\n");
+  std::printf(
+      "RK4 step, dt = %g s, median [min..max] of %d repetitions of %d steps (ns); ratio: median of per-repetition "
+      "ratios\n\n",
+      kDt, reps, steps);
+  std::printf(
+      "| n | ours | MuJoCo | ours/MuJoCo | ours, rotor_coupling true | coupled/MuJoCo | max abs q difference (0.5 s) "
+      "|\n");
   std::printf("|---|---|---|---|---|---|---|\n");
   bool all_agree = true;
   std::vector<double> ours_med, coupled_med;
@@ -247,10 +253,11 @@ int growth(int steps, int reps) {
     const Timing t = time_steps(model, &coupled, m.get(), s, reps);
     ours_med.push_back(t.ours.median);
     coupled_med.push_back(t.coupled.median);
-    std::printf("| %d | %.0f [%.0f..%.0f] | %.0f [%.0f..%.0f] | %.2f [%.2f..%.2f] | %.0f [%.0f..%.0f] | %.2f | %.1e%s |\n", n,
-                t.ours.median, t.ours.min, t.ours.max, t.mujoco.median, t.mujoco.min, t.mujoco.max, t.ratio.median,
-                t.ratio.min, t.ratio.max, t.coupled.median, t.coupled.min, t.coupled.max, t.coupled_ratio.median, a.max_q,
-                a.agree() ? "" : " NOT below 1e-9");
+    std::printf(
+        "| %d | %.0f [%.0f..%.0f] | %.0f [%.0f..%.0f] | %.2f [%.2f..%.2f] | %.0f [%.0f..%.0f] | %.2f | %.1e%s |\n", n,
+        t.ours.median, t.ours.min, t.ours.max, t.mujoco.median, t.mujoco.min, t.mujoco.max, t.ratio.median, t.ratio.min,
+        t.ratio.max, t.coupled.median, t.coupled.min, t.coupled.max, t.coupled_ratio.median, a.max_q,
+        a.agree() ? "" : " NOT below 1e-9");
   }
   // Least-squares slope of log(cost) against log(n) over the last three sizes.
   auto slope = [&](const std::vector<double>& c) {
@@ -336,9 +343,10 @@ int main(int argc, char** argv) {
   std::printf("max |dq_ours - dq_mujoco| = %.3e rad/s\n", a.max_dq);
 
   const Timing t = time_steps(model, nullptr, m.get(), steps, reps);
-  std::printf("one RK4 step (%d x %d steps): ours %.0f ns [%.0f..%.0f], MuJoCo %.0f ns [%.0f..%.0f], "
-              "ours/MuJoCo = %.3f [%.3f..%.3f]\n",
-              reps, steps, t.ours.median, t.ours.min, t.ours.max, t.mujoco.median, t.mujoco.min, t.mujoco.max,
-              t.ratio.median, t.ratio.min, t.ratio.max);
+  std::printf(
+      "one RK4 step (%d x %d steps): ours %.0f ns [%.0f..%.0f], MuJoCo %.0f ns [%.0f..%.0f], "
+      "ours/MuJoCo = %.3f [%.3f..%.3f]\n",
+      reps, steps, t.ours.median, t.ours.min, t.ours.max, t.mujoco.median, t.mujoco.min, t.mujoco.max, t.ratio.median,
+      t.ratio.min, t.ratio.max);
   return a.agree() ? 0 : 1;
 }

@@ -18,9 +18,9 @@ struct StandInJoint {
   double J = 0.05, I_m = 3.45e-5, gamma = 101.0;
   double q = 0.0, dq = 0.0, tau_s = 0.0;  // tau_s: joint side, N m
   void step(double u_motor, double t, double dt) {
-    const double d = 0.05 * std::sin(t);                           // motor side, N m
+    const double d = 0.05 * std::sin(t);  // motor side, N m
     const double ddq = gamma * (u_motor - d) / (J + I_m * gamma * gamma);
-    tau_s = J * ddq;                                               // what the sensor measures
+    tau_s = J * ddq;  // what the sensor measures
     dq += dt * ddq;
     q += dt * dq;
   }
@@ -29,8 +29,8 @@ struct StandInJoint {
 }  // namespace
 
 int main() {
-  mrm::NnItsmcGains gains;          // the paper's gains (lambda = 10, mu = 10, nu = 3, ...)
-  gains.rotor_inertia = 3.45e-5;    // this module's motor, kg m^2
+  mrm::NnItsmcGains gains;        // the paper's gains (lambda = 10, mu = 10, nu = 3, ...)
+  gains.rotor_inertia = 3.45e-5;  // this module's motor, kg m^2
   gains.gear_ratio = 101.0;
   if (const mrm::GainProblem p = gains.validate()) {
     std::fprintf(stderr, "bad gain %s: expected %s\n", p.gain.c_str(), p.expected.c_str());

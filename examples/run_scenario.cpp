@@ -22,7 +22,8 @@ int main(int argc, char** argv) {
         std::printf("  joint %zu: rmse %.3e rad, max |tau| %.3f N m (motor side)\n", j + 1, summary.joints[j].rmse,
                     summary.joints[j].max_abs_tau);
       else
-        std::printf("  joint %zu: no reference, max |tau| %.3f N m (motor side)\n", j + 1, summary.joints[j].max_abs_tau);
+        std::printf("  joint %zu: no reference, max |tau| %.3f N m (motor side)\n", j + 1,
+                    summary.joints[j].max_abs_tau);
     }
     return summary.diverged ? 3 : 0;
   } catch (const mrm::InputError& e) {

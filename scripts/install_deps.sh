@@ -6,7 +6,7 @@ packages=(build-essential cmake pkg-config libeigen3-dev libyaml-cpp-dev libmupa
           libboost-math-dev libpagmo-dev libopenmpi-dev openmpi-bin
           python3 python3-matplotlib python3-numpy
           python3-dev pybind11-dev python3-pybind11 python3-pytest python3-pandas python3-yaml
-          clang-14 libclang-rt-14-dev)
+          clang-14 libclang-rt-14-dev clang-format-14 clang-tidy-14)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

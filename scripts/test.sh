@@ -5,6 +5,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install_deps.sh
+echo "== the tree is formatted (.clang-format)"
+scripts/format.sh --check
 build=${MRM_BUILD_DIR:-build-test}
 launcher=()  # ccache when the machine has it (not required)
 if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi

@@ -6,10 +6,10 @@
 // such code is added. In every other build the macro is empty.
 #ifdef MRM_TEST_INJECT_ALLOC
 #include <Eigen/Core>
-#define MRM_REALTIME_VIOLATION_FOR_TESTS()                              \
-  do {                                                                  \
-    Eigen::VectorXd injected_violation_(8);                             \
-    asm volatile("" : : "r"(injected_violation_.data()) : "memory");    \
+#define MRM_REALTIME_VIOLATION_FOR_TESTS()                           \
+  do {                                                               \
+    Eigen::VectorXd injected_violation_(8);                          \
+    asm volatile("" : : "r"(injected_violation_.data()) : "memory"); \
   } while (false)
 #else
 #define MRM_REALTIME_VIOLATION_FOR_TESTS() \

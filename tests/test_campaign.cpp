@@ -34,17 +34,21 @@ std::string short_base(const TempDir& dir, const std::string& duration = "0.2") 
 // A Monte Carlo campaign on the short base: every distribution kind.
 std::string monte_carlo(const TempDir& dir, int episodes, const std::string& extra = "") {
   short_base(dir);
-  return dir.write("campaign.yaml", "base: base.yaml\n"
-                                    "controllers: [nn_itsmc, pid_smc]\n"
-                                    "episodes: " + std::to_string(episodes) + "\n"
-                                    "seed: 2026\n"
-                                    "vary:\n"
-                                    "  faults[0].joint: { choice: [1, 2, 3] }\n"
-                                    "  faults[0].at: { uniform: [0.05, 0.15] }\n"
-                                    "  faults[0].fraction: { normal: [0.3, 0.2, 0.0, 0.6] }\n"
-                                    "  parameters.A: { uniform: [0.1, 0.4] }\n"
-                                    "  robot.modules[2].link.mass: { uniform: [0.6, 1.2] }\n"
-                                    "  sensors.noise.q: { log_uniform: [1.0e-6, 1.0e-4] }\n" + extra);
+  return dir.write("campaign.yaml",
+                   "base: base.yaml\n"
+                   "controllers: [nn_itsmc, pid_smc]\n"
+                   "episodes: " +
+                       std::to_string(episodes) +
+                       "\n"
+                       "seed: 2026\n"
+                       "vary:\n"
+                       "  faults[0].joint: { choice: [1, 2, 3] }\n"
+                       "  faults[0].at: { uniform: [0.05, 0.15] }\n"
+                       "  faults[0].fraction: { normal: [0.3, 0.2, 0.0, 0.6] }\n"
+                       "  parameters.A: { uniform: [0.1, 0.4] }\n"
+                       "  robot.modules[2].link.mass: { uniform: [0.6, 1.2] }\n"
+                       "  sensors.noise.q: { log_uniform: [1.0e-6, 1.0e-4] }\n" +
+                       extra);
 }
 
 std::string message_of(const std::string& file) {
@@ -85,9 +89,9 @@ TEST(Campaign, DrawsArePinnedAndDependOnSeedAndEpisodeOnly) {
   // library's transforms. Any change of algorithm (e.g. std::uniform_real_distribution, which
   // differs between standard libraries) changes them. Checked against an independent Python
   // implementation of SplitMix64, mt19937_64 and the transforms (statistics.NormalDist.inv_cdf).
-  EXPECT_EQ(episode_values(a, 0), (std::vector<std::string>{"1", "0.11625943006561981", "0.13696389540199716",
-                                                            "0.319850211429097", "0.9680341447577179",
-                                                            "2.982716416556748e-05"}));
+  EXPECT_EQ(episode_values(a, 0),
+            (std::vector<std::string>{"1", "0.11625943006561981", "0.13696389540199716", "0.319850211429097",
+                                      "0.9680341447577179", "2.982716416556748e-05"}));
   for (long e = 0; e < 1000; ++e) {
     const auto v = episode_values(b, e);
     const double at = std::stod(v[1]), frac = std::stod(v[2]), noise = std::stod(v[5]);
@@ -103,7 +107,8 @@ TEST(Campaign, BadFilesNameTheLineAndThePath) {
   short_base(dir);
   auto msg = [&](const std::string& text) { return message_of(dir.write("c.yaml", "base: base.yaml\n" + text)); };
   EXPECT_EQ(msg("controllers: [pid_smc]\nseed: 1\nvary:\n  faults[0].at: { uniform: [2, 1] }\n"),
-            dir.path().string() + "/c.yaml:5: vary.faults[0].at.uniform: a list [a, b] of 2 finite numbers with a < b; got [2, 1]");
+            dir.path().string() +
+                "/c.yaml:5: vary.faults[0].at.uniform: a list [a, b] of 2 finite numbers with a < b; got [2, 1]");
   EXPECT_NE(msg("controllers: [pid_smc]\nseeds: 1\n").find("c.yaml:3: seeds: unknown key"), std::string::npos);
   EXPECT_NE(msg("controllers: [pid_smc]\nseeds: 1\n").find("did you mean \"seed\""), std::string::npos);
   EXPECT_NE(msg("controllers: [pid_smc]\nvary:\n  faults[0].at: { uniform: [0, 1] }\n").find("seed: missing"),
@@ -126,10 +131,12 @@ TEST(Campaign, ADrawTheScenarioCannotTakeIsReportedAtTheCampaignLine) {
       {"grid:\n  faults[3].at: [0.1]\n", "c.yaml:4: faults[3].at: "},
       {"grid:\n  faults[0]..at: [0.1]\n", "c.yaml:4: faults[0]..at: a key path"},
       {"grid:\n  robot.modules[2].link.mass: [heavy]\n", "c.yaml:4: robot.modules[2].link.mass: "},
-      {"seed: 1\nepisodes: 50\nvary:\n  faults[0].fraction: { uniform: [0.5, 1.5] }\n", "c.yaml:6: faults[0].fraction: "},
+      {"seed: 1\nepisodes: 50\nvary:\n  faults[0].fraction: { uniform: [0.5, 1.5] }\n",
+       "c.yaml:6: faults[0].fraction: "},
   };
   for (const auto& [text, where] : cases) {
-    const CampaignSpec spec = load_campaign_file(dir.write("c.yaml", "base: base.yaml\ncontrollers: [pid_smc]\n" + text));
+    const CampaignSpec spec =
+        load_campaign_file(dir.write("c.yaml", "base: base.yaml\ncontrollers: [pid_smc]\n" + text));
     try {
       validate_campaign(spec, 2);
       ADD_FAILURE() << "no error for " << text;
@@ -164,8 +171,8 @@ TEST(Campaign, ADivergingEpisodeIsARow) {
   TempDir dir("campaign");
   short_base(dir);
   // max_speed 1e-3 rad/s: the arm "diverges" by the simulator's criterion in its first period.
-  const CampaignSpec spec = load_campaign_file(
-      dir.write("c.yaml", "base: base.yaml\ncontrollers: [pid_smc, nn_itsmc]\ngrid:\n  simulation.max_speed: [1000, 1.0e-3]\n"));
+  const CampaignSpec spec = load_campaign_file(dir.write(
+      "c.yaml", "base: base.yaml\ncontrollers: [pid_smc, nn_itsmc]\ngrid:\n  simulation.max_speed: [1000, 1.0e-3]\n"));
   const CampaignResult r = run_campaign(spec, {});
   ASSERT_EQ(r.rows.size(), 4u);
   const auto cols = metric_columns(3);
@@ -181,8 +188,8 @@ TEST(Campaign, ADivergingEpisodeIsARow) {
 TEST(Campaign, StatisticsOfAKnownTable) {
   TempDir dir("campaign");
   short_base(dir);
-  const CampaignSpec spec = load_campaign_file(
-      dir.write("c.yaml", "base: base.yaml\ncontrollers: [pid_smc, nn_itsmc]\nepisodes: 10\n"));
+  const CampaignSpec spec =
+      load_campaign_file(dir.write("c.yaml", "base: base.yaml\ncontrollers: [pid_smc, nn_itsmc]\nepisodes: 10\n"));
   // Hand-made rows: nn_itsmc has the smaller total in 9 of 10 episodes, pid_smc diverges in 2.
   const std::size_t width = metric_columns(3).size();
   std::vector<EpisodeRow> rows;
@@ -198,7 +205,7 @@ TEST(Campaign, StatisticsOfAKnownTable) {
   // Divergence 2/10, Clopper-Pearson [0.02521, 0.5561].
   EXPECT_NE(json.find("\"diverged\": 2"), std::string::npos);
   EXPECT_NE(json.find("0.025210"), std::string::npos) << json;
-  EXPECT_NE(json.find("0.556") , std::string::npos);
+  EXPECT_NE(json.find("0.556"), std::string::npos);
   // a = pid_smc wins 1 of 10 (episode 0: 1 < 5); exact sign test p = 2 * 11/1024.
   EXPECT_NE(json.find("\"a_wins\": 1"), std::string::npos);
   EXPECT_NE(json.find("\"sign_test_p\": 0.021484375"), std::string::npos) << json;
@@ -213,14 +220,18 @@ TEST(Campaign, NamedBlockEntriesRunTheirOwnGains) {
   short_base(dir);
   const std::string vary = "episodes: 2\nseed: 4\nvary:\n  parameters.A: { uniform: [0.1, 0.4] }\n";
   const CampaignSpec blocks = load_campaign_file(dir.write(
-      "c.yaml", "base: base.yaml\ncontrollers:\n  - pid_smc\n  - { name: pid_k150, type: pid_smc, gains: { k_switch: 150 } }\n" + vary));
+      "c.yaml",
+      "base: base.yaml\ncontrollers:\n  - pid_smc\n  - { name: pid_k150, type: pid_smc, gains: { k_switch: 150 } }\n" +
+          vary));
   ASSERT_EQ(blocks.controller_names(), (std::vector<std::string>{"pid_smc", "pid_k150"}));
   const CampaignResult r = run_campaign(blocks, {});
   EXPECT_NE(episodes_csv(blocks, r).find("\n1,pid_k150,"), std::string::npos);
 
   std::string base = read_file(dir.path() / "base.yaml");
-  dir.write("base150.yaml", replaced(base, "controller: { type: nn_itsmc }", "controller: { type: pid_smc, gains: { k_switch: 150 } }"));
-  const CampaignSpec plain = load_campaign_file(dir.write("p.yaml", "base: base150.yaml\ncontrollers: [pid_smc]\n" + vary));
+  dir.write("base150.yaml", replaced(base, "controller: { type: nn_itsmc }",
+                                     "controller: { type: pid_smc, gains: { k_switch: 150 } }"));
+  const CampaignSpec plain =
+      load_campaign_file(dir.write("p.yaml", "base: base150.yaml\ncontrollers: [pid_smc]\n" + vary));
   const CampaignResult p = run_campaign(plain, {});
   ASSERT_EQ(p.rows.size(), 2u);
   auto same = [](const std::vector<double>& a, const std::vector<double>& b) {  // bitwise, NaN = NaN
@@ -242,8 +253,9 @@ TEST(Campaign, ABlockEntryReplacesABaseControllerOfAnotherShape) {
   const std::string base = read_file(dir.path() / "base.yaml");
   dir.write("open.yaml", replaced(base, "controller: { type: nn_itsmc }",
                                   "controller: { type: open_loop, torque: [\"0\", \"0\", \"0\"] }"));
-  const CampaignSpec spec = load_campaign_file(dir.write(
-      "c.yaml", "base: open.yaml\ncontrollers: [{ name: nn, type: nn_itsmc, preset: paper }]\nepisodes: 2\nseed: 1\n"
+  const CampaignSpec spec = load_campaign_file(
+      dir.write("c.yaml",
+                "base: open.yaml\ncontrollers: [{ name: nn, type: nn_itsmc, preset: paper }]\nepisodes: 2\nseed: 1\n"
                 "vary:\n  parameters.A: { uniform: [0.1, 0.4] }\n"));
   const CampaignResult r = run_campaign(spec, {});
   ASSERT_EQ(r.rows.size(), 2u);
@@ -266,16 +278,23 @@ TEST(Campaign, BadBlockEntriesAreReportedAtTheirLine) {
     EXPECT_NE(m.find(dir.path().string() + "/" + where), std::string::npos) << m;
   }
   // An unknown gain is found when the episodes are built, at the block's own line.
-  const CampaignSpec spec = load_campaign_file(dir.write("c.yaml", head + "  - name: x\n    type: pid_smc\n    gains: { k_swich: 150 }\n"));
+  const CampaignSpec spec =
+      load_campaign_file(dir.write("c.yaml", head + "  - name: x\n    type: pid_smc\n    gains: { k_swich: 150 }\n"));
   try {
     validate_campaign(spec, 1);
     ADD_FAILURE() << "accepted";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(dir.path().string() + "/c.yaml:6: controllers[1].gains.k_swich: "), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(dir.path().string() + "/c.yaml:6: controllers[1].gains.k_swich: "),
+              std::string::npos)
+        << e.what();
     EXPECT_NE(std::string(e.what()).find("k_switch"), std::string::npos) << e.what();
   }
   // A block with a drawn controller.* path: refused.
-  EXPECT_NE(message_of(dir.write("c.yaml", head + "  - { name: x, type: pid_smc }\nseed: 1\nvary:\n  controller.gains.kp: { uniform: [1, 2] }\n"))
-                .find("c.yaml:7: controller.gains.kp: a path outside controller"),
-            std::string::npos);
+  EXPECT_NE(
+      message_of(
+          dir.write(
+              "c.yaml",
+              head + "  - { name: x, type: pid_smc }\nseed: 1\nvary:\n  controller.gains.kp: { uniform: [1, 2] }\n"))
+          .find("c.yaml:7: controller.gains.kp: a path outside controller"),
+      std::string::npos);
 }

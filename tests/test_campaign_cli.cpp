@@ -82,7 +82,8 @@ TEST(CampaignCli, ResumeAfterKill9GivesTheUninterruptedBytes) {
   write_base(dir, "0.3");
   const std::string file = dir.write("c.yaml", campaign_text(40));
   const std::string full = (dir.path() / "full").string(), cut = (dir.path() / "cut").string();
-  ASSERT_EQ(run({file, "--out", full, "--workers", "2", "--no-figures"}, dir.path()), 0) << read_file(dir.path() / "stderr.txt");
+  ASSERT_EQ(run({file, "--out", full, "--workers", "2", "--no-figures"}, dir.path()), 0)
+      << read_file(dir.path() / "stderr.txt");
   ASSERT_TRUE(fs::exists(full + "/episodes.csv"));
   EXPECT_FALSE(fs::exists(dir.path() / ".full.mrm-campaign")) << "the journal is removed once the outputs are in place";
 
@@ -112,7 +113,8 @@ TEST(CampaignCli, ResumeAfterKill9GivesTheUninterruptedBytes) {
       << read_file(dir.path() / "stderr.txt");
   const std::string err = read_file(dir.path() / "stderr.txt");
   const long done_before = (journal_lines - 1) / 2;
-  EXPECT_NE(err.find("resuming, " + std::to_string(done_before) + " of 40 episodes already done"), std::string::npos) << err;
+  EXPECT_NE(err.find("resuming, " + std::to_string(done_before) + " of 40 episodes already done"), std::string::npos)
+      << err;
   EXPECT_EQ(read_file(cut + "/episodes.csv"), read_file(full + "/episodes.csv"));
   EXPECT_EQ(read_file(cut + "/summary.json"), read_file(full + "/summary.json"));
   EXPECT_EQ(read_file(cut + "/summary.md"), read_file(full + "/summary.md"));
@@ -122,9 +124,9 @@ TEST(CampaignCli, AnInvalidDrawStopsBeforeAnythingIsWritten) {
   TempDir dir("campaign_cli");
   write_base(dir, "0.3");
   // About half the episodes draw a fraction beyond 1.
-  const std::string file = dir.write(
-      "c.yaml", "base: base.yaml\ncontrollers: [pid_smc]\nepisodes: 40\nseed: 3\nvary:\n"
-                "  faults[0].fraction: { uniform: [0.5, 1.5] }\n");
+  const std::string file = dir.write("c.yaml",
+                                     "base: base.yaml\ncontrollers: [pid_smc]\nepisodes: 40\nseed: 3\nvary:\n"
+                                     "  faults[0].fraction: { uniform: [0.5, 1.5] }\n");
   const std::string out = (dir.path() / "out").string();
   EXPECT_EQ(run({file, "--out", out, "--no-figures"}, dir.path()), 2);
   const std::string err = read_file(dir.path() / "stderr.txt");
@@ -147,9 +149,9 @@ TEST(CampaignCli, PeakMemoryDoesNotGrowWithTheNumberOfEpisodes) {
   const int counts[2] = {200, 2000};
   for (int i = 0; i < 2; ++i) {
     const std::string file = dir.write("c" + std::to_string(i) + ".yaml", campaign_text(counts[i], "[pid_smc]"));
-    const auto [rc, kb] = wait_for(start({file, "--out", (dir.path() / ("o" + std::to_string(i))).string(),
-                                          "--workers", "2", "--no-figures"},
-                                         dir.path()));
+    const auto [rc, kb] = wait_for(
+        start({file, "--out", (dir.path() / ("o" + std::to_string(i))).string(), "--workers", "2", "--no-figures"},
+              dir.path()));
     ASSERT_EQ(rc, 0) << read_file(dir.path() / "stderr.txt");
     rss[i] = kb;
   }

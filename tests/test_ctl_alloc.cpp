@@ -9,8 +9,8 @@
 #include <cmath>
 #include <set>
 
-#include "mrm/simulation/controller_factory.hpp"
 #include "mrm/core/input_error.hpp"
+#include "mrm/simulation/controller_factory.hpp"
 #include "realtime_counter.hpp"
 #include "test_ctl_support.hpp"
 
@@ -91,7 +91,8 @@ TEST(CtlAlloc, TheFactorysListIsExactlyWhatItBuilds) {
   const std::vector<std::string> types = controller_types();
   EXPECT_EQ(std::set<std::string>(types.begin(), types.end()).size(), types.size()) << "a type listed twice";
   const Model model = three_joint_arm();
-  for (const auto& type : types) EXPECT_NO_THROW(make_controller(buildable_spec(type), ControllerContext{model, 1e-4, true})) << type;
+  for (const auto& type : types)
+    EXPECT_NO_THROW(make_controller(buildable_spec(type), ControllerContext{model, 1e-4, true})) << type;
   // Anything else is refused, and the message offers exactly the list.
   std::string list;
   for (const auto& t : types) list += (list.empty() ? "" : ", ") + t;

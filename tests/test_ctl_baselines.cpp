@@ -4,12 +4,12 @@
 
 #include <cmath>
 
-#include "mrm/simulation/computed_torque.hpp"
 #include "mrm/controllers/jtf_model.hpp"
 #include "mrm/controllers/nftsmc.hpp"
 #include "mrm/controllers/pd_jtf.hpp"
 #include "mrm/controllers/pid_smc.hpp"
 #include "mrm/plant/plant.hpp"
+#include "mrm/simulation/computed_torque.hpp"
 #include "test_ctl_support.hpp"
 
 using namespace mrm;
@@ -56,7 +56,7 @@ TEST(CtlPidSmc, LawFormulaAndIntegral) {
   EXPECT_NEAR(c.diagnostic(0), 230 * e + 10 * de, 1e-12);
   EXPECT_NEAR(u, 3.0 / 101.0 + Binv * (0.7 - (230 * de + 98 * e) / 10 - 20.0), 1e-14);
   ASSERT_EQ(c.update(in, dt, u), ControlStatus::ok);
-  EXPECT_NEAR(c.diagnostic(1), dt * e * 2, 1e-15);                 // int(e) after two steps
+  EXPECT_NEAR(c.diagnostic(1), dt * e * 2, 1e-15);                       // int(e) after two steps
   EXPECT_NEAR(c.diagnostic(0), 230 * e + 98 * dt * e + 10 * de, 1e-12);  // s used int(e) at t_k
 }
 

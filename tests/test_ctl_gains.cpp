@@ -8,13 +8,13 @@
 #include <utility>
 #include <vector>
 
-#include "mrm/simulation/controller_factory.hpp"
-#include "mrm/simulation/gain_reader.hpp"
+#include "input_error_checks.hpp"
 #include "mrm/controllers/nftsmc.hpp"
 #include "mrm/controllers/nn_itsmc.hpp"
 #include "mrm/controllers/pid_smc.hpp"
-#include "input_error_checks.hpp"
 #include "mrm/core/input_error.hpp"
+#include "mrm/simulation/controller_factory.hpp"
+#include "mrm/simulation/gain_reader.hpp"
 #include "test_ctl_support.hpp"
 
 using namespace mrm;
@@ -99,15 +99,32 @@ TEST(CtlGains, NnItsmcPaperPresetIsThePapersSection5) {
   // width 3 for every network, xi_f 0.003, xi_p 500, xi_Gamma 0.003, Psi 100, I_m 3.45e-5,
   // gamma 101; no leakage, no projection (the paper has none).
   constexpr double kNone = std::numeric_limits<double>::infinity();
-  expect_nn_itsmc_gains(NnItsmcGains::paper(),
-                        {{"lambda", 10.0},     {"mu", 10.0},        {"nu", 3.0},          {"alpha1", 3.0},
-                         {"alpha2", 5.0 / 3},  {"sigma", 15.0},     {"k1", 15.0},         {"k2", 10.0},
-                         {"xi_f", 0.003},      {"xi_p", 500.0},     {"xi_gamma", 0.003},  {"psi", 100.0},
-                         {"rbf_width", 3.0},   {"rbf_centre_min", -2.0}, {"rbf_centre_max", 2.0},
-                         {"p_width", 3.0},     {"p_centre_min", -2.0},   {"p_centre_max", 2.0},
-                         {"leakage", 0.0},     {"w_f_max", kNone},  {"w_p_max", kNone},   {"w_gamma_max", kNone},
-                         {"eps_max", kNone},   {"rotor_inertia", 3.45e-5}, {"gear_ratio", 101.0},
-                         {"boundary_layer", 0.01}});
+  expect_nn_itsmc_gains(NnItsmcGains::paper(), {{"lambda", 10.0},
+                                                {"mu", 10.0},
+                                                {"nu", 3.0},
+                                                {"alpha1", 3.0},
+                                                {"alpha2", 5.0 / 3},
+                                                {"sigma", 15.0},
+                                                {"k1", 15.0},
+                                                {"k2", 10.0},
+                                                {"xi_f", 0.003},
+                                                {"xi_p", 500.0},
+                                                {"xi_gamma", 0.003},
+                                                {"psi", 100.0},
+                                                {"rbf_width", 3.0},
+                                                {"rbf_centre_min", -2.0},
+                                                {"rbf_centre_max", 2.0},
+                                                {"p_width", 3.0},
+                                                {"p_centre_min", -2.0},
+                                                {"p_centre_max", 2.0},
+                                                {"leakage", 0.0},
+                                                {"w_f_max", kNone},
+                                                {"w_p_max", kNone},
+                                                {"w_gamma_max", kNone},
+                                                {"eps_max", kNone},
+                                                {"rotor_inertia", 3.45e-5},
+                                                {"gear_ratio", 101.0},
+                                                {"boundary_layer", 0.01}});
 }
 
 TEST(CtlGains, DefaultsAreTheEngineeredOnesAndTheModulesOwnMotor) {
@@ -117,13 +134,31 @@ TEST(CtlGains, DefaultsAreTheEngineeredOnesAndTheModulesOwnMotor) {
   m.modules[2].gear_ratio = 51.0;
   auto c = make_controller(spec_of("nn_itsmc"), ControllerContext{m, 1e-4, true});
   const NnItsmcGains& g0 = nn_joint(*c, 0).gains();
-  expect_nn_itsmc_gains(g0, {{"lambda", 10.0},     {"mu", 10.0},        {"nu", 3.0},          {"alpha1", 0.5},
-                             {"alpha2", 5.0 / 3},  {"sigma", 15.0},     {"k1", 15.0},         {"k2", 10.0},
-                             {"xi_f", 250.0},      {"xi_p", 1500.0},    {"xi_gamma", 0.003},  {"psi", 100.0},
-                             {"rbf_width", 3.0},   {"rbf_centre_min", -2.0}, {"rbf_centre_max", 2.0},
-                             {"p_width", 0.25},    {"p_centre_min", 0.0},    {"p_centre_max", 1.0},
-                             {"leakage", 1.0},     {"w_f_max", 35.0},   {"w_p_max", 25.0},    {"w_gamma_max", 0.12},
-                             {"eps_max", 70.0},    {"rotor_inertia", 3.45e-5}, {"gear_ratio", 101.0},
+  expect_nn_itsmc_gains(g0, {{"lambda", 10.0},
+                             {"mu", 10.0},
+                             {"nu", 3.0},
+                             {"alpha1", 0.5},
+                             {"alpha2", 5.0 / 3},
+                             {"sigma", 15.0},
+                             {"k1", 15.0},
+                             {"k2", 10.0},
+                             {"xi_f", 250.0},
+                             {"xi_p", 1500.0},
+                             {"xi_gamma", 0.003},
+                             {"psi", 100.0},
+                             {"rbf_width", 3.0},
+                             {"rbf_centre_min", -2.0},
+                             {"rbf_centre_max", 2.0},
+                             {"p_width", 0.25},
+                             {"p_centre_min", 0.0},
+                             {"p_centre_max", 1.0},
+                             {"leakage", 1.0},
+                             {"w_f_max", 35.0},
+                             {"w_p_max", 25.0},
+                             {"w_gamma_max", 0.12},
+                             {"eps_max", 70.0},
+                             {"rotor_inertia", 3.45e-5},
+                             {"gear_ratio", 101.0},
                              {"boundary_layer", 0.01}});
   // Each joint copies only its own module's nominal motor.
   EXPECT_EQ(nn_joint(*c, 1).gains().rotor_inertia, 5.0e-5);
@@ -175,22 +210,35 @@ TEST(CtlGains, InvalidValues) {
     double value;
     const char* fragment;
   } cases[] = {
-      {"nn_itsmc", "lambda", 0.0, "> 0"},          {"nn_itsmc", "sigma", -1.0, "> 0"},
-      {"nn_itsmc", "k1", 0.0, "> 0"},              {"nn_itsmc", "k2", -2.0, "> 0"},
-      {"nn_itsmc", "mu", 0.0, "> 0"},              {"nn_itsmc", "nu", 0.0, "> 0"},
-      {"nn_itsmc", "xi_p", -1.0, ">= 0"},          {"nn_itsmc", "psi", -1.0, ">= 0"},
-      {"nn_itsmc", "rbf_width", 0.0, "> 0"},       {"nn_itsmc", "rotor_inertia", 0.0, "> 0"},
-      {"nn_itsmc", "gear_ratio", -101.0, "> 0"},   {"nn_itsmc", "leakage", -0.1, ">= 0"},
-      {"nn_itsmc", "eps_max", 0.0, "> 0"},         {"nn_itsmc", "boundary_layer", 0.0, "> 0"},
+      {"nn_itsmc", "lambda", 0.0, "> 0"},
+      {"nn_itsmc", "sigma", -1.0, "> 0"},
+      {"nn_itsmc", "k1", 0.0, "> 0"},
+      {"nn_itsmc", "k2", -2.0, "> 0"},
+      {"nn_itsmc", "mu", 0.0, "> 0"},
+      {"nn_itsmc", "nu", 0.0, "> 0"},
+      {"nn_itsmc", "xi_p", -1.0, ">= 0"},
+      {"nn_itsmc", "psi", -1.0, ">= 0"},
+      {"nn_itsmc", "rbf_width", 0.0, "> 0"},
+      {"nn_itsmc", "rotor_inertia", 0.0, "> 0"},
+      {"nn_itsmc", "gear_ratio", -101.0, "> 0"},
+      {"nn_itsmc", "leakage", -0.1, ">= 0"},
+      {"nn_itsmc", "eps_max", 0.0, "> 0"},
+      {"nn_itsmc", "boundary_layer", 0.0, "> 0"},
       {"nn_itsmc", "rbf_centre_max", -3.0, "rbf_centre_min"},
-      {"nn_itsmc", "p_width", 0.0, "> 0"},         {"nn_itsmc", "p_centre_max", -3.0, "p_centre_min"},
-      {"nn_itsmc", "w_f_max", 0.0, "> 0"},         {"nn_itsmc", "w_gamma_max", -1.0, "> 0"},
+      {"nn_itsmc", "p_width", 0.0, "> 0"},
+      {"nn_itsmc", "p_centre_max", -3.0, "p_centre_min"},
+      {"nn_itsmc", "w_f_max", 0.0, "> 0"},
+      {"nn_itsmc", "w_gamma_max", -1.0, "> 0"},
       {"nn_itsmc", "alpha1", -0.5, "> 0"},
       {"nn_itsmc", "lambda", INFINITY, "finite"},
-      {"pid_smc", "kd", 0.0, "> 0"},               {"pid_smc", "kp", -1.0, ">= 0"},
-      {"pid_smc", "k_switch", -1.0, ">= 0"},       {"nftsmc", "p", 7.0, "1 < p/q < 2"},
-      {"nftsmc", "q", 5.0, "1 < p/q < 2"},         {"nftsmc", "lambda", 0.5, ">= 1"},
-      {"nftsmc", "beta", 0.0, "> 0"},              {"pd_jtf", "kp", -900.0, ">= 0"},
+      {"pid_smc", "kd", 0.0, "> 0"},
+      {"pid_smc", "kp", -1.0, ">= 0"},
+      {"pid_smc", "k_switch", -1.0, ">= 0"},
+      {"nftsmc", "p", 7.0, "1 < p/q < 2"},
+      {"nftsmc", "q", 5.0, "1 < p/q < 2"},
+      {"nftsmc", "lambda", 0.5, ">= 1"},
+      {"nftsmc", "beta", 0.0, "> 0"},
+      {"pd_jtf", "kp", -900.0, ">= 0"},
       {"computed_torque", "kd", -1.0, ">= 0"},
   };
   for (const Case& c : cases) {

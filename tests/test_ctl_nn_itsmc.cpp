@@ -51,8 +51,8 @@ void run(NnItsmcJointController& c, int steps, Check check) {
 
 TEST(CtlNnItsmc, DiagnosticsAreNamed) {
   NnItsmcJointController c(NnItsmcGains{}, NnItsmcOptions{});
-  const char* expected[] = {"s", "chi", "chi_dot_cmd", "omega_hat", "f_hat", "p_hat", "gamma_hat", "eps_hat", "xi",
-                            "integral"};
+  const char* expected[] = {"s",     "chi",       "chi_dot_cmd", "omega_hat", "f_hat",
+                            "p_hat", "gamma_hat", "eps_hat",     "xi",        "integral"};
   ASSERT_EQ(c.diagnostic_count(), 10);
   for (int k = 0; k < 10; ++k) EXPECT_STREQ(c.diagnostic_name(k), expected[k]);
   EXPECT_STREQ(c.diagnostic_name(10), "");
@@ -94,14 +94,13 @@ TEST(CtlNnItsmc, FullLoopResolutionCommandIsTheClosedFormOfItsOwnEstimates) {
   double eps_before = 0.0, xi_before = 0.0;
   run(c, 3000, [&](const NnItsmcJointController& cc, const JointSignals& in, double u, double) {
     const double B = cc.B(), de = in.dq - in.dq_ref;
-    const double expected = in.tau_s / g.gear_ratio - cc.diagnostic(kGammaHat) +
-                            (in.ddq_ref - g.lambda * de + cc.diagnostic(kChiDotCmd) - cc.diagnostic(kFHat) -
-                             cc.diagnostic(kOmegaHat)) /
-                                B;
+    const double expected =
+        in.tau_s / g.gear_ratio - cc.diagnostic(kGammaHat) +
+        (in.ddq_ref - g.lambda * de + cc.diagnostic(kChiDotCmd) - cc.diagnostic(kFHat) - cc.diagnostic(kOmegaHat)) / B;
     ASSERT_NEAR(u, expected, 1e-12 * (1.0 + std::abs(u)));
     const double s = cc.diagnostic(kS), chi = cc.diagnostic(kChi), cdot = cc.diagnostic(kChiDotCmd);
-    const double w = -g.mu * sig(chi, g.alpha1) - (cc.diagnostic(kPHat) + eps_before) * sgn(s) -
-                     (g.k1 * sig(s, 0.5) + xi_before);
+    const double w =
+        -g.mu * sig(chi, g.alpha1) - (cc.diagnostic(kPHat) + eps_before) * sgn(s) - (g.k1 * sig(s, 0.5) + xi_before);
     ASSERT_NEAR(cdot + g.nu * sig(cdot, g.alpha2), w, 1e-12 * (1.0 + std::abs(w)));
     eps_before = cc.diagnostic(kEpsHat);  // the states after this update are the next update's inputs
     xi_before = cc.diagnostic(kXi);

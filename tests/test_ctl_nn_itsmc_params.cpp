@@ -27,10 +27,10 @@ struct JointMeasure {
   double rmse_after_1s = 0.0;  // rad, over t in [1 s, end]: the start-up transient excluded
   double rmse = 0.0;           // rad, whole run (RunSummary)
   double saturated_fraction = 0.0;
-  double max_f_torque = 0.0;   // N m, max |F_hat| / B: the F network's share of u
+  double max_f_torque = 0.0;  // N m, max |F_hat| / B: the F network's share of u
   double max_p_hat = 0.0, max_eps_hat = 0.0, max_gamma_hat = 0.0, max_abs_u = 0.0;
   double p_hat_at_5s = 0.0, p_hat_at_end = 0.0;
-  int p_rank = 0;              // effective rank of the p network's activations on the visited |s|
+  int p_rank = 0;  // effective rank of the p network's activations on the visited |s|
 };
 
 struct Config {
@@ -158,7 +158,7 @@ TEST(NnItsmcParams, A_Alpha1OfThePaperMakesTheSurfaceInertNearZero) {
   auto rate = [](const NnItsmcGains& g, double chi) {
     return std::abs(itsmc::solve_chi_dot_command(-g.mu * sig(chi, g.alpha1), g.nu, g.alpha2) / chi);
   };
-  EXPECT_LT(rate(NnItsmcGains::paper(), 1e-3), 1e-4);  // 1/s: a time constant of 1e4 s
+  EXPECT_LT(rate(NnItsmcGains::paper(), 1e-3), 1e-4);                   // 1/s: a time constant of 1e4 s
   EXPECT_GT(rate(NnItsmcGains{}, 1e-3), 10.0 * NnItsmcGains{}.lambda);  // faster than chi = de + lambda e
   // Closed loop (paper_no_fault, 5 s): after the start-up transient the paper's surface leaves
   // joints 2 and 3 at ~1e-3 rad; the default reaches ~1e-5 rad.

@@ -159,13 +159,14 @@ TEST(CtlControlLaw, ClosedFormEqualsLiteralEq26PlusEq27) {
     const double f_hat = 30.0 * U(rng), omega_hat = 80.0 * U(rng), gamma_hat = 0.3 * U(rng);
     const double tau_s = 10.0 * U(rng), ddq_d = 3.0 * U(rng);
     const double c = solve_chi_dot_command(chi_dot_demand(chi, sw_s, p_hat, eps_hat, twisting, mu, a1), nu, a2);
-    const double literal = nominal_control_eq26(B, p_hat, sw_s, tau_s, gamma, f_hat, ddq_d, lambda, de, mu, chi, a1,
-                                                nu, c, a2, omega_hat, gamma_hat, eps_hat) +
+    const double literal = nominal_control_eq26(B, p_hat, sw_s, tau_s, gamma, f_hat, ddq_d, lambda, de, mu, chi, a1, nu,
+                                                c, a2, omega_hat, gamma_hat, eps_hat) +
                            super_twisting_control_eq27(B, twisting);
     const double closed = control_law_eq25(B, tau_s, gamma, gamma_hat, ddq_d, lambda, de, c, f_hat, omega_hat);
     const double scale = (std::abs(tau_s / gamma) + std::abs(gamma_hat) +
                           (std::abs(ddq_d) + lambda * std::abs(de) + std::abs(f_hat) + std::abs(omega_hat) +
-                           mu * std::abs(sig(chi, a1)) + p_hat + eps_hat + std::abs(twisting)) / B);
+                           mu * std::abs(sig(chi, a1)) + p_hat + eps_hat + std::abs(twisting)) /
+                              B);
     ASSERT_NEAR(literal, closed, 1e-13 * scale) << "trial " << trial;
   }
 }
@@ -264,8 +265,8 @@ TEST(CtlObserver, DecisionC_BracketWithOwnCommandCancelsTheSurfaceTerms) {
     const double ddq_d = U(rng);
     const double c = solve_chi_dot_command(chi_dot_demand(chi, sw_s, p_hat, eps_hat, twisting, mu, a1), nu, a2);
     const double u = control_law_eq25(B, tau_s, gamma, gamma_hat, ddq_d, lambda, de, c, f_hat, omega_hat);
-    const double bracket = observer_bracket_eq17(B, u + gamma_hat, p_hat, sw_s, tau_s, gamma, f_hat, ddq_d, lambda,
-                                                 de, mu, chi, a1, nu, c, a2);
+    const double bracket = observer_bracket_eq17(B, u + gamma_hat, p_hat, sw_s, tau_s, gamma, f_hat, ddq_d, lambda, de,
+                                                 mu, chi, a1, nu, c, a2);
     // vartheta_dot = -sigma (bracket + Omega_hat) = sigma (eps_hat sw(s) + k1 sig^1/2(s) + xi).
     ASSERT_NEAR(bracket + omega_hat, -(eps_hat * sw_s + twisting), 1e-9);
   }
@@ -299,7 +300,7 @@ TEST(CtlSuperTwisting, DrivesPerturbedIntegratorToZeroInFiniteTime) {
     if (t >= 2.0) worst_after = std::max(worst_after, std::abs(s));
   }
   ASSERT_GT(reached, 0.0);
-  EXPECT_LT(reached, 2.0);           // reached in finite time ...
-  EXPECT_LT(worst_after, 1e-5);      // ... and stays (|s| = O(dt^2) chattering only)
+  EXPECT_LT(reached, 2.0);                                 // reached in finite time ...
+  EXPECT_LT(worst_after, 1e-5);                            // ... and stays (|s| = O(dt^2) chattering only)
   EXPECT_NEAR(st.xi(), 1.0 + 2.0 * std::sin(18.0), 1e-2);  // xi has absorbed the perturbation
 }

@@ -15,8 +15,8 @@
 #include <vector>
 
 #include "mrm/controllers/arm_controller.hpp"
-#include "mrm/simulation/controller_factory.hpp"
 #include "mrm/multibody/model.hpp"
+#include "mrm/simulation/controller_factory.hpp"
 #include "mrm/simulation/scenario.hpp"
 
 namespace mrm::ctl_test {
@@ -51,11 +51,11 @@ inline Model three_joint_arm(bool rotor_coupling = false) {
 struct SingleJoint {
   double rotor_inertia = 3.45e-5;  // kg m^2
   double gear_ratio = 101.0;
-  double mass = 1.2;               // kg
-  double com = 0.15;               // m, l
-  double inertia_yy = 0.0095;      // kg m^2 about the COM
-  double viscous = 2.0e-4;         // N m s/rad, motor side
-  double limit = 0.5;              // N m, motor side (true saturation)
+  double mass = 1.2;           // kg
+  double com = 0.15;           // m, l
+  double inertia_yy = 0.0095;  // kg m^2 about the COM
+  double viscous = 2.0e-4;     // N m s/rad, motor side
+  double limit = 0.5;          // N m, motor side (true saturation)
   double g = 9.81;
 
   double link_inertia() const { return inertia_yy + mass * com * com; }
@@ -114,11 +114,11 @@ inline void add_option(ControllerSpec& s, const std::string& name, const std::st
 struct TrackingResult {
   bool finite = true;
   bool status_ok = true;
-  double max_error_after_settle = 0.0;  // rad
-  double rms_error_after_settle = 0.0;  // rad
-  double max_abs_u = 0.0;               // N m
-  double u_total_variation = 0.0;       // N m
-  std::vector<double> t, e, u;          // sampled every `record_every` periods
+  double max_error_after_settle = 0.0;    // rad
+  double rms_error_after_settle = 0.0;    // rad
+  double max_abs_u = 0.0;                 // N m
+  double u_total_variation = 0.0;         // N m
+  std::vector<double> t, e, u;            // sampled every `record_every` periods
   std::vector<std::vector<double>> diag;  // per record: the controller's diagnostics for joint 0
 };
 

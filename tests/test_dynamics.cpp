@@ -134,10 +134,12 @@ TEST(Dynamics, ViscousFrictionDissipatesEnergyAtTheRightRate) {
   const double e0 = plant_energy(pm, pd, x);
   for (int k = 0; k < 10000; ++k) {
     double p0 = 0;
-    for (int i = 0; i < 3; ++i) p0 += model.modules[i].gear_ratio * model.modules[i].friction.viscous * x.dq[i] * x.dq[i];
+    for (int i = 0; i < 3; ++i)
+      p0 += model.modules[i].gear_ratio * model.modules[i].friction.viscous * x.dq[i] * x.dq[i];
     ASSERT_EQ(plant_step(pm, pd, x, k * h, h, u, Integrator::rk4), PlantStatus::ok);
     double p1 = 0;
-    for (int i = 0; i < 3; ++i) p1 += model.modules[i].gear_ratio * model.modules[i].friction.viscous * x.dq[i] * x.dq[i];
+    for (int i = 0; i < 3; ++i)
+      p1 += model.modules[i].gear_ratio * model.modules[i].friction.viscous * x.dq[i] * x.dq[i];
     dissipated += 0.5 * h * (p0 + p1);  // trapezoid
   }
   const double e1 = plant_energy(pm, pd, x);

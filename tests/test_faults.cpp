@@ -80,8 +80,8 @@ TEST(Faults, AccelerationDomainFaultEntersAsInEquation2) {
   EXPECT_DOUBLE_EQ(with.pd.phi[0], phi);
   Eigen::MatrixXd A(3, 3);
   plant_system_matrix(with.pm, with.pd, with.q, A);
-  const Eigen::VectorXd expected = A.partialPivLu().solve(
-      Eigen::Vector3d(m.rotor_inertia * m.gear_ratio * m.gear_ratio * phi, 0, 0));
+  const Eigen::VectorXd expected =
+      A.partialPivLu().solve(Eigen::Vector3d(m.rotor_inertia * m.gear_ratio * m.gear_ratio * phi, 0, 0));
   EXPECT_LT((with.pd.ddq - without.pd.ddq - expected).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_DOUBLE_EQ(with.pd.tau[0], without.pd.tau[0]);  // not an actuator torque
 }

@@ -50,8 +50,10 @@ pid_t start(const std::string& scenario_path, const fs::path& out) {
   if (pid == 0) {
     ::signal(SIGINT, SIG_DFL);  // an ignored signal would stay ignored across exec
     ::signal(SIGTERM, SIG_DFL);
-    if (std::freopen("/dev/null", "w", stdout) == nullptr || std::freopen("/dev/null", "w", stderr) == nullptr) ::_exit(126);
-    ::execl(exe.c_str(), exe.c_str(), "simulate", scenario_path.c_str(), "--out", out.c_str(), static_cast<char*>(nullptr));
+    if (std::freopen("/dev/null", "w", stdout) == nullptr || std::freopen("/dev/null", "w", stderr) == nullptr)
+      ::_exit(126);
+    ::execl(exe.c_str(), exe.c_str(), "simulate", scenario_path.c_str(), "--out", out.c_str(),
+            static_cast<char*>(nullptr));
     ::_exit(127);
   }
   return pid;
@@ -161,8 +163,8 @@ TEST(OutputKill, EveryKillLeavesTheOldPairOrTheNewPair) {
     }
     old = now;
   }
-  std::printf("%d kills: %d left the old pair, %d the new pair (run %.0f us); %zu kill -9 leftovers beside DIR\n", kKills,
-              kept_old, took_new, run_us, staging_dirs(tmp.path()).size());
+  std::printf("%d kills: %d left the old pair, %d the new pair (run %.0f us); %zu kill -9 leftovers beside DIR\n",
+              kKills, kept_old, took_new, run_us, staging_dirs(tmp.path()).size());
   // The next complete run removes every leftover of the killed ones.
   complete_run(tmp, out, "last.yaml");
   EXPECT_EQ(staging_dirs(tmp.path()), std::set<std::string>{});

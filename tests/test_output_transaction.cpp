@@ -24,7 +24,8 @@ std::set<std::string> listing(const fs::path& dir) {
   std::set<std::string> out;
   if (!fs::exists(dir)) return out;
   for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (!e.is_directory()) out.insert(e.path().lexically_relative(dir).generic_string() + "=" + mrm::test_support::read_file(e.path()));
+    if (!e.is_directory())
+      out.insert(e.path().lexically_relative(dir).generic_string() + "=" + mrm::test_support::read_file(e.path()));
   return out;
 }
 
@@ -32,7 +33,8 @@ std::set<std::string> listing(const fs::path& dir) {
 std::set<std::string> staging_dirs(const fs::path& parent) {
   std::set<std::string> out;
   for (const auto& e : fs::directory_iterator(parent))
-    if (e.path().filename().string().find(".mrm-staging-") != std::string::npos) out.insert(e.path().filename().string());
+    if (e.path().filename().string().find(".mrm-staging-") != std::string::npos)
+      out.insert(e.path().filename().string());
   return out;
 }
 
@@ -157,7 +159,7 @@ TEST(OutputTransaction, RemovesTheStagingDirectoriesOfDeadProcessesOnly) {
   ASSERT_GT(child, 0);
   ::waitpid(child, nullptr, 0);  // now a dead PID (reuse within this test is unlikely)
   const std::string dead = "out.mrm-staging-" + std::to_string(child) + "-0";
-  const std::string alive = "out.mrm-staging-1-0";             // PID 1 exists
+  const std::string alive = "out.mrm-staging-1-0";                                // PID 1 exists
   const std::string other = "other.mrm-staging-" + std::to_string(child) + "-0";  // another DIR's
   for (const auto& d : {dead, alive, other}) tmp.write(d + "/trajectory.csv", "big");
   OutputTransaction tx((tmp.path() / "out").string());

@@ -26,7 +26,7 @@ inline std::string cli_path() {
   const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
   if (n <= 0) return "mrm-ftc";
   std::string exe(buf, static_cast<std::size_t>(n));
-  exe.erase(exe.rfind('/'));             // build/tests
+  exe.erase(exe.rfind('/'));  // build/tests
   return exe.substr(0, exe.rfind('/')) + "/mrm-ftc";
 }
 }  // namespace mrm_test

@@ -23,7 +23,8 @@ TEST(RealTime, PlantStepAllocatesNothingOver10000Steps) {
     Model model = test_support::mrm3();
     model.rotor_coupling = coupling;
     const FaultSpec add{0, 0.2, AdditiveFault{.domain = FaultDomain::acceleration, .expr = "1.5*sin(theta)"}, {}};
-    DisturbanceSpec dist{true, DisturbanceSide::motor, {"0.3*sin(t)", "0.3*sin(t)-0.2*cos(t)^2", "0.3*sin(t)^2-0.2*cos(t)"}, {}};
+    DisturbanceSpec dist{
+        true, DisturbanceSide::motor, {"0.3*sin(t)", "0.3*sin(t)-0.2*cos(t)^2", "0.3*sin(t)^2-0.2*cos(t)"}, {}};
     PlantModel pm{model, dist, {add}};
     PlantData pd(pm);
     PlantState x{Eigen::Vector3d(0.1, -0.2, 0.3), Eigen::Vector3d::Zero()};
@@ -31,7 +32,8 @@ TEST(RealTime, PlantStepAllocatesNothingOver10000Steps) {
     for (Integrator integrator : {Integrator::rk4, Integrator::semi_implicit_euler}) {
       int failures = 0;
       rt::start();
-      for (int k = 0; k < 10000; ++k) failures += plant_step(pm, pd, x, k * 1e-4, 1e-4, u, integrator) != PlantStatus::ok;
+      for (int k = 0; k < 10000; ++k)
+        failures += plant_step(pm, pd, x, k * 1e-4, 1e-4, u, integrator) != PlantStatus::ok;
       const rt::Counts counts = rt::stop();
       EXPECT_EQ(failures, 0);
       EXPECT_TRUE(counts.none()) << counts << ", coupling " << coupling;

@@ -3,10 +3,10 @@
 // violation would make the real-time tests green for the wrong reason.
 #include <gtest/gtest.h>
 
+#include <fmt/core.h>
 #include <Eigen/Core>
 #include <cstdio>
 #include <cstdlib>
-#include <fmt/core.h>
 #include <iostream>
 #include <memory>
 #include <mutex>
@@ -49,23 +49,31 @@ TEST(RealtimeCounter, SeesEveryKindOfAllocation) {
   EXPECT_GE(allocations([&] {
               Eigen::VectorXd v(n);  // Eigen's aligned malloc
               escape(v.data());
-            }), 1) << "Eigen::VectorXd";
+            }),
+            1)
+      << "Eigen::VectorXd";
   EXPECT_GE(allocations([&] {
               Eigen::MatrixXd m = Eigen::MatrixXd::Identity(n, n) * 2.0;  // an expression's temporary
               escape(m.data());
-            }), 1) << "Eigen::MatrixXd expression";
+            }),
+            1)
+      << "Eigen::MatrixXd expression";
   EXPECT_GE(allocations([&] {
               void* p = std::malloc(static_cast<std::size_t>(n));
               escape(p);
               std::free(p);
-            }), 1) << "malloc";
+            }),
+            1)
+      << "malloc";
   EXPECT_GE(allocations([&] {
               void* p = std::calloc(static_cast<std::size_t>(n), 8);
               escape(p);
               p = std::realloc(p, 1000);
               escape(p);
               std::free(p);
-            }), 2) << "calloc + realloc";
+            }),
+            2)
+      << "calloc + realloc";
   EXPECT_GE(allocations([&] {
               void* p = std::aligned_alloc(64, 64 * static_cast<std::size_t>(n));
               escape(p);
@@ -74,17 +82,23 @@ TEST(RealtimeCounter, SeesEveryKindOfAllocation) {
               ASSERT_EQ(posix_memalign(&q, 64, 64), 0);
               escape(q);
               std::free(q);
-            }), 2) << "aligned_alloc + posix_memalign";
+            }),
+            2)
+      << "aligned_alloc + posix_memalign";
   EXPECT_GE(allocations([&] {
               auto* p = new double(1.0);
               escape(p);
               delete p;
-            }), 1) << "operator new";
+            }),
+            1)
+      << "operator new";
   EXPECT_GE(allocations([&] {
               auto* p = new double[static_cast<std::size_t>(n)];
               escape(p);
               delete[] p;
-            }), 1) << "operator new[]";
+            }),
+            1)
+      << "operator new[]";
   struct alignas(128) Wide {
     double x[16];
   };
@@ -92,24 +106,34 @@ TEST(RealtimeCounter, SeesEveryKindOfAllocation) {
               auto* p = new Wide;
               escape(p);
               delete p;
-            }), 1) << "aligned operator new";
+            }),
+            1)
+      << "aligned operator new";
   EXPECT_GE(allocations([&] {
               std::vector<double> v(static_cast<std::size_t>(n));
               std::string s(100, 'x');
               escape(v.data());
               escape(s.data());
-            }), 2) << "std::vector + std::string";
+            }),
+            2)
+      << "std::vector + std::string";
   EXPECT_GE(allocations([&] {
               auto p = std::make_shared<int>(n);
               escape(p.get());
-            }), 1) << "std::make_shared";
+            }),
+            1)
+      << "std::make_shared";
 }
 
 TEST(RealtimeCounter, SeesLocks) {
   std::mutex m;
   std::shared_mutex sm;
   EXPECT_GE(counts_of([&] { std::lock_guard<std::mutex> lock(m); }).locks, 1) << "std::mutex";
-  EXPECT_GE(counts_of([&] { if (m.try_lock()) m.unlock(); }).locks, 1) << "try_lock";
+  EXPECT_GE(counts_of([&] {
+              if (m.try_lock()) m.unlock();
+            }).locks,
+            1)
+      << "try_lock";
   EXPECT_GE(counts_of([&] { std::shared_lock<std::shared_mutex> lock(sm); }).locks, 1) << "shared lock";
   EXPECT_GE(counts_of([&] { std::unique_lock<std::shared_mutex> lock(sm); }).locks, 1) << "exclusive lock";
 }
@@ -134,12 +158,16 @@ TEST(RealtimeCounter, SeesThrows) {
               } catch (const std::exception& e) {
                 escape(&e);
               }
-            }).throws, 1) << "throw in this file";
+            }).throws,
+            1)
+      << "throw in this file";
   EXPECT_GE(counts_of([] {
               try {
                 std::vector<int> v;
                 (void)v.at(static_cast<std::size_t>(g_size));  // thrown inside libstdc++
               } catch (const std::out_of_range&) {
               }
-            }).throws, 1) << "std::vector::at";
+            }).throws,
+            1)
+      << "std::vector::at";
 }

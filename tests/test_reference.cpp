@@ -21,7 +21,8 @@ TEST(Reference, DerivativesOfThePaperTrajectoryBelow1e8) {
     const double dq_exact[3] = {0.9 * std::cos(1.5 * t) + 0.25 * std::cos(0.5 * t),
                                 0.2 * std::cos(0.4 * t) - std::sin(2 * t), 1.2 * std::cos(2 * t) - 0.4 * std::cos(t)};
     const double ddq_exact[3] = {-1.35 * std::sin(1.5 * t) - 0.125 * std::sin(0.5 * t),
-                                 -0.08 * std::sin(0.4 * t) - 2 * std::cos(2 * t), -2.4 * std::sin(2 * t) + 0.4 * std::sin(t)};
+                                 -0.08 * std::sin(0.4 * t) - 2 * std::cos(2 * t),
+                                 -2.4 * std::sin(2 * t) + 0.4 * std::sin(t)};
     for (int i = 0; i < 3; ++i) {
       worst_dq = std::max(worst_dq, std::abs(dq[i] - dq_exact[i]));
       worst_ddq = std::max(worst_ddq, std::abs(ddq[i] - ddq_exact[i]));
@@ -36,7 +37,7 @@ TEST(Reference, GivenDerivativesAreUsedAsWritten) {
   ReferenceSpec spec;
   spec.given = true;
   spec.q = {"t^2"};
-  spec.dq = {"7"};   // deliberately inconsistent: the user's word wins
+  spec.dq = {"7"};  // deliberately inconsistent: the user's word wins
   spec.ddq = {"-3"};
   Reference ref(spec, 1);
   Eigen::VectorXd q(1), dq(1), ddq(1);
@@ -67,8 +68,8 @@ TEST(Reference, GridSweepAgreesWithDirectEvaluation) {
   auto compare = [&](long k) {
     grid.evaluate_at_step(k, step, q, dq, ddq);
     direct.evaluate(k * step, q0, dq0, ddq0);
-    worst = std::max({worst, (q - q0).cwiseAbs().maxCoeff(), (dq - dq0).cwiseAbs().maxCoeff(),
-                      (ddq - ddq0).cwiseAbs().maxCoeff()});
+    worst = std::max(
+        {worst, (q - q0).cwiseAbs().maxCoeff(), (dq - dq0).cwiseAbs().maxCoeff(), (ddq - ddq0).cwiseAbs().maxCoeff()});
   };
   for (long k = 0; k < 30000; ++k) compare(k);
   for (long k : {5L, 123456L, 17L, -400L}) compare(k);

@@ -5,11 +5,11 @@
 #include "input_error_checks.hpp"
 #include "temp_dir.hpp"
 
+#include <unistd.h>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 
 #include "mrm/core/input_error.hpp"
 #include "mrm/io/robot_file.hpp"
@@ -23,18 +23,18 @@ const std::string kFixtures = MRM_FIXTURES_DIR;
 
 // A valid one-module robot; tests replace one line to break it.
 std::string good_robot() {
-  return "name: one\n"                                                                          // 1
-         "gravity: [0, 0, -9.81]\n"                                                             // 2
-         "rotor_coupling: true\n"                                                               // 3
-         "modules:\n"                                                                           // 4
-         "  - name: j1\n"                                                                       // 5
-         "    joint: { axis: [0, 0, 1], origin: [0, 0, 0] }\n"                                  // 6
-         "    link:\n"                                                                          // 7
-         "      mass: 1.6\n"                                                                    // 8
-         "      com: [0, 0, 0.06]\n"                                                            // 9
-         "      inertia: [0.0035, 0.0035, 0.0020, 0, 0, 0]\n"                                   // 10
-         "    motor: { rotor_inertia: 3.45e-5, gear_ratio: 101, torque_limits: [-0.5, 0.5] }\n" // 11
-         "    friction: { viscous: 2.0e-4 }\n";                                                 // 12
+  return "name: one\n"                                                                           // 1
+         "gravity: [0, 0, -9.81]\n"                                                              // 2
+         "rotor_coupling: true\n"                                                                // 3
+         "modules:\n"                                                                            // 4
+         "  - name: j1\n"                                                                        // 5
+         "    joint: { axis: [0, 0, 1], origin: [0, 0, 0] }\n"                                   // 6
+         "    link:\n"                                                                           // 7
+         "      mass: 1.6\n"                                                                     // 8
+         "      com: [0, 0, 0.06]\n"                                                             // 9
+         "      inertia: [0.0035, 0.0035, 0.0020, 0, 0, 0]\n"                                    // 10
+         "    motor: { rotor_inertia: 3.45e-5, gear_ratio: 101, torque_limits: [-0.5, 0.5] }\n"  // 11
+         "    friction: { viscous: 2.0e-4 }\n";                                                  // 12
 }
 
 using mrm::test_support::replace;
@@ -180,8 +180,8 @@ TEST(RobotFileBad, MisspeltKey) {
 
 TEST(RobotFileBad, UnknownKeyAtEveryLevel) {
   expect_error(parse_error(good_robot() + "colour: red\n"), 13, "colour", "unknown key");
-  expect_error(parse_error(replace(good_robot(), "  - name: j1", "  - name: j1\n    extra: 1")), 6,
-               "modules[0].extra", "unknown key");
+  expect_error(parse_error(replace(good_robot(), "  - name: j1", "  - name: j1\n    extra: 1")), 6, "modules[0].extra",
+               "unknown key");
   expect_error(parse_error(replace(good_robot(), "origin: [0, 0, 0] }", "origin: [0, 0, 0], angle: 0 }")), 6,
                "modules[0].joint.angle", "unknown key");
   expect_error(parse_error(replace(good_robot(), "gear_ratio: 101,", "gear_ratio: 101, backlash: 0,")), 11,
@@ -202,8 +202,7 @@ TEST(RobotFileBad, MissingRequiredKey) {
 
 TEST(RobotFileBad, WrongType) {
   expect_error(parse_error(replace(good_robot(), "mass: 1.6", "mass: heavy")), 8, "modules[0].link.mass", "number");
-  expect_error(parse_error(replace(good_robot(), "mass: 1.6", "mass: \"1.6\"")), 8, "modules[0].link.mass",
-               "quoted");
+  expect_error(parse_error(replace(good_robot(), "mass: 1.6", "mass: \"1.6\"")), 8, "modules[0].link.mass", "quoted");
   expect_error(parse_error(replace(good_robot(), "mass: 1.6", "mass: [1.6]")), 8, "modules[0].link.mass", "number");
   expect_error(parse_error(replace(good_robot(), "com: [0, 0, 0.06]", "com: {x: 0}")), 9, "modules[0].link.com",
                "list of 3");
@@ -222,8 +221,8 @@ TEST(RobotFileBad, NaNAndInfinity) {
   expect_error(parse_error(replace(good_robot(), "mass: 1.6", "mass: .nan")), 8, "modules[0].link.mass", "finite");
   expect_error(parse_error(replace(good_robot(), "com: [0, 0, 0.06]", "com: [0, -.inf, 0.06]")), 9,
                "modules[0].link.com[1]", "finite");
-  expect_error(parse_error(replace(good_robot(), "gravity: [0, 0, -9.81]", "gravity: [0, 0, nan]")), 2,
-               "gravity[2]", "finite");
+  expect_error(parse_error(replace(good_robot(), "gravity: [0, 0, -9.81]", "gravity: [0, 0, nan]")), 2, "gravity[2]",
+               "finite");
 }
 
 TEST(RobotFileBad, NonPositiveMass) {
@@ -243,21 +242,24 @@ TEST(RobotFileBad, OtherRanges) {
 }
 
 TEST(RobotFileBad, InertiaNotPositiveDefinite) {
-  expect_error(parse_error(replace(good_robot(), "[0.0035, 0.0035, 0.0020, 0, 0, 0]", "[0.0035, 0.0035, -0.002, 0, 0, 0]")),
-               10, "modules[0].link.inertia", "positive definite");
+  expect_error(
+      parse_error(replace(good_robot(), "[0.0035, 0.0035, 0.0020, 0, 0, 0]", "[0.0035, 0.0035, -0.002, 0, 0, 0]")), 10,
+      "modules[0].link.inertia", "positive definite");
   // symmetric but indefinite through a large product of inertia
-  expect_error(parse_error(replace(good_robot(), "[0.0035, 0.0035, 0.0020, 0, 0, 0]", "[0.001, 0.001, 0.001, 0.005, 0, 0]")),
-               10, "modules[0].link.inertia", "positive definite");
+  expect_error(
+      parse_error(replace(good_robot(), "[0.0035, 0.0035, 0.0020, 0, 0, 0]", "[0.001, 0.001, 0.001, 0.005, 0, 0]")), 10,
+      "modules[0].link.inertia", "positive definite");
 }
 
 TEST(RobotFileBad, InertiaViolatesTriangleInequality) {
-  expect_error(parse_error(replace(good_robot(), "[0.0035, 0.0035, 0.0020, 0, 0, 0]", "[0.001, 0.001, 0.003, 0, 0, 0]")),
-               10, "modules[0].link.inertia", "triangle");
+  expect_error(
+      parse_error(replace(good_robot(), "[0.0035, 0.0035, 0.0020, 0, 0, 0]", "[0.001, 0.001, 0.003, 0, 0, 0]")), 10,
+      "modules[0].link.inertia", "triangle");
 }
 
 TEST(RobotFileBad, InertiaWrongLength) {
-  expect_error(parse_error(replace(good_robot(), "[0.0035, 0.0035, 0.0020, 0, 0, 0]", "[0.0035, 0.0035, 0.0020]")),
-               10, "modules[0].link.inertia", "6 numbers");
+  expect_error(parse_error(replace(good_robot(), "[0.0035, 0.0035, 0.0020, 0, 0, 0]", "[0.0035, 0.0035, 0.0020]")), 10,
+               "modules[0].link.inertia", "6 numbers");
 }
 
 TEST(RobotFileBad, ZeroAxis) {
@@ -285,12 +287,11 @@ TEST(RobotFileBad, ListOfTheWrongLength) {
   EXPECT_NE(e.expected().find("got a list of 2"), std::string::npos) << e.what();
 }
 
-TEST(RobotFileBad, EmptyModuleList) {
-  expect_error(parse_error("name: x\nmodules: []\n"), 2, "modules", "non-empty");
-}
+TEST(RobotFileBad, EmptyModuleList) { expect_error(parse_error("name: x\nmodules: []\n"), 2, "modules", "non-empty"); }
 
 TEST(RobotFileBad, DuplicateModuleName) {
-  const std::string two = good_robot() + "  - name: j1\n    joint: { axis: [0, 1, 0] }\n"
+  const std::string two = good_robot() +
+                          "  - name: j1\n    joint: { axis: [0, 1, 0] }\n"
                           "    link: { mass: 1, com: [0, 0, 0], inertia: [1, 1, 1, 0, 0, 0] }\n"
                           "    motor: { rotor_inertia: 1, gear_ratio: 1, torque_limits: [-1, 1] }\n";
   expect_error(parse_error(two), 13, "modules[1].name", "not used before");
@@ -299,13 +300,13 @@ TEST(RobotFileBad, DuplicateModuleName) {
 // The same boolean words as controller options (bool_from_word), nothing else.
 TEST(RobotFile, BooleansAreTheWordsOfEveryFile) {
   for (const char* yes : {"true", "True", "TRUE", "yes", "Yes", "on", "ON"})
-    EXPECT_TRUE(mrm::parse_robot_yaml(replace(good_robot(), "rotor_coupling: true", std::string("rotor_coupling: ") + yes),
-                                      "ok.yaml")
+    EXPECT_TRUE(mrm::parse_robot_yaml(
+                    replace(good_robot(), "rotor_coupling: true", std::string("rotor_coupling: ") + yes), "ok.yaml")
                     .rotor_coupling)
         << yes;
   for (const char* no : {"false", "False", "no", "NO", "off", "Off"})
-    EXPECT_FALSE(mrm::parse_robot_yaml(replace(good_robot(), "rotor_coupling: true", std::string("rotor_coupling: ") + no),
-                                       "ok.yaml")
+    EXPECT_FALSE(mrm::parse_robot_yaml(
+                     replace(good_robot(), "rotor_coupling: true", std::string("rotor_coupling: ") + no), "ok.yaml")
                      .rotor_coupling)
         << no;
   for (const char* bad : {"1", "0", "y", "n", "\"true\"", "truee"})
@@ -318,7 +319,8 @@ TEST(RobotFileBad, LongNamesAndPathsAreCutInMessages) {
   const auto expect_short = [](const InputError& e, const std::string& fragment) {
     mrm::test_support::expect_short_message(e.what(), fragment);
   };
-  const std::string module = "  - name: " + big + "\n    joint: { axis: [0, 1, 0] }\n"
+  const std::string module = "  - name: " + big +
+                             "\n    joint: { axis: [0, 1, 0] }\n"
                              "    link: { mass: 1, com: [0, 0, 0], inertia: [1, 1, 1, 0, 0, 0] }\n"
                              "    motor: { rotor_inertia: 1, gear_ratio: 1, torque_limits: [-1, 1] }\n";
   expect_short(parse_error(good_robot() + module + module), "not used before");

@@ -35,7 +35,8 @@ TEST(MakeSimulator, RunsTheScenariosControllerWithItsGains) {
   const double with_gain = rmse1(sim->run());
   // Naming the scenario's own type changes nothing; the gain matters (default k_switch = 117).
   EXPECT_EQ(rmse1(mrm::make_simulator(sc, "pid_smc")->run()), with_gain);
-  const double default_gain = rmse1(mrm::make_simulator(scenario(mrm::test_support::replace(kScenario, ", gains: {k_switch: 400}", "")))->run());
+  const double default_gain = rmse1(
+      mrm::make_simulator(scenario(mrm::test_support::replace(kScenario, ", gains: {k_switch: 400}", "")))->run());
   EXPECT_NE(default_gain, with_gain);
 }
 

@@ -38,15 +38,15 @@ class TempDir : public mrm::test_support::TempDir {
 
 // A valid scenario on the shipped mrm3 (3 joints); line numbers in the comments.
 std::string good_scenario() {
-  return "robot: mrm3\n"                                                    // 1
-         "simulation:\n"                                                    // 2
-         "  duration: 0.01\n"                                               // 3
-         "  control_period: 1.0e-4\n"                                       // 4
-         "initial_state:\n"                                                 // 5
-         "  q: [0.1, -0.2, 0.3]\n"                                          // 6
-         "controller:\n"                                                    // 7
-         "  type: open_loop\n"                                              // 8
-         "  torque: [\"0.05*sin(3*t)\", \"0\", \"0.01*t\"]\n";              // 9
+  return "robot: mrm3\n"                                        // 1
+         "simulation:\n"                                        // 2
+         "  duration: 0.01\n"                                   // 3
+         "  control_period: 1.0e-4\n"                           // 4
+         "initial_state:\n"                                     // 5
+         "  q: [0.1, -0.2, 0.3]\n"                              // 6
+         "controller:\n"                                        // 7
+         "  type: open_loop\n"                                  // 8
+         "  torque: [\"0.05*sin(3*t)\", \"0\", \"0.01*t\"]\n";  // 9
 }
 
 using mrm::test_support::replace;
@@ -145,42 +145,42 @@ TEST(ScenarioFile, DefaultsAreTheDocumentedOnes) {
 
 TEST(ScenarioFile, EveryKeyIsRead) {
   const std::string text =
-      "robot: mrm3\n"                                                                       // 1
-      "simulation:\n"                                                                       // 2
-      "  duration: 2.5\n"                                                                   // 3
-      "  control_period: 1.0e-3\n"                                                          // 4
-      "  integrator: semi_implicit_euler\n"                                                 // 5
-      "  substeps: 4\n"                                                                     // 6
-      "  max_speed: 50\n"                                                                   // 7
-      "initial_state: { q: [0, 0.1, 0.2], dq: [1, 2, 3] }\n"                                // 8
-      "reference:\n"                                                                        // 9
-      "  q: [\"sin(t)\", \"0.5*cos(2*t)\", \"pi/4\"]\n"                                     // 10
-      "  dq: [\"cos(t)\", \"-sin(2*t)\", \"0\"]\n"                                          // 11
-      "  ddq: [\"-sin(t)\", \"-2*cos(2*t)\", 0]\n"                                          // 12
-      "disturbance:\n"                                                                      // 13
-      "  side: joint\n"                                                                     // 14
-      "  torque: [\"0.1*sin(t)\", \"0.2*dtheta\", \"tau + theta1 + dtheta3\"]\n"            // 15
-      "faults:\n"                                                                           // 16
-      "  - { type: additive, joint: 1, at: 0.5, domain: acceleration, expr: \"sin(t)\" }\n" // 17
-      "  - { type: additive, joint: 2, at: 0.6, domain: torque, expr: \"0.1*tau\" }\n"     // 18
-      "  - { type: loss_of_effectiveness, joint: 2, at: 1, fraction: 0.4 }\n"               // 19
-      "  - { type: bias, joint: 3, at: 1.5, torque: -0.02 }\n"                              // 20
-      "  - { type: torque_limits, joint: 1, at: 1.8, limits: [-0.2, 0.3] }\n"               // 21
-      "  - { type: failure, joint: 3, at: 2 }\n"                                            // 22
-      "sensors:\n"                                                                          // 23
-      "  noise: { q: 1.0e-4, dq: 1.0e-3, tau_s: 0.01 }\n"                                   // 24
-      "  seed: 18446744073709551615\n"                                                      // 25
-      "  encoder_counts_per_rev: 4096\n"                                                    // 26
-      "controller:\n"                                                                       // 27
-      "  type: nn_itsmc\n"                                                                  // 28
-      "  gains:\n"                                                                          // 29
-      "    lambda: 5\n"                                                                     // 30
-      "    k: [1, 2.5, 3]\n"                                                                // 31
-      "  options:\n"                                                                        // 32
-      "    observer: false\n"                                                               // 33
-      "    variant: fast\n"                                                                 // 34
-      "    width: 0.5\n"                                                                    // 35
-      "output: { every: 7 }\n";                                                             // 36
+      "robot: mrm3\n"                                                                        // 1
+      "simulation:\n"                                                                        // 2
+      "  duration: 2.5\n"                                                                    // 3
+      "  control_period: 1.0e-3\n"                                                           // 4
+      "  integrator: semi_implicit_euler\n"                                                  // 5
+      "  substeps: 4\n"                                                                      // 6
+      "  max_speed: 50\n"                                                                    // 7
+      "initial_state: { q: [0, 0.1, 0.2], dq: [1, 2, 3] }\n"                                 // 8
+      "reference:\n"                                                                         // 9
+      "  q: [\"sin(t)\", \"0.5*cos(2*t)\", \"pi/4\"]\n"                                      // 10
+      "  dq: [\"cos(t)\", \"-sin(2*t)\", \"0\"]\n"                                           // 11
+      "  ddq: [\"-sin(t)\", \"-2*cos(2*t)\", 0]\n"                                           // 12
+      "disturbance:\n"                                                                       // 13
+      "  side: joint\n"                                                                      // 14
+      "  torque: [\"0.1*sin(t)\", \"0.2*dtheta\", \"tau + theta1 + dtheta3\"]\n"             // 15
+      "faults:\n"                                                                            // 16
+      "  - { type: additive, joint: 1, at: 0.5, domain: acceleration, expr: \"sin(t)\" }\n"  // 17
+      "  - { type: additive, joint: 2, at: 0.6, domain: torque, expr: \"0.1*tau\" }\n"       // 18
+      "  - { type: loss_of_effectiveness, joint: 2, at: 1, fraction: 0.4 }\n"                // 19
+      "  - { type: bias, joint: 3, at: 1.5, torque: -0.02 }\n"                               // 20
+      "  - { type: torque_limits, joint: 1, at: 1.8, limits: [-0.2, 0.3] }\n"                // 21
+      "  - { type: failure, joint: 3, at: 2 }\n"                                             // 22
+      "sensors:\n"                                                                           // 23
+      "  noise: { q: 1.0e-4, dq: 1.0e-3, tau_s: 0.01 }\n"                                    // 24
+      "  seed: 18446744073709551615\n"                                                       // 25
+      "  encoder_counts_per_rev: 4096\n"                                                     // 26
+      "controller:\n"                                                                        // 27
+      "  type: nn_itsmc\n"                                                                   // 28
+      "  gains:\n"                                                                           // 29
+      "    lambda: 5\n"                                                                      // 30
+      "    k: [1, 2.5, 3]\n"                                                                 // 31
+      "  options:\n"                                                                         // 32
+      "    observer: false\n"                                                                // 33
+      "    variant: fast\n"                                                                  // 34
+      "    width: 0.5\n"                                                                     // 35
+      "output: { every: 7 }\n";                                                              // 36
   TempDir dir;
   const std::string p = dir.write("scenario.yaml", text);
   const mrm::Scenario s = mrm::load_scenario_file(p);
@@ -270,8 +270,8 @@ TEST(ScenarioFileBad, WrongType) {
 }
 
 TEST(ScenarioFileBad, NaN) {
-  expect_scenario_error(replace(good_scenario(), "q: [0.1, -0.2, 0.3]", "q: [0.1, .NaN, 0.3]"), 6,
-                        "initial_state.q[1]", "finite");
+  expect_scenario_error(replace(good_scenario(), "q: [0.1, -0.2, 0.3]", "q: [0.1, .NaN, 0.3]"), 6, "initial_state.q[1]",
+                        "finite");
   expect_scenario_error(replace(good_scenario(), "duration: 0.01", "duration: .inf"), 3, "simulation.duration",
                         "finite");
 }
@@ -287,8 +287,8 @@ TEST(ScenarioFileBad, Ranges) {
   expect_scenario_error(good_scenario() + "faults: [{type: loss_of_effectiveness, joint: 1, at: 0, fraction: 1.5}]\n",
                         10, "faults[0].fraction", "[0, 1]");
   expect_scenario_error(good_scenario() + "faults: [{type: failure, joint: 1, at: -1}]\n", 10, "faults[0].at", ">= 0");
-  expect_scenario_error(good_scenario() + "faults: [{type: torque_limits, joint: 1, at: 0, limits: [0.3, -0.2]}]\n",
-                        10, "faults[0].limits", "min < max");
+  expect_scenario_error(good_scenario() + "faults: [{type: torque_limits, joint: 1, at: 0, limits: [0.3, -0.2]}]\n", 10,
+                        "faults[0].limits", "min < max");
 }
 
 TEST(ScenarioFileBad, ExpressionThatDoesNotParse) {
@@ -356,8 +356,10 @@ TEST(ScenarioFileBad, SectionRules) {
                         "only for the open_loop");
   expect_scenario_error(replace(good_scenario(), "  torque: [\"0.05*sin(3*t)\", \"0\", \"0.01*t\"]\n", ""), 7,
                         "controller.torque", "missing");
-  expect_scenario_error(replace(good_scenario(), "controller:\n  type: open_loop\n  torque: [\"0.05*sin(3*t)\", \"0\", "
-                                                 "\"0.01*t\"]\n", ""),
+  expect_scenario_error(replace(good_scenario(),
+                                "controller:\n  type: open_loop\n  torque: [\"0.05*sin(3*t)\", \"0\", "
+                                "\"0.01*t\"]\n",
+                                ""),
                         1, "controller", "missing");
   expect_scenario_error(replace(good_scenario(), "robot: mrm3\n", ""), 1, "robot", "missing");
   const std::string pid = replace(good_scenario(), "  torque: [\"0.05*sin(3*t)\", \"0\", \"0.01*t\"]\n", "");
@@ -432,8 +434,8 @@ TEST(ScenarioFileBad, ATokenThatCannotStartANodeIsAnErrorNotAnEndlessLoad) {
       std::_Exit(what.find(":1: valid YAML (a node; got a token that cannot start one)") != std::string::npos ? 0 : 12);
     }
   };
-  for (const std::string& text : {std::string(","), std::string(",obot: robots/mrm3_visco 1.0e!4\ninitial_ 2.0e-dq\n"),
-                                 std::string(",\xfc")}) {
+  for (const std::string& text :
+       {std::string(","), std::string(",obot: robots/mrm3_visco 1.0e!4\ninitial_ 2.0e-dq\n"), std::string(",\xfc")}) {
     SCOPED_TRACE(text);
     EXPECT_EXIT(load_in_time(text, false), ::testing::ExitedWithCode(0), "");
     EXPECT_EXIT(load_in_time(text, true), ::testing::ExitedWithCode(0), "");
@@ -464,13 +466,15 @@ TEST(ScenarioFileBad, IntegersOutsideTheirFieldsRange) {
 }
 
 TEST(ScenarioFile, IntegersAtTheEndsOfTheirRangeLoad) {
-  const mrm::Scenario s = load_text(good_scenario() +
-                                    "sensors: {seed: 18446744073709551615, encoder_counts_per_rev: 9223372036854775807}\n"
-                                    "output: {every: 2147483647}\n");
+  const mrm::Scenario s =
+      load_text(good_scenario() +
+                "sensors: {seed: 18446744073709551615, encoder_counts_per_rev: 9223372036854775807}\n"
+                "output: {every: 2147483647}\n");
   EXPECT_EQ(s.output.every, 2147483647);
   EXPECT_EQ(s.sensors.encoder_counts_per_rev, 9223372036854775807L);
-  EXPECT_EQ(load_text(replace(good_scenario(), "duration: 0.01", "duration: 0.0001\n  substeps: 2147483647\n"
-                                                                 "  allow_long: true"))
+  EXPECT_EQ(load_text(replace(good_scenario(), "duration: 0.01",
+                              "duration: 0.0001\n  substeps: 2147483647\n"
+                              "  allow_long: true"))
                 .simulation.substeps,
             2147483647);
 }
@@ -481,9 +485,9 @@ TEST(ScenarioFileBad, AbsurdTiming) {
   const std::string steps = "plant steps (duration / control_period x substeps)";
   // More plant steps than the counters and the time arithmetic can hold: an error even with allow_long.
   for (const char* d : {"1e16", "1e9", "1.0e300"})
-    expect_scenario_error(replace(good_scenario(), "duration: 0.01", std::string("duration: ") + d +
-                                                                         "\n  allow_long: true"),
-                          3, "simulation.duration", "at most 1e+12 " + steps);
+    expect_scenario_error(
+        replace(good_scenario(), "duration: 0.01", std::string("duration: ") + d + "\n  allow_long: true"), 3,
+        "simulation.duration", "at most 1e+12 " + steps);
   // Periods too short to hold the reference's difference grid, down to a denormal.
   for (const char* p : {"5e-324", "1e-12", "9.9e-7"})
     expect_scenario_error(replace(good_scenario(), "control_period: 1.0e-4", std::string("control_period: ") + p), 4,
@@ -504,8 +508,9 @@ TEST(ScenarioFile, LongRunsLoadWithTheOptIn) {
   EXPECT_TRUE(s.simulation.allow_long);
   EXPECT_EQ(s.simulation.duration, 1e5);
   EXPECT_FALSE(load_text(good_scenario()).simulation.allow_long);
-  EXPECT_EQ(load_text(replace(good_scenario(), "control_period: 1.0e-4", "control_period: 1.0e-6")).simulation.control_period,
-            1e-6);
+  EXPECT_EQ(
+      load_text(replace(good_scenario(), "control_period: 1.0e-4", "control_period: 1.0e-6")).simulation.control_period,
+      1e-6);
 }
 
 // ---- expressions are pure: no assignment, no top-level comma ----
@@ -518,8 +523,9 @@ TEST(ScenarioFileBad, ExpressionsThatAssignOrListSeveralValues) {
   expect_scenario_error(replace(good_scenario(), "\"0.01*t\"", "\"t+=5\""), 9, "controller.torque[2]", "assignment");
   expect_scenario_error(good_scenario() + "reference: {q: [\"t\", \"(t=1)*0\", \"0\"]}\n", 10, "reference.q[1]",
                         "pure");
-  expect_scenario_error(good_scenario() + "faults:\n  - {type: additive, joint: 1, at: 0, domain: torque, expr: "
-                                          "\"dtheta1=0\"}\n",
+  expect_scenario_error(good_scenario() +
+                            "faults:\n  - {type: additive, joint: 1, at: 0, domain: torque, expr: "
+                            "\"dtheta1=0\"}\n",
                         11, "faults[0].expr", "assignment");
   expect_scenario_error(replace(good_scenario(), "\"0.01*t\"", "\"1,2\""), 9, "controller.torque[2]",
                         "a single value, not a list");
@@ -554,8 +560,9 @@ TEST(ScenarioFileBad, LongKeysAndValuesAreCutInMessages) {
     mrm::test_support::expect_short_message(e.what(), word);
   };
   // (a key longer than 1024 characters must be explicit, "? KEY", in YAML)
-  expect_short(load_error(dir, replace(good_scenario(), "  duration: 0.01", "  ? " + big + "\n  : 1\n  duration: 0.01")),
-               "unknown key");
+  expect_short(
+      load_error(dir, replace(good_scenario(), "  duration: 0.01", "  ? " + big + "\n  : 1\n  duration: 0.01")),
+      "unknown key");
   expect_short(load_error(dir, good_scenario() + "output: {every: " + big + "}\n"), "integer");
   expect_short(load_error(dir, replace(good_scenario(), "  control_period: 1.0e-4\n", "  integrator: " + big + "\n")),
                "rk4");
@@ -574,10 +581,10 @@ TEST(ScenarioFileBad, SuggestionForAHugeWordNeedsNoMemoryInProportionToIt) {
 #else
   TempDir dir;
   const std::string big(8'000'000, 'r');
-  const std::string as_value = dir.write("value.yaml", replace(good_scenario(), "  control_period: 1.0e-4\n",
-                                                               "  integrator: " + big + "\n"));
-  const std::string as_key = dir.write("key.yaml", replace(good_scenario(), "  duration: 0.01",
-                                                           "  ? " + big + "\n  : 1\n  duration: 0.01"));
+  const std::string as_value =
+      dir.write("value.yaml", replace(good_scenario(), "  control_period: 1.0e-4\n", "  integrator: " + big + "\n"));
+  const std::string as_key =
+      dir.write("key.yaml", replace(good_scenario(), "  duration: 0.01", "  ? " + big + "\n  : 1\n  duration: 0.01"));
   const auto load_capped = [](const std::string& path) {
     std::ifstream status("/proc/self/status");
     long vm_kb = 0;
@@ -619,7 +626,8 @@ TEST(LoadScale, HugeGainAndOptionMapsLoadInLinearTime) {
   // A duplicate as the very last key is still found, at its own line.
   TempDir dir;
   const InputError e = load_error(dir, pid + "  gains:\n" + gains + "    g0: 2\n");
-  expect_error(e, (dir.path() / "scenario.yaml").string(), 10 + kKeys, "controller.gains.g0", "already given on line 10");
+  expect_error(e, (dir.path() / "scenario.yaml").string(), 10 + kKeys, "controller.gains.g0",
+               "already given on line 10");
 }
 
 // Every tests/fixtures/bad/*.yaml scenario (the CLI script runs the same files) fails with the

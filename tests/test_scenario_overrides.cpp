@@ -46,10 +46,10 @@ TEST(ScenarioOverrides, NoneLoadsTheFileAsItIs) {
 }
 
 TEST(ScenarioOverrides, ReplaceValuesOfTheScenarioAndOfItsRobot) {
-  const mrm::Scenario s = load({at_line(3, "faults[0].at", "0.35"), at_line(4, "faults[0].joint", "3"),
-                                at_line(5, "parameters.A", "0.125"), at_line(6, "controller.type", "pid_smc"),
-                                at_line(7, "robot.modules[2].link.mass", "0.9"),
-                                at_line(8, "reference.q", "[\"0\", \"sin(t)\", \"B\"]")});
+  const mrm::Scenario s =
+      load({at_line(3, "faults[0].at", "0.35"), at_line(4, "faults[0].joint", "3"), at_line(5, "parameters.A", "0.125"),
+            at_line(6, "controller.type", "pid_smc"), at_line(7, "robot.modules[2].link.mass", "0.9"),
+            at_line(8, "reference.q", "[\"0\", \"sin(t)\", \"B\"]")});
   EXPECT_EQ(s.faults[0].at, 0.35);
   EXPECT_EQ(s.faults[0].joint, 2);
   EXPECT_EQ(std::get<mrm::LossOfEffectiveness>(s.faults[0].kind).fraction, 0.0);  // the rest of the fault is the file's
@@ -78,15 +78,16 @@ TEST(ScenarioOverrides, AMissingKeyInAMapIsCreated) {
   EXPECT_EQ(s.parameters.size(), 3u);
   // Created like any key: the schema decides (here: nn_itsmc has no k_switch).
   expect_bad({at_line(3, "controller.gains.k_switch", "40")}, 3, "controller.gains.k_switch", "");
-  EXPECT_NO_THROW((void)mrm::make_simulator(load({at_line(2, "controller.type", "pid_smc"),
-                                                  at_line(3, "controller.gains.k_switch", "40")})));
+  EXPECT_NO_THROW((void)mrm::make_simulator(
+      load({at_line(2, "controller.type", "pid_smc"), at_line(3, "controller.gains.k_switch", "40")})));
 }
 
 TEST(ScenarioOverrides, APathOutsideTheSchemaIsReportedAtTheOverride) {
   expect_bad({at_line(9, "sensors.nosie.q", "1e-5")}, 9, "sensors.nosie", "did you mean \"noise\"");
   expect_bad({at_line(9, "faults[0].att", "0.5")}, 9, "faults[0].att", "did you mean \"at\"");
   expect_bad({at_line(9, "simulations.duration", "1")}, 9, "simulations", "did you mean \"simulation\"");
-  expect_bad({at_line(9, "robot.modules[0].link.masss", "1")}, 9, "robot.modules[0].link.masss", "did you mean \"mass\"");
+  expect_bad({at_line(9, "robot.modules[0].link.masss", "1")}, 9, "robot.modules[0].link.masss",
+             "did you mean \"mass\"");
 }
 
 TEST(ScenarioOverrides, ABadValueIsReportedAtTheOverride) {
@@ -136,8 +137,9 @@ TEST(ScenarioOverrides, AProblemTheOverridesCauseElsewhereIsReportedAtThem) {
 }
 
 TEST(ScenarioOverrides, FromTextRelativeToADirectory) {
-  const std::string text = "{\"robot\": \"robots/mrm3_viscous.yaml\", \"simulation\": {\"duration\": 0.01},"
-                           " \"controller\": {\"type\": \"pid_smc\"}}";  // JSON is YAML
+  const std::string text =
+      "{\"robot\": \"robots/mrm3_viscous.yaml\", \"simulation\": {\"duration\": 0.01},"
+      " \"controller\": {\"type\": \"pid_smc\"}}";  // JSON is YAML
   const mrm::Scenario s = mrm::load_scenario_text(text, "drawn.json", MRM_FIXTURES_DIR,
                                                   {at_line(1, "robot.modules[1].motor.gear_ratio", "50")});
   EXPECT_EQ(s.file, "drawn.json");

@@ -19,13 +19,13 @@ const std::string kFixtures = MRM_FIXTURES_DIR;
 
 // Every kind of expression, each reading the parameters K and W (line numbers in the comments).
 std::string with_parameters(const std::string& controller) {
-  return "robot: mrm3\n"                                                                          // 1
-         "parameters: {K: 0.05, W: 3}\n"                                                          // 2
-         "simulation: {duration: 0.05}\n"                                                         // 3
-         "reference: {q: [\"K*sin(W*t)\", \"0\", \"-K\"]}\n"                                     // 4
-         "disturbance: {side: motor, torque: [\"K*sin(t) + theta\", \"0\", \"0\"]}\n"            // 5
-         "faults: [{type: additive, joint: 2, at: 0.01, domain: torque, expr: \"K*cos(W*t)\"}]\n" // 6
-         + controller;                                                                            // 7
+  return "robot: mrm3\n"                                                                           // 1
+         "parameters: {K: 0.05, W: 3}\n"                                                           // 2
+         "simulation: {duration: 0.05}\n"                                                          // 3
+         "reference: {q: [\"K*sin(W*t)\", \"0\", \"-K\"]}\n"                                       // 4
+         "disturbance: {side: motor, torque: [\"K*sin(t) + theta\", \"0\", \"0\"]}\n"              // 5
+         "faults: [{type: additive, joint: 2, at: 0.01, domain: torque, expr: \"K*cos(W*t)\"}]\n"  // 6
+         + controller;                                                                             // 7
 }
 const std::string kPid = "controller: {type: pid_smc}\n";
 const std::string kOpenLoop = "controller: {type: open_loop, torque: [\"K*sin(W*t)\", \"0\", \"W*0.01\"]}\n";
@@ -91,12 +91,12 @@ TEST(ScenarioParameters, NamesCannotShadowVariablesOrBuiltins) {
   for (const char* name : {"t", "theta", "dtheta", "tau", "theta1", "dtheta3", "tau2", "theta12", "pi", "_e", "_pi",
                            "sin", "exp", "min", "sqrt"}) {
     SCOPED_TRACE(name);
-    expect_bad(replace(with_parameters(kPid), "W: 3", std::string(name) + ": 3"), 2,
-               std::string("parameters.") + name, "is an expression variable");
+    expect_bad(replace(with_parameters(kPid), "W: 3", std::string(name) + ": 3"), 2, std::string("parameters.") + name,
+               "is an expression variable");
   }
   // Names that only look alike are fine.
-  EXPECT_NO_THROW((void)mrm::load_scenario_text(replace(with_parameters(kPid), "W: 3}", "W: 3, theta_max: 1, tau0x: 2, T: 4}"),
-                                                "scenario.yaml", "."));
+  EXPECT_NO_THROW((void)mrm::load_scenario_text(
+      replace(with_parameters(kPid), "W: 3}", "W: 3, theta_max: 1, tau0x: 2, T: 4}"), "scenario.yaml", "."));
 }
 
 TEST(ScenarioParameters, BadNamesAndValues) {

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "mrm/simulation/controller_factory.hpp"
 #include "mrm/io/scenario_file.hpp"
 #include "mrm/output/run_output.hpp"
+#include "mrm/simulation/controller_factory.hpp"
 #include "mrm/simulation/simulator.hpp"
 #include "temp_dir.hpp"
 
@@ -58,7 +58,7 @@ TEST(Simulate, AcceptanceFixtureRunsUnchanged) {
   ASSERT_EQ(rows.size(), 501u);  // 5000 periods, every 10th instant, t = 0 and t = 0.5 included
   EXPECT_EQ(std::stod(rows.front()[0]), 0.0);
   EXPECT_NEAR(std::stod(rows.back()[0]), 0.5, 1e-12);
-  EXPECT_NEAR(std::stod(rows.front()[1]), 0.1, 1e-15);  // initial q1
+  EXPECT_NEAR(std::stod(rows.front()[1]), 0.1, 1e-15);                   // initial q1
   EXPECT_NEAR(std::stod(rows[1][3]), 0.05 * std::sin(3 * 1e-3), 1e-15);  // u1 at t = 1 ms
   const auto summary = nlohmann::json::parse(mrm::test_support::read_file(out / "summary.json"));
   EXPECT_EQ(summary["steps"], 5000);
@@ -74,7 +74,8 @@ TEST(Simulate, SameFileSameBits) {
   ASSERT_EQ(run_cli("simulate " + scenario + " --out " + a.string()), 0);
   ASSERT_EQ(run_cli("simulate " + scenario + " --out " + b.string()), 0);
   EXPECT_EQ(mrm::test_support::read_file(a / "trajectory.csv"), mrm::test_support::read_file(b / "trajectory.csv"));
-  auto ja = nlohmann::json::parse(mrm::test_support::read_file(a / "summary.json")), jb = nlohmann::json::parse(mrm::test_support::read_file(b / "summary.json"));
+  auto ja = nlohmann::json::parse(mrm::test_support::read_file(a / "summary.json")),
+       jb = nlohmann::json::parse(mrm::test_support::read_file(b / "summary.json"));
   ja.erase("wall_time_s");
   jb.erase("wall_time_s");
   EXPECT_EQ(ja, jb);

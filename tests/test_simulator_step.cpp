@@ -27,7 +27,6 @@ class Recorder final : public TrajectorySink {
   void end(const Simulator&) override {}
 };
 
-
 void expect_steps_reproduce_run(Scenario sc) {
   sc.output.every = 1;
   Recorder rec;

@@ -39,24 +39,24 @@ const std::string kTwoJoints =
 std::string scenario(const std::string& extra) {
   return "robot: arm2.yaml\n"
          "simulation: { duration: 0.05 }\n"
-         "reference: { q: [\"0.3*sin(2*t)\", \"0.2*sin(t)\"] }\n" + extra +
-         "controller: { type: pid_smc }\n";
+         "reference: { q: [\"0.3*sin(2*t)\", \"0.2*sin(t)\"] }\n" +
+         extra + "controller: { type: pid_smc }\n";
 }
 
 // Line numbers in the comments.
 const std::string kStudy =
-    "controllers:\n"                                                                           // 1
-    "  - { type: nftsmc, title: NFTSMC }\n"                                                    // 2
-    "  - { type: nn_itsmc, title: Ours }\n"                                                    // 3
-    "tables:\n"                                                                                // 4
-    "  - { name: rmse, title: \"RMSE (rad)\" }\n"                                              // 5
-    "scenarios:\n"                                                                             // 6
-    "  - { name: calm, file: calm.yaml, title: calm, table: rmse, published: ref }\n"          // 7
-    "  - { name: fault, file: sub/fault.yaml, title: a fault, table: rmse }\n"                 // 8
-    "published:\n"                                                                             // 9
-    "  ref: { nftsmc: [0.001, 0.002] }\n"                                                      // 10
-    "figures:\n"                                                                               // 11
-    "  - { name: errs, kind: errors, scenario: fault, title: errors }\n"                       // 12
+    "controllers:\n"                                                                               // 1
+    "  - { type: nftsmc, title: NFTSMC }\n"                                                        // 2
+    "  - { type: nn_itsmc, title: Ours }\n"                                                        // 3
+    "tables:\n"                                                                                    // 4
+    "  - { name: rmse, title: \"RMSE (rad)\" }\n"                                                  // 5
+    "scenarios:\n"                                                                                 // 6
+    "  - { name: calm, file: calm.yaml, title: calm, table: rmse, published: ref }\n"              // 7
+    "  - { name: fault, file: sub/fault.yaml, title: a fault, table: rmse }\n"                     // 8
+    "published:\n"                                                                                 // 9
+    "  ref: { nftsmc: [0.001, 0.002] }\n"                                                          // 10
+    "figures:\n"                                                                                   // 11
+    "  - { name: errs, kind: errors, scenario: fault, title: errors }\n"                           // 12
     "  - { name: obs, kind: observer, scenario: calm, controller: nn_itsmc, title: observer }\n";  // 13
 
 std::string read(const fs::path& p) {
@@ -71,7 +71,8 @@ std::string write_study(const TempDir& dir, const std::string& study) {
   dir.write("arm2.yaml", kTwoJoints);
   dir.write("sub/arm2.yaml", kTwoJoints);
   dir.write("calm.yaml", scenario(""));
-  dir.write("sub/fault.yaml", scenario("faults: [{ type: loss_of_effectiveness, joint: 2, at: 0.02, fraction: 0.5 }]\n"));
+  dir.write("sub/fault.yaml",
+            scenario("faults: [{ type: loss_of_effectiveness, joint: 2, at: 0.02, fraction: 0.5 }]\n"));
   dir.write("three.yaml", "robot: mrm3\nsimulation: { duration: 0.05 }\ncontroller: { type: pid_smc }\n");
   return dir.write("study.yaml", study);
 }
@@ -132,7 +133,8 @@ TEST(StudyFile, ATwoJointStudyRunsAndTablesEveryJoint) {
   const std::string md = read(out / "rmse.md");
   EXPECT_NE(md.find("# RMSE (rad)\n"), std::string::npos) << md;
   EXPECT_NE(md.find("## a fault (`sub/fault.yaml`)\n\n| controller | joint 1 | joint 2 |\n|---|---|---|\n| NFTSMC |"),
-            std::string::npos) << md;
+            std::string::npos)
+      << md;
   EXPECT_NE(md.find("| Ours |"), std::string::npos) << md;
   EXPECT_EQ(md.find("joint 3"), std::string::npos) << md;
 
@@ -164,13 +166,14 @@ TEST(StudyFile, BadStudiesFailBeforeAnythingRuns) {
 // a name (its runs' directory, its name in the CSV and the manifest) and a title (its row).
 TEST(StudyFile, ControllerEntriesAreTypesOrNamedBlocks) {
   const std::string entries =
-      "controllers:\n"                                                                           // 1
-      "  - nftsmc\n"                                                                             // 2
-      "  - { type: nftsmc, name: nftsmc_k150, title: \"NFTSMC, k = 150\", gains: { k: 150 } }\n"   // 3
-      "  - { type: nn_itsmc, preset: paper, name: ours.paper, title: Ours }\n";                  // 4
+      "controllers:\n"                                                                            // 1
+      "  - nftsmc\n"                                                                              // 2
+      "  - { type: nftsmc, name: nftsmc_k150, title: \"NFTSMC, k = 150\", gains: { k: 150 } }\n"  // 3
+      "  - { type: nn_itsmc, preset: paper, name: ours.paper, title: Ours }\n";                   // 4
   const std::string text = replace(kStudy, kStudy.substr(0, kStudy.find("tables:")), entries);
   TempDir dir;
-  const mrm::Study study = mrm::load_study_file(write_study(dir, replace(text, "controller: nn_itsmc", "controller: ours.paper")));
+  const mrm::Study study =
+      mrm::load_study_file(write_study(dir, replace(text, "controller: nn_itsmc", "controller: ours.paper")));
   ASSERT_EQ(study.controllers.size(), 3u);
   EXPECT_EQ(study.controllers[0].name, "nftsmc");
   EXPECT_EQ(study.controllers[0].title, "nftsmc");
@@ -186,7 +189,8 @@ TEST(StudyFile, ControllerEntriesAreTypesOrNamedBlocks) {
   const mrm::StudyResult result = mrm::run_study(study, out.string(), 2);
   ASSERT_EQ(result.runs.size(), 6u);
   EXPECT_EQ(result.runs[1].controller, "nftsmc_k150");
-  for (const char* ctl : {"nftsmc", "nftsmc_k150", "ours.paper"}) EXPECT_TRUE(fs::exists(out / "calm" / ctl / "summary.json")) << ctl;
+  for (const char* ctl : {"nftsmc", "nftsmc_k150", "ours.paper"})
+    EXPECT_TRUE(fs::exists(out / "calm" / ctl / "summary.json")) << ctl;
   // The entry's gain reached its runs: k = 150 tracks differently from the default k.
   EXPECT_NE(result.runs[0].summary.joints[0].rmse, result.runs[1].summary.joints[0].rmse);
   const std::string csv = read(out / "rmse.csv");

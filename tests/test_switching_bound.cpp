@@ -9,9 +9,9 @@
 
 #include "mrm/controllers/nftsmc.hpp"
 #include "mrm/controllers/pid_smc.hpp"
-#include "mrm/simulation/switching_bound.hpp"
 #include "mrm/io/scenario_file.hpp"
 #include "mrm/simulation/run.hpp"
+#include "mrm/simulation/switching_bound.hpp"
 
 namespace {
 
@@ -99,7 +99,8 @@ TEST(SwitchingBound, AMotorSideGainIsConvertedThroughTheNominalMotor) {
     torque.type = type;
     torque.where = {"test", 0, "controller.type"};
     torque.gains.push_back({gain, {0.4}, {"test", 0, "controller.gains." + gain}});
-    torque.options.push_back({"switching_gain_unit", "motor_torque", {"test", 0, "controller.options.switching_gain_unit"}});
+    torque.options.push_back(
+        {"switching_gain_unit", "motor_torque", {"test", 0, "controller.options.switching_gain_unit"}});
     mrm::ControllerSpec accel = torque;
     accel.gains[0].values = {0.4 * B};
     accel.options.clear();

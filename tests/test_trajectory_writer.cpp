@@ -82,7 +82,8 @@ TEST(TrajectoryWriter, WritesEveryRowInOrderAcrossBlocks) {
   test_support::TempDir dir("mrm_writer");
   const std::size_t block = CsvTrajectoryWriter::kRowsPerBlock;
   // Row counts below, at and around one and several blocks.
-  for (const auto formatting : {CsvTrajectoryWriter::Formatting::background, CsvTrajectoryWriter::Formatting::in_loop}) {
+  for (const auto formatting :
+       {CsvTrajectoryWriter::Formatting::background, CsvTrajectoryWriter::Formatting::in_loop}) {
     for (const std::size_t rows : {std::size_t{1}, block - 1, block, block + 1, 3 * block + 7}) {
       const std::unique_ptr<Simulator> owned = open_loop_simulator(1, static_cast<long>(rows) - 1);
       Simulator& sim = *owned;
@@ -158,7 +159,8 @@ TEST(TrajectoryWriter, BothFormattingsWriteTheSameBytes) {
   test_support::TempDir dir("mrm_writer");
   std::string text[2];
   int k = 0;
-  for (const auto formatting : {CsvTrajectoryWriter::Formatting::background, CsvTrajectoryWriter::Formatting::in_loop}) {
+  for (const auto formatting :
+       {CsvTrajectoryWriter::Formatting::background, CsvTrajectoryWriter::Formatting::in_loop}) {
     const std::unique_ptr<Simulator> sim = open_loop_simulator(1, -1);
     const std::string path = (dir.path() / ("f" + std::to_string(k) + ".csv")).string();
     {

@@ -124,9 +124,11 @@ TEST(TuningCli, SameBytesForOneOrTwoWorkersAndTheSeedMatters) {
   TempDir dir("tuning_cli");
   write_case(dir, read_file(kDir + "/tune.yaml"));
   const std::string tune = (dir.path() / "tune.yaml").string();
-  ASSERT_EQ(run_cli("'" + tune + "' --out '" + (dir.path() / "w1").string() + "' --workers 1 --no-figures", dir.path()), 0)
+  ASSERT_EQ(run_cli("'" + tune + "' --out '" + (dir.path() / "w1").string() + "' --workers 1 --no-figures", dir.path()),
+            0)
       << read_file(dir.path() / "stderr.txt");
-  ASSERT_EQ(run_cli("'" + tune + "' --out '" + (dir.path() / "w2").string() + "' --workers 2 --no-figures", dir.path()), 0)
+  ASSERT_EQ(run_cli("'" + tune + "' --out '" + (dir.path() / "w2").string() + "' --workers 2 --no-figures", dir.path()),
+            0)
       << read_file(dir.path() / "stderr.txt");
   const auto a = files_under(dir.path() / "w1"), b = files_under(dir.path() / "w2");
   for (const char* f : {"history.csv", "tuning.json", "pid_smc/tuned.yaml", "nftsmc_fast/tuned.yaml",
@@ -138,7 +140,8 @@ TEST(TuningCli, SameBytesForOneOrTwoWorkersAndTheSeedMatters) {
   EXPECT_NE(a.at("held_out/loss_of_effectiveness/episodes.csv").find("\n0,nftsmc_fast_tuned,"), std::string::npos);
 
   write_case(dir, replace(read_file(kDir + "/tune.yaml"), "seed: 3", "seed: 4"));
-  ASSERT_EQ(run_cli("'" + tune + "' --out '" + (dir.path() / "s4").string() + "' --workers 2 --no-figures", dir.path()), 0);
+  ASSERT_EQ(run_cli("'" + tune + "' --out '" + (dir.path() / "s4").string() + "' --workers 2 --no-figures", dir.path()),
+            0);
   const auto c = files_under(dir.path() / "s4");
   EXPECT_NE(c.at("history.csv"), a.at("history.csv"));
 }
@@ -149,7 +152,9 @@ TEST(TuningCli, TheTwoObjectiveFormWritesFronts) {
                           "objective: { form: pareto }\nalgorithm: { name: nsga2, population: 8 }");
   write_case(dir, replace(t, "held_out: { loss_of_effectiveness: held.yaml }\n", ""));
   ASSERT_EQ(run_cli("'" + (dir.path() / "tune.yaml").string() + "' --out '" + (dir.path() / "out").string() +
-                        "' --workers 2 --no-figures", dir.path()), 0)
+                        "' --workers 2 --no-figures",
+                    dir.path()),
+            0)
       << read_file(dir.path() / "stderr.txt");
   const auto out = files_under(dir.path() / "out");
   EXPECT_EQ(out.at("history.csv").substr(0, 45), "controller,evaluation,objective,objective2,kp");
@@ -170,12 +175,16 @@ TEST(TuningFile, BadFilesAreOneMessageAtTheirLine) {
       {"tune.yaml", "budget: 16", "budget: 17", 5, "budget", "multiple of the population"},
       {"tune.yaml", "budget: 16", "budget: 8", 5, "budget", "at least 2 populations"},
       {"tune.yaml", "budget: 16", "budgett: 16", 5, "budgett", "did you mean"},
-      {"tune.yaml", "range: [10, 1000], scale: log", "range: [0, 1000], scale: log", 11, "controllers[0].tune.kp.range", "0 < lo"},
-      {"tune.yaml", "range: [10, 1000], scale: log", "range: [1000, 10], scale: linear", 11, "controllers[0].tune.kp.range", "lo < hi"},
+      {"tune.yaml", "range: [10, 1000], scale: log", "range: [0, 1000], scale: log", 11, "controllers[0].tune.kp.range",
+       "0 < lo"},
+      {"tune.yaml", "range: [10, 1000], scale: log", "range: [1000, 10], scale: linear", 11,
+       "controllers[0].tune.kp.range", "lo < hi"},
       {"tune.yaml", "kp: { range", "kpp: { range", 11, "controllers[0].tune.kpp", "kp"},
       {"tune.yaml", "k: { range", "lambda: { range", 17, "controllers[1].tune.lambda", "not also fixed"},
-      {"tune.yaml", "name: cmaes, population: 8", "name: nsga2, population: 8", 7, "algorithm.name", "single objective"},
-      {"tune.yaml", "name: cmaes, population: 8", "name: cmaes, population: 4", 7, "algorithm.population", "at least 5"},
+      {"tune.yaml", "name: cmaes, population: 8", "name: nsga2, population: 8", 7, "algorithm.name",
+       "single objective"},
+      {"tune.yaml", "name: cmaes, population: 8", "name: cmaes, population: 4", 7, "algorithm.population",
+       "at least 5"},
       {"tune.yaml", "name: nftsmc_fast", "name: pid_smc", 13, "controllers[1]", "not used before"},
       {"held.yaml", "seed: 6", "seed: 5", 4, "held_out.loss_of_effectiveness", "another seed"},
       {"held.yaml", "uniform: [0.0, 0.6]", "uniform: [0.0, 0.5]", 4, "held_out.loss_of_effectiveness", "the same"},

@@ -36,52 +36,53 @@ using mrm::test_support::read_file;
 // joint's x, a fixed child with a point mass, a branch with a revolute joint (locked: off the
 // chain), and a massless frame past the tip. Line numbers are used by the error tests.
 std::string small_urdf() {
-  return "<?xml version=\"1.0\"?>\n"                                                                     // 1
-         "<robot name=\"small\">\n"                                                                      // 2
-         "  <link name=\"base\"/>\n"                                                                     // 3
-         "  <joint name=\"j1\" type=\"revolute\">\n"                                                     // 4
-         "    <parent link=\"base\"/><child link=\"l1\"/>\n"                                             // 5
-         "    <origin xyz=\"0 0 0.1\" rpy=\"0 0 1.5707963267948966\"/>\n"                                // 6
-         "    <axis xyz=\"1 0 0\"/>\n"                                                                   // 7
-         "    <limit effort=\"20\" lower=\"-3\" upper=\"3\" velocity=\"1\"/>\n"                          // 8
-         "    <dynamics damping=\"0.5\" friction=\"0.2\"/>\n"                                            // 9
-         "  </joint>\n"                                                                                  // 10
-         "  <link name=\"l1\">\n"                                                                        // 11
-         "    <inertial><origin xyz=\"0.1 0 0\"/><mass value=\"2\"/>\n"                                 // 12
+  return "<?xml version=\"1.0\"?>\n"                                                                              // 1
+         "<robot name=\"small\">\n"                                                                               // 2
+         "  <link name=\"base\"/>\n"                                                                              // 3
+         "  <joint name=\"j1\" type=\"revolute\">\n"                                                              // 4
+         "    <parent link=\"base\"/><child link=\"l1\"/>\n"                                                      // 5
+         "    <origin xyz=\"0 0 0.1\" rpy=\"0 0 1.5707963267948966\"/>\n"                                         // 6
+         "    <axis xyz=\"1 0 0\"/>\n"                                                                            // 7
+         "    <limit effort=\"20\" lower=\"-3\" upper=\"3\" velocity=\"1\"/>\n"                                   // 8
+         "    <dynamics damping=\"0.5\" friction=\"0.2\"/>\n"                                                     // 9
+         "  </joint>\n"                                                                                           // 10
+         "  <link name=\"l1\">\n"                                                                                 // 11
+         "    <inertial><origin xyz=\"0.1 0 0\"/><mass value=\"2\"/>\n"                                           // 12
          "      <inertia ixx=\"0.001\" iyy=\"0.002\" izz=\"0.003\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial>\n"  // 13
-         "  </link>\n"                                                                                   // 14
-         "  <joint name=\"f1\" type=\"fixed\">\n"                                                        // 15
-         "    <parent link=\"l1\"/><child link=\"l1b\"/><origin xyz=\"0 0 0.2\"/>\n"                     // 16
-         "  </joint>\n"                                                                                  // 17
-         "  <link name=\"l1b\">\n"                                                                       // 18
-         "    <inertial><mass value=\"1\"/><inertia ixx=\"0\" iyy=\"0\" izz=\"0\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial>\n"  // 19
-         "  </link>\n"                                                                                   // 20
-         "  <joint name=\"j2\" type=\"continuous\">\n"                                                   // 21
-         "    <parent link=\"l1\"/><child link=\"l2\"/><origin xyz=\"0.3 0 0\"/><axis xyz=\"0 0 1\"/>\n" // 22
-         "  </joint>\n"                                                                                  // 23
-         "  <link name=\"l2\">\n"                                                                        // 24
-         "    <inertial><mass value=\"1\"/>\n"                                                           // 25
+         "  </link>\n"                                                                                            // 14
+         "  <joint name=\"f1\" type=\"fixed\">\n"                                                                 // 15
+         "    <parent link=\"l1\"/><child link=\"l1b\"/><origin xyz=\"0 0 0.2\"/>\n"                              // 16
+         "  </joint>\n"                                                                                           // 17
+         "  <link name=\"l1b\">\n"                                                                                // 18
+         "    <inertial><mass value=\"1\"/><inertia ixx=\"0\" iyy=\"0\" izz=\"0\" ixy=\"0\" ixz=\"0\" "
+         "iyz=\"0\"/></inertial>\n"                                                                               // 19
+         "  </link>\n"                                                                                            // 20
+         "  <joint name=\"j2\" type=\"continuous\">\n"                                                            // 21
+         "    <parent link=\"l1\"/><child link=\"l2\"/><origin xyz=\"0.3 0 0\"/><axis xyz=\"0 0 1\"/>\n"          // 22
+         "  </joint>\n"                                                                                           // 23
+         "  <link name=\"l2\">\n"                                                                                 // 24
+         "    <inertial><mass value=\"1\"/>\n"                                                                    // 25
          "      <inertia ixx=\"0.001\" iyy=\"0.001\" izz=\"0.001\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial>\n"  // 26
-         "  </link>\n"                                                                                   // 27
-         "  <joint name=\"b\" type=\"revolute\">\n"                                                      // 28
-         "    <parent link=\"l2\"/><child link=\"br\"/><origin xyz=\"0 0 0.5\"/><axis xyz=\"0 1 0\"/>\n" // 29
-         "    <limit effort=\"1\" velocity=\"1\"/>\n"                                                    // 30
-         "  </joint>\n"                                                                                  // 31
-         "  <link name=\"br\">\n"                                                                        // 32
-         "    <inertial><mass value=\"0.5\"/>\n"                                                         // 33
+         "  </link>\n"                                                                                            // 27
+         "  <joint name=\"b\" type=\"revolute\">\n"                                                               // 28
+         "    <parent link=\"l2\"/><child link=\"br\"/><origin xyz=\"0 0 0.5\"/><axis xyz=\"0 1 0\"/>\n"          // 29
+         "    <limit effort=\"1\" velocity=\"1\"/>\n"                                                             // 30
+         "  </joint>\n"                                                                                           // 31
+         "  <link name=\"br\">\n"                                                                                 // 32
+         "    <inertial><mass value=\"0.5\"/>\n"                                                                  // 33
          "      <inertia ixx=\"0.001\" iyy=\"0.001\" izz=\"0.001\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial>\n"  // 34
-         "  </link>\n"                                                                                   // 35
-         "  <joint name=\"tcp_joint\" type=\"fixed\"><parent link=\"l2\"/><child link=\"tcp\"/></joint>\n"  // 36
-         "  <link name=\"tcp\"/>\n"                                                                      // 37
-         "</robot>\n";                                                                                   // 38
+         "  </link>\n"                                                                                            // 35
+         "  <joint name=\"tcp_joint\" type=\"fixed\"><parent link=\"l2\"/><child link=\"tcp\"/></joint>\n"        // 36
+         "  <link name=\"tcp\"/>\n"                                                                               // 37
+         "</robot>\n";                                                                                            // 38
 }
 
 std::string small_robot(const std::string& extra = "") {
-  return "name: small\n"                                                                 // 1
-         "urdf: small.urdf\n"                                                            // 2
-         "tip_link: l2\n"                                                                // 3
-         "motor: { rotor_inertia: 1.0e-5, gear_ratio: 50, torque_limits: [-1, 1] }\n"    // 4
-         "friction: { viscous: 1.0e-4 }\n" +                                             // 5
+  return "name: small\n"                                                               // 1
+         "urdf: small.urdf\n"                                                          // 2
+         "tip_link: l2\n"                                                              // 3
+         "motor: { rotor_inertia: 1.0e-5, gear_ratio: 50, torque_limits: [-1, 1] }\n"  // 4
+         "friction: { viscous: 1.0e-4 }\n" +                                           // 5
          extra;
 }
 
@@ -107,7 +108,8 @@ void expect_urdf_error(const TempDir& dir, const InputError& e, int line, const 
   expect_input_error(e, (dir.path() / "small.urdf").string(), line, element, word);
 }
 
-void expect_robot_error(const TempDir& dir, const InputError& e, int line, const std::string& key, const std::string& word) {
+void expect_robot_error(const TempDir& dir, const InputError& e, int line, const std::string& key,
+                        const std::string& word) {
   expect_input_error(e, (dir.path() / "robot.yaml").string(), line, key, word);
 }
 
@@ -123,7 +125,8 @@ void expect_broken_urdf(const std::string& from, const std::string& to, int line
 TEST(UrdfRobot, Ur5FixtureLoadsWithTheUrdfsNumbers) {
   const mrm::Model m = mrm::load_robot_file(kRobots + "ur5.yaml");
   ASSERT_EQ(m.dof(), 6);
-  const char* names[] = {"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint", "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"};
+  const char* names[] = {"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
+                         "wrist_1_joint",      "wrist_2_joint",       "wrist_3_joint"};
   for (int i = 0; i < 6; ++i) EXPECT_EQ(m.modules[static_cast<std::size_t>(i)].name, names[i]);
   EXPECT_EQ(m.name, "ur5");
   EXPECT_TRUE(m.rotor_coupling);
@@ -192,7 +195,7 @@ TEST(UrdfRobot, SmallArmFramesAndLumpingAreExact) {
   EXPECT_NEAR(b.inertia(2, 2), 0.002, 1e-15);
   EXPECT_EQ(a.friction.viscous, 1.0e-4);  // <dynamics> ignored unless asked
   EXPECT_EQ(a.friction.coulomb, 0.0);
-  EXPECT_EQ(a.rated_torque_max, 1.0);     // <limit effort> ignored unless asked
+  EXPECT_EQ(a.rated_torque_max, 1.0);  // <limit effort> ignored unless asked
 }
 
 TEST(UrdfRobot, DefaultTipFollowsTheMovingBranchAndDefaultBaseIsTheRoot) {
@@ -212,19 +215,21 @@ TEST(UrdfRobot, UrdfDynamicsAndEffortWhenAsked) {
   TempDir dir;
   const std::string urdf =
       replace(small_urdf(), "<axis xyz=\"0 0 1\"/>", "<axis xyz=\"0 0 1\"/><limit effort=\"5\" velocity=\"1\"/>");
-  std::string robot = replace(small_robot("use_urdf_dynamics: true\nuse_urdf_effort: true\n"), "friction: { viscous: 1.0e-4 }\n", "");
+  std::string robot =
+      replace(small_robot("use_urdf_dynamics: true\nuse_urdf_effort: true\n"), "friction: { viscous: 1.0e-4 }\n", "");
   robot = replace(robot, ", torque_limits: [-1, 1]", "");
   const mrm::Model m = load(dir, urdf, robot);
   EXPECT_DOUBLE_EQ(m.modules[0].friction.viscous, 0.5 / 50);  // joint-side damping / gear ratio
   EXPECT_DOUBLE_EQ(m.modules[0].friction.coulomb, 0.2 / 50);
-  EXPECT_EQ(m.modules[1].friction.viscous, 0.0);              // no <dynamics>
+  EXPECT_EQ(m.modules[1].friction.viscous, 0.0);  // no <dynamics>
   EXPECT_DOUBLE_EQ(m.modules[0].rated_torque_max, 20.0 / 50);
   EXPECT_DOUBLE_EQ(m.modules[1].rated_torque_min, -5.0 / 50);
 }
 
 TEST(UrdfRobot, BalanceInertiaIsAnExplicitOption) {
   TempDir dir;
-  const std::string urdf = replace(small_urdf(), "ixx=\"0.001\" iyy=\"0.002\" izz=\"0.003\"", "ixx=\"0.001\" iyy=\"0.001\" izz=\"0.003\"");
+  const std::string urdf =
+      replace(small_urdf(), "ixx=\"0.001\" iyy=\"0.002\" izz=\"0.003\"", "ixx=\"0.001\" iyy=\"0.001\" izz=\"0.003\"");
   const InputError e = load_error(dir, urdf, small_robot());
   expect_urdf_error(dir, e, 11, "link \"l1\"", "triangle inequality");
   EXPECT_NE(e.expected().find("balance_inertia: true"), std::string::npos) << e.what();
@@ -237,7 +242,8 @@ TEST(UrdfRobot, BalanceInertiaIsAnExplicitOption) {
 // ---- bad URDF input: the URDF file, the element's line and name, what is wrong ----
 
 TEST(UrdfRobotBad, PrismaticJointOnTheChain) {
-  const std::string text = replace(read_file(kRobots + "panda.yaml"), "tip_link: panda_hand", "tip_link: panda_leftfinger");
+  const std::string text =
+      replace(read_file(kRobots + "panda.yaml"), "tip_link: panda_hand", "tip_link: panda_leftfinger");
   try {
     (void)mrm::parse_robot_yaml(text, kRobots + "panda.yaml");
     ADD_FAILURE() << "no error";
@@ -257,12 +263,13 @@ TEST(UrdfRobotBad, TipLinkRequiredWhereTheTreeBranches) {
 }
 
 TEST(UrdfRobotBad, MimicJointOnTheChain) {
-  expect_broken_urdf("<axis xyz=\"0 0 1\"/>", "<axis xyz=\"0 0 1\"/><mimic joint=\"j1\"/>", 21, "joint \"j2\"", "mimic");
+  expect_broken_urdf("<axis xyz=\"0 0 1\"/>", "<axis xyz=\"0 0 1\"/><mimic joint=\"j1\"/>", 21, "joint \"j2\"",
+                     "mimic");
 }
 
 TEST(UrdfRobotBad, LockedJointThatMimicsAModule) {
-  expect_broken_urdf("<limit effort=\"1\" velocity=\"1\"/>", "<limit effort=\"1\" velocity=\"1\"/><mimic joint=\"j2\"/>", 28,
-                     "joint \"b\"", "would move");
+  expect_broken_urdf("<limit effort=\"1\" velocity=\"1\"/>",
+                     "<limit effort=\"1\" velocity=\"1\"/><mimic joint=\"j2\"/>", 28, "joint \"b\"", "would move");
 }
 
 TEST(UrdfRobotBad, MissingLink) {
@@ -271,7 +278,8 @@ TEST(UrdfRobotBad, MissingLink) {
 
 TEST(UrdfRobotBad, Cycle) {
   expect_broken_urdf("  <link name=\"tcp\"/>\n",
-                     "  <link name=\"tcp\"/>\n  <joint name=\"loop\" type=\"fixed\"><parent link=\"tcp\"/><child link=\"l1\"/></joint>\n",
+                     "  <link name=\"tcp\"/>\n  <joint name=\"loop\" type=\"fixed\"><parent link=\"tcp\"/><child "
+                     "link=\"l1\"/></joint>\n",
                      38, "joint \"loop\"", "cycle");
 }
 
@@ -282,8 +290,9 @@ TEST(UrdfRobotBad, NoMovableJointOnTheChain) {
 TEST(UrdfRobotBad, ModuleWithoutMass) {
   TempDir dir;
   // l2 and the branch it carries, massless
-  std::string urdf = replace(small_urdf(), "<mass value=\"1\"/>\n      <inertia ixx=\"0.001\" iyy=\"0.001\" izz=\"0.001\"",
-                             "<mass value=\"0\"/>\n      <inertia ixx=\"0\" iyy=\"0\" izz=\"0\"");
+  std::string urdf =
+      replace(small_urdf(), "<mass value=\"1\"/>\n      <inertia ixx=\"0.001\" iyy=\"0.001\" izz=\"0.001\"",
+              "<mass value=\"0\"/>\n      <inertia ixx=\"0\" iyy=\"0\" izz=\"0\"");
   urdf = replace(urdf, "<mass value=\"0.5\"/>\n      <inertia ixx=\"0.001\" iyy=\"0.001\" izz=\"0.001\"",
                  "<mass value=\"0\"/>\n      <inertia ixx=\"0\" iyy=\"0\" izz=\"0\"");
   const InputError e = load_error(dir, urdf, small_robot());
@@ -292,7 +301,8 @@ TEST(UrdfRobotBad, ModuleWithoutMass) {
 }
 
 TEST(UrdfRobotBad, MasslessLinkWithInertia) {
-  expect_broken_urdf("<mass value=\"1\"/>\n      <inertia", "<mass value=\"0\"/>\n      <inertia", 24, "link \"l2\"", "mass 0");
+  expect_broken_urdf("<mass value=\"1\"/>\n      <inertia", "<mass value=\"0\"/>\n      <inertia", 24, "link \"l2\"",
+                     "mass 0");
 }
 
 TEST(UrdfRobotBad, NegativeMass) {
@@ -301,19 +311,20 @@ TEST(UrdfRobotBad, NegativeMass) {
 
 TEST(UrdfRobotBad, BrokenXmlAtItsLine) {
   TempDir dir;
-  const InputError e = load_error(dir, replace(small_urdf(), "  </link>\n  <joint name=\"f1\"", "  <joint name=\"f1\""), small_robot());
+  const InputError e =
+      load_error(dir, replace(small_urdf(), "  </link>\n  <joint name=\"f1\"", "  <joint name=\"f1\""), small_robot());
   // TinyXML notices the missing </link> at the end of the file (line 37 of 37)
   expect_input_error(e, (dir.path() / "small.urdf").string(), 37, "", "XML");
 }
 
 TEST(UrdfRobotBad, RobotFileKeys) {
   TempDir dir;
-  expect_robot_error(dir, load_error(dir, small_urdf(), replace(small_robot(), "urdf: small.urdf", "urdf: nope.urdf")), 2,
-                     "urdf", "existing URDF file");
+  expect_robot_error(dir, load_error(dir, small_urdf(), replace(small_robot(), "urdf: small.urdf", "urdf: nope.urdf")),
+                     2, "urdf", "existing URDF file");
   expect_robot_error(dir, load_error(dir, small_urdf(), replace(small_robot(), "tip_link: l2", "tip_link: l7")), 3,
                      "tip_link", "no link \"l7\"");
-  expect_robot_error(dir, load_error(dir, small_urdf(), small_robot("joints:\n  j3: { motor: { gear_ratio: 2 } }\n")), 7,
-                     "joints.j3", "did you mean \"j1\"");
+  expect_robot_error(dir, load_error(dir, small_urdf(), small_robot("joints:\n  j3: { motor: { gear_ratio: 2 } }\n")),
+                     7, "joints.j3", "did you mean \"j1\"");
   expect_robot_error(dir, load_error(dir, small_urdf(), small_robot("joints:\n  b: { motor: { gear_ratio: 2 } }\n")), 7,
                      "joints.b", "revolute or continuous joint of the chain");
   expect_robot_error(dir, load_error(dir, small_urdf(), small_robot("modules: []\n")), 6, "modules", "not a key");
@@ -321,10 +332,11 @@ TEST(UrdfRobotBad, RobotFileKeys) {
                      "friction.viscous", "use_urdf_dynamics");
   expect_robot_error(dir, load_error(dir, small_urdf(), small_robot("use_urdf_effort: true\n")), 4,
                      "motor.torque_limits", "use_urdf_effort");
-  expect_robot_error(dir, load_error(dir, small_urdf(), replace(small_robot(), "gear_ratio: 50, ", "")), 4, "motor.gear_ratio",
-                     "missing");
+  expect_robot_error(dir, load_error(dir, small_urdf(), replace(small_robot(), "gear_ratio: 50, ", "")), 4,
+                     "motor.gear_ratio", "missing");
   // effort asked for but a joint has none
-  const InputError e = load_error(dir, small_urdf(), replace(small_robot("use_urdf_effort: true\n"), ", torque_limits: [-1, 1]", ""));
+  const InputError e =
+      load_error(dir, small_urdf(), replace(small_robot("use_urdf_effort: true\n"), ", torque_limits: [-1, 1]", ""));
   expect_urdf_error(dir, e, 21, "joint \"j2\"", "<limit effort>");
 }
 
@@ -354,7 +366,8 @@ TEST(UrdfRobot, ShippedArmScenariosRun) {
     EXPECT_EQ(m.dof(), arm == "ur5" ? 6 : 7);
     const std::string scenario = MRM_SOURCE_DIR + "/scenarios/" + arm + "_fault.yaml";
     for (const char* controller : {"nn_itsmc", "pid_smc", "nftsmc"}) {
-      const int status = std::system((MRM_CLI + " validate " + scenario + " --controller " + controller + " > /dev/null").c_str());
+      const int status =
+          std::system((MRM_CLI + " validate " + scenario + " --controller " + controller + " > /dev/null").c_str());
       EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << controller;
     }
     TempDir dir;
@@ -380,7 +393,8 @@ TEST(UrdfRobot, ShippedArmScenariosRun) {
 TEST(UrdfRobot, UrdfCopiesAreUnchanged) {
   const std::string acceptance = MRM_SOURCE_DIR + "/../shared/acceptance/robots/";
   const bool have_acceptance = std::ifstream(acceptance + "urdf/panda.urdf").good();
-  for (const std::string f : {"urdf/ur5_robot.urdf", "urdf/panda.urdf", "urdf/LICENSE.panda", "urdf/LICENSE.example-robot-data"}) {
+  for (const std::string f :
+       {"urdf/ur5_robot.urdf", "urdf/panda.urdf", "urdf/LICENSE.panda", "urdf/LICENSE.example-robot-data"}) {
     const std::string fixture = read_file(kRobots + f);
     EXPECT_FALSE(fixture.empty()) << f;
     EXPECT_EQ(read_file(MRM_SOURCE_DIR + "/models/" + f), fixture) << f;
@@ -389,7 +403,8 @@ TEST(UrdfRobot, UrdfCopiesAreUnchanged) {
     }
   }
   if (have_acceptance) {
-    for (const std::string f : {"ur5.yaml", "panda.yaml"}) EXPECT_EQ(read_file(acceptance + f), read_file(kRobots + f)) << f;
+    for (const std::string f : {"ur5.yaml", "panda.yaml"})
+      EXPECT_EQ(read_file(acceptance + f), read_file(kRobots + f)) << f;
   }
   if (!have_acceptance) GTEST_SKIP() << "no ../shared/acceptance beside the checkout; compared the copies only";
 }
@@ -400,13 +415,15 @@ TEST(UrdfRobot, ExportMjcfCommandTakesUrdfRobots) {
   TempDir dir;
   for (const std::string arm : {"ur5", "panda"}) {
     const std::string out = (dir.path() / (arm + ".xml")).string();
-    const int status = std::system((MRM_CLI + " export-mjcf " + MRM_SOURCE_DIR + "/models/" + arm + ".yaml > " + out).c_str());
+    const int status =
+        std::system((MRM_CLI + " export-mjcf " + MRM_SOURCE_DIR + "/models/" + arm + ".yaml > " + out).c_str());
     ASSERT_TRUE(WIFEXITED(status));
     EXPECT_EQ(WEXITSTATUS(status), 0) << arm;
     const std::string xml = read_file(out);
     EXPECT_EQ(xml.rfind("<mujoco model=\"" + arm + "\">", 0), 0u) << xml.substr(0, 200);
     std::size_t joints = 0;
-    for (std::size_t p = xml.find("<joint name="); p != std::string::npos; p = xml.find("<joint name=", p + 1)) ++joints;
+    for (std::size_t p = xml.find("<joint name="); p != std::string::npos; p = xml.find("<joint name=", p + 1))
+      ++joints;
     EXPECT_EQ(joints, arm == "ur5" ? 6u : 7u);
     EXPECT_NE(xml.find(arm == "ur5" ? "name=\"wrist_3_joint\"" : "name=\"panda_joint7\""), std::string::npos);
   }

@@ -7,12 +7,12 @@
 
 #include "campaign_mpi.hpp"
 #include "command.hpp"
-#include "progress.hpp"
-#include "mrm/output/figure_script.hpp"
 #include "mrm/campaign/campaign.hpp"
 #include "mrm/campaign/journal.hpp"
 #include "mrm/core/input_error.hpp"
+#include "mrm/output/figure_script.hpp"
 #include "mrm/output/output_transaction.hpp"
+#include "progress.hpp"
 
 namespace mrm::app {
 
@@ -31,7 +31,6 @@ struct CampaignCommand {
   bool no_figures = false;
 };
 
-
 namespace fs = std::filesystem;
 
 // The resume state lives beside DIR (DIR itself is replaced whole by the output transaction):
@@ -47,9 +46,9 @@ int run_campaign_command(const CampaignCommand& cmd) {
   MpiSession mpi;
   CampaignSpec spec;
   int dof = 0;
-  const int workers = cmd.workers > 0 ? cmd.workers
-                                      : mpi.size() > 1 ? 1
-                                                       : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int workers = cmd.workers > 0  ? cmd.workers
+                      : mpi.size() > 1 ? 1
+                                       : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   try {
     spec = load_campaign_file(cmd.file);
     // Every drawn scenario is checked before anything runs or is written (each rank checks all:
@@ -72,7 +71,8 @@ int run_campaign_command(const CampaignCommand& cmd) {
   fs::create_directories(state);
   CampaignJournal journal = cmd.resume ? CampaignJournal(journal_path) : CampaignJournal(journal_path, spec, dof);
   const long already = static_cast<long>(finished.size() / spec.controllers.size());
-  if (cmd.resume) fmt::print(stderr, "campaign: resuming, {} of {} episodes already done\n", already, spec.episode_count());
+  if (cmd.resume)
+    fmt::print(stderr, "campaign: resuming, {} of {} episodes already done\n", already, spec.episode_count());
   Progress progress(spec.episode_count(), already);
   auto on_episode = [&](const std::vector<EpisodeRow>& rows) {
     journal.append(rows);
@@ -119,7 +119,9 @@ int run_campaign_command(const CampaignCommand& cmd) {
              result.episodes, spec.controllers.size(), result.rows.size(), diverged, workers,
              mpi.size() > 1 ? fmt::format(" x {} ranks", mpi.size()) : std::string(), wall);
   fmt::print("  wrote {0}/episodes.csv, {0}/summary.json, {0}/summary.md{1}\n", cmd.out_dir,
-             cmd.no_figures ? "" : figures ? fmt::format(", {}/figures/", cmd.out_dir) : " (no figures)");
+             cmd.no_figures ? ""
+             : figures      ? fmt::format(", {}/figures/", cmd.out_dir)
+                            : " (no figures)");
   return figures ? 0 : 1;
 }
 

@@ -7,8 +7,9 @@ namespace mrm::app {
 
 MpiSession::MpiSession() {
   if (launched_by_mpi())
-    throw std::runtime_error("started by mpirun, but this mrm-ftc was built without MPI (install libopenmpi-dev "
-                             "and rebuild): every rank would run the whole campaign");
+    throw std::runtime_error(
+        "started by mpirun, but this mrm-ftc was built without MPI (install libopenmpi-dev "
+        "and rebuild): every rank would run the whole campaign");
 }
 
 MpiSession::~MpiSession() = default;

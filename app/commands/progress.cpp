@@ -8,20 +8,27 @@
 
 namespace mrm::app {
 namespace {
-constexpr double kTtyInterval = 0.2;   // s between redraws of the bar
-constexpr double kLogInterval = 5.0;   // s between lines when stderr is not a terminal
+constexpr double kTtyInterval = 0.2;  // s between redraws of the bar
+constexpr double kLogInterval = 5.0;  // s between lines when stderr is not a terminal
 constexpr int kBarWidth = 30;
 
 std::string clock_text(double s) {
   if (!(s >= 0.0) || s > 1e7) return "--:--";
   const long t = static_cast<long>(s + 0.5);
-  return t >= 3600 ? fmt::format("{}:{:02}:{:02}", t / 3600, t / 60 % 60, t % 60) : fmt::format("{:02}:{:02}", t / 60, t % 60);
+  return t >= 3600 ? fmt::format("{}:{:02}:{:02}", t / 3600, t / 60 % 60, t % 60)
+                   : fmt::format("{:02}:{:02}", t / 60, t % 60);
 }
 }  // namespace
 
 Progress::Progress(long total, long already, std::string who, std::string unit)
-    : total_(total), done_(already), already_(already), who_(std::move(who)), unit_(std::move(unit)), tty_(::isatty(STDERR_FILENO) == 1),
-      start_(std::chrono::steady_clock::now()), last_(start_) {}
+    : total_(total),
+      done_(already),
+      already_(already),
+      who_(std::move(who)),
+      unit_(std::move(unit)),
+      tty_(::isatty(STDERR_FILENO) == 1),
+      start_(std::chrono::steady_clock::now()),
+      last_(start_) {}
 
 void Progress::episode_done() { set_done(done_ + 1); }
 

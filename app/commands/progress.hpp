@@ -11,9 +11,9 @@ class Progress {
   // `total` episodes, of which `already` were finished before (resume): the rate counts new ones.
   // `who` starts the log lines, `unit` names what is counted.
   Progress(long total, long already, std::string who = "campaign", std::string unit = "episodes");
-  void episode_done();  // not thread-safe: call under the caller's lock
+  void episode_done();       // not thread-safe: call under the caller's lock
   void set_done(long done);  // the same, for several at once
-  void finish();        // the last line (ends the bar with a newline)
+  void finish();             // the last line (ends the bar with a newline)
 
  private:
   void print(bool final_line);

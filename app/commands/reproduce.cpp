@@ -21,20 +21,21 @@ int run_reproduce(const std::string& out_dir, const std::string& study_arg, int 
   std::string first_table;
   // Runs, tables, manifest and figures appear in DIR together (one transaction); without figures
   // the runs and tables are still written (and the exit code says 1).
-  const StudyResult result = reproduce_study(study_file, out_dir, jobs, [&](const Study& study, const std::vector<StudyRun>& runs) {
-    has_figures = !study.figures.empty();
-    first_table = study.tables.front().name;
-    for (const auto& run : runs) {
-      std::string line = fmt::format("  {:<15} {:<9}", run.scenario, run.controller);
-      for (const auto& js : run.summary.joints) line += fmt::format(" {:>10.3e}", js.rmse);
-      if (run.summary.diverged) line += fmt::format("  DIVERGED at {} s", run.summary.diverged_at);
-      fmt::print("{}\n", line);
-    }
-    const double runs_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    fmt::print("{} runs in {:.2f} s; tables: {}/{}.md, {}/{}.csv\n", runs.size(), runs_s, out_dir, first_table, out_dir,
-               first_table);
-    std::fflush(stdout);
-  });
+  const StudyResult result =
+      reproduce_study(study_file, out_dir, jobs, [&](const Study& study, const std::vector<StudyRun>& runs) {
+        has_figures = !study.figures.empty();
+        first_table = study.tables.front().name;
+        for (const auto& run : runs) {
+          std::string line = fmt::format("  {:<15} {:<9}", run.scenario, run.controller);
+          for (const auto& js : run.summary.joints) line += fmt::format(" {:>10.3e}", js.rmse);
+          if (run.summary.diverged) line += fmt::format("  DIVERGED at {} s", run.summary.diverged_at);
+          fmt::print("{}\n", line);
+        }
+        const double runs_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        fmt::print("{} runs in {:.2f} s; tables: {}/{}.md, {}/{}.csv\n", runs.size(), runs_s, out_dir, first_table,
+                   out_dir, first_table);
+        std::fflush(stdout);
+      });
   if (!result.finished) return 1;
   const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   fmt::print("{}reproduce finished in {:.2f} s\n", has_figures ? "figures written to " + out_dir + "\n" : "", total_s);
@@ -44,8 +45,8 @@ int run_reproduce(const std::string& out_dir, const std::string& study_arg, int 
 class Reproduce final : public Command {
  public:
   CLI::App* define(CLI::App& app) override {
-    auto* c = app.add_subcommand(
-        "reproduce", "Rerun the paper's simulation study (or another study file): Table 1 and Figures 2-7");
+    auto* c = app.add_subcommand("reproduce",
+                                 "Rerun the paper's simulation study (or another study file): Table 1 and Figures 2-7");
     c->add_option("--out", out_dir_, "Output directory: new, empty, or written by mrm-ftc; replaced as a whole")
         ->required();
     c->add_option("--study", study_file_, "Study file (YAML; default: the paper's, " + default_study_file() + ")");

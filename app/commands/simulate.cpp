@@ -29,9 +29,9 @@ class Simulate final : public Command {
   int run() override {
     PreparedRun p = prepare_run(scenario_, controller_);
     const RunSummary summary = execute_run(p, out_dir_);
-    fmt::print("{}: {} on {} ({} joints), {} periods of {} s, wall {:.3f} s\n", scenario_,
-               p.scenario().controller.type, p.scenario().model.name, p.scenario().model.dof(), summary.steps,
-               p.scenario().simulation.control_period, summary.wall_time_s);
+    fmt::print("{}: {} on {} ({} joints), {} periods of {} s, wall {:.3f} s\n", scenario_, p.scenario().controller.type,
+               p.scenario().model.name, p.scenario().model.dof(), summary.steps, p.scenario().simulation.control_period,
+               summary.wall_time_s);
     if (summary.has_reference)
       for (std::size_t i = 0; i < summary.joints.size(); ++i)
         fmt::print("  joint {}: rmse {:.3e} rad, max |e| {:.3e} rad, max |tau| {:.3f} N m\n", i + 1,

@@ -4,11 +4,11 @@
 #include <thread>
 
 #include "command.hpp"
-#include "progress.hpp"
-#include "mrm/output/figure_script.hpp"
 #include "mrm/campaign/campaign.hpp"
+#include "mrm/output/figure_script.hpp"
 #include "mrm/output/output_transaction.hpp"
 #include "mrm/tuning/tuning.hpp"
+#include "progress.hpp"
 
 namespace mrm::app {
 namespace {
@@ -19,12 +19,12 @@ struct TuneCommand {
   bool no_figures = false;
 };
 
-
 int run_tune_command(const TuneCommand& cmd) {
   const auto start = std::chrono::steady_clock::now();
   const TuningSpec spec = load_tuning_file(cmd.file);  // everything checked before DIR is touched
   OutputTransaction out(cmd.out_dir);
-  const int workers = cmd.workers > 0 ? cmd.workers : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int workers =
+      cmd.workers > 0 ? cmd.workers : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   fmt::print("{}: {} controllers x {} evaluations ({} x {} generations + 1) on {} training episodes, {} worker(s)\n",
              cmd.file, spec.controllers.size(), spec.budget, spec.algorithm.name, spec.generations(),
              spec.training_episodes(), workers);
@@ -51,7 +51,8 @@ int run_tune_command(const TuneCommand& cmd) {
     if (pareto) out.write_text(name + "/front.csv", front_csv(spec, result, c));
     const auto& t = result.controllers[c];
     std::string objective;
-    for (double f : t.history[t.best].objectives) objective += fmt::format("{}{:.6g}", objective.empty() ? "" : ", ", f);
+    for (double f : t.history[t.best].objectives)
+      objective += fmt::format("{}{:.6g}", objective.empty() ? "" : ", ", f);
     fmt::print("  {}: best objective {} at evaluation {} of {}\n", name, objective, t.best + 1, t.history.size());
   }
   const double tuning_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -68,15 +69,20 @@ int run_tune_command(const TuneCommand& cmd) {
     out.write_text(dir + "/episodes.csv", episodes_csv(h, r));
     out.write_text(dir + "/summary.json", summary_json(h, r));
     out.write_text(dir + "/summary.md", summary_md(h, r));
-    fmt::print("  held out {}: {} episodes x {} controllers\n", spec.held_out[k].name, r.episodes, h.controllers.size());
-    if (!cmd.no_figures) figures = run_figure_script("mrm-ftc tune", "plot_campaign.py", out.staging_dir() + "/" + dir) && figures;
+    fmt::print("  held out {}: {} episodes x {} controllers\n", spec.held_out[k].name, r.episodes,
+               h.controllers.size());
+    if (!cmd.no_figures)
+      figures = run_figure_script("mrm-ftc tune", "plot_campaign.py", out.staging_dir() + "/" + dir) && figures;
   }
   if (!cmd.no_figures) figures = run_figure_script("mrm-ftc tune", "plot_tuning.py", out.staging_dir()) && figures;
   out.commit();
   const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   fmt::print("  wrote {}/history.csv, tuning.json, <controller>/tuned.yaml{}{}{} in {:.1f} s\n", cmd.out_dir,
              pareto ? ", <controller>/front.csv" : "", spec.held_out.empty() ? "" : ", held_out/<class>/",
-             cmd.no_figures ? "" : figures ? ", figures/" : " (no figures)", total_s);
+             cmd.no_figures ? ""
+             : figures      ? ", figures/"
+                            : " (no figures)",
+             total_s);
   return figures ? 0 : 1;
 }
 

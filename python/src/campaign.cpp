@@ -63,8 +63,7 @@ py::dict campaign(const py::object& file, std::optional<int> workers) {
   for (std::size_t c = 0; c < result.parameter_columns.size(); ++c)
     table[py::str(result.parameter_columns[c])] = parameter_column(values, c);
   for (std::size_t m = 0; m < metrics.size(); ++m)
-    table[py::str(metrics[m])] =
-        py::array_t<double>(static_cast<py::ssize_t>(rows), metric_values[m].data());
+    table[py::str(metrics[m])] = py::array_t<double>(static_cast<py::ssize_t>(rows), metric_values[m].data());
   return table;
 }
 

@@ -3,9 +3,9 @@
 #include <cmath>
 
 #include "common.hpp"
-#include "mrm/simulation/controller_factory.hpp"
 #include "mrm/core/input_error.hpp"
 #include "mrm/io/robot_file.hpp"
+#include "mrm/simulation/controller_factory.hpp"
 
 namespace mrm::python {
 namespace {
@@ -55,7 +55,8 @@ double motor_number(const py::dict& motor, const char* key, const std::string& l
   if (py::isinstance<py::bool_>(v) || !(py::isinstance<py::float_>(v) || py::isinstance<py::int_>(v)))
     throw InputError(where, "a number");
   const double x = v.cast<double>();
-  if (!(std::isfinite(x) && x > 0.0)) throw InputError(where, "a finite number > 0; got " + py::repr(v).cast<std::string>());
+  if (!(std::isfinite(x) && x > 0.0))
+    throw InputError(where, "a finite number > 0; got " + py::repr(v).cast<std::string>());
   return x;
 }
 
@@ -65,7 +66,8 @@ Model module_model(const py::dict& motor, const std::string& label) {
   for (const auto& [k, v] : motor) {
     const std::string key = py::str(k).cast<std::string>();
     if (key != "rotor_inertia" && key != "gear_ratio" && key != "torque_limits")
-      throw InputError(label, 0, "motor." + key, "one of rotor_inertia, gear_ratio, torque_limits (a robot file's motor keys)");
+      throw InputError(label, 0, "motor." + key,
+                       "one of rotor_inertia, gear_ratio, torque_limits (a robot file's motor keys)");
   }
   Model model;
   model.name = label;
@@ -97,7 +99,8 @@ Eigen::VectorXd signal(const py::dict& signals, const char* key, int n, bool req
   }
   const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(signals[key]);
   if (!a || a.size() != n || a.ndim() > 1)
-    throw std::invalid_argument(std::string("signals[\"") + key + "\"]: " + (n == 1 ? "a number" : "an array of " + std::to_string(n)));
+    throw std::invalid_argument(std::string("signals[\"") + key +
+                                "\"]: " + (n == 1 ? "a number" : "an array of " + std::to_string(n)));
   return Eigen::Map<const Eigen::VectorXd>(a.data(), n);
 }
 
@@ -105,7 +108,10 @@ Eigen::VectorXd signal(const py::dict& signals, const char* key, int n, bool req
 class PyController {
  public:
   PyController(std::unique_ptr<ArmController> c, std::string type, double control_period)
-      : c_(std::move(c)), type_(std::move(type)), control_period_(control_period), u_(Eigen::VectorXd::Zero(c_->dof())) {
+      : c_(std::move(c)),
+        type_(std::move(type)),
+        control_period_(control_period),
+        u_(Eigen::VectorXd::Zero(c_->dof())) {
     names_ = c_->diagnostic_names();
   }
   void reset(const py::dict& signals) {
@@ -145,7 +151,8 @@ class PyController {
     ddq_ref_ = signal(s, "ddq_ref", n, false);
     for (const auto& [k, v] : s) {
       const std::string key = py::str(k).cast<std::string>();
-      if (key != "t" && key != "q" && key != "dq" && key != "tau_s" && key != "q_ref" && key != "dq_ref" && key != "ddq_ref")
+      if (key != "t" && key != "q" && key != "dq" && key != "tau_s" && key != "q_ref" && key != "dq_ref" &&
+          key != "ddq_ref")
         throw py::key_error("signals: unknown key \"" + key + "\" (t, q, dq, tau_s, q_ref, dq_ref, ddq_ref)");
     }
   }
@@ -176,18 +183,19 @@ double check_period(double control_period, const std::string& label) {
 }
 
 PyJointController make_joint(const std::string& type, const py::dict& motor, const py::object& gains,
-                        const py::object& options, double control_period) {
+                             const py::object& options, double control_period) {
   const std::string label = "JointController";
   const Model model = module_model(motor, label);
   const ControllerContext ctx{model, check_period(control_period, label), true};
   auto c = make_controller(make_spec(label, type, gains, options), ctx);
   if (!c->decentralized())
-    throw InputError(label, 0, "controller.type", "a decentralized controller (\"" + type + "\" needs the whole arm: use ArmController)");
+    throw InputError(label, 0, "controller.type",
+                     "a decentralized controller (\"" + type + "\" needs the whole arm: use ArmController)");
   return PyJointController(std::move(c), type, control_period);
 }
 
 PyArmController make_arm(const std::string& type, const std::string& robot, const py::object& gains,
-                      const py::object& options, double control_period) {
+                         const py::object& options, double control_period) {
   const std::string label = "ArmController";
   const Model model = load_robot_file(resolve_robot_path(robot, label, 0));
   const ControllerContext ctx{model, check_period(control_period, label), true};
@@ -201,28 +209,37 @@ const char* kSignalsDoc =
 // update(), u and diagnostics of a controller class whose values take the form `form` gives them
 // (a float for one joint, an array of n for the arm); `form_doc` and `signals_doc` name that form.
 template <class C, class Form>
-void bind_values(py::class_<C, PyController>& cls, Form form, const std::string& form_doc, const std::string& signals_doc) {
-  cls.def("update",
-          [form](C& c, const py::dict& s, double dt) {
-            c.update(s, dt);
-            return form(c, [&c](int j) { return c.u()[j]; });
+void bind_values(py::class_<C, PyController>& cls, Form form, const std::string& form_doc,
+                 const std::string& signals_doc) {
+  cls.def(
+         "update",
+         [form](C& c, const py::dict& s, double dt) {
+           c.update(s, dt);
+           return form(c, [&c](int j) { return c.u()[j]; });
+         },
+         py::arg("signals"), py::arg("dt"),
+         ("update(signals, dt) -> " + form_doc +
+          ": one control period; returns u (MOTOR side, N m). dt: s since the\n"
+          "previous update (> 0). signals values are " +
+          signals_doc + ".\n" + kSignalsDoc)
+             .c_str())
+      .def_property_readonly(
+          "u", [form](const C& c) { return form(c, [&c](int j) { return c.u()[j]; }); },
+          (form_doc + ": the last command, MOTOR side, N m (0 before the first update).").c_str())
+      .def_property_readonly(
+          "diagnostics",
+          [form](const C& c) {
+            py::dict d;
+            for (int k = 0; k < static_cast<int>(c.diagnostic_names().size()); ++k)
+              d[py::str(c.diagnostic_names()[static_cast<std::size_t>(k)])] =
+                  form(c, [&c, k](int j) { return c.diagnostic(k, j); });
+            return d;
           },
-          py::arg("signals"), py::arg("dt"),
-          ("update(signals, dt) -> " + form_doc + ": one control period; returns u (MOTOR side, N m). dt: s since the\n"
-           "previous update (> 0). signals values are " + signals_doc + ".\n" + kSignalsDoc).c_str())
-      .def_property_readonly("u", [form](const C& c) { return form(c, [&c](int j) { return c.u()[j]; }); },
-                             (form_doc + ": the last command, MOTOR side, N m (0 before the first update).").c_str())
-      .def_property_readonly("diagnostics",
-                             [form](const C& c) {
-                               py::dict d;
-                               for (int k = 0; k < static_cast<int>(c.diagnostic_names().size()); ++k)
-                                 d[py::str(c.diagnostic_names()[static_cast<std::size_t>(k)])] =
-                                     form(c, [&c, k](int j) { return c.diagnostic(k, j); });
-                               return d;
-                             },
-                             ("dict[str, " + form_doc + "]: the controller's internal signals after the last update (e.g.\n"
-                              "s, the sliding variable; omega_hat, the observer's estimate in rad/s); names as the trajectory's\n"
-                              "columns without the joint number.").c_str());
+          ("dict[str, " + form_doc +
+           "]: the controller's internal signals after the last update (e.g.\n"
+           "s, the sliding variable; omega_hat, the observer's estimate in rad/s); names as the trajectory's\n"
+           "columns without the joint number.")
+              .c_str());
 }
 
 }  // namespace
@@ -233,34 +250,43 @@ void bind_controllers(py::module_& m) {
         "--controller accepts).");
   // What both controller classes share (the type, its status, reset).
   py::class_<PyController>(m, "_Controller", "The part JointController and ArmController share.")
-      .def("reset", [](PyController& c, const py::dict& s) { c.reset(s); }, py::arg("signals"),
-           (std::string("reset(signals): restart from these signals at the initial instant (the command issued last is 0);\n"
-                        "numbers for a JointController, arrays of n for an ArmController. update() does this on its first\n"
-                        "call.\n") + kSignalsDoc).c_str())
+      .def(
+          "reset", [](PyController& c, const py::dict& s) { c.reset(s); }, py::arg("signals"),
+          (std::string(
+               "reset(signals): restart from these signals at the initial instant (the command issued last is 0);\n"
+               "numbers for a JointController, arrays of n for an ArmController. update() does this on its first\n"
+               "call.\n") +
+           kSignalsDoc)
+              .c_str())
       .def_property_readonly("type", &PyController::type, "str: the controller type.")
-      .def_property_readonly("status", [](const PyController& c) { return std::string(to_string(c.status())); },
-                             "str: the last update's status: \"ok\", or \"non_finite\" (the law produced NaN/inf; u was set to 0).")
+      .def_property_readonly(
+          "status", [](const PyController& c) { return std::string(to_string(c.status())); },
+          "str: the last update's status: \"ok\", or \"non_finite\" (the law produced NaN/inf; u was set to 0).")
       .def_property_readonly("control_period", &PyController::control_period, "float: the control period, s.");
 
-  py::class_<PyJointController, PyController> joint(m, "JointController",
-                                 "One joint module's controller, seeing only its own module's signals (the decentralized\n"
-                                 "controllers). Call update() once per control period; read u (MOTOR side, N m).");
-  joint.def(py::init(&make_joint), py::arg("type"), py::arg("motor"), py::arg("gains") = py::none(),
-            py::arg("options") = py::none(), py::arg("control_period") = 1e-4,
-            "JointController(type, motor, gains=None, options=None, control_period=1e-4)\n\n"
-            "type: a name from controller_types() whose controller is decentralized.\n"
-            "motor: the module's motor as a robot file's `motor:` map: rotor_inertia (kg m^2, MOTOR side), gear_ratio\n"
-            "  (joint angle = motor angle / gear_ratio), optional torque_limits [min, max] (N m, MOTOR side, rated).\n"
-            "gains: {name: number} as `controller.gains` in a scenario (docs/controllers.md); defaults are the paper's.\n"
-            "options: {name: bool or word} as `controller.options`.\n"
-            "control_period: s, the period the controller is designed for (> 0).\n"
-            "Raises InputError (file \"JointController\", key e.g. \"controller.gains.lambda\").");
-  bind_values(joint, [](const PyController&, const auto& at) { return py::float_(at(0)); }, "float", "numbers");
+  py::class_<PyJointController, PyController> joint(
+      m, "JointController",
+      "One joint module's controller, seeing only its own module's signals (the decentralized\n"
+      "controllers). Call update() once per control period; read u (MOTOR side, N m).");
+  joint.def(
+      py::init(&make_joint), py::arg("type"), py::arg("motor"), py::arg("gains") = py::none(),
+      py::arg("options") = py::none(), py::arg("control_period") = 1e-4,
+      "JointController(type, motor, gains=None, options=None, control_period=1e-4)\n\n"
+      "type: a name from controller_types() whose controller is decentralized.\n"
+      "motor: the module's motor as a robot file's `motor:` map: rotor_inertia (kg m^2, MOTOR side), gear_ratio\n"
+      "  (joint angle = motor angle / gear_ratio), optional torque_limits [min, max] (N m, MOTOR side, rated).\n"
+      "gains: {name: number} as `controller.gains` in a scenario (docs/controllers.md); defaults are the paper's.\n"
+      "options: {name: bool or word} as `controller.options`.\n"
+      "control_period: s, the period the controller is designed for (> 0).\n"
+      "Raises InputError (file \"JointController\", key e.g. \"controller.gains.lambda\").");
+  bind_values(
+      joint, [](const PyController&, const auto& at) { return py::float_(at(0)); }, "float", "numbers");
 
-  py::class_<PyArmController, PyController> arm(m, "ArmController",
-                               "A controller for the whole arm (every type, including the centralized ones such as\n"
-                               "computed_torque). Decentralized types run one joint controller per module, each seeing only its\n"
-                               "own module's entries of the signals.");
+  py::class_<PyArmController, PyController> arm(
+      m, "ArmController",
+      "A controller for the whole arm (every type, including the centralized ones such as\n"
+      "computed_torque). Decentralized types run one joint controller per module, each seeing only its\n"
+      "own module's entries of the signals.");
   arm.def(py::init(&make_arm), py::arg("type"), py::arg("robot"), py::arg("gains") = py::none(),
           py::arg("options") = py::none(), py::arg("control_period") = 1e-4,
           "ArmController(type, robot, gains=None, options=None, control_period=1e-4)\n\n"
@@ -270,13 +296,14 @@ void bind_controllers(py::module_& m) {
       .def_property_readonly("n", &PyController::dof, "int: number of joints.")
       .def_property_readonly("decentralized", &PyController::decentralized,
                              "bool: whether each joint's command depends only on its own module's signals.");
-  bind_values(arm,
-              [](const PyController& c, const auto& at) {
-                py::array_t<double> a(c.dof());
-                for (int j = 0; j < c.dof(); ++j) a.mutable_data()[j] = at(j);
-                return a;
-              },
-              "numpy.ndarray (n,)", "arrays of n");
+  bind_values(
+      arm,
+      [](const PyController& c, const auto& at) {
+        py::array_t<double> a(c.dof());
+        for (int j = 0; j < c.dof(); ++j) a.mutable_data()[j] = at(j);
+        return a;
+      },
+      "numpy.ndarray (n,)", "arrays of n");
 }
 
 }  // namespace mrm::python

@@ -32,7 +32,8 @@ class InputError(ValueError):
         self.line = line
         self.key = key
         self.expected = expected
-)", scope);
+)",
+           scope);
   py::object cls = scope["InputError"];
   cls.attr("__module__") = "mrm_ftc";
   m.attr("InputError") = cls;

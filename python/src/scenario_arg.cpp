@@ -1,7 +1,7 @@
 // A scenario argument (path or dict) -> a Scenario, and the simulator built from it.
 #include "common.hpp"
-#include "mrm/simulation/run.hpp"
 #include "mrm/io/scenario_file.hpp"
+#include "mrm/simulation/run.hpp"
 
 namespace mrm::python {
 
@@ -10,7 +10,8 @@ Scenario load_scenario_arg(const py::object& scenario) {
     // The dict as JSON (a subset of YAML; floats in shortest round-trip form, so every number
     // reaches the loader exactly), indented so that a message's line points into
     // json.dumps(scenario, indent=2).
-    const std::string text = py::module_::import("json").attr("dumps")(scenario, py::arg("indent") = 2).cast<std::string>();
+    const std::string text =
+        py::module_::import("json").attr("dumps")(scenario, py::arg("indent") = 2).cast<std::string>();
     // Loaded from memory: nothing is written; relative paths resolve against the working
     // directory, and messages name the dict by kDictLabel with lines of the indented JSON.
     return load_scenario_text(text, kDictLabel, "");

@@ -73,17 +73,19 @@ SimulationResult simulate(const py::object& scenario_arg, const std::optional<st
 
 void bind_simulate(py::module_& m) {
   py::class_<SimulationResult>(m, "SimulationResult", "The outcome of mrm_ftc.simulate().")
-      .def_readonly("summary", &SimulationResult::summary,
-                    "dict: the content of summary.json (steps, duration_s, diverged, diverged_at_s, wall_time_s,\n"
-                    "per-joint rmse_rad / max_abs_error_rad (rad, e = q - q_ref), max_abs_tau_Nm (applied, MOTOR side,\n"
-                    "N m), saturated_fraction, u_total_variation_Nm (MOTOR side, N m)).")
-      .def_readonly("trajectory", &SimulationResult::trajectory,
-                    "dict[str, numpy.ndarray]: the trajectory.csv columns as 1-D float64 arrays, every row the CLI\n"
-                    "writes (one every output.every control periods, t = 0 included): t (s); per joint j = 1..n\n"
-                    "q{j} (rad), dq{j} (rad/s), u{j} (commanded, MOTOR side N m), tau{j} (applied, MOTOR side N m),\n"
-                    "tau_s{j} (torque sensor, JOINT side N m), d{j} (disturbance, MOTOR side N m); with a reference\n"
-                    "q_ref{j} (rad), dq_ref{j} (rad/s), e{j} = q - q_ref (rad); then the controller's diagnostics\n"
-                    "(e.g. s{j}, omega_hat{j}) and, with an observer, upsilon{j} (rad/s^2). pandas.DataFrame(it) works.")
+      .def_readonly(
+          "summary", &SimulationResult::summary,
+          "dict: the content of summary.json (steps, duration_s, diverged, diverged_at_s, wall_time_s,\n"
+          "per-joint rmse_rad / max_abs_error_rad (rad, e = q - q_ref), max_abs_tau_Nm (applied, MOTOR side,\n"
+          "N m), saturated_fraction, u_total_variation_Nm (MOTOR side, N m)).")
+      .def_readonly(
+          "trajectory", &SimulationResult::trajectory,
+          "dict[str, numpy.ndarray]: the trajectory.csv columns as 1-D float64 arrays, every row the CLI\n"
+          "writes (one every output.every control periods, t = 0 included): t (s); per joint j = 1..n\n"
+          "q{j} (rad), dq{j} (rad/s), u{j} (commanded, MOTOR side N m), tau{j} (applied, MOTOR side N m),\n"
+          "tau_s{j} (torque sensor, JOINT side N m), d{j} (disturbance, MOTOR side N m); with a reference\n"
+          "q_ref{j} (rad), dq_ref{j} (rad/s), e{j} = q - q_ref (rad); then the controller's diagnostics\n"
+          "(e.g. s{j}, omega_hat{j}) and, with an observer, upsilon{j} (rad/s^2). pandas.DataFrame(it) works.")
       .def("__repr__", [](const SimulationResult& r) {
         return "<mrm_ftc.SimulationResult: " + std::to_string(r.trajectory.size()) + " columns>";
       });

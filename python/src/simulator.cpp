@@ -24,7 +24,8 @@ class PySimulator {
     if (u.ndim() != 1 || u.shape(0) != sim_->dof())
       throw std::invalid_argument("Simulator.step: u must be a 1-D array of " + std::to_string(sim_->dof()) +
                                   " motor-side torques (N m), got shape " + shape_text(u));
-    if (!failed_.empty()) throw std::runtime_error("Simulator.step: the plant failed earlier (" + failed_ + "); call reset()");
+    if (!failed_.empty())
+      throw std::runtime_error("Simulator.step: the plant failed earlier (" + failed_ + "); call reset()");
     std::copy(u.data(), u.data() + sim_->dof(), u_.data());
     PlantStatus st;
     {
@@ -33,7 +34,8 @@ class PySimulator {
     }
     if (st != PlantStatus::ok) {
       failed_ = to_string(st);
-      throw std::runtime_error(std::string("Simulator.step: plant: ") + failed_ + " at t = " + std::to_string(sim_->time()) + " s");
+      throw std::runtime_error(std::string("Simulator.step: plant: ") + failed_ +
+                               " at t = " + std::to_string(sim_->time()) + " s");
     }
   }
   const Simulator& sim() const { return *sim_; }
@@ -67,33 +69,46 @@ void bind_simulator(py::module_& m) {
            "(zero-order hold), through the scenario's saturation and faults; then the sensors are sampled at the new\n"
            "t. Raises RuntimeError if the integrator fails (a non-finite or singular state; reset() to go on).\n"
            "The GIL is released while it runs.")
-      .def_property_readonly("n", [](const PySimulator& s) { return s.sim().dof(); }, "int: number of joints.")
-      .def_property_readonly("t", [](const PySimulator& s) { return s.sim().time(); }, "float: time t_k, s.")
-      .def_property_readonly("k", [](const PySimulator& s) { return s.sim().step_index(); },
-                             "int: control periods stepped since reset().")
-      .def_property_readonly("control_period", [](const PySimulator& s) { return s.sim().scenario().simulation.control_period; },
-                             "float: the scenario's control period, s (one step()).")
-      .def_property_readonly("q", [](const PySimulator& s) { return to_array(s.sim().state().q); },
-                             "numpy.ndarray (n,): joint positions at t, rad (true, not measured). A copy.")
-      .def_property_readonly("dq", [](const PySimulator& s) { return to_array(s.sim().state().dq); },
-                             "numpy.ndarray (n,): joint velocities at t, rad/s (true). A copy.")
-      .def_property_readonly("tau_s", [](const PySimulator& s) { return to_array(s.sim().sensor_torque()); },
-                             "numpy.ndarray (n,): torque-sensor torques at t, JOINT side, N m (true, with the command of the\n"
-                             "last step still held). A copy.")
-      .def_property_readonly("q_meas", [](const PySimulator& s) { return to_array(s.sim().measured_q()); },
-                             "numpy.ndarray (n,): encoder positions at t as a controller sees them (noise, quantization), rad.")
-      .def_property_readonly("dq_meas", [](const PySimulator& s) { return to_array(s.sim().measured_dq()); },
-                             "numpy.ndarray (n,): measured joint velocities at t, rad/s.")
-      .def_property_readonly("tau_s_meas", [](const PySimulator& s) { return to_array(s.sim().measured_tau_s()); },
-                             "numpy.ndarray (n,): measured torque-sensor torques at t, JOINT side, N m.")
-      .def_property_readonly("has_reference", [](const PySimulator& s) { return s.sim().has_reference(); },
-                             "bool: whether the scenario gives a reference (else q_ref, dq_ref, ddq_ref are zero).")
-      .def_property_readonly("q_ref", [](const PySimulator& s) { return to_array(s.sim().q_ref()); },
-                             "numpy.ndarray (n,): the reference at t, rad.")
-      .def_property_readonly("dq_ref", [](const PySimulator& s) { return to_array(s.sim().dq_ref()); },
-                             "numpy.ndarray (n,): the reference velocity at t, rad/s.")
-      .def_property_readonly("ddq_ref", [](const PySimulator& s) { return to_array(s.sim().ddq_ref()); },
-                             "numpy.ndarray (n,): the reference acceleration at t, rad/s^2.");
+      .def_property_readonly(
+          "n", [](const PySimulator& s) { return s.sim().dof(); }, "int: number of joints.")
+      .def_property_readonly(
+          "t", [](const PySimulator& s) { return s.sim().time(); }, "float: time t_k, s.")
+      .def_property_readonly(
+          "k", [](const PySimulator& s) { return s.sim().step_index(); }, "int: control periods stepped since reset().")
+      .def_property_readonly(
+          "control_period", [](const PySimulator& s) { return s.sim().scenario().simulation.control_period; },
+          "float: the scenario's control period, s (one step()).")
+      .def_property_readonly(
+          "q", [](const PySimulator& s) { return to_array(s.sim().state().q); },
+          "numpy.ndarray (n,): joint positions at t, rad (true, not measured). A copy.")
+      .def_property_readonly(
+          "dq", [](const PySimulator& s) { return to_array(s.sim().state().dq); },
+          "numpy.ndarray (n,): joint velocities at t, rad/s (true). A copy.")
+      .def_property_readonly(
+          "tau_s", [](const PySimulator& s) { return to_array(s.sim().sensor_torque()); },
+          "numpy.ndarray (n,): torque-sensor torques at t, JOINT side, N m (true, with the command of the\n"
+          "last step still held). A copy.")
+      .def_property_readonly(
+          "q_meas", [](const PySimulator& s) { return to_array(s.sim().measured_q()); },
+          "numpy.ndarray (n,): encoder positions at t as a controller sees them (noise, quantization), rad.")
+      .def_property_readonly(
+          "dq_meas", [](const PySimulator& s) { return to_array(s.sim().measured_dq()); },
+          "numpy.ndarray (n,): measured joint velocities at t, rad/s.")
+      .def_property_readonly(
+          "tau_s_meas", [](const PySimulator& s) { return to_array(s.sim().measured_tau_s()); },
+          "numpy.ndarray (n,): measured torque-sensor torques at t, JOINT side, N m.")
+      .def_property_readonly(
+          "has_reference", [](const PySimulator& s) { return s.sim().has_reference(); },
+          "bool: whether the scenario gives a reference (else q_ref, dq_ref, ddq_ref are zero).")
+      .def_property_readonly(
+          "q_ref", [](const PySimulator& s) { return to_array(s.sim().q_ref()); },
+          "numpy.ndarray (n,): the reference at t, rad.")
+      .def_property_readonly(
+          "dq_ref", [](const PySimulator& s) { return to_array(s.sim().dq_ref()); },
+          "numpy.ndarray (n,): the reference velocity at t, rad/s.")
+      .def_property_readonly(
+          "ddq_ref", [](const PySimulator& s) { return to_array(s.sim().ddq_ref()); },
+          "numpy.ndarray (n,): the reference acceleration at t, rad/s^2.");
 }
 
 }  // namespace mrm::python

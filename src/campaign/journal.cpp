@@ -14,8 +14,8 @@
 #include <stdexcept>
 
 #include "mrm/core/hashing.hpp"
-#include "mrm/core/number_text.hpp"
 #include "mrm/core/input_error.hpp"
+#include "mrm/core/number_text.hpp"
 
 namespace mrm {
 namespace {
@@ -34,7 +34,8 @@ bool checked_body(const std::string& line, std::string& body) {
 }
 
 std::string header(const CampaignSpec& spec, int dof) {
-  return fmt::format("mrm-campaign-journal 1 {:016x} {} {}", spec.fingerprint, dof, fmt::join(spec.controller_names(), ","));
+  return fmt::format("mrm-campaign-journal 1 {:016x} {} {}", spec.fingerprint, dof,
+                     fmt::join(spec.controller_names(), ","));
 }
 
 bool parse_row(const std::string& body, std::size_t width, std::size_t controllers, EpisodeRow& row) {
@@ -84,7 +85,8 @@ void CampaignJournal::append(const std::vector<EpisodeRow>& rows) {
 
 std::vector<EpisodeRow> read_journal(const std::string& path, const CampaignSpec& spec, int dof) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(spec.file, 0, "", "a campaign to resume; found no journal at " + path + " (run without --resume)");
+  if (!in)
+    throw InputError(spec.file, 0, "", "a campaign to resume; found no journal at " + path + " (run without --resume)");
   std::string line, body;
   const bool header_ok = std::getline(in, line) && checked_body(line, body) && body == header(spec, dof);
   if (!header_ok)
@@ -98,8 +100,7 @@ std::vector<EpisodeRow> read_journal(const std::string& path, const CampaignSpec
   while (std::getline(in, line)) {
     EpisodeRow row;
     if (in.eof()) break;  // the last line without its newline: cut short by the interruption
-    if (!checked_body(line, body) || !parse_row(body, width, nc, row) || row.episode >= spec.episode_count())
-      continue;
+    if (!checked_body(line, body) || !parse_row(body, width, nc, row) || row.episode >= spec.episode_count()) continue;
     auto& rows = by_episode[row.episode];
     bool seen = false;
     for (const auto& r : rows) seen = seen || r.controller == row.controller;

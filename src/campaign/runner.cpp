@@ -10,9 +10,9 @@
 #include <stdexcept>
 #include <thread>
 
-#include "mrm/core/parallel_for.hpp"
 #include "mrm/campaign/campaign.hpp"
 #include "mrm/core/input_error.hpp"
+#include "mrm/core/parallel_for.hpp"
 #include "mrm/simulation/run.hpp"
 #include "mrm/simulation/simulator.hpp"
 
@@ -75,8 +75,8 @@ std::vector<double> metrics_of(const RunSummary& s, const AfterFaultSink& after,
 std::vector<std::string> metric_columns(int dof) {
   std::vector<std::string> c;
   for (int j = 1; j <= dof; ++j)
-    for (const char* name : {"rmse", "max_abs_e", "max_abs_tau", "saturated_fraction", "u_total_variation",
-                             "rmse_after_fault"})
+    for (const char* name :
+         {"rmse", "max_abs_e", "max_abs_tau", "saturated_fraction", "u_total_variation", "rmse_after_fault"})
       c.push_back(name + std::to_string(j));
   c.insert(c.end(), {"rmse_total", "diverged", "diverged_at_s"});
   return c;
@@ -98,7 +98,6 @@ std::vector<double> run_metrics(Scenario sc) {
   const RunSummary summary = sim->run(&after);
   return metrics_of(summary, after, !sc.faults.empty());
 }
-
 
 void run_episodes(const CampaignSpec& spec, int workers, const std::function<long()>& next,
                   const std::function<void(std::vector<EpisodeRow>&&)>& done) {
@@ -131,8 +130,8 @@ CampaignResult assemble_result(const CampaignSpec& spec, int dof, std::vector<Ep
 }
 
 CampaignResult run_campaign(const CampaignSpec& spec, const CampaignOptions& options) {
-  const int dof = options.validate ? validate_campaign(spec, options.workers)
-                                   : episode_scenario(spec, 0, 0).model.dof();
+  const int dof =
+      options.validate ? validate_campaign(spec, options.workers) : episode_scenario(spec, 0, 0).model.dof();
   const long n = spec.episode_count();
   std::vector<char> have(static_cast<std::size_t>(n), 0);
   std::vector<EpisodeRow> rows;
@@ -146,12 +145,16 @@ CampaignResult run_campaign(const CampaignSpec& spec, const CampaignOptions& opt
   for (long e = 0; e < n; ++e)
     if (!have[static_cast<std::size_t>(e)]) todo.push_back(e);
   std::atomic<std::size_t> next{0};
-  run_episodes(spec, options.workers,
-               [&]() -> long { const std::size_t i = next++; return i < todo.size() ? todo[i] : -1; },
-               [&](std::vector<EpisodeRow>&& done) {
-                 if (options.on_episode) options.on_episode(done);
-                 for (auto& r : done) rows.push_back(std::move(r));
-               });
+  run_episodes(
+      spec, options.workers,
+      [&]() -> long {
+        const std::size_t i = next++;
+        return i < todo.size() ? todo[i] : -1;
+      },
+      [&](std::vector<EpisodeRow>&& done) {
+        if (options.on_episode) options.on_episode(done);
+        for (auto& r : done) rows.push_back(std::move(r));
+      });
   return assemble_result(spec, dof, std::move(rows));
 }
 

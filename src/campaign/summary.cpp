@@ -8,8 +8,8 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "mrm/core/number_text.hpp"
 #include "mrm/campaign/campaign.hpp"
+#include "mrm/core/number_text.hpp"
 
 namespace mrm {
 namespace {
@@ -49,7 +49,9 @@ struct Columns {
   std::vector<std::string> names;
   std::size_t rmse_total, diverged, diverged_at;
   explicit Columns(int dof) : names(metric_columns(dof)) {
-    auto at = [&](const char* n) { return static_cast<std::size_t>(std::find(names.begin(), names.end(), n) - names.begin()); };
+    auto at = [&](const char* n) {
+      return static_cast<std::size_t>(std::find(names.begin(), names.end(), n) - names.begin());
+    };
     rmse_total = at("rmse_total");
     diverged = at("diverged");
     diverged_at = at("diverged_at_s");
@@ -141,12 +143,18 @@ Pair compare(const CampaignResult& r, const Columns& cols, std::size_t a, std::s
     const auto& rb = r.rows[static_cast<std::size_t>(e) * nc + b].metrics;
     const bool da = ra[cols.diverged] != 0.0, db = rb[cols.diverged] != 0.0;
     const double ta = ra[cols.rmse_total], tb = rb[cols.rmse_total];
-    if (da && db) ++p.ties;
-    else if (da) ++p.b_wins;
-    else if (db) ++p.a_wins;
-    else if (ta < tb) ++p.a_wins;
-    else if (tb < ta) ++p.b_wins;
-    else ++p.ties;
+    if (da && db)
+      ++p.ties;
+    else if (da)
+      ++p.b_wins;
+    else if (db)
+      ++p.a_wins;
+    else if (ta < tb)
+      ++p.a_wins;
+    else if (tb < ta)
+      ++p.b_wins;
+    else
+      ++p.ties;
     if (!da && !db && ta != tb) diffs.push_back(ta - tb);
   }
   const long decided = p.a_wins + p.b_wins;
@@ -210,15 +218,16 @@ std::string summary_json(const CampaignSpec& spec, const CampaignResult& r) {
   j["dof"] = r.dof;
   j["controllers"] = r.controllers;
   j["parameters"] = r.parameter_columns;
-  j["notes"] = {
-      {"rmse_total", "root-sum-square over the joints of rmse{j} (rad)"},
-      {"metrics", "over the episodes that did not diverge (diverged_at_s: over those that did); p95 by linear "
-                  "interpolation between order statistics"},
-      {"divergence_rate_ci95", "Clopper-Pearson exact 95 % interval"},
-      {"pairs", "a wins an episode if it did not diverge and b diverged or had a larger rmse_total; ties (both "
-                "diverged, or equal) are left out; sign test: exact two-sided binomial; Wilcoxon: signed-rank on "
-                "rmse_total differences where neither diverged, normal approximation with tie and continuity "
-                "corrections"}};
+  j["notes"] = {{"rmse_total", "root-sum-square over the joints of rmse{j} (rad)"},
+                {"metrics",
+                 "over the episodes that did not diverge (diverged_at_s: over those that did); p95 by linear "
+                 "interpolation between order statistics"},
+                {"divergence_rate_ci95", "Clopper-Pearson exact 95 % interval"},
+                {"pairs",
+                 "a wins an episode if it did not diverge and b diverged or had a larger rmse_total; ties (both "
+                 "diverged, or equal) are left out; sign test: exact two-sided binomial; Wilcoxon: signed-rank on "
+                 "rmse_total differences where neither diverged, normal approximation with tie and continuity "
+                 "corrections"}};
   Json per = Json::object();
   for (std::size_t c = 0; c < r.controllers.size(); ++c) {
     const Divergence d = divergence(r, cols, c);
@@ -231,8 +240,11 @@ std::string summary_json(const CampaignSpec& spec, const CampaignResult& r) {
     for (std::size_t k = 0; k < cols.names.size(); ++k) {
       if (k == cols.diverged) continue;
       const Stats s = metric_stats(r, cols, c, k);
-      m[cols.names[k]] = {{"n", s.n}, {"mean", number(s.mean)}, {"median", number(s.median)},
-                          {"p95", number(s.p95)}, {"max", number(s.max)}};
+      m[cols.names[k]] = {{"n", s.n},
+                          {"mean", number(s.mean)},
+                          {"median", number(s.median)},
+                          {"p95", number(s.p95)},
+                          {"max", number(s.max)}};
     }
     jc["metrics"] = std::move(m);
     per[r.controllers[c]] = std::move(jc);
@@ -240,9 +252,14 @@ std::string summary_json(const CampaignSpec& spec, const CampaignResult& r) {
   j["per_controller"] = std::move(per);
   Json pairs = Json::array();
   for (const Pair& p : all_pairs(r, cols))
-    pairs.push_back({{"a", r.controllers[p.a]}, {"b", r.controllers[p.b]}, {"a_wins", p.a_wins},
-                     {"b_wins", p.b_wins}, {"ties", p.ties}, {"a_win_rate", number(p.win_rate)},
-                     {"sign_test_p", number(p.sign_p)}, {"wilcoxon_n", p.wilcoxon_n},
+    pairs.push_back({{"a", r.controllers[p.a]},
+                     {"b", r.controllers[p.b]},
+                     {"a_wins", p.a_wins},
+                     {"b_wins", p.b_wins},
+                     {"ties", p.ties},
+                     {"a_win_rate", number(p.win_rate)},
+                     {"sign_test_p", number(p.sign_p)},
+                     {"wilcoxon_n", p.wilcoxon_n},
                      {"wilcoxon_p", number(p.wilcoxon_p)}});
   j["pairs"] = std::move(pairs);
   return j.dump(2) + "\n";
@@ -262,17 +279,19 @@ std::string summary_md(const CampaignSpec& spec, const CampaignResult& r) {
   }
   const auto pairs = all_pairs(r, cols);
   if (!pairs.empty()) {
-    md += "\n## Paired comparisons on the total RMSE\n\n"
-          "| a | b | a wins | b wins | ties | a's win rate | sign test p | Wilcoxon p (n) |\n"
-          "|---|---|---|---|---|---|---|---|\n";
+    md +=
+        "\n## Paired comparisons on the total RMSE\n\n"
+        "| a | b | a wins | b wins | ties | a's win rate | sign test p | Wilcoxon p (n) |\n"
+        "|---|---|---|---|---|---|---|---|\n";
     for (const Pair& p : pairs)
       md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} ({}) |\n", r.controllers[p.a], r.controllers[p.b],
                         p.a_wins, p.b_wins, p.ties, g4(p.win_rate), g4(p.sign_p), g4(p.wilcoxon_p), p.wilcoxon_n);
   }
   for (std::size_t c = 0; c < r.controllers.size(); ++c) {
-    md += fmt::format("\n## {}\n\nOver the episodes that did not diverge (diverged_at_s: those that did).\n\n"
-                      "| metric | n | mean | median | p95 | max |\n|---|---|---|---|---|---|\n",
-                      r.controllers[c]);
+    md += fmt::format(
+        "\n## {}\n\nOver the episodes that did not diverge (diverged_at_s: those that did).\n\n"
+        "| metric | n | mean | median | p95 | max |\n|---|---|---|---|---|---|\n",
+        r.controllers[c]);
     for (std::size_t k = 0; k < cols.names.size(); ++k) {
       if (k == cols.diverged) continue;
       const Stats s = metric_stats(r, cols, c, k);

@@ -6,9 +6,12 @@ namespace mrm {
 
 const char* to_string(ControlStatus s) noexcept {
   switch (s) {
-    case ControlStatus::ok: return "ok";
-    case ControlStatus::invalid_period: return "invalid_period";
-    case ControlStatus::non_finite: return "non_finite";
+    case ControlStatus::ok:
+      return "ok";
+    case ControlStatus::invalid_period:
+      return "invalid_period";
+    case ControlStatus::non_finite:
+      return "non_finite";
   }
   return "unknown";
 }
@@ -37,8 +40,7 @@ void DecentralizedController::reset(const ArmSignals& initial) noexcept {
   for (int i = 0; i < dof(); ++i) joints_[static_cast<std::size_t>(i)]->reset(slice(initial, i));
 }
 
-ControlStatus DecentralizedController::update(const ArmSignals& in, double dt,
-                                              Eigen::Ref<Eigen::VectorXd> u) noexcept {
+ControlStatus DecentralizedController::update(const ArmSignals& in, double dt, Eigen::Ref<Eigen::VectorXd> u) noexcept {
   ControlStatus worst = ControlStatus::ok;
   for (int i = 0; i < dof(); ++i) {
     double ui = u_prev_[i];

@@ -5,15 +5,15 @@
 #include <stdexcept>
 #include <string>
 
-#include "mrm/controllers/command.hpp"
 #include "../realtime_violation.hpp"
+#include "mrm/controllers/command.hpp"
 
 namespace mrm {
 
 namespace {
 
-constexpr std::array<const char*, 10> kDiagnostics = {"s",       "chi",     "chi_dot_cmd", "omega_hat", "f_hat",
-                                                      "p_hat",   "gamma_hat", "eps_hat",   "xi",        "integral"};
+constexpr std::array<const char*, 10> kDiagnostics = {"s",     "chi",       "chi_dot_cmd", "omega_hat", "f_hat",
+                                                      "p_hat", "gamma_hat", "eps_hat",     "xi",        "integral"};
 
 bool positive_finite(double x) { return x > 0.0 && std::isfinite(x); }
 bool non_negative_finite(double x) { return x >= 0.0 && std::isfinite(x); }
@@ -72,11 +72,16 @@ GainProblem NnItsmcGains::validate() const {
     const char* name;
     double value;
   };
-  const Named positives[] = {{"lambda", lambda},       {"mu", mu},
-                             {"nu", nu},               {"sigma", sigma},
-                             {"k1", k1},               {"k2", k2},
-                             {"rbf_width", rbf_width}, {"p_width", p_width},
-                             {"rotor_inertia", rotor_inertia}, {"gear_ratio", gear_ratio},
+  const Named positives[] = {{"lambda", lambda},
+                             {"mu", mu},
+                             {"nu", nu},
+                             {"sigma", sigma},
+                             {"k1", k1},
+                             {"k2", k2},
+                             {"rbf_width", rbf_width},
+                             {"p_width", p_width},
+                             {"rotor_inertia", rotor_inertia},
+                             {"gear_ratio", gear_ratio},
                              {"boundary_layer", boundary_layer}};
   for (const auto& p : positives)
     if (!positive_finite(p.value)) return {p.name, "a finite number > 0", ""};
@@ -91,7 +96,8 @@ GainProblem NnItsmcGains::validate() const {
   if (!std::isfinite(p_centre_min)) return {"p_centre_min", "a finite number", ""};
   if (!(p_centre_max > p_centre_min) || !std::isfinite(p_centre_max))
     return {"p_centre_max", "a finite number > p_centre_min", "p_centre_min"};
-  const Named bounds[] = {{"w_f_max", w_f_max}, {"w_p_max", w_p_max}, {"w_gamma_max", w_gamma_max}, {"eps_max", eps_max}};
+  const Named bounds[] = {
+      {"w_f_max", w_f_max}, {"w_p_max", w_p_max}, {"w_gamma_max", w_gamma_max}, {"eps_max", eps_max}};
   for (const auto& b : bounds)  // +inf (no projection) passes
     if (!(b.value > 0.0)) return {b.name, "a number > 0 (for no bound: preset paper, and leave the gain out)", ""};
   return {};
@@ -150,7 +156,7 @@ ControlStatus NnItsmcJointController::update(const JointSignals& in, double dt, 
   const double twisting = options_.super_twisting ? twisting_.term(s_) : 0.0;
 
   // 2. The chi_dot the law asks for, and the command (Eq. 25-27, decisions (a), (b)).
-  const double sig_a1_chi = alpha1_.sig(chi_);  // sig^a1(chi), shared by w, Eq. 9 and Eq. 17
+  const double sig_a1_chi = alpha1_.sig(chi_);                 // sig^a1(chi), shared by w, Eq. 9 and Eq. 17
   const double robust = (p_hat_ + eps_hat) * sw_s + twisting;  // rad/s^2
   double command = 0.0;
   itsmc::ChiDotCommand cmd;
@@ -188,8 +194,8 @@ ControlStatus NnItsmcJointController::update(const JointSignals& in, double dt, 
     gamma_net_.adapt(itsmc::weight_rate_gamma_eq31(g.xi_gamma, B_, s_, gamma_net_.activations()), g.leakage,
                      g.w_gamma_max, dt);
   if (options_.eps_adaptation)
-    eps_hat_ = itsmc::euler_step_with_leakage(eps_hat_, itsmc::switching_bound_rate_eq32(g.psi, s_), g.leakage,
-                                              g.eps_max, dt);
+    eps_hat_ =
+        itsmc::euler_step_with_leakage(eps_hat_, itsmc::switching_bound_rate_eq32(g.psi, s_), g.leakage, g.eps_max, dt);
   if (options_.super_twisting) twisting_.advance(dt, sw_s);
   return ControlStatus::ok;
 }
@@ -202,17 +208,28 @@ const char* NnItsmcJointController::diagnostic_name(int k) const noexcept {
 
 double NnItsmcJointController::diagnostic(int k) const noexcept {
   switch (k) {
-    case 0: return s_;
-    case 1: return chi_;
-    case 2: return chi_dot_cmd_;
-    case 3: return omega_hat_;
-    case 4: return f_hat_;
-    case 5: return p_hat_;
-    case 6: return gamma_hat_;
-    case 7: return options_.eps_adaptation ? eps_hat_ : 0.0;
-    case 8: return options_.super_twisting ? twisting_.xi() : 0.0;
-    case 9: return surface_.integral();
-    default: return 0.0;
+    case 0:
+      return s_;
+    case 1:
+      return chi_;
+    case 2:
+      return chi_dot_cmd_;
+    case 3:
+      return omega_hat_;
+    case 4:
+      return f_hat_;
+    case 5:
+      return p_hat_;
+    case 6:
+      return gamma_hat_;
+    case 7:
+      return options_.eps_adaptation ? eps_hat_ : 0.0;
+    case 8:
+      return options_.super_twisting ? twisting_.xi() : 0.0;
+    case 9:
+      return surface_.integral();
+    default:
+      return 0.0;
   }
 }
 

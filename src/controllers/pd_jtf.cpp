@@ -4,9 +4,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "../realtime_violation.hpp"
 #include "mrm/controllers/command.hpp"
 #include "mrm/controllers/jtf_model.hpp"
-#include "../realtime_violation.hpp"
 
 namespace mrm {
 

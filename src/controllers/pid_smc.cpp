@@ -4,9 +4,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "../realtime_violation.hpp"
 #include "mrm/controllers/command.hpp"
 #include "mrm/controllers/jtf_model.hpp"
-#include "../realtime_violation.hpp"
 
 namespace mrm {
 
@@ -47,8 +47,11 @@ GainProblem PidSmcGains::validate() const {
 }
 
 PidSmcJointController::PidSmcJointController(const PidSmcGains& gains, Switching switching)
-    : gains_(gains), B_(jtf_input_gain(gains.rotor_inertia, gains.gear_ratio)), switching_{switching, gains.boundary_layer} {
-  if (const GainProblem p = gains.validate()) throw std::invalid_argument("pid_smc: gain " + p.gain + ": " + p.expected);
+    : gains_(gains),
+      B_(jtf_input_gain(gains.rotor_inertia, gains.gear_ratio)),
+      switching_{switching, gains.boundary_layer} {
+  if (const GainProblem p = gains.validate())
+    throw std::invalid_argument("pid_smc: gain " + p.gain + ": " + p.expected);
 }
 
 void PidSmcJointController::reset(const JointSignals& initial) noexcept {
@@ -74,8 +77,6 @@ const char* PidSmcJointController::diagnostic_name(int k) const noexcept {
   return k == 0 ? "s" : (k == 1 ? "integral_e" : "");
 }
 
-double PidSmcJointController::diagnostic(int k) const noexcept {
-  return k == 0 ? s_ : (k == 1 ? integral_e_ : 0.0);
-}
+double PidSmcJointController::diagnostic(int k) const noexcept { return k == 0 ? s_ : (k == 1 ? integral_e_ : 0.0); }
 
 }  // namespace mrm

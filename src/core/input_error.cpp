@@ -13,11 +13,16 @@ std::string one_line(const std::string& m) {
   out.reserve(m.size());
   for (const char c : m) {
     const auto u = static_cast<unsigned char>(c);
-    if (c == '\n') out += "\\n";
-    else if (c == '\r') out += "\\r";
-    else if (c == '\t') out += "\\t";
-    else if (u < 0x20 || u == 0x7f) out += fmt::format("\\x{:02x}", u);
-    else out += c;
+    if (c == '\n')
+      out += "\\n";
+    else if (c == '\r')
+      out += "\\r";
+    else if (c == '\t')
+      out += "\\t";
+    else if (u < 0x20 || u == 0x7f)
+      out += fmt::format("\\x{:02x}", u);
+    else
+      out += c;
   }
   return out;
 }
@@ -36,7 +41,10 @@ std::string format_input_error(const std::string& file, int line, const std::str
 
 InputError::InputError(std::string file, int line, std::string key, std::string expected)
     : std::runtime_error(format_input_error(file, line, key, expected)),
-      file_(std::move(file)), line_(line), key_(std::move(key)), expected_(std::move(expected)) {}
+      file_(std::move(file)),
+      line_(line),
+      key_(std::move(key)),
+      expected_(std::move(expected)) {}
 
 InputError::InputError(const SourceLocation& where, std::string expected)
     : InputError(where.file, where.line, where.key, std::move(expected)) {}

@@ -9,7 +9,8 @@ namespace mrm {
 std::optional<bool> bool_from_word(std::string_view word) {
   if (word.size() > 5) return std::nullopt;
   std::string low(word);
-  std::transform(low.begin(), low.end(), low.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(low.begin(), low.end(), low.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   constexpr std::array<std::string_view, 3> yes{"true", "yes", "on"}, no{"false", "no", "off"};
   if (std::find(yes.begin(), yes.end(), low) != yes.end()) return true;
   if (std::find(no.begin(), no.end(), low) != no.end()) return false;

@@ -10,9 +10,9 @@
 #include <random>
 
 #include "mrm/core/hashing.hpp"
+#include "mrm/core/input_error.hpp"
 #include "mrm/core/number_text.hpp"
 #include "mrm/io/campaign_file.hpp"
-#include "mrm/core/input_error.hpp"
 #include "mrm/io/scenario_file.hpp"
 
 namespace mrm {
@@ -45,13 +45,13 @@ std::string draw(const CampaignAxis& axis, std::uint64_t bits) {
       const auto k = static_cast<std::size_t>(unit_closed_open(bits) * static_cast<double>(axis.values.size()));
       return axis.values[std::min(k, axis.values.size() - 1)];
     }
-    case CampaignAxis::Kind::grid: break;
+    case CampaignAxis::Kind::grid:
+      break;
   }
   return {};
 }
 
 }  // namespace
-
 
 std::vector<std::string> episode_values(const CampaignSpec& spec, long episode) {
   std::vector<std::string> values(spec.grid.size() + spec.vary.size());
@@ -73,7 +73,8 @@ Scenario episode_scenario(const CampaignSpec& spec, long episode, std::size_t co
   const CampaignController& entry = spec.controllers[controller];
   std::vector<ScenarioOverride> overrides;
   overrides.reserve(values.size() + 1);
-  for (std::size_t i = 0; i < spec.grid.size(); ++i) overrides.push_back({spec.grid[i].path, values[i], spec.grid[i].where});
+  for (std::size_t i = 0; i < spec.grid.size(); ++i)
+    overrides.push_back({spec.grid[i].path, values[i], spec.grid[i].where});
   for (std::size_t i = 0; i < spec.vary.size(); ++i)
     overrides.push_back({spec.vary[i].path, values[spec.grid.size() + i], spec.vary[i].where});
   // A plain type edits the base's controller; a block replaces it whole after loading (so the

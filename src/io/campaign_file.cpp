@@ -9,12 +9,12 @@
 #include <limits>
 
 #include "mrm/core/hashing.hpp"
-#include "mrm/core/number_text.hpp"
-#include "yaml_reader.hpp"
-#include "mrm/io/campaign_file.hpp"
-#include "mrm/simulation/controller_factory.hpp"
 #include "mrm/core/input_error.hpp"
+#include "mrm/core/number_text.hpp"
+#include "mrm/io/campaign_file.hpp"
 #include "mrm/io/scenario_file.hpp"
+#include "mrm/simulation/controller_factory.hpp"
+#include "yaml_reader.hpp"
 
 namespace mrm {
 namespace {
@@ -52,8 +52,8 @@ CampaignAxis read_distribution(const Map::Entry& entry, const std::string& file)
   axis.path = entry.name;
   axis.where = SourceLocation{file, entry.key_line, entry.name};
   check_path(axis.path, axis.where);
-  const std::string what = "a distribution: a map with one key of " + io::join(kDistributions) +
-                           ", e.g. { uniform: [0.1, 0.4] }";
+  const std::string what =
+      "a distribution: a map with one key of " + io::join(kDistributions) + ", e.g. { uniform: [0.1, 0.4] }";
   const Map m(entry.value, kDistributions, what);
   if (m.entries().size() != 1) entry.value.fail(what + "; got " + std::to_string(m.entries().size()) + " keys");
   const Map::Entry& d = m.entries().front();
@@ -68,7 +68,8 @@ CampaignAxis read_distribution(const Map::Entry& entry, const std::string& file)
     axis.kind = CampaignAxis::Kind::log_uniform;
     const std::string e = pair_text("a", "b", "0 < a < b");
     const auto ab = io::read_numbers(d.value, 2, Range::any, "", e);
-    if (!(0.0 < ab[0] && ab[0] < ab[1])) d.value.fail(e + "; got [" + fmt_number(ab[0]) + ", " + fmt_number(ab[1]) + "]");
+    if (!(0.0 < ab[0] && ab[0] < ab[1]))
+      d.value.fail(e + "; got [" + fmt_number(ab[0]) + ", " + fmt_number(ab[1]) + "]");
     axis.a = ab[0];
     axis.b = ab[1];
   } else if (d.name == "normal") {
@@ -136,7 +137,8 @@ void read_controllers(const std::vector<Value>& entries, const Scenario& base, C
     }
     for (const auto& prev : spec.controllers)
       if (prev.name == c.name) v.fail("each name once; \"" + c.name + "\" is listed twice (give the entry a name)");
-    if (c.name.find_first_of(",\"\n\r") != std::string::npos) v.fail_got("a name without commas, quotes or line breaks");
+    if (c.name.find_first_of(",\"\n\r") != std::string::npos)
+      v.fail_got("a name without commas, quotes or line breaks");
     spec.controllers.push_back(std::move(c));
   }
   // A block is the whole controller: a drawn or swept controller.* path would have no block to edit.
@@ -150,7 +152,6 @@ void read_controllers(const std::vector<Value>& entries, const Scenario& base, C
 }
 
 }  // namespace
-
 
 long CampaignSpec::grid_points() const {
   long n = 1;
@@ -181,8 +182,9 @@ CampaignSpec load_campaign_file(const std::string& path) {
   const std::string bexp = "a scenario file path, relative to the campaign file";
   const Value bv = m.require("base", bexp);
   const std::filesystem::path base_rel = io::read_string(bv, bexp);
-  spec.base = base_rel.is_absolute() ? base_rel.string()
-                                     : (std::filesystem::path(path).parent_path() / base_rel).lexically_normal().string();
+  spec.base = base_rel.is_absolute()
+                  ? base_rel.string()
+                  : (std::filesystem::path(path).parent_path() / base_rel).lexically_normal().string();
 
   const std::string cexp = "a non-empty list of controllers: a type (" + io::join(controller_types()) +
                            ") or a map {name, type, preset, gains, options}";
@@ -190,8 +192,10 @@ CampaignSpec load_campaign_file(const std::string& path) {
   spec.controllers_where = cv.where();
   const std::vector<Value> entries = io::read_list(cv, -1, cexp);
   for (const Value& v : entries) {  // the types now; a block's rest once the base is loaded (its joints)
-    if (!v.is_map()) (void)io::read_choice(v, controller_types());
-    else if (auto tv = Map(v, "a controller block").get("type")) (void)io::read_choice(*tv, controller_types());
+    if (!v.is_map())
+      (void)io::read_choice(v, controller_types());
+    else if (auto tv = Map(v, "a controller block").get("type"))
+      (void)io::read_choice(*tv, controller_types());
   }
 
   if (auto v = m.get("episodes"))

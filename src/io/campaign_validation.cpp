@@ -19,29 +19,35 @@ int validate_campaign(const CampaignSpec& spec, int workers) {
   std::mutex m;
   std::exception_ptr bad;
   std::vector<int> dofs(static_cast<std::size_t>(n), 0);
-  parallel_for(workers, [&] { const long i = next++; return i < n ? i : -1; },
-       [&](long e) {
-         if (e > first_bad.load()) return;
-         try {
-           for (std::size_t c = 0; c < spec.controllers.size(); ++c) {
-             const Scenario sc = episode_scenario(spec, e, c);
-             dofs[static_cast<std::size_t>(e)] = sc.model.dof();
-             make_simulator(sc);
-           }
-         } catch (const InputError&) {
-           std::lock_guard<std::mutex> lock(m);
-           if (e < first_bad.load()) {
-             first_bad = e;
-             bad = std::current_exception();
-           }
-         }
-       });
+  parallel_for(
+      workers,
+      [&] {
+        const long i = next++;
+        return i < n ? i : -1;
+      },
+      [&](long e) {
+        if (e > first_bad.load()) return;
+        try {
+          for (std::size_t c = 0; c < spec.controllers.size(); ++c) {
+            const Scenario sc = episode_scenario(spec, e, c);
+            dofs[static_cast<std::size_t>(e)] = sc.model.dof();
+            make_simulator(sc);
+          }
+        } catch (const InputError&) {
+          std::lock_guard<std::mutex> lock(m);
+          if (e < first_bad.load()) {
+            first_bad = e;
+            bad = std::current_exception();
+          }
+        }
+      });
   if (bad) std::rethrow_exception(bad);
   for (long e = 1; e < n; ++e)
     if (dofs[static_cast<std::size_t>(e)] != dofs[0])
       throw InputError(spec.file, 0, "",
                        "the same number of joints in every episode; episode 0 has " + std::to_string(dofs[0]) +
-                           ", episode " + std::to_string(e) + " has " + std::to_string(dofs[static_cast<std::size_t>(e)]));
+                           ", episode " + std::to_string(e) + " has " +
+                           std::to_string(dofs[static_cast<std::size_t>(e)]));
   return dofs.empty() ? 0 : dofs[0];
 }
 

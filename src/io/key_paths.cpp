@@ -11,7 +11,7 @@ namespace {
 constexpr std::string_view kRobotPrefix = "robot.";
 
 struct Step {
-  std::string name;       // a map key, or empty for a list index
+  std::string name;  // a map key, or empty for a list index
   std::size_t index = 0;
   bool is_index() const { return name.empty(); }
 };
@@ -22,8 +22,10 @@ struct Step {
 
 // "faults[0].at" -> faults, [0], at. Keys are non-empty and contain no '.', '[', ']' or space.
 std::vector<Step> parse_path(const ScenarioOverride& ov, std::string_view path) {
-  const std::string expected = "a key path like faults[0].at or controller.gains.k_switch (dotted keys, "
-                               "0-based list indices in brackets); got \"" + ov.path + "\"";
+  const std::string expected =
+      "a key path like faults[0].at or controller.gains.k_switch (dotted keys, "
+      "0-based list indices in brackets); got \"" +
+      ov.path + "\"";
   std::vector<Step> steps;
   std::size_t i = 0;
   const auto key_char = [](char c) {
@@ -110,8 +112,7 @@ void apply(YAML::Node root, const ScenarioOverride& ov, std::string_view path, c
     }
     key = next;
   }
-  pins.push_back(Pin{key, SourceLocation{ov.where.file, ov.where.line,
-                                         ov.where.key.empty() ? ov.path : ov.where.key}});
+  pins.push_back(Pin{key, SourceLocation{ov.where.file, ov.where.line, ov.where.key.empty() ? ov.path : ov.where.key}});
 }
 
 }  // namespace

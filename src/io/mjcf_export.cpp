@@ -26,12 +26,23 @@ std::string xml_escape(const std::string& s) {
   std::string out;
   for (char ch : s) {
     switch (ch) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += ch;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += ch;
     }
   }
   return out;
@@ -69,15 +80,15 @@ std::vector<std::string> module_names(const Model& model) {
 std::string export_mjcf(const Model& model, double timestep, const std::string& integrator) {
   if (integrator != "RK4" && integrator != "Euler" && integrator != "implicit")
     throw std::invalid_argument("export_mjcf: integrator must be RK4, Euler or implicit, not \"" + integrator + "\"");
-  if (!(timestep > 0.0) || !std::isfinite(timestep))
-    throw std::invalid_argument("export_mjcf: timestep must be > 0");
+  if (!(timestep > 0.0) || !std::isfinite(timestep)) throw std::invalid_argument("export_mjcf: timestep must be > 0");
 
   const std::vector<std::string> names = module_names(model);
   const int n = model.dof();
 
   std::string x;
   x += "<mujoco model=\"" + xml_escape(model.name) + "\">\n";
-  x += "  <!-- Exported by mrm-ftc from the robot model \"" + comment_safe(model.name) + "\" (docs/mujoco_reference.md).\n";
+  x += "  <!-- Exported by mrm-ftc from the robot model \"" + comment_safe(model.name) +
+       "\" (docs/mujoco_reference.md).\n";
   x += "       armature = rotor_inertia * gear_ratio^2 (kg m^2, joint side); damping = gear_ratio * viscous\n";
   x += "       (N m s/rad, joint side); motor gear = gear_ratio, so ctrl is the MOTOR-side torque (N m).\n";
   x += "       Frames: each body frame is the joint frame, parallel to the base at q = 0; inertial pos is\n";
@@ -99,14 +110,17 @@ std::string export_mjcf(const Model& model, double timestep, const std::string& 
     x += "       exported, as armature (exact for rotor_coupling: false). -->\n";
   }
 
-  x += "  <compiler angle=\"radian\" inertiafromgeom=\"false\" balanceinertia=\"false\" boundmass=\"0\" boundinertia=\"0\" settotalmass=\"-1\"/>\n";
-  x += "  <option timestep=\"" + num(timestep) + "\" gravity=\"" + vec(model.gravity) + "\" integrator=\"" + integrator +
-       "\">\n";
-  x += "    <flag contact=\"disable\" constraint=\"disable\" limit=\"disable\" frictionloss=\"disable\" equality=\"disable\"\n";
+  x += "  <compiler angle=\"radian\" inertiafromgeom=\"false\" balanceinertia=\"false\" boundmass=\"0\" "
+       "boundinertia=\"0\" settotalmass=\"-1\"/>\n";
+  x += "  <option timestep=\"" + num(timestep) + "\" gravity=\"" + vec(model.gravity) + "\" integrator=\"" +
+       integrator + "\">\n";
+  x += "    <flag contact=\"disable\" constraint=\"disable\" limit=\"disable\" frictionloss=\"disable\" "
+       "equality=\"disable\"\n";
   x += "          passive=\"enable\" gravity=\"enable\" actuation=\"enable\" clampctrl=\"disable\"/>\n";
   x += "  </option>\n";
   x += "  <default>\n";
-  x += "    <joint type=\"hinge\" limited=\"false\" frictionloss=\"0\" stiffness=\"0\" springref=\"0\" ref=\"0\" armature=\"0\" damping=\"0\"/>\n";
+  x += "    <joint type=\"hinge\" limited=\"false\" frictionloss=\"0\" stiffness=\"0\" springref=\"0\" ref=\"0\" "
+       "armature=\"0\" damping=\"0\"/>\n";
   x += "    <motor ctrllimited=\"false\" forcelimited=\"false\"/>\n";
   x += "  </default>\n";
   x += "  <worldbody>\n";

@@ -1,16 +1,16 @@
 #include "mrm/io/robot_file.hpp"
 
+#include <fmt/format.h>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fmt/format.h>
 #include <unordered_map>
 
+#include "key_paths.hpp"
 #include "mrm/core/data_dirs.hpp"
 #include "mrm/core/input_error.hpp"
-#include "key_paths.hpp"
 #include "mrm/core/words.hpp"
 #include "robot_parts.hpp"
 #include "yaml_reader.hpp"
@@ -37,25 +37,26 @@ Eigen::Vector3d read_axis(const Map& joint) {
 
 Eigen::Matrix3d read_inertia(const Value& v) {
   const std::string what = "[Ixx, Iyy, Izz, Ixy, Ixz, Iyz] (kg m^2, about the COM, joint frame)";
-  const std::vector<double> e = io::read_numbers(v, 6, Range::any, "kg m^2", "an inertia tensor: a list of 6 numbers " + what);
+  const std::vector<double> e =
+      io::read_numbers(v, 6, Range::any, "kg m^2", "an inertia tensor: a list of 6 numbers " + what);
   Eigen::Matrix3d I;
-  I << e[0], e[3], e[4],
-       e[3], e[1], e[5],
-       e[4], e[5], e[2];
+  I << e[0], e[3], e[4], e[3], e[1], e[5], e[4], e[5], e[2];
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(I, Eigen::EigenvaluesOnly);
   const Eigen::Vector3d p = es.eigenvalues();  // ascending
-  const std::string moments = "principal moments are " + io::short_number(p[0]) + ", " + io::short_number(p[1]) + ", " + io::short_number(p[2]);
+  const std::string moments =
+      "principal moments are " + io::short_number(p[0]) + ", " + io::short_number(p[1]) + ", " + io::short_number(p[2]);
   if (es.info() != Eigen::Success || !(p[0] > 0.0))
     v.fail("a positive definite inertia tensor " + what + "; its " + moments);
   if (p[0] + p[1] < p[2] - kTriangleTolerance * p.sum())
-    v.fail("an inertia whose principal moments satisfy the triangle inequality (each at most the sum of the "
-           "other two); its " + moments);
+    v.fail(
+        "an inertia whose principal moments satisfy the triangle inequality (each at most the sum of the "
+        "other two); its " +
+        moments);
   return I;
 }
 
 JointModule read_module(const Value& mv) {
-  const Map m(mv, {"name", "joint", "link", "motor", "friction"},
-              "a map with keys name, joint, link, motor, friction");
+  const Map m(mv, {"name", "joint", "link", "motor", "friction"}, "a map with keys name, joint, link, motor, friction");
   JointModule mod;
   mod.name = io::read_string(m.require("name", "a string (the module's name)"), "a string (the module's name)");
 
@@ -75,8 +76,9 @@ JointModule read_module(const Value& mv) {
                   "a map {rotor_inertia, gear_ratio, torque_limits}");
   io::read_motor(motor, mod, true);
   if (auto fv = m.get("friction"))
-    io::read_friction(Map(*fv, io::kFrictionKeys, "a map {viscous, coulomb, stribeck, stribeck_decay, smoothing_velocity}"),
-                      mod.friction);
+    io::read_friction(
+        Map(*fv, io::kFrictionKeys, "a map {viscous, coulomb, stribeck, stribeck_decay, smoothing_velocity}"),
+        mod.friction);
   return mod;
 }
 
@@ -92,10 +94,11 @@ std::vector<std::string> shipped_model_names() {
 
 }  // namespace
 
-Model parse_robot_yaml(const std::string& text, const std::string& file, const std::vector<ScenarioOverride>& overrides) {
-  const Value top =
-      io::apply_overrides(io::parse_document(text, file, "robot file", "name, gravity, rotor_coupling, modules (or urdf)"),
-                          overrides, io::OverrideTarget::robot_file);
+Model parse_robot_yaml(const std::string& text, const std::string& file,
+                       const std::vector<ScenarioOverride>& overrides) {
+  const Value top = io::apply_overrides(
+      io::parse_document(text, file, "robot file", "name, gravity, rotor_coupling, modules (or urdf)"), overrides,
+      io::OverrideTarget::robot_file);
   const Map any(top, "a map with keys name, gravity, rotor_coupling, modules (or urdf)");
   if (any.has("urdf")) return io::read_urdf_robot(any, file);  // the URDF form (urdf_robot.cpp)
   const Map m(top, {"name", "gravity", "rotor_coupling", "modules", "urdf"},
@@ -109,8 +112,8 @@ Model parse_robot_yaml(const std::string& text, const std::string& file, const s
     const auto [at, fresh] = first_with_name.try_emplace(mod.name, model.modules.size());
     if (!fresh)
       throw InputError(mv.file(), mv.line(), mv.key() + ".name",
-                       "a module name not used before; modules[" + std::to_string(at->second) +
-                           "] is also named \"" + excerpt(mod.name) + "\"");
+                       "a module name not used before; modules[" + std::to_string(at->second) + "] is also named \"" +
+                           excerpt(mod.name) + "\"");
     model.modules.push_back(std::move(mod));
   }
   return model;
@@ -139,10 +142,9 @@ std::string resolve_robot_path(const std::string& value, const std::string& base
     }
   }
   const std::vector<std::string> names = shipped_model_names();
-  throw InputError(where,
-                   "a robot file path relative to the scenario, or a shipped model name (" +
-                       (names.empty() ? std::string("none found in ") + shipped_models_dir() : io::join(names)) +
-                       "); got \"" + excerpt(value) + "\", which is neither");
+  throw InputError(where, "a robot file path relative to the scenario, or a shipped model name (" +
+                              (names.empty() ? std::string("none found in ") + shipped_models_dir() : io::join(names)) +
+                              "); got \"" + excerpt(value) + "\", which is neither");
 }
 
 namespace io {
@@ -151,12 +153,14 @@ std::string short_number(double x) { return fmt::format("{:.6g}", x); }
 
 void read_robot_header(const Map& m, Model& model) {
   model.name = read_string(m.require("name", "a string (the robot's name)"), "a string (the robot's name)");
-  if (auto g = m.get("gravity")) model.gravity = read_vector3(*g, "m/s^2", "a list of 3 numbers [x, y, z] (m/s^2, base frame)");
+  if (auto g = m.get("gravity"))
+    model.gravity = read_vector3(*g, "m/s^2", "a list of 3 numbers [x, y, z] (m/s^2, base frame)");
   if (auto r = m.get("rotor_coupling")) model.rotor_coupling = read_bool(*r);
 }
 
 const std::vector<std::string> kMotorKeys = {"rotor_inertia", "gear_ratio", "torque_limits"};
-const std::vector<std::string> kFrictionKeys = {"viscous", "coulomb", "stribeck", "stribeck_decay", "smoothing_velocity"};
+const std::vector<std::string> kFrictionKeys = {"viscous", "coulomb", "stribeck", "stribeck_decay",
+                                                "smoothing_velocity"};
 
 void read_motor(const Map& motor, JointModule& mod, bool all_required) {
   auto key = [&](std::string_view name, const std::string& expected) -> std::optional<Value> {

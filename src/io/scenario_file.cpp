@@ -9,11 +9,11 @@
 #include <utility>
 #include <variant>
 
-#include "mrm/plant/expression.hpp"
-#include "mrm/core/input_error.hpp"
-#include "mrm/io/robot_file.hpp"
 #include "key_paths.hpp"
+#include "mrm/core/input_error.hpp"
 #include "mrm/core/words.hpp"
+#include "mrm/io/robot_file.hpp"
+#include "mrm/plant/expression.hpp"
 #include "yaml_reader.hpp"
 
 namespace mrm {
@@ -69,7 +69,7 @@ void read_simulation(const Map& top, SimulationSettings& sim) {
   }
   if (auto v = m.get("integrator"))
     sim.integrator = io::read_choice(*v, {"rk4", "semi_implicit_euler"}) == "rk4" ? Integrator::rk4
-                                                                                   : Integrator::semi_implicit_euler;
+                                                                                  : Integrator::semi_implicit_euler;
   if (auto v = m.get("substeps")) sim.substeps = io::read_integer<int>(*v, 1);
   if (auto v = m.get("max_speed")) sim.max_speed = io::read_number(*v, Range::positive, "rad/s");
   if (auto v = m.get("allow_long")) sim.allow_long = io::read_bool(*v);
@@ -132,10 +132,10 @@ void read_disturbance(const Map& top, int dof, const std::vector<NamedConstant>&
 
 // The fields of each fault type beyond type, joint and at (its `keys`).
 void read_fault_fields(const Map& m, int dof, const std::vector<NamedConstant>& params, AdditiveFault& f) {
-  f.domain = io::read_choice(m.require("domain", "one of: acceleration, torque"), {"acceleration", "torque"}) ==
-                     "acceleration"
-                 ? FaultDomain::acceleration
-                 : FaultDomain::torque;
+  f.domain =
+      io::read_choice(m.require("domain", "one of: acceleration, torque"), {"acceleration", "torque"}) == "acceleration"
+          ? FaultDomain::acceleration
+          : FaultDomain::torque;
   f.expr = io::read_expression(
       m.require("expr", "an expression of t, theta, dtheta, tau, theta1.., dtheta1.. (rad/s^2 or N m motor side)"),
       plant_expression_variables(dof), params);
@@ -267,8 +267,8 @@ Scenario read_scenario(const std::string& text, const std::string& file_label, c
   read_disturbance(m, dof, s.parameters, s.disturbance);
   read_faults(m, dof, s.parameters, s.faults);
   read_sensors(m, s.sensors);
-  s.controller = read_controller_block(m.require("controller", "a map {type, preset, torque, gains, options}"), dof,
-                                       s.parameters);
+  s.controller =
+      read_controller_block(m.require("controller", "a map {type, preset, torque, gains, options}"), dof, s.parameters);
   read_output(m, s.output);
   return s;
 }
@@ -296,8 +296,8 @@ ControllerSpec read_controller_block(const Value& block, int dof, const std::vec
   const std::string te = per_joint(dof, "expressions of t", "N m, motor side");
   if (auto t = m.get("torque")) {
     if (c.type != "open_loop")
-      t->fail("only for the open_loop controller (this controller is \"" + excerpt(c.type) + "\"; remove " +
-              t->key() + ")");
+      t->fail("only for the open_loop controller (this controller is \"" + excerpt(c.type) + "\"; remove " + t->key() +
+              ")");
     c.torque = io::read_expressions(*t, dof, kTimeOnly, te, params);
   } else if (c.type == "open_loop") {
     throw InputError(m.where_of("torque"), "missing; the open_loop controller needs " + te);

@@ -4,10 +4,10 @@
 #include <optional>
 #include <set>
 
-#include "mrm/simulation/controller_factory.hpp"
 #include "mrm/core/input_error.hpp"
 #include "mrm/io/scenario_file.hpp"
 #include "mrm/io/study_file.hpp"
+#include "mrm/simulation/controller_factory.hpp"
 #include "yaml_reader.hpp"
 
 namespace mrm {
@@ -18,9 +18,7 @@ using io::Value;
 
 const std::vector<std::string> kFigureKinds{"observer", "tracking", "errors", "inputs"};
 
-std::string read_name(const Map& m, const std::string& what) {
-  return io::read_string(m.require("name", what), what);
-}
+std::string read_name(const Map& m, const std::string& what) { return io::read_string(m.require("name", what), what); }
 
 // A name not used before in `names` (names are directories and table files).
 void unique(const Value& v, const std::string& name, std::set<std::string>& names) {
@@ -90,8 +88,8 @@ std::map<std::string, std::map<std::string, std::vector<double>>> read_published
   for (const auto& col : cols.entries()) {
     const Map ctls(col.value, "a map controller type: [RMSE per joint] (rad)");
     for (const auto& c : ctls.entries())
-      out[col.name][c.name] = io::read_numbers(c.value, -1, io::Range::non_negative, "rad",
-                                               "a list of RMSE values, one per joint (rad)");
+      out[col.name][c.name] =
+          io::read_numbers(c.value, -1, io::Range::non_negative, "rad", "a list of RMSE values, one per joint (rad)");
   }
   return out;
 }
@@ -113,7 +111,8 @@ Study load_study_file(const std::string& path) {
   for (const auto& t : study.tables) tables.insert(t.name);
   int dof = 0;
   for (const Value& v : io::read_list(m.require("scenarios", what), -1, what)) {
-    const Map sm(v, {"name", "file", "title", "table", "published"}, "a scenario: a map {name, file, title, table, published}");
+    const Map sm(v, {"name", "file", "title", "table", "published"},
+                 "a scenario: a map {name, file, title, table, published}");
     StudyScenario sc;
     sc.name = read_name(sm, "the runs' directory name (a word)");
     unique(*sm.get("name"), sc.name, names);
@@ -164,7 +163,8 @@ Study load_study_file(const std::string& path) {
       if (fig.kind == "observer") {
         fig.controller = io::read_choice(f.require("controller", "the name of the controller whose observer is drawn"),
                                          controller_names);
-        f.restrict_keys({"name", "kind", "scenario", "controller", "title"}, "of an observer figure (it draws one controller)");
+        f.restrict_keys({"name", "kind", "scenario", "controller", "title"},
+                        "of an observer figure (it draws one controller)");
       } else {
         f.restrict_keys({"name", "kind", "scenario", "title", "controllers"}, "of a " + fig.kind + " figure");
         if (auto cv = f.get("controllers")) {

@@ -6,13 +6,13 @@
 #include <filesystem>
 #include <set>
 
-#include "mrm/core/number_text.hpp"
-#include "yaml_reader.hpp"
-#include "mrm/simulation/controller_factory.hpp"
 #include "mrm/core/input_error.hpp"
+#include "mrm/core/number_text.hpp"
 #include "mrm/io/scenario_file.hpp"
-#include "mrm/simulation/run.hpp"
 #include "mrm/io/tuning_file.hpp"
+#include "mrm/simulation/controller_factory.hpp"
+#include "mrm/simulation/run.hpp"
+#include "yaml_reader.hpp"
 
 namespace mrm {
 namespace {
@@ -21,7 +21,8 @@ using io::Map;
 using io::Range;
 using io::Value;
 
-const std::vector<std::string> kTopKeys{"training", "held_out", "budget", "seed", "algorithm", "objective", "controllers"};
+const std::vector<std::string> kTopKeys{"training",  "held_out",  "budget",     "seed",
+                                        "algorithm", "objective", "controllers"};
 
 struct AlgorithmRule {
   const char* name;
@@ -94,11 +95,13 @@ void check_held_out(const std::vector<TuningCampaign>& training, const std::vect
                                     " here); got " + h.name);
     const CampaignSpec &t = training[k].spec, &s = h.spec;
     if (t.base != s.base || !same_axes(t.grid, s.grid) || !same_axes(t.vary, s.vary))
-      throw InputError(h.where, "a campaign with the training campaign's base, grid and vary (the same "
-                                "distributions, drawn again); " + s.file + " differs from " + t.file);
+      throw InputError(h.where,
+                       "a campaign with the training campaign's base, grid and vary (the same "
+                       "distributions, drawn again); " +
+                           s.file + " differs from " + t.file);
     if (t.seed == s.seed)
-      throw InputError(h.where, "a campaign with another seed than its training campaign; both have " +
-                                    std::to_string(s.seed));
+      throw InputError(h.where,
+                       "a campaign with another seed than its training campaign; both have " + std::to_string(s.seed));
   }
   if (held.size() != training.size())
     throw InputError(held.empty() ? SourceLocation{} : held.back().where,
@@ -114,7 +117,8 @@ TunedGain read_tuned(const Map::Entry& e) {
   const std::string rexp = "a list [lo, hi] of 2 finite numbers with lo < hi (0 < lo with scale log)";
   const Value rv = m.require("range", rexp);
   const auto r = io::read_numbers(rv, 2, Range::any, "", rexp);
-  if (auto sv = m.get("scale")) g.scale = io::read_choice(*sv, {"linear", "log"}) == "log" ? TuningScale::log : TuningScale::linear;
+  if (auto sv = m.get("scale"))
+    g.scale = io::read_choice(*sv, {"linear", "log"}) == "log" ? TuningScale::log : TuningScale::linear;
   if (!(r[0] < r[1]) || (g.scale == TuningScale::log && !(r[0] > 0.0)))
     rv.fail(rexp + "; got [" + fmt_number(r[0]) + ", " + fmt_number(r[1]) + "]");
   g.lo = r[0];
@@ -150,27 +154,32 @@ void read_algorithm(const Value& v, TuningSpec& s) {
   std::vector<std::string> names;
   for (const auto& a : kAlgorithms) names.emplace_back(a.name);
   if (auto nv = m.get("name")) s.algorithm.name = io::read_choice(*nv, names);
-  if (auto pv = m.get("population")) s.algorithm.population = io::read_integer<long>(*pv, 1, "candidates per generation");
+  if (auto pv = m.get("population"))
+    s.algorithm.population = io::read_integer<long>(*pv, 1, "candidates per generation");
   for (const auto& a : kAlgorithms) {
     if (s.algorithm.name != a.name) continue;
     if (s.algorithm.population < a.min_population || s.algorithm.population % a.population_multiple != 0)
-      throw InputError(m.where_of("population"),
-                       "a population of at least " + std::to_string(a.min_population) +
-                           (a.population_multiple > 1 ? ", a multiple of " + std::to_string(a.population_multiple) : "") +
-                           " for " + a.name + "; got " + std::to_string(s.algorithm.population));
+      throw InputError(
+          m.where_of("population"),
+          "a population of at least " + std::to_string(a.min_population) +
+              (a.population_multiple > 1 ? ", a multiple of " + std::to_string(a.population_multiple) : "") + " for " +
+              a.name + "; got " + std::to_string(s.algorithm.population));
     if (a.form != s.objective.form)
-      throw InputError(m.where_of("name"), std::string("an algorithm for the ") +
-                                               (s.objective.form == ObjectiveForm::pareto ? "pareto objective (nsga2)"
-                                                                                         : "single objective (cmaes, pso_gen, sade)") +
-                                               "; got " + a.name);
+      throw InputError(m.where_of("name"),
+                       std::string("an algorithm for the ") +
+                           (s.objective.form == ObjectiveForm::pareto ? "pareto objective (nsga2)"
+                                                                      : "single objective (cmaes, pso_gen, sade)") +
+                           "; got " + a.name);
   }
 }
 
 void read_objective(const Value& v, TuningObjective& o) {
   const Map m(v, {"form", "chattering_weight", "rmse_cap", "tv_cap"},
               "a map {form, chattering_weight, rmse_cap, tv_cap}");
-  if (auto x = m.get("form")) o.form = io::read_choice(*x, {"single", "pareto"}) == "pareto" ? ObjectiveForm::pareto : ObjectiveForm::single;
-  if (auto x = m.get("chattering_weight")) o.chattering_weight = io::read_number(*x, Range::non_negative, "rad per N m/s");
+  if (auto x = m.get("form"))
+    o.form = io::read_choice(*x, {"single", "pareto"}) == "pareto" ? ObjectiveForm::pareto : ObjectiveForm::single;
+  if (auto x = m.get("chattering_weight"))
+    o.chattering_weight = io::read_number(*x, Range::non_negative, "rad per N m/s");
   if (auto x = m.get("rmse_cap")) o.rmse_cap = io::read_number(*x, Range::positive, "rad");
   if (auto x = m.get("tv_cap")) o.tv_cap = io::read_number(*x, Range::positive, "N m/s");
 }
@@ -202,8 +211,10 @@ TuningSpec load_tuning_file(const std::string& path) {
   s.budget = io::read_integer<long>(bv, 1, "evaluations");
   const long pop = s.algorithm.population;
   if (s.budget % pop != 0 || s.budget < 2 * pop)
-    bv.fail("a multiple of the population (" + std::to_string(pop) + ") of at least 2 populations (the first "
-            "one and one generation); got " + std::to_string(s.budget));
+    bv.fail("a multiple of the population (" + std::to_string(pop) +
+            ") of at least 2 populations (the first "
+            "one and one generation); got " +
+            std::to_string(s.budget));
 
   // Every class has the same joints (the controller blocks are read for that many).
   for (const auto* set : {&s.training, &s.held_out})

@@ -33,8 +33,8 @@ namespace mrm::io {
 namespace {
 
 const std::vector<std::string> kUrdfRobotKeys = {
-    "name",    "gravity", "rotor_coupling", "urdf", "base_link", "tip_link", "motor", "friction", "joints",
-    "use_urdf_dynamics", "use_urdf_effort", "balance_inertia"};
+    "name",   "gravity",           "rotor_coupling",  "urdf",           "base_link", "tip_link", "motor", "friction",
+    "joints", "use_urdf_dynamics", "use_urdf_effort", "balance_inertia"};
 
 std::string in_quotes(const std::string& s) { return "\"" + s + "\""; }
 
@@ -59,12 +59,14 @@ struct UrdfText {
       const std::size_t end = xml.find('>', pos);
       if (end == std::string::npos) return 0;
       const char after = pos + open.size() < xml.size() ? xml[pos + open.size()] : '\0';
-      if (xml.compare(pos, open.size(), open) == 0 && (after == ' ' || after == '\t' || after == '\n' || after == '\r')) {
+      if (xml.compare(pos, open.size(), open) == 0 &&
+          (after == ' ' || after == '\t' || after == '\n' || after == '\r')) {
         const std::string element = xml.substr(pos, end - pos);
         for (const char q : {'"', '\''})
           for (const std::string sep : {"name=", "name ="})
             if (element.find(sep + q + name + q) != std::string::npos)
-              return 1 + static_cast<int>(std::count(xml.begin(), xml.begin() + static_cast<std::ptrdiff_t>(pos), '\n'));
+              return 1 +
+                     static_cast<int>(std::count(xml.begin(), xml.begin() + static_cast<std::ptrdiff_t>(pos), '\n'));
       }
       pos = end;
     }
@@ -146,31 +148,41 @@ urdf::ModelInterfaceSharedPtr parse_urdf(const UrdfText& u) {
 
 Eigen::Isometry3d to_eigen(const urdf::Pose& p) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).normalized().toRotationMatrix();
+  t.linear() =
+      Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).normalized().toRotationMatrix();
   t.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
   return t;
 }
 
-bool is_module_joint(const urdf::Joint& j) { return j.type == urdf::Joint::REVOLUTE || j.type == urdf::Joint::CONTINUOUS; }
+bool is_module_joint(const urdf::Joint& j) {
+  return j.type == urdf::Joint::REVOLUTE || j.type == urdf::Joint::CONTINUOUS;
+}
 
 std::string joint_type_name(int type) {
   switch (type) {
-    case urdf::Joint::REVOLUTE: return "revolute";
-    case urdf::Joint::CONTINUOUS: return "continuous";
-    case urdf::Joint::PRISMATIC: return "prismatic";
-    case urdf::Joint::FLOATING: return "floating";
-    case urdf::Joint::PLANAR: return "planar";
-    case urdf::Joint::FIXED: return "fixed";
-    default: return "unknown";
+    case urdf::Joint::REVOLUTE:
+      return "revolute";
+    case urdf::Joint::CONTINUOUS:
+      return "continuous";
+    case urdf::Joint::PRISMATIC:
+      return "prismatic";
+    case urdf::Joint::FLOATING:
+      return "floating";
+    case urdf::Joint::PLANAR:
+      return "planar";
+    case urdf::Joint::FIXED:
+      return "fixed";
+    default:
+      return "unknown";
   }
 }
 
 // One rigid body being lumped: mass, first moment and second moment about the base origin.
 struct Lump {
   double mass = 0.0;
-  Eigen::Vector3d first = Eigen::Vector3d::Zero();  // sum m c
+  Eigen::Vector3d first = Eigen::Vector3d::Zero();        // sum m c
   Eigen::Matrix3d rot_inertia = Eigen::Matrix3d::Zero();  // sum of the bodies' own inertias (base axes)
-  Eigen::Matrix3d second = Eigen::Matrix3d::Zero();  // sum m c c^T
+  Eigen::Matrix3d second = Eigen::Matrix3d::Zero();       // sum m c c^T
   std::vector<std::string> links;
 
   // A link of mass m, COM c, inertia I about its COM (all in base coordinates).
@@ -220,8 +232,9 @@ struct Tree {
       std::size_t steps = 0;
       for (auto p = l->getParent(); p; p = p->getParent())
         if (++steps > model.links_.size())
-          text.fail("link", name, "a tree without cycles; following the parents of link " + in_quotes(name) +
-                                     " comes back to it (joint " + in_quotes(l->parent_joint->name) + " closes a cycle)");
+          text.fail("link", name,
+                    "a tree without cycles; following the parents of link " + in_quotes(name) +
+                        " comes back to it (joint " + in_quotes(l->parent_joint->name) + " closes a cycle)");
     }
   }
 
@@ -250,13 +263,13 @@ Eigen::Matrix3d checked_link_inertia(const urdf::Link& l, const UrdfText& u, con
   const urdf::Inertial& in = *l.inertial;
   Eigen::Matrix3d I;
   I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
-  if (!std::isfinite(in.mass) || !I.allFinite())
-    u.fail("link", l.name, "finite <inertial> mass and inertia values");
+  if (!std::isfinite(in.mass) || !I.allFinite()) u.fail("link", l.name, "finite <inertial> mass and inertia values");
   if (in.mass < 0.0) u.fail("link", l.name, "an <inertial> mass >= 0 (kg); got " + short_number(in.mass));
   if (in.mass == 0.0) {
     if (I.cwiseAbs().maxCoeff() != 0.0)
-      u.fail("link", l.name, "a link with mass 0 to have inertia 0 (a massless frame); its <inertia> is not zero. "
-                             "Give the link its mass, or zero inertia");
+      u.fail("link", l.name,
+             "a link with mass 0 to have inertia 0 (a massless frame); its <inertia> is not zero. "
+             "Give the link its mass, or zero inertia");
     return I;
   }
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(I, Eigen::EigenvaluesOnly);
@@ -310,10 +323,13 @@ Model read_urdf_robot(const Map& top, const std::string& robot_file) {
     const Value v = *top.get(key);
     const std::string name = read_string(v, "a link name of " + u.path + " (" + what + ")");
     auto l = tree.link(name);
-    if (!l) v.fail("a link of " + u.path + " (" + what + "); it has no link \"" + name + "\" (links: " + join(tree.link_names()) + ")");
+    if (!l)
+      v.fail("a link of " + u.path + " (" + what + "); it has no link \"" + name +
+             "\" (links: " + join(tree.link_names()) + ")");
     return l;
   };
-  urdf::LinkConstSharedPtr base = top.has("base_link") ? read_link("base_link", "where the chain starts") : urdf_model->getRoot();
+  urdf::LinkConstSharedPtr base =
+      top.has("base_link") ? read_link("base_link", "where the chain starts") : urdf_model->getRoot();
   urdf::LinkConstSharedPtr tip;
   if (top.has("tip_link")) {
     tip = read_link("tip_link", "where the chain ends");
@@ -330,9 +346,9 @@ Model read_urdf_robot(const Map& top, const std::string& robot_file) {
         }
       }
       if (moving.size() > 1)
-        throw InputError(top.where_of("tip_link"), "missing; expected the link where the chain ends: the tree of " + u.path +
-                                                       " branches at link " + in_quotes(tip->name) + " into " + join(moving) +
-                                                       ", each with movable joints");
+        throw InputError(top.where_of("tip_link"), "missing; expected the link where the chain ends: the tree of " +
+                                                       u.path + " branches at link " + in_quotes(tip->name) + " into " +
+                                                       join(moving) + ", each with movable joints");
       if (!next) break;
       tip = next;
     }
@@ -359,13 +375,16 @@ Model read_urdf_robot(const Map& top, const std::string& robot_file) {
   std::set<std::string> module_joint_names;
   for (std::size_t k = 1; k < chain.size(); ++k) {
     const auto& j = chain[k]->parent_joint;
-    if (j->mimic) u.fail("joint", j->name, "a joint of its own on the chain from " + base->name + " to " + tip->name +
-                                               "; it has <mimic joint=\"" + j->mimic->joint_name + "\"> (mimic joints are not modules)");
+    if (j->mimic)
+      u.fail("joint", j->name,
+             "a joint of its own on the chain from " + base->name + " to " + tip->name + "; it has <mimic joint=\"" +
+                 j->mimic->joint_name + "\"> (mimic joints are not modules)");
     if (is_module_joint(*j)) {
       module_joint_names.insert(j->name);
     } else if (j->type != urdf::Joint::FIXED) {
-      u.fail("joint", j->name, "a revolute, continuous or fixed joint on the chain from " + base->name + " to " + tip->name +
-                                   " (modules are revolute); got a " + joint_type_name(j->type) + " joint");
+      u.fail("joint", j->name,
+             "a revolute, continuous or fixed joint on the chain from " + base->name + " to " + tip->name +
+                 " (modules are revolute); got a " + joint_type_name(j->type) + " joint");
     }
   }
   if (module_joint_names.empty())
@@ -388,7 +407,8 @@ Model read_urdf_robot(const Map& top, const std::string& robot_file) {
       const Eigen::Matrix3d I_local = checked_link_inertia(*v.link, u, opt);
       const Eigen::Isometry3d inertial = v.frame * to_eigen(v.link->inertial->origin);
       const Eigen::Matrix3d R = inertial.linear();
-      joints[static_cast<std::size_t>(v.module)].body.add(v.link->inertial->mass, inertial.translation(), R * I_local * R.transpose());
+      joints[static_cast<std::size_t>(v.module)].body.add(v.link->inertial->mass, inertial.translation(),
+                                                          R * I_local * R.transpose());
     }
     if (v.module >= 0) joints[static_cast<std::size_t>(v.module)].body.links.push_back(in_quotes(v.link->name));
     for (const auto& j : v.link->child_joints) {
@@ -396,9 +416,10 @@ Model read_urdf_robot(const Map& top, const std::string& robot_file) {
       const Eigen::Isometry3d frame = v.frame * to_eigen(j->parent_to_joint_origin_transform);
       int module = v.module;
       if (j->mimic && module_joint_names.count(j->mimic->joint_name) != 0)
-        u.fail("joint", j->name, "a joint locked at zero (it is off the chain from " + base->name + " to " + tip->name +
-                                     "); it has <mimic joint=\"" + j->mimic->joint_name +
-                                     "\">, a module, so it would move. Make it fixed or put it on the chain");
+        u.fail("joint", j->name,
+               "a joint locked at zero (it is off the chain from " + base->name + " to " + tip->name +
+                   "); it has <mimic joint=\"" + j->mimic->joint_name +
+                   "\">, a module, so it would move. Make it fixed or put it on the chain");
       if (on_chain.count(c->name) != 0 && module_joint_names.count(j->name) != 0) {
         module = static_cast<int>(joints.size());
         joints.push_back(ChainJoint{j, frame, {}});
@@ -414,12 +435,13 @@ Model read_urdf_robot(const Map& top, const std::string& robot_file) {
     std::vector<std::string> chain_names;
     for (const auto& cj : joints) chain_names.push_back(cj.joint->name);
     for (const auto& e : jm.entries()) {
-      if (module_joint_names.count(e.name) == 0) jm.restrict_keys(chain_names, "naming a revolute or continuous joint of the chain in " + u.path);
+      if (module_joint_names.count(e.name) == 0)
+        jm.restrict_keys(chain_names, "naming a revolute or continuous joint of the chain in " + u.path);
       overrides.emplace(e.name, Map(e.value, {"motor", "friction"}, "a map {motor, friction}"));
     }
   }
-  const Map motor(top.require("motor", "a map {rotor_inertia, gear_ratio, torque_limits} (given to every joint)"), kMotorKeys,
-                  "a map {rotor_inertia, gear_ratio, torque_limits}");
+  const Map motor(top.require("motor", "a map {rotor_inertia, gear_ratio, torque_limits} (given to every joint)"),
+                  kMotorKeys, "a map {rotor_inertia, gear_ratio, torque_limits}");
   const std::optional<Value> friction = top.get("friction");
   auto forbid_with = [](const Map& m, const char* key, const char* option) {
     if (auto v = m.get(key))
@@ -431,7 +453,8 @@ Model read_urdf_robot(const Map& top, const std::string& robot_file) {
   if (opt.use_urdf_effort)
     forbid_with(motor, "torque_limits", "use_urdf_effort");
   else
-    (void)motor.require("torque_limits", "a list [min, max] of 2 numbers with min < max (N m, motor side), or use_urdf_effort: true");
+    (void)motor.require("torque_limits",
+                        "a list [min, max] of 2 numbers with min < max (N m, motor side), or use_urdf_effort: true");
   if (friction && opt.use_urdf_dynamics) {
     const Map f(*friction, kFrictionKeys, "a map {viscous, coulomb, stribeck, stribeck_decay, smoothing_velocity}");
     forbid_with(f, "viscous", "use_urdf_dynamics");
@@ -445,23 +468,30 @@ Model read_urdf_robot(const Map& top, const std::string& robot_file) {
     const Eigen::Vector3d axis_local(j.axis.x, j.axis.y, j.axis.z);
     if (!(axis_local.norm() > 0.0) || !axis_local.allFinite()) u.fail("joint", j.name, "a non-zero <axis xyz>");
     mod.axis = (cj.frame.linear() * axis_local).normalized();
-    const Eigen::Vector3d previous = model.modules.empty() ? Eigen::Vector3d::Zero() : Eigen::Vector3d(joints[model.modules.size() - 1].frame.translation());
+    const Eigen::Vector3d previous = model.modules.empty()
+                                         ? Eigen::Vector3d::Zero()
+                                         : Eigen::Vector3d(joints[model.modules.size() - 1].frame.translation());
     mod.origin = cj.frame.translation() - previous;
     if (!(cj.body.mass > 0.0))
-      u.fail("joint", j.name, "a module with mass: the links its joint moves (" + join(cj.body.links) +
-                                  ") have mass 0 in total; give them <inertial> masses");
+      u.fail("joint", j.name,
+             "a module with mass: the links its joint moves (" + join(cj.body.links) +
+                 ") have mass 0 in total; give them <inertial> masses");
     mod.mass = cj.body.mass;
     mod.com = cj.body.com() - cj.frame.translation();
     mod.inertia = cj.body.inertia_about_com();
     mod.inertia = 0.5 * (mod.inertia + mod.inertia.transpose()).eval();
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(mod.inertia, Eigen::EigenvaluesOnly);
     if (!(es.eigenvalues()[0] > 0.0))
-      u.fail("joint", j.name, "a module whose rigid body (links " + join(cj.body.links) +
-                                  ") has a positive definite inertia; its smallest principal moment is " +
-                                  short_number(es.eigenvalues()[0]) + " (a point mass or a line of masses)");
+      u.fail("joint", j.name,
+             "a module whose rigid body (links " + join(cj.body.links) +
+                 ") has a positive definite inertia; its smallest principal moment is " +
+                 short_number(es.eigenvalues()[0]) + " (a point mass or a line of masses)");
 
     read_motor(motor, mod, false);
-    if (friction) read_friction(Map(*friction, kFrictionKeys, "a map {viscous, coulomb, stribeck, stribeck_decay, smoothing_velocity}"), mod.friction);
+    if (friction)
+      read_friction(
+          Map(*friction, kFrictionKeys, "a map {viscous, coulomb, stribeck, stribeck_decay, smoothing_velocity}"),
+          mod.friction);
     if (auto o = overrides.find(j.name); o != overrides.end()) {
       if (auto mv = o->second.get("motor")) {
         const Map m(*mv, kMotorKeys, "a map {rotor_inertia, gear_ratio, torque_limits}");
@@ -486,8 +516,9 @@ Model read_urdf_robot(const Map& top, const std::string& robot_file) {
     }
     if (opt.use_urdf_effort) {
       if (!j.limits || !(j.limits->effort > 0.0))
-        u.fail("joint", j.name, "<limit effort> > 0 (N m, joint side), since use_urdf_effort is true; got " +
-                                    (j.limits ? short_number(j.limits->effort) : std::string("no <limit>")));
+        u.fail("joint", j.name,
+               "<limit effort> > 0 (N m, joint side), since use_urdf_effort is true; got " +
+                   (j.limits ? short_number(j.limits->effort) : std::string("no <limit>")));
       mod.rated_torque_min = -j.limits->effort / mod.gear_ratio;
       mod.rated_torque_max = j.limits->effort / mod.gear_ratio;
     }

@@ -4,8 +4,8 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
-#include <optional>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <system_error>
 
@@ -13,8 +13,8 @@
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/parser.h>
 
-#include "mrm/plant/expression.hpp"
 #include "mrm/core/words.hpp"
+#include "mrm/plant/expression.hpp"
 
 namespace mrm::io {
 namespace {
@@ -74,10 +74,14 @@ namespace {
 
 std::string range_text(Range r) {
   switch (r) {
-    case Range::any: return "a finite number";
-    case Range::positive: return "a finite number > 0";
-    case Range::non_negative: return "a finite number >= 0";
-    case Range::unit_interval: return "a finite number in [0, 1]";
+    case Range::any:
+      return "a finite number";
+    case Range::positive:
+      return "a finite number > 0";
+    case Range::non_negative:
+      return "a finite number >= 0";
+    case Range::unit_interval:
+      return "a finite number in [0, 1]";
   }
   return "a finite number";
 }
@@ -167,8 +171,8 @@ class StuckTokenGuard final : public YAML::EventHandler {
 
  private:
   const std::string& file_;
-  bool node_seen_ = false;                     // the current document's root has been reported
-  std::optional<YAML::Mark> last_null_root_;   // where the last null document's root was
+  bool node_seen_ = false;                    // the current document's root has been reported
+  std::optional<YAML::Mark> last_null_root_;  // where the last null document's root was
 };
 
 }  // namespace
@@ -231,8 +235,10 @@ void Map::read() {
     const YAML::Node val = it->second;
     const int key_line = std::max(1, mark_line(k));
     if (!k.IsScalar())
-      throw InputError(self_.file(), key_line, self_.key(), "key names that are words; got a key that is a " +
-                                                               std::string(k.IsMap() ? "map" : k.IsSequence() ? "list" : "null"));
+      throw InputError(self_.file(), key_line, self_.key(),
+                       "key names that are words; got a key that is a " + std::string(k.IsMap()        ? "map"
+                                                                                      : k.IsSequence() ? "list"
+                                                                                                       : "null"));
     const std::string name = k.Scalar();
     const std::string key = child_key(self_.key(), name);
     const auto [seen, fresh] = index_.try_emplace(name, entries_.size());
@@ -293,10 +299,17 @@ double read_number(const Value& v, Range range, const std::string& unit) {
   if (ec != std::errc() || ptr != sv.data() + sv.size() || sv.empty() || !std::isfinite(x)) v.fail_got(expected);
   bool ok = true;
   switch (range) {
-    case Range::any: break;
-    case Range::positive: ok = x > 0.0; break;
-    case Range::non_negative: ok = x >= 0.0; break;
-    case Range::unit_interval: ok = x >= 0.0 && x <= 1.0; break;
+    case Range::any:
+      break;
+    case Range::positive:
+      ok = x > 0.0;
+      break;
+    case Range::non_negative:
+      ok = x >= 0.0;
+      break;
+    case Range::unit_interval:
+      ok = x >= 0.0 && x <= 1.0;
+      break;
   }
   if (!ok) v.fail_got(expected);
   return x;
@@ -356,8 +369,7 @@ std::string read_choice(const Value& v, const std::vector<std::string>& choices)
 std::vector<Value> read_list(const Value& v, int n, const std::string& expected) {
   if (!v.is_list()) v.fail_got(expected);
   const std::size_t size = v.node().size();
-  if (n >= 0 && size != static_cast<std::size_t>(n))
-    v.fail(expected + "; got a list of " + std::to_string(size));
+  if (n >= 0 && size != static_cast<std::size_t>(n)) v.fail(expected + "; got a list of " + std::to_string(size));
   if (n < 0 && size == 0) v.fail(expected + "; got an empty list");
   std::vector<Value> out;
   out.reserve(size);

@@ -23,7 +23,7 @@ namespace mrm::io {
 // A value that an override put (or a map it created) in the tree: it and everything under it
 // are reported at `where` (the override's file and line; its key path replaces `path`).
 struct Pin {
-  std::string path;      // the key as this document's Values name it, e.g. "modules[2].link.mass"
+  std::string path;  // the key as this document's Values name it, e.g. "modules[2].link.mass"
   SourceLocation where;
 };
 using Pins = std::vector<Pin>;
@@ -31,8 +31,7 @@ using Pins = std::vector<Pin>;
 // A YAML value and its location.
 class Value {
  public:
-  Value(YAML::Node node, std::string file, std::string key, int line,
-        std::shared_ptr<const Pins> pins = nullptr)
+  Value(YAML::Node node, std::string file, std::string key, int line, std::shared_ptr<const Pins> pins = nullptr)
       : node_(std::move(node)), file_(std::move(file)), key_(std::move(key)), line_(line), pins_(std::move(pins)) {}
 
   const YAML::Node& node() const noexcept { return node_; }

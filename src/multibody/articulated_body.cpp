@@ -30,14 +30,14 @@ inline S3 rotational_inertia_moved(const S3& A, const V3& mc, double m, const V3
   const double im = 1.0 / m, dsq = (dot(mcp, mcp) - dot(mc, mc)) * im;
   return {A.xx + dsq - (mcp.x * mcp.x - mc.x * mc.x) * im, A.yy + dsq - (mcp.y * mcp.y - mc.y * mc.y) * im,
           A.zz + dsq - (mcp.z * mcp.z - mc.z * mc.z) * im, A.xy - (mcp.x * mcp.y - mc.x * mc.y) * im,
-          A.xz - (mcp.x * mcp.z - mc.x * mc.z) * im,        A.yz - (mcp.y * mcp.z - mc.y * mc.z) * im};
+          A.xz - (mcp.x * mcp.z - mc.x * mc.z) * im,       A.yz - (mcp.y * mcp.z - mc.y * mc.z) * im};
 }
 
 // The tip's I^a c moved to p_{i-1} (moment += r x force), for I^a = I - U X^T / D with the
 // tip's own inertia I: I^a c = I c - U (X . c) / D, I c = [A cn + mc x cf; cn x mc + m cf].
 // xc_over_D is (X . c) / D (X = U, or V in the coupled variant).
-inline void tip_bias_moved(const S3& A, const V3& mc, double m, const V3& cn, const V3& cf, const V3& r,
-                           const V3& Ua, const V3& Ub, double xc_over_D, V3& moment, V3& force) noexcept {
+inline void tip_bias_moved(const S3& A, const V3& mc, double m, const V3& cn, const V3& cf, const V3& r, const V3& Ua,
+                           const V3& Ub, double xc_over_D, V3& moment, V3& force) noexcept {
   force = cross(cn, mc) + m * cf - xc_over_D * Ub;
   moment = A * cn + cross(mc, cf) - xc_over_D * Ua + cross(r, force);
 }
@@ -166,7 +166,8 @@ bool aba_factor(const Model& model, DynamicsData& d, const Eigen::VectorXd& q, c
       const V3 ua = inv_D * Uap, ub = inv_D * Ub;
       cA = S3{Ap.xx - ua.x * Uap.x, Ap.yy - ua.y * Uap.y, Ap.zz - ua.z * Uap.z,
               Ap.xy - ua.x * Uap.y, Ap.xz - ua.x * Uap.z, Ap.yz - ua.y * Uap.z};
-      cB = M3{V3{0.0, mcp.z, -mcp.y} - Ub.x * ua, V3{-mcp.z, 0.0, mcp.x} - Ub.y * ua, V3{mcp.y, -mcp.x, 0.0} - Ub.z * ua};
+      cB = M3{V3{0.0, mcp.z, -mcp.y} - Ub.x * ua, V3{-mcp.z, 0.0, mcp.x} - Ub.y * ua,
+              V3{mcp.y, -mcp.x, 0.0} - Ub.z * ua};
       cC = S3{m - ub.x * Ub.x, m - ub.y * Ub.y, m - ub.z * Ub.z, -ub.x * Ub.y, -ub.x * Ub.z, -ub.y * Ub.z};
       continue;
     }
@@ -304,7 +305,7 @@ bool aba_factor_coupled(const Model& model, DynamicsData& d, const Eigen::Vector
     const M3 Bo = skew(mc);  // the link's own B = m [rc]x; its own E = B^T = -B
     const M3 A = full(lds(L.A)) + cA, B = cB + Bo, E = cE - Bo;
     const M3 C{cC.c0 + V3{m, 0, 0}, cC.c1 + V3{0, m, 0}, cC.c2 + V3{0, 0, m}};
-    const V3 Ua = A * z, Ue = E * z;                          // U = I^A S
+    const V3 Ua = A * z, Ue = E * z;                           // U = I^A S
     const V3 Va = tmul(A, z) + kappa[i] * z, Vb = tmul(B, z);  // V = I^A^T S + kappa S
     st(L.Ua, Ua);
     st(L.Ub, Ue);

@@ -9,7 +9,6 @@ namespace mrm {
 
 using namespace dynamics_kernels;
 
-
 DynamicsData::DynamicsData(const Model& model) : n(model.dof()) {
   const auto un = static_cast<std::size_t>(n);
   R.assign(un, Eigen::Matrix3d::Identity());
@@ -35,14 +34,15 @@ DynamicsData::DynamicsData(const Model& model) : n(model.dof()) {
   base_inertia_axis.setZero();
   for (std::size_t k = 0; k < un && k < model.modules.size(); ++k) {
     const JointModule& m = model.modules[k];
-    const Eigen::Matrix3d J = m.inertia + m.mass * (m.com.squaredNorm() * Eigen::Matrix3d::Identity() - m.com * m.com.transpose());
+    const Eigen::Matrix3d J =
+        m.inertia + m.mass * (m.com.squaredNorm() * Eigen::Matrix3d::Identity() - m.com * m.com.transpose());
     inertia_about_origin[k] = J;
     if (k == 0) base_inertia_axis = J * m.axis;
     const Eigen::Matrix3d& Ic = m.inertia;
-    inertia_diagonal[k] = Ic(0, 1) == 0.0 && Ic(0, 2) == 0.0 && Ic(1, 2) == 0.0 && Ic(1, 0) == 0.0 && Ic(2, 0) == 0.0 &&
-                          Ic(2, 1) == 0.0;
-    inertia_about_origin_diagonal[k] = J(0, 1) == 0.0 && J(0, 2) == 0.0 && J(1, 2) == 0.0 && J(1, 0) == 0.0 &&
-                                       J(2, 0) == 0.0 && J(2, 1) == 0.0;
+    inertia_diagonal[k] =
+        Ic(0, 1) == 0.0 && Ic(0, 2) == 0.0 && Ic(1, 2) == 0.0 && Ic(1, 0) == 0.0 && Ic(2, 0) == 0.0 && Ic(2, 1) == 0.0;
+    inertia_about_origin_diagonal[k] =
+        J(0, 1) == 0.0 && J(0, 2) == 0.0 && J(1, 2) == 0.0 && J(1, 0) == 0.0 && J(2, 0) == 0.0 && J(2, 1) == 0.0;
     const Eigen::Vector3d& a = m.axis;
     for (int j = 0; j < 3; ++j) {
       const Eigen::Vector3d e = Eigen::Vector3d::Unit(j);
@@ -51,7 +51,6 @@ DynamicsData::DynamicsData(const Model& model) : n(model.dof()) {
     }
   }
 }
-
 
 double rotor_coupling_acceleration(const DynamicsData& data, int i, const Eigen::VectorXd& ddq,
                                    const Eigen::VectorXd& dq) noexcept {
@@ -82,8 +81,8 @@ void forward_kinematics(const Model& model, DynamicsData& d, const Eigen::Vector
     stm(d.R[k], R);
     st(d.c[k], p + R * ld(m.com));
     const Eigen::Matrix3d& Il = m.inertia;
-    sts(d.I[k], d.inertia_diagonal[k] ? rotate_diagonal_inertia(R, Il(0, 0), Il(1, 1), Il(2, 2))
-                                      : rotate_inertia(R, ldm(Il)));
+    sts(d.I[k],
+        d.inertia_diagonal[k] ? rotate_diagonal_inertia(R, Il(0, 0), Il(1, 1), Il(2, 2)) : rotate_inertia(R, ldm(Il)));
     Rp = R;
     pp = p;
   }
@@ -164,8 +163,8 @@ void crba(const Model& model, DynamicsData& d) noexcept {
     const auto k = static_cast<std::size_t>(i);
     const V3 pi = ld(d.p[k]), zi = ld(d.z[k]);
     const V3 r = ld(d.cc[k]) - pi;
-    const V3 F = d.cm[k] * cross(zi, r);               // N per rad/s^2
-    const V3 N = lds(d.cI[k]) * zi + cross(r, F);      // about p_i
+    const V3 F = d.cm[k] * cross(zi, r);           // N per rad/s^2
+    const V3 N = lds(d.cI[k]) * zi + cross(r, F);  // about p_i
     for (int j = 0; j <= i; ++j) {
       const auto l = static_cast<std::size_t>(j);
       const double Mji = dot(ld(d.z[l]), N + cross(pi - ld(d.p[l]), F));

@@ -52,7 +52,7 @@ inline void stm(Eigen::Matrix3d& out, const M3& m) {
 inline M3 operator+(const M3& a, const M3& b) { return {a.c0 + b.c0, a.c1 + b.c1, a.c2 + b.c2}; }
 inline M3 operator-(const M3& a, const M3& b) { return {a.c0 - b.c0, a.c1 - b.c1, a.c2 - b.c2}; }
 inline M3 skew(const V3& a) { return {{0.0, a.z, -a.y}, {-a.z, 0.0, a.x}, {a.y, -a.x, 0.0}}; }  // [a]x
-inline M3 minus_outer(const M3& m, const V3& u, const V3& v) {  // m - u v^T
+inline M3 minus_outer(const M3& m, const V3& u, const V3& v) {                                  // m - u v^T
   return {m.c0 - v.x * u, m.c1 - v.y * u, m.c2 - v.z * u};
 }
 inline M3 cross_left(const V3& r, const M3& m) { return {cross(r, m.c0), cross(r, m.c1), cross(r, m.c2)}; }  // [r]x m
@@ -105,7 +105,6 @@ inline S3 parallel_axis(const S3& I, double m, const V3& r) {
           I.xy - m * r.x * r.y,        I.xz - m * r.x * r.z,        I.yz - m * r.y * r.z};
 }
 
-
 // sin(q) and cos(q) (see forward_kinematics in dynamics.hpp).
 inline void sin_cos(double q, DynamicsData::AngleCell& memo, double& s, double& c) {
   if (!(std::abs(q) < 1e6)) {  // far outside any joint range (or not finite): libm directly
@@ -129,17 +128,35 @@ inline void sin_cos(double q, DynamicsData::AngleCell& memo, double& s, double& 
 
 // One joint of the kinematic chain: from the previous frame (Rp, pp) to joint i's (R, p, z),
 // given s = sin q_i, co = cos q_i.
-[[gnu::always_inline]] inline void joint_frame(const JointModule& m, int kind, double s, double co, const M3& Rp, const V3& pp, M3& R, V3& p,
-                        V3& z) {
+[[gnu::always_inline]] inline void joint_frame(const JointModule& m, int kind, double s, double co, const M3& Rp,
+                                               const V3& pp, M3& R, V3& p, V3& z) {
   p = pp + Rp * ld(m.origin);
   switch (kind) {
     // About +-e_a: Rp times a plane rotation of the two other axes.
-    case 0: z = Rp.c0; R = {Rp.c0, co * Rp.c1 + s * Rp.c2, co * Rp.c2 - s * Rp.c1}; break;
-    case 1: z = Rp.c1; R = {co * Rp.c0 - s * Rp.c2, Rp.c1, co * Rp.c2 + s * Rp.c0}; break;
-    case 2: z = Rp.c2; R = {co * Rp.c0 + s * Rp.c1, co * Rp.c1 - s * Rp.c0, Rp.c2}; break;
-    case 3: z = -Rp.c0; R = {Rp.c0, co * Rp.c1 - s * Rp.c2, co * Rp.c2 + s * Rp.c1}; break;
-    case 4: z = -Rp.c1; R = {co * Rp.c0 + s * Rp.c2, Rp.c1, co * Rp.c2 - s * Rp.c0}; break;
-    case 5: z = -Rp.c2; R = {co * Rp.c0 - s * Rp.c1, co * Rp.c1 + s * Rp.c0, Rp.c2}; break;
+    case 0:
+      z = Rp.c0;
+      R = {Rp.c0, co * Rp.c1 + s * Rp.c2, co * Rp.c2 - s * Rp.c1};
+      break;
+    case 1:
+      z = Rp.c1;
+      R = {co * Rp.c0 - s * Rp.c2, Rp.c1, co * Rp.c2 + s * Rp.c0};
+      break;
+    case 2:
+      z = Rp.c2;
+      R = {co * Rp.c0 + s * Rp.c1, co * Rp.c1 - s * Rp.c0, Rp.c2};
+      break;
+    case 3:
+      z = -Rp.c0;
+      R = {Rp.c0, co * Rp.c1 - s * Rp.c2, co * Rp.c2 + s * Rp.c1};
+      break;
+    case 4:
+      z = -Rp.c1;
+      R = {co * Rp.c0 + s * Rp.c2, Rp.c1, co * Rp.c2 - s * Rp.c0};
+      break;
+    case 5:
+      z = -Rp.c2;
+      R = {co * Rp.c0 - s * Rp.c1, co * Rp.c1 + s * Rp.c0, Rp.c2};
+      break;
     default: {
       // Rodrigues: Rp (cos I + sin [a]x + (1 - cos) a a^T)
       //          = cos Rp + sin [z]x Rp + (1 - cos) z a^T, with z = Rp a (the axis is
@@ -169,6 +186,5 @@ inline S3 rotate_inertia(const M3& R, const M3& J) {
           a0.z * R.c0.z + a1.z * R.c1.z + a2.z * R.c2.z, a0.x * R.c0.y + a1.x * R.c1.y + a2.x * R.c2.y,
           a0.x * R.c0.z + a1.x * R.c1.z + a2.x * R.c2.z, a0.y * R.c0.z + a1.y * R.c1.z + a2.y * R.c2.z};
 }
-
 
 }  // namespace mrm::dynamics_kernels

@@ -132,8 +132,9 @@ void check_replaceable(const fs::path& target, const std::string& dir_as_given) 
     for (const auto& f : files_under(target))
       if (!ours.count(f))
         throw InputError(kOutOption, "a new directory, an empty one, or one mrm-ftc wrote (every file listed in its " +
-                                         std::string(OutputTransaction::kMarkerName) + "); got " + in_quotes(dir_as_given) +
-                                         ", which holds " + in_quotes(f) + " (not written by mrm-ftc; remove it or choose another directory)");
+                                         std::string(OutputTransaction::kMarkerName) + "); got " +
+                                         in_quotes(dir_as_given) + ", which holds " + in_quotes(f) +
+                                         " (not written by mrm-ftc; remove it or choose another directory)");
   } catch (const fs::filesystem_error& e) {
     throw std::runtime_error("cannot read the output directory " + dir_as_given + ": " + e.code().message());
   }
@@ -185,7 +186,9 @@ OutputTransaction::OutputTransaction(std::string dir) : dir_(std::move(dir)) {
   std::error_code ec;
   if (fs::is_symlink(target, ec)) {
     target = fs::canonical(target, ec);
-    if (ec) throw InputError(kOutOption, "a directory to write the outputs in; got " + in_quotes(dir_) + ", a broken symbolic link");
+    if (ec)
+      throw InputError(kOutOption,
+                       "a directory to write the outputs in; got " + in_quotes(dir_) + ", a broken symbolic link");
   }
   if (!target.has_filename() || target == target.parent_path())
     throw InputError(kOutOption, "a directory other than the root; got " + in_quotes(dir_));
@@ -199,7 +202,8 @@ OutputTransaction::OutputTransaction(std::string dir) : dir_(std::move(dir)) {
   }
   const std::string base = target.filename().string();
   remove_stale_staging(parent, base);
-  staging_ = (parent / (base + kStagingInfix + std::to_string(::getpid()) + "-" + std::to_string(g_sequence++))).string();
+  staging_ =
+      (parent / (base + kStagingInfix + std::to_string(::getpid()) + "-" + std::to_string(g_sequence++))).string();
   remove_tree(staging_);  // our PID's name: a leftover of an earlier process with the same PID
   if (!fs::create_directory(staging_, ec))
     throw std::runtime_error("cannot create the output directory " + dir_ + " (staging beside it): " + ec.message());
@@ -251,8 +255,10 @@ void OutputTransaction::commit() {
   if (rc != 0) {
     const int err = errno;
     if (err == EINVAL || err == ENOSYS || err == EOPNOTSUPP)
-      throw std::runtime_error("cannot replace " + dir_ + " in one step: its file system does not support "
-                               "renameat2(RENAME_EXCHANGE) (" + std::strerror(err) + "); write to a new directory");
+      throw std::runtime_error("cannot replace " + dir_ +
+                               " in one step: its file system does not support "
+                               "renameat2(RENAME_EXCHANGE) (" +
+                               std::strerror(err) + "); write to a new directory");
     throw std::runtime_error("cannot replace " + dir_ + ": " + std::strerror(err));
   }
   committed_ = true;

@@ -114,7 +114,7 @@ void CsvTrajectoryWriter::write_text() {
 
 void CsvTrajectoryWriter::end(const Simulator&) {
   if (filling_rows_ > 0) hand_over();  // formats in the loop when there is no formatter thread
-  stop_formatter();                     // formats a block still pending, then returns
+  stop_formatter();                    // formats a block still pending, then returns
   write_text();
   if (std::fflush(file_) != 0) ok_ = false;
 }

@@ -91,8 +91,8 @@ void disturb(const PlantModel& pm, PlantData& pd) noexcept {
 
 }  // namespace
 
-void plant_actuate(const PlantModel& pm, PlantData& pd, double t, const Eigen::VectorXd& q,
-                   const Eigen::VectorXd& dq, const Eigen::VectorXd& u) noexcept {
+void plant_actuate(const PlantModel& pm, PlantData& pd, double t, const Eigen::VectorXd& q, const Eigen::VectorXd& dq,
+                   const Eigen::VectorXd& u) noexcept {
   detail::PlantInternal& in = detail::internal(pd);
   const bool has_expr = !in.disturbance_expr.empty() || !in.fault_expr.empty();
   if (!has_expr && pm.faults.empty()) {  // saturation only: cheaper than any reuse check

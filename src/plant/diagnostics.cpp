@@ -15,7 +15,8 @@ void plant_system_matrix(const PlantModel& pm, PlantData& pd, const Eigen::Vecto
     A(i, i) += in.armature[i];
     if (!model.rotor_coupling) continue;
     for (int j = 0; j < i; ++j)
-      A(i, j) += in.gear[i] * in.rotor[i] * pd.dyn.z[static_cast<std::size_t>(i)].dot(pd.dyn.z[static_cast<std::size_t>(j)]);
+      A(i, j) +=
+          in.gear[i] * in.rotor[i] * pd.dyn.z[static_cast<std::size_t>(i)].dot(pd.dyn.z[static_cast<std::size_t>(j)]);
   }
 }
 

@@ -11,9 +11,12 @@ namespace {
 // coefficient times a finite exp or tanh adds an exact zero).
 inline double friction_of(const Friction& f, unsigned char kind, double dq) noexcept {
   switch (kind) {
-    case 0: return f.viscous * dq;
-    case 1: return f.viscous * dq + f.coulomb * std::tanh(dq / f.smoothing_velocity);
-    default: return friction_torque(f, dq);
+    case 0:
+      return f.viscous * dq;
+    case 1:
+      return f.viscous * dq + f.coulomb * std::tanh(dq / f.smoothing_velocity);
+    default:
+      return friction_torque(f, dq);
   }
 }
 }  // namespace

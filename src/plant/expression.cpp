@@ -53,11 +53,13 @@ std::vector<VariableBinding> compile(mu::Parser& parser, const std::string& text
   try {
     define_expression_constants(parser, constants);
     for (const auto& b : bindings) parser.DefineVar(b.name, b.address);
-    if (assigns(text)) throw mu::ParserError("assignment ('=', '+=', ...) is not allowed: expressions are pure (compare with ==)");
+    if (assigns(text))
+      throw mu::ParserError("assignment ('=', '+=', ...) is not allowed: expressions are pure (compare with ==)");
     parser.SetExpr(text);
     (void)parser.Eval();  // parses first, so that a parse error is reported as the evaluation sees it
     // muParser's top-level comma gives several results ("1,2"); a function's argument commas do not.
-    if (parser.GetNumResults() != 1) throw mu::ParserError("a single value, not a list (',' separates only a function's arguments)");
+    if (parser.GetNumResults() != 1)
+      throw mu::ParserError("a single value, not a list (',' separates only a function's arguments)");
     std::vector<VariableBinding> reads;
     for (const auto& [name, address] : parser.GetUsedVar()) reads.push_back({name, address});
     // GetUsedVar() parses again and leaves the parser in its parse-on-eval mode: this Eval builds
@@ -71,15 +73,14 @@ std::vector<VariableBinding> compile(mu::Parser& parser, const std::string& text
     const std::string problem = e.GetCode() == mu::ecUNASSIGNABLE_TOKEN
                                     ? "unknown variable or function \"" + excerpt(e.GetToken()) + "\""
                                     : excerpt(e.GetMsg(), 2 * kExcerptChars);  // it may quote a long token
-    throw InputError(where, "a valid expression of " +
-                                (allowed.empty() ? std::string("no variables") : allowed) +
+    throw InputError(where, "a valid expression of " + (allowed.empty() ? std::string("no variables") : allowed) +
                                 "; \"" + excerpt(text) + "\": " + problem);
   }
 }
 }  // namespace
 
-Expression::Expression(const std::string& text, const std::vector<std::string>& variables,
-                       const SourceLocation& where, const std::vector<NamedConstant>& constants)
+Expression::Expression(const std::string& text, const std::vector<std::string>& variables, const SourceLocation& where,
+                       const std::vector<NamedConstant>& constants)
     : text_(text), vars_(variables.size(), 0.0), impl_(std::make_unique<Impl>()) {
   std::vector<VariableBinding> bindings;
   for (std::size_t k = 0; k < variables.size(); ++k) bindings.push_back({variables[k], &vars_[k]});
@@ -112,8 +113,8 @@ void define_expression_constants(mu::Parser& parser, const std::vector<NamedCons
 bool is_reserved_expression_name(const std::string& name) {
   for (const char* var : {"dtheta", "theta", "tau"}) {  // with or without a joint number
     const std::size_t n = std::char_traits<char>::length(var);
-    if (name.compare(0, n, var) == 0 &&
-        std::all_of(name.begin() + static_cast<std::ptrdiff_t>(n), name.end(), [](unsigned char c) { return std::isdigit(c); }))
+    if (name.compare(0, n, var) == 0 && std::all_of(name.begin() + static_cast<std::ptrdiff_t>(n), name.end(),
+                                                    [](unsigned char c) { return std::isdigit(c); }))
       return true;
   }
   if (name == "t" || name == "pi") return true;

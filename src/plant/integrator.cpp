@@ -28,8 +28,8 @@ PlantStatus later_stage(const PlantModel& pm, PlantData& pd, double t, const Eig
 }
 }  // namespace
 
-PlantStatus plant_step(const PlantModel& pm, PlantData& pd, PlantState& x, double t, double h,
-                       const Eigen::VectorXd& u, Integrator integrator) noexcept {
+PlantStatus plant_step(const PlantModel& pm, PlantData& pd, PlantState& x, double t, double h, const Eigen::VectorXd& u,
+                       Integrator integrator) noexcept {
   MRM_REALTIME_VIOLATION_FOR_TESTS();
   if (integrator == Integrator::semi_implicit_euler) {
     const PlantStatus st = plant_forward(pm, pd, t, x.q, x.dq, u);

@@ -8,9 +8,12 @@ namespace mrm {
 
 const char* to_string(PlantStatus s) noexcept {
   switch (s) {
-    case PlantStatus::ok: return "ok";
-    case PlantStatus::non_finite: return "non_finite";
-    case PlantStatus::singular: return "singular";
+    case PlantStatus::ok:
+      return "ok";
+    case PlantStatus::non_finite:
+      return "non_finite";
+    case PlantStatus::singular:
+      return "singular";
   }
   return "unknown";
 }
@@ -18,10 +21,8 @@ const char* to_string(PlantStatus s) noexcept {
 namespace {
 // Bindings of plant_expression_variables() for joint i to the shared buffers in `in`.
 std::vector<VariableBinding> joint_bindings(detail::PlantInternal& in, int i, int n) {
-  std::vector<VariableBinding> b{{"t", &in.expr_t},
-                                 {"theta", &in.expr_theta[i]},
-                                 {"dtheta", &in.expr_dtheta[i]},
-                                 {"tau", &in.expr_tau[i]}};
+  std::vector<VariableBinding> b{
+      {"t", &in.expr_t}, {"theta", &in.expr_theta[i]}, {"dtheta", &in.expr_dtheta[i]}, {"tau", &in.expr_tau[i]}};
   for (int j = 0; j < n; ++j) b.push_back({"theta" + std::to_string(j + 1), &in.expr_theta[j]});
   for (int j = 0; j < n; ++j) b.push_back({"dtheta" + std::to_string(j + 1), &in.expr_dtheta[j]});
   return b;
@@ -31,10 +32,32 @@ std::vector<VariableBinding> joint_bindings(detail::PlantInternal& in, int i, in
 PlantData::PlantData(const PlantModel& pm) : dyn(pm.model) {
   detail::PlantInternal& in = internal_;
   const int n = pm.model.dof();
-  for (Eigen::VectorXd* v : {&limit_min, &limit_max, &tau_sat, &tau, &phi, &d, &friction, &ddq, &tau_s, &joint_force,
-                             &in.gear, &in.rotor, &in.armature, &in.kappa, &in.state_q, &in.state_dq, &in.actuation_q,
-                             &in.actuation_dq, &in.actuation_u, &in.expr_theta, &in.expr_dtheta, &in.expr_tau,
-                             &in.rk4_sum_q, &in.rk4_sum_dq, &in.stage.q, &in.stage.dq})
+  for (Eigen::VectorXd* v : {&limit_min,
+                             &limit_max,
+                             &tau_sat,
+                             &tau,
+                             &phi,
+                             &d,
+                             &friction,
+                             &ddq,
+                             &tau_s,
+                             &joint_force,
+                             &in.gear,
+                             &in.rotor,
+                             &in.armature,
+                             &in.kappa,
+                             &in.state_q,
+                             &in.state_dq,
+                             &in.actuation_q,
+                             &in.actuation_dq,
+                             &in.actuation_u,
+                             &in.expr_theta,
+                             &in.expr_dtheta,
+                             &in.expr_tau,
+                             &in.rk4_sum_q,
+                             &in.rk4_sum_dq,
+                             &in.stage.q,
+                             &in.stage.dq})
     *v = Eigen::VectorXd::Zero(n);
   failed.assign(static_cast<std::size_t>(n), 0);
   in.friction_kind.assign(static_cast<std::size_t>(n), 2);
@@ -44,15 +67,14 @@ PlantData::PlantData(const PlantModel& pm) : dyn(pm.model) {
     in.rotor[i] = m.rotor_inertia;
     in.armature[i] = m.rotor_inertia * m.gear_ratio * m.gear_ratio;
     in.kappa[i] = pm.model.rotor_coupling ? m.gear_ratio * m.rotor_inertia : 0.0;
-    in.friction_kind[static_cast<std::size_t>(i)] =
-        m.friction.stribeck != 0.0 ? 2 : m.friction.coulomb != 0.0 ? 1 : 0;
+    in.friction_kind[static_cast<std::size_t>(i)] = m.friction.stribeck != 0.0 ? 2 : m.friction.coulomb != 0.0 ? 1 : 0;
   }
   if (pm.disturbance.given) {
     for (int i = 0; i < n; ++i) {
       SourceLocation where = pm.disturbance.where;
       where.key = "disturbance.torque[" + std::to_string(i) + "]";
-      in.disturbance_expr.emplace_back(pm.disturbance.torque[static_cast<std::size_t>(i)], joint_bindings(in, i, n), where,
-                                       pm.parameters);
+      in.disturbance_expr.emplace_back(pm.disturbance.torque[static_cast<std::size_t>(i)], joint_bindings(in, i, n),
+                                       where, pm.parameters);
       in.disturbance_memo.push_back(detail::make_memo(in.disturbance_expr.back()));
     }
   }

@@ -30,7 +30,8 @@ ComputedTorqueController::ComputedTorqueController(const Model& model, const std
   kd_.resize(n_);
   for (int i = 0; i < n_; ++i) {
     const ComputedTorqueGains& g = gains[static_cast<std::size_t>(i)];
-    if (const GainProblem p = g.validate()) throw std::invalid_argument("computed_torque: gain " + p.gain + ": " + p.expected);
+    if (const GainProblem p = g.validate())
+      throw std::invalid_argument("computed_torque: gain " + p.gain + ": " + p.expected);
     kp_[i] = g.kp;
     kd_[i] = g.kd;
   }
@@ -42,13 +43,15 @@ ComputedTorqueController::ComputedTorqueController(const Model& model, const std
 
 void ComputedTorqueController::reset(const ArmSignals& /*initial*/) noexcept {}
 
-ControlStatus ComputedTorqueController::update(const ArmSignals& in, double dt, Eigen::Ref<Eigen::VectorXd> u) noexcept {
+ControlStatus ComputedTorqueController::update(const ArmSignals& in, double dt,
+                                               Eigen::Ref<Eigen::VectorXd> u) noexcept {
   MRM_REALTIME_VIOLATION_FOR_TESTS();
   if (!(std::isfinite(dt) && dt > 0.0)) return ControlStatus::invalid_period;
   // Same-size assignments into preallocated vectors: no allocation.
   q_ = in.q;
   dq_ = in.dq;
-  for (int i = 0; i < n_; ++i) a_[i] = in.ddq_ref[i] - kd_[i] * (in.dq[i] - in.dq_ref[i]) - kp_[i] * (in.q[i] - in.q_ref[i]);
+  for (int i = 0; i < n_; ++i)
+    a_[i] = in.ddq_ref[i] - kd_[i] * (in.dq[i] - in.dq_ref[i]) - kp_[i] * (in.q[i] - in.q_ref[i]);
   forward_kinematics(model_, data_, q_);
   rnea(model_, data_, dq_, a_, 1.0, tau_);  // link side: M a + C dq + G
   for (int i = 0; i < n_; ++i) {

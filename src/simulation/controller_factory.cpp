@@ -34,8 +34,8 @@ std::unique_ptr<ArmController> make_controller(const ControllerSpec& spec, const
   if (ctx.model.dof() <= 0) throw InputError(spec.where, "a controller needs a robot with at least one joint");
   for (const auto& c : kControllers)
     if (spec.type == c.type) return c.make(spec, ctx);
-  throw InputError(spec.where, fmt::format("a controller type: one of {} (got \"{}\")", fmt::join(controller_types(), ", "),
-                                           excerpt(spec.type)));
+  throw InputError(spec.where, fmt::format("a controller type: one of {} (got \"{}\")",
+                                           fmt::join(controller_types(), ", "), excerpt(spec.type)));
 }
 
 }  // namespace mrm

@@ -1,9 +1,8 @@
 #pragma once
 // The shape every decentralized controller's factory shares: per-joint gains start from the
-// spec's preset (the defaults, or the paper's values) with each module's own motor (rotor inertia, gear ratio), the scenario's
-// `controller.gains` override them, the controller reads its options, unknown names are
-// rejected, every joint's gains are validated (InputError at the overriding entry), and one
-// JointController is built per module.
+// spec's preset (the defaults, or the paper's values) with each module's own motor (rotor inertia, gear ratio), the
+// scenario's `controller.gains` override them, the controller reads its options, unknown names are rejected, every
+// joint's gains are validated (InputError at the overriding entry), and one JointController is built per module.
 #include <memory>
 #include <vector>
 

@@ -1,8 +1,8 @@
 #include "mrm/simulation/gain_reader.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 
 #include "mrm/core/words.hpp"
 
@@ -105,8 +105,8 @@ void GainReader::fail(const GainProblem& problem, int joint) const {
 
 void require_reference(const ControllerSpec& spec, bool has_reference) {
   if (!has_reference)
-    throw InputError(spec.where, "the " + spec.type +
-                                     " controller follows a reference: the scenario needs a `reference` section");
+    throw InputError(spec.where,
+                     "the " + spec.type + " controller follows a reference: the scenario needs a `reference` section");
 }
 
 }  // namespace mrm

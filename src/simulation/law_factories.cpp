@@ -28,26 +28,25 @@ std::unique_ptr<ArmController> make_nn_itsmc_controller(const ControllerSpec& sp
                                   : LoopResolution::full;
     return options;
   };
-  return make_decentralized<NnItsmcGains>(spec, ctx, "nn_itsmc", read_options,
-                                          [](const NnItsmcGains& g, const NnItsmcOptions& o) {
-                                            return std::make_unique<NnItsmcJointController>(g, o);
-                                          });
+  return make_decentralized<NnItsmcGains>(
+      spec, ctx, "nn_itsmc", read_options,
+      [](const NnItsmcGains& g, const NnItsmcOptions& o) { return std::make_unique<NnItsmcJointController>(g, o); });
 }
 
 std::unique_ptr<ArmController> make_pid_smc_controller(const ControllerSpec& spec, const ControllerContext& ctx) {
-  return make_decentralized<PidSmcGains>(spec, ctx, "pid_smc", read_sliding_mode_options,
-                                         [](PidSmcGains g, const SlidingModeOptions& o) {
-                                           g.k_switch = o.joint_acceleration(g.k_switch, jtf_input_gain(g.rotor_inertia, g.gear_ratio));
-                                           return std::make_unique<PidSmcJointController>(g, o.switching);
-                                         });
+  return make_decentralized<PidSmcGains>(
+      spec, ctx, "pid_smc", read_sliding_mode_options, [](PidSmcGains g, const SlidingModeOptions& o) {
+        g.k_switch = o.joint_acceleration(g.k_switch, jtf_input_gain(g.rotor_inertia, g.gear_ratio));
+        return std::make_unique<PidSmcJointController>(g, o.switching);
+      });
 }
 
 std::unique_ptr<ArmController> make_nftsmc_controller(const ControllerSpec& spec, const ControllerContext& ctx) {
-  return make_decentralized<NftsmcGains>(spec, ctx, "nftsmc", read_sliding_mode_options,
-                                        [](NftsmcGains g, const SlidingModeOptions& o) {
-                                          g.k = o.joint_acceleration(g.k, jtf_input_gain(g.rotor_inertia, g.gear_ratio));
-                                          return std::make_unique<NftsmcJointController>(g, o.switching);
-                                        });
+  return make_decentralized<NftsmcGains>(
+      spec, ctx, "nftsmc", read_sliding_mode_options, [](NftsmcGains g, const SlidingModeOptions& o) {
+        g.k = o.joint_acceleration(g.k, jtf_input_gain(g.rotor_inertia, g.gear_ratio));
+        return std::make_unique<NftsmcJointController>(g, o.switching);
+      });
 }
 
 std::unique_ptr<ArmController> make_pd_jtf_controller(const ControllerSpec& spec, const ControllerContext& ctx) {

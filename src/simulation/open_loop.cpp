@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "mrm/core/input_error.hpp"
 #include "../realtime_violation.hpp"
+#include "mrm/core/input_error.hpp"
 
 namespace mrm {
 
@@ -28,7 +28,8 @@ std::unique_ptr<ArmController> make_open_loop_controller(const ControllerSpec& s
   if (static_cast<int>(spec.torque.size()) != n) {
     SourceLocation where = spec.where;
     where.key = "controller.torque";
-    throw InputError(where, "a list of " + std::to_string(n) + " torque expressions of t (motor side, N m), one per joint");
+    throw InputError(where,
+                     "a list of " + std::to_string(n) + " torque expressions of t (motor side, N m), one per joint");
   }
   for (const auto& g : spec.gains) throw InputError(g.where, "no gains: open_loop takes only controller.torque");
   for (const auto& o : spec.options) throw InputError(o.where, "no options: open_loop takes only controller.torque");

@@ -149,8 +149,8 @@ RunSummary Simulator::run(TrajectorySink* sink) {
     if (ps != PlantStatus::ok || too_fast || !x_.q.allFinite()) {
       summary.diverged = true;
       summary.diverged_at = static_cast<double>(k_ + 1) * dt_;
-      summary.diverged_reason = ps != PlantStatus::ok ? std::string("plant: ") + to_string(ps)
-                                                      : "joint speed beyond simulation.max_speed";
+      summary.diverged_reason =
+          ps != PlantStatus::ok ? std::string("plant: ") + to_string(ps) : "joint speed beyond simulation.max_speed";
       break;
     }
   }
@@ -160,7 +160,8 @@ RunSummary Simulator::run(TrajectorySink* sink) {
   for (int i = 0; i < n_; ++i) {
     JointStats& js = summary.joints[static_cast<std::size_t>(i)];
     js.rmse = reference_.given() ? std::sqrt(sum_sq_error_[i] / static_cast<double>(instants)) : 0.0;
-    js.saturated_fraction = static_cast<double>(saturated_count_[static_cast<std::size_t>(i)]) / static_cast<double>(instants);
+    js.saturated_fraction =
+        static_cast<double>(saturated_count_[static_cast<std::size_t>(i)]) / static_cast<double>(instants);
   }
   return summary;
 }

@@ -58,7 +58,7 @@ std::vector<SwitchingBound> switching_bounds(const Scenario& scenario, double st
           b.disturbance = std::max(b.disturbance, d / J);
         }
       }
-      const double u0 = tau_s[i] / m.gear_ratio + J * ddq[i];  // motor side, N m
+      const double u0 = tau_s[i] / m.gear_ratio + J * ddq[i];                // motor side, N m
       const double held = (data.M(i, i) + J * m.gear_ratio) / m.gear_ratio;  // N m per rad/s^2 of a held k
       b.authority = std::min(b.authority, std::min(m.rated_torque_max - u0, u0 - m.rated_torque_min) / held);
     }
@@ -67,7 +67,8 @@ std::vector<SwitchingBound> switching_bounds(const Scenario& scenario, double st
     const JointModule& m = model.modules[static_cast<std::size_t>(i)];
     const Friction& f = m.friction;
     bounds[static_cast<std::size_t>(i)].friction =
-        (f.viscous * max_speed[static_cast<std::size_t>(i)] + f.coulomb + f.stribeck) / (m.rotor_inertia * m.gear_ratio);
+        (f.viscous * max_speed[static_cast<std::size_t>(i)] + f.coulomb + f.stribeck) /
+        (m.rotor_inertia * m.gear_ratio);
   }
   return bounds;
 }

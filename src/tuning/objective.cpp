@@ -4,9 +4,9 @@
 #include <atomic>
 #include <cmath>
 
-#include "mrm/core/parallel_for.hpp"
-#include "mrm/core/input_error.hpp"
 #include "internal.hpp"
+#include "mrm/core/input_error.hpp"
+#include "mrm/core/parallel_for.hpp"
 
 namespace mrm {
 namespace {
@@ -16,7 +16,9 @@ struct MetricIndex {
   std::vector<std::size_t> total_variation;  // u_total_variation{j}
   explicit MetricIndex(int dof) {
     const auto cols = metric_columns(dof);
-    auto at = [&](const std::string& n) { return static_cast<std::size_t>(std::find(cols.begin(), cols.end(), n) - cols.begin()); };
+    auto at = [&](const std::string& n) {
+      return static_cast<std::size_t>(std::find(cols.begin(), cols.end(), n) - cols.begin());
+    };
     rmse_total = at("rmse_total");
     diverged = at("diverged");
     diverged_at = at("diverged_at_s");
@@ -47,7 +49,8 @@ double episode_cost_single(const std::vector<double>& m, int dof, double duratio
   return capped(m[ix.rmse_total] + o.chattering_weight * total_variation_rate(m, ix, duration), o.rmse_cap);
 }
 
-std::array<double, 2> episode_cost_pareto(const std::vector<double>& m, int dof, double duration, const TuningObjective& o) {
+std::array<double, 2> episode_cost_pareto(const std::vector<double>& m, int dof, double duration,
+                                          const TuningObjective& o) {
   const MetricIndex ix(dof);
   if (m[ix.diverged] != 0.0) {
     const double f = divergence_factor(m[ix.diverged_at], duration);
@@ -72,16 +75,21 @@ std::vector<Evaluation> evaluate_candidates(const TuningSpec& spec, const Tuning
   for (const auto& x : xs) specs.push_back(spec_with(c, gains_of(c, x)));
   std::vector<std::vector<double>> rows(static_cast<std::size_t>(n));  // empty row: invalid gains
   std::atomic<long> next{0};
-  parallel_for(workers, [&] { const long i = next++; return i < n ? i : -1; },
-               [&](long i) {
-                 Scenario sc = episodes[static_cast<std::size_t>(i % ne)];
-                 sc.controller = specs[static_cast<std::size_t>(i / ne)];
-                 try {
-                   rows[static_cast<std::size_t>(i)] = run_metrics(std::move(sc));
-                 } catch (const InputError&) {
-                   // the controller rejects these gains (e.g. alpha1 <= alpha2): counted below
-                 }
-               });
+  parallel_for(
+      workers,
+      [&] {
+        const long i = next++;
+        return i < n ? i : -1;
+      },
+      [&](long i) {
+        Scenario sc = episodes[static_cast<std::size_t>(i % ne)];
+        sc.controller = specs[static_cast<std::size_t>(i / ne)];
+        try {
+          rows[static_cast<std::size_t>(i)] = run_metrics(std::move(sc));
+        } catch (const InputError&) {
+          // the controller rejects these gains (e.g. alpha1 <= alpha2): counted below
+        }
+      });
   std::vector<Evaluation> out(xs.size());
   const bool pareto = spec.objective.form == ObjectiveForm::pareto;
   const MetricIndex ix(spec.dof);
@@ -89,7 +97,8 @@ std::vector<Evaluation> evaluate_candidates(const TuningSpec& spec, const Tuning
     Evaluation& ev = out[k];
     ev.gains = gains_of(c, xs[k]);
     ev.objectives.assign(pareto ? 2 : 1, 0.0);
-    for (long e = 0; e < ne; ++e) ev.invalid = ev.invalid || rows[k * static_cast<std::size_t>(ne) + static_cast<std::size_t>(e)].empty();
+    for (long e = 0; e < ne; ++e)
+      ev.invalid = ev.invalid || rows[k * static_cast<std::size_t>(ne) + static_cast<std::size_t>(e)].empty();
     for (long e = 0; e < ne; ++e) {
       const auto& m = rows[k * static_cast<std::size_t>(ne) + static_cast<std::size_t>(e)];
       const double T = episodes[static_cast<std::size_t>(e)].simulation.duration;

@@ -20,8 +20,8 @@
 #include <memory>
 #include <stdexcept>
 
-#include "mrm/core/hashing.hpp"
 #include "internal.hpp"
+#include "mrm/core/hashing.hpp"
 
 namespace mrm {
 namespace {
@@ -52,7 +52,8 @@ struct TuningProblem {
   pagmo::vector_double batch_fitness(const pagmo::vector_double& dvs) const {
     const std::size_t n = dimension();
     std::vector<std::vector<double>> xs;
-    for (std::size_t i = 0; i + n <= dvs.size(); i += n) xs.emplace_back(dvs.begin() + static_cast<long>(i), dvs.begin() + static_cast<long>(i + n));
+    for (std::size_t i = 0; i + n <= dvs.size(); i += n)
+      xs.emplace_back(dvs.begin() + static_cast<long>(i), dvs.begin() + static_cast<long>(i + n));
     std::vector<Evaluation> evs = evaluate_candidates(ctx->spec, ctx->controller, ctx->episodes, xs, ctx->workers);
     pagmo::vector_double f;
     for (auto& ev : evs) {
@@ -85,7 +86,9 @@ pagmo::algorithm make_algorithm(const TuningSpec& spec, std::size_t dimension, u
   throw std::logic_error("tuning: unknown algorithm " + name);
 }
 
-double weighted(const Evaluation& ev, double w) { return ev.objectives[0] + (ev.objectives.size() > 1 ? w * ev.objectives[1] : 0.0); }
+double weighted(const Evaluation& ev, double w) {
+  return ev.objectives[0] + (ev.objectives.size() > 1 ? w * ev.objectives[1] : 0.0);
+}
 
 ControllerTuning tune_one(const TuningSpec& spec, std::size_t index, const std::vector<Scenario>& episodes, int workers,
                           const std::function<void(std::size_t, long)>& on_progress) {
@@ -101,7 +104,8 @@ ControllerTuning tune_one(const TuningSpec& spec, std::size_t index, const std::
   const auto pop_seed = static_cast<unsigned>(h & 0xffffffffu), algo_seed = static_cast<unsigned>(h >> 32);
 
   pagmo::problem prob{TuningProblem{ctx}};
-  pagmo::population pop{prob, pagmo::bfe{pagmo::member_bfe{}}, static_cast<pagmo::population::size_type>(spec.algorithm.population), pop_seed};
+  pagmo::population pop{prob, pagmo::bfe{pagmo::member_bfe{}},
+                        static_cast<pagmo::population::size_type>(spec.algorithm.population), pop_seed};
   pagmo::algorithm algo = make_algorithm(spec, c.tuned.size(), algo_seed);
   pop = algo.evolve(pop);
 
@@ -123,15 +127,17 @@ ControllerTuning tune_one(const TuningSpec& spec, std::size_t index, const std::
       const auto &fa = t.history[a].objectives, &fb = t.history[b].objectives;
       return fa != fb ? fa < fb : a < b;
     });
-    t.front.erase(std::unique(t.front.begin(), t.front.end(),
-                              [&](std::size_t a, std::size_t b) { return t.history[a].objectives == t.history[b].objectives; }),
-                  t.front.end());
+    t.front.erase(
+        std::unique(t.front.begin(), t.front.end(),
+                    [&](std::size_t a, std::size_t b) { return t.history[a].objectives == t.history[b].objectives; }),
+        t.front.end());
   }
   const std::vector<std::size_t>& pool = t.front;
   t.best = 0;
   if (!pool.empty()) {
     t.best = pool.front();
-    for (std::size_t i : pool) if (weighted(t.history[i], w) < weighted(t.history[t.best], w)) t.best = i;
+    for (std::size_t i : pool)
+      if (weighted(t.history[i], w) < weighted(t.history[t.best], w)) t.best = i;
   } else {
     for (std::size_t i = 1; i < t.history.size(); ++i)
       if (weighted(t.history[i], w) < weighted(t.history[t.best], w)) t.best = i;
@@ -141,10 +147,12 @@ ControllerTuning tune_one(const TuningSpec& spec, std::size_t index, const std::
 
 }  // namespace
 
-TuningResult run_tuning(const TuningSpec& spec, int workers, const std::function<void(std::size_t, long)>& on_progress) {
+TuningResult run_tuning(const TuningSpec& spec, int workers,
+                        const std::function<void(std::size_t, long)>& on_progress) {
   const std::vector<Scenario> episodes = training_scenarios(spec);
   TuningResult r;
-  for (std::size_t c = 0; c < spec.controllers.size(); ++c) r.controllers.push_back(tune_one(spec, c, episodes, workers, on_progress));
+  for (std::size_t c = 0; c < spec.controllers.size(); ++c)
+    r.controllers.push_back(tune_one(spec, c, episodes, workers, on_progress));
   return r;
 }
 

@@ -4,8 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "mrm/core/number_text.hpp"
 #include "internal.hpp"
+#include "mrm/core/number_text.hpp"
 
 namespace mrm {
 namespace {
@@ -31,7 +31,8 @@ std::string gain_values_yaml(const std::vector<double>& v) {
 // A word or number as a YAML scalar; anything else double-quoted (JSON escapes are valid YAML).
 std::string scalar_yaml(const std::string& s) {
   bool plain = !s.empty();
-  for (const char c : s) plain = plain && (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '-');
+  for (const char c : s)
+    plain = plain && (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '-');
   return plain ? s : Json(s).dump();
 }
 
@@ -112,7 +113,8 @@ std::string front_csv(const TuningSpec& spec, const TuningResult& result, std::s
 std::string tuning_json(const TuningSpec& spec, const TuningResult& result) {
   Json j;
   j["file"] = spec.file;
-  j["algorithm"] = {{"name", spec.algorithm.name}, {"population", spec.algorithm.population}, {"generations", spec.generations()}};
+  j["algorithm"] = {
+      {"name", spec.algorithm.name}, {"population", spec.algorithm.population}, {"generations", spec.generations()}};
   j["budget"] = spec.budget;
   j["seed"] = spec.seed;
   j["objective"] = {{"form", spec.objective.form == ObjectiveForm::pareto ? "pareto" : "single"},
@@ -121,7 +123,8 @@ std::string tuning_json(const TuningSpec& spec, const TuningResult& result) {
                     {"tv_cap", spec.objective.tv_cap}};
   Json classes = Json::array();
   for (const auto& t : spec.training)
-    classes.push_back({{"class", t.name}, {"campaign", t.spec.file}, {"episodes", t.spec.episode_count()}, {"seed", t.spec.seed}});
+    classes.push_back(
+        {{"class", t.name}, {"campaign", t.spec.file}, {"episodes", t.spec.episode_count()}, {"seed", t.spec.seed}});
   j["training"] = classes;
   Json cs = Json::object();
   for (std::size_t c = 0; c < spec.controllers.size(); ++c) {
@@ -133,7 +136,8 @@ std::string tuning_json(const TuningSpec& spec, const TuningResult& result) {
     for (std::size_t k = 0; k < best.gains.size(); ++k) gains[spec.controllers[c].tuned[k].name] = best.gains[k];
     Json ranges = Json::array();
     for (const auto& g : spec.controllers[c].tuned)
-      ranges.push_back({{"gain", g.name}, {"range", {g.lo, g.hi}}, {"scale", g.scale == TuningScale::log ? "log" : "linear"}});
+      ranges.push_back(
+          {{"gain", g.name}, {"range", {g.lo, g.hi}}, {"scale", g.scale == TuningScale::log ? "log" : "linear"}});
     cs[spec.controllers[c].name] = {{"type", spec.controllers[c].spec.type},
                                     {"tuned", ranges},
                                     {"evaluations", t.history.size()},

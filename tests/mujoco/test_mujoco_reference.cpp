@@ -21,20 +21,20 @@
 #include <string>
 #include <vector>
 
-#include "mrm/multibody/dynamics.hpp"
-#include "mrm/io/robot_file.hpp"
+#include "chain_model.hpp"
 #include "mrm/io/mjcf.hpp"
+#include "mrm/io/robot_file.hpp"
+#include "mrm/multibody/dynamics.hpp"
 #include "mrm/multibody/model.hpp"
 #include "mrm/plant/plant.hpp"
-#include "chain_model.hpp"
 #include "mujoco_support.hpp"
 #include "trajectory_compare.hpp"
 
 namespace {
 
-using mrm_mujoco_test::kDt;
 using mrm_mujoco::MjDataPtr;
 using mrm_mujoco::MjModelPtr;
+using mrm_mujoco_test::kDt;
 
 MjModelPtr load_mjcf(const std::string& xml) {
   std::string error;
@@ -89,8 +89,10 @@ double compare_mass_matrices(const mrm::Model& model, const mjModel* m, int coun
     const Eigen::MatrixXd Mm = mujoco_mass_matrix(m, d.get(), q);
     const double rel = (Mo - Mm).cwiseAbs().maxCoeff() / Mm.cwiseAbs().maxCoeff();
     if (!(rel <= worst)) worst = std::isnan(rel) ? INFINITY : rel;
-    EXPECT_LT(rel, 1e-12) << "mass matrix at q = " << q.transpose() << "\nours:\n" << Mo << "\nMuJoCo:\n" << Mm
-                          << "\ndifference:\n" << (Mo - Mm);
+    EXPECT_LT(rel, 1e-12) << "mass matrix at q = " << q.transpose() << "\nours:\n"
+                          << Mo << "\nMuJoCo:\n"
+                          << Mm << "\ndifference:\n"
+                          << (Mo - Mm);
   }
   return worst;
 }
@@ -115,7 +117,8 @@ double compare_inverse_dynamics(const mrm::Model& model, const mjModel* m, int c
     mrm::rnea(model, dd, dq, ddq, 1.0, tau);
     for (int i = 0; i < n; ++i) {
       const auto& mod = model.modules[static_cast<std::size_t>(i)];
-      tau[i] += mod.rotor_inertia * mod.gear_ratio * mod.gear_ratio * ddq[i] + mod.gear_ratio * mod.friction.viscous * dq[i];
+      tau[i] +=
+          mod.rotor_inertia * mod.gear_ratio * mod.gear_ratio * ddq[i] + mod.gear_ratio * mod.friction.viscous * dq[i];
     }
     for (int i = 0; i < n; ++i) {
       d->qpos[i] = q[i];
@@ -282,7 +285,8 @@ TEST(MujocoReference, FixtureOpenLoopTrajectoryAgrees) {
   const mrm::Model model = fixture_model();
   const MjModelPtr m = load_mjcf(mrm::export_mjcf(model, kDt, "RK4"));
   ASSERT_TRUE(m);
-  const TrajectoryDiff r = compare_trajectory(model, m.get(), vec3(0.1, -0.2, 0.3), vec3(0, 0, 0), mrm::Integrator::rk4);
+  const TrajectoryDiff r =
+      compare_trajectory(model, m.get(), vec3(0.1, -0.2, 0.3), vec3(0, 0, 0), mrm::Integrator::rk4);
   report("fixture open loop, max |q_ours - q_mujoco| over 5000 RK4 steps (rad)", r.max_q);
   report("fixture open loop, max |dq_ours - dq_mujoco| (rad/s)", r.max_dq);
   EXPECT_TRUE(r.ours_ok);
@@ -432,11 +436,13 @@ TEST(MujocoReference, MuJoCoEulerTreatsDampingImplicitly) {
   const Eigen::VectorXd q0 = vec3(0.7, 1.1, -1.3), dq0 = vec3(2.0, -3.0, 4.0);
   const MjModelPtr damped = load_mjcf(mrm::export_mjcf(model, kDt, "Euler"));
   ASSERT_TRUE(damped);
-  const TrajectoryDiff with_damping = compare_trajectory(model, damped.get(), q0, dq0, mrm::Integrator::semi_implicit_euler);
+  const TrajectoryDiff with_damping =
+      compare_trajectory(model, damped.get(), q0, dq0, mrm::Integrator::semi_implicit_euler);
   for (auto& mod : model.modules) mod.friction.viscous = 0.0;
   const MjModelPtr undamped = load_mjcf(mrm::export_mjcf(model, kDt, "Euler"));
   ASSERT_TRUE(undamped);
-  const TrajectoryDiff without = compare_trajectory(model, undamped.get(), q0, dq0, mrm::Integrator::semi_implicit_euler);
+  const TrajectoryDiff without =
+      compare_trajectory(model, undamped.get(), q0, dq0, mrm::Integrator::semi_implicit_euler);
   report("Euler, no damping: max |q_ours(semi-implicit Euler) - q_mujoco(Euler)| (rad)", without.max_q);
   report("Euler, damping gamma*viscous: max |q_ours - q_mujoco| (rad)", with_damping.max_q);
   EXPECT_LT(without.max_q, 1e-9) << "our semi-implicit Euler is not MuJoCo's Euler without damping";

@@ -30,9 +30,9 @@
 #include <string>
 
 #include "../temp_dir.hpp"
-#include "mrm/multibody/dynamics.hpp"
-#include "mrm/io/robot_file.hpp"
 #include "mrm/io/mjcf.hpp"
+#include "mrm/io/robot_file.hpp"
+#include "mrm/multibody/dynamics.hpp"
 #include "mrm/multibody/model.hpp"
 #include "mujoco_support.hpp"
 #include "trajectory_compare.hpp"
@@ -93,10 +93,10 @@ std::string principal_inertial(const std::string& e) {
   const Eigen::Matrix3d R = from_rpy(rpy) * V;
   const Eigen::Vector3d ypr = R.eulerAngles(2, 1, 0);
   const Eigen::Vector3d d = es.eigenvalues();
-  return "<inertial><origin xyz=\"" + num(xyz.x()) + " " + num(xyz.y()) + " " + num(xyz.z()) + "\" rpy=\"" + num(ypr[2]) +
-         " " + num(ypr[1]) + " " + num(ypr[0]) + "\"/><mass value=\"" + attribute(std::string(mass[0]), "value") +
-         "\"/><inertia ixx=\"" + num(d[0]) + "\" iyy=\"" + num(d[1]) + "\" izz=\"" + num(d[2]) +
-         "\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial>";
+  return "<inertial><origin xyz=\"" + num(xyz.x()) + " " + num(xyz.y()) + " " + num(xyz.z()) + "\" rpy=\"" +
+         num(ypr[2]) + " " + num(ypr[1]) + " " + num(ypr[0]) + "\"/><mass value=\"" +
+         attribute(std::string(mass[0]), "value") + "\"/><inertia ixx=\"" + num(d[0]) + "\" iyy=\"" + num(d[1]) +
+         "\" izz=\"" + num(d[2]) + "\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial>";
 }
 
 // The copy described at the top of this file. `modules`: the URDF joints that are modules.
@@ -119,14 +119,16 @@ std::string mujoco_copy(std::string xml, const std::set<std::string>& modules) {
   last = 0;
   for (std::sregex_iterator j(xml.begin(), xml.end(), joint); j != end; ++j) {
     std::string e = j->str();
-    if (modules.count(attribute(e, "name")) == 0) e = std::regex_replace(e, std::regex("type=\"\\w+\""), "type=\"fixed\"");
+    if (modules.count(attribute(e, "name")) == 0)
+      e = std::regex_replace(e, std::regex("type=\"\\w+\""), "type=\"fixed\"");
     out += xml.substr(last, static_cast<std::size_t>(j->position()) - last) + e;
     last = static_cast<std::size_t>(j->position() + j->length());
   }
   xml = out + xml.substr(last);
   const std::size_t robot = xml.find('>', xml.find("<robot"));
-  xml.insert(robot + 1, "\n<mujoco><compiler fusestatic=\"false\" discardvisual=\"true\" balanceinertia=\"false\" "
-                        "inertiafromgeom=\"false\" angle=\"radian\"/></mujoco>\n");
+  xml.insert(robot + 1,
+             "\n<mujoco><compiler fusestatic=\"false\" discardvisual=\"true\" balanceinertia=\"false\" "
+             "inertiafromgeom=\"false\" angle=\"radian\"/></mujoco>\n");
   return xml;
 }
 
@@ -215,7 +217,8 @@ ComparedArm compared_arm(const Arm& arm) {
   c.copy = mujoco_copy(read_file(dir + arm.urdf), module_names(original));
   mrm::test_support::TempDir tmp("mrm_urdf");
   tmp.write("copy.urdf", c.copy);
-  c.model = mrm::parse_robot_yaml(viscous_variant(read_file(dir + arm.robot), "copy.urdf"), (tmp.path() / "robot.yaml").string());
+  c.model = mrm::parse_robot_yaml(viscous_variant(read_file(dir + arm.robot), "copy.urdf"),
+                                  (tmp.path() / "robot.yaml").string());
   EXPECT_EQ(c.model.dof(), original.dof());
   EXPECT_FALSE(c.model.rotor_coupling);
   return c;
@@ -229,8 +232,8 @@ TEST_P(UrdfArm, OpenLoopTrajectoryAgreesWithMuJoCosReadingOfTheUrdf) {
   const int n = model.dof();
   Eigen::VectorXd q0 = mrm_bench::initial_q(n), dq0(n);
   for (int i = 0; i < n; ++i) dq0[i] = 1.5 * std::cos(1.0 + i);
-  const TrajectoryDiff r = compare_trajectory(model, m.get(), q0, dq0, mrm::Integrator::rk4, mrm_mujoco_test::kSteps,
-                                              Drive::joint_force);
+  const TrajectoryDiff r =
+      compare_trajectory(model, m.get(), q0, dq0, mrm::Integrator::rk4, mrm_mujoco_test::kSteps, Drive::joint_force);
   std::printf("[ MuJoCo   ] %s: max |q_ours - q_mujoco(URDF)| over 0.5 s RK4: %.3e rad, |dq| %.3e rad/s\n", arm.robot,
               r.max_q, r.max_dq);
   EXPECT_TRUE(r.ours_ok);
@@ -246,7 +249,8 @@ TEST_P(UrdfArm, CopyForMuJoCoIsTheSameRobot) {
   const mrm::Model original = mrm::load_robot_file(dir + arm.robot);
   mrm::test_support::TempDir tmp("mrm_urdf");
   tmp.write("copy.urdf", mujoco_copy(read_file(dir + arm.urdf), module_names(original)));
-  const std::string yaml = std::regex_replace(read_file(dir + arm.robot), std::regex("\nurdf:[^\n]*"), "\nurdf: copy.urdf");
+  const std::string yaml =
+      std::regex_replace(read_file(dir + arm.robot), std::regex("\nurdf:[^\n]*"), "\nurdf: copy.urdf");
   const mrm::Model copy = mrm::parse_robot_yaml(yaml, (tmp.path() / "robot.yaml").string());
   ASSERT_EQ(copy.dof(), original.dof());
   std::mt19937 rng(11);

@@ -22,9 +22,9 @@ using mrm_mujoco::MjDataPtr;
 enum class Drive { actuators, joint_force };
 
 struct TrajectoryDiff {
-  double max_q = 0.0;    // rad, max over every step and joint
-  double max_dq = 0.0;   // rad/s
-  double at_t = 0.0;     // s, where max_q occurred
+  double max_q = 0.0;   // rad, max over every step and joint
+  double max_dq = 0.0;  // rad/s
+  double at_t = 0.0;    // s, where max_q occurred
   bool ours_ok = true;
   int mj_warnings = 0;
 };
@@ -34,8 +34,8 @@ struct TrajectoryDiff {
 // joint i is qpos[i] (a chain). `drive`: through its motor actuators (ctrl = u, gear = gamma), or,
 // for a model without actuators (one MuJoCo read from a URDF), as the joint-side force gamma*u.
 inline TrajectoryDiff compare_trajectory(const mrm::Model& model, const mjModel* m, const Eigen::VectorXd& q0,
-                                  const Eigen::VectorXd& dq0, mrm::Integrator integrator, int steps = kSteps,
-                                  Drive drive = Drive::actuators) {
+                                         const Eigen::VectorXd& dq0, mrm::Integrator integrator, int steps = kSteps,
+                                         Drive drive = Drive::actuators) {
   const int n = model.dof();
   const mrm::PlantModel pm{model, {}, {}};
   mrm::PlantData pd(pm);

@@ -49,7 +49,6 @@ struct CampaignResult {
 // diverged = 1. Throws InputError only for a scenario that episode_scenario rejects.
 std::vector<EpisodeRow> run_episode(const CampaignSpec& spec, long episode);
 
-
 // Runs the episodes handed out by next() (a thread-safe function returning the next episode
 // index, or -1 when none are left) on `workers` threads; done() is called with each finished
 // episode's rows, one call at a time. An exception stops the pool and is rethrown.

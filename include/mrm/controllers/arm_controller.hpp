@@ -18,9 +18,9 @@ namespace mrm {
 // What the whole arm's signals are at a control instant (sensor values, references).
 struct ArmSignals {
   double t = 0.0;
-  Eigen::Ref<const Eigen::VectorXd> q;       // rad
-  Eigen::Ref<const Eigen::VectorXd> dq;      // rad/s
-  Eigen::Ref<const Eigen::VectorXd> tau_s;   // N m, joint side
+  Eigen::Ref<const Eigen::VectorXd> q;      // rad
+  Eigen::Ref<const Eigen::VectorXd> dq;     // rad/s
+  Eigen::Ref<const Eigen::VectorXd> tau_s;  // N m, joint side
   Eigen::Ref<const Eigen::VectorXd> q_ref;
   Eigen::Ref<const Eigen::VectorXd> dq_ref;
   Eigen::Ref<const Eigen::VectorXd> ddq_ref;

@@ -18,7 +18,7 @@ struct GainField {
 // relation between two gains (e.g. alpha1 > alpha2), `other` names the second one; the error
 // is reported at whichever of the two the scenario overrode.
 struct GainProblem {
-  std::string gain;      // empty: the gains are valid
+  std::string gain;  // empty: the gains are valid
   std::string expected;
   std::string other;
   explicit operator bool() const noexcept { return !gain.empty(); }

@@ -15,8 +15,8 @@ namespace mrm {
 
 enum class ControlStatus {
   ok = 0,
-  invalid_period,   // dt not finite or <= 0: the command is left unchanged
-  non_finite,       // the law produced NaN/inf (reported, command set to 0)
+  invalid_period,  // dt not finite or <= 0: the command is left unchanged
+  non_finite,      // the law produced NaN/inf (reported, command set to 0)
 };
 
 const char* to_string(ControlStatus s) noexcept;

@@ -21,15 +21,15 @@
 namespace mrm {
 
 struct NftsmcGains {
-  double beta = 35.0;            // (rad/s)^(p/q) / rad (paper)
-  double p = 5.0;                // (paper)
-  double q = 3.0;                // (paper)
-  double lambda = 7.0 / 5.0;     // exponent of e (paper)
-  double alpha = 1.0;            // rad^(lambda-1), weight 1/alpha of sig^lambda(e) (not in the paper)
-  double k = 117.0;              // rad/s^2, switching gain: 1.2 x the bound of what it must reject
-                                 // on the shipped arms under the paper's disturbance (97.5 rad/s^2;
-                                 // switching_bound.hpp); the paper's unit-less 20 is paper()
-  double boundary_layer = 1e-3;  // rad (unit of s); only with switching: saturation
+  double beta = 35.0;              // (rad/s)^(p/q) / rad (paper)
+  double p = 5.0;                  // (paper)
+  double q = 3.0;                  // (paper)
+  double lambda = 7.0 / 5.0;       // exponent of e (paper)
+  double alpha = 1.0;              // rad^(lambda-1), weight 1/alpha of sig^lambda(e) (not in the paper)
+  double k = 117.0;                // rad/s^2, switching gain: 1.2 x the bound of what it must reject
+                                   // on the shipped arms under the paper's disturbance (97.5 rad/s^2;
+                                   // switching_bound.hpp); the paper's unit-less 20 is paper()
+  double boundary_layer = 1e-3;    // rad (unit of s); only with switching: saturation
   double rotor_inertia = 3.45e-5;  // kg m^2 (default: the module's)
   double gear_ratio = 101.0;       // (default: the module's)
 
@@ -88,6 +88,5 @@ class NftsmcJointController final : public JointController {
   SwitchingFunction switching_;
   double s_ = 0.0;
 };
-
 
 }  // namespace mrm

@@ -49,13 +49,13 @@ struct NnItsmcGains {
   double rbf_width = 3.0;        // b of Eq. 5 (the F and Gamma networks)
   double rbf_centre_min = -2.0;  // their centres, evenly spaced over [min, max], 5 nodes
   double rbf_centre_max = 2.0;
-  double p_width = 0.25;         // the p network's b and centres, over the |s| >= 0 it sees (rad/s),
-  double p_centre_min = 0.0;     // spacing = width (paper: [-2, 2] and 3, rank 1 on its inputs), (c)
+  double p_width = 0.25;      // the p network's b and centres, over the |s| >= 0 it sees (rad/s),
+  double p_centre_min = 0.0;  // spacing = width (paper: [-2, 2] and 3, rank 1 on its inputs), (c)
   double p_centre_max = 1.0;
-  double xi_f = 250.0;           // Eq. 29; = xi_gamma B^2 (paper: 0.003, no measurable effect), (b)
-  double xi_p = 1500.0;          // Eq. 30; the paper's 500 x |Phi_p(0)|^2 ratio of the layouts, (c)
-  double xi_gamma = 0.003;       // Eq. 31
-  double psi = 100.0;            // Eq. 32
+  double xi_f = 250.0;             // Eq. 29; = xi_gamma B^2 (paper: 0.003, no measurable effect), (b)
+  double xi_p = 1500.0;            // Eq. 30; the paper's 500 x |Phi_p(0)|^2 ratio of the layouts, (c)
+  double xi_gamma = 0.003;         // Eq. 31
+  double psi = 100.0;              // Eq. 32
   double rotor_inertia = 3.45e-5;  // kg m^2, I_m (default: the module's)
   double gear_ratio = 101.0;       // gamma (default: the module's)
   // Decision (d), anti-windup (paper: none): sigma-modification of W_f, W_p, W_Gamma and eps_hat,
@@ -79,12 +79,12 @@ enum class LoopResolution { manifold, full };
 
 struct NnItsmcOptions {
   // Ablation switches: false turns the part off (its term is 0, its state is not updated).
-  bool observer = true;        // Omega_hat, Eq. 16-19
-  bool f_network = true;       // F_hat, Eq. 11-13, 29
-  bool p_network = true;       // p_hat, Eq. 14-15, 30
-  bool compensator = true;     // Gamma_hat, Eq. 20-24, 31
-  bool super_twisting = true;  // k1 sig^1/2(s) + xi, Eq. 27
-  bool eps_adaptation = true;  // eps_hat, Eq. 32
+  bool observer = true;                   // Omega_hat, Eq. 16-19
+  bool f_network = true;                  // F_hat, Eq. 11-13, 29
+  bool p_network = true;                  // p_hat, Eq. 14-15, 30
+  bool compensator = true;                // Gamma_hat, Eq. 20-24, 31
+  bool super_twisting = true;             // k1 sig^1/2(s) + xi, Eq. 27
+  bool eps_adaptation = true;             // eps_hat, Eq. 32
   Switching switching = Switching::sign;  // decision (e)
   // Decision (a): which chi_dot Eq. (9), (17) and (26) use (docs/controllers.md).
   //  manifold: c solves c + nu sig^a2(c) = -mu sig^a1(chi), the chi_dot of the sliding
@@ -128,6 +128,5 @@ class NnItsmcJointController final : public JointController {
   // Last values, for diagnostics.
   double chi_ = 0.0, s_ = 0.0, chi_dot_cmd_ = 0.0, f_hat_ = 0.0, p_hat_ = 0.0, gamma_hat_ = 0.0, omega_hat_ = 0.0;
 };
-
 
 }  // namespace mrm

@@ -61,8 +61,8 @@ class IntegralTerminalSurface {
 // i.e. chi_dot = c with c + nu sig^a2(c) = w, where
 //   w = -mu sig^a1(chi) - (p_hat + eps_hat) sw(s) - (k1 sig^1/2(s) + xi).
 // `twisting` is the super-twisting term k1 sig^1/2(s) + xi (0 when that part is off).
-inline double chi_dot_demand_from_power(double sig_a1_chi, double sw_s, double p_hat, double eps_hat,
-                                        double twisting, double mu) noexcept {
+inline double chi_dot_demand_from_power(double sig_a1_chi, double sw_s, double p_hat, double eps_hat, double twisting,
+                                        double mu) noexcept {
   return -mu * sig_a1_chi - (p_hat + eps_hat) * sw_s - twisting;
 }
 inline double chi_dot_demand(double chi, double sw_s, double p_hat, double eps_hat, double twisting, double mu,
@@ -94,7 +94,10 @@ inline ChiDotCommand solve_chi_dot_command_generic(double w, double nu, double a
     const double xa1 = std::pow(x, alpha2 - 1.0);
     const double f = x + nu * xa1 * x - target;
     if (std::abs(f) <= tol) break;
-    if (f > 0.0) hi = x; else lo = x;
+    if (f > 0.0)
+      hi = x;
+    else
+      lo = x;
     const double df = 1.0 + nu * alpha2 * xa1;
     double next = x - f / df;
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);  // Newton left the bracket: bisect
@@ -117,7 +120,10 @@ constexpr RootSeries root_series(int n, int m) noexcept {
 template <int N>
 inline double nth_root(double t) noexcept {
   static_assert(N == 2 || N == 3);
-  if constexpr (N == 2) return std::sqrt(t); else return fast_cbrt(t);
+  if constexpr (N == 2)
+    return std::sqrt(t);
+  else
+    return fast_cbrt(t);
 }
 
 // alpha2 = M/N (N = 2 or 3): with y = |c|^(1/N), the equation is the polynomial
@@ -164,7 +170,10 @@ inline ChiDotCommand solve_chi_dot_command_rational(double w, double nu) noexcep
     const double p = nu * Power::whole_power(y, M - N);
     const double g = (yn + yn * p) - t;
     if (std::abs(g) <= tol) break;
-    if (g > 0.0) hi = y; else lo = y;
+    if (g > 0.0)
+      hi = y;
+    else
+      lo = y;
     // g'(y) y = N y^N + M nu y^M = y^N (N + M p).
     double next = y - g * y / (yn * (N + M * p));
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);  // Newton left the bracket: bisect
@@ -263,15 +272,14 @@ class AdaptiveRbfEstimator {
 // i.e. the model's s_dot (Eq. 16) with the estimates in place of the unknowns. tau (the applied
 // torque) is unknown to the controller: decision (c) passes tau_estimate = u + Gamma_hat.
 inline double observer_bracket_eq17(double B, double tau_estimate, double p_hat, double sw_s, double tau_s,
-                                    double gamma, double f_hat, double ddq_d, double lambda, double de,
-                                    double mu, double nu, const SurfacePowers& pw) noexcept {
+                                    double gamma, double f_hat, double ddq_d, double lambda, double de, double mu,
+                                    double nu, const SurfacePowers& pw) noexcept {
   return B * tau_estimate + p_hat * sw_s - B * tau_s / gamma + f_hat - ddq_d + lambda * de + mu * pw.sig_a1_chi +
          nu * pw.sig_a2_chi_dot;
 }
 inline double observer_bracket_eq17(double B, double tau_estimate, double p_hat, double sw_s, double tau_s,
-                                    double gamma, double f_hat, double ddq_d, double lambda, double de,
-                                    double mu, double chi, double alpha1, double nu, double chi_dot,
-                                    double alpha2) noexcept {
+                                    double gamma, double f_hat, double ddq_d, double lambda, double de, double mu,
+                                    double chi, double alpha1, double nu, double chi_dot, double alpha2) noexcept {
   return observer_bracket_eq17(B, tau_estimate, p_hat, sw_s, tau_s, gamma, f_hat, ddq_d, lambda, de, mu, nu,
                                SurfacePowers{sig(chi, alpha1), sig(chi_dot, alpha2)});
 }

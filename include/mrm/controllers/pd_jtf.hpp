@@ -15,8 +15,8 @@
 namespace mrm {
 
 struct PdJtfGains {
-  double kp = 900.0;  // 1/s^2
-  double kd = 60.0;   // 1/s
+  double kp = 900.0;               // 1/s^2
+  double kd = 60.0;                // 1/s
   double rotor_inertia = 3.45e-5;  // kg m^2 (default: the module's)
   double gear_ratio = 101.0;       // (default: the module's)
 
@@ -37,6 +37,5 @@ class PdJtfJointController final : public JointController {
   PdJtfGains gains_;
   double B_;
 };
-
 
 }  // namespace mrm

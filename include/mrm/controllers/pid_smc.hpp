@@ -18,13 +18,13 @@
 namespace mrm {
 
 struct PidSmcGains {
-  double kp = 230.0;             // 1/s (paper)
-  double ki = 98.0;              // 1/s^2 (paper)
-  double kd = 10.0;              // dimensionless (paper)
-  double k_switch = 117.0;       // rad/s^2, switching gain (not in the paper): 1.2 x the bound of
-                                 // what it must reject on the shipped arms under the paper's
-                                 // disturbance (97.5 rad/s^2; switching_bound.hpp, docs/controllers.md)
-  double boundary_layer = 0.05;  // unit of s (rad/s); only with switching: saturation
+  double kp = 230.0;               // 1/s (paper)
+  double ki = 98.0;                // 1/s^2 (paper)
+  double kd = 10.0;                // dimensionless (paper)
+  double k_switch = 117.0;         // rad/s^2, switching gain (not in the paper): 1.2 x the bound of
+                                   // what it must reject on the shipped arms under the paper's
+                                   // disturbance (97.5 rad/s^2; switching_bound.hpp, docs/controllers.md)
+  double boundary_layer = 0.05;    // unit of s (rad/s); only with switching: saturation
   double rotor_inertia = 3.45e-5;  // kg m^2 (default: the module's)
   double gear_ratio = 101.0;       // (default: the module's)
 
@@ -53,6 +53,5 @@ class PidSmcJointController final : public JointController {
   double integral_e_ = 0.0;  // rad s
   double s_ = 0.0;
 };
-
 
 }  // namespace mrm

@@ -69,13 +69,16 @@ class FixedPower {
   // |x|^a for ax = |x| (>= 0 or NaN).
   double abs_pow(double ax) const noexcept {
     switch (den_) {
-      case 1: return whole_power(ax, num_);
-      case 2: return whole_power(ax, num_ / 2) * std::sqrt(ax);
+      case 1:
+        return whole_power(ax, num_);
+      case 2:
+        return whole_power(ax, num_ / 2) * std::sqrt(ax);
       case 3: {
         const double r = fast_cbrt(ax);
         return whole_power(ax, num_ / 3) * (num_ % 3 == 1 ? r : r * r);
       }
-      default: return std::pow(ax, a_);
+      default:
+        return std::pow(ax, a_);
     }
   }
   // sig^a(x) = |x|^a sgn(x), = sig(x, a) up to round-off.

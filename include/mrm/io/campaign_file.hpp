@@ -14,7 +14,7 @@ namespace mrm {
 // One `vary` or `grid` entry: a scenario key path and what it takes.
 struct CampaignAxis {
   enum class Kind { uniform, log_uniform, normal, choice, grid };
-  std::string path;                 // e.g. "faults[0].at", "robot.modules[2].link.mass"
+  std::string path;  // e.g. "faults[0].at", "robot.modules[2].link.mass"
   Kind kind = Kind::grid;
   double a = 0.0, b = 0.0;          // uniform/log_uniform: [a, b]; normal: mean a, standard deviation b
   double lo = 0.0, hi = 0.0;        // normal only: truncation bounds (-inf, +inf when not truncated)
@@ -34,14 +34,14 @@ struct CampaignController {
 };
 
 struct CampaignSpec {
-  std::string file;                      // the campaign file
-  std::string base;                      // the base scenario file (resolved against the campaign file)
+  std::string file;                             // the campaign file
+  std::string base;                             // the base scenario file (resolved against the campaign file)
   std::vector<CampaignController> controllers;  // in the file's order
   SourceLocation controllers_where;
-  long episodes_per_point = 1;           // `episodes`: draws per grid point
+  long episodes_per_point = 1;  // `episodes`: draws per grid point
   std::uint64_t seed = 0;
-  std::vector<CampaignAxis> grid;        // file order; the last one varies fastest
-  std::vector<CampaignAxis> vary;        // file order
+  std::vector<CampaignAxis> grid;  // file order; the last one varies fastest
+  std::vector<CampaignAxis> vary;  // file order
   // A hash of the bytes of the campaign file, the base scenario and its robot file: a journal
   // written for other bytes is refused on resume.
   std::uint64_t fingerprint = 0;

@@ -13,10 +13,10 @@ namespace mrm {
 
 // One controller entry: a plain type (its default gains) or a controller block with a name.
 struct StudyController {
-  std::string name;       // its runs' directory DIR/SCENARIO/NAME and its name in the CSV tables
-                          // and the manifest; unique in the study (default: the type)
-  std::string title;      // its row label in the Markdown tables, e.g. "PID-SMC" (default: the name)
-  ControllerSpec spec;    // type, preset, gains, options (read_controller_block)
+  std::string name;     // its runs' directory DIR/SCENARIO/NAME and its name in the CSV tables
+                        // and the manifest; unique in the study (default: the type)
+  std::string title;    // its row label in the Markdown tables, e.g. "PID-SMC" (default: the name)
+  ControllerSpec spec;  // type, preset, gains, options (read_controller_block)
 };
 
 struct StudyTable {
@@ -36,10 +36,10 @@ struct StudyScenario {
 
 // One figure that scripts/plot_figures.py draws from the runs (it reads them from the study file).
 struct StudyFigure {
-  std::string name;        // DIR/NAME.png and DIR/NAME.svg
-  std::string kind;        // observer (Fig. 2), tracking, errors or inputs
-  std::string scenario;    // a StudyScenario name
-  std::string controller;  // observer only: whose observer (a StudyController name)
+  std::string name;                      // DIR/NAME.png and DIR/NAME.svg
+  std::string kind;                      // observer (Fig. 2), tracking, errors or inputs
+  std::string scenario;                  // a StudyScenario name
+  std::string controller;                // observer only: whose observer (a StudyController name)
   std::vector<std::string> controllers;  // the others: the entries drawn (names; empty = all)
   std::string title;
 };
@@ -48,7 +48,7 @@ struct Study {
   std::string file;
   std::vector<StudyController> controllers;  // in table order
   std::vector<StudyTable> tables;
-  std::vector<StudyScenario> scenarios;      // in run and table order
+  std::vector<StudyScenario> scenarios;  // in run and table order
   // published RMSE (rad): column -> controller type -> one value per joint (every entry of that
   // type is compared with it)
   std::map<std::string, std::map<std::string, std::vector<double>>> published;

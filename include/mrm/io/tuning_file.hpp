@@ -23,9 +23,9 @@ struct TunedGain {
 };
 
 struct TuningController {
-  std::string name;             // output directory, history rows, held-out entry NAME_tuned
-  ControllerSpec spec;          // type, preset, the fixed gains and options
-  std::vector<TunedGain> tuned; // file order: the decision vector's order
+  std::string name;              // output directory, history rows, held-out entry NAME_tuned
+  ControllerSpec spec;           // type, preset, the fixed gains and options
+  std::vector<TunedGain> tuned;  // file order: the decision vector's order
 };
 
 enum class ObjectiveForm { single, pareto };
@@ -60,7 +60,7 @@ struct TuningSpec {
   std::string file;
   std::vector<TuningCampaign> training;
   std::vector<TuningCampaign> held_out;  // empty: no held-out verdict; else the training classes
-  long budget = 0;                        // objective evaluations per controller
+  long budget = 0;                       // objective evaluations per controller
   std::uint64_t seed = 0;
   TuningAlgorithm algorithm;
   TuningObjective objective;

@@ -17,54 +17,54 @@ namespace mrm {
 // are stored as (xx, yy, zz, xy, xz, yz), vectors as (x, y, z). The articulated inertias
 // themselves are passed from link to link in registers, not stored.
 struct ArticulatedLink {
-  double A[6];                    // the link's own rotational inertia about p_i (world axes; not for link 0)
-  double mc[3];                   // mass * (c_i - p_i)
-  double r[3];                    // p_i - p_{i-1}, m (p_{-1} = base origin)
-  double Ua[3], Ub[3];            // U = I^A S_i, S_i = [z_i; 0]
-  double Va[3], Vb[3];            // coupled variant only: V = I^A^T S_i + kappa_i S_i (q''_i reads V)
-  double inv_D;                   // 1 / (S^T I^A S + armature_i)
-  double cn[3], cf[3];            // velocity-product acceleration v_i x S_i dq_i
-  double bn[3], bf[3];            // the link's bias force v x* I v, plus the child's I^a c
-  double u;                       // Q_i - S^T p^A_i (written by aba_solve)
+  double A[6];          // the link's own rotational inertia about p_i (world axes; not for link 0)
+  double mc[3];         // mass * (c_i - p_i)
+  double r[3];          // p_i - p_{i-1}, m (p_{-1} = base origin)
+  double Ua[3], Ub[3];  // U = I^A S_i, S_i = [z_i; 0]
+  double Va[3], Vb[3];  // coupled variant only: V = I^A^T S_i + kappa_i S_i (q''_i reads V)
+  double inv_D;         // 1 / (S^T I^A S + armature_i)
+  double cn[3], cf[3];  // velocity-product acceleration v_i x S_i dq_i
+  double bn[3], bf[3];  // the link's bias force v x* I v, plus the child's I^a c
+  double u;             // Q_i - S^T p^A_i (written by aba_solve)
 };
 
 struct DynamicsData {
   explicit DynamicsData(const Model& model);
   int n = 0;
   // Written by forward_kinematics():
-  std::vector<Eigen::Matrix3d> R;        // n, world orientation of joint frame i
-  std::vector<Eigen::Vector3d> p;        // n, world position of joint i's origin, m
-  std::vector<Eigen::Vector3d> z;        // n, world joint axis (unit)
-  std::vector<Eigen::Vector3d> c;        // n, world centre of mass of link i, m
-  std::vector<Eigen::Matrix3d> I;        // n, world inertia of link i about its COM, kg m^2
+  std::vector<Eigen::Matrix3d> R;  // n, world orientation of joint frame i
+  std::vector<Eigen::Vector3d> p;  // n, world position of joint i's origin, m
+  std::vector<Eigen::Vector3d> z;  // n, world joint axis (unit)
+  std::vector<Eigen::Vector3d> c;  // n, world centre of mass of link i, m
+  std::vector<Eigen::Matrix3d> I;  // n, world inertia of link i about its COM, kg m^2
   // Written by rnea():
-  std::vector<Eigen::Vector3d> omega;    // n, angular velocity of link i, rad/s
-  std::vector<Eigen::Vector3d> domega;   // n, angular acceleration, rad/s^2
-  std::vector<Eigen::Vector3d> acc;      // n, linear acceleration of joint i's origin, m/s^2
-  std::vector<Eigen::Vector3d> force;    // n, force on link i from link i-1, N
-  std::vector<Eigen::Vector3d> moment;   // n, moment about p_i on link i from link i-1, N m
+  std::vector<Eigen::Vector3d> omega;   // n, angular velocity of link i, rad/s
+  std::vector<Eigen::Vector3d> domega;  // n, angular acceleration, rad/s^2
+  std::vector<Eigen::Vector3d> acc;     // n, linear acceleration of joint i's origin, m/s^2
+  std::vector<Eigen::Vector3d> force;   // n, force on link i from link i-1, N
+  std::vector<Eigen::Vector3d> moment;  // n, moment about p_i on link i from link i-1, N m
   // Written by crba(): composite body i..n-1
-  std::vector<double> cm;                // n, mass, kg
-  std::vector<Eigen::Vector3d> cc;       // n, centre of mass, m
-  std::vector<Eigen::Matrix3d> cI;       // n, inertia about cc, kg m^2
-  Eigen::MatrixXd M;                     // n x n joint-space inertia (link side only)
+  std::vector<double> cm;           // n, mass, kg
+  std::vector<Eigen::Vector3d> cc;  // n, centre of mass, m
+  std::vector<Eigen::Matrix3d> cI;  // n, inertia about cc, kg m^2
+  Eigen::MatrixXd M;                // n x n joint-space inertia (link side only)
   // Written by aba_factor() and aba_solve():
-  std::vector<ArticulatedLink> art;      // n
+  std::vector<ArticulatedLink> art;  // n
   // Constant, from the model: 0..2 when module i's axis is +x, +y, +z, 3..5 for -x, -y, -z,
   // -1 for any other axis (the kinematics then use the general Rodrigues formula); and each
   // link's inertia about its joint origin in its own frame (for aba_factor).
-  std::vector<signed char> axis_kind;    // n
-  std::vector<Eigen::Matrix3d> inertia_about_origin;  // n, kg m^2
+  std::vector<signed char> axis_kind;                        // n
+  std::vector<Eigen::Matrix3d> inertia_about_origin;         // n, kg m^2
   std::vector<unsigned char> inertia_about_origin_diagonal;  // n, 1 when it is diagonal (R J R^T is then cheaper)
   std::vector<unsigned char> inertia_diagonal;  // n, 1 when the module's inertia (about the COM) is diagonal
-  Eigen::Vector3d base_inertia_axis;     // module 0's inertia about its origin times its axis (own frame)
+  Eigen::Vector3d base_inertia_axis;            // module 0's inertia about its origin times its axis (own frame)
   // Written by the kinematics: libm's sin and cos at the start of the 1/256 rad cell each joint
   // angle was last in (see forward_kinematics).
   struct AngleCell {
     long cell;
     double sin, cos;
   };
-  std::vector<AngleCell> angle_cell;     // n
+  std::vector<AngleCell> angle_cell;  // n
 };
 
 // Link frames, axes, COMs and world inertias at q. sin(q_i) and cos(q_i) come from libm's values

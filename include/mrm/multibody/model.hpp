@@ -33,15 +33,15 @@ double friction_torque(const Friction& f, double dq) noexcept;
 
 struct JointModule {
   std::string name;
-  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // unit vector, previous joint's frame
-  Eigen::Vector3d origin = Eigen::Vector3d::Zero(); // m, in the previous joint's frame
-  double mass = 0.0;                                // kg, link
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();    // m, joint's own frame
-  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();// kg m^2 about the COM, joint's own frame
-  double rotor_inertia = 0.0;                       // I_m, kg m^2 (motor side)
-  double gear_ratio = 1.0;                          // gamma, joint angle = motor angle / gamma
-  double rated_torque_min = 0.0;                    // N m, motor side (what the datasheet says)
-  double rated_torque_max = 0.0;                    // N m, motor side
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();    // unit vector, previous joint's frame
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();   // m, in the previous joint's frame
+  double mass = 0.0;                                  // kg, link
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();      // m, joint's own frame
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  // kg m^2 about the COM, joint's own frame
+  double rotor_inertia = 0.0;                         // I_m, kg m^2 (motor side)
+  double gear_ratio = 1.0;                            // gamma, joint angle = motor angle / gamma
+  double rated_torque_min = 0.0;                      // N m, motor side (what the datasheet says)
+  double rated_torque_max = 0.0;                      // N m, motor side
   Friction friction;
 };
 

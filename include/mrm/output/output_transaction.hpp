@@ -59,11 +59,11 @@ class OutputTransaction {
   void commit();
 
  private:
-  std::string dir_;      // as given
-  std::string target_;   // DIR with a symbolic link resolved, absolute
-  std::string staging_;  // absolute
+  std::string dir_;                           // as given
+  std::string target_;                        // DIR with a symbolic link resolved, absolute
+  std::string staging_;                       // absolute
   std::vector<std::string> created_parents_;  // DIR's parents made here, outermost first
-  std::mutex mutex_;     // temp_path() from several threads
+  std::mutex mutex_;                          // temp_path() from several threads
   int signal_slot_ = -1;
   bool committed_ = false;
 };

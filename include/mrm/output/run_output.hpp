@@ -54,12 +54,12 @@ class CsvTrajectoryWriter final : public TrajectorySink {
   std::size_t columns_ = 0;
   std::vector<double> filling_, pending_;  // kRowsPerBlock x columns_ each
   std::size_t filling_rows_ = 0, pending_rows_ = 0;
-  std::string text_;                       // formatted text not yet written (formatter side)
+  std::string text_;  // formatted text not yet written (formatter side)
   std::thread formatter_;
   std::mutex mutex_;
   std::condition_variable changed_;
-  bool pending_full_ = false;              // guarded by mutex_
-  bool closing_ = false;                   // guarded by mutex_
+  bool pending_full_ = false;  // guarded by mutex_
+  bool closing_ = false;       // guarded by mutex_
   std::atomic<bool> ok_{true};
 };
 

@@ -47,14 +47,14 @@ const char* to_string(PlantStatus s) noexcept;
 
 struct PlantModel {
   Model model;
-  DisturbanceSpec disturbance;       // expressions as text; compiled into PlantData
-  std::vector<FaultSpec> faults;     // in file order; applied in that order
+  DisturbanceSpec disturbance;                 // expressions as text; compiled into PlantData
+  std::vector<FaultSpec> faults;               // in file order; applied in that order
   std::vector<NamedConstant> parameters = {};  // the scenario's parameters, known to every expression
 };
 
 struct PlantState {
-  Eigen::VectorXd q;    // n, rad
-  Eigen::VectorXd dq;   // n, rad/s
+  Eigen::VectorXd q;   // n, rad
+  Eigen::VectorXd dq;  // n, rad/s
 };
 
 class PlantData;
@@ -77,12 +77,12 @@ struct PlantInternal {
   Eigen::VectorXd kappa;                     // n: gamma I_m with rotor_coupling true, else 0
   std::vector<unsigned char> friction_kind;  // n: 0 viscous only, 1 no Stribeck term, 2 full
 
-  bool state_valid = false;                  // the (q, dq) part holds state_q, state_dq
+  bool state_valid = false;  // the (q, dq) part holds state_q, state_dq
   Eigen::VectorXd state_q, state_dq;
-  bool actuation_valid = false;              // actuate + disturb hold actuation_t/q/dq/u
+  bool actuation_valid = false;  // actuate + disturb hold actuation_t/q/dq/u
   double actuation_t = 0.0;
   Eigen::VectorXd actuation_q, actuation_dq, actuation_u;  // q, dq kept only if expressions_read_state
-  bool expressions_read_state = false;       // some expression reads theta or dtheta
+  bool expressions_read_state = false;                     // some expression reads theta or dtheta
 
   // Integrator workspace: RK4's k1 + 2 k2 + 2 k3 + k4 for q and dq, and the stage state.
   Eigen::VectorXd rk4_sum_q, rk4_sum_dq;
@@ -111,22 +111,22 @@ class PlantData {
 
   // The outputs below are for reading: they are written by the plant functions, and a reused
   // part (see above) leaves its outputs as they are. The reuse keys are private.
-  DynamicsData dyn;                 // kinematics, M or the ABA workspace: written by the dynamics stage
+  DynamicsData dyn;  // kinematics, M or the ABA workspace: written by the dynamics stage
 
   // Written by the actuate stage (motor side, N m unless said):
-  Eigen::VectorXd limit_min;        // n, true lower limit at t
-  Eigen::VectorXd limit_max;        // n, true upper limit at t
-  Eigen::VectorXd tau_sat;          // n, command after saturation at the true limits
-  Eigen::VectorXd tau;              // n, applied torque after faults (never beyond the limits)
-  Eigen::VectorXd phi;              // n, rad/s^2, acceleration-domain fault (Eq. 2)
+  Eigen::VectorXd limit_min;          // n, true lower limit at t
+  Eigen::VectorXd limit_max;          // n, true upper limit at t
+  Eigen::VectorXd tau_sat;            // n, command after saturation at the true limits
+  Eigen::VectorXd tau;                // n, applied torque after faults (never beyond the limits)
+  Eigen::VectorXd phi;                // n, rad/s^2, acceleration-domain fault (Eq. 2)
   std::vector<unsigned char> failed;  // n, 1 where a `failure` fault is active
   // Written by the disturb stage:
-  Eigen::VectorXd d;                // n, motor-side disturbance tau_id of Eq. (2)
+  Eigen::VectorXd d;  // n, motor-side disturbance tau_id of Eq. (2)
   // Written by the dynamics stage:
-  Eigen::VectorXd friction;         // n, motor side f_i(dq_i)
-  Eigen::VectorXd ddq;              // n, rad/s^2
-  Eigen::VectorXd tau_s;            // n, JOINT side: what each torque sensor measures
-  Eigen::VectorXd joint_force;      // n, link side gamma .* (tau - d - f + I_m gamma phi), N m
+  Eigen::VectorXd friction;     // n, motor side f_i(dq_i)
+  Eigen::VectorXd ddq;          // n, rad/s^2
+  Eigen::VectorXd tau_s;        // n, JOINT side: what each torque sensor measures
+  Eigen::VectorXd joint_force;  // n, link side gamma .* (tau - d - f + I_m gamma phi), N m
 
  private:
   friend struct detail::PlantAccess;
@@ -139,13 +139,13 @@ PlantStatus plant_forward(const PlantModel& pm, PlantData& pd, double t, const E
 
 // Only the actuate and disturb stages at (t, q, dq) with command u: fills the limits, tau_sat,
 // tau, phi and d, without the dynamics (for reporting what the actuators apply at t).
-void plant_actuate(const PlantModel& pm, PlantData& pd, double t, const Eigen::VectorXd& q,
-                   const Eigen::VectorXd& dq, const Eigen::VectorXd& u) noexcept;
+void plant_actuate(const PlantModel& pm, PlantData& pd, double t, const Eigen::VectorXd& q, const Eigen::VectorXd& dq,
+                   const Eigen::VectorXd& u) noexcept;
 
 // Advances x from t by h with u held (RK4 or semi-implicit Euler). On return pd holds the
 // outputs of the last stage evaluated (not of the new state).
-PlantStatus plant_step(const PlantModel& pm, PlantData& pd, PlantState& x, double t, double h,
-                       const Eigen::VectorXd& u, Integrator integrator) noexcept;
+PlantStatus plant_step(const PlantModel& pm, PlantData& pd, PlantState& x, double t, double h, const Eigen::VectorXd& u,
+                       Integrator integrator) noexcept;
 
 // The system matrix A(q) of the joint equations A q'' = gamma .* (tau - d - f + I_m gamma phi)
 // - b(q, dq) - r(q, dq): A = M(q) + diag(I_m gamma^2), plus gamma_i I_m,i z_i . z_j at (i, j < i)

@@ -16,10 +16,10 @@
 #include <vector>
 
 #include "mrm/controllers/arm_controller.hpp"
-#include "mrm/simulation/controller_factory.hpp"
-#include "mrm/simulation/gain_reader.hpp"
 #include "mrm/multibody/dynamics.hpp"
 #include "mrm/multibody/model.hpp"
+#include "mrm/simulation/controller_factory.hpp"
+#include "mrm/simulation/gain_reader.hpp"
 
 namespace mrm {
 

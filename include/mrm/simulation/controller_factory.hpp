@@ -14,11 +14,11 @@
 namespace mrm {
 
 struct ControllerContext {
-  const Model& model;        // rated limits, rotor inertia and gear ratio: each joint controller
-                             // copies its own module's nominal values (its configuration);
-                             // only centralized controllers keep the whole model.
-  double control_period;     // s
-  bool has_reference;        // whether the scenario gives a reference
+  const Model& model;                          // rated limits, rotor inertia and gear ratio: each joint controller
+                                               // copies its own module's nominal values (its configuration);
+                                               // only centralized controllers keep the whole model.
+  double control_period;                       // s
+  bool has_reference;                          // whether the scenario gives a reference
   std::vector<NamedConstant> parameters = {};  // the scenario's parameters (open_loop's torque expressions)
 };
 

@@ -4,8 +4,8 @@
 #include <memory>
 
 #include "mrm/controllers/arm_controller.hpp"
-#include "mrm/simulation/controller_factory.hpp"
 #include "mrm/plant/expression.hpp"
+#include "mrm/simulation/controller_factory.hpp"
 
 namespace mrm {
 

@@ -53,10 +53,10 @@ class Reference {
 
   // Grid cache (evaluate_at_step): sample j of joint i in slot (i, j mod size).
   double grid_step_ = 0.0;
-  long grid_stride_ = 0;               // m = h / step, 0 when h is not a multiple of step
-  long grid_size_ = 0;                 // 8 m + 1 slots per joint
-  std::vector<long> grid_index_;       // n * size, the sample index held (or LONG_MIN)
-  std::vector<double> grid_value_;     // n * size
+  long grid_stride_ = 0;            // m = h / step, 0 when h is not a multiple of step
+  long grid_size_ = 0;              // 8 m + 1 slots per joint
+  std::vector<long> grid_index_;    // n * size, the sample index held (or LONG_MIN)
+  std::vector<double> grid_value_;  // n * size
 };
 
 }  // namespace mrm

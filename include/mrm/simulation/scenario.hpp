@@ -16,12 +16,12 @@
 namespace mrm {
 
 struct SimulationSettings {
-  double duration = 0.0;        // s, > 0
-  double control_period = 1e-4; // s, > 0; the controller runs once per period, zero-order hold
+  double duration = 0.0;         // s, > 0
+  double control_period = 1e-4;  // s, > 0; the controller runs once per period, zero-order hold
   Integrator integrator = Integrator::rk4;
-  int substeps = 1;             // plant integration steps per control period, >= 1
-  double max_speed = 1.0e3;     // rad/s; any |dq| beyond it (or a non-finite state) = diverged
-  bool allow_long = false;      // a run of more than kLongRunSteps plant steps needs this set
+  int substeps = 1;          // plant integration steps per control period, >= 1
+  double max_speed = 1.0e3;  // rad/s; any |dq| beyond it (or a non-finite state) = diverged
+  bool allow_long = false;   // a run of more than kLongRunSteps plant steps needs this set
 };
 
 // Bounds on a run's timing, checked when a scenario is loaded (docs/file_formats.md, simulation).
@@ -31,18 +31,18 @@ inline constexpr double kLongRunSteps = 1e8;       // more plant steps than this
 inline constexpr double kMaxRunSteps = 1e12;       // never more: every step stays > 1e-12 of the run's end time
 
 struct InitialState {
-  bool given = false;           // false: the arm starts on the reference (or at rest at 0)
-  std::vector<double> q;        // rad
-  std::vector<double> dq;       // rad/s
+  bool given = false;      // false: the arm starts on the reference (or at rest at 0)
+  std::vector<double> q;   // rad
+  std::vector<double> dq;  // rad/s
 };
 
 struct OutputSettings {
-  int every = 1;                  // write one trajectory row every `every` control periods
+  int every = 1;  // write one trajectory row every `every` control periods
 };
 
 struct Scenario {
-  std::string file;               // the scenario file's path
-  std::string robot_source;       // path of the robot file, or the shipped model's name
+  std::string file;          // the scenario file's path
+  std::string robot_source;  // path of the robot file, or the shipped model's name
   Model model;
   std::vector<NamedConstant> parameters;  // in file order; compiled into every expression
   SimulationSettings simulation;

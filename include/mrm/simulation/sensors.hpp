@@ -5,14 +5,13 @@
 #include <cstdint>
 #include <random>
 
-
 namespace mrm {
 
 // Sensor noise and quantization (docs/file_formats.md, sensors); all off by default.
 struct SensorSpec {
-  double q_noise_std = 0.0;       // rad
-  double dq_noise_std = 0.0;      // rad/s
-  double tau_s_noise_std = 0.0;   // N m, joint side
+  double q_noise_std = 0.0;      // rad
+  double dq_noise_std = 0.0;     // rad/s
+  double tau_s_noise_std = 0.0;  // N m, joint side
   std::uint64_t seed = 0;
   long encoder_counts_per_rev = 0;  // joint-side counts per revolution; 0 = no quantization
 };

@@ -38,14 +38,14 @@ struct JointStats {
 };
 
 struct RunSummary {
-  long steps = 0;                   // control periods integrated
-  double duration = 0.0;            // s, simulated
+  long steps = 0;         // control periods integrated
+  double duration = 0.0;  // s, simulated
   bool has_reference = false;
   bool diverged = false;
   double diverged_at = std::numeric_limits<double>::quiet_NaN();  // s
   std::string diverged_reason;
   std::vector<JointStats> joints;
-  double wall_time_s = 0.0;           // s: the loop and the sink (begin to end, output finished)
+  double wall_time_s = 0.0;  // s: the loop and the sink (begin to end, output finished)
 };
 
 class Simulator;
