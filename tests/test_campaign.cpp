@@ -175,13 +175,14 @@ TEST(Campaign, ADivergingEpisodeIsARow) {
       "c.yaml", "base: base.yaml\ncontrollers: [pid_smc, nn_itsmc]\ngrid:\n  simulation.max_speed: [1000, 1.0e-3]\n"));
   const CampaignResult r = run_campaign(spec, {});
   ASSERT_EQ(r.rows.size(), 4u);
-  const auto cols = metric_columns(3);
-  const std::size_t div = cols.size() - 2, at = cols.size() - 1;
-  EXPECT_EQ(r.rows[0].metrics[div], 0.0);
-  EXPECT_TRUE(std::isnan(r.rows[0].metrics[at]));
-  EXPECT_EQ(r.rows[2].metrics[div], 1.0);
-  EXPECT_EQ(r.rows[3].metrics[div], 1.0);
-  EXPECT_GT(r.rows[2].metrics[at], 0.0);
+  EXPECT_FALSE(r.rows[0].metrics.diverged);
+  EXPECT_TRUE(std::isnan(r.rows[0].metrics.diverged_at));
+  EXPECT_EQ(r.rows[0].metrics.diverged_cause, DivergenceCause::none);
+  EXPECT_TRUE(r.rows[2].metrics.diverged);
+  EXPECT_TRUE(r.rows[3].metrics.diverged);
+  EXPECT_GT(r.rows[2].metrics.diverged_at, 0.0);
+  // The cause travels with the row (it was dropped before the metrics were typed).
+  EXPECT_EQ(r.rows[2].metrics.diverged_cause, DivergenceCause::speed_limit);
   EXPECT_NE(summary_json(spec, r).find("\"divergence_rate\": 0.5"), std::string::npos);
 }
 
@@ -191,14 +192,15 @@ TEST(Campaign, StatisticsOfAKnownTable) {
   const CampaignSpec spec =
       load_campaign_file(dir.write("c.yaml", "base: base.yaml\ncontrollers: [pid_smc, nn_itsmc]\nepisodes: 10\n"));
   // Hand-made rows: nn_itsmc has the smaller total in 9 of 10 episodes, pid_smc diverges in 2.
-  const std::size_t width = metric_columns(3).size();
   std::vector<EpisodeRow> rows;
   for (long e = 0; e < 10; ++e)
     for (std::size_t c = 0; c < 2; ++c) {
-      EpisodeRow r{e, c, std::vector<double>(width, 0.0)};
-      r.metrics[width - 3] = c == 0 ? 1.0 + e : (e == 0 ? 5.0 : 0.5);
-      r.metrics[width - 2] = (c == 0 && e >= 8) ? 1.0 : 0.0;
-      r.metrics[width - 1] = (c == 0 && e >= 8) ? 0.1 : NAN;
+      EpisodeRow r{e, c, {}};
+      r.metrics.joints.assign(3, JointStats{0, 0, 0, 0, 0, 0});
+      r.metrics.rmse_total = c == 0 ? 1.0 + e : (e == 0 ? 5.0 : 0.5);
+      r.metrics.diverged = c == 0 && e >= 8;
+      r.metrics.diverged_at = r.metrics.diverged ? 0.1 : NAN;
+      r.metrics.diverged_cause = r.metrics.diverged ? DivergenceCause::speed_limit : DivergenceCause::none;
       rows.push_back(r);
     }
   const std::string json = summary_json(spec, assemble_result(spec, 3, rows));
@@ -234,7 +236,8 @@ TEST(Campaign, NamedBlockEntriesRunTheirOwnGains) {
       load_campaign_file(dir.write("p.yaml", "base: base150.yaml\ncontrollers: [pid_smc]\n" + vary));
   const CampaignResult p = run_campaign(plain, {});
   ASSERT_EQ(p.rows.size(), 2u);
-  auto same = [](const std::vector<double>& a, const std::vector<double>& b) {  // bitwise, NaN = NaN
+  auto same = [](const EpisodeMetrics& ma, const EpisodeMetrics& mb) {  // bitwise, NaN = NaN
+    const std::vector<double> a = metric_row(ma), b = metric_row(mb);
     return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](double x, double y) {
              return x == y || (std::isnan(x) && std::isnan(y));
            });

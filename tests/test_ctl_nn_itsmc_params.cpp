@@ -118,7 +118,7 @@ std::vector<JointMeasure> measure(const std::string& file, const Config& config,
   Simulator sim(sc, std::make_unique<DecentralizedController>(std::move(joints)));
   Recorder rec(config.gains, sc.model.dof());
   const RunSummary summary = sim.run(&rec);
-  EXPECT_FALSE(summary.diverged) << summary.diverged_reason;
+  EXPECT_FALSE(summary.diverged) << summary.diverged_reason();
   std::vector<JointMeasure> out = rec.joints();
   for (std::size_t j = 0; j < out.size(); ++j) {
     out[j].rmse = summary.joints[j].rmse;

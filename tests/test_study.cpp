@@ -74,7 +74,7 @@ TEST(Study, NoControllerDivergesAndTorquesStayWithinTheTrueLimits) {
     for (const char* ctl : kControllers) {
       SCOPED_TRACE(std::string(file) + " " + ctl);
       const Outcome o = run(file, ctl);
-      EXPECT_FALSE(o.summary.diverged) << o.summary.diverged_reason;
+      EXPECT_FALSE(o.summary.diverged) << o.summary.diverged_reason();
       EXPECT_EQ(o.summary.steps, 200000);
       EXPECT_EQ(o.violations, 0);
     }

@@ -74,24 +74,35 @@ TEST(Tuning, LogAndLinearRangesMapTheUnitInterval) {
   EXPECT_EQ(gains_of(c, {1.0, 0.0}), (std::vector<double>{1000.0, -1.0}));
 }
 
-// Metric rows built by hand (metric_columns(1): rmse1, max_abs_e1, max_abs_tau1,
-// saturated_fraction1, u_total_variation1, rmse_after_fault1, rmse_total, diverged, diverged_at_s).
+// Episode metrics built by hand (one joint).
+EpisodeMetrics one_joint(double rmse, double total_variation, bool diverged, double diverged_at) {
+  EpisodeMetrics m;
+  m.joints.assign(1, JointStats{});
+  m.joints[0].rmse = rmse;
+  m.joints[0].u_total_variation = total_variation;
+  m.rmse_total = rmse;
+  m.diverged = diverged;
+  m.diverged_at = diverged_at;
+  m.diverged_cause = diverged ? DivergenceCause::speed_limit : DivergenceCause::none;
+  return m;
+}
+
 TEST(Tuning, ADivergedEpisodeCostsMoreThanAnyFinishedOne) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   TuningObjective o;
-  const std::vector<double> good{0.01, 0, 0, 0, 2000.0, nan, 0.01, 0, nan};
-  EXPECT_DOUBLE_EQ(episode_cost_single(good, 1, 2.0, o), 0.01 + 1e-6 * 1000.0);  // TV per second
-  const std::vector<double> awful{1e9, 0, 0, 0, 1e12, nan, 1e9, 0, nan};
-  EXPECT_EQ(episode_cost_single(awful, 1, 2.0, o), o.rmse_cap);  // capped
+  const EpisodeMetrics good = one_joint(0.01, 2000.0, false, nan);
+  EXPECT_DOUBLE_EQ(episode_cost_single(good, 2.0, o), 0.01 + 1e-6 * 1000.0);  // TV per second
+  const EpisodeMetrics awful = one_joint(1e9, 1e12, false, nan);
+  EXPECT_EQ(episode_cost_single(awful, 2.0, o), o.rmse_cap);  // capped
   // Diverged at the very end with a tiny error up to then: still 1.5 times the cap.
-  const std::vector<double> late{1e-9, 0, 0, 0, 0.0, nan, 1e-9, 1, 2.0};
-  EXPECT_EQ(episode_cost_single(late, 1, 2.0, o), 1.5 * o.rmse_cap);
-  const std::vector<double> early{1e-9, 0, 0, 0, 0.0, nan, 1e-9, 1, 0.0};
-  EXPECT_EQ(episode_cost_single(early, 1, 2.0, o), 2.0 * o.rmse_cap);
-  const auto p = episode_cost_pareto(late, 1, 2.0, o);
+  const EpisodeMetrics late = one_joint(1e-9, 0.0, true, 2.0);
+  EXPECT_EQ(episode_cost_single(late, 2.0, o), 1.5 * o.rmse_cap);
+  const EpisodeMetrics early = one_joint(1e-9, 0.0, true, 0.0);
+  EXPECT_EQ(episode_cost_single(early, 2.0, o), 2.0 * o.rmse_cap);
+  const auto p = episode_cost_pareto(late, 2.0, o);
   EXPECT_EQ(p[0], 1.5 * o.rmse_cap);
   EXPECT_EQ(p[1], 1.5 * o.tv_cap);
-  const auto q = episode_cost_pareto(good, 1, 2.0, o);
+  const auto q = episode_cost_pareto(good, 2.0, o);
   EXPECT_EQ(q[0], 0.01);
   EXPECT_EQ(q[1], 1000.0);
 }
@@ -113,7 +124,7 @@ TEST(Tuning, TunedYamlIsAControllerBlockAScenarioUsesAsItIs) {
     const CampaignSpec campaign = load_campaign_file((dir.path() / "train.yaml").string());
     const CampaignResult rows = run_campaign(campaign, CampaignOptions{});
     double objective = 0.0;
-    for (const auto& row : rows.rows) objective += episode_cost_single(row.metrics, 3, 0.3, spec.objective);
+    for (const auto& row : rows.rows) objective += episode_cost_single(row.metrics, 0.3, spec.objective);
     EXPECT_EQ(objective, t.history[t.best].objectives[0]) << spec.controllers[c].name;
     for (const auto& ev : t.history) EXPECT_GE(ev.objectives[0], objective);
   }

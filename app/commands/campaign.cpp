@@ -112,8 +112,7 @@ int run_campaign_command(const CampaignCommand& cmd) {
   fs::remove_all(state, ec);
 
   long diverged = 0;
-  const std::size_t col = metric_columns(dof).size() - 2;  // diverged
-  for (const auto& r : result.rows) diverged += r.metrics[col] != 0.0;
+  for (const auto& r : result.rows) diverged += r.metrics.diverged;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   fmt::print("{}: {} episodes x {} controllers ({} runs, {} diverged) on {} worker(s){} in {:.2f} s\n", cmd.file,
              result.episodes, spec.controllers.size(), result.rows.size(), diverged, workers,

@@ -23,7 +23,7 @@ constexpr auto kPollInterval = std::chrono::microseconds(200);
 
 // [episode, then per controller: controller index, metrics...]
 std::size_t message_size(const CampaignSpec& spec, int dof) {
-  return 1 + spec.controllers.size() * (1 + metric_columns(dof).size());
+  return 1 + spec.controllers.size() * (1 + packed_metric_size(dof));
 }
 
 void pack(const std::vector<EpisodeRow>& rows, std::vector<double>& buf) {
@@ -31,17 +31,21 @@ void pack(const std::vector<EpisodeRow>& rows, std::vector<double>& buf) {
   buf.push_back(static_cast<double>(rows.front().episode));
   for (const auto& r : rows) {
     buf.push_back(static_cast<double>(r.controller));
-    buf.insert(buf.end(), r.metrics.begin(), r.metrics.end());
+    const std::size_t at = buf.size();
+    buf.resize(at + packed_metric_size(r.metrics.dof()));
+    pack_metrics(r.metrics, buf.data() + at);
   }
 }
 
-std::vector<EpisodeRow> unpack(const std::vector<double>& buf, std::size_t controllers, std::size_t width) {
+std::vector<EpisodeRow> unpack(const std::vector<double>& buf, std::size_t controllers, int dof) {
+  const std::size_t width = packed_metric_size(dof);
   std::vector<EpisodeRow> rows(controllers);
   std::size_t k = 1;
   for (auto& r : rows) {
     r.episode = static_cast<long>(buf[0]);
     r.controller = static_cast<std::size_t>(buf[k++]);
-    r.metrics.assign(buf.begin() + static_cast<long>(k), buf.begin() + static_cast<long>(k + width));
+    if (!unpack_metrics(buf.data() + k, dof, r.metrics))
+      throw std::runtime_error("campaign (MPI): a malformed row from another rank");
     k += width;
   }
   return rows;
@@ -108,7 +112,6 @@ void mpi_run_episodes(const MpiSession& mpi, const CampaignSpec& spec, int dof, 
       local_error = std::current_exception();
     }
   });
-  const std::size_t width = metric_columns(dof).size();
   std::vector<double> buf(message_size(spec, dof));
   int active = mpi.size() - 1;
   while (active > 0) {
@@ -122,7 +125,7 @@ void mpi_run_episodes(const MpiSession& mpi, const CampaignSpec& spec, int dof, 
     if (st.MPI_TAG == kTagRows) {
       MPI_Recv(buf.data(), static_cast<int>(buf.size()), MPI_DOUBLE, st.MPI_SOURCE, kTagRows, MPI_COMM_WORLD,
                MPI_STATUS_IGNORE);
-      locked_done(unpack(buf, spec.controllers.size(), width));
+      locked_done(unpack(buf, spec.controllers.size(), dof));
     } else {
       MPI_Recv(nullptr, 0, MPI_DOUBLE, st.MPI_SOURCE, st.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
     }

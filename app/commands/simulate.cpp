@@ -38,7 +38,7 @@ class Simulate final : public Command {
                    summary.joints[i].rmse, summary.joints[i].max_abs_error, summary.joints[i].max_abs_tau);
     fmt::print("  wrote {}/trajectory.csv and {}/summary.json\n", out_dir_, out_dir_);
     if (summary.diverged) {
-      fmt::print(stderr, "{}: diverged at t = {} s ({})\n", scenario_, summary.diverged_at, summary.diverged_reason);
+      fmt::print(stderr, "{}: diverged at t = {} s ({})\n", scenario_, summary.diverged_at, summary.diverged_reason());
       return kExitDiverged;
     }
     return 0;

@@ -55,7 +55,8 @@ py::dict campaign(const py::object& file, std::optional<int> workers) {
     controller.append(py::str(result.controllers[row.controller]));
     // An episode's values are the same for all its controllers' rows (they come first, in order).
     values[r] = row.controller == 0 ? episode_values(spec, row.episode) : values[r - 1];
-    for (std::size_t m = 0; m < metrics.size(); ++m) metric_values[m][r] = row.metrics[m];
+    const std::vector<double> metric = metric_row(row.metrics);
+    for (std::size_t m = 0; m < metrics.size(); ++m) metric_values[m][r] = metric[m];
   }
   py::dict table;
   table["episode"] = py::array_t<long long>(static_cast<py::ssize_t>(rows), episode.data());

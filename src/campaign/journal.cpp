@@ -1,8 +1,9 @@
 // Journal lines (text, so that a person can read them):
-//   mrm-campaign-journal 1 <fingerprint hex> <dof> <controllers, comma-separated> *<checksum hex>
-//   <episode> <controller index> <metric> <metric> ... *<checksum hex>
-// Metrics in shortest round-trip text (read back bitwise). The checksum is FNV-1a 64 of the line
-// before " *".
+//   mrm-campaign-journal 2 <fingerprint hex> <dof> <controllers, comma-separated> *<checksum hex>
+//   <episode> <controller index> <metric> <metric> ... <divergence cause> *<checksum hex>
+// The metrics packed as pack_metrics() packs them (metric_columns order, then the cause's
+// number), each in shortest round-trip text (read back bitwise). The checksum is FNV-1a 64 of
+// the line before " *". Version 2 added the cause: a version-1 journal is refused on resume.
 #include "mrm/campaign/journal.hpp"
 
 #include <fmt/format.h>
@@ -34,22 +35,22 @@ bool checked_body(const std::string& line, std::string& body) {
 }
 
 std::string header(const CampaignSpec& spec, int dof) {
-  return fmt::format("mrm-campaign-journal 1 {:016x} {} {}", spec.fingerprint, dof,
+  return fmt::format("mrm-campaign-journal 2 {:016x} {} {}", spec.fingerprint, dof,
                      fmt::join(spec.controller_names(), ","));
 }
 
-bool parse_row(const std::string& body, std::size_t width, std::size_t controllers, EpisodeRow& row) {
+bool parse_row(const std::string& body, int dof, std::size_t controllers, EpisodeRow& row) {
   std::istringstream in(body);
   std::string tok;
   if (!(in >> row.episode >> row.controller) || row.episode < 0 || row.controller >= controllers) return false;
-  row.metrics.clear();
+  std::vector<double> packed;
   while (in >> tok) {
     double x = 0.0;
     const auto res = std::from_chars(tok.data(), tok.data() + tok.size(), x);
     if (res.ec != std::errc() || res.ptr != tok.data() + tok.size()) return false;
-    row.metrics.push_back(x);
+    packed.push_back(x);
   }
-  return row.metrics.size() == width;
+  return packed.size() == packed_metric_size(dof) && unpack_metrics(packed.data(), dof, row.metrics);
 }
 
 }  // namespace
@@ -75,7 +76,9 @@ void CampaignJournal::append(const std::vector<EpisodeRow>& rows) {
   std::string text;
   for (const auto& r : rows) {
     std::string body = fmt::format("{} {}", r.episode, r.controller);
-    for (double x : r.metrics) body += " " + fmt_number(x);
+    std::vector<double> packed(packed_metric_size(r.metrics.dof()));
+    pack_metrics(r.metrics, packed.data());
+    for (double x : packed) body += " " + fmt_number(x);
     text += with_checksum(body);
   }
   // A kill between lines leaves whole lines; a kill inside one leaves a line that fails its check.
@@ -94,13 +97,12 @@ std::vector<EpisodeRow> read_journal(const std::string& path, const CampaignSpec
                      "the same campaign as the interrupted run (" + path +
                          "); the campaign file, its base scenario or its robot file changed since, so its rows "
                          "cannot be reused: run without --resume to start over");
-  const std::size_t width = metric_columns(dof).size();
   const std::size_t nc = spec.controllers.size();
   std::map<long, std::vector<EpisodeRow>> by_episode;
   while (std::getline(in, line)) {
     EpisodeRow row;
     if (in.eof()) break;  // the last line without its newline: cut short by the interruption
-    if (!checked_body(line, body) || !parse_row(body, width, nc, row) || row.episode >= spec.episode_count()) continue;
+    if (!checked_body(line, body) || !parse_row(body, dof, nc, row) || row.episode >= spec.episode_count()) continue;
     auto& rows = by_episode[row.episode];
     bool seen = false;
     for (const auto& r : rows) seen = seen || r.controller == row.controller;

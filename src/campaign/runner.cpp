@@ -17,70 +17,6 @@
 #include "mrm/simulation/simulator.hpp"
 
 namespace mrm {
-namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr int kPerJoint = 6;  // metric_columns: the per-joint block
-
-// The tracking error after the earliest fault's onset, from every control instant (the
-// simulator calls row() every period: output.every is set to 1 for this sink).
-class AfterFaultSink final : public TrajectorySink {
- public:
-  explicit AfterFaultSink(double onset, int dof) : onset_(onset), sum_sq_(static_cast<std::size_t>(dof), 0.0) {}
-  void begin(const Simulator&) override {}
-  void row(const Simulator& sim) override {
-    if (!(sim.time() >= onset_)) return;
-    for (int i = 0; i < sim.dof(); ++i) {
-      const double e = sim.state().q[i] - sim.q_ref()[i];
-      sum_sq_[static_cast<std::size_t>(i)] += e * e;
-    }
-    ++instants_;
-  }
-  void end(const Simulator&) override {}
-  double rmse(int joint) const {
-    return instants_ == 0 ? kNaN : std::sqrt(sum_sq_[static_cast<std::size_t>(joint)] / static_cast<double>(instants_));
-  }
-
- private:
-  double onset_;
-  std::vector<double> sum_sq_;
-  long instants_ = 0;
-};
-
-double earliest_fault(const Scenario& sc) {
-  double t = std::numeric_limits<double>::infinity();
-  for (const auto& f : sc.faults) t = std::min(t, f.at);
-  return t;
-}
-
-std::vector<double> metrics_of(const RunSummary& s, const AfterFaultSink& after, bool has_faults) {
-  std::vector<double> m;
-  const int dof = static_cast<int>(s.joints.size());
-  m.reserve(static_cast<std::size_t>(kPerJoint * dof + 3));
-  double sum_sq = 0.0;
-  for (int j = 0; j < dof; ++j) {
-    const JointStats& js = s.joints[static_cast<std::size_t>(j)];
-    m.insert(m.end(), {js.rmse, js.max_abs_error, js.max_abs_tau, js.saturated_fraction, js.u_total_variation,
-                       has_faults ? after.rmse(j) : kNaN});
-    sum_sq += js.rmse * js.rmse;
-  }
-  m.push_back(std::sqrt(sum_sq));
-  m.push_back(s.diverged ? 1.0 : 0.0);
-  m.push_back(s.diverged ? s.diverged_at : kNaN);
-  return m;
-}
-
-}  // namespace
-
-std::vector<std::string> metric_columns(int dof) {
-  std::vector<std::string> c;
-  for (int j = 1; j <= dof; ++j)
-    for (const char* name :
-         {"rmse", "max_abs_e", "max_abs_tau", "saturated_fraction", "u_total_variation", "rmse_after_fault"})
-      c.push_back(name + std::to_string(j));
-  c.insert(c.end(), {"rmse_total", "diverged", "diverged_at_s"});
-  return c;
-}
 
 std::vector<EpisodeRow> run_episode(const CampaignSpec& spec, long episode) {
   std::vector<EpisodeRow> rows;
@@ -90,13 +26,9 @@ std::vector<EpisodeRow> run_episode(const CampaignSpec& spec, long episode) {
   return rows;
 }
 
-std::vector<double> run_metrics(Scenario sc) {
-  sc.output.every = 1;  // AfterFaultSink sees every control instant
-  const double onset = earliest_fault(sc);
-  const std::unique_ptr<Simulator> sim = make_simulator(sc);
-  AfterFaultSink after(onset, sc.model.dof());
-  const RunSummary summary = sim->run(&after);
-  return metrics_of(summary, after, !sc.faults.empty());
+EpisodeMetrics run_metrics(const Scenario& sc) {
+  const RunSummary summary = make_simulator(sc)->run();
+  return summary;  // the metrics part (the simulator's record stage computed them)
 }
 
 void run_episodes(const CampaignSpec& spec, int workers, const std::function<long()>& next,
@@ -115,10 +47,9 @@ CampaignResult assemble_result(const CampaignSpec& spec, int dof, std::vector<Ep
   });
   const long n = spec.episode_count();
   const std::size_t nc = spec.controllers.size();
-  const std::size_t width = metric_columns(dof).size();
   if (rows.size() != static_cast<std::size_t>(n) * nc) throw std::logic_error("campaign: rows missing or repeated");
   for (std::size_t i = 0; i < rows.size(); ++i)
-    if (rows[i].episode != static_cast<long>(i / nc) || rows[i].controller != i % nc || rows[i].metrics.size() != width)
+    if (rows[i].episode != static_cast<long>(i / nc) || rows[i].controller != i % nc || rows[i].metrics.dof() != dof)
       throw std::logic_error("campaign: rows missing or repeated");
   CampaignResult r;
   r.controllers = spec.controller_names();

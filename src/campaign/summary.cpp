@@ -47,12 +47,11 @@ Json number(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }
 
 struct Columns {
   std::vector<std::string> names;
-  std::size_t rmse_total, diverged, diverged_at;
+  std::size_t diverged, diverged_at;
   explicit Columns(int dof) : names(metric_columns(dof)) {
     auto at = [&](const char* n) {
       return static_cast<std::size_t>(std::find(names.begin(), names.end(), n) - names.begin());
     };
-    rmse_total = at("rmse_total");
     diverged = at("diverged");
     diverged_at = at("diverged_at_s");
   }
@@ -64,9 +63,9 @@ Stats metric_stats(const CampaignResult& r, const Columns& cols, std::size_t c, 
   std::vector<double> x;
   for (const auto& row : r.rows) {
     if (row.controller != c) continue;
-    const bool diverged = row.metrics[cols.diverged] != 0.0;
+    const bool diverged = row.metrics.diverged;
     if (k == cols.diverged || (k == cols.diverged_at) != diverged) continue;
-    if (std::isfinite(row.metrics[k])) x.push_back(row.metrics[k]);
+    if (const double v = metric_value(row.metrics, k); std::isfinite(v)) x.push_back(v);
   }
   return stats_of(std::move(x));
 }
@@ -76,12 +75,12 @@ struct Divergence {
   double rate = NAN, lo = NAN, hi = NAN;  // Clopper-Pearson 95 % interval
 };
 
-Divergence divergence(const CampaignResult& r, const Columns& cols, std::size_t c) {
+Divergence divergence(const CampaignResult& r, std::size_t c) {
   Divergence d;
   for (const auto& row : r.rows)
     if (row.controller == c) {
       ++d.episodes;
-      if (row.metrics[cols.diverged] != 0.0) ++d.diverged;
+      if (row.metrics.diverged) ++d.diverged;
     }
   if (d.episodes == 0) return d;
   using B = boost::math::binomial_distribution<double>;
@@ -132,7 +131,7 @@ double wilcoxon_p(const std::vector<double>& d) {
 
 // Paired comparison on the total RMSE: a wins an episode when it did not diverge and b diverged
 // or had a larger total; both diverged or equal totals are ties (left out of both tests).
-Pair compare(const CampaignResult& r, const Columns& cols, std::size_t a, std::size_t b) {
+Pair compare(const CampaignResult& r, std::size_t a, std::size_t b) {
   Pair p;
   p.a = a;
   p.b = b;
@@ -141,8 +140,8 @@ Pair compare(const CampaignResult& r, const Columns& cols, std::size_t a, std::s
   for (long e = 0; e < r.episodes; ++e) {
     const auto& ra = r.rows[static_cast<std::size_t>(e) * nc + a].metrics;
     const auto& rb = r.rows[static_cast<std::size_t>(e) * nc + b].metrics;
-    const bool da = ra[cols.diverged] != 0.0, db = rb[cols.diverged] != 0.0;
-    const double ta = ra[cols.rmse_total], tb = rb[cols.rmse_total];
+    const bool da = ra.diverged, db = rb.diverged;
+    const double ta = ra.rmse_total, tb = rb.rmse_total;
     if (da && db)
       ++p.ties;
     else if (da)
@@ -168,10 +167,10 @@ Pair compare(const CampaignResult& r, const Columns& cols, std::size_t a, std::s
   return p;
 }
 
-std::vector<Pair> all_pairs(const CampaignResult& r, const Columns& cols) {
+std::vector<Pair> all_pairs(const CampaignResult& r) {
   std::vector<Pair> pairs;
   for (std::size_t a = 0; a < r.controllers.size(); ++a)
-    for (std::size_t b = a + 1; b < r.controllers.size(); ++b) pairs.push_back(compare(r, cols, a, b));
+    for (std::size_t b = a + 1; b < r.controllers.size(); ++b) pairs.push_back(compare(r, a, b));
   return pairs;
 }
 
@@ -199,7 +198,7 @@ std::string episodes_csv(const CampaignSpec& spec, const CampaignResult& r) {
     out += ',';
     out += r.controllers[row.controller];
     for (const auto& v : values) out += "," + csv_field(v);
-    for (double x : row.metrics) {
+    for (double x : metric_row(row.metrics)) {
       out += ',';
       if (!std::isnan(x)) out += fmt_number(x);
     }
@@ -230,7 +229,7 @@ std::string summary_json(const CampaignSpec& spec, const CampaignResult& r) {
                  "corrections"}};
   Json per = Json::object();
   for (std::size_t c = 0; c < r.controllers.size(); ++c) {
-    const Divergence d = divergence(r, cols, c);
+    const Divergence d = divergence(r, c);
     Json jc;
     jc["episodes"] = d.episodes;
     jc["diverged"] = d.diverged;
@@ -251,7 +250,7 @@ std::string summary_json(const CampaignSpec& spec, const CampaignResult& r) {
   }
   j["per_controller"] = std::move(per);
   Json pairs = Json::array();
-  for (const Pair& p : all_pairs(r, cols))
+  for (const Pair& p : all_pairs(r))
     pairs.push_back({{"a", r.controllers[p.a]},
                      {"b", r.controllers[p.b]},
                      {"a_wins", p.a_wins},
@@ -273,11 +272,11 @@ std::string summary_md(const CampaignSpec& spec, const CampaignResult& r) {
       spec.file, r.episodes, spec.base, fmt::format("{}", fmt::join(r.controllers, ", ")), r.dof);
   md += "\n## Divergence\n\n| controller | diverged | rate | 95 % CI (Clopper-Pearson) |\n|---|---|---|---|\n";
   for (std::size_t c = 0; c < r.controllers.size(); ++c) {
-    const Divergence d = divergence(r, cols, c);
+    const Divergence d = divergence(r, c);
     md += fmt::format("| {} | {} / {} | {} | [{}, {}] |\n", r.controllers[c], d.diverged, d.episodes, g4(d.rate),
                       g4(d.lo), g4(d.hi));
   }
-  const auto pairs = all_pairs(r, cols);
+  const auto pairs = all_pairs(r);
   if (!pairs.empty()) {
     md +=
         "\n## Paired comparisons on the total RMSE\n\n"

@@ -130,7 +130,7 @@ std::string summary_json_text(const RunSummary& s, const Simulator& sim) {
   j["control_period_s"] = sim.scenario().simulation.control_period;
   j["diverged"] = s.diverged;
   j["diverged_at_s"] = s.diverged ? nlohmann::json(s.diverged_at) : nlohmann::json(nullptr);
-  if (s.diverged) j["diverged_reason"] = s.diverged_reason;
+  if (s.diverged) j["diverged_reason"] = s.diverged_reason();
   j["wall_time_s"] = s.wall_time_s;
   nlohmann::json joints = nlohmann::json::array();
   for (std::size_t i = 0; i < s.joints.size(); ++i) {

@@ -1,7 +1,9 @@
 #include "mrm/simulation/simulator.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace mrm {
@@ -19,9 +21,11 @@ Simulator::Simulator(const Scenario& scenario, std::unique_ptr<ArmController> co
   if (!(periods >= 0.0 && periods <= kMaxRunSteps))
     throw std::invalid_argument("Simulator: duration / control_period must be a period count from 0 to 1e12");
   for (Eigen::VectorXd* v : {&u_, &u_prev_, &tau_, &tau_s_, &d_, &q_ref_, &dq_ref_, &ddq_ref_, &q_meas_, &dq_meas_,
-                             &tau_s_meas_, &sum_sq_error_, &x_.q, &x_.dq})
+                             &tau_s_meas_, &sum_sq_error_, &sum_sq_error_after_fault_, &x_.q, &x_.dq})
     *v = Eigen::VectorXd::Zero(n_);
   saturated_count_.assign(static_cast<std::size_t>(n_), 0);
+  fault_onset_ = std::numeric_limits<double>::infinity();
+  for (const FaultSpec& f : scenario.faults) fault_onset_ = std::min(fault_onset_, f.at);
   reference_.prepare_grid(dt_);  // the reference's sample cache, sized once
 }
 
@@ -41,6 +45,8 @@ void Simulator::initial_state() {
   u_.setZero();
   u_prev_.setZero();
   sum_sq_error_.setZero();
+  sum_sq_error_after_fault_.setZero();
+  instants_after_fault_ = 0;
   std::fill(saturated_count_.begin(), saturated_count_.end(), 0);
 }
 
@@ -68,7 +74,14 @@ void Simulator::actuate() noexcept {
 }
 
 void Simulator::record(RunSummary& summary) noexcept {
+  // The error after the earliest fault's onset is q - q_ref also without a reference (q_ref = 0).
+  const bool after_fault = t_ >= fault_onset_;
+  instants_after_fault_ += after_fault;
   for (int i = 0; i < n_; ++i) {
+    if (after_fault) {
+      const double e = x_.q[i] - q_ref_[i];
+      sum_sq_error_after_fault_[i] += e * e;
+    }
     JointStats& js = summary.joints[static_cast<std::size_t>(i)];
     if (reference_.given()) {
       const double e = x_.q[i] - q_ref_[i];
@@ -138,7 +151,7 @@ RunSummary Simulator::run(TrajectorySink* sink) {
     if (cs == ControlStatus::non_finite) {
       summary.diverged = true;
       summary.diverged_at = t_;
-      summary.diverged_reason = "the controller produced a non-finite command";
+      summary.diverged_cause = DivergenceCause::controller_non_finite;
       break;
     }
     if (k_ == periods) break;
@@ -149,8 +162,9 @@ RunSummary Simulator::run(TrajectorySink* sink) {
     if (ps != PlantStatus::ok || too_fast || !x_.q.allFinite()) {
       summary.diverged = true;
       summary.diverged_at = static_cast<double>(k_ + 1) * dt_;
-      summary.diverged_reason =
-          ps != PlantStatus::ok ? std::string("plant: ") + to_string(ps) : "joint speed beyond simulation.max_speed";
+      summary.diverged_cause = ps == PlantStatus::non_finite ? DivergenceCause::plant_non_finite
+                               : ps == PlantStatus::singular ? DivergenceCause::plant_singular
+                                                             : DivergenceCause::speed_limit;
       break;
     }
   }
@@ -162,7 +176,14 @@ RunSummary Simulator::run(TrajectorySink* sink) {
     js.rmse = reference_.given() ? std::sqrt(sum_sq_error_[i] / static_cast<double>(instants)) : 0.0;
     js.saturated_fraction =
         static_cast<double>(saturated_count_[static_cast<std::size_t>(i)]) / static_cast<double>(instants);
+    if (std::isfinite(fault_onset_))
+      js.rmse_after_fault = instants_after_fault_ == 0
+                                ? std::numeric_limits<double>::quiet_NaN()
+                                : std::sqrt(sum_sq_error_after_fault_[i] / static_cast<double>(instants_after_fault_));
   }
+  double sum_sq = 0.0;
+  for (const JointStats& js : summary.joints) sum_sq += js.rmse * js.rmse;
+  summary.rmse_total = std::sqrt(sum_sq);
   return summary;
 }
 

@@ -11,21 +11,6 @@
 namespace mrm {
 namespace {
 
-struct MetricIndex {
-  std::size_t rmse_total, diverged, diverged_at;
-  std::vector<std::size_t> total_variation;  // u_total_variation{j}
-  explicit MetricIndex(int dof) {
-    const auto cols = metric_columns(dof);
-    auto at = [&](const std::string& n) {
-      return static_cast<std::size_t>(std::find(cols.begin(), cols.end(), n) - cols.begin());
-    };
-    rmse_total = at("rmse_total");
-    diverged = at("diverged");
-    diverged_at = at("diverged_at_s");
-    for (int j = 1; j <= dof; ++j) total_variation.push_back(at("u_total_variation" + std::to_string(j)));
-  }
-};
-
 // 2 - t_d / (2T) in [1.5, 2]: a divergence costs more than any capped finished episode, and an
 // earlier one more than a later one.
 double divergence_factor(double diverged_at, double duration) {
@@ -35,28 +20,25 @@ double divergence_factor(double diverged_at, double duration) {
 double capped(double x, double cap) { return std::isfinite(x) ? std::min(x, cap) : cap; }
 
 // The total variation of u summed over the joints per second of the episode, N m/s (motor side).
-double total_variation_rate(const std::vector<double>& m, const MetricIndex& ix, double duration) {
+double total_variation_rate(const EpisodeMetrics& m, double duration) {
   double v = 0.0;
-  for (std::size_t k : ix.total_variation) v += m[k];
+  for (const JointStats& js : m.joints) v += js.u_total_variation;
   return v / duration;
 }
 
 }  // namespace
 
-double episode_cost_single(const std::vector<double>& m, int dof, double duration, const TuningObjective& o) {
-  const MetricIndex ix(dof);
-  if (m[ix.diverged] != 0.0) return o.rmse_cap * divergence_factor(m[ix.diverged_at], duration);
-  return capped(m[ix.rmse_total] + o.chattering_weight * total_variation_rate(m, ix, duration), o.rmse_cap);
+double episode_cost_single(const EpisodeMetrics& m, double duration, const TuningObjective& o) {
+  if (m.diverged) return o.rmse_cap * divergence_factor(m.diverged_at, duration);
+  return capped(m.rmse_total + o.chattering_weight * total_variation_rate(m, duration), o.rmse_cap);
 }
 
-std::array<double, 2> episode_cost_pareto(const std::vector<double>& m, int dof, double duration,
-                                          const TuningObjective& o) {
-  const MetricIndex ix(dof);
-  if (m[ix.diverged] != 0.0) {
-    const double f = divergence_factor(m[ix.diverged_at], duration);
+std::array<double, 2> episode_cost_pareto(const EpisodeMetrics& m, double duration, const TuningObjective& o) {
+  if (m.diverged) {
+    const double f = divergence_factor(m.diverged_at, duration);
     return {o.rmse_cap * f, o.tv_cap * f};
   }
-  return {capped(m[ix.rmse_total], o.rmse_cap), capped(total_variation_rate(m, ix, duration), o.tv_cap)};
+  return {capped(m.rmse_total, o.rmse_cap), capped(total_variation_rate(m, duration), o.tv_cap)};
 }
 
 std::vector<Scenario> training_scenarios(const TuningSpec& spec) {
@@ -73,7 +55,7 @@ std::vector<Evaluation> evaluate_candidates(const TuningSpec& spec, const Tuning
   const long n = static_cast<long>(xs.size()) * ne;
   std::vector<ControllerSpec> specs;
   for (const auto& x : xs) specs.push_back(spec_with(c, gains_of(c, x)));
-  std::vector<std::vector<double>> rows(static_cast<std::size_t>(n));  // empty row: invalid gains
+  std::vector<EpisodeMetrics> rows(static_cast<std::size_t>(n));  // no joints: invalid gains
   std::atomic<long> next{0};
   parallel_for(
       workers,
@@ -85,20 +67,19 @@ std::vector<Evaluation> evaluate_candidates(const TuningSpec& spec, const Tuning
         Scenario sc = episodes[static_cast<std::size_t>(i % ne)];
         sc.controller = specs[static_cast<std::size_t>(i / ne)];
         try {
-          rows[static_cast<std::size_t>(i)] = run_metrics(std::move(sc));
+          rows[static_cast<std::size_t>(i)] = run_metrics(sc);
         } catch (const InputError&) {
           // the controller rejects these gains (e.g. alpha1 <= alpha2): counted below
         }
       });
   std::vector<Evaluation> out(xs.size());
   const bool pareto = spec.objective.form == ObjectiveForm::pareto;
-  const MetricIndex ix(spec.dof);
   for (std::size_t k = 0; k < xs.size(); ++k) {
     Evaluation& ev = out[k];
     ev.gains = gains_of(c, xs[k]);
     ev.objectives.assign(pareto ? 2 : 1, 0.0);
     for (long e = 0; e < ne; ++e)
-      ev.invalid = ev.invalid || rows[k * static_cast<std::size_t>(ne) + static_cast<std::size_t>(e)].empty();
+      ev.invalid = ev.invalid || rows[k * static_cast<std::size_t>(ne) + static_cast<std::size_t>(e)].joints.empty();
     for (long e = 0; e < ne; ++e) {
       const auto& m = rows[k * static_cast<std::size_t>(ne) + static_cast<std::size_t>(e)];
       const double T = episodes[static_cast<std::size_t>(e)].simulation.duration;
@@ -107,13 +88,13 @@ std::vector<Evaluation> evaluate_candidates(const TuningSpec& spec, const Tuning
         if (pareto) ev.objectives[1] += 2.0 * spec.objective.tv_cap;
         continue;
       }
-      ev.diverged += m[ix.diverged] != 0.0;
+      ev.diverged += m.diverged;
       if (pareto) {
-        const auto f = episode_cost_pareto(m, spec.dof, T, spec.objective);
+        const auto f = episode_cost_pareto(m, T, spec.objective);
         ev.objectives[0] += f[0];
         ev.objectives[1] += f[1];
       } else {
-        ev.objectives[0] += episode_cost_single(m, spec.dof, T, spec.objective);
+        ev.objectives[0] += episode_cost_single(m, T, spec.objective);
       }
     }
   }

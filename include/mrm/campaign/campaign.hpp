@@ -14,27 +14,21 @@
 #include <vector>
 
 #include "mrm/io/campaign_file.hpp"
+#include "mrm/simulation/episode_metrics.hpp"
 #include "mrm/simulation/scenario.hpp"
 
 namespace mrm {
 
 // ---- results ----
 
-// Runs a loaded scenario without trajectory output (output.every is set to 1 for the metrics) and
-// returns its row of metrics (metric_columns order). A diverging run is a row with diverged = 1.
-std::vector<double> run_metrics(Scenario scenario);
-
-// The metric columns of one row, in order (per joint j = 1..dof unless noted):
-//   rmse{j}, max_abs_e{j} (rad), max_abs_tau{j} (N m, applied, motor side),
-//   saturated_fraction{j}, u_total_variation{j} (N m, motor side), rmse_after_fault{j} (rad,
-//   over the control instants t >= the earliest fault's onset; NaN without faults),
-//   rmse_total (rad, root-sum-square of rmse{j}), diverged (0/1), diverged_at_s (s; NaN if not).
-std::vector<std::string> metric_columns(int dof);
+// Runs a loaded scenario without trajectory output and returns what it measured. A diverging run
+// is a row with diverged set (and its cause).
+EpisodeMetrics run_metrics(const Scenario& scenario);
 
 struct EpisodeRow {
   long episode = 0;
-  std::size_t controller = 0;   // index into CampaignSpec::controllers
-  std::vector<double> metrics;  // metric_columns(dof) order
+  std::size_t controller = 0;  // index into CampaignSpec::controllers
+  EpisodeMetrics metrics;      // episode_metrics.hpp (metric_columns(dof): episodes.csv's columns)
 };
 
 struct CampaignResult {

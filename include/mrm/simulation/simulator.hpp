@@ -23,29 +23,21 @@
 
 #include "mrm/controllers/arm_controller.hpp"
 #include "mrm/plant/plant.hpp"
+#include "mrm/simulation/episode_metrics.hpp"
 #include "mrm/simulation/reference.hpp"
 #include "mrm/simulation/scenario.hpp"
 #include "mrm/simulation/sensors.hpp"
 
 namespace mrm {
 
-struct JointStats {
-  double rmse = 0.0;                // rad, over every control instant (needs a reference)
-  double max_abs_error = 0.0;       // rad
-  double max_abs_tau = 0.0;         // N m, applied, motor side
-  double saturated_fraction = 0.0;  // fraction of control instants with the command beyond the true limits
-  double u_total_variation = 0.0;   // N m, sum |u_k - u_{k-1}| (a chattering index)
-};
-
-struct RunSummary {
+// A run's result: its metrics (episode_metrics.hpp, computed by the record stage) and how it ran.
+struct RunSummary : EpisodeMetrics {
   long steps = 0;         // control periods integrated
   double duration = 0.0;  // s, simulated
   bool has_reference = false;
-  bool diverged = false;
-  double diverged_at = std::numeric_limits<double>::quiet_NaN();  // s
-  std::string diverged_reason;
-  std::vector<JointStats> joints;
   double wall_time_s = 0.0;  // s: the loop and the sink (begin to end, output finished)
+  // Why the run stopped early (to_string(diverged_cause)); "" when it did not diverge.
+  std::string diverged_reason() const { return to_string(diverged_cause); }
 };
 
 class Simulator;
@@ -122,8 +114,10 @@ class Simulator {
   PlantState x_;
   Eigen::VectorXd u_, u_prev_, tau_, tau_s_, d_, q_ref_, dq_ref_, ddq_ref_;
   Eigen::VectorXd q_meas_, dq_meas_, tau_s_meas_;
-  Eigen::VectorXd sum_sq_error_;
+  Eigen::VectorXd sum_sq_error_, sum_sq_error_after_fault_;
   std::vector<long> saturated_count_;
+  double fault_onset_ = 0.0;  // s: the earliest fault's onset (+inf without faults)
+  long instants_after_fault_ = 0;
 };
 
 }  // namespace mrm

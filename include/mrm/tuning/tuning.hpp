@@ -21,10 +21,9 @@
 
 namespace mrm {
 
-// One episode's cost from its metric row (metric_columns(dof) order; T = duration in s).
-double episode_cost_single(const std::vector<double>& metrics, int dof, double duration, const TuningObjective& o);
-std::array<double, 2> episode_cost_pareto(const std::vector<double>& metrics, int dof, double duration,
-                                          const TuningObjective& o);
+// One episode's cost from its metrics (T = duration in s).
+double episode_cost_single(const EpisodeMetrics& metrics, double duration, const TuningObjective& o);
+std::array<double, 2> episode_cost_pareto(const EpisodeMetrics& metrics, double duration, const TuningObjective& o);
 
 struct Evaluation {
   std::vector<double> gains;       // gains_of order

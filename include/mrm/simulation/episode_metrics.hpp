@@ -1,0 +1,81 @@
+#pragma once
+// What one run (an episode) measured: per joint and for the whole run, computed once by the
+// simulator's record stage (simulator.hpp) and read by everything that reports, compares or
+// optimises runs: simulate's summary.json, study tables, campaign rows, the tuning objective, the
+// MPI messages, the journal and the Python module.
+//
+// The metric table (metric_table()) is the one list of what a row holds, in episodes.csv's column
+// order: its names, units and accessors. Rows of numbers (metric_row) are only for files and
+// messages; code reads the struct's fields.
+#include <array>
+#include <cstddef>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace mrm {
+
+// Why a run stopped early. Numbered for the journal and the MPI messages (append only).
+enum class DivergenceCause : int {
+  none = 0,
+  controller_non_finite = 1,  // the controller produced a non-finite command
+  plant_non_finite = 2,       // the integrator met a non-finite state or torque
+  plant_singular = 3,         // the dynamics could not be solved
+  speed_limit = 4,            // |dq| beyond simulation.max_speed, or a non-finite position
+};
+inline constexpr int kDivergenceCauseCount = 5;
+
+// The message for a cause (summary.json's diverged_reason, the CLI's line), e.g.
+// "the controller produced a non-finite command"; "" for none.
+const char* to_string(DivergenceCause cause) noexcept;
+// The cause as a word, e.g. "controller_non_finite".
+const char* divergence_cause_name(DivergenceCause cause) noexcept;
+
+struct JointStats {
+  double rmse = 0.0;                // rad, over every control instant (needs a reference)
+  double max_abs_error = 0.0;       // rad
+  double max_abs_tau = 0.0;         // N m, applied, motor side
+  double saturated_fraction = 0.0;  // fraction of control instants with the command beyond the true limits
+  double u_total_variation = 0.0;   // N m, motor side: sum |u_k - u_{k-1}| (a chattering index)
+  // rad, over the control instants at or after the earliest fault's onset; NaN without faults
+  // (or when the run ended before the onset).
+  double rmse_after_fault = std::numeric_limits<double>::quiet_NaN();
+};
+
+struct EpisodeMetrics {
+  std::vector<JointStats> joints;  // one per joint
+  double rmse_total = 0.0;         // rad: root-sum-square of the joints' rmse
+  bool diverged = false;
+  double diverged_at = std::numeric_limits<double>::quiet_NaN();  // s
+  DivergenceCause diverged_cause = DivergenceCause::none;
+
+  int dof() const noexcept { return static_cast<int>(joints.size()); }
+};
+
+// One column of the metric table: per_joint columns appear once per joint (NAME1 ... NAMEn, the
+// joints' blocks first, in joint order), then the episode's columns.
+struct MetricColumn {
+  const char* name;  // episodes.csv's column (with the joint's number appended when per_joint)
+  const char* unit;  // "rad", "N m" (motor side), "s", "" (a fraction, a flag)
+  bool per_joint;
+  double (*get)(const EpisodeMetrics& m, int joint);
+  void (*set)(EpisodeMetrics& m, int joint, double value);
+};
+
+// rmse, max_abs_e, max_abs_tau, saturated_fraction, u_total_variation, rmse_after_fault (per
+// joint); rmse_total, diverged (0/1), diverged_at_s.
+const std::array<MetricColumn, 9>& metric_table() noexcept;
+
+// The column names of a row for dof joints (episodes.csv's metric columns), in row order.
+std::vector<std::string> metric_columns(int dof);
+// The metrics as a row of numbers in metric_columns(dof) order, and one of them by its index.
+std::vector<double> metric_row(const EpisodeMetrics& m);
+double metric_value(const EpisodeMetrics& m, std::size_t column);
+
+// A row's packed form for the journal and MPI: metric_row, then the cause's number.
+std::size_t packed_metric_size(int dof) noexcept;
+void pack_metrics(const EpisodeMetrics& m, double* out) noexcept;
+// False when `in` is not such a row (a cause number out of range, a non-0/1 diverged flag).
+bool unpack_metrics(const double* in, int dof, EpisodeMetrics& m);
+
+}  // namespace mrm
