@@ -7,6 +7,7 @@
 
 #include "mrm/campaign/campaign.hpp"
 #include "mrm/core/input_error.hpp"
+#include "mrm/io/scenario_file.hpp"
 #include "temp_dir.hpp"
 
 using namespace mrm;
@@ -300,4 +301,72 @@ TEST(Campaign, BadBlockEntriesAreReportedAtTheirLine) {
               head + "  - { name: x, type: pid_smc }\nseed: 1\nvary:\n  controller.gains.kp: { uniform: [1, 2] }\n"))
           .find("c.yaml:7: controller.gains.kp: a path outside controller"),
       std::string::npos);
+}
+
+// Episodes without text (issue 17): the base scenario, its robot file and their URDF are read and
+// parsed once per campaign; every episode applies its draws to the parsed documents. Removing the
+// files after the campaign is loaded changes nothing in its table (a campaign that re-read them
+// per episode would fail), and the table equals that of a spec without the parsed base (each
+// episode reading the files, as load_scenario_file does).
+TEST(Campaign, TheBaseIsReadOncePerCampaignAndEpisodesLoadFromItsParse) {
+  TempDir dir("campaign");
+  const CampaignSpec spec = load_campaign_file(monte_carlo(dir, 4));
+  ASSERT_TRUE(spec.base_source);
+  CampaignSpec reading = spec;
+  reading.base_source = nullptr;  // each episode reads and parses the base file again
+  const std::string expected = episodes_csv(reading, run_campaign(reading, {}));
+
+  // The robot file too: copy it beside the base and point the base at the copy, then delete both.
+  TempDir moved("campaign_moved");
+  std::string base = read_file(dir.path() / "base.yaml");
+  const std::string robot = MRM_FIXTURES_DIR + "/robots/mrm3_viscous.yaml";
+  moved.write("robot.yaml", read_file(robot));
+  moved.write("base.yaml", replaced(base, "robot: " + robot, "robot: robot.yaml"));
+  moved.write("c.yaml", read_file(dir.path() / "campaign.yaml"));
+  const CampaignSpec once = load_campaign_file((moved.path() / "c.yaml").string());
+  ASSERT_TRUE(once.base_source);
+  const CampaignResult first = run_campaign(once, {});  // reads the robot file at the first load
+  fs::remove(moved.path() / "robot.yaml");
+  fs::remove(moved.path() / "base.yaml");
+  EXPECT_EQ(episodes_csv(once, run_campaign(once, {})), episodes_csv(once, first));
+  EXPECT_EQ(episodes_csv(once, first), expected);
+}
+
+TEST(Campaign, AURDFRobotIsReadOncePerCampaign) {
+  TempDir dir("campaign_urdf");
+  // The UR5 from its URDF: copy the robot file and the URDF, and a short base on them.
+  const std::string models = MRM_SOURCE_DIR + "/models";
+  dir.write("ur5.urdf", read_file(models + "/urdf/ur5_robot.urdf"));
+  dir.write("ur5.yaml", replaced(read_file(models + "/ur5.yaml"), "urdf: urdf/ur5_robot.urdf", "urdf: ur5.urdf"));
+  dir.write("base.yaml",
+            "robot: ur5.yaml\nsimulation: { duration: 0.02, control_period: 1.0e-3 }\n"
+            "reference: { q: ['0.1*sin(t)', '0', '0', '0', '0', '0'] }\ncontroller: { type: pid_smc }\n");
+  dir.write("c.yaml",
+            "base: base.yaml\ncontrollers: [pid_smc]\nepisodes: 3\nseed: 1\n"
+            "vary:\n  robot.motor.rotor_inertia: { uniform: [1.0e-5, 4.0e-5] }\n");
+  const CampaignSpec spec = load_campaign_file((dir.path() / "c.yaml").string());
+  fs::remove(dir.path() / "ur5.urdf");  // the campaign's load read it; the episodes do not
+  fs::remove(dir.path() / "ur5.yaml");
+  const CampaignResult r = run_campaign(spec, {});
+  ASSERT_EQ(r.rows.size(), 3u);
+  EXPECT_NE(metric_row(r.rows[0].metrics), metric_row(r.rows[1].metrics));  // the draws reach the model
+}
+
+// A draw is put into the parsed scenario as the number it is (ScenarioOverride::number), not as
+// text: the number wins over the override's text, which is only for messages and tables.
+TEST(Campaign, ADrawnNumberIsPutAsANumber) {
+  TempDir dir("campaign");
+  const std::string base = short_base(dir);
+  const ScenarioSource source(base);
+  const Scenario typed = source.load({{"faults[0].at", "(text only shown)", {}, 0.125}});
+  EXPECT_EQ(typed.faults[0].at, 0.125);
+  const Scenario text = source.load({{"faults[0].at", "0.125", {}}});
+  EXPECT_EQ(text.faults[0].at, 0.125);
+  // The same checks as a file's: a number out of range at the override's place.
+  try {
+    source.load({{"faults[0].fraction", "1.5", {"c.yaml", 7, "faults[0].fraction"}, 1.5}});
+    ADD_FAILURE() << "no error for a fraction of 1.5";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("c.yaml:7: faults[0].fraction: ", 0), 0u) << e.what();
+  }
 }

@@ -29,9 +29,10 @@ const std::vector<std::string> kDistributions{"uniform", "log_uniform", "normal"
 // A value as YAML text for an override: scalars as written, anything else in flow style.
 std::string yaml_text(const Value& v) {
   if (v.is_null()) v.fail_got("a value (a number, a word, or a list)");
-  if (v.is_scalar()) return v.node().Scalar();
+  if (v.is_scalar()) return v.scalar();
   YAML::Emitter e;
-  e << YAML::Flow << v.node();
+  e << YAML::Flow;
+  io::emit(e, v.doc());
   return e.c_str();
 }
 
@@ -76,8 +77,8 @@ CampaignAxis read_distribution(const Map::Entry& entry, const std::string& file)
     axis.kind = CampaignAxis::Kind::normal;
     const std::string e =
         "a list [mean, std] with std > 0, or [mean, std, min, max] (truncated to [min, max], min < max)";
-    if (!d.value.is_list() || (d.value.node().size() != 2 && d.value.node().size() != 4)) d.value.fail_got(e);
-    const auto p = io::read_numbers(d.value, static_cast<int>(d.value.node().size()), Range::any, "", e);
+    if (!d.value.is_list() || (d.value.size() != 2 && d.value.size() != 4)) d.value.fail_got(e);
+    const auto p = io::read_numbers(d.value, static_cast<int>(d.value.size()), Range::any, "", e);
     if (!(p[1] > 0.0)) d.value.fail(e + "; got std " + fmt_number(p[1]));
     axis.a = p[0];
     axis.b = p[1];
@@ -217,8 +218,9 @@ CampaignSpec load_campaign_file(const std::string& path) {
   if (spec.episode_count() > (1L << 40)) throw InputError(path, 0, "grid", "fewer than 2^40 episodes in all");
 
   // The base is loaded once here, so that its own problems are reported as its own, and for the
-  // bytes of its robot file (the journal's fingerprint).
-  const Scenario base = load_scenario_file(spec.base, {});
+  // bytes of its robot file (the journal's fingerprint). Every episode loads from the same parse.
+  spec.base_source = std::make_shared<const ScenarioSource>(spec.base);
+  const Scenario base = spec.base_source->load({});
   if (!base.reference.given)
     throw InputError(bv.where(), "a base scenario with a reference (the campaign's metrics are tracking errors)");
   read_controllers(entries, base, spec);

@@ -1,4 +1,6 @@
-// The campaign's validation pass: every episode's scenario with every controller, built.
+// The campaign's validation pass: every episode's scenario with every controller, loaded (every
+// key, range and expression checked) and its controller built (its gains and options checked):
+// what a run of the episode could reject, before anything runs.
 #include <atomic>
 #include <exception>
 #include <mutex>
@@ -31,7 +33,7 @@ int validate_campaign(const CampaignSpec& spec, int workers) {
           for (std::size_t c = 0; c < spec.controllers.size(); ++c) {
             const Scenario sc = episode_scenario(spec, e, c);
             dofs[static_cast<std::size_t>(e)] = sc.model.dof();
-            make_simulator(sc);
+            make_scenario_controller(sc);  // the loader checked all else the simulator compiles
           }
         } catch (const InputError&) {
           std::lock_guard<std::mutex> lock(m);

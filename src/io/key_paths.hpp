@@ -11,7 +11,8 @@ namespace mrm::io {
 // file takes those, without the "robot." prefix.
 enum class OverrideTarget { scenario, robot_file };
 
-// Edits the document `top` (a map) in place by each override in order and returns it with the
+// Applies each override in order to a copy of the document `top` (a map; the copy shares every node
+// off the overrides' paths with it) and returns the copy with the
 // overridden keys pinned to the overrides' `where` (see Pin). A missing map key on the way is
 // created (the loader then checks it like any key); a list index must name an existing element;
 // a path through a scalar, or a value that is not valid YAML, throws InputError at `where`.

@@ -13,6 +13,7 @@
 #include "mrm/core/input_error.hpp"
 #include "mrm/core/words.hpp"
 #include "robot_parts.hpp"
+#include "source_files.hpp"
 #include "yaml_reader.hpp"
 
 namespace mrm {
@@ -92,15 +93,17 @@ std::vector<std::string> shipped_model_names() {
   return names;
 }
 
+const char* const kRobotKeys = "name, gravity, rotor_coupling, modules (or urdf)";
+
 }  // namespace
 
-Model parse_robot_yaml(const std::string& text, const std::string& file,
-                       const std::vector<ScenarioOverride>& overrides) {
-  const Value top = io::apply_overrides(
-      io::parse_document(text, file, "robot file", "name, gravity, rotor_coupling, modules (or urdf)"), overrides,
-      io::OverrideTarget::robot_file);
-  const Map any(top, "a map with keys name, gravity, rotor_coupling, modules (or urdf)");
-  if (any.has("urdf")) return io::read_urdf_robot(any, file);  // the URDF form (urdf_robot.cpp)
+namespace io {
+
+Model read_robot(const std::string& path, const std::vector<ScenarioOverride>& overrides, SourceFiles& files) {
+  const Value top =
+      apply_overrides(files.document(path, "robot file", kRobotKeys), overrides, OverrideTarget::robot_file);
+  const Map any(top, std::string("a map with keys ") + kRobotKeys);
+  if (any.has("urdf")) return read_urdf_robot(any, path, files);  // the URDF form (urdf_robot.cpp)
   const Map m(top, {"name", "gravity", "rotor_coupling", "modules", "urdf"},
               "a map with keys name, gravity, rotor_coupling, modules");
   Model model;
@@ -119,8 +122,18 @@ Model parse_robot_yaml(const std::string& text, const std::string& file,
   return model;
 }
 
+}  // namespace io
+
+Model parse_robot_yaml(const std::string& text, const std::string& file,
+                       const std::vector<ScenarioOverride>& overrides) {
+  io::SourceFiles files;
+  files.add_text(file, text, "robot file", kRobotKeys);
+  return io::read_robot(file, overrides, files);
+}
+
 Model load_robot_file(const std::string& path, const std::vector<ScenarioOverride>& overrides) {
-  return parse_robot_yaml(io::read_text_file(path, "robot file"), path, overrides);
+  io::SourceFiles files;
+  return io::read_robot(path, overrides, files);
 }
 
 std::string shipped_models_dir() { return shipped_data_dir("models"); }

@@ -4,10 +4,13 @@
 #include <Eigen/Core>
 #include <string>
 
+#include "mrm/io/overrides.hpp"
 #include "mrm/multibody/model.hpp"
 #include "yaml_reader.hpp"
 
 namespace mrm::io {
+
+class SourceFiles;
 
 // |norm(axis) - 1| allowed before an axis is rejected as "not a unit vector"; within it the
 // axis is normalized (so that values rounded to a few digits, e.g. 0.7071, are accepted).
@@ -31,7 +34,12 @@ extern const std::vector<std::string> kMotorKeys;
 extern const std::vector<std::string> kFrictionKeys;
 
 // The URDF form of a robot file (top has the key `urdf`); `robot_file` is the file's path, the
-// URDF path is relative to its directory. urdf_robot.cpp, docs/file_formats.md.
-Model read_urdf_robot(const Map& top, const std::string& robot_file);
+// URDF path is relative to its directory; the URDF is read and parsed once per `files`.
+// urdf_robot.cpp, docs/file_formats.md.
+Model read_urdf_robot(const Map& top, const std::string& robot_file, SourceFiles& files);
+
+// A robot file (either form) with the overrides whose paths start with "robot.", its files read
+// through `files`.
+Model read_robot(const std::string& path, const std::vector<ScenarioOverride>& overrides, SourceFiles& files);
 
 }  // namespace mrm::io

@@ -5,6 +5,7 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <sstream>
 #include <utility>
 #include <variant>
@@ -14,6 +15,8 @@
 #include "mrm/core/words.hpp"
 #include "mrm/io/robot_file.hpp"
 #include "mrm/plant/expression.hpp"
+#include "robot_parts.hpp"
+#include "source_files.hpp"
 #include "yaml_reader.hpp"
 
 namespace mrm {
@@ -186,7 +189,7 @@ void read_faults(const Map& top, int dof, const std::vector<NamedConstant>& para
   if (!v->is_list()) v->fail_got(what);
   constexpr auto kinds = std::make_index_sequence<std::variant_size_v<FaultKind>>();
   const std::vector<std::string> types = fault_type_names(kinds);
-  for (const Value& fv : io::read_list(*v, static_cast<int>(v->node().size()), what)) {
+  for (const Value& fv : io::read_list(*v, static_cast<int>(v->size()), what)) {
     const Map m(fv, "a fault: a map with keys type, joint, at, ...");
     FaultSpec f;
     f.where = fv.where();
@@ -241,11 +244,14 @@ void read_output(const Map& top, OutputSettings& out) {
   if (auto e = m.get("every")) out.every = io::read_integer<int>(*e, 1, "control periods");
 }
 
-Scenario read_scenario(const std::string& text, const std::string& file_label, const std::string& base_dir,
-                       const std::vector<ScenarioOverride>& overrides) {
-  const std::string keys =
-      "robot, parameters, simulation, initial_state, reference, disturbance, faults, sensors, controller, output";
-  const Value doc = io::parse_document(text, file_label, "scenario file", keys);
+const char* const kScenarioKeys =
+    "robot, parameters, simulation, initial_state, reference, disturbance, faults, sensors, controller, output";
+
+// The scenario document of `file_label` (in `files`) with the overrides, checked.
+Scenario read_scenario(const std::string& file_label, const std::string& base_dir,
+                       const std::vector<ScenarioOverride>& overrides, io::SourceFiles& files) {
+  const std::string keys = kScenarioKeys;
+  const Value doc = files.document(file_label, "scenario file", keys);
   const Value top = io::apply_overrides(doc, overrides, io::OverrideTarget::scenario);
   const Map m(top,
               {"robot", "parameters", "simulation", "initial_state", "reference", "disturbance", "faults", "sensors",
@@ -257,7 +263,9 @@ Scenario read_scenario(const std::string& text, const std::string& file_label, c
   const std::string rexp = "a robot file path relative to the scenario, or a shipped model name (e.g. mrm3)";
   const Value rv = m.require("robot", rexp);
   s.robot_source = io::read_string(rv, rexp);
-  s.model = load_robot_file(resolve_robot_path(s.robot_source, base_dir, rv.where()), overrides);
+  const std::string robot_path = files.resolved(
+      base_dir + '\n' + s.robot_source, [&] { return resolve_robot_path(s.robot_source, base_dir, rv.where()); });
+  s.model = io::read_robot(robot_path, overrides, files);
   const int dof = s.model.dof();
 
   s.parameters = read_parameters(m);
@@ -332,14 +340,15 @@ ControllerSpec read_controller_block(const Value& block, int dof, const std::vec
   return c;
 }
 
-Scenario load_scenario_text(const std::string& text, const std::string& file_label, const std::string& base_dir,
-                            const std::vector<ScenarioOverride>& overrides) {
+namespace {
+
+// An overridden value's own problems are already at its override. Any other problem that the
+// overrides caused (e.g. a control_period that no longer divides the duration) is the
+// overrides' too: it is reported at the first one's place, naming the file's key and them all.
+Scenario blaming_overrides(const std::vector<ScenarioOverride>& overrides, const std::function<Scenario()>& load) {
   try {
-    return read_scenario(text, file_label, base_dir, overrides);
+    return load();
   } catch (const InputError& e) {
-    // An overridden value's own problems are already at its override. Any other problem that
-    // the overrides caused (e.g. a control_period that no longer divides the duration) is the
-    // overrides' too: it is reported at the first one's place, naming the file's key and them all.
     if (overrides.empty()) throw;
     for (const ScenarioOverride& ov : overrides)
       if (e.file() == ov.where.file && e.line() == ov.where.line) throw;
@@ -351,9 +360,28 @@ Scenario load_scenario_text(const std::string& text, const std::string& file_lab
   }
 }
 
+}  // namespace
+
+Scenario load_scenario_text(const std::string& text, const std::string& file_label, const std::string& base_dir,
+                            const std::vector<ScenarioOverride>& overrides) {
+  return blaming_overrides(overrides, [&] {
+    io::SourceFiles files;
+    files.add_text(file_label, text, "scenario file", kScenarioKeys);
+    return read_scenario(file_label, base_dir, overrides, files);
+  });
+}
+
 Scenario load_scenario_file(const std::string& path, const std::vector<ScenarioOverride>& overrides) {
-  return load_scenario_text(io::read_text_file(path, "scenario file"), path,
-                            std::filesystem::path(path).parent_path().string(), overrides);
+  return ScenarioSource(path).load(overrides);
+}
+
+ScenarioSource::ScenarioSource(std::string path)
+    : path_(std::move(path)), files_(std::make_shared<io::SourceFiles>()) {}
+
+Scenario ScenarioSource::load(const std::vector<ScenarioOverride>& overrides) const {
+  return blaming_overrides(overrides, [&] {
+    return read_scenario(path_, std::filesystem::path(path_).parent_path().string(), overrides, *files_);
+  });
 }
 
 }  // namespace mrm

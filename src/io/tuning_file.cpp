@@ -59,7 +59,7 @@ std::vector<TuningCampaign> read_campaigns(const Value& v, const std::string& fi
   if (m.entries().empty()) v.fail_got(what + ", not empty");
   std::vector<TuningCampaign> out;
   for (const auto& e : m.entries()) {
-    read_name(Value(YAML::Node(e.name), e.value.file(), e.value.key(), e.key_line), "a fault class name");
+    read_name(Value(io::make_scalar(e.name), e.value.file(), e.value.key(), e.key_line), "a fault class name");
     TuningCampaign c;
     c.name = e.name;
     c.where = e.value.where();

@@ -27,6 +27,7 @@
 
 #include "mrm/core/input_error.hpp"
 #include "robot_parts.hpp"
+#include "source_files.hpp"
 #include "yaml_reader.hpp"
 
 namespace mrm::io {
@@ -293,9 +294,15 @@ struct ChainJoint {
   Lump body;
 };
 
+// A URDF file's text (for the lines of messages) and urdfdom's model of it, parsed once.
+struct UrdfSource {
+  UrdfText text;
+  urdf::ModelInterfaceSharedPtr model;
+};
+
 }  // namespace
 
-Model read_urdf_robot(const Map& top, const std::string& robot_file) {
+Model read_urdf_robot(const Map& top, const std::string& robot_file, SourceFiles& files) {
   namespace fs = std::filesystem;
   top.restrict_keys(kUrdfRobotKeys, "of a robot file with `urdf`");
   Model model;
@@ -309,12 +316,18 @@ Model read_urdf_robot(const Map& top, const std::string& robot_file) {
   const Value uv = top.require("urdf", "a URDF file path (relative to this robot file)");
   const std::string rel = read_string(uv, "a URDF file path (relative to this robot file)");
   const fs::path urdf_path = (fs::path(robot_file).parent_path() / rel).lexically_normal();
-  std::error_code ec;
-  if (!fs::is_regular_file(urdf_path, ec))
-    uv.fail("an existing URDF file (path relative to this robot file); got \"" + rel + "\", and " + urdf_path.string() +
-            " is not a file");
-  const UrdfText u{urdf_path.string(), read_text_file(urdf_path.string(), "URDF file")};
-  const urdf::ModelInterfaceSharedPtr urdf_model = parse_urdf(u);
+  const auto source = files.parsed<UrdfSource>(urdf_path.string(), [&] {
+    std::error_code ec;
+    if (!fs::is_regular_file(urdf_path, ec))
+      uv.fail("an existing URDF file (path relative to this robot file); got \"" + rel + "\", and " +
+              urdf_path.string() + " is not a file");
+    auto s = std::make_shared<UrdfSource>();
+    s->text = UrdfText{urdf_path.string(), read_text_file(urdf_path.string(), "URDF file")};
+    s->model = parse_urdf(s->text);
+    return std::shared_ptr<const UrdfSource>(std::move(s));
+  });
+  const UrdfText& u = source->text;
+  const urdf::ModelInterfaceSharedPtr urdf_model = source->model;
   const Tree tree{*urdf_model, u};
   tree.check_is_tree();
 

@@ -5,13 +5,13 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <optional>
 #include <sstream>
 #include <system_error>
+#include <unordered_set>
 
 #include <fmt/format.h>
-#include <yaml-cpp/eventhandler.h>
-#include <yaml-cpp/parser.h>
 
 #include "mrm/core/words.hpp"
 #include "mrm/plant/expression.hpp"
@@ -19,15 +19,9 @@
 namespace mrm::io {
 namespace {
 
-int mark_line(const YAML::Node& n) {
-  const YAML::Mark m = n.Mark();
-  return m.is_null() ? 0 : m.line + 1;
-}
+int mark_line(const DocNode& n) { return n.line; }
 
-bool is_quoted(const YAML::Node& n) {
-  // yaml-cpp: "?" = plain scalar (type left to the reader), "!" = quoted, or an explicit tag.
-  return n.Tag() == "!" || n.Tag() == "tag:yaml.org,2002:str";
-}
+bool is_quoted(const DocNode& n) { return n.quoted(); }
 
 std::string child_key(const std::string& parent, std::string_view name) {
   return parent.empty() ? std::string(name) : parent + "." + std::string(name);
@@ -102,10 +96,10 @@ std::string join(const std::vector<std::string>& words, const std::string& sep) 
 
 std::string Value::describe() const {
   if (is_null()) return "nothing";
-  if (node_.IsMap()) return "a map";
-  if (node_.IsSequence()) return "a list";
-  const std::string text = excerpt(node_.Scalar());
-  if (is_quoted(node_)) return "the quoted string \"" + text + "\"";
+  if (node_->is_map()) return "a map";
+  if (node_->is_list()) return "a list";
+  const std::string text = excerpt(node_->text);
+  if (is_quoted(*node_)) return "the quoted string \"" + text + "\"";
   return text;
 }
 
@@ -114,11 +108,11 @@ void Value::fail(const std::string& expected) const { throw InputError(file_, li
 void Value::fail_got(const std::string& expected) const { fail(expected + "; got " + describe()); }
 
 Value Value::element(std::size_t i) const {
-  const YAML::Node n = node_[i];
-  return child(n, key_ + "[" + std::to_string(i) + "]", mark_line(n));
+  const DocPtr& n = node_->items[i];
+  return child(n, key_ + "[" + std::to_string(i) + "]", mark_line(*n));
 }
 
-Value Value::child(const YAML::Node& n, std::string key, int mark) const {
+Value Value::child(const DocPtr& n, std::string key, int mark) const {
   Value c(n, file_, std::move(key), mark > 0 ? mark : line_, pins_);
   if (pinned_) {
     c.line_ = line_;
@@ -138,66 +132,15 @@ Value Value::child(const YAML::Node& n, std::string key, int mark) const {
 // ---------------------------------------------------------------------------------------------
 // Documents and files
 
-namespace {
-
-// Walks a stream's documents without building them, to stop where yaml-cpp 0.7's LoadAll() never
-// would: a token that cannot start a node (e.g. a file that is just ",") is not consumed, so the
-// parser reports a null document at that token again and again, and LoadAll() collects them
-// until memory runs out (yaml-cpp issue #1040, fixed upstream by PR #1319, not in Debian's 0.7).
-// A null document at the same place as the one before is that token.
-class StuckTokenGuard final : public YAML::EventHandler {
- public:
-  explicit StuckTokenGuard(const std::string& file) : file_(file) {}
-  void OnDocumentStart(const YAML::Mark&) override { node_seen_ = false; }
-  void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark& m, YAML::anchor_t) override {
-    if (!node_seen_ && last_null_root_ && last_null_root_->pos == m.pos)
-      throw InputError(file_, m.line + 1, "", "valid YAML (a node; got a token that cannot start one)");
-    if (!node_seen_) last_null_root_ = m;
-    node_seen_ = true;
-  }
-  void OnAlias(const YAML::Mark&, YAML::anchor_t) override { node_seen_ = true; }
-  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {
-    node_seen_ = true;
-  }
-  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
-    node_seen_ = true;
-  }
-  void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
-    node_seen_ = true;
-  }
-  void OnMapEnd() override {}
-
- private:
-  const std::string& file_;
-  bool node_seen_ = false;                    // the current document's root has been reported
-  std::optional<YAML::Mark> last_null_root_;  // where the last null document's root was
-};
-
-}  // namespace
-
 Value parse_document(const std::string& text, const std::string& file, const std::string& what,
                      const std::string& keys) {
-  std::vector<YAML::Node> docs;
-  try {
-    {
-      std::istringstream in(text);
-      YAML::Parser parser(in);
-      StuckTokenGuard guard(file);
-      while (parser.HandleNextDocument(guard)) {
-      }
-    }
-    docs = YAML::LoadAll(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(file, e.mark.is_null() ? 0 : e.mark.line + 1, "", "valid YAML (" + e.msg + ")");
-  }
-  if (docs.empty() || docs.front().IsNull())
+  const std::vector<DocPtr> docs = parse_yaml_stream(text, file).documents;
+  if (docs.empty() || docs.front()->is_null())
     throw InputError(file, 0, "", "a " + what + " (a YAML map with keys " + keys + "); the file is empty");
   if (docs.size() > 1)
-    throw InputError(file, mark_line(docs[1]), "",
+    throw InputError(file, mark_line(*docs[1]), "",
                      "a single YAML document; found " + std::to_string(docs.size()) + " (remove the '---')");
-  Value top(docs.front(), file, "", std::max(1, mark_line(docs.front())));
+  Value top(docs.front(), file, "", std::max(1, mark_line(*docs.front())));
   if (!top.is_map()) top.fail_got("a " + what + ": a YAML map with keys " + keys);
   return top;
 }
@@ -230,23 +173,23 @@ Map::Map(const Value& v, const std::string& what) : self_(v) {
 }
 
 void Map::read() {
-  for (auto it = self_.node().begin(); it != self_.node().end(); ++it) {
-    const YAML::Node k = it->first;
-    const YAML::Node val = it->second;
+  for (const DocNode::Entry& e : self_.doc().entries) {
+    const DocNode& k = *e.key;
+    const DocPtr& val = e.value;
     const int key_line = std::max(1, mark_line(k));
-    if (!k.IsScalar())
+    if (!k.is_scalar())
       throw InputError(self_.file(), key_line, self_.key(),
-                       "key names that are words; got a key that is a " + std::string(k.IsMap()        ? "map"
-                                                                                      : k.IsSequence() ? "list"
-                                                                                                       : "null"));
-    const std::string name = k.Scalar();
+                       "key names that are words; got a key that is a " + std::string(k.is_map()    ? "map"
+                                                                                      : k.is_list() ? "list"
+                                                                                                    : "null"));
+    const std::string name = k.text;
     const std::string key = child_key(self_.key(), name);
     const auto [seen, fresh] = index_.try_emplace(name, entries_.size());
     if (!fresh)
       throw InputError(self_.file(), key_line, key,
                        "each key once; already given on line " + std::to_string(entries_[seen->second].key_line));
     // Scalars report their own line; maps, lists and empty values the line of their key.
-    const int line = (val.IsScalar() && mark_line(val) > 0) ? mark_line(val) : key_line;
+    const int line = (val->is_scalar() && mark_line(*val) > 0) ? mark_line(*val) : key_line;
     Value v = self_.child(val, key, line);
     const int at = v.pinned() ? v.line() : key_line;
     entries_.push_back(Entry{name, std::move(v), at});
@@ -284,11 +227,19 @@ Value Map::require(std::string_view name, const std::string& expected) const {
 // ---------------------------------------------------------------------------------------------
 // Scalars
 
+namespace {
+double checked_range(const Value& v, double x, Range range, const std::string& expected);
+}  // namespace
+
 double read_number(const Value& v, Range range, const std::string& unit) {
   const std::string expected = with_unit(range_text(range), unit);
   if (!v.is_scalar() || v.is_null()) v.fail_got(expected);
-  if (is_quoted(v.node())) v.fail_got(expected + " (a number, not a quoted string)");
-  std::string text = v.node().Scalar();
+  if (is_quoted(v.doc())) v.fail_got(expected + " (a number, not a quoted string)");
+  if (v.doc().has_number) {  // a typed value an override put (a campaign's draw): no text to read
+    if (!std::isfinite(v.doc().number)) v.fail_got(expected);
+    return checked_range(v, v.doc().number, range, expected);
+  }
+  const std::string& text = v.doc().text;
   std::string lower = text;
   std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
   if (lower == ".nan" || lower == ".inf" || lower == "+.inf" || lower == "-.inf") v.fail_got(expected);
@@ -297,6 +248,11 @@ double read_number(const Value& v, Range range, const std::string& unit) {
   double x = 0.0;
   const auto [ptr, ec] = std::from_chars(sv.data(), sv.data() + sv.size(), x);
   if (ec != std::errc() || ptr != sv.data() + sv.size() || sv.empty() || !std::isfinite(x)) v.fail_got(expected);
+  return checked_range(v, x, range, expected);
+}
+
+namespace {
+double checked_range(const Value& v, double x, Range range, const std::string& expected) {
   bool ok = true;
   switch (range) {
     case Range::any:
@@ -314,12 +270,13 @@ double read_number(const Value& v, Range range, const std::string& unit) {
   if (!ok) v.fail_got(expected);
   return x;
 }
+}  // namespace
 
 namespace {
 template <class Int>
 bool parse_int(const Value& v, Int& out) {
-  if (!v.is_scalar() || v.is_null() || is_quoted(v.node())) return false;
-  std::string_view sv = v.node().Scalar();
+  if (!v.is_scalar() || v.is_null() || is_quoted(v.doc())) return false;
+  std::string_view sv = v.doc().text;
   if (sv.size() > 1 && sv.front() == '+' && sv[1] != '-') sv.remove_prefix(1);
   const auto [ptr, ec] = std::from_chars(sv.data(), sv.data() + sv.size(), out);
   return !sv.empty() && ec == std::errc() && ptr == sv.data() + sv.size();
@@ -342,20 +299,20 @@ std::uint64_t read_unsigned(const Value& v) {
 }
 
 bool read_bool(const Value& v) {
-  if (v.is_scalar() && !v.is_null() && !is_quoted(v.node()))
-    if (const std::optional<bool> b = bool_from_word(v.node().Scalar())) return *b;
+  if (v.is_scalar() && !v.is_null() && !is_quoted(v.doc()))
+    if (const std::optional<bool> b = bool_from_word(v.doc().text)) return *b;
   v.fail_got("true or false (or yes/no, on/off)");
 }
 
 std::string read_string(const Value& v, const std::string& expected) {
   if (!v.is_scalar() || v.is_null()) v.fail_got(expected);
-  return v.node().Scalar();
+  return v.doc().text;
 }
 
 std::string read_choice(const Value& v, const std::vector<std::string>& choices) {
   const std::string expected = "one of: " + join(choices);
   if (!v.is_scalar() || v.is_null()) v.fail_got(expected);
-  const std::string s = v.node().Scalar();
+  const std::string s = v.doc().text;
   if (std::find(choices.begin(), choices.end(), s) == choices.end()) {
     const std::string hint = suggestion(s, choices);
     v.fail_got(expected + (hint.empty() ? std::string() : " (did you mean \"" + hint + "\"?)"));
@@ -368,7 +325,7 @@ std::string read_choice(const Value& v, const std::vector<std::string>& choices)
 
 std::vector<Value> read_list(const Value& v, int n, const std::string& expected) {
   if (!v.is_list()) v.fail_got(expected);
-  const std::size_t size = v.node().size();
+  const std::size_t size = v.size();
   if (n >= 0 && size != static_cast<std::size_t>(n)) v.fail(expected + "; got a list of " + std::to_string(size));
   if (n < 0 && size == 0) v.fail(expected + "; got an empty list");
   std::vector<Value> out;
@@ -389,11 +346,55 @@ Eigen::Vector3d read_vector3(const Value& v, const std::string& unit, const std:
   return Eigen::Vector3d(x[0], x[1], x[2]);
 }
 
+namespace {
+
+// Whether an expression compiles depends on its text and the names it may use, not on the
+// constants' values: a campaign that draws a parameter loads the same expressions again and
+// again with other values. The expressions that compiled are remembered by (text, variables,
+// constant names), so each is compiled to check it once per process (the simulator compiles it
+// again with the values). Only successes are kept: a failure is compiled each time, for its message.
+class CompiledExpressions {
+ public:
+  bool known(const std::string& key) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return keys_.count(key) != 0;
+  }
+  void add(std::string key) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (keys_.size() >= kLimit) keys_.clear();  // a bound on memory, not on correctness
+    keys_.insert(std::move(key));
+  }
+
+ private:
+  static constexpr std::size_t kLimit = 1 << 14;
+  std::mutex mutex_;
+  std::unordered_set<std::string> keys_;
+};
+
+CompiledExpressions& compiled_expressions() {
+  static CompiledExpressions memo;
+  return memo;
+}
+
+std::string expression_key(const std::string& text, const std::vector<std::string>& variables,
+                           const std::vector<NamedConstant>& constants) {
+  std::string key = text;
+  for (const std::string& v : variables) (key += '\0') += v;
+  key += '\1';
+  for (const NamedConstant& c : constants) (key += '\0') += c.name;
+  return key;
+}
+
+}  // namespace
+
 std::string read_expression(const Value& v, const std::vector<std::string>& variables,
                             const std::vector<NamedConstant>& constants) {
   const std::string text = read_string(v, "an expression (text, e.g. \"0.1*sin(2*t)\")");
+  std::string key = expression_key(text, variables, constants);
+  if (compiled_expressions().known(key)) return text;
   Expression compiled(text, variables, v.where(), constants);  // throws InputError at v when invalid
   (void)compiled;
+  compiled_expressions().add(std::move(key));
   return text;
 }
 

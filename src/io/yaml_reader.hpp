@@ -1,9 +1,8 @@
 #pragma once
-// Private helpers of the robot and scenario loaders: a YAML node together with where it is
-// (file, 1-based line, dotted key), and strict readers that throw mrm::InputError with that
-// location and what was expected. Not installed, not part of the library's interface.
-#include <yaml-cpp/yaml.h>
-
+// Private helpers of the loaders: a YAML value (a node of an immutable document tree,
+// document.hpp) together with where it is (file, 1-based line, dotted key), and strict readers
+// that throw mrm::InputError with that location and what was expected. Not installed, not part
+// of the library's interface.
 #include <Eigen/Core>
 #include <cstdint>
 #include <limits>
@@ -15,6 +14,7 @@
 #include <utility>
 #include <vector>
 
+#include "document.hpp"
 #include "mrm/core/input_error.hpp"
 #include "mrm/simulation/scenario.hpp"
 
@@ -31,20 +31,26 @@ using Pins = std::vector<Pin>;
 // A YAML value and its location.
 class Value {
  public:
-  Value(YAML::Node node, std::string file, std::string key, int line, std::shared_ptr<const Pins> pins = nullptr)
+  Value(DocPtr node, std::string file, std::string key, int line, std::shared_ptr<const Pins> pins = nullptr)
       : node_(std::move(node)), file_(std::move(file)), key_(std::move(key)), line_(line), pins_(std::move(pins)) {}
 
-  const YAML::Node& node() const noexcept { return node_; }
+  const DocNode& doc() const noexcept { return *node_; }
+  const DocPtr& doc_ptr() const noexcept { return node_; }
+  const std::shared_ptr<const Pins>& pins() const noexcept { return pins_; }
   const std::string& file() const noexcept { return file_; }
   const std::string& key() const noexcept { return key_; }
   int line() const noexcept { return line_; }
   SourceLocation where() const { return SourceLocation{file_, line_, key_}; }
   bool pinned() const noexcept { return pinned_; }
 
-  bool is_null() const { return !node_.IsDefined() || node_.IsNull(); }
-  bool is_map() const { return node_.IsMap(); }
-  bool is_list() const { return node_.IsSequence(); }
-  bool is_scalar() const { return node_.IsScalar(); }
+  bool is_null() const { return node_->is_null(); }
+  bool is_map() const { return node_->is_map(); }
+  bool is_list() const { return node_->is_list(); }
+  bool is_scalar() const { return node_->is_scalar(); }
+  // A list's length or a map's number of entries (0 otherwise).
+  std::size_t size() const { return node_->size(); }
+  // A scalar's text as written ("" for anything else).
+  const std::string& scalar() const { return node_->text; }
 
   // What the value is, for messages: "nothing", "a map", "a list", "the string \"abc\"", "5".
   std::string describe() const;
@@ -57,10 +63,10 @@ class Value {
   Value element(std::size_t i) const;
   // The value `n` under this one, named `key`, whose own mark is on `mark_line` (0: none). It is
   // located at the mark unless it (or this value) is pinned by an override.
-  Value child(const YAML::Node& n, std::string key, int mark_line) const;
+  Value child(const DocPtr& n, std::string key, int mark_line) const;
 
  private:
-  YAML::Node node_;
+  DocPtr node_;
   std::string file_;
   std::string key_;
   int line_;

@@ -16,8 +16,17 @@
 
 namespace mrm {
 
+namespace {
+// A parser with muParser's functions, operators and constants defined: each Expression's parser is
+// a copy of it (copying its tables costs less than defining them again).
+const mu::Parser& prototype_parser() {
+  static const mu::Parser prototype;
+  return prototype;
+}
+}  // namespace
+
 struct Expression::Impl {
-  mu::Parser parser;
+  mu::Parser parser{prototype_parser()};
 };
 
 namespace {
@@ -56,15 +65,16 @@ std::vector<VariableBinding> compile(mu::Parser& parser, const std::string& text
     if (assigns(text))
       throw mu::ParserError("assignment ('=', '+=', ...) is not allowed: expressions are pure (compare with ==)");
     parser.SetExpr(text);
-    (void)parser.Eval();  // parses first, so that a parse error is reported as the evaluation sees it
+    // GetUsedVar() parses (undefined names ignored) and leaves the parser in its parse-on-eval
+    // mode; the Eval after it parses again, reports what the evaluation sees (an unknown name
+    // included) and builds the bytecode that later evals only run (allocating nothing). Two parses.
+    const mu::varmap_type used = parser.GetUsedVar();
+    (void)parser.Eval();
     // muParser's top-level comma gives several results ("1,2"); a function's argument commas do not.
     if (parser.GetNumResults() != 1)
       throw mu::ParserError("a single value, not a list (',' separates only a function's arguments)");
     std::vector<VariableBinding> reads;
-    for (const auto& [name, address] : parser.GetUsedVar()) reads.push_back({name, address});
-    // GetUsedVar() parses again and leaves the parser in its parse-on-eval mode: this Eval builds
-    // the bytecode again now, so that later evals only run it (and allocate nothing).
-    (void)parser.Eval();
+    for (const auto& [name, address] : used) reads.push_back({name, address});
     return reads;
   } catch (const mu::Parser::exception_type& e) {
     std::string allowed = names(bindings);
@@ -118,8 +128,17 @@ bool is_reserved_expression_name(const std::string& name) {
       return true;
   }
   if (name == "t" || name == "pi") return true;
-  const mu::Parser builtins;
-  return builtins.GetConst().count(name) > 0 || builtins.GetFunDef().count(name) > 0;
+  // muParser's built-in constants and functions, listed once (a Parser costs tens of microseconds
+  // to construct, and campaigns check their parameters' names at every episode).
+  static const std::vector<std::string> builtin_names = [] {
+    const mu::Parser builtins;
+    std::vector<std::string> names;
+    for (const auto& [n, value] : builtins.GetConst()) names.push_back(n);
+    for (const auto& [n, callback] : builtins.GetFunDef()) names.push_back(n);
+    std::sort(names.begin(), names.end());
+    return names;
+  }();
+  return std::binary_search(builtin_names.begin(), builtin_names.end(), name);
 }
 
 std::vector<std::string> plant_expression_variables(int dof) {

@@ -4,11 +4,15 @@
 
 namespace mrm {
 
-namespace {
-std::unique_ptr<Simulator> build(const Scenario& scenario) {
+std::unique_ptr<ArmController> make_scenario_controller(const Scenario& scenario) {
   const ControllerContext ctx{scenario.model, scenario.simulation.control_period, scenario.reference.given,
                               scenario.parameters};
-  return std::make_unique<Simulator>(scenario, make_controller(scenario.controller, ctx));
+  return make_controller(scenario.controller, ctx);
+}
+
+namespace {
+std::unique_ptr<Simulator> build(const Scenario& scenario) {
+  return std::make_unique<Simulator>(scenario, make_scenario_controller(scenario));
 }
 }  // namespace
 

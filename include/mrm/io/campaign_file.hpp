@@ -2,10 +2,12 @@
 // A campaign file (docs/campaigns.md) as parsed and checked: the base scenario, the controllers,
 // the grid and the drawn parameters. The campaign layer (mrm/campaign/campaign.hpp) runs it.
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "mrm/core/source_location.hpp"
+#include "mrm/io/scenario_file.hpp"
 #include "mrm/simulation/controller_spec.hpp"
 #include "mrm/simulation/scenario.hpp"
 
@@ -45,6 +47,9 @@ struct CampaignSpec {
   // A hash of the bytes of the campaign file, the base scenario and its robot file: a journal
   // written for other bytes is refused on resume.
   std::uint64_t fingerprint = 0;
+  // The base scenario, read and parsed once: every episode is loaded from it (episode_scenario).
+  // Null in a spec made in code: each episode then reads the base file.
+  std::shared_ptr<const ScenarioSource> base_source;
 
   long grid_points() const;
   long episode_count() const { return grid_points() * episodes_per_point; }

@@ -1,6 +1,7 @@
 #pragma once
 // Scenario files (YAML): see docs/file_formats.md; an example is tests/fixtures/open_loop_viscous.yaml
 // (a copy of the acceptance fixture), and the paper study's are in scenarios/.
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -10,8 +11,9 @@
 namespace mrm {
 
 namespace io {
-class Value;  // src/io/yaml_reader.hpp: a YAML value with its file, line and key (the loaders' own)
-}
+class Value;        // src/io/yaml_reader.hpp: a YAML value with its file, line and key (the loaders' own)
+class SourceFiles;  // src/io/source_files.hpp: files read and parsed once
+}  // namespace io
 
 // Loads a scenario and the robot it names, and checks everything that can be checked without
 // running anything: keys, types, ranges, list lengths against the robot's joint count,
@@ -20,6 +22,22 @@ class Value;  // src/io/yaml_reader.hpp: a YAML value with its file, line and ke
 // checks, in order; an overridden value is checked like the file's own and its problems are
 // reported at the override's `where` (see ScenarioOverride).
 Scenario load_scenario_file(const std::string& path, const std::vector<ScenarioOverride>& overrides = {});
+
+// A scenario file read once: the file, the robot file and the URDF it names are read and parsed at
+// their first load and kept; each load() applies its overrides to the parsed documents (new nodes
+// only along the overrides' paths) and checks the result exactly as load_scenario_file does,
+// which is one load() of a new ScenarioSource. A campaign loads every episode from one. Loads
+// may run on several threads at once. (An edit of the files after their first use is not seen.)
+class ScenarioSource {
+ public:
+  explicit ScenarioSource(std::string path);
+  Scenario load(const std::vector<ScenarioOverride>& overrides = {}) const;
+  const std::string& path() const noexcept { return path_; }
+
+ private:
+  std::string path_;
+  std::shared_ptr<io::SourceFiles> files_;
+};
 
 // The same from YAML (or JSON) text; relative paths inside resolve against base_dir; `file_label`
 // names the source in messages.

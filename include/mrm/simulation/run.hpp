@@ -17,6 +17,11 @@ namespace mrm {
 std::unique_ptr<Simulator> make_simulator(const Scenario& scenario, const std::string& controller_type = "",
                                           const SourceLocation& where = {"command line", 0, "--controller"});
 
+// The scenario's controller, built as make_simulator builds it (its gains and options checked;
+// InputError at their locations). With a Scenario from the loader, which compiled every
+// expression to check it, this is all that building the simulator could still reject.
+std::unique_ptr<ArmController> make_scenario_controller(const Scenario& scenario);
+
 // A ready simulator for the scenario with `controller` (type, preset, gains, options) instead of
 // the scenario's own controller (a study's or a campaign's controller entry). Throws InputError
 // like the above, at the spec's locations.
