@@ -34,19 +34,31 @@ class SimulationResult:
         """The trajectory.csv columns as 1-D float64 arrays (t in s; q rad; dq rad/s; u, tau, d MOTOR side N m;
         tau_s JOINT side N m; q_ref rad, dq_ref rad/s, e rad; controller diagnostics)."""
 
+__version__: str
+
 def simulate(scenario: ScenarioArg, controller: str | None = None) -> SimulationResult:
     """Run a scenario as `mrm-ftc simulate` does (bitwise the same numbers), without writing files.
     controller: None = the scenario's, or a type from controller_types() with its default gains.
     Raises InputError. Releases the GIL while running."""
 
-def campaign(file: str | PathLike[str], workers: int | None = None) -> dict[str, Any]:
+def campaign(file: str | PathLike[str], workers: int | None = None, out: str | PathLike[str] | None = None,
+             resume: bool = False, figures: bool = True) -> dict[str, Any]:
     """Run a campaign file (docs/campaigns.md); its episode table as a dict of columns in the order of the
     CLI's episodes.csv, ready for pandas.DataFrame: 'episode' (int64 array), 'controller' (list of str), one
     column per grid/vary key path (float64 array, or list of str for words), then per joint j rmse{j},
     max_abs_e{j} (rad), max_abs_tau{j} (applied, MOTOR side, N m), saturated_fraction{j},
     u_total_variation{j} (MOTOR side, N m), rmse_after_fault{j} (rad), and rmse_total (rad), diverged (0/1),
     diverged_at_s (s); NaN where not applicable. workers: threads (None = all cores); the same table for any
-    number. Writes no files. Raises InputError. Releases the GIL while running."""
+    number. Without out, writes no files; with out, does what `mrm-ftc campaign FILE --out OUT [--resume]
+    [--no-figures]` does (the same files in OUT, one transaction) and returns the same table. Raises
+    InputError before anything is written. Releases the GIL while running."""
+
+def tune(file: str | PathLike[str], out: str | PathLike[str], workers: int | None = None,
+         figures: bool = True) -> dict[str, Any]:
+    """Tune as `mrm-ftc tune FILE --out OUT [--no-figures]` does (docs/tuning.md; the same files in OUT).
+    Returns {'file', 'out', 'controllers': {name: {'gains': {gain: value}, 'objectives': [float, ...],
+    'evaluations': int}}, 'figures': bool}. workers: threads (None = all cores). Raises InputError before
+    anything runs. Releases the GIL while running."""
 
 def reproduce(out: str | PathLike[str], study: str | PathLike[str] | None = None,
               workers: int | None = None) -> dict[str, Any]:

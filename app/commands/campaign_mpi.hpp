@@ -1,9 +1,10 @@
 #pragma once
-// Campaigns across processes (MPI, optional at build time). The binary runs without mpirun: MPI
-// is initialized only when the environment says mpirun/mpiexec started this process. Under
-// `mpirun -n R`, rank 0 hands out episode indices one at a time to whichever rank asks (and
-// runs episodes itself on its own threads meanwhile); the others send back each episode's rows.
-// Only rank 0 writes anything.
+// Campaigns across processes (MPI, optional at build time): the one place that knows MPI. The
+// library's campaign job (mrm/campaign/job.hpp) takes mpi_run_episodes as its distributor. The binary runs without
+// mpirun: MPI is initialized only when the environment says mpirun/mpiexec started this process. Under `mpirun -n R`,
+// rank 0 hands out episode indices one at a time to whichever rank asks (and runs episodes itself on its own threads
+// meanwhile); the others send back each episode's rows. Only rank 0 writes anything.
+#include <cstdlib>
 #include <functional>
 #include <vector>
 
@@ -12,7 +13,11 @@
 namespace mrm::app {
 
 // Whether mpirun/mpiexec started this process (OpenMPI, MPICH or PMIx environment variables).
-bool launched_by_mpi();
+inline bool launched_by_mpi() {
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK", "MPI_LOCALNRANKS"})
+    if (std::getenv(v)) return true;
+  return false;
+}
 
 // MPI_Init_thread (MPI_THREAD_FUNNELED: only the main thread calls MPI) when launched_by_mpi(),
 // MPI_Finalize at the end; rank 0 of 1 otherwise. Throws when launched by mpirun but built

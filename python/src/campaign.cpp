@@ -9,6 +9,8 @@
 
 #include "common.hpp"
 #include "mrm/campaign/campaign.hpp"
+#include "mrm/campaign/job.hpp"
+#include "mrm/tuning/job.hpp"
 
 namespace mrm::python {
 namespace {
@@ -31,18 +33,71 @@ py::object parameter_column(const std::vector<std::vector<std::string>>& values,
   return py::array_t<double>(static_cast<py::ssize_t>(numbers.size()), numbers.data());
 }
 
-py::dict campaign(const py::object& file, std::optional<int> workers) {
-  const CampaignSpec spec = load_campaign_file(py::module_::import("os").attr("fspath")(file).cast<std::string>());
-  CampaignOptions options;
-  if (workers) {
-    if (*workers < 1) throw py::value_error("workers: a whole number >= 1 (threads), or None for all cores");
-    options.workers = *workers;
+int checked_workers(std::optional<int> workers) {
+  if (workers && *workers < 1) throw py::value_error("workers: a whole number >= 1 (threads), or None for all cores");
+  return workers.value_or(0);
+}
+
+py::dict episode_table(const CampaignSpec& spec, const CampaignResult& result);
+
+// Without `out`: the table only (no files). With `out`: what `mrm-ftc campaign FILE --out OUT`
+// does (mrm::run_campaign_job: the same files, resume and figures), and the same table.
+py::dict campaign(const py::object& file, std::optional<int> workers, const std::optional<py::object>& out, bool resume,
+                  bool figures) {
+  const auto fspath = py::module_::import("os").attr("fspath");
+  const std::string path = fspath(file).cast<std::string>();
+  const int threads = checked_workers(workers);
+  if (!out && resume) throw py::value_error("resume: only with out (the journal is beside OUT)");
+  if (out) {
+    CampaignJob job{path, fspath(*out).cast<std::string>(), threads, resume, figures};
+    CampaignJobResult r;
+    {
+      py::gil_scoped_release release;
+      r = run_campaign_job(job);
+    }
+    return episode_table(r.spec, r.result);
   }
+  const CampaignSpec spec = load_campaign_file(path);
+  CampaignOptions options;
+  options.workers = threads;
   CampaignResult result;
   {
     py::gil_scoped_release release;
     result = run_campaign(spec, options);
   }
+  return episode_table(spec, result);
+}
+
+// mrm::run_tuning_job, as `mrm-ftc tune FILE --out OUT` runs it; returns each controller's best.
+py::dict tune(const py::object& file, const py::object& out, std::optional<int> workers, bool figures) {
+  const auto fspath = py::module_::import("os").attr("fspath");
+  TuningJob job{fspath(file).cast<std::string>(), fspath(out).cast<std::string>(), checked_workers(workers), figures};
+  TuningJobResult r;
+  {
+    py::gil_scoped_release release;
+    r = run_tuning_job(job);
+  }
+  py::dict best;
+  for (std::size_t c = 0; c < r.spec.controllers.size(); ++c) {
+    const TuningController& tc = r.spec.controllers[c];
+    const Evaluation& ev = r.result.controllers[c].history[r.result.controllers[c].best];
+    py::dict gains;
+    for (std::size_t k = 0; k < tc.tuned.size(); ++k) gains[py::str(tc.tuned[k].name)] = ev.gains[k];
+    py::dict d;
+    d["gains"] = gains;
+    d["objectives"] = ev.objectives;
+    d["evaluations"] = r.result.controllers[c].history.size();
+    best[py::str(tc.name)] = d;
+  }
+  py::dict d;
+  d["file"] = job.file;
+  d["out"] = job.out_dir;
+  d["controllers"] = best;
+  d["figures"] = r.figures_written;
+  return d;
+}
+
+py::dict episode_table(const CampaignSpec& spec, const CampaignResult& result) {
   const std::size_t rows = result.rows.size();
   std::vector<long long> episode(rows);
   py::list controller;
@@ -71,15 +126,23 @@ py::dict campaign(const py::object& file, std::optional<int> workers) {
 }  // namespace
 
 void bind_campaign(py::module_& m) {
-  m.def("campaign", &campaign, py::arg("file"), py::arg("workers") = py::none(),
+  m.def("campaign", &campaign, py::arg("file"), py::arg("workers") = py::none(), py::arg("out") = py::none(),
+        py::arg("resume") = false, py::arg("figures") = true,
         "Runs a campaign file (docs/campaigns.md) and returns its episode table as a dict of columns in the\n"
         "order of the CLI's episodes.csv, ready for pandas.DataFrame(table): 'episode' (int64 array),\n"
         "'controller' (list of str), one column per grid/vary key path (float64 array, or list of str for words),\n"
         "then per joint j: rmse{j}, max_abs_e{j} (rad), max_abs_tau{j} (applied, MOTOR side, N m),\n"
         "saturated_fraction{j}, u_total_variation{j} (MOTOR side, N m), rmse_after_fault{j} (rad), and rmse_total\n"
         "(rad, root-sum-square over the joints), diverged (0/1), diverged_at_s (s); NaN where not applicable.\n"
-        "workers: threads (None = all cores); the table is the same for any number. Writes no files.\n"
-        "Bad input raises mrm_ftc.InputError.");
+        "workers: threads (None = all cores); the table is the same for any number. Without out it writes no\n"
+        "files; with out it does what `mrm-ftc campaign FILE --out OUT [--resume] [--no-figures]` does (OUT's\n"
+        "episodes.csv, summary.json, summary.md, figures/, one transaction; resume goes on from an interrupted\n"
+        "run's journal) and returns the same table. Bad input raises mrm_ftc.InputError before anything is written.");
+  m.def("tune", &tune, py::arg("file"), py::arg("out"), py::arg("workers") = py::none(), py::arg("figures") = true,
+        "Tunes as `mrm-ftc tune FILE --out OUT [--no-figures]` does (docs/tuning.md: the same files in OUT, one\n"
+        "transaction). Returns {'file', 'out', 'controllers': {name: {'gains': {gain: value}, 'objectives': [...],\n"
+        "'evaluations': n}}, 'figures': bool}: each controller's best evaluation. workers: threads (None = all\n"
+        "cores); the files are the same for any number. Bad input raises mrm_ftc.InputError before anything runs.");
 }
 
 }  // namespace mrm::python

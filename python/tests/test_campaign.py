@@ -79,3 +79,35 @@ def test_bad_campaign_raises_input_error(tmp_path):
 def test_workers_must_be_positive():
     with pytest.raises(ValueError):
         mrm_ftc.campaign(str(FIXTURES / "campaigns" / "gain_grid.yaml"), workers=0)
+
+
+def test_out_writes_what_the_cli_writes(tmp_path):
+    # mrm_ftc.campaign(..., out=) runs the library's campaign job, as the CLI does: the same files.
+    campaign_file = FIXTURES / "campaigns" / "gain_grid.yaml"
+    cli_table(campaign_file, tmp_path / "cli")
+    table = mrm_ftc.campaign(str(campaign_file), workers=1, out=tmp_path / "py", figures=False)
+    assert len(table["episode"]) == 6
+    for name in ("episodes.csv", "summary.json", "summary.md"):
+        assert (tmp_path / "py" / name).read_bytes() == (tmp_path / "cli" / name).read_bytes(), name
+    with pytest.raises(ValueError):
+        mrm_ftc.campaign(str(campaign_file), resume=True)  # a journal lives beside an OUT
+
+
+def test_tune_writes_what_the_cli_writes(tmp_path):
+    tune_file = FIXTURES / "tuning" / "tune.yaml"
+    subprocess.run([cli_path(), "tune", str(tune_file), "--out", str(tmp_path / "cli"), "--no-figures",
+                    "--workers", "1"], check=True, capture_output=True)
+    best = mrm_ftc.tune(str(tune_file), tmp_path / "py", workers=2, figures=False)
+    assert best["figures"] is False
+    for name in ("history.csv", "tuning.json"):
+        assert (tmp_path / "py" / name).read_bytes() == (tmp_path / "cli" / name).read_bytes(), name
+    for name, b in best["controllers"].items():
+        assert b["evaluations"] > 0 and b["gains"], name
+        assert (tmp_path / "py" / name / "tuned.yaml").exists()
+
+
+def test_version_is_the_projects():
+    out = subprocess.run([cli_path(), "--version"], capture_output=True, text=True)
+    assert mrm_ftc.__version__.count(".") == 2
+    if out.returncode == 0:  # the CLI's --version (issue 19) prints the same version
+        assert mrm_ftc.__version__ in out.stdout

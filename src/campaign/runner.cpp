@@ -60,24 +60,33 @@ CampaignResult assemble_result(const CampaignSpec& spec, int dof, std::vector<Ep
   return r;
 }
 
+std::vector<long> unfinished_episodes(const CampaignSpec& spec, const std::vector<EpisodeRow>& finished) {
+  const long n = spec.episode_count();
+  std::vector<std::size_t> rows_of(static_cast<std::size_t>(n), 0);
+  for (const auto& r : finished) {
+    if (r.episode < 0 || r.episode >= n) throw std::logic_error("campaign: a finished row outside the campaign");
+    ++rows_of[static_cast<std::size_t>(r.episode)];
+  }
+  std::vector<long> todo;
+  for (long e = 0; e < n; ++e)
+    if (rows_of[static_cast<std::size_t>(e)] < spec.controllers.size()) todo.push_back(e);
+  return todo;
+}
+
 CampaignResult run_campaign(const CampaignSpec& spec, const CampaignOptions& options) {
   const int dof =
       options.validate ? validate_campaign(spec, options.workers) : episode_scenario(spec, 0, 0).model.dof();
   const long n = spec.episode_count();
-  std::vector<char> have(static_cast<std::size_t>(n), 0);
   std::vector<EpisodeRow> rows;
   rows.reserve(static_cast<std::size_t>(n) * spec.controllers.size());
-  for (const auto& r : options.finished) {
-    if (r.episode < 0 || r.episode >= n) throw std::logic_error("campaign: a finished row outside the campaign");
-    have[static_cast<std::size_t>(r.episode)] = 1;
-    rows.push_back(r);
-  }
-  std::vector<long> todo;
-  for (long e = 0; e < n; ++e)
-    if (!have[static_cast<std::size_t>(e)]) todo.push_back(e);
+  rows.insert(rows.end(), options.finished.begin(), options.finished.end());
+  const std::vector<long> todo = unfinished_episodes(spec, options.finished);
   std::atomic<std::size_t> next{0};
+  // No more threads than episodes to run (the pool would start threads that find nothing to do).
+  const int workers = static_cast<int>(std::max<long>(
+      1, std::min<long>(options.workers > 0 ? options.workers : default_workers(), static_cast<long>(todo.size()))));
   run_episodes(
-      spec, options.workers,
+      spec, workers,
       [&]() -> long {
         const std::size_t i = next++;
         return i < todo.size() ? todo[i] : -1;

@@ -4,30 +4,61 @@
 #include <atomic>
 #include <exception>
 #include <mutex>
+#include <stdexcept>
+#include <string>
+#include <system_error>
 #include <thread>
 #include <vector>
 
 namespace mrm {
 
+int default_workers() noexcept { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
+
 void parallel_for(int workers, const std::function<long()>& next, const std::function<void(long)>& body) {
-  const int n = workers > 0 ? workers : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int n = workers > 0 ? workers : default_workers();
   std::atomic<bool> stop{false};
   std::exception_ptr error;
   std::mutex error_mutex;
+  auto fail = [&](std::exception_ptr e) {
+    std::lock_guard<std::mutex> lock(error_mutex);
+    if (!error) error = std::move(e);
+    stop = true;
+  };
   auto work = [&] {
     try {
       for (long i = next(); i >= 0 && !stop.load(); i = next()) body(i);
     } catch (...) {
-      std::lock_guard<std::mutex> lock(error_mutex);
-      if (!error) error = std::current_exception();
-      stop = true;
+      fail(std::current_exception());
     }
   };
   std::vector<std::thread> threads;
-  for (int w = 1; w < n; ++w) threads.emplace_back(work);
+  threads.reserve(static_cast<std::size_t>(n - 1));
+  for (int w = 1; w < n; ++w) {
+    try {
+      threads.emplace_back(work);
+    } catch (const std::system_error& e) {
+      fail(std::make_exception_ptr(std::runtime_error("could not start worker thread " + std::to_string(w + 1) +
+                                                      " of " + std::to_string(n) + " (" + e.what() +
+                                                      "): ask for fewer workers")));
+      break;
+    }
+  }
   work();  // the calling thread is one of the workers
   for (auto& t : threads) t.join();
   if (error) std::rethrow_exception(error);
+}
+
+void parallel_for_each(int workers, long count, const std::function<void(long)>& body) {
+  if (count <= 0) return;
+  std::atomic<long> next{0};
+  const int n = workers > 0 ? workers : default_workers();
+  parallel_for(
+      static_cast<int>(std::min<long>(n, count)),
+      [&] {
+        const long i = next++;
+        return i < count ? i : -1;
+      },
+      body);
 }
 
 }  // namespace mrm

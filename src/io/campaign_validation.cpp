@@ -16,33 +16,26 @@ namespace mrm {
 
 int validate_campaign(const CampaignSpec& spec, int workers) {
   const long n = spec.episode_count();
-  std::atomic<long> next{0};
   std::atomic<long> first_bad{n};  // episodes after a known bad one need no check
   std::mutex m;
   std::exception_ptr bad;
   std::vector<int> dofs(static_cast<std::size_t>(n), 0);
-  parallel_for(
-      workers,
-      [&] {
-        const long i = next++;
-        return i < n ? i : -1;
-      },
-      [&](long e) {
-        if (e > first_bad.load()) return;
-        try {
-          for (std::size_t c = 0; c < spec.controllers.size(); ++c) {
-            const Scenario sc = episode_scenario(spec, e, c);
-            dofs[static_cast<std::size_t>(e)] = sc.model.dof();
-            make_scenario_controller(sc);  // the loader checked all else the simulator compiles
-          }
-        } catch (const InputError&) {
-          std::lock_guard<std::mutex> lock(m);
-          if (e < first_bad.load()) {
-            first_bad = e;
-            bad = std::current_exception();
-          }
-        }
-      });
+  parallel_for_each(workers, n, [&](long e) {
+    if (e > first_bad.load()) return;
+    try {
+      for (std::size_t c = 0; c < spec.controllers.size(); ++c) {
+        const Scenario sc = episode_scenario(spec, e, c);
+        dofs[static_cast<std::size_t>(e)] = sc.model.dof();
+        make_scenario_controller(sc);  // the loader checked all else the simulator compiles
+      }
+    } catch (const InputError&) {
+      std::lock_guard<std::mutex> lock(m);
+      if (e < first_bad.load()) {
+        first_bad = e;
+        bad = std::current_exception();
+      }
+    }
+  });
   if (bad) std::rethrow_exception(bad);
   for (long e = 1; e < n; ++e)
     if (dofs[static_cast<std::size_t>(e)] != dofs[0])

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "mrm/core/parallel_for.hpp"
 #include "mrm/output/output_transaction.hpp"
 #include "mrm/output/run_output.hpp"
 #include "mrm/simulation/run.hpp"
@@ -115,22 +116,15 @@ StudyResult run_study(const Study& study, const std::string& out_dir, int worker
   // One transaction for the whole study: runs, tables, manifest and what `finish` adds appear together.
   OutputTransaction out(out_dir);
 
-  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  const unsigned workers = std::min<unsigned>(workers_wanted > 0 ? static_cast<unsigned>(workers_wanted) : cores,
-                                              static_cast<unsigned>(jobs.size()));
-  std::atomic<std::size_t> next{0};
-  std::vector<std::thread> pool;
-  for (unsigned w = 0; w < workers; ++w)
-    pool.emplace_back([&] {
-      for (std::size_t i = next++; i < jobs.size(); i = next++) {
-        try {
-          jobs[i].summary = write_run(*jobs[i].sim, out, jobs[i].prefix);
-        } catch (const std::exception& e) {
-          jobs[i].error = e.what();
-        }
-      }
-    });
-  for (auto& t : pool) t.join();
+  // Each run's own failure is kept with it (the others still run), then the first is reported.
+  parallel_for_each(workers_wanted, static_cast<long>(jobs.size()), [&](long i) {
+    Job& job = jobs[static_cast<std::size_t>(i)];
+    try {
+      job.summary = write_run(*job.sim, out, job.prefix);
+    } catch (const std::exception& e) {
+      job.error = e.what();
+    }
+  });
   for (const auto& job : jobs)
     if (!job.error.empty())
       throw std::runtime_error(job.scenario->name + "/" + job.controller->name + ": " + job.error);

@@ -56,22 +56,15 @@ std::vector<Evaluation> evaluate_candidates(const TuningSpec& spec, const Tuning
   std::vector<ControllerSpec> specs;
   for (const auto& x : xs) specs.push_back(spec_with(c, gains_of(c, x)));
   std::vector<EpisodeMetrics> rows(static_cast<std::size_t>(n));  // no joints: invalid gains
-  std::atomic<long> next{0};
-  parallel_for(
-      workers,
-      [&] {
-        const long i = next++;
-        return i < n ? i : -1;
-      },
-      [&](long i) {
-        Scenario sc = episodes[static_cast<std::size_t>(i % ne)];
-        sc.controller = specs[static_cast<std::size_t>(i / ne)];
-        try {
-          rows[static_cast<std::size_t>(i)] = run_metrics(sc);
-        } catch (const InputError&) {
-          // the controller rejects these gains (e.g. alpha1 <= alpha2): counted below
-        }
-      });
+  parallel_for_each(workers, n, [&](long i) {
+    Scenario sc = episodes[static_cast<std::size_t>(i % ne)];
+    sc.controller = specs[static_cast<std::size_t>(i / ne)];
+    try {
+      rows[static_cast<std::size_t>(i)] = run_metrics(sc);
+    } catch (const InputError&) {
+      // the controller rejects these gains (e.g. alpha1 <= alpha2): counted below
+    }
+  });
   std::vector<Evaluation> out(xs.size());
   const bool pareto = spec.objective.form == ObjectiveForm::pareto;
   for (std::size_t k = 0; k < xs.size(); ++k) {

@@ -50,13 +50,17 @@ void run_episodes(const CampaignSpec& spec, int workers, const std::function<lon
                   const std::function<void(std::vector<EpisodeRow>&&)>& done);
 
 struct CampaignOptions {
-  int workers = 0;  // threads; 0 = std::thread::hardware_concurrency()
+  int workers = 0;  // threads; 0 = default_workers() (core/parallel_for.hpp)
   // Episodes already finished (e.g. read back from a journal): not run again, their rows kept.
   std::vector<EpisodeRow> finished;
   // Called with each newly finished episode's rows, one call at a time (journal, progress).
   std::function<void(const std::vector<EpisodeRow>&)> on_episode;
   bool validate = true;  // validate_campaign() first
 };
+
+// The episodes whose rows are not all in `finished`, in order: what a run (or a resumed one)
+// still has to run.
+std::vector<long> unfinished_episodes(const CampaignSpec& spec, const std::vector<EpisodeRow>& finished);
 
 // validate_campaign (unless told not to), then runs every episode not in options.finished and
 // returns the whole table.
