@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
       "  mrm-ftc simulate scenarios/paper_fault.yaml --out out/pid --controller pid_smc\n"
       "  mrm-ftc validate scenarios/paper_fault.yaml\n"
       "  mrm-ftc reproduce --out out/reproduction\n"
-      "  mrm-ftc campaign scenarios/campaigns/fault_robustness.yaml --out out/robustness\n"
+      "  mrm-ftc campaign tests/fixtures/campaigns/fault_robustness.yaml --out out/robustness\n"
       "  mrm-ftc tune scenarios/fair_comparison/tuning.yaml --out out/tuning\n"
       "  mrm-ftc export-mjcf models/mrm3.yaml > mrm3.xml\n"
       "Exit codes: 0 ok, 1 error, 2 bad input, 3 diverged.");

@@ -88,7 +88,7 @@ class Campaign final : public Command {
                 "Continue an interrupted run into the same DIR: only unfinished episodes run again");
     c->add_flag("--no-figures", cmd_.no_figures, "Skip DIR/figures/ (everything else is the same)");
     c->footer(
-        "Example: mrm-ftc campaign scenarios/campaigns/fault_robustness.yaml --out out/robustness --workers 2\n"
+        "Example: mrm-ftc campaign tests/fixtures/campaigns/fault_robustness.yaml --out out/robustness --workers 2\n"
         "Under MPI: mpirun -n 4 mrm-ftc campaign FILE --out DIR (rank 0 writes DIR)");
     return c;
   }

@@ -180,9 +180,9 @@ CampaignSpec load_campaign_file(const std::string& path) {
   CampaignSpec spec;
   spec.file = path;
 
-  const std::string bexp = "a scenario file path, relative to the campaign file";
-  const Value bv = m.require("base", bexp);
-  const std::filesystem::path base_rel = io::read_string(bv, bexp);
+  const std::string base_expected = "a scenario file path, relative to the campaign file";
+  const Value base_value = m.require("base", base_expected);
+  const std::filesystem::path base_rel = io::read_string(base_value, base_expected);
   spec.base = base_rel.is_absolute()
                   ? base_rel.string()
                   : (std::filesystem::path(path).parent_path() / base_rel).lexically_normal().string();
@@ -222,7 +222,8 @@ CampaignSpec load_campaign_file(const std::string& path) {
   spec.base_source = std::make_shared<const ScenarioSource>(spec.base);
   const Scenario base = spec.base_source->load({});
   if (!base.reference.given)
-    throw InputError(bv.where(), "a base scenario with a reference (the campaign's metrics are tracking errors)");
+    throw InputError(base_value.where(),
+                     "a base scenario with a reference (the campaign's metrics are tracking errors)");
   read_controllers(entries, base, spec);
   std::uint64_t h = fnv1a64(text);
   h = fnv1a64(io::read_text_file(spec.base, "scenario file"), h);

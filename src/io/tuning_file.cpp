@@ -207,14 +207,14 @@ TuningSpec load_tuning_file(const std::string& path) {
   if (auto v = m.get("objective")) read_objective(*v, s.objective);
   if (s.objective.form == ObjectiveForm::pareto) s.algorithm.name = "nsga2";  // the default for two objectives
   if (auto v = m.get("algorithm")) read_algorithm(*v, s);
-  const Value bv = m.require("budget", "objective evaluations per controller (an integer)");
-  s.budget = io::read_integer<long>(bv, 1, "evaluations");
+  const Value budget_value = m.require("budget", "objective evaluations per controller (an integer)");
+  s.budget = io::read_integer<long>(budget_value, 1, "evaluations");
   const long pop = s.algorithm.population;
   if (s.budget % pop != 0 || s.budget < 2 * pop)
-    bv.fail("a multiple of the population (" + std::to_string(pop) +
-            ") of at least 2 populations (the first "
-            "one and one generation); got " +
-            std::to_string(s.budget));
+    budget_value.fail("a multiple of the population (" + std::to_string(pop) +
+                      ") of at least 2 populations (the first "
+                      "one and one generation); got " +
+                      std::to_string(s.budget));
 
   // Every class has the same joints (the controller blocks are read for that many).
   for (const auto* set : {&s.training, &s.held_out})

@@ -300,23 +300,21 @@ struct UrdfSource {
   urdf::ModelInterfaceSharedPtr model;
 };
 
-}  // namespace
-
-Model read_urdf_robot(const Map& top, const std::string& robot_file, SourceFiles& files) {
-  namespace fs = std::filesystem;
-  top.restrict_keys(kUrdfRobotKeys, "of a robot file with `urdf`");
-  Model model;
-  read_robot_header(top, model);
+Options read_options(const Map& top) {
   Options opt;
   if (auto v = top.get("use_urdf_dynamics")) opt.use_urdf_dynamics = read_bool(*v);
   if (auto v = top.get("use_urdf_effort")) opt.use_urdf_effort = read_bool(*v);
   if (auto v = top.get("balance_inertia")) opt.balance_inertia = read_bool(*v);
+  return opt;
+}
 
-  // The URDF file, relative to the robot file.
+// The URDF file the robot file names (relative to it), read and parsed once per `files`.
+std::shared_ptr<const UrdfSource> urdf_source(const Map& top, const std::string& robot_file, SourceFiles& files) {
+  namespace fs = std::filesystem;
   const Value uv = top.require("urdf", "a URDF file path (relative to this robot file)");
   const std::string rel = read_string(uv, "a URDF file path (relative to this robot file)");
   const fs::path urdf_path = (fs::path(robot_file).parent_path() / rel).lexically_normal();
-  const auto source = files.parsed<UrdfSource>(urdf_path.string(), [&] {
+  return files.parsed<UrdfSource>(urdf_path.string(), [&] {
     std::error_code ec;
     if (!fs::is_regular_file(urdf_path, ec))
       uv.fail("an existing URDF file (path relative to this robot file); got \"" + rel + "\", and " +
@@ -326,12 +324,12 @@ Model read_urdf_robot(const Map& top, const std::string& robot_file, SourceFiles
     s->model = parse_urdf(s->text);
     return std::shared_ptr<const UrdfSource>(std::move(s));
   });
-  const UrdfText& u = source->text;
-  const urdf::ModelInterfaceSharedPtr urdf_model = source->model;
-  const Tree tree{*urdf_model, u};
-  tree.check_is_tree();
+}
 
-  // base_link and tip_link.
+// The chain's links from base_link (default: the URDF's root) to tip_link (default: following the
+// one branch that moves), base first.
+std::vector<urdf::LinkConstSharedPtr> chain_links(const Map& top, const Tree& tree) {
+  const UrdfText& u = tree.text;
   auto read_link = [&](const char* key, const std::string& what) -> urdf::LinkConstSharedPtr {
     const Value v = *top.get(key);
     const std::string name = read_string(v, "a link name of " + u.path + " (" + what + ")");
@@ -342,7 +340,7 @@ Model read_urdf_robot(const Map& top, const std::string& robot_file, SourceFiles
     return l;
   };
   urdf::LinkConstSharedPtr base =
-      top.has("base_link") ? read_link("base_link", "where the chain starts") : urdf_model->getRoot();
+      top.has("base_link") ? read_link("base_link", "where the chain starts") : tree.model.getRoot();
   urdf::LinkConstSharedPtr tip;
   if (top.has("tip_link")) {
     tip = read_link("tip_link", "where the chain ends");
@@ -377,14 +375,14 @@ Model read_urdf_robot(const Map& top, const std::string& robot_file, SourceFiles
     chain.push_back(p);
   }
   std::reverse(chain.begin(), chain.end());
-  const std::set<std::string> on_chain = [&] {
-    std::set<std::string> s;
-    for (const auto& l : chain) s.insert(l->name);
-    return s;
-  }();
+  return chain;
+}
 
-  // The movable chain joints in order, and which chain joint each link's body belongs to.
-  std::vector<ChainJoint> joints;
+// The names of the chain's movable joints (the modules); mimic joints and joint types that are
+// not modules are refused.
+std::set<std::string> module_joints(const std::vector<urdf::LinkConstSharedPtr>& chain, const UrdfText& u) {
+  const auto& base = chain.front();
+  const auto& tip = chain.back();
   std::set<std::string> module_joint_names;
   for (std::size_t k = 1; k < chain.size(); ++k) {
     const auto& j = chain[k]->parent_joint;
@@ -405,8 +403,21 @@ Model read_urdf_robot(const Map& top, const std::string& robot_file, SourceFiles
                      "a chain from link " + in_quotes(base->name) + " to link " + in_quotes(tip->name) +
                          " with at least one revolute or continuous joint; it has none");
 
-  // Walk base_link's subtree at q = 0: link frames in base coordinates, each link's body into
-  // the module of the last movable chain joint above it (links before the first are the ground).
+  return module_joint_names;
+}
+
+// Walks base_link's subtree at q = 0: link frames in base coordinates, each link's body into the
+// module of the last movable chain joint above it (links before the first are the ground). The
+// modules' joints in chain order, with their bodies.
+std::vector<ChainJoint> lumped_modules(const std::vector<urdf::LinkConstSharedPtr>& chain,
+                                       const std::set<std::string>& module_joint_names, const Tree& tree,
+                                       const Options& opt) {
+  const UrdfText& u = tree.text;
+  const auto& base = chain.front();
+  const auto& tip = chain.back();
+  std::set<std::string> on_chain;
+  for (const auto& l : chain) on_chain.insert(l->name);
+  std::vector<ChainJoint> joints;
   struct Visit {
     urdf::LinkConstSharedPtr link;
     Eigen::Isometry3d frame;
@@ -441,7 +452,12 @@ Model read_urdf_robot(const Map& top, const std::string& robot_file, SourceFiles
     }
   }
 
-  // Per-joint overrides, keyed by URDF joint name.
+  return joints;
+}
+
+// Per-joint overrides of the motor and friction, keyed by URDF joint name (each a chain module).
+std::map<std::string, Map> joint_overrides(const Map& top, const std::vector<ChainJoint>& joints,
+                                           const std::set<std::string>& module_joint_names, const UrdfText& u) {
   std::map<std::string, Map> overrides;
   if (auto jv = top.get("joints")) {
     const Map jm(*jv, "a map from URDF joint names of the chain to {motor, friction}");
@@ -453,13 +469,22 @@ Model read_urdf_robot(const Map& top, const std::string& robot_file, SourceFiles
       overrides.emplace(e.name, Map(e.value, {"motor", "friction"}, "a map {motor, friction}"));
     }
   }
+  return overrides;
+}
+
+void forbid_with(const Map& m, const char* key, const char* option) {
+  if (auto v = m.get(key))
+    v->fail(std::string("not given when ") + option + " is true (the URDF gives it); remove one of the two");
+}
+
+const char* const kFrictionMap = "a map {viscous, coulomb, stribeck, stribeck_decay, smoothing_velocity}";
+
+// The motor every joint gets (complete; torque_limits come from the URDF with use_urdf_effort), and
+// the shared friction.
+Map shared_motor(const Map& top, const Options& opt) {
   const Map motor(top.require("motor", "a map {rotor_inertia, gear_ratio, torque_limits} (given to every joint)"),
                   kMotorKeys, "a map {rotor_inertia, gear_ratio, torque_limits}");
   const std::optional<Value> friction = top.get("friction");
-  auto forbid_with = [](const Map& m, const char* key, const char* option) {
-    if (auto v = m.get(key))
-      v->fail(std::string("not given when ") + option + " is true (the URDF gives it); remove one of the two");
-  };
   // The shared motor is complete (torque_limits come from the URDF with use_urdf_effort).
   (void)motor.require("rotor_inertia", "a finite number > 0 (kg m^2)");
   (void)motor.require("gear_ratio", "a finite number > 0");
@@ -469,74 +494,100 @@ Model read_urdf_robot(const Map& top, const std::string& robot_file, SourceFiles
     (void)motor.require("torque_limits",
                         "a list [min, max] of 2 numbers with min < max (N m, motor side), or use_urdf_effort: true");
   if (friction && opt.use_urdf_dynamics) {
-    const Map f(*friction, kFrictionKeys, "a map {viscous, coulomb, stribeck, stribeck_decay, smoothing_velocity}");
+    const Map f(*friction, kFrictionKeys, kFrictionMap);
     forbid_with(f, "viscous", "use_urdf_dynamics");
     forbid_with(f, "coulomb", "use_urdf_dynamics");
   }
 
-  for (const ChainJoint& cj : joints) {
-    const urdf::Joint& j = *cj.joint;
-    JointModule mod;
-    mod.name = j.name;
-    const Eigen::Vector3d axis_local(j.axis.x, j.axis.y, j.axis.z);
-    if (!(axis_local.norm() > 0.0) || !axis_local.allFinite()) u.fail("joint", j.name, "a non-zero <axis xyz>");
-    mod.axis = (cj.frame.linear() * axis_local).normalized();
-    const Eigen::Vector3d previous = model.modules.empty()
-                                         ? Eigen::Vector3d::Zero()
-                                         : Eigen::Vector3d(joints[model.modules.size() - 1].frame.translation());
-    mod.origin = cj.frame.translation() - previous;
-    if (!(cj.body.mass > 0.0))
-      u.fail("joint", j.name,
-             "a module with mass: the links its joint moves (" + join(cj.body.links) +
-                 ") have mass 0 in total; give them <inertial> masses");
-    mod.mass = cj.body.mass;
-    mod.com = cj.body.com() - cj.frame.translation();
-    mod.inertia = cj.body.inertia_about_com();
-    mod.inertia = 0.5 * (mod.inertia + mod.inertia.transpose()).eval();
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(mod.inertia, Eigen::EigenvaluesOnly);
-    if (!(es.eigenvalues()[0] > 0.0))
-      u.fail("joint", j.name,
-             "a module whose rigid body (links " + join(cj.body.links) +
-                 ") has a positive definite inertia; its smallest principal moment is " +
-                 short_number(es.eigenvalues()[0]) + " (a point mass or a line of masses)");
+  return motor;
+}
 
-    read_motor(motor, mod, false);
-    if (friction)
-      read_friction(
-          Map(*friction, kFrictionKeys, "a map {viscous, coulomb, stribeck, stribeck_decay, smoothing_velocity}"),
-          mod.friction);
-    if (auto o = overrides.find(j.name); o != overrides.end()) {
-      if (auto mv = o->second.get("motor")) {
-        const Map m(*mv, kMotorKeys, "a map {rotor_inertia, gear_ratio, torque_limits}");
-        if (opt.use_urdf_effort) forbid_with(m, "torque_limits", "use_urdf_effort");
-        read_motor(m, mod, false);
+// Module i from its chain joint: kinematics and the lumped body from the URDF, then the motor and
+// friction (shared, then the joint's overrides, then what the URDF gives when asked).
+JointModule module_of(const std::vector<ChainJoint>& joints, std::size_t i, const Map& motor,
+                      const std::optional<Value>& friction, const std::map<std::string, Map>& overrides,
+                      const UrdfText& u, const Options& opt) {
+  const ChainJoint& cj = joints[i];
+  const urdf::Joint& j = *cj.joint;
+  JointModule mod;
+  mod.name = j.name;
+  const Eigen::Vector3d axis_local(j.axis.x, j.axis.y, j.axis.z);
+  if (!(axis_local.norm() > 0.0) || !axis_local.allFinite()) u.fail("joint", j.name, "a non-zero <axis xyz>");
+  mod.axis = (cj.frame.linear() * axis_local).normalized();
+  const Eigen::Vector3d previous =
+      i == 0 ? Eigen::Vector3d::Zero() : Eigen::Vector3d(joints[i - 1].frame.translation());
+  mod.origin = cj.frame.translation() - previous;
+  if (!(cj.body.mass > 0.0))
+    u.fail("joint", j.name,
+           "a module with mass: the links its joint moves (" + join(cj.body.links) +
+               ") have mass 0 in total; give them <inertial> masses");
+  mod.mass = cj.body.mass;
+  mod.com = cj.body.com() - cj.frame.translation();
+  mod.inertia = cj.body.inertia_about_com();
+  mod.inertia = 0.5 * (mod.inertia + mod.inertia.transpose()).eval();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(mod.inertia, Eigen::EigenvaluesOnly);
+  if (!(es.eigenvalues()[0] > 0.0))
+    u.fail("joint", j.name,
+           "a module whose rigid body (links " + join(cj.body.links) +
+               ") has a positive definite inertia; its smallest principal moment is " +
+               short_number(es.eigenvalues()[0]) + " (a point mass or a line of masses)");
+
+  read_motor(motor, mod, false);
+  if (friction) read_friction(Map(*friction, kFrictionKeys, kFrictionMap), mod.friction);
+  if (auto o = overrides.find(j.name); o != overrides.end()) {
+    if (auto mv = o->second.get("motor")) {
+      const Map m(*mv, kMotorKeys, "a map {rotor_inertia, gear_ratio, torque_limits}");
+      if (opt.use_urdf_effort) forbid_with(m, "torque_limits", "use_urdf_effort");
+      read_motor(m, mod, false);
+    }
+    if (auto fv = o->second.get("friction")) {
+      const Map f(*fv, kFrictionKeys, kFrictionMap);
+      if (opt.use_urdf_dynamics) {
+        forbid_with(f, "viscous", "use_urdf_dynamics");
+        forbid_with(f, "coulomb", "use_urdf_dynamics");
       }
-      if (auto fv = o->second.get("friction")) {
-        const Map f(*fv, kFrictionKeys, "a map {viscous, coulomb, stribeck, stribeck_decay, smoothing_velocity}");
-        if (opt.use_urdf_dynamics) {
-          forbid_with(f, "viscous", "use_urdf_dynamics");
-          forbid_with(f, "coulomb", "use_urdf_dynamics");
-        }
-        read_friction(f, mod.friction);
-      }
+      read_friction(f, mod.friction);
     }
-    // <dynamics> and <limit effort> are joint side; the model's friction and limits motor side.
-    if (opt.use_urdf_dynamics) {
-      mod.friction.viscous = j.dynamics ? j.dynamics->damping / mod.gear_ratio : 0.0;
-      mod.friction.coulomb = j.dynamics ? j.dynamics->friction / mod.gear_ratio : 0.0;
-      if (!(mod.friction.viscous >= 0.0) || !(mod.friction.coulomb >= 0.0))
-        u.fail("joint", j.name, "<dynamics damping friction> >= 0 (use_urdf_dynamics is true)");
-    }
-    if (opt.use_urdf_effort) {
-      if (!j.limits || !(j.limits->effort > 0.0))
-        u.fail("joint", j.name,
-               "<limit effort> > 0 (N m, joint side), since use_urdf_effort is true; got " +
-                   (j.limits ? short_number(j.limits->effort) : std::string("no <limit>")));
-      mod.rated_torque_min = -j.limits->effort / mod.gear_ratio;
-      mod.rated_torque_max = j.limits->effort / mod.gear_ratio;
-    }
-    model.modules.push_back(std::move(mod));
   }
+  // <dynamics> and <limit effort> are joint side; the model's friction and limits motor side.
+  if (opt.use_urdf_dynamics) {
+    mod.friction.viscous = j.dynamics ? j.dynamics->damping / mod.gear_ratio : 0.0;
+    mod.friction.coulomb = j.dynamics ? j.dynamics->friction / mod.gear_ratio : 0.0;
+    if (!(mod.friction.viscous >= 0.0) || !(mod.friction.coulomb >= 0.0))
+      u.fail("joint", j.name, "<dynamics damping friction> >= 0 (use_urdf_dynamics is true)");
+  }
+  if (opt.use_urdf_effort) {
+    if (!j.limits || !(j.limits->effort > 0.0))
+      u.fail("joint", j.name,
+             "<limit effort> > 0 (N m, joint side), since use_urdf_effort is true; got " +
+                 (j.limits ? short_number(j.limits->effort) : std::string("no <limit>")));
+    mod.rated_torque_min = -j.limits->effort / mod.gear_ratio;
+    mod.rated_torque_max = j.limits->effort / mod.gear_ratio;
+  }
+  return mod;
+}
+
+}  // namespace
+
+// The URDF form of a robot file, step by step: options, the URDF, the chain, its modules and
+// their bodies, the motors and friction, and each module.
+Model read_urdf_robot(const Map& top, const std::string& robot_file, SourceFiles& files) {
+  top.restrict_keys(kUrdfRobotKeys, "of a robot file with `urdf`");
+  Model model;
+  read_robot_header(top, model);
+  const Options opt = read_options(top);
+  const std::shared_ptr<const UrdfSource> source = urdf_source(top, robot_file, files);
+  const UrdfText& u = source->text;
+  const Tree tree{*source->model, u};
+  tree.check_is_tree();
+  const std::vector<urdf::LinkConstSharedPtr> chain = chain_links(top, tree);
+  const std::set<std::string> module_joint_names = module_joints(chain, u);
+  const std::vector<ChainJoint> joints = lumped_modules(chain, module_joint_names, tree, opt);
+  const std::map<std::string, Map> overrides = joint_overrides(top, joints, module_joint_names, u);
+  const Map motor = shared_motor(top, opt);
+  const std::optional<Value> friction = top.get("friction");
+  for (std::size_t i = 0; i < joints.size(); ++i)
+    model.modules.push_back(module_of(joints, i, motor, friction, overrides, u, opt));
   if (const std::string problem = check_model(model); !problem.empty()) throw InputError(u.path, 0, "", problem);
   return model;
 }

@@ -49,12 +49,12 @@ inline void force_pass(DynamicsData& d, const Eigen::VectorXd& Q) noexcept {
   for (int i = d.n - 1; i >= 0; --i) {
     const auto k = static_cast<std::size_t>(i);
     ArticulatedLink& L = d.art[k];
-    const V3 pn = ld(L.bn) + carry_n, pf = ld(L.bf) + carry_f;
-    L.u = Q[i] - dot(ld(d.z[k]), pn);
+    const V3 pn = load3(L.bn) + carry_n, pf = load3(L.bf) + carry_f;
+    L.u = Q[i] - dot(load3(d.z[k]), pn);
     if (i == 0) break;
     const double ud = L.u * L.inv_D;
-    const V3 an = pn + ud * ld(L.Ua), af = pf + ud * ld(L.Ub);
-    carry_n = an + cross(ld(L.r), af);
+    const V3 an = pn + ud * load3(L.Ua), af = pf + ud * load3(L.Ub);
+    carry_n = an + cross(load3(L.r), af);
     carry_f = af;
   }
 }
@@ -77,39 +77,39 @@ inline void force_pass(DynamicsData& d, const Eigen::VectorXd& Q) noexcept {
     double sn, cs;
     sin_cos(q[i], d.angle_cell[k], sn, cs);
     joint_frame(mod, d.axis_kind[k], sn, cs, Rp, pp, R, p, z);
-    st(d.p[k], p);
-    st(d.z[k], z);
-    const V3 rc = R * ld(mod.com);
+    store3(d.p[k], p);
+    store3(d.z[k], z);
+    const V3 rc = R * load3(mod.com);
     const double m = mod.mass;
     const V3 mc = m * rc;
-    st(L.mc, mc);
+    store3(L.mc, mc);
     const V3 r = p - pp;
-    st(L.r, r);
+    store3(L.r, r);
     const V3 s = dq[i] * z;
     const Eigen::Matrix3d& J = d.inertia_about_origin[k];
     if (i == 0) {
       // The base is at rest: no velocity product, v stays zero. Link 0 turns about its own,
       // fixed axis z = a: A z = R J R^T a = R (J a), and A w = dq_0 A z, so link 0 needs only
       // U's own part A z (kept in L.Ua for pass 2), not A.
-      st(L.cn, V3{0, 0, 0});
-      st(L.cf, V3{0, 0, 0});
+      store3(L.cn, V3{0, 0, 0});
+      store3(L.cf, V3{0, 0, 0});
       w = s;
-      const V3 Az = R * ld(d.base_inertia_axis);
-      st(L.Ua, Az);
-      st(L.bn, cross(w, dq[i] * Az));
-      st(L.bf, cross(w, cross(w, mc)));
+      const V3 Az = R * load3(d.base_inertia_axis);
+      store3(L.Ua, Az);
+      store3(L.bn, cross(w, dq[i] * Az));
+      store3(L.bf, cross(w, cross(w, mc)));
     } else {
       const S3 A = d.inertia_about_origin_diagonal[k] ? rotate_diagonal_inertia(R, J(0, 0), J(1, 1), J(2, 2))
                                                       : rotate_inertia(R, ldm(J));  // about p_i
-      sts(L.A, A);
+      store_sym3(L.A, A);
       v += cross(w, r);  // p_i lies on joint i's axis: the same for link i-1 and link i
-      st(L.cn, cross(w, s));
-      st(L.cf, cross(v, s));
+      store3(L.cn, cross(w, s));
+      store3(L.cf, cross(v, s));
       w += s;
       const V3 hf = m * v + cross(w, mc);  // linear momentum
       const V3 hn = A * w + cross(mc, v);  // angular momentum about p_i
-      st(L.bn, cross(w, hn) + cross(v, hf));
-      st(L.bf, cross(w, hf));
+      store3(L.bn, cross(w, hn) + cross(v, hf));
+      store3(L.bf, cross(w, hf));
     }
     Rp = R;
     pp = p;
@@ -126,23 +126,23 @@ bool aba_factor(const Model& model, DynamicsData& d, const Eigen::VectorXd& q, c
   // child hands over); each link hands I^a = I^A - U U^T / D and I^a c, moved from p_i to
   // p_{i-1}, to its parent. Link 0 needs only U_0 = I^A_0 S_0, so link 1 hands over just
   // (F I^a F^T) S_0 instead of the whole matrix.
-  S3 cA{0, 0, 0, 0, 0, 0}, cC{0, 0, 0, 0, 0, 0};
-  M3 cB{{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
-  V3 cbn{0, 0, 0}, cbf{0, 0, 0};  // the child's I^a c about p_i
-  V3 cUa{0, 0, 0}, cUb{0, 0, 0};  // for link 0: the child's (F I^a F^T) S_0
+  S3 child_A{0, 0, 0, 0, 0, 0}, child_C{0, 0, 0, 0, 0, 0};
+  M3 child_B{{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+  V3 child_bn{0, 0, 0}, child_bf{0, 0, 0};  // the child's I^a c about p_i
+  V3 child_Ua{0, 0, 0}, child_Ub{0, 0, 0};  // for link 0: the child's (F I^a F^T) S_0
   for (int i = n - 1; i >= 0; --i) {
     const auto k = static_cast<std::size_t>(i);
     ArticulatedLink& L = d.art[k];
     const double m = model.modules[k].mass;
-    const V3 z = ld(d.z[k]), mc = ld(L.mc);
-    const V3 bn = ld(L.bn) + cbn, bf = ld(L.bf) + cbf;
-    st(L.bn, bn);
-    st(L.bf, bf);
+    const V3 z = load3(d.z[k]), mc = load3(L.mc);
+    const V3 bn = load3(L.bn) + child_bn, bf = load3(L.bf) + child_bf;
+    store3(L.bn, bn);
+    store3(L.bf, bf);
     if (i == 0) {
       // The link's own U (A z from pass 1; B = m [rc]x, so B^T z = z x mc) plus the child's.
-      const V3 Ua = ld(L.Ua) + cUa, Ub = cross(z, mc) + cUb;
-      st(L.Ua, Ua);
-      st(L.Ub, Ub);
+      const V3 Ua = load3(L.Ua) + child_Ua, Ub = cross(z, mc) + child_Ub;
+      store3(L.Ua, Ua);
+      store3(L.Ub, Ub);
       const double D = dot(z, Ua) + armature[i];
       if (!store_inverse_pivot(L, D)) return false;
       break;
@@ -150,33 +150,34 @@ bool aba_factor(const Model& model, DynamicsData& d, const Eigen::VectorXd& q, c
     if (i == n - 1 && i >= 2) {
       // The tip: I^A is the link's own inertia, so F I^a F^T = (the link's inertia about
       // p_{i-1}: parallel axis) - (F U)(F U)^T / D, cheaper than moving a general I^a.
-      const S3 A = lds(L.A);
+      const S3 A = load_sym3(L.A);
       const V3 Ua = A * z, Ub = cross(z, mc);
-      st(L.Ua, Ua);
-      st(L.Ub, Ub);
+      store3(L.Ua, Ua);
+      store3(L.Ub, Ub);
       const double D = dot(z, Ua) + armature[i];
       if (!store_inverse_pivot(L, D)) return false;
       const double inv_D = L.inv_D;
-      const V3 cn = ld(L.cn), cf = ld(L.cf), r = ld(L.r);
-      tip_bias_moved(A, mc, m, cn, cf, r, Ua, Ub, (dot(Ua, cn) + dot(Ub, cf)) * inv_D, cbn, cbf);
+      const V3 cn = load3(L.cn), cf = load3(L.cf), r = load3(L.r);
+      tip_bias_moved(A, mc, m, cn, cf, r, Ua, Ub, (dot(Ua, cn) + dot(Ub, cf)) * inv_D, child_bn, child_bf);
       // The link's inertia about p_{i-1}.
       V3 mcp;
       const S3 Ap = rotational_inertia_moved(A, mc, m, r, mcp);
       const V3 Uap = Ua + cross(r, Ub);  // F U
       const V3 ua = inv_D * Uap, ub = inv_D * Ub;
-      cA = S3{Ap.xx - ua.x * Uap.x, Ap.yy - ua.y * Uap.y, Ap.zz - ua.z * Uap.z,
-              Ap.xy - ua.x * Uap.y, Ap.xz - ua.x * Uap.z, Ap.yz - ua.y * Uap.z};
-      cB = M3{V3{0.0, mcp.z, -mcp.y} - Ub.x * ua, V3{-mcp.z, 0.0, mcp.x} - Ub.y * ua,
-              V3{mcp.y, -mcp.x, 0.0} - Ub.z * ua};
-      cC = S3{m - ub.x * Ub.x, m - ub.y * Ub.y, m - ub.z * Ub.z, -ub.x * Ub.y, -ub.x * Ub.z, -ub.y * Ub.z};
+      child_A = S3{Ap.xx - ua.x * Uap.x, Ap.yy - ua.y * Uap.y, Ap.zz - ua.z * Uap.z,
+                   Ap.xy - ua.x * Uap.y, Ap.xz - ua.x * Uap.z, Ap.yz - ua.y * Uap.z};
+      child_B = M3{V3{0.0, mcp.z, -mcp.y} - Ub.x * ua, V3{-mcp.z, 0.0, mcp.x} - Ub.y * ua,
+                   V3{mcp.y, -mcp.x, 0.0} - Ub.z * ua};
+      child_C = S3{m - ub.x * Ub.x, m - ub.y * Ub.y, m - ub.z * Ub.z, -ub.x * Ub.y, -ub.x * Ub.z, -ub.y * Ub.z};
       continue;
     }
-    const S3 A = lds(L.A) + cA;
-    const M3 B{cB.c0 + V3{0.0, mc.z, -mc.y}, cB.c1 + V3{-mc.z, 0.0, mc.x}, cB.c2 + V3{mc.y, -mc.x, 0.0}};  // + m [rc]x
-    const S3 C{cC.xx + m, cC.yy + m, cC.zz + m, cC.xy, cC.xz, cC.yz};
+    const S3 A = load_sym3(L.A) + child_A;
+    const M3 B{child_B.c0 + V3{0.0, mc.z, -mc.y}, child_B.c1 + V3{-mc.z, 0.0, mc.x},
+               child_B.c2 + V3{mc.y, -mc.x, 0.0}};  // + m [rc]x
+    const S3 C{child_C.xx + m, child_C.yy + m, child_C.zz + m, child_C.xy, child_C.xz, child_C.yz};
     const V3 Ua = A * z, Ub = tmul(B, z);
-    st(L.Ua, Ua);
-    st(L.Ub, Ub);
+    store3(L.Ua, Ua);
+    store3(L.Ub, Ub);
     const double D = dot(z, Ua) + armature[i];
     if (!store_inverse_pivot(L, D)) return false;
     const double inv_D = L.inv_D;
@@ -187,18 +188,18 @@ bool aba_factor(const Model& model, DynamicsData& d, const Eigen::VectorXd& q, c
     const S3 Ca{C.xx - ub.x * Ub.x, C.yy - ub.y * Ub.y, C.zz - ub.z * Ub.z,
                 C.xy - ub.x * Ub.y, C.xz - ub.x * Ub.z, C.yz - ub.y * Ub.z};
     // I^a c, moved to p_{i-1} (moment += r x force).
-    const V3 cn = ld(L.cn), cf = ld(L.cf), r = ld(L.r);
+    const V3 cn = load3(L.cn), cf = load3(L.cf), r = load3(L.r);
     const V3 fn = Aa * cn + Ba * cf;
     const V3 ff = tmul(Ba, cn) + Ca * cf;
-    cbn = fn + cross(r, ff);
-    cbf = ff;
+    child_bn = fn + cross(r, ff);
+    child_bf = ff;
     if (i == 1) {
       // (F I^a F^T) S_0 = F (I^a [z0; z0 x r]), F [n; f] = [n + r x f; f].
-      const V3 z0 = ld(d.z[0]);
+      const V3 z0 = load3(d.z[0]);
       const V3 t = cross(z0, r);
       const V3 yn = Aa * z0 + Ba * t, yf = tmul(Ba, z0) + Ca * t;
-      cUa = yn + cross(r, yf);
-      cUb = yf;
+      child_Ua = yn + cross(r, yf);
+      child_Ub = yf;
       continue;
     }
     // I^a moved to p_{i-1}: F I F^T with F = [1 [r]x; 0 1]:
@@ -213,10 +214,10 @@ bool aba_factor(const Model& model, DynamicsData& d, const Eigen::VectorXd& q, c
     const V3 Y0 = cross(V3{Bp.c0.x, Bp.c1.x, Bp.c2.x}, r);
     const V3 Y1 = cross(V3{Bp.c0.y, Bp.c1.y, Bp.c2.y}, r);
     const V3 Y2 = cross(V3{Bp.c0.z, Bp.c1.z, Bp.c2.z}, r);
-    cA = S3{Aa.xx + X0.x - Y0.x, Aa.yy + X1.y - Y1.y, Aa.zz + X2.z - Y2.z,
-            Aa.xy + X1.x - Y0.y, Aa.xz + X2.x - Y0.z, Aa.yz + X2.y - Y1.z};
-    cB = Bp;
-    cC = Ca;
+    child_A = S3{Aa.xx + X0.x - Y0.x, Aa.yy + X1.y - Y1.y, Aa.zz + X2.z - Y2.z,
+                 Aa.xy + X1.x - Y0.y, Aa.xz + X2.x - Y0.z, Aa.yz + X2.y - Y1.z};
+    child_B = Bp;
+    child_C = Ca;
   }
   return true;
 }
@@ -227,16 +228,16 @@ void aba_solve(const Model& model, DynamicsData& d, const Eigen::VectorXd& Q, co
   force_pass(d, Q);
   // Pass 3 (base to tip): accelerations; gravity as an upward acceleration of the base (link
   // 0 has no velocity product and a base at rest).
-  V3 an{0, 0, 0}, af = -ld(model.gravity);
+  V3 an{0, 0, 0}, af = -load3(model.gravity);
   for (int i = 0; i < n; ++i) {
     const auto k = static_cast<std::size_t>(i);
     const ArticulatedLink& L = d.art[k];
     if (i > 0) {
-      af = af + cross(an, ld(L.r)) + ld(L.cf);  // moved from p_{i-1} to p_i, plus the velocity product
-      an += ld(L.cn);
+      af = af + cross(an, load3(L.r)) + load3(L.cf);  // moved from p_{i-1} to p_i, plus the velocity product
+      an += load3(L.cn);
     }
-    const double qdd = (L.u - dot(ld(L.Ua), an) - dot(ld(L.Ub), af)) * L.inv_D;
-    an += qdd * ld(d.z[k]);
+    const double qdd = (L.u - dot(load3(L.Ua), an) - dot(load3(L.Ub), af)) * L.inv_D;
+    an += qdd * load3(d.z[k]);
     ddq[i] = qdd;
     tau_link[i] = Q[i] - armature[i] * qdd;
   }
@@ -254,63 +255,63 @@ bool aba_factor_coupled(const Model& model, DynamicsData& d, const Eigen::Vector
   const int n = d.n;
   velocity_pass(model, d, q, dq);
   const M3 zero3{{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
-  M3 cA = zero3, cB = zero3, cE = zero3, cC = zero3;  // the child's F I^a F^T, about p_i
-  V3 cbn{0, 0, 0}, cbf{0, 0, 0};                      // the child's I^a c about p_i
-  V3 cWa{0, 0, 0}, cWb{0, 0, 0};                      // for link 0: the child's (F I^a F^T)^T S_0
+  M3 child_A = zero3, child_B = zero3, cE = zero3, child_C = zero3;  // the child's F I^a F^T, about p_i
+  V3 child_bn{0, 0, 0}, child_bf{0, 0, 0};                           // the child's I^a c about p_i
+  V3 cWa{0, 0, 0}, cWb{0, 0, 0};                                     // for link 0: the child's (F I^a F^T)^T S_0
   for (int i = n - 1; i >= 0; --i) {
     const auto k = static_cast<std::size_t>(i);
     ArticulatedLink& L = d.art[k];
     const double m = model.modules[k].mass;
-    const V3 z = ld(d.z[k]), mc = ld(L.mc);
-    const V3 bn = ld(L.bn) + cbn, bf = ld(L.bf) + cbf;
-    st(L.bn, bn);
-    st(L.bf, bf);
+    const V3 z = load3(d.z[k]), mc = load3(L.mc);
+    const V3 bn = load3(L.bn) + child_bn, bf = load3(L.bf) + child_bf;
+    store3(L.bn, bn);
+    store3(L.bf, bf);
     if (i == 0) {
       // The base does not move, so q''_0 reads only the linear part of V_0 (gravity); D_0 =
       // z . (I^A_0 S_0)_angular = z . (I^A_0^T S_0)_angular. Link 0's own inertia is symmetric:
       // its A z (pass 1) and B^T z = z x mc.
-      const V3 Wa = ld(L.Ua) + cWa, Wb = cross(z, mc) + cWb;
-      st(L.Va, Wa);
-      st(L.Vb, Wb);
+      const V3 Wa = load3(L.Ua) + cWa, Wb = cross(z, mc) + cWb;
+      store3(L.Va, Wa);
+      store3(L.Vb, Wb);
       const double D = dot(z, Wa) + armature[i];
       if (!store_inverse_pivot(L, D)) return false;
       break;
     }
-    const V3 cn = ld(L.cn), cf = ld(L.cf), r = ld(L.r);
+    const V3 cn = load3(L.cn), cf = load3(L.cf), r = load3(L.r);
     if (i == n - 1 && i >= 2) {
       // The tip: I^A is the link's own (symmetric) inertia I, so U = [A z; z x mc], V = U +
       // kappa [z; 0], and F I^a F^T = (I about p_{i-1}) - (F U)(F V)^T / D, F V = F U + kappa [z; 0].
-      const S3 As = lds(L.A);
+      const S3 As = load_sym3(L.A);
       const V3 Ua = As * z, Ub = cross(z, mc), Va = Ua + kappa[i] * z;
-      st(L.Ua, Ua);
-      st(L.Ub, Ub);
-      st(L.Va, Va);
-      st(L.Vb, Ub);
+      store3(L.Ua, Ua);
+      store3(L.Ub, Ub);
+      store3(L.Va, Va);
+      store3(L.Vb, Ub);
       const double D = dot(z, Ua) + armature[i];
       if (!store_inverse_pivot(L, D)) return false;
       const double inv_D = L.inv_D;
-      tip_bias_moved(As, mc, m, cn, cf, r, Ua, Ub, (dot(Va, cn) + dot(Ub, cf)) * inv_D, cbn, cbf);
+      tip_bias_moved(As, mc, m, cn, cf, r, Ua, Ub, (dot(Va, cn) + dot(Ub, cf)) * inv_D, child_bn, child_bf);
       // I about p_{i-1}.
       V3 mcp;
       const S3 Ap = rotational_inertia_moved(As, mc, m, r, mcp);
       const V3 Uap = Ua + cross(r, Ub), Vap = Uap + kappa[i] * z;
       const V3 ua = inv_D * Uap, ub = inv_D * Ub;
       const M3 Bp = skew(mcp);
-      cA = minus_outer(full(Ap), ua, Vap);
-      cB = minus_outer(Bp, ua, Ub);
+      child_A = minus_outer(full(Ap), ua, Vap);
+      child_B = minus_outer(Bp, ua, Ub);
       cE = minus_outer(skew(-mcp), ub, Vap);  // [mcp]x^T
-      cC = minus_outer(M3{{m, 0, 0}, {0, m, 0}, {0, 0, m}}, ub, Ub);
+      child_C = minus_outer(M3{{m, 0, 0}, {0, m, 0}, {0, 0, m}}, ub, Ub);
       continue;
     }
     const M3 Bo = skew(mc);  // the link's own B = m [rc]x; its own E = B^T = -B
-    const M3 A = full(lds(L.A)) + cA, B = cB + Bo, E = cE - Bo;
-    const M3 C{cC.c0 + V3{m, 0, 0}, cC.c1 + V3{0, m, 0}, cC.c2 + V3{0, 0, m}};
+    const M3 A = full(load_sym3(L.A)) + child_A, B = child_B + Bo, E = cE - Bo;
+    const M3 C{child_C.c0 + V3{m, 0, 0}, child_C.c1 + V3{0, m, 0}, child_C.c2 + V3{0, 0, m}};
     const V3 Ua = A * z, Ue = E * z;                           // U = I^A S
     const V3 Va = tmul(A, z) + kappa[i] * z, Vb = tmul(B, z);  // V = I^A^T S + kappa S
-    st(L.Ua, Ua);
-    st(L.Ub, Ue);
-    st(L.Va, Va);
-    st(L.Vb, Vb);
+    store3(L.Ua, Ua);
+    store3(L.Ub, Ue);
+    store3(L.Va, Va);
+    store3(L.Vb, Vb);
     const double D = dot(z, Ua) + armature[i];
     if (!store_inverse_pivot(L, D)) return false;
     const double inv_D = L.inv_D;
@@ -319,9 +320,9 @@ bool aba_factor_coupled(const Model& model, DynamicsData& d, const Eigen::Vector
       // both without forming I^a: I^a c = I^A c - U (V . c) / D, I^a^T w = I^A^T w - V (U . w) / D.
       const double vc = (dot(Va, cn) + dot(Vb, cf)) * inv_D;
       const V3 ff = E * cn + C * cf - vc * Ue;
-      cbn = A * cn + B * cf - vc * Ua + cross(r, ff);
-      cbf = ff;
-      const V3 z0 = ld(d.z[0]);
+      child_bn = A * cn + B * cf - vc * Ua + cross(r, ff);
+      child_bf = ff;
+      const V3 z0 = load3(d.z[0]);
       const V3 t = cross(z0, r);
       const double uw = (dot(Ua, z0) + dot(Ue, t)) * inv_D;
       const V3 yn = tmul(A, z0) + tmul(E, t) - uw * Va, yf = tmul(B, z0) + tmul(C, t) - uw * Vb;
@@ -334,14 +335,14 @@ bool aba_factor_coupled(const Model& model, DynamicsData& d, const Eigen::Vector
     const M3 Ea = minus_outer(E, ue, Va), Ca = minus_outer(C, ue, Vb);
     // I^a c, moved to p_{i-1} (moment += r x force).
     const V3 ff = Ea * cn + Ca * cf;
-    cbn = Aa * cn + Ba * cf + cross(r, ff);
-    cbf = ff;
+    child_bn = Aa * cn + Ba * cf + cross(r, ff);
+    child_bf = ff;
     // F I^a F^T, F = [1 [r]x; 0 1]: B' = B + [r]x C, A' = A + [r]x E - B' [r]x, E' = E - C [r]x.
     const M3 Bp = Ba + cross_left(r, Ca);
-    cA = Aa + cross_left(r, Ea) - cross_right(Bp, r);
-    cB = Bp;
+    child_A = Aa + cross_left(r, Ea) - cross_right(Bp, r);
+    child_B = Bp;
     cE = Ea - cross_right(Ca, r);
-    cC = Ca;
+    child_C = Ca;
   }
   return true;
 }
@@ -352,16 +353,16 @@ void aba_solve_coupled(const Model& model, DynamicsData& d, const Eigen::VectorX
   force_pass(d, Q);  // as in aba_solve: U hands the force over
   // Pass 3 (base to tip): V reads the acceleration; the joint torque is the link side of joint
   // i's equation, Q_i - armature_i q''_i - kappa_i z_i . (angular acceleration of link i-1).
-  V3 an{0, 0, 0}, af = -ld(model.gravity);
+  V3 an{0, 0, 0}, af = -load3(model.gravity);
   for (int i = 0; i < n; ++i) {
     const auto k = static_cast<std::size_t>(i);
     const ArticulatedLink& L = d.art[k];
     if (i > 0) {
-      af = af + cross(an, ld(L.r)) + ld(L.cf);
-      an += ld(L.cn);
+      af = af + cross(an, load3(L.r)) + load3(L.cf);
+      an += load3(L.cn);
     }
-    const V3 z = ld(d.z[k]);
-    const double qdd = (L.u - dot(ld(L.Va), an) - dot(ld(L.Vb), af)) * L.inv_D;
+    const V3 z = load3(d.z[k]);
+    const double qdd = (L.u - dot(load3(L.Va), an) - dot(load3(L.Vb), af)) * L.inv_D;
     tau_link[i] = Q[i] - armature[i] * qdd - kappa[i] * dot(z, an);
     an += qdd * z;
     ddq[i] = qdd;

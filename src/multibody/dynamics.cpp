@@ -76,13 +76,13 @@ void forward_kinematics(const Model& model, DynamicsData& d, const Eigen::Vector
     double s, co;
     sin_cos(q[i], d.angle_cell[k], s, co);
     joint_frame(m, d.axis_kind[k], s, co, Rp, pp, R, p, z);
-    st(d.p[k], p);
-    st(d.z[k], z);
+    store3(d.p[k], p);
+    store3(d.z[k], z);
     stm(d.R[k], R);
-    st(d.c[k], p + R * ld(m.com));
+    store3(d.c[k], p + R * load3(m.com));
     const Eigen::Matrix3d& Il = m.inertia;
-    sts(d.I[k],
-        d.inertia_diagonal[k] ? rotate_diagonal_inertia(R, Il(0, 0), Il(1, 1), Il(2, 2)) : rotate_inertia(R, ldm(Il)));
+    store_sym3(d.I[k], d.inertia_diagonal[k] ? rotate_diagonal_inertia(R, Il(0, 0), Il(1, 1), Il(2, 2))
+                                             : rotate_inertia(R, ldm(Il)));
     Rp = R;
     pp = p;
   }
@@ -93,19 +93,19 @@ void rnea(const Model& model, DynamicsData& d, const Eigen::VectorXd& dq, const 
   // Forward pass: velocities and accelerations of each link (world frame). Gravity enters as an
   // upward acceleration of the base.
   V3 w{0, 0, 0}, dw{0, 0, 0};
-  V3 a = -gravity_scale * ld(model.gravity);
+  V3 a = -gravity_scale * load3(model.gravity);
   V3 p_prev{0, 0, 0};
   for (int i = 0; i < d.n; ++i) {
     const auto k = static_cast<std::size_t>(i);
-    const V3 p = ld(d.p[k]), z = ld(d.z[k]);
+    const V3 p = load3(d.p[k]), z = load3(d.z[k]);
     const V3 r = p - p_prev;  // from the previous origin to this one
     const V3 zq = dq[i] * z;
     a = a + cross(dw, r) + cross(w, cross(w, r));
-    st(d.acc[k], a);
+    store3(d.acc[k], a);
     dw = dw + ddq[i] * z + cross(w, zq);
     w += zq;
-    st(d.omega[k], w);
-    st(d.domega[k], dw);
+    store3(d.omega[k], w);
+    store3(d.domega[k], dw);
     p_prev = p;
   }
   // Backward pass: force and moment (about p_i) transmitted from link i-1 to link i.
@@ -113,19 +113,19 @@ void rnea(const Model& model, DynamicsData& d, const Eigen::VectorXd& dq, const 
   for (int i = d.n - 1; i >= 0; --i) {
     const auto k = static_cast<std::size_t>(i);
     const double mass = model.modules[k].mass;
-    const V3 p = ld(d.p[k]), wi = ld(d.omega[k]), dwi = ld(d.domega[k]);
-    const S3 Ii = lds(d.I[k]);
-    const V3 rc = ld(d.c[k]) - p;
-    const V3 a_c = ld(d.acc[k]) + cross(dwi, rc) + cross(wi, cross(wi, rc));
+    const V3 p = load3(d.p[k]), wi = load3(d.omega[k]), dwi = load3(d.domega[k]);
+    const S3 Ii = load_sym3(d.I[k]);
+    const V3 rc = load3(d.c[k]) - p;
+    const V3 a_c = load3(d.acc[k]) + cross(dwi, rc) + cross(wi, cross(wi, rc));
     V3 f = mass * a_c;
     V3 n = Ii * dwi + cross(wi, Ii * wi) + cross(rc, f);
     if (i + 1 < d.n) {
       f += f_next;
       n += n_next + cross(p_next - p, f_next);
     }
-    st(d.force[k], f);
-    st(d.moment[k], n);
-    tau[i] = dot(ld(d.z[k]), n);
+    store3(d.force[k], f);
+    store3(d.moment[k], n);
+    tau[i] = dot(load3(d.z[k]), n);
     f_next = f;
     n_next = n;
     p_next = p;
@@ -140,8 +140,8 @@ void crba(const Model& model, DynamicsData& d) noexcept {
   for (int i = d.n - 1; i >= 0; --i) {
     const auto k = static_cast<std::size_t>(i);
     const double m = model.modules[k].mass;
-    const V3 ci = ld(d.c[k]);
-    const S3 Ii = lds(d.I[k]);
+    const V3 ci = load3(d.c[k]);
+    const S3 Ii = load_sym3(d.I[k]);
     if (i + 1 == d.n) {
       mt = m;
       ct = ci;
@@ -154,20 +154,20 @@ void crba(const Model& model, DynamicsData& d) noexcept {
       ct = cc;
     }
     d.cm[k] = mt;
-    st(d.cc[k], ct);
-    sts(d.cI[k], It);
+    store3(d.cc[k], ct);
+    store_sym3(d.cI[k], It);
   }
   // Column i: the spatial force that a unit acceleration of joint i (rotation about z_i through
   // p_i) needs on composite body i, projected on every joint j <= i.
   for (int i = 0; i < d.n; ++i) {
     const auto k = static_cast<std::size_t>(i);
-    const V3 pi = ld(d.p[k]), zi = ld(d.z[k]);
-    const V3 r = ld(d.cc[k]) - pi;
-    const V3 F = d.cm[k] * cross(zi, r);           // N per rad/s^2
-    const V3 N = lds(d.cI[k]) * zi + cross(r, F);  // about p_i
+    const V3 pi = load3(d.p[k]), zi = load3(d.z[k]);
+    const V3 r = load3(d.cc[k]) - pi;
+    const V3 F = d.cm[k] * cross(zi, r);                 // N per rad/s^2
+    const V3 N = load_sym3(d.cI[k]) * zi + cross(r, F);  // about p_i
     for (int j = 0; j <= i; ++j) {
       const auto l = static_cast<std::size_t>(j);
-      const double Mji = dot(ld(d.z[l]), N + cross(pi - ld(d.p[l]), F));
+      const double Mji = dot(load3(d.z[l]), N + cross(pi - load3(d.p[l]), F));
       d.M(j, i) = Mji;
       d.M(i, j) = Mji;
     }

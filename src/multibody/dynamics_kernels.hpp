@@ -24,14 +24,14 @@ inline double dot(const V3& a, const V3& b) { return a.x * b.x + a.y * b.y + a.z
 inline V3 cross(const V3& a, const V3& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
-inline V3 ld(const Eigen::Vector3d& v) { return {v.data()[0], v.data()[1], v.data()[2]}; }
-inline V3 ld(const double* v) { return {v[0], v[1], v[2]}; }
-inline void st(double* out, const V3& a) {
+inline V3 load3(const Eigen::Vector3d& v) { return {v.data()[0], v.data()[1], v.data()[2]}; }
+inline V3 load3(const double* v) { return {v[0], v[1], v[2]}; }
+inline void store3(double* out, const V3& a) {
   out[0] = a.x;
   out[1] = a.y;
   out[2] = a.z;
 }
-inline void st(Eigen::Vector3d& out, const V3& a) { st(out.data(), a); }
+inline void store3(Eigen::Vector3d& out, const V3& a) { store3(out.data(), a); }
 
 struct M3 {  // by columns
   V3 c0, c1, c2;
@@ -44,9 +44,9 @@ inline M3 ldm(const Eigen::Matrix3d& m) {
 }
 inline void stm(Eigen::Matrix3d& out, const M3& m) {
   double* p = out.data();
-  st(p, m.c0);
-  st(p + 3, m.c1);
-  st(p + 6, m.c2);
+  store3(p, m.c0);
+  store3(p + 3, m.c1);
+  store3(p + 6, m.c2);
 }
 
 inline M3 operator+(const M3& a, const M3& b) { return {a.c0 + b.c0, a.c1 + b.c1, a.c2 + b.c2}; }
@@ -70,12 +70,12 @@ inline V3 operator*(const S3& s, const V3& v) {
 inline S3 operator+(const S3& a, const S3& b) {
   return {a.xx + b.xx, a.yy + b.yy, a.zz + b.zz, a.xy + b.xy, a.xz + b.xz, a.yz + b.yz};
 }
-inline S3 lds(const Eigen::Matrix3d& m) {
+inline S3 load_sym3(const Eigen::Matrix3d& m) {
   const double* p = m.data();
   return {p[0], p[4], p[8], p[3], p[6], p[7]};
 }
-inline S3 lds(const double* p) { return {p[0], p[1], p[2], p[3], p[4], p[5]}; }
-inline void sts(Eigen::Matrix3d& out, const S3& s) {
+inline S3 load_sym3(const double* p) { return {p[0], p[1], p[2], p[3], p[4], p[5]}; }
+inline void store_sym3(Eigen::Matrix3d& out, const S3& s) {
   double* p = out.data();  // column-major, symmetric
   p[0] = s.xx;
   p[1] = s.xy;
@@ -87,7 +87,7 @@ inline void sts(Eigen::Matrix3d& out, const S3& s) {
   p[7] = s.yz;
   p[8] = s.zz;
 }
-inline void sts(double* p, const S3& s) {
+inline void store_sym3(double* p, const S3& s) {
   p[0] = s.xx;
   p[1] = s.yy;
   p[2] = s.zz;
@@ -130,7 +130,7 @@ inline void sin_cos(double q, DynamicsData::AngleCell& memo, double& s, double& 
 // given s = sin q_i, co = cos q_i.
 [[gnu::always_inline]] inline void joint_frame(const JointModule& m, int kind, double s, double co, const M3& Rp,
                                                const V3& pp, M3& R, V3& p, V3& z) {
-  p = pp + Rp * ld(m.origin);
+  p = pp + Rp * load3(m.origin);
   switch (kind) {
     // About +-e_a: Rp times a plane rotation of the two other axes.
     case 0:
@@ -161,7 +161,7 @@ inline void sin_cos(double q, DynamicsData::AngleCell& memo, double& s, double& 
       // Rodrigues: Rp (cos I + sin [a]x + (1 - cos) a a^T)
       //          = cos Rp + sin [z]x Rp + (1 - cos) z a^T, with z = Rp a (the axis is
       //          invariant under its own rotation).
-      const V3 a = ld(m.axis);
+      const V3 a = load3(m.axis);
       z = Rp * a;
       const double vc = 1.0 - co;
       R.c0 = co * Rp.c0 + s * cross(z, Rp.c0) + (vc * a.x) * z;

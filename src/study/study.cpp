@@ -33,7 +33,8 @@ std::vector<double> fault_times(const Scenario& sc) {
   return t;
 }
 
-std::string fmt_num(double v) { return fmt::format("{:.3g}", v); }
+// Three significant digits, for the study tables' cells (fmt_number is the exact round-trip form).
+std::string three_digits(double v) { return fmt::format("{:.3g}", v); }
 
 // The published RMSE of joint j for `controller` in the column `paper`, or NaN.
 double published_rmse(const Study& study, const std::string& paper, const std::string& controller, std::size_t j) {
@@ -76,10 +77,11 @@ std::string table_md(const Study& study, const std::vector<Job>& jobs, const Stu
       md += fmt::format("| {} |", ctl.title);
       for (std::size_t j = 0; j < job->summary.joints.size(); ++j) {
         const double ours = job->summary.joints[j].rmse;
-        std::string cell = job->summary.diverged ? std::string("diverged") : fmt_num(ours);
+        std::string cell = job->summary.diverged ? std::string("diverged") : three_digits(ours);
         const double paper = published_rmse(study, sc.paper, ctl.spec.type, j);
         if (!std::isnan(paper))
-          cell += fmt::format(" / {} ({}×)", fmt_num(paper), job->summary.diverged ? "-" : fmt_num(ours / paper));
+          cell +=
+              fmt::format(" / {} ({}×)", three_digits(paper), job->summary.diverged ? "-" : three_digits(ours / paper));
         md += " " + cell + " |";
       }
       md += "\n";

@@ -26,7 +26,7 @@
 // but these functions writes into PlantData's outputs). Within plant_step, the stages after the first
 // skip the saturation when there are no faults and no disturbance (it depends on u only).
 //
-// Sources, one job each (src/plant/): plant_data.cpp (construction), expression_memo.cpp (the
+// Sources, one job each (src/plant/): plant_data.cpp (construction), expression_memo.hpp (the
 // reuse of an expression's value), actuation.cpp (actuate + disturb), dynamics_stage.cpp
 // (friction, factorization and solve, and the reuse of the (q, dq) part), integrator.cpp
 // (plant_forward, RK4, semi-implicit Euler), diagnostics.cpp (system matrix, energy).
