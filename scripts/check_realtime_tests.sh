@@ -11,8 +11,7 @@ build=${MRM_INJECT_BUILD_DIR:-build-inject}
 launcher=()
 command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 mkdir -p "$build"
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DMRM_TEST_INJECT_ALLOC=ON -DMRM_BUILD_BENCH=OFF \
-  -DMRM_BUILD_EXAMPLES=OFF -DMRM_BUILD_PYTHON=OFF "${launcher[@]}" > "$build/configure.log"
+cmake --preset inject-alloc -B "$build" "${launcher[@]}" > "$build/configure.log"
 cmake --build "$build" -j"$(nproc)" --target test_realtime_alloc test_ctl_alloc > "$build/build.log"
 export MRM_SOURCE_DIR="$PWD"
 

@@ -5,6 +5,6 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install_deps.sh
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DMRM_BUILD_TESTS=OFF -DMRM_BUILD_BENCH=OFF
+cmake --preset quickstart
 cmake --build build -j"$(nproc)" --target mrm-ftc mrm_ftc_python
 ./build/mrm-ftc reproduce --out out/reproduction

@@ -10,11 +10,9 @@ scripts/install_deps.sh
 jobs=$(nproc)
 launcher=()
 if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
-# -O1 with line tables: readable reports at a fraction of a debug build's time; assertions stay on.
-common=(-DCMAKE_BUILD_TYPE=Sanitize "-DCMAKE_CXX_FLAGS_SANITIZE=-O1 -gline-tables-only"
-        -DMRM_BUILD_BENCH=OFF -DMRM_BUILD_PYTHON=OFF "${launcher[@]}")
-# (The Python module is left out: an instrumented module cannot load into Debian's python3.)
-export CC=clang-14 CXX=clang++-14
+# CMakePresets.json's asan and tsan presets: clang-14, -O1 with line tables (readable reports at a
+# fraction of a debug build's time; assertions stay on), no benchmarks, no Python module (an
+# instrumented module cannot load into Debian's python3).
 supp="$PWD/scripts/sanitizer_suppressions"
 # (detect_stack_use_after_return is left off: it made the suite 40% slower.)
 export ASAN_OPTIONS="detect_leaks=1:check_initialization_order=1:strict_init_order=1"
@@ -24,7 +22,7 @@ export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"
 
 asan=${MRM_ASAN_BUILD_DIR:-build-asan}
 echo "== AddressSanitizer + UndefinedBehaviorSanitizer: the test suite ($asan)"
-cmake -S . -B "$asan" "${common[@]}" -DMRM_BUILD_FUZZ=ON -DMRM_SANITIZE=address,undefined
+cmake --preset asan -B "$asan" "${launcher[@]}"
 cmake --build "$asan" -j"$jobs"
 # The full paper study (Study.ReproduceWritesTablesRunsAndFigures: every run of 20 s; 293 s
 # under ASan) is left to the Release suite; StudyFile.ATwoJointStudyRunsAndTablesEveryJoint runs a
@@ -37,7 +35,7 @@ echo "== ASan + UBSan part done after $((SECONDS / 60)) min $((SECONDS % 60)) s"
 
 tsan=${MRM_TSAN_BUILD_DIR:-build-tsan}
 echo "== ThreadSanitizer: the tests that run threads ($tsan)"
-cmake -S . -B "$tsan" "${common[@]}" -DMRM_SANITIZE=thread -DMRM_BUILD_EXAMPLES=OFF
+cmake --preset tsan -B "$tsan" "${launcher[@]}"
 cmake --build "$tsan" -j"$jobs"
 # Study's other cases run one simulator on the main thread: under TSan they would only cost time.
 ctest --test-dir "$tsan" --output-on-failure -j"$jobs" \
