@@ -5,7 +5,10 @@
 #include <filesystem>
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
 #include "mrm/campaign/campaign.hpp"
+#include "mrm/campaign/statistics.hpp"
 #include "mrm/core/input_error.hpp"
 #include "mrm/io/scenario_file.hpp"
 #include "temp_dir.hpp"
@@ -214,6 +217,52 @@ TEST(Campaign, StatisticsOfAKnownTable) {
   EXPECT_NE(json.find("\"sign_test_p\": 0.021484375"), std::string::npos) << json;
   // rmse_total of pid_smc over its 8 non-diverged episodes 1..8: median 4.5, max 8.
   EXPECT_NE(json.find("\"median\": 4.5"), std::string::npos);
+}
+
+TEST(Campaign, PairsCarryHolmAdjustedPValuesAndTheVerdictUsesThem) {
+  TempDir dir("campaign");
+  short_base(dir);
+  const CampaignSpec spec = load_campaign_file(
+      dir.write("c.yaml", "base: base.yaml\ncontrollers: [pid_smc, nn_itsmc, nftsmc]\nepisodes: 10\n"));
+  // Hand-made totals, none diverged: pid_smc 1.0 always; nn_itsmc 1.5 in episodes 0-7, 0.5 in 8,
+  // 1.0 (a tie) in 9; nftsmc 2.0 in 0-2 and 1.2 in 3-9.
+  //   pid_smc/nn_itsmc: 8 wins to 1, sign p = 2 (1 + 9)/2^9 = 0.0390625
+  //   pid_smc/nftsmc:  10 wins to 0, sign p = 2/2^10 = 0.001953125
+  //   nn_itsmc/nftsmc:  5 wins to 5, sign p = 1
+  // Holm over the 3: 3 x 0.001953125 = 0.005859375, 2 x 0.0390625 = 0.078125, max(1 x 1, ...) = 1.
+  // So pid_smc beats nn_itsmc at the raw p < 0.05 but not after the correction.
+  std::vector<EpisodeRow> rows;
+  for (long e = 0; e < 10; ++e)
+    for (std::size_t c = 0; c < 3; ++c) {
+      EpisodeRow r{e, c, {}};
+      const double total[3] = {1.0, e < 8 ? 1.5 : (e == 8 ? 0.5 : 1.0), e < 3 ? 2.0 : 1.2};
+      r.metrics.joints.assign(3, JointStats{0, 0, 0, 0, 0, 0});
+      r.metrics.rmse_total = total[c];
+      r.metrics.diverged = false;
+      r.metrics.diverged_at = NAN;
+      rows.push_back(r);
+    }
+  const CampaignResult result = assemble_result(spec, 3, rows);
+  const nlohmann::json pairs = nlohmann::json::parse(summary_json(spec, result))["pairs"];
+  ASSERT_EQ(pairs.size(), 3u);
+  EXPECT_EQ(pairs[0]["sign_test_p"], 0.0390625);
+  EXPECT_EQ(pairs[0]["sign_test_p_holm"], 0.078125);
+  EXPECT_EQ(pairs[0]["verdict"], "no difference shown");
+  EXPECT_EQ(pairs[1]["sign_test_p_holm"], 0.005859375);
+  EXPECT_EQ(pairs[1]["verdict"], "pid_smc better");
+  EXPECT_EQ(pairs[2]["sign_test_p_holm"], 1.0);
+  EXPECT_EQ(pairs[2]["verdict"], "no difference shown");
+  // The Wilcoxon tests are their own family, adjusted the same way.
+  std::vector<double> raw, holm;
+  for (const auto& p : pairs) {
+    raw.push_back(p["wilcoxon_p"].get<double>());
+    holm.push_back(p["wilcoxon_p_holm"].get<double>());
+  }
+  EXPECT_EQ(holm, holm_adjusted(raw));
+  const std::string md = summary_md(spec, result);
+  EXPECT_NE(md.find("| pid_smc | nn_itsmc | 8 | 1 | 1 | 0.8889 | 0.03906 | 0.07812 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| no difference shown |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| pid_smc better |"), std::string::npos) << md;
 }
 
 // A controller entry may be a named block (interfaces 2): it replaces the base's controller, its

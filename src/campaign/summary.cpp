@@ -4,11 +4,11 @@
 
 #include <algorithm>
 #include <boost/math/distributions/binomial.hpp>
-#include <boost/math/distributions/normal.hpp>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "mrm/campaign/campaign.hpp"
+#include "mrm/campaign/statistics.hpp"
 #include "mrm/core/number_text.hpp"
 
 namespace mrm {
@@ -94,40 +94,12 @@ Divergence divergence(const CampaignResult& r, std::size_t c) {
 struct Pair {
   std::size_t a = 0, b = 0;
   long a_wins = 0, b_wins = 0, ties = 0;
-  double win_rate = NAN;    // a_wins / (a_wins + b_wins)
-  double sign_p = NAN;      // two-sided exact sign test on the wins
-  long wilcoxon_n = 0;      // episodes where neither diverged and the totals differ
-  double wilcoxon_p = NAN;  // two-sided signed-rank test, normal approximation
+  double win_rate = NAN;                            // a_wins / (a_wins + b_wins)
+  double sign_p = NAN;                              // two-sided exact sign test on the wins
+  long wilcoxon_n = 0;                              // episodes where neither diverged and the totals differ
+  double wilcoxon_p = NAN;                          // two-sided signed-rank test, normal approximation
+  double sign_p_holm = NAN, wilcoxon_p_holm = NAN;  // Holm-adjusted over all the pairs (all_pairs)
 };
-
-// Wilcoxon signed-rank test of the differences d (none zero): average ranks for ties of |d|,
-// normal approximation with tie and continuity corrections.
-double wilcoxon_p(const std::vector<double>& d) {
-  const std::size_t n = d.size();
-  if (n == 0) return NAN;
-  std::vector<std::size_t> order(n);
-  for (std::size_t i = 0; i < n; ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) { return std::abs(d[i]) < std::abs(d[j]); });
-  double w_plus = 0.0, tie_term = 0.0;
-  for (std::size_t i = 0; i < n;) {
-    std::size_t j = i;
-    while (j + 1 < n && std::abs(d[order[j + 1]]) == std::abs(d[order[i]])) ++j;
-    const double rank = (static_cast<double>(i + j) + 2.0) / 2.0;  // average of ranks i+1 .. j+1
-    const double t = static_cast<double>(j - i + 1);
-    tie_term += t * t * t - t;
-    for (std::size_t k = i; k <= j; ++k)
-      if (d[order[k]] > 0) w_plus += rank;
-    i = j + 1;
-  }
-  const double nn = static_cast<double>(n);
-  const double mean = nn * (nn + 1.0) / 4.0;
-  const double var = nn * (nn + 1.0) * (2.0 * nn + 1.0) / 24.0 - tie_term / 48.0;
-  if (!(var > 0.0)) return 1.0;
-  const double diff = w_plus - mean;
-  const double z = (std::abs(diff) - 0.5) / std::sqrt(var);
-  if (z <= 0.0) return 1.0;
-  return std::min(1.0, 2.0 * boost::math::cdf(boost::math::complement(boost::math::normal_distribution<double>(), z)));
-}
 
 // Paired comparison on the total RMSE: a wins an episode when it did not diverge and b diverged
 // or had a larger total; both diverged or equal totals are ties (left out of both tests).
@@ -157,21 +129,36 @@ Pair compare(const CampaignResult& r, std::size_t a, std::size_t b) {
     if (!da && !db && ta != tb) diffs.push_back(ta - tb);
   }
   const long decided = p.a_wins + p.b_wins;
-  if (decided > 0) {
-    p.win_rate = static_cast<double>(p.a_wins) / static_cast<double>(decided);
-    const boost::math::binomial_distribution<double> bin(static_cast<double>(decided), 0.5);
-    p.sign_p = std::min(1.0, 2.0 * boost::math::cdf(bin, static_cast<double>(std::min(p.a_wins, p.b_wins))));
-  }
+  if (decided > 0) p.win_rate = static_cast<double>(p.a_wins) / static_cast<double>(decided);
+  p.sign_p = sign_test_p(p.a_wins, p.b_wins);
   p.wilcoxon_n = static_cast<long>(diffs.size());
-  p.wilcoxon_p = wilcoxon_p(diffs);
+  p.wilcoxon_p = wilcoxon_signed_rank_p(diffs);
   return p;
 }
 
+// Every pair of controllers, in file order. The sign tests of all pairs are one family and the
+// Wilcoxon tests another: each gets Holm's adjustment over its family.
 std::vector<Pair> all_pairs(const CampaignResult& r) {
   std::vector<Pair> pairs;
   for (std::size_t a = 0; a < r.controllers.size(); ++a)
     for (std::size_t b = a + 1; b < r.controllers.size(); ++b) pairs.push_back(compare(r, a, b));
+  std::vector<double> sign, wilcoxon;
+  for (const Pair& p : pairs) {
+    sign.push_back(p.sign_p);
+    wilcoxon.push_back(p.wilcoxon_p);
+  }
+  const std::vector<double> sign_holm = holm_adjusted(sign), wilcoxon_holm = holm_adjusted(wilcoxon);
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    pairs[i].sign_p_holm = sign_holm[i];
+    pairs[i].wilcoxon_p_holm = wilcoxon_holm[i];
+  }
   return pairs;
+}
+
+// The verdict a summary words for a pair: the Holm-adjusted sign test at kVerdictAlpha.
+std::string verdict(const Pair& p, const std::vector<std::string>& names) {
+  if (!(p.sign_p_holm < kVerdictAlpha)) return "no difference shown";
+  return (p.a_wins > p.b_wins ? names[p.a] : names[p.b]) + " better";
 }
 
 // A CSV field: NaN (not applicable) is empty; text with a comma or quote is quoted.
@@ -217,16 +204,20 @@ std::string summary_json(const CampaignSpec& spec, const CampaignResult& r) {
   j["dof"] = r.dof;
   j["controllers"] = r.controllers;
   j["parameters"] = r.parameter_columns;
-  j["notes"] = {{"rmse_total", "root-sum-square over the joints of rmse{j} (rad)"},
-                {"metrics",
-                 "over the episodes that did not diverge (diverged_at_s: over those that did); p95 by linear "
-                 "interpolation between order statistics"},
-                {"divergence_rate_ci95", "Clopper-Pearson exact 95 % interval"},
-                {"pairs",
-                 "a wins an episode if it did not diverge and b diverged or had a larger rmse_total; ties (both "
-                 "diverged, or equal) are left out; sign test: exact two-sided binomial; Wilcoxon: signed-rank on "
-                 "rmse_total differences where neither diverged, normal approximation with tie and continuity "
-                 "corrections"}};
+  j["notes"] = {
+      {"rmse_total", "root-sum-square over the joints of rmse{j} (rad)"},
+      {"metrics",
+       "over the episodes that did not diverge (diverged_at_s: over those that did); p95 by linear "
+       "interpolation between order statistics"},
+      {"divergence_rate_ci95", "Clopper-Pearson exact 95 % interval"},
+      {"pairs",
+       "a wins an episode if it did not diverge and b diverged or had a larger rmse_total; ties (both "
+       "diverged, or equal) are left out; sign test: exact two-sided binomial; Wilcoxon: signed-rank on "
+       "rmse_total differences where neither diverged, normal approximation with tie and continuity "
+       "corrections; *_holm: Holm's step-down adjustment over the family of all pairs (the sign tests one "
+       "family, the Wilcoxon tests another), the p-values to read when judging several pairs at once"},
+      {"verdict", fmt::format("from sign_test_p_holm < {}: the pair's winner is better, otherwise no difference shown",
+                              kVerdictAlpha)}};
   Json per = Json::object();
   for (std::size_t c = 0; c < r.controllers.size(); ++c) {
     const Divergence d = divergence(r, c);
@@ -258,8 +249,11 @@ std::string summary_json(const CampaignSpec& spec, const CampaignResult& r) {
                      {"ties", p.ties},
                      {"a_win_rate", number(p.win_rate)},
                      {"sign_test_p", number(p.sign_p)},
+                     {"sign_test_p_holm", number(p.sign_p_holm)},
                      {"wilcoxon_n", p.wilcoxon_n},
-                     {"wilcoxon_p", number(p.wilcoxon_p)}});
+                     {"wilcoxon_p", number(p.wilcoxon_p)},
+                     {"wilcoxon_p_holm", number(p.wilcoxon_p_holm)},
+                     {"verdict", verdict(p, r.controllers)}});
   j["pairs"] = std::move(pairs);
   return j.dump(2) + "\n";
 }
@@ -278,13 +272,19 @@ std::string summary_md(const CampaignSpec& spec, const CampaignResult& r) {
   }
   const auto pairs = all_pairs(r);
   if (!pairs.empty()) {
-    md +=
+    md += fmt::format(
         "\n## Paired comparisons on the total RMSE\n\n"
-        "| a | b | a wins | b wins | ties | a's win rate | sign test p | Wilcoxon p (n) |\n"
-        "|---|---|---|---|---|---|---|---|\n";
+        "{} pairs: the sign tests are one family of {} tests and the Wilcoxon tests another, so each p-value has "
+        "its Holm-adjusted value beside it (Holm's step-down correction over the family: read those when judging "
+        "several pairs at once). The verdict: the winner is better when the adjusted sign test p < {}, otherwise "
+        "no difference is shown.\n\n"
+        "| a | b | a wins | b wins | ties | a's win rate | sign test p | Holm | Wilcoxon p (n) | Holm | verdict |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|\n",
+        pairs.size(), pairs.size(), kVerdictAlpha);
     for (const Pair& p : pairs)
-      md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} ({}) |\n", r.controllers[p.a], r.controllers[p.b],
-                        p.a_wins, p.b_wins, p.ties, g4(p.win_rate), g4(p.sign_p), g4(p.wilcoxon_p), p.wilcoxon_n);
+      md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} ({}) | {} | {} |\n", r.controllers[p.a],
+                        r.controllers[p.b], p.a_wins, p.b_wins, p.ties, g4(p.win_rate), g4(p.sign_p), g4(p.sign_p_holm),
+                        g4(p.wilcoxon_p), p.wilcoxon_n, g4(p.wilcoxon_p_holm), verdict(p, r.controllers));
   }
   for (std::size_t c = 0; c < r.controllers.size(); ++c) {
     md += fmt::format(
