@@ -186,6 +186,7 @@ install(DIRECTORY include/mrm DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/mrm/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mrm)
 install(DIRECTORY models scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/mrm)
 install(PROGRAMS scripts/plot_figures.py scripts/plot_campaign.py scripts/plot_tuning.py DESTINATION ${CMAKE_INSTALL_DATADIR}/mrm/scripts)
+install(FILES scripts/mrm_plot_style.py DESTINATION ${CMAKE_INSTALL_DATADIR}/mrm/scripts)
 configure_package_config_file(cmake/mrmConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/mrmConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mrm)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/mrmConfigVersion.cmake COMPATIBILITY SameMajorVersion)

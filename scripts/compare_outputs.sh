@@ -2,12 +2,14 @@
 # Byte-identity of a change's outputs: runs the same commands with two mrm-ftc binaries and
 # compares what they write.
 #   scripts/compare_outputs.sh OLD_MRM_FTC NEW_MRM_FTC [WORK_DIR]
-# Runs, with each binary: `reproduce` (the paper study: trajectories, tables, figures' PNGs,
-# summaries), both campaign fixtures (tests/fixtures/campaigns: episodes.csv, summaries), and the
+# Runs, with each binary: `reproduce` (the paper study: trajectories, tables, figures (PNG and
+# SVG), summaries), both campaign fixtures (tests/fixtures/campaigns: episodes.csv, summaries), and the
 # fair comparison's tuning with a small budget (tuning.yaml with budget 40: history, tuned gains,
 # held-out tables). Files are compared byte for byte, except summary.json, manifest.json and
 # tuning.json, compared with their machine- and run-dependent fields removed (wall time, the
-# paths of the checkout, the provenance block): scripts/compare_json.py. Exit 0: identical.
+# paths of the checkout, the provenance block): scripts/compare_json.py. SVGs are compared too:
+# the figure scripts write them without dates or random ids (scripts/mrm_plot_style.py), so a
+# baseline from before that change differs in every SVG. Exit 0: identical.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 [[ $# -ge 2 ]] || { echo "usage: $0 OLD_MRM_FTC NEW_MRM_FTC [WORK_DIR]" >&2; exit 64; }
@@ -43,15 +45,14 @@ while IFS= read -r -d '' f; do
   g="$work/new/$rel"
   if [[ ! -e $g ]]; then echo "only in old: $rel"; status=1; continue; fi
   case $rel in
-    *.svg) continue ;;  # matplotlib writes dates and random ids into SVGs (not compared)
     *summary.json|*manifest.json|*tuning.json) "$python" "$here/scripts/compare_json.py" "$f" "$g" || { echo "differs: $rel"; status=1; } ;;
     *) cmp -s "$f" "$g" || { echo "differs: $rel"; status=1; } ;;
   esac
 done < <(find "$work/old" -type f -print0)
 while IFS= read -r -d '' g; do
   rel=${g#"$work/new/"}
-  [[ -e "$work/old/$rel" ]] || { case $rel in *.log|*.svg|.binary) ;; *) echo "only in new: $rel"; status=1 ;; esac; }
+  [[ -e "$work/old/$rel" ]] || { case $rel in *.log|.binary) ;; *) echo "only in new: $rel"; status=1 ;; esac; }
 done < <(find "$work/new" -type f -print0)
-n=$(find "$work/old" -type f ! -name '*.log' ! -name '*.svg' ! -name .binary | wc -l)
+n=$(find "$work/old" -type f ! -name '*.log' ! -name .binary | wc -l)
 if [[ $status -eq 0 ]]; then echo "compare_outputs: identical ($n files) in $work"; else echo "compare_outputs: DIFFERENT (see above) in $work"; fi
 exit $status

@@ -6,11 +6,14 @@ Reads DIR/episodes.csv (one row per episode and controller) and writes, into OUT
 DIR/figures), as PNG and SVG:
   rmse_per_joint   box plot of the RMSE of every joint, per controller (log axis)
   rmse_total_cdf   empirical CDF of the total RMSE, per controller
-  param_<path>     each varied or swept parameter against the total RMSE, per controller
+  param_<path>     each varied or swept parameter against the total RMSE, per controller; the
+                   axis says what the key path means and its unit (mrm_plot_style.KEY_PATH_LABELS)
 Total RMSE: the column `rmse_total` when the table has one, otherwise the root-sum-square of the
 per-joint `rmse{j}` columns. Diverged episodes (`diverged` = 1) are left out of the boxes and the
-scatter and counted in the titles; in the CDF they count as infinite, so a controller's curve
-ends below 1 by its divergence rate.
+scatter and counted beside the controller's name; in the CDF they count as infinite, so a
+controller's curve ends below 1 by its divergence rate. Names, colours and line styles are those of
+every mrm-ftc figure (mrm_plot_style.py); legends are outside the data. The same table gives the
+same bytes (PNG and SVG).
 Needs numpy and matplotlib (Debian python3-numpy, python3-matplotlib).
 """
 import csv
@@ -19,16 +22,10 @@ import os
 import re
 import sys
 
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-# The same names and colours as the reproduction's figures (plot_figures.py).
-LABELS = {"pid_smc": "PID-SMC", "nftsmc": "NFTSMC", "nn_itsmc": "proposed (NN-ITSMC)"}
-COLORS = {"pid_smc": "tab:blue", "nftsmc": "tab:green", "nn_itsmc": "tab:red"}
-FALLBACK_COLORS = ["tab:orange", "tab:purple", "tab:brown", "tab:pink", "tab:olive", "tab:cyan"]
+# Names, colours, key-path labels and saving: the same for every figure (mrm_plot_style.py).
+from mrm_plot_style import Palette, key_path_label, plt, save  # noqa: E402
 
 
 def fail(message):
@@ -81,17 +78,6 @@ def controllers_in_order(columns):
     return seen
 
 
-def color_of(ctl, k):
-    return COLORS.get(ctl, FALLBACK_COLORS[k % len(FALLBACK_COLORS)])
-
-
-def save(fig, out_dir, name):
-    fig.tight_layout()
-    for ext in ("png", "svg"):
-        fig.savefig(os.path.join(out_dir, f"{name}.{ext}"), dpi=130)
-    plt.close(fig)
-
-
 def file_name(path):
     return "param_" + re.sub(r"[^A-Za-z0-9_]+", "_", path).strip("_")
 
@@ -119,47 +105,63 @@ def main(argv):
         total = np.sqrt(sum(cols[f"rmse{j}"].astype(float) ** 2 for j in range(1, n + 1)))
     by_ctl = {c: cols["controller"] == c for c in ctls}
     episodes = len(set(cols["episode"].tolist())) if "episode" in cols else len(total)
+    palette = Palette(ctls)
+    ctls = palette.names  # every figure lists the controllers in the same order (mrm_plot_style.py)
+    n_diverged = {c: int(np.sum(diverged & by_ctl[c])) for c in ctls}
 
-    def divergence_note():
-        return ", ".join(f"{LABELS.get(c, c)} {int(np.sum(diverged & by_ctl[c]))}" for c in ctls)
+    def label(c):
+        return palette.label(c) + (f" ({n_diverged[c]} diverged)" if n_diverged[c] else "")
 
-    # RMSE of every joint, per controller.
-    fig, axes = plt.subplots(1, n, figsize=(max(4.0, 2.6 * n), 3.6), sharey=True, squeeze=False)
+    def legend_outside(ax):
+        ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0, frameon=False)
+
+    left_out = "diverged runs left out (counted beside the names)" if any(n_diverged.values()) else "none diverged"
+
+    # RMSE of every joint, per controller: horizontal boxes, so that nine names stay readable.
+    height = max(2.6, 0.32 * len(ctls) + 1.2)
+    fig, axes = plt.subplots(1, n, figsize=(max(4.0, 2.6 * n) + 1.5, height), sharey=True, squeeze=False)
     for j in range(1, n + 1):
         ax = axes[0][j - 1]
-        data, colors = [], []
-        for k, c in enumerate(ctls):
+        data = []
+        for c in ctls:
             v = cols[f"rmse{j}"].astype(float)[by_ctl[c] & ~diverged]
             data.append(v[np.isfinite(v) & (v > 0)])
-            colors.append(color_of(c, k))
-        parts = ax.boxplot(data, showfliers=True, patch_artist=True, widths=0.6)
-        for patch, color in zip(parts["boxes"], colors):
-            patch.set_facecolor(color)
-            patch.set_alpha(0.45)
-        ax.set_xticks(range(1, len(ctls) + 1))
-        ax.set_xticklabels([LABELS.get(c, c) for c in ctls], rotation=25, ha="right", fontsize=8)
-        ax.set_yscale("log")
+        positions = np.arange(len(ctls), 0, -1)  # the first controller on top
+        parts = ax.boxplot(data, positions=positions, vert=False, showfliers=True, patch_artist=True, widths=0.6)
+        for patch, c in zip(parts["boxes"], ctls):
+            patch.set_facecolor(palette.color(c))
+            patch.set_alpha(0.55)
+            if palette.hatch(c):
+                patch.set_hatch(palette.hatch(c))
+        for med in parts["medians"]:
+            med.set_color("k")
+        ax.set_yticks(positions)
+        ax.set_yticklabels([label(c) for c in ctls], fontsize=8)
+        ax.set_xscale("log")
+        ax.set_xlabel("RMSE (rad)")
         ax.set_title(f"joint {j}", fontsize=10)
-        ax.grid(True, alpha=0.3, which="both")
-    axes[0][0].set_ylabel("RMSE (rad)")
-    fig.suptitle(f"RMSE per joint over {episodes} episodes\n(diverged, left out: {divergence_note()})", fontsize=10)
+        ax.grid(True, alpha=0.3, which="both", axis="x")
+    fig.suptitle(f"RMSE per joint over {episodes} episodes ({left_out})", fontsize=10)
+    fig.tight_layout()
     save(fig, out_dir, "rmse_per_joint")
 
     # Empirical CDF of the total RMSE.
     fig, ax = plt.subplots(figsize=(7, 4))
-    for k, c in enumerate(ctls):
+    for c in ctls:
         v = np.where(diverged[by_ctl[c]], np.inf, total[by_ctl[c]])
         v = np.sort(v)
         frac = np.arange(1, len(v) + 1) / len(v)
         finite = np.isfinite(v)
-        ax.step(v[finite], frac[finite], where="post", color=color_of(c, k), label=LABELS.get(c, c))
+        style = palette.line(c)
+        style["label"] = label(c)
+        ax.step(v[finite], frac[finite], where="post", lw=1.4, **style)
     ax.set_xscale("log")
     ax.set_ylim(0, 1.02)
     ax.set_xlabel("total RMSE (rad)")
     ax.set_ylabel("fraction of episodes")
     ax.set_title(f"Empirical CDF of the total RMSE ({episodes} episodes; diverged count as infinite)", fontsize=10)
     ax.grid(True, alpha=0.3, which="both")
-    ax.legend(fontsize=8)
+    legend_outside(ax)
     save(fig, out_dir, "rmse_total_cdf")
 
     # Each varied or swept parameter against the total RMSE.
@@ -173,12 +175,13 @@ def main(argv):
             x = np.array([labels.index(v) for v in x], dtype=float)
         # Paired comparisons share x: shift the controllers apart a little when x is discrete.
         distinct = np.unique(x[np.isfinite(x)])
-        width = (np.min(np.diff(distinct)) if len(distinct) > 1 else 1.0) * 0.15
+        width = (np.min(np.diff(distinct)) if len(distinct) > 1 else 1.0) * min(0.15, 0.7 / max(1, len(ctls)))
         discrete = len(distinct) <= 12
         for k, c in enumerate(ctls):
             m = by_ctl[c] & ~diverged
             xs = x[m] + ((k - (len(ctls) - 1) / 2) * width if discrete else 0.0)
-            ax.scatter(xs, total[m], s=10, alpha=0.7, color=color_of(c, k), label=LABELS.get(c, c))
+            ax.scatter(xs, total[m], s=12, alpha=0.75, color=palette.color(c), marker=palette.marker(c),
+                       label=label(c))
         if labels is not None:
             ax.set_xticks(range(len(labels)))
             ax.set_xticklabels(labels)
@@ -188,11 +191,11 @@ def main(argv):
         if numeric and len(positive) and np.all(positive > 0) and positive.max() / positive.min() > 50:
             ax.set_xscale("log")
         ax.set_yscale("log")
-        ax.set_xlabel(p)
+        ax.set_xlabel(key_path_label(p))
         ax.set_ylabel("total RMSE (rad)")
-        ax.set_title(f"{p} against the total RMSE\n(diverged, left out: {divergence_note()})", fontsize=10)
+        ax.set_title(f"{key_path_label(p).split('  [')[0]} against the total RMSE ({left_out})", fontsize=10)
         ax.grid(True, alpha=0.3, which="both")
-        ax.legend(fontsize=8)
+        legend_outside(ax)
         save(fig, out_dir, file_name(p))
     return 0
 

@@ -5,11 +5,14 @@ Usage: plot_tuning.py DIR [--figures OUT]
 Reads DIR/history.csv (one row per objective evaluation: controller, evaluation, objective
 [, objective2], gains) and DIR/tuning.json, and writes into OUT (default DIR/figures), as PNG and SVG:
   convergence   the best objective so far against the evaluations, every controller on one plot
-                (log axis); for the two-objective form the best rmse + chattering_weight x total
-                variation, the number the tuner picks tuned.yaml by
+                (log axis), as steps (it changes only at an evaluation that improves on it); for the
+                two-objective form the best rmse + chattering_weight x total variation, the number
+                the tuner picks tuned.yaml by
   fronts        two-objective form only: each controller's Pareto front (DIR/<controller>/front.csv),
                 total RMSE against total variation of u, both summed over the training episodes
-Needs numpy and matplotlib (Debian python3-numpy, python3-matplotlib).
+Names and colours: those of every mrm-ftc figure (mrm_plot_style.py); legends outside the data;
+the same inputs give the same bytes. Needs numpy and matplotlib (Debian python3-numpy,
+python3-matplotlib).
 """
 import csv
 import json
@@ -18,8 +21,8 @@ import sys
 
 import numpy as np
 
-# The campaign figures' names, colours and helpers (the same script directory).
-from plot_campaign import COLORS, FALLBACK_COLORS, LABELS, plt, save
+# Names, colours and saving: the same for every figure (mrm_plot_style.py, the same directory).
+from mrm_plot_style import Palette, plt, save
 
 
 def fail(message):
@@ -47,23 +50,25 @@ def main(argv):
     rows = read_rows(os.path.join(run_dir, "history.csv"))
     pareto = tuning["objective"]["form"] == "pareto"
     w = tuning["objective"]["chattering_weight"]
-    ctls = list(tuning["controllers"].keys())
-    color = {c: COLORS.get(tuning["controllers"][c]["type"], FALLBACK_COLORS[k % len(FALLBACK_COLORS)])
-             for k, c in enumerate(ctls)}
+    palette = Palette(list(tuning["controllers"].keys()), {c: v["type"] for c, v in tuning["controllers"].items()})
+    ctls = palette.names
+
+    def legend_outside(ax):
+        ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0, frameon=False)
 
     fig, ax = plt.subplots(figsize=(6.4, 4.0))
     for c in ctls:
         mine = [r for r in rows if r["controller"] == c]
         f = np.array([float(r["objective"]) + (w * float(r["objective2"]) if pareto else 0.0) for r in mine])
-        ax.plot(np.arange(1, len(f) + 1), np.minimum.accumulate(f), color=color[c],
-                label=LABELS.get(c, c) if c == tuning["controllers"][c]["type"] else c)
+        # "best so far" holds until the next improvement: a step at each evaluation that improves
+        ax.step(np.arange(1, len(f) + 1), np.minimum.accumulate(f), where="post", lw=1.4, **palette.line(c))
     ax.set_yscale("log")
     ax.set_xlabel("objective evaluations")
-    ax.set_ylabel("best objective so far" + (" (rmse + w TV)" if pareto else "") + " over the training episodes")
+    ax.set_ylabel("best objective so far" + (" (rmse + w TV)" if pareto else "") + "\nover the training episodes")
     ax.set_title(f"Convergence: {tuning['algorithm']['name']}, {tuning['budget']} evaluations per controller",
                  fontsize=10)
     ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8)
+    legend_outside(ax)
     save(fig, out_dir, "convergence")
 
     if pareto:
@@ -72,15 +77,15 @@ def main(argv):
             front = sorted(read_rows(os.path.join(run_dir, c, "front.csv")), key=lambda r: float(r["total_variation"]))
             x = [float(r["total_variation"]) for r in front]
             y = [float(r["rmse"]) for r in front]
-            ax.step(x, y, where="post", color=color[c], alpha=0.5)
-            ax.plot(x, y, "o", color=color[c], label=LABELS.get(c, c), markersize=4)
+            ax.step(x, y, where="post", color=palette.color(c), alpha=0.5)
+            ax.plot(x, y, palette.marker(c), color=palette.color(c), label=palette.label(c), markersize=4, ls="none")
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_xlabel("total variation of u, summed over the training episodes (N m/s, motor side)")
         ax.set_ylabel("total RMSE, summed (rad)")
         ax.set_title("Pareto fronts (NSGA-II), equal budget", fontsize=10)
         ax.grid(True, which="both", alpha=0.3)
-        ax.legend(fontsize=8)
+        legend_outside(ax)
         save(fig, out_dir, "fronts")
 
 

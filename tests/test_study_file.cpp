@@ -143,6 +143,10 @@ TEST(StudyFile, ATwoJointStudyRunsAndTablesEveryJoint) {
   EXPECT_EQ(manifest["rated_limits_Nm"].size(), 2u);
   EXPECT_EQ(manifest["controllers"], (nlohmann::json{"nftsmc", "nn_itsmc"}));
   EXPECT_EQ(manifest["scenarios"][1]["fault_times"], (nlohmann::json{0.02}));
+  // What each fault does, for the figures' labels: joint numbered from 1, as in the file.
+  EXPECT_EQ(manifest["scenarios"][0]["faults"], nlohmann::json::array());
+  EXPECT_EQ(manifest["scenarios"][1]["faults"],
+            nlohmann::json::parse(R"([{"type": "loss_of_effectiveness", "joint": 2, "at": 0.02, "fraction": 0.5}])"));
   ASSERT_EQ(study.figures.size(), 2u);
   EXPECT_EQ(study.figures[0].kind, "errors");
   EXPECT_EQ(study.figures[1].controller, "nn_itsmc");

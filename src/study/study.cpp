@@ -5,9 +5,12 @@
 #include <atomic>
 #include <cmath>
 #include <filesystem>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <thread>
+#include <type_traits>
+#include <variant>
 
 #include "mrm/core/parallel_for.hpp"
 #include "mrm/output/output_transaction.hpp"
@@ -35,6 +38,29 @@ std::vector<double> fault_times(const Scenario& sc) {
 
 // Three significant digits, for the study tables' cells (fmt_number is the exact round-trip form).
 std::string three_digits(double v) { return fmt::format("{:.3g}", v); }
+
+// A fault as the figure script reads it: type, joint (from 1, as in the files), onset and the
+// type's own fields, as the scenario resolved them (parameters substituted).
+nlohmann::json fault_json(const FaultSpec& f) {
+  nlohmann::json j{{"type", ""}, {"joint", f.joint + 1}, {"at", f.at}};
+  std::visit(
+      [&](const auto& k) {
+        using K = std::decay_t<decltype(k)>;
+        j["type"] = K::type;
+        if constexpr (std::is_same_v<K, AdditiveFault>) {
+          j["domain"] = k.domain == FaultDomain::acceleration ? "acceleration" : "torque";
+          j["expr"] = k.expr;
+        } else if constexpr (std::is_same_v<K, LossOfEffectiveness>) {
+          j["fraction"] = k.fraction;
+        } else if constexpr (std::is_same_v<K, BiasFault>) {
+          j["torque"] = k.torque;
+        } else if constexpr (std::is_same_v<K, TorqueLimitsFault>) {
+          j["limits"] = {k.limit_min, k.limit_max};
+        }
+      },
+      f.kind);
+  return j;
+}
 
 // The published RMSE of joint j for `controller` in the column `paper`, or NaN.
 double published_rmse(const Study& study, const std::string& paper, const std::string& controller, std::size_t j) {
@@ -91,7 +117,7 @@ std::string table_md(const Study& study, const std::vector<Job>& jobs, const Stu
 }
 
 // What the figure script reads besides the runs: the robot's size and limits, the runs, and
-// each scenario's fault times.
+// each scenario's faults (their times, and what each does).
 std::string manifest_json(const Study& study) {
   nlohmann::json manifest;
   const Model& model = study.scenarios.front().scenario.model;
@@ -101,14 +127,19 @@ std::string manifest_json(const Study& study) {
   manifest["controllers"] = nlohmann::json::array();
   for (const auto& c : study.controllers) manifest["controllers"].push_back(c.name);
   manifest["scenarios"] = nlohmann::json::array();
-  for (const auto& sc : study.scenarios)
-    manifest["scenarios"].push_back({{"name", sc.name}, {"file", sc.file}, {"fault_times", fault_times(sc.scenario)}});
+  for (const auto& sc : study.scenarios) {
+    nlohmann::json faults = nlohmann::json::array();
+    for (const auto& f : sc.scenario.faults) faults.push_back(fault_json(f));
+    manifest["scenarios"].push_back(
+        {{"name", sc.name}, {"file", sc.file}, {"fault_times", fault_times(sc.scenario)}, {"faults", faults}});
+  }
   return manifest.dump(2) + "\n";
 }
 
 }  // namespace
 
-StudyResult run_study(const Study& study, const std::string& out_dir, int workers_wanted, const StudyFinish& finish) {
+StudyResult run_study(const Study& study, const std::string& out_dir, int workers_wanted, const StudyFinish& finish,
+                      const StudyProgress& progress) {
   // Build every run first: bad input fails before anything is written.
   std::vector<Job> jobs;
   for (const auto& sc : study.scenarios)
@@ -119,12 +150,18 @@ StudyResult run_study(const Study& study, const std::string& out_dir, int worker
   OutputTransaction out(out_dir);
 
   // Each run's own failure is kept with it (the others still run), then the first is reported.
+  std::mutex progress_lock;
+  std::size_t finished = 0;
   parallel_for_each(workers_wanted, static_cast<long>(jobs.size()), [&](long i) {
     Job& job = jobs[static_cast<std::size_t>(i)];
     try {
       job.summary = write_run(*job.sim, out, job.prefix);
     } catch (const std::exception& e) {
       job.error = e.what();
+    }
+    if (progress) {
+      std::lock_guard<std::mutex> lock(progress_lock);
+      progress(++finished, jobs.size());
     }
   });
   for (const auto& job : jobs)

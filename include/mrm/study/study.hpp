@@ -24,6 +24,10 @@ struct StudyRun {
 // draws the figures there. Its result is StudyResult::finished.
 using StudyFinish = std::function<bool(const std::string& staging_dir, const std::vector<StudyRun>& runs)>;
 
+// Called after each run has finished, with the number finished and the total; from the worker
+// threads, one call at a time (run_study serializes them). `mrm-ftc reproduce` shows progress.
+using StudyProgress = std::function<void(std::size_t done, std::size_t total)>;
+
 struct StudyResult {
   std::vector<StudyRun> runs;  // scenario-major, controllers in the study's order
   bool finished = true;        // what `finish` returned
@@ -33,7 +37,8 @@ struct StudyResult {
 // per core) and writes out_dir as one transaction (OutputTransaction): SCENARIO/CONTROLLER/
 // {trajectory.csv,summary.json}, each table's NAME.csv and NAME.md, and manifest.json (what the
 // figure script reads). Bad input throws InputError before anything is written.
-StudyResult run_study(const Study& study, const std::string& out_dir, int workers = 0, const StudyFinish& finish = {});
+StudyResult run_study(const Study& study, const std::string& out_dir, int workers = 0, const StudyFinish& finish = {},
+                      const StudyProgress& progress = {});
 
 // The paper's study: shipped_data_dir("scenarios")/paper_study.yaml (mrm/core/data_dirs.hpp).
 std::string default_study_file();
@@ -46,6 +51,6 @@ std::string default_study_file();
 // written and StudyResult::finished is false (the message is on stderr).
 using StudyRunsDone = std::function<void(const Study& study, const std::vector<StudyRun>& runs)>;
 StudyResult reproduce_study(const std::string& study_file, const std::string& out_dir, int workers = 0,
-                            const StudyRunsDone& on_runs = {});
+                            const StudyRunsDone& on_runs = {}, const StudyProgress& progress = {});
 
 }  // namespace mrm
