@@ -76,6 +76,15 @@ if(NOT MRM_ONLY_THREADED_TESTS)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh $<TARGET_FILE:mrm-ftc>
                    ${CMAKE_CURRENT_BINARY_DIR}/cli_bad_input_scratch)
 
+  # Every figure the docs show is listed with the command that makes it (docs/figures/sources.yaml),
+  # and the groups cheap enough for CI (the paper's study, the campaign example) are rerun and must
+  # give the committed bytes. Skipped (77) without a python3 that has matplotlib, numpy and yaml.
+  if(MRM_SANITIZE STREQUAL "" AND NOT MRM_TEST_INJECT_ALLOC)
+    add_test(NAME doc_figures
+             COMMAND bash -c "/usr/bin/python3 -c 'import matplotlib, numpy, yaml' 2>/dev/null || exit 77; exec /usr/bin/python3 \"$1/scripts/doc_figures.py\" check --mrm-ftc \"$2\"" _ ${PROJECT_SOURCE_DIR} $<TARGET_FILE:mrm-ftc>)
+    set_tests_properties(doc_figures PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1200)
+  endif()
+
   # The installed CLI, library (find_package(mrm)) and Python module, used from a fresh prefix:
   # no installed file names the source or build tree. Not under sanitizers (a program of one's
   # own would have to link their runtimes too) or the deliberately broken test build.

@@ -1,0 +1,35 @@
+# Where every figure under docs/figures/ comes from: the command that makes it and the file of that
+# command's output it is a copy of ({mrm_ftc}: the mrm-ftc binary, {out}: a new output directory;
+# commands run in the source directory). `scripts/doc_figures.py update GROUP...` reruns a group's
+# command and copies its figures here; `scripts/doc_figures.py check` (ctest `doc_figures`, so CI)
+# fails when a doc shows an image that is not listed here or not committed, and reruns the groups
+# marked `ci: true` and fails unless they give the committed bytes.
+groups:
+  reproduce:  # the paper's study, docs/reproduction.md
+    command: "{mrm_ftc} reproduce --out {out}"
+    ci: true  # 40 runs of 20 s at 10 kHz and 11 figures: about 1-2 min on 2 cores
+    figures:
+      fig2_disturbance_estimate.png: fig2_disturbance_estimate.png
+      fig3_tracking_no_fault.png: fig3_tracking_no_fault.png
+      fig4_errors_no_fault.png: fig4_errors_no_fault.png
+      fig5_inputs_no_fault.png: fig5_inputs_no_fault.png
+      fig6_errors_fault.png: fig6_errors_fault.png
+      fig7_inputs_fault.png: fig7_inputs_fault.png
+      fig6_errors_fault_physical.png: fig6_errors_fault_physical.png
+      fig7_inputs_fault_physical.png: fig7_inputs_fault_physical.png
+      fig4_errors_no_fault_joint_side.png: fig4_errors_no_fault_joint_side.png
+  campaign:  # the worked example of docs/campaigns.md
+    command: "{mrm_ftc} campaign tests/fixtures/campaigns/fault_robustness.yaml --out {out} --workers 2"
+    ci: true  # 40 episodes x 3 controllers of 2 s and 8 figures: about 1 min on 2 cores
+    figures:
+      campaign_rmse_total_cdf.png: figures/rmse_total_cdf.png
+      campaign_rmse_per_joint.png: figures/rmse_per_joint.png
+      campaign_param_faults_0_fraction.png: figures/param_faults_0_fraction.png
+  fair_comparison:  # docs/fair_comparison.md, written by the same command from the same run
+    command: "MRM_FTC={mrm_ftc} scripts/fair_comparison.sh {out}"
+    ci: false  # the full-budget tuning: about 13 min on 2 idle cores (docs/performance.md)
+    figures:
+      fair_comparison/convergence.png: figures/convergence.png
+      fair_comparison/rmse_total_cdf_no_fault.png: held_out/no_fault/figures/rmse_total_cdf.png
+      fair_comparison/rmse_total_cdf_loss_of_effectiveness.png: held_out/loss_of_effectiveness/figures/rmse_total_cdf.png
+      fair_comparison/rmse_total_cdf_additive.png: held_out/additive/figures/rmse_total_cdf.png

@@ -1,0 +1,126 @@
+#!/usr/bin/env python3
+"""The figures the docs show, and the commands that make them (docs/figures/sources.yaml).
+
+Usage:
+  doc_figures.py check [--mrm-ftc BIN] [--listed-only]
+      Fails (exit 1) when a doc (README.md, docs/*.md) shows an image under docs/figures/ that
+      sources.yaml does not list or that is not committed, or a listed figure is shown by no doc;
+      then reruns every group marked `ci: true` into a scratch directory and fails unless each of
+      its figures has the committed bytes (--listed-only: skip the reruns).
+  doc_figures.py update [--mrm-ftc BIN] GROUP...
+      Reruns the groups' commands and copies their figures into docs/figures/.
+BIN defaults to build/mrm-ftc. Needs PyYAML (Debian python3-yaml); the reruns need what the
+commands need (matplotlib, numpy).
+"""
+import filecmp
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+
+import yaml
+
+HERE = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+FIGURES = os.path.join(HERE, "docs", "figures")
+
+
+def shown_images():
+    """{image path relative to docs/figures: [docs showing it]} for every image link of the docs."""
+    docs = [os.path.join(HERE, "README.md")] + sorted(
+        os.path.join(HERE, "docs", f) for f in os.listdir(os.path.join(HERE, "docs")) if f.endswith(".md"))
+    shown = {}
+    for doc in docs:
+        with open(doc, encoding="utf-8") as f:
+            text = f.read()
+        for target in re.findall(r"!\[[^\]]*\]\(([^)\s]+)\)", text):
+            path = os.path.normpath(os.path.join(os.path.dirname(doc), target))
+            rel = os.path.relpath(path, FIGURES)
+            shown.setdefault(rel, []).append(os.path.relpath(doc, HERE))
+    return shown
+
+
+def load_sources():
+    with open(os.path.join(FIGURES, "sources.yaml")) as f:
+        return yaml.safe_load(f)["groups"]
+
+
+def run_group(name, group, mrm_ftc, scratch):
+    out = os.path.join(scratch, name)
+    command = group["command"].format(mrm_ftc=mrm_ftc, out=out)
+    print(f"doc_figures: {name}: {command}", flush=True)
+    subprocess.run(command, shell=True, check=True, cwd=HERE, stdout=subprocess.DEVNULL)
+    return out
+
+
+def main(argv):
+    args = argv[1:]
+    if not args or args[0] not in ("check", "update"):
+        print(__doc__, file=sys.stderr)
+        return 64
+    mode, args = args[0], args[1:]
+    mrm_ftc = os.path.join(HERE, "build", "mrm-ftc")
+    listed_only = False
+    names = []
+    while args:
+        a = args.pop(0)
+        if a == "--mrm-ftc" and args:
+            mrm_ftc = os.path.abspath(args.pop(0))
+        elif a == "--listed-only":
+            listed_only = True
+        else:
+            names.append(a)
+    groups = load_sources()
+
+    if mode == "update":
+        unknown = [n for n in names if n not in groups]
+        if unknown or not names:
+            print(f"doc_figures.py: name groups of {', '.join(groups)} (got {', '.join(unknown) or 'none'})",
+                  file=sys.stderr)
+            return 64
+        with tempfile.TemporaryDirectory(prefix="doc_figures.") as scratch:
+            for n in names:
+                out = run_group(n, groups[n], mrm_ftc, scratch)
+                for dst, src in groups[n]["figures"].items():
+                    os.makedirs(os.path.dirname(os.path.join(FIGURES, dst)), exist_ok=True)
+                    shutil.copyfile(os.path.join(out, src), os.path.join(FIGURES, dst))
+                    print(f"  docs/figures/{dst}")
+        return 0
+
+    problems = []
+    listed = {dst: n for n, g in groups.items() for dst in g["figures"]}
+    shown = shown_images()
+    for image, docs in sorted(shown.items()):
+        if image.startswith(".."):
+            problems.append(f"{', '.join(docs)} shows {image}, which is not under docs/figures/")
+        elif image not in listed:
+            problems.append(f"{', '.join(docs)} shows docs/figures/{image}, which docs/figures/sources.yaml "
+                            "does not list (say which command makes it)")
+        elif not os.path.isfile(os.path.join(FIGURES, image)):
+            problems.append(f"{', '.join(docs)} shows docs/figures/{image}, which is not committed")
+    for image in sorted(set(listed) - set(shown)):
+        problems.append(f"docs/figures/sources.yaml lists {image}, which no doc shows")
+    if not listed_only and not problems:
+        with tempfile.TemporaryDirectory(prefix="doc_figures.") as scratch:
+            for n, g in groups.items():
+                if not g.get("ci"):
+                    print(f"doc_figures: {n}: not rerun here ({g['command']}: not in CI's time)")
+                    continue
+                out = run_group(n, g, mrm_ftc, scratch)
+                for dst, src in g["figures"].items():
+                    made = os.path.join(out, src)
+                    if not os.path.isfile(made):
+                        problems.append(f"{n}: the command made no {src}")
+                    elif not filecmp.cmp(made, os.path.join(FIGURES, dst), shallow=False):
+                        problems.append(f"docs/figures/{dst} is not what `{g['command']}` makes now "
+                                        f"(run scripts/doc_figures.py update {n})")
+    for p in problems:
+        print(f"FAIL {p}")
+    print(f"doc_figures: {len(shown)} figures shown, {len(listed)} listed, "
+          f"{'all fine' if not problems else str(len(problems)) + ' problem(s)'}")
+    return 1 if problems else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
