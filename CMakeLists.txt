@@ -125,7 +125,8 @@ endforeach()
 
 add_executable(mrm-ftc app/main.cpp app/commands/simulate.cpp app/commands/validate.cpp app/commands/export_mjcf.cpp
                app/commands/run_scenario.cpp app/commands/reproduce.cpp app/commands/campaign.cpp
-               app/commands/progress.cpp app/commands/tune.cpp)
+               app/commands/progress.cpp app/commands/tune.cpp app/commands/completion.cpp
+               app/commands/argument_check.cpp)
 target_link_libraries(mrm-ftc PRIVATE mrm CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt mrm_warnings)
 # MPI (optional): `mpirun -n R mrm-ftc campaign ...` spreads a campaign's episodes over R ranks.
 find_package(MPI COMPONENTS CXX)
@@ -136,6 +137,14 @@ else()
   target_sources(mrm-ftc PRIVATE app/commands/campaign_no_mpi.cpp)
   message(STATUS "MPI not found: campaigns run on threads only (install libopenmpi-dev for mpirun)")
 endif()
+
+# Bash completion, generated from the command line's definition (`mrm-ftc completion bash`).
+set(MRM_BASH_COMPLETION ${CMAKE_BINARY_DIR}/share/bash-completion/completions/mrm-ftc)
+add_custom_command(OUTPUT ${MRM_BASH_COMPLETION}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/share/bash-completion/completions
+  COMMAND sh -c "\"$1\" completion bash > \"$2\"" sh $<TARGET_FILE:mrm-ftc> ${MRM_BASH_COMPLETION}
+  DEPENDS mrm-ftc COMMENT "Generating the bash completion of mrm-ftc" VERBATIM)
+add_custom_target(mrm_bash_completion ALL DEPENDS ${MRM_BASH_COMPLETION})
 
 # The Python module: Debian's interpreter and its pybind11 (python3-pybind11, pybind11-dev).
 if(MRM_BUILD_PYTHON)
@@ -187,6 +196,7 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/mrm/version.hpp DESTINATION ${
 install(DIRECTORY models scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/mrm)
 install(PROGRAMS scripts/plot_figures.py scripts/plot_campaign.py scripts/plot_tuning.py DESTINATION ${CMAKE_INSTALL_DATADIR}/mrm/scripts)
 install(FILES scripts/mrm_plot_style.py DESTINATION ${CMAKE_INSTALL_DATADIR}/mrm/scripts)
+install(FILES ${MRM_BASH_COMPLETION} DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions)
 configure_package_config_file(cmake/mrmConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/mrmConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mrm)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/mrmConfigVersion.cmake COMPATIBILITY SameMajorVersion)

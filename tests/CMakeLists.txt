@@ -76,6 +76,13 @@ if(NOT MRM_ONLY_THREADED_TESTS)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh $<TARGET_FILE:mrm-ftc>
                    ${CMAKE_CURRENT_BINARY_DIR}/cli_bad_input_scratch)
 
+  # The command line as users expect it: --version, unknown commands and options named with a
+  # suggestion, files of another kind recognised, the generated bash completion, export-mjcf of a
+  # shipped model, reproduce's progress, the quickstart's last step.
+  add_test(NAME cli_usage
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage.sh $<TARGET_FILE:mrm-ftc> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/cli_usage_scratch)
+
   # Every figure the docs show is listed with the command that makes it (docs/figures/sources.yaml),
   # and the groups cheap enough for CI (the paper's study, the campaign example) are rerun and must
   # give the committed bytes. Skipped (77) without a python3 that has matplotlib, numpy and yaml.

@@ -39,7 +39,15 @@ controller: { type: nn_itsmc }
 YAML
 "$cli" simulate short.yaml --out run > /dev/null || fail "the installed mrm-ftc cannot run a scenario on the shipped mrm3"
 [ -s run/summary.json ] || fail "no summary.json"
-echo "2. the installed mrm-ftc finds its study and the shipped model under the prefix"
+completion="$prefix/share/bash-completion/completions/mrm-ftc"
+[ -s "$completion" ] || fail "no bash completion installed at $completion"
+cmp -s "$completion" <("$cli" completion bash) || fail "the installed completion is not what the installed mrm-ftc generates"
+"$cli" export-mjcf mrm3 | grep -q "<mujoco" || fail "the installed export-mjcf does not find the shipped model mrm3"
+if /usr/bin/python3 -c "import matplotlib, numpy" 2>/dev/null; then
+  /usr/bin/python3 -c "import sys; sys.path.insert(0, '$prefix/share/mrm/scripts'); import plot_figures, plot_campaign, plot_tuning" ||
+    fail "the installed figure scripts do not import (is mrm_plot_style.py beside them?)"
+fi
+echo "2. the installed mrm-ftc finds its study and the shipped model under the prefix; its bash completion and figure scripts are installed"
 
 cmake -S "$source/tests/install/consumer" -B consumer -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release > consumer.log ||
   { cat consumer.log; fail "find_package(mrm) failed"; }

@@ -80,16 +80,19 @@ class Campaign final : public Command {
                                  "Run a campaign: many episodes with drawn or swept parameters, "
                                  "each with every listed controller; write DIR/episodes.csv, "
                                  "DIR/summary.json, DIR/summary.md and DIR/figures/");
-    c->add_option("file", cmd_.file, "Campaign file (YAML, docs/campaigns.md)")->required();
-    c->add_option("--out", cmd_.out_dir, "Output directory (replaced as a whole when the campaign ends)")->required();
+    c->add_option("file", cmd_.file, "Campaign file (YAML, docs/campaigns.md)")->required()->type_name("FILE");
+    c->add_option("--out", cmd_.out_dir, "Output directory (replaced as a whole when the campaign ends)")
+        ->required()
+        ->type_name("DIR");
     c->add_option("--workers", cmd_.workers, "Threads (default: the hardware threads; 1 per rank under mpirun)")
-        ->check(CLI::PositiveNumber);
+        ->check(positive_number());
     c->add_flag("--resume", cmd_.resume,
                 "Continue an interrupted run into the same DIR: only unfinished episodes run again");
     c->add_flag("--no-figures", cmd_.no_figures, "Skip DIR/figures/ (everything else is the same)");
     c->footer(
         "Example: mrm-ftc campaign tests/fixtures/campaigns/fault_robustness.yaml --out out/robustness --workers 2\n"
-        "Under MPI: mpirun -n 4 mrm-ftc campaign FILE --out DIR (rank 0 writes DIR)");
+        "Under MPI: mpirun -n 4 mrm-ftc campaign FILE --out DIR (rank 0 writes DIR; as root OpenMPI also wants\n"
+        "--allow-run-as-root, and --oversubscribe for more ranks than cores)");
     return c;
   }
   int run() override { return run_campaign_command(cmd_); }

@@ -3,7 +3,9 @@
 // the work when the user chose it. main.cpp only dispatches. Exit codes: 0 ok, 1 error, 2 bad
 // input (an InputError: one message, no output), 3 the simulation diverged (outputs written).
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <memory>
+#include <string>
 
 namespace mrm::app {
 
@@ -18,6 +20,30 @@ class Command {
   virtual int run() = 0;
 };
 
+// Option checks whose message says what was expected (CLI11's PositiveNumber prints its range's
+// upper end, 1.8e308, in full).
+inline CLI::Validator positive_number() {
+  return CLI::Validator(
+      [](std::string& s) {
+        std::size_t used = 0;
+        double x = NAN;
+        try {
+          x = std::stod(s, &used);
+        } catch (const std::exception&) {
+        }
+        return used == s.size() && std::isfinite(x) && x > 0 ? std::string() : "a number > 0; got \"" + s + "\"";
+      },
+      "> 0");
+}
+inline CLI::Validator non_negative_integer() {
+  return CLI::Validator(
+      [](std::string& s) {
+        const bool digits = !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
+        return digits ? std::string() : "a whole number >= 0; got \"" + s + "\"";
+      },
+      ">= 0");
+}
+
 // In the order `mrm-ftc --help` lists them.
 std::unique_ptr<Command> simulate_command();
 std::unique_ptr<Command> validate_command();
@@ -25,5 +51,6 @@ std::unique_ptr<Command> export_mjcf_command();
 std::unique_ptr<Command> reproduce_command();
 std::unique_ptr<Command> campaign_command();
 std::unique_ptr<Command> tune_command();
+std::unique_ptr<Command> completion_command();
 
 }  // namespace mrm::app

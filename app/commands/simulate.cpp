@@ -17,11 +17,13 @@ class Simulate final : public Command {
  public:
   CLI::App* define(CLI::App& app) override {
     auto* c = app.add_subcommand("simulate", "Run a scenario; write DIR/trajectory.csv and DIR/summary.json");
-    c->add_option("scenario", scenario_, "Scenario file (YAML)")->required();
+    c->add_option("scenario", scenario_, "Scenario file (YAML)")->required()->type_name("FILE");
     c->add_option("--out", out_dir_, "Output directory: new, empty, or written by mrm-ftc; replaced as a whole")
-        ->required();
+        ->required()
+        ->type_name("DIR");
     c->add_option("--controller", controller_,
-                  "Run this controller type with its default gains instead (" + controller_type_list() + ")");
+                  "Run this controller type with its default gains instead (" + controller_type_list() + ")")
+        ->type_name("TYPE");
     c->footer("Example: mrm-ftc simulate scenarios/paper_fault.yaml --out out/fault --controller nn_itsmc");
     return c;
   }

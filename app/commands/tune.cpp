@@ -79,9 +79,11 @@ class Tune final : public Command {
                                  "Tune controller gains with one evaluation budget for all (pagmo2) on "
                                  "campaign-drawn training episodes, then judge them on held-out campaigns; "
                                  "write DIR/history.csv, DIR/<controller>/tuned.yaml, DIR/held_out/, DIR/figures/");
-    c->add_option("file", cmd_.file, "Tuning file (YAML, docs/tuning.md)")->required();
-    c->add_option("--out", cmd_.out_dir, "Output directory (replaced as a whole at the end)")->required();
-    c->add_option("--workers", cmd_.workers, "Threads (default: the hardware threads)")->check(CLI::PositiveNumber);
+    c->add_option("file", cmd_.file, "Tuning file (YAML, docs/tuning.md)")->required()->type_name("FILE");
+    c->add_option("--out", cmd_.out_dir, "Output directory (replaced as a whole at the end)")
+        ->required()
+        ->type_name("DIR");
+    c->add_option("--workers", cmd_.workers, "Threads (default: the hardware threads)")->check(positive_number());
     c->add_flag("--no-figures", cmd_.no_figures, "Skip the figures (everything else is the same)");
     c->footer("Example: mrm-ftc tune scenarios/fair_comparison/tuning.yaml --out out/tuning --workers 2");
     return c;

@@ -13,8 +13,8 @@ class Validate final : public Command {
  public:
   CLI::App* define(CLI::App& app) override {
     auto* c = app.add_subcommand("validate", "Check a scenario (and its robot and controller) without running it");
-    c->add_option("scenario", scenario_, "Scenario file (YAML)")->required();
-    c->add_option("--controller", controller_, "Check with this controller type instead");
+    c->add_option("scenario", scenario_, "Scenario file (YAML)")->required()->type_name("FILE");
+    c->add_option("--controller", controller_, "Check with this controller type instead")->type_name("TYPE");
     c->footer("Example: mrm-ftc validate scenarios/paper_no_fault.yaml");
     return c;
   }

@@ -143,21 +143,37 @@ std::string resolve_robot_path(const std::string& value, const std::string& scen
                             SourceLocation{scenario_file, line, "robot"});
 }
 
-std::string resolve_robot_path(const std::string& value, const std::string& base_dir, const SourceLocation& where) {
+namespace {
+// `value` as a file relative to base_dir, or else as the name of a shipped model; "" when neither.
+std::string find_robot(const std::string& value, const std::string& base_dir) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  if (!value.empty()) {
-    const fs::path p = (fs::path(base_dir) / value).lexically_normal();
-    if (fs::is_regular_file(p, ec)) return p.string();
-    if (value.find('/') == std::string::npos && value.find('\\') == std::string::npos) {
-      const fs::path m = fs::path(shipped_models_dir()) / (value + ".yaml");
-      if (fs::is_regular_file(m, ec)) return m.string();
-    }
+  if (value.empty()) return "";
+  const fs::path p = (fs::path(base_dir) / value).lexically_normal();
+  if (fs::is_regular_file(p, ec)) return p.string();
+  if (value.find('/') == std::string::npos && value.find('\\') == std::string::npos) {
+    const fs::path m = fs::path(shipped_models_dir()) / (value + ".yaml");
+    if (fs::is_regular_file(m, ec)) return m.string();
   }
+  return "";
+}
+
+std::string shipped_names_text() {
   const std::vector<std::string> names = shipped_model_names();
+  return names.empty() ? std::string("none found in ") + shipped_models_dir() : io::join(names);
+}
+}  // namespace
+
+std::string resolve_robot_path(const std::string& value, const std::string& base_dir, const SourceLocation& where) {
+  if (std::string found = find_robot(value, base_dir); !found.empty()) return found;
   throw InputError(where, "a robot file path relative to the scenario, or a shipped model name (" +
-                              (names.empty() ? std::string("none found in ") + shipped_models_dir() : io::join(names)) +
-                              "); got \"" + excerpt(value) + "\", which is neither");
+                              shipped_names_text() + "); got \"" + excerpt(value) + "\", which is neither");
+}
+
+std::string resolve_robot_argument(const std::string& value) {
+  if (std::string found = find_robot(value, "."); !found.empty()) return found;
+  throw InputError(value, 0, "",
+                   "an existing robot file, or a shipped model name (" + shipped_names_text() + "); it is neither");
 }
 
 namespace io {

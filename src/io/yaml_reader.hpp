@@ -117,12 +117,6 @@ class Map {
   std::unordered_map<std::string, std::size_t> index_;  // name -> entry: a map of n keys loads in O(n)
 };
 
-// The word of `allowed` closest to `name` (edit distance, case-insensitive) if it is close
-// enough to suggest ("did you mean"), else "". Words whose length differs from `name`'s by more
-// than the distance limit (at most 3) are skipped unread, so the work is bounded by the allowed
-// words' lengths, whatever the length of `name`.
-std::string suggestion(std::string_view name, const std::vector<std::string>& allowed);
-
 // ---- scalar readers (each throws InputError at the value's location) ----
 
 enum class Range { any, positive, non_negative, unit_interval };

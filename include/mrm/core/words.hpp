@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace mrm {
 
@@ -16,5 +17,11 @@ std::optional<bool> bool_from_word(std::string_view word);
 // cut does not split a UTF-8 character.
 inline constexpr std::size_t kExcerptChars = 60;
 std::string excerpt(std::string_view text, std::size_t max_chars = kExcerptChars);
+
+// The word of `allowed` closest to `name` (edit distance, case-insensitive) if it is close
+// enough to suggest ("did you mean"), else "". Words whose length differs from `name`'s by more
+// than the distance limit (at most 3) are skipped unread, so the work is bounded by the allowed
+// words' lengths, whatever the length of `name`.
+std::string suggestion(std::string_view name, const std::vector<std::string>& allowed);
 
 }  // namespace mrm

@@ -29,5 +29,9 @@ std::string shipped_models_dir();
 std::string resolve_robot_path(const std::string& value, const std::string& scenario_file, int line);
 // The same against the directory `base_dir`; errors at `where` (the scenario's robot key).
 std::string resolve_robot_path(const std::string& value, const std::string& base_dir, const SourceLocation& where);
+// A robot named on the command line (`mrm-ftc export-mjcf ROBOT`): an existing file (relative to
+// the working directory), or a shipped model's name, as a scenario's `robot:` may be. Throws
+// InputError naming `value` when it is neither.
+std::string resolve_robot_argument(const std::string& value);
 
 }  // namespace mrm
