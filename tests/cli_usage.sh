@@ -4,7 +4,8 @@
 #   option is named with a suggestion (exit 2, one line, nothing written); a file of another kind
 #   is named for what it is and how to run it (exit 2); `completion bash` is valid bash that
 #   completes every subcommand and option of `--help`; `export-mjcf` takes a shipped model's name;
-#   `reproduce` shows its progress on stderr.
+#   `reproduce` shows its progress on stderr; the quickstart's last step puts mrm-ftc on PATH or
+#   prints its exact path, and points at the faults that matter.
 # Usage: cli_usage.sh PATH/TO/mrm-ftc SOURCE_DIR SCRATCH_DIR
 set -u
 [[ $# -eq 3 ]] || { echo "usage: $0 PATH/TO/mrm-ftc SOURCE_DIR SCRATCH_DIR" >&2; exit 64; }
@@ -150,6 +151,28 @@ else
   bad "reproduce progress: exit $rc, stderr: $(cat rep_err.txt)"
 fi
 rm -rf study rep rep_out.txt rep_err.txt
+
+# --- the quickstart's last step
+bin_dir=$(dirname "$cli")
+mkdir -p "$scratch/home/.local/bin"
+out=$(HOME="$scratch/home" PATH="$scratch/home/.local/bin:/usr/bin:/bin" bash "$src/scripts/quickstart_done.sh" "$bin_dir" out/reproduction)
+if [[ -L $scratch/home/.local/bin/mrm-ftc && $(readlink "$scratch/home/.local/bin/mrm-ftc") -ef $cli ]] && grep -q "mrm-ftc is on your PATH" <<< "$out"; then
+  ok "quickstart links mrm-ftc into ~/.local/bin when that is on PATH"
+else
+  bad "quickstart with ~/.local/bin on PATH: $(ls -l "$scratch/home/.local/bin") $out"
+fi
+out=$(HOME="$scratch/home2" PATH="/usr/bin:/bin" bash "$src/scripts/quickstart_done.sh" "$bin_dir" out/reproduction)
+abs=$(cd "$bin_dir" && pwd)/mrm-ftc
+if grep -qF "mrm-ftc is $abs" <<< "$out" && [[ ! -e $scratch/home2 ]]; then
+  ok "quickstart prints mrm-ftc's exact path otherwise"
+else
+  bad "quickstart without ~/.local/bin on PATH: $out"
+fi
+if grep -q "paper_fault_physical" <<< "$out" && grep -q "fault_robustness" <<< "$out" && grep -q "table1.md" <<< "$out"; then
+  ok "quickstart ends with where to look and the faults that matter"
+else
+  bad "quickstart's last words: $out"
+fi
 
 echo "cli_usage: $passed passed, $failed failed"
 [[ $failed -eq 0 ]]
