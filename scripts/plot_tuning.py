@@ -83,7 +83,8 @@ def main(argv):
         ax.set_yscale("log")
         ax.set_xlabel("total variation of u, summed over the training episodes (N m/s, motor side)")
         ax.set_ylabel("total RMSE, summed (rad)")
-        ax.set_title("Pareto fronts (NSGA-II), equal budget", fontsize=10)
+        ax.set_title(f"Pareto fronts ({tuning['algorithm']['name']}), {tuning['budget']} evaluations per controller",
+                     fontsize=10)
         ax.grid(True, which="both", alpha=0.3)
         legend_outside(ax)
         save(fig, out_dir, "fronts")
