@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <vector>
 
+#include "document.hpp"
 #include "mrm/core/input_error.hpp"
 
 namespace mrm::io {
@@ -34,10 +35,10 @@ const std::vector<Kind>& kinds() {
   return k;
 }
 
-bool has_own_key(const Kind& kind, const YAML::Node& map) {
-  for (const auto& entry : map)
-    if (entry.first.IsScalar() &&
-        std::find(kind.own_keys.begin(), kind.own_keys.end(), entry.first.Scalar()) != kind.own_keys.end())
+bool has_own_key(const Kind& kind, const DocNode& map) {
+  for (const auto& entry : map.entries)
+    if (entry.key && entry.key->is_scalar() &&
+        std::find(kind.own_keys.begin(), kind.own_keys.end(), entry.key->text) != kind.own_keys.end())
       return true;
   return false;
 }
@@ -48,10 +49,10 @@ void check_file_kind(const Value& top, const std::string& what) {
   if (!top.is_map()) return;
   const auto& all = kinds();
   const auto expected = std::find_if(all.begin(), all.end(), [&](const Kind& k) { return what == k.what; });
-  if (expected == all.end() || has_own_key(*expected, top.node())) return;
+  if (expected == all.end() || has_own_key(*expected, top.doc())) return;
   const Kind* other = nullptr;
   for (const Kind& k : all) {
-    if (&k == &*expected || !has_own_key(k, top.node())) continue;
+    if (&k == &*expected || !has_own_key(k, top.doc())) continue;
     if (other) return;  // keys of two other kinds: let the loader's own message say what is wrong
     other = &k;
   }
