@@ -61,11 +61,13 @@ target_compile_options(mrm_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror
 #   mrm::controllers  the joint-controller interfaces and the paper's laws: Eigen alone
 #   mrm::sim          multibody, plant (muParser for expressions), simulation
 #   mrm::io           every file loader (yaml-cpp, urdfdom)
-#   mrm::experiments  output, campaign, tuning, study (nlohmann-json, Boost.Math, pagmo2)
+#   mrm::experiments  output, campaign, study (nlohmann-json, Boost.Math)
+#   mrm::tuning       tuning (pagmo2: its libraries' static data cost every program that links
+#                     them ~65 ms CPU at start-up, so mrm-ftc leaves them to mrm-ftc-tune)
 #   mrm::mrm          all of them
 # The version, in one place (this file's project()), for the code: mrm/version.hpp.
 configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/mrm/version.hpp @ONLY)
-set(MRM_LAYER_TARGETS mrm_core mrm_controllers mrm_sim mrm_io mrm_experiments)
+set(MRM_LAYER_TARGETS mrm_core mrm_controllers mrm_sim mrm_io mrm_experiments mrm_tuning)
 function(mrm_add_layer target export_name)
   set(sources)
   foreach(dir ${ARGN})
@@ -93,12 +95,14 @@ mrm_add_layer(mrm_sim sim multibody plant simulation)
 target_link_libraries(mrm_sim PUBLIC mrm_core mrm_controllers Eigen3::Eigen PRIVATE muparser::muparser fmt::fmt)
 mrm_add_layer(mrm_io io io)
 target_link_libraries(mrm_io PUBLIC mrm_sim PRIVATE yaml-cpp urdfdom::urdfdom_model Boost::headers fmt::fmt)
-mrm_add_layer(mrm_experiments experiments output campaign tuning study)
-target_link_libraries(mrm_experiments PUBLIC mrm_io
+mrm_add_layer(mrm_experiments experiments output campaign study)
+target_link_libraries(mrm_experiments PUBLIC mrm_io PRIVATE nlohmann_json::nlohmann_json Boost::headers fmt::fmt)
+mrm_add_layer(mrm_tuning tuning tuning)
+target_link_libraries(mrm_tuning PUBLIC mrm_experiments
   PRIVATE nlohmann_json::nlohmann_json Boost::headers Pagmo::pagmo fmt::fmt)
 add_library(mrm INTERFACE)
 add_library(mrm::mrm ALIAS mrm)
-target_link_libraries(mrm INTERFACE mrm_experiments)
+target_link_libraries(mrm INTERFACE mrm_tuning)
 
 include(GNUInstallDirs)
 # Shipped data (models/, scenarios/, scripts/) is found next to the program (mrm/core/data_dirs.hpp):
@@ -123,20 +127,31 @@ foreach(layer ${MRM_LAYER_TARGETS})
   add_dependencies(${layer} mrm_layer_check)
 endforeach()
 
-add_executable(mrm-ftc app/main.cpp app/commands/simulate.cpp app/commands/validate.cpp app/commands/export_mjcf.cpp
-               app/commands/run_scenario.cpp app/commands/reproduce.cpp app/commands/campaign.cpp
-               app/commands/progress.cpp app/commands/tune.cpp app/commands/completion.cpp
-               app/commands/argument_check.cpp)
-target_link_libraries(mrm-ftc PRIVATE mrm CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt mrm_warnings)
+# The command line: two programs from the same commands. mrm-ftc has every command but runs
+# `tune` by exec'ing mrm-ftc-tune beside it (app/commands/tune_forward.cpp), so that it does not
+# link pagmo2 (whose libraries' static initialisers cost ~65 ms CPU and ~0.25 s wall at every
+# start, 1.5 % of a 4 s campaign; tests check mrm-ftc does not need libpagmo). mrm-ftc-tune is
+# the same command line with the tuning layer linked and `tune` run in process.
+add_library(mrm_cli_commands OBJECT app/commands/simulate.cpp app/commands/validate.cpp
+            app/commands/export_mjcf.cpp app/commands/run_scenario.cpp app/commands/reproduce.cpp
+            app/commands/campaign.cpp app/commands/progress.cpp app/commands/completion.cpp
+            app/commands/argument_check.cpp)
+target_link_libraries(mrm_cli_commands PUBLIC mrm_experiments CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt
+                      PRIVATE mrm_warnings)
 # MPI (optional): `mpirun -n R mrm-ftc campaign ...` spreads a campaign's episodes over R ranks.
 find_package(MPI COMPONENTS CXX)
 if(MPI_CXX_FOUND)
-  target_sources(mrm-ftc PRIVATE app/commands/campaign_mpi.cpp)
-  target_link_libraries(mrm-ftc PRIVATE MPI::MPI_CXX)
+  target_sources(mrm_cli_commands PRIVATE app/commands/campaign_mpi.cpp)
+  target_link_libraries(mrm_cli_commands PUBLIC MPI::MPI_CXX)
 else()
-  target_sources(mrm-ftc PRIVATE app/commands/campaign_no_mpi.cpp)
+  target_sources(mrm_cli_commands PRIVATE app/commands/campaign_no_mpi.cpp)
   message(STATUS "MPI not found: campaigns run on threads only (install libopenmpi-dev for mpirun)")
 endif()
+add_executable(mrm-ftc app/main.cpp app/commands/tune_forward.cpp)
+target_link_libraries(mrm-ftc PRIVATE mrm_cli_commands mrm_warnings)
+add_executable(mrm-ftc-tune app/main.cpp app/commands/tune.cpp)
+target_link_libraries(mrm-ftc-tune PRIVATE mrm_cli_commands mrm_tuning mrm_warnings)
+add_dependencies(mrm-ftc mrm-ftc-tune)  # `mrm-ftc tune` needs it: build them together
 
 # Bash completion, generated from the command line's definition (`mrm-ftc completion bash`).
 set(MRM_BASH_COMPLETION ${CMAKE_BINARY_DIR}/share/bash-completion/completions/mrm-ftc)
@@ -183,14 +198,14 @@ endif()
 include(CMakePackageConfigHelpers)
 # Installed as components of find_package(mrm), one export set each (cmake/mrmConfig.cmake.in):
 # find_package(mrm COMPONENTS controllers) finds Eigen and nothing else.
-foreach(layer core controllers sim io experiments)
+foreach(layer core controllers sim io experiments tuning)
   install(TARGETS mrm_${layer} EXPORT mrm-${layer}-targets
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
   install(EXPORT mrm-${layer}-targets NAMESPACE mrm:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mrm)
 endforeach()
 install(TARGETS mrm EXPORT mrm-mrm-targets)
 install(EXPORT mrm-mrm-targets NAMESPACE mrm:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mrm)
-install(TARGETS mrm-ftc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS mrm-ftc mrm-ftc-tune RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/mrm DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/mrm/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mrm)
 install(DIRECTORY models scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/mrm)

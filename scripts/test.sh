@@ -10,7 +10,7 @@ scripts/format.sh --check
 build=${MRM_BUILD_DIR:-build-test}
 launcher=()  # ccache when the machine has it (not required)
 if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DMRM_BUILD_TESTS=ON -DMRM_BUILD_BENCH=ON "${launcher[@]}"
+cmake --preset release -B "$build" "${launcher[@]}"
 cmake --build "$build" -j"$(nproc)"
 ctest --test-dir "$build" --output-on-failure -j"$(nproc)"
 

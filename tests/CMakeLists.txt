@@ -92,6 +92,12 @@ if(NOT MRM_ONLY_THREADED_TESTS)
     set_tests_properties(doc_figures PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1200)
   endif()
 
+  # mrm-ftc leaves pagmo2 to mrm-ftc-tune (its start-up cost); the check must see it there.
+  add_test(NAME cli_links_no_pagmo COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_links_no_pagmo.sh $<TARGET_FILE:mrm-ftc>)
+  add_test(NAME cli_links_no_pagmo_red
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_links_no_pagmo.sh $<TARGET_FILE:mrm-ftc-tune>)
+  set_tests_properties(cli_links_no_pagmo_red PROPERTIES PASS_REGULAR_EXPRESSION "belongs to mrm-ftc-tune")
+
   # The installed CLI, library (find_package(mrm)) and Python module, used from a fresh prefix:
   # no installed file names the source or build tree. Not under sanitizers (a program of one's
   # own would have to link their runtimes too) or the deliberately broken test build.

@@ -47,7 +47,10 @@ if /usr/bin/python3 -c "import matplotlib, numpy" 2>/dev/null; then
   /usr/bin/python3 -c "import sys; sys.path.insert(0, '$prefix/share/mrm/scripts'); import plot_figures, plot_campaign, plot_tuning" ||
     fail "the installed figure scripts do not import (is mrm_plot_style.py beside them?)"
 fi
-echo "2. the installed mrm-ftc finds its study and the shipped model under the prefix; its bash completion and figure scripts are installed"
+"$cli" tune no_such_tuning.yaml --out tuned > tune.out 2>&1 && fail "the installed mrm-ftc tuned a missing file"
+grep -qF "no_such_tuning.yaml: an existing tuning file" tune.out ||
+  { cat tune.out; fail "the installed mrm-ftc's tune does not reach mrm-ftc-tune"; }
+echo "2. the installed mrm-ftc finds its study and the shipped model under the prefix; its bash completion and figure scripts are installed; its tune runs mrm-ftc-tune"
 
 cmake -S "$source/tests/install/consumer" -B consumer -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release > consumer.log ||
   { cat consumer.log; fail "find_package(mrm) failed"; }

@@ -7,15 +7,10 @@
 #include "mrm/campaign/campaign.hpp"
 #include "mrm/tuning/job.hpp"
 #include "progress.hpp"
+#include "tune_options.hpp"
 
 namespace mrm::app {
 namespace {
-
-struct TuneCommand {
-  std::string file, out_dir;
-  int workers = 0;  // 0: the hardware threads
-  bool no_figures = false;
-};
 
 int run_tune_command(const TuneCommand& cmd) {
   const auto start = std::chrono::steady_clock::now();
@@ -70,24 +65,12 @@ int run_tune_command(const TuneCommand& cmd) {
   return cmd.no_figures || r.figures_written ? 0 : 1;
 }
 
-// Exit code: 0 done, 1 the figures could not be made (the tables are written). Bad input throws
-// InputError before anything runs or is written.
+// mrm-ftc-tune's tune (mrm-ftc's execs it: tune_forward.cpp). Exit code: 0 done, 1 the figures
+// could not be made (the tables are written). Bad input throws InputError before anything runs or
+// is written.
 class Tune final : public Command {
  public:
-  CLI::App* define(CLI::App& app) override {
-    auto* c = app.add_subcommand("tune",
-                                 "Tune controller gains with one evaluation budget for all (pagmo2) on "
-                                 "campaign-drawn training episodes, then judge them on held-out campaigns; "
-                                 "write DIR/history.csv, DIR/<controller>/tuned.yaml, DIR/held_out/, DIR/figures/");
-    c->add_option("file", cmd_.file, "Tuning file (YAML, docs/tuning.md)")->required()->type_name("FILE");
-    c->add_option("--out", cmd_.out_dir, "Output directory (replaced as a whole at the end)")
-        ->required()
-        ->type_name("DIR");
-    c->add_option("--workers", cmd_.workers, "Threads (default: the hardware threads)")->check(positive_number());
-    c->add_flag("--no-figures", cmd_.no_figures, "Skip the figures (everything else is the same)");
-    c->footer("Example: mrm-ftc tune scenarios/fair_comparison/tuning.yaml --out out/tuning --workers 2");
-    return c;
-  }
+  CLI::App* define(CLI::App& app) override { return define_tune(app, cmd_); }
   int run() override { return run_tune_command(cmd_); }
 
  private:

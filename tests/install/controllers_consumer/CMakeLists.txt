@@ -6,7 +6,7 @@ project(mrm_controllers_consumer LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
 find_package(mrm REQUIRED COMPONENTS controllers)
 foreach(t fmt::fmt yaml-cpp muparser::muparser urdfdom::urdfdom_model Pagmo::pagmo nlohmann_json::nlohmann_json
-          Boost::headers mrm::core mrm::sim mrm::io mrm::experiments mrm::mrm)
+          Boost::headers mrm::core mrm::sim mrm::io mrm::experiments mrm::tuning mrm::mrm)
   if(TARGET ${t})
     message(FATAL_ERROR "find_package(mrm COMPONENTS controllers) defined ${t}: it must find Eigen alone")
   endif()

@@ -1,0 +1,33 @@
+#pragma once
+// `tune`'s options, defined once for both programs: mrm-ftc parses them (so that its --help,
+// its completion and its messages about options are tune's own) and then runs mrm-ftc-tune with
+// the same arguments (tune_forward.cpp); mrm-ftc-tune parses them again and tunes (tune.cpp).
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "command.hpp"
+
+namespace mrm::app {
+
+struct TuneCommand {
+  std::string file, out_dir;
+  int workers = 0;  // 0: the hardware threads
+  bool no_figures = false;
+};
+
+inline CLI::App* define_tune(CLI::App& app, TuneCommand& cmd) {
+  auto* c = app.add_subcommand("tune",
+                               "Tune controller gains with one evaluation budget for all (pagmo2) on "
+                               "campaign-drawn training episodes, then judge them on held-out campaigns; "
+                               "write DIR/history.csv, DIR/<controller>/tuned.yaml, DIR/held_out/, DIR/figures/");
+  c->add_option("file", cmd.file, "Tuning file (YAML, docs/tuning.md)")->required()->type_name("FILE");
+  c->add_option("--out", cmd.out_dir, "Output directory (replaced as a whole at the end)")
+      ->required()
+      ->type_name("DIR");
+  c->add_option("--workers", cmd.workers, "Threads (default: the hardware threads)")->check(positive_number());
+  c->add_flag("--no-figures", cmd.no_figures, "Skip the figures (everything else is the same)");
+  c->footer("Example: mrm-ftc tune scenarios/fair_comparison/tuning.yaml --out out/tuning --workers 2");
+  return c;
+}
+
+}  // namespace mrm::app
