@@ -14,6 +14,9 @@ cmake --preset release -B "$build" "${launcher[@]}"
 cmake --build "$build" -j"$(nproc)"
 ctest --test-dir "$build" --output-on-failure -j"$(nproc)"
 
+echo "== clang-tidy (.clang-tidy) over src/ and app/"
+scripts/tidy.sh "$build"
+
 echo "== the real-time tests must fail on a build with a deliberate allocation"
 MRM_INJECT_BUILD_DIR="$build-inject" scripts/check_realtime_tests.sh
 

@@ -1,4 +1,5 @@
 #include "progress.hpp"
+#include <cmath>
 
 #include <fmt/core.h>
 #include <unistd.h>
@@ -14,7 +15,7 @@ constexpr int kBarWidth = 30;
 
 std::string clock_text(double s) {
   if (!(s >= 0.0) || s > 1e7) return "--:--";
-  const long t = static_cast<long>(s + 0.5);
+  const long t = std::lround(s);
   return t >= 3600 ? fmt::format("{}:{:02}:{:02}", t / 3600, t / 60 % 60, t % 60)
                    : fmt::format("{:02}:{:02}", t / 60, t % 60);
 }

@@ -12,7 +12,7 @@ PreparedRun prepare_run(const std::string& scenario_path, const std::string& con
 
 RunSummary execute_run(PreparedRun& run, const std::string& out_dir) {
   OutputTransaction out(out_dir);
-  const RunSummary summary = write_run(*run.sim, out);
+  RunSummary summary = write_run(*run.sim, out);
   out.commit();
   return summary;
 }

@@ -27,7 +27,7 @@ std::vector<EpisodeRow> run_episode(const CampaignSpec& spec, long episode) {
 }
 
 EpisodeMetrics run_metrics(const Scenario& sc) {
-  const RunSummary summary = make_simulator(sc)->run();
+  RunSummary summary = make_simulator(sc)->run();
   return summary;  // the metrics part (the simulator's record stage computed them)
 }
 

@@ -114,15 +114,12 @@ Pair compare(const CampaignResult& r, std::size_t a, std::size_t b) {
     const auto& rb = r.rows[static_cast<std::size_t>(e) * nc + b].metrics;
     const bool da = ra.diverged, db = rb.diverged;
     const double ta = ra.rmse_total, tb = rb.rmse_total;
-    if (da && db)
-      ++p.ties;
-    else if (da)
-      ++p.b_wins;
-    else if (db)
+    // A run that diverged loses to one that did not; two that diverged, or equal (or NaN) errors, tie.
+    const bool a_better = !da && (db || ta < tb);
+    const bool b_better = !db && (da || tb < ta);
+    if (a_better)
       ++p.a_wins;
-    else if (ta < tb)
-      ++p.a_wins;
-    else if (tb < ta)
+    else if (b_better)
       ++p.b_wins;
     else
       ++p.ties;

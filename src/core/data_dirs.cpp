@@ -34,7 +34,7 @@ fs::path data_root_near_binary() {
   std::error_code ec;
   fs::path dir = own_binary_dir();
   for (int up = 0; up <= 4 && !dir.empty(); ++up, dir = dir.parent_path()) {
-    const fs::path candidate = dir / "share" / "mrm";
+    fs::path candidate = dir / "share" / "mrm";
     if (fs::is_directory(candidate, ec)) return candidate;
     if (dir == dir.root_path()) break;
   }

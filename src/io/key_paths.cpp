@@ -140,7 +140,7 @@ DocPtr apply(const DocPtr& root, const ScenarioOverride& ov, std::string_view pa
              Pins& pins) {
   const std::vector<Step> steps = parse_path(ov, path);
   const DocPtr value = value_node(ov);
-  const DocPtr out = Apply{ov, steps, shown_prefix, value, pins}.at(root, 0, "");
+  DocPtr out = Apply{ov, steps, shown_prefix, value, pins}.at(root, 0, "");
   std::string key;
   for (const Step& s : steps) key = append(key, s);
   pins.push_back(Pin{key, SourceLocation{ov.where.file, ov.where.line, ov.where.key.empty() ? ov.path : ov.where.key}});

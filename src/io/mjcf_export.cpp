@@ -146,7 +146,7 @@ std::string export_mjcf(const Model& model, double timestep, const std::string& 
       Eigen::Matrix3d V = es.eigenvectors();
       if (V.determinant() < 0.0) V.col(2) = -V.col(2);
       const Eigen::Quaterniond qi(V);
-      const Eigen::Vector3d d = es.eigenvalues();
+      const Eigen::Vector3d& d = es.eigenvalues();
       x += "quat=\"" + num(qi.w()) + " " + num(qi.x()) + " " + num(qi.y()) + " " + num(qi.z()) + "\" diaginertia=\"" +
            num(d[0]) + " " + num(d[1]) + " " + num(d[2]) + "\"/>\n";
       x += in + "<!-- fullinertia=\"" + num(I(0, 0)) + " " + num(I(1, 1)) + " " + num(I(2, 2)) + " " + num(I(0, 1)) +

@@ -43,7 +43,7 @@ Eigen::Matrix3d read_inertia(const Value& v) {
   Eigen::Matrix3d I;
   I << e[0], e[3], e[4], e[3], e[1], e[5], e[4], e[5], e[2];
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(I, Eigen::EigenvaluesOnly);
-  const Eigen::Vector3d p = es.eigenvalues();  // ascending
+  const Eigen::Vector3d& p = es.eigenvalues();  // ascending
   const std::string moments =
       "principal moments are " + io::short_number(p[0]) + ", " + io::short_number(p[1]) + ", " + io::short_number(p[2]);
   if (es.info() != Eigen::Success || !(p[0] > 0.0))

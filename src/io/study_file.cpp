@@ -27,7 +27,7 @@ void unique(const Value& v, const std::string& name, std::set<std::string>& name
 
 // A run directory's name: letters, digits, '_', '-' and '.', not "." or "..".
 std::string read_directory_name(const Value& v, const std::string& what) {
-  const std::string name = io::read_string(v, what);
+  std::string name = io::read_string(v, what);
   const auto ok = [](unsigned char c) { return std::isalnum(c) || c == '_' || c == '-' || c == '.'; };
   if (name == "." || name == ".." || !std::all_of(name.begin(), name.end(), ok))
     v.fail_got(what + ": letters, digits, _, - and . (a directory name)");

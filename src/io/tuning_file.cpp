@@ -45,7 +45,7 @@ std::string resolve(const std::string& file, const std::string& rel) {
 
 // A word usable as a directory name and a CSV field.
 std::string read_name(const Value& v, const std::string& what) {
-  const std::string s = io::read_string(v, what);
+  std::string s = io::read_string(v, what);
   bool ok = !s.empty() && s.size() <= 64;
   for (const char c : s) ok = ok && (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-');
   if (!ok) v.fail_got(what + ": letters, digits, '_' or '-', at most 64 characters");

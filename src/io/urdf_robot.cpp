@@ -274,7 +274,7 @@ Eigen::Matrix3d checked_link_inertia(const urdf::Link& l, const UrdfText& u, con
     return I;
   }
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(I, Eigen::EigenvaluesOnly);
-  const Eigen::Vector3d p = es.eigenvalues();  // ascending
+  const Eigen::Vector3d& p = es.eigenvalues();  // ascending
   const bool triangle = es.info() == Eigen::Success && p[0] >= -kTriangleTolerance * p.cwiseAbs().sum() &&
                         p[0] + p[1] >= p[2] - kTriangleTolerance * p.cwiseAbs().sum();
   if (triangle) return I;
@@ -462,6 +462,7 @@ std::map<std::string, Map> joint_overrides(const Map& top, const std::vector<Cha
   if (auto jv = top.get("joints")) {
     const Map jm(*jv, "a map from URDF joint names of the chain to {motor, friction}");
     std::vector<std::string> chain_names;
+    chain_names.reserve(joints.size());
     for (const auto& cj : joints) chain_names.push_back(cj.joint->name);
     for (const auto& e : jm.entries()) {
       if (module_joint_names.count(e.name) == 0)
@@ -482,8 +483,8 @@ const char* const kFrictionMap = "a map {viscous, coulomb, stribeck, stribeck_de
 // The motor every joint gets (complete; torque_limits come from the URDF with use_urdf_effort), and
 // the shared friction.
 Map shared_motor(const Map& top, const Options& opt) {
-  const Map motor(top.require("motor", "a map {rotor_inertia, gear_ratio, torque_limits} (given to every joint)"),
-                  kMotorKeys, "a map {rotor_inertia, gear_ratio, torque_limits}");
+  Map motor(top.require("motor", "a map {rotor_inertia, gear_ratio, torque_limits} (given to every joint)"), kMotorKeys,
+            "a map {rotor_inertia, gear_ratio, torque_limits}");
   const std::optional<Value> friction = top.get("friction");
   // The shared motor is complete (torque_limits come from the URDF with use_urdf_effort).
   (void)motor.require("rotor_inertia", "a finite number > 0 (kg m^2)");

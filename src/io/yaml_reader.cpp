@@ -65,7 +65,7 @@ std::string Value::describe() const {
   if (is_null()) return "nothing";
   if (node_->is_map()) return "a map";
   if (node_->is_list()) return "a list";
-  const std::string text = excerpt(node_->text);
+  std::string text = excerpt(node_->text);
   if (is_quoted(*node_)) return "the quoted string \"" + text + "\"";
   return text;
 }
@@ -280,7 +280,7 @@ std::string read_string(const Value& v, const std::string& expected) {
 std::string read_choice(const Value& v, const std::vector<std::string>& choices) {
   const std::string expected = "one of: " + join(choices);
   if (!v.is_scalar() || v.is_null()) v.fail_got(expected);
-  const std::string s = v.doc().text;
+  std::string s = v.doc().text;
   if (std::find(choices.begin(), choices.end(), s) == choices.end()) {
     const std::string hint = suggestion(s, choices);
     v.fail_got(expected + (hint.empty() ? std::string() : " (did you mean \"" + hint + "\"?)"));
@@ -357,7 +357,7 @@ std::string expression_key(const std::string& text, const std::vector<std::strin
 
 std::string read_expression(const Value& v, const std::vector<std::string>& variables,
                             const std::vector<NamedConstant>& constants) {
-  const std::string text = read_string(v, "an expression (text, e.g. \"0.1*sin(2*t)\")");
+  std::string text = read_string(v, "an expression (text, e.g. \"0.1*sin(2*t)\")");
   std::string key = expression_key(text, variables, constants);
   if (compiled_expressions().known(key)) return text;
   Expression compiled(text, variables, v.where(), constants);  // throws InputError at v when invalid

@@ -27,6 +27,7 @@ std::unique_ptr<ArmController> make_decentralized(const ControllerSpec& spec, co
   for (int i = 0; i < n; ++i)
     if (const GainProblem p = gains[static_cast<std::size_t>(i)].validate()) reader.fail(p, i);
   std::vector<std::unique_ptr<JointController>> joints;
+  joints.reserve(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) joints.push_back(make_joint(gains[static_cast<std::size_t>(i)], options));
   return std::make_unique<DecentralizedController>(std::move(joints));
 }

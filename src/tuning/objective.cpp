@@ -54,6 +54,7 @@ std::vector<Evaluation> evaluate_candidates(const TuningSpec& spec, const Tuning
   const long ne = static_cast<long>(episodes.size());
   const long n = static_cast<long>(xs.size()) * ne;
   std::vector<ControllerSpec> specs;
+  specs.reserve(xs.size());
   for (const auto& x : xs) specs.push_back(spec_with(c, gains_of(c, x)));
   std::vector<EpisodeMetrics> rows(static_cast<std::size_t>(n));  // no joints: invalid gains
   parallel_for_each(workers, n, [&](long i) {
