@@ -79,17 +79,4 @@ if [[ -x $build/bench/campaign_bench ]]; then
   "$build/bench/campaign_bench" "$file" --episodes 12 --rounds 2 --single 3 | grep '^round' | sed 's/; 1 worker.*//'
 fi
 } | tee "$report"
-if [[ -n $record ]]; then
-  /usr/bin/python3 - "$record" "$report" "$(date -u +%Y-%m-%d)" "$(nproc)" <<'PY'
-import os, sys
-path, report, day, cores = sys.argv[1:]
-label = os.environ.get("MRM_RECORD_LABEL", "campaign_overhead.sh")
-begin, end = f"<!-- begin {label} -->", f"<!-- end {label} -->"
-text = open(path).read()
-if begin not in text or end not in text:
-    sys.exit(f"campaign_overhead.sh: {path} has no {begin} ... {end} block")
-block = f"{begin}\nMeasured {day} on {cores} cores (written by bench/campaign_overhead.sh):\n\n```\n{open(report).read().rstrip()}\n```\n{end}"
-head, rest = text.split(begin, 1)
-open(path, "w").write(head + block + rest.split(end, 1)[1])
-PY
-fi
+[[ -z $record ]] || /usr/bin/python3 "$(dirname "$0")/record_block.py" "$record" "${MRM_RECORD_LABEL:-campaign_overhead.sh}" "$report" bench/campaign_overhead.sh

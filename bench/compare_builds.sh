@@ -9,7 +9,8 @@
 # With RECORD.md, the output replaces the block between "<!-- begin compare_builds.sh -->" and
 # "<!-- end compare_builds.sh -->" in that file, with the date and the load.
 set -euo pipefail
-cd "$(dirname "$0")/.."
+here=$(cd "$(dirname "$0")" && pwd)
+cd "$here/.."
 old=$1 new=$2 rounds=${3:-3} campaign=${4:-tests/fixtures/campaigns/fault_robustness.yaml} record=${5:-}
 for b in "$old" "$new"; do
   [[ -x $b/mrm-ftc && -x $b/bench/bench_plant ]] || { echo "compare_builds.sh: $b needs mrm-ftc and bench/bench_plant" >&2; exit 1; }
@@ -66,16 +67,4 @@ for k in keys:
     print(f"median {k}: old {o:.4g}, new {n:.4g}, new/old {n / o:.3f}")
 PY
 } | tee "$report"
-if [[ -n $record ]]; then
-  /usr/bin/python3 - "$record" "$report" "$(date -u +%Y-%m-%d)" <<'PY'
-import sys
-path, report, day = sys.argv[1:]
-begin, end = "<!-- begin compare_builds.sh -->", "<!-- end compare_builds.sh -->"
-text = open(path).read()
-if begin not in text or end not in text:
-    sys.exit(f"compare_builds.sh: {path} has no {begin} ... {end} block")
-block = f"{begin}\nMeasured {day} (written by bench/compare_builds.sh):\n\n```\n{open(report).read().rstrip()}\n```\n{end}"
-head, rest = text.split(begin, 1)
-open(path, "w").write(head + block + rest.split(end, 1)[1])
-PY
-fi
+[[ -z $record ]] || /usr/bin/python3 "$here/record_block.py" "$record" compare_builds.sh "$report" bench/compare_builds.sh
