@@ -3,7 +3,9 @@ cmake_minimum_required(VERSION 3.25)
 # Every file under include/mrm/LAYER/ and src/LAYER/ may include (with #include "...") only headers
 # of its own layer and of the layers it builds on, and (with #include <...>) only the third-party
 # libraries its layer's CMake target links. Fails (a FATAL_ERROR naming each file, line and
-# include) otherwise. The layers and what each may use (docs/architecture.md):
+# include) otherwise. C headers (*.h, the C interface) are checked the same way, and may include only
+# C headers: other *.h of the allowed layers and <NAME.h> system headers. The layers and what
+# each may use (docs/architecture.md):
 set(layers core controllers multibody plant simulation io output campaign tuning study)
 set(below_core "")
 set(below_controllers "")
@@ -44,15 +46,25 @@ endif()
 set(problems "")
 set(checked 0)
 foreach(layer ${layers})
-  file(GLOB_RECURSE files "${ROOT}/include/mrm/${layer}/*.hpp" "${ROOT}/src/${layer}/*.hpp" "${ROOT}/src/${layer}/*.cpp")
+  file(GLOB_RECURSE files "${ROOT}/include/mrm/${layer}/*.hpp" "${ROOT}/include/mrm/${layer}/*.h"
+       "${ROOT}/src/${layer}/*.hpp" "${ROOT}/src/${layer}/*.h" "${ROOT}/src/${layer}/*.cpp" "${ROOT}/src/${layer}/*.c")
   set(allowed ${layer} ${below_${layer}})
   foreach(file ${files})
     math(EXPR checked "${checked} + 1")
     file(RELATIVE_PATH rel "${ROOT}" "${file}")
     file(STRINGS "${file}" lines)
+    set(c_header OFF)
+    if(file MATCHES "\\.h$")
+      set(c_header ON)
+    endif()
     set(n 0)
     foreach(line IN LISTS lines)
       math(EXPR n "${n} + 1")
+      if(c_header AND line MATCHES "^[ \t]*#[ \t]*include[ \t]*[\"<]([^\">]+)[\">]")
+        if(NOT CMAKE_MATCH_1 MATCHES "\\.h$")
+          string(APPEND problems "  ${rel}:${n}: ${line} (a C header includes only C headers, NAME.h)\n")
+        endif()
+      endif()
       if(line MATCHES "^[ \t]*#[ \t]*include[ \t]*\"mrm/([a-z_]+)/")
         set(target_layer "${CMAKE_MATCH_1}")
         if(NOT target_layer IN_LIST allowed)
@@ -73,7 +85,7 @@ foreach(layer ${layers})
   endforeach()
 endforeach()
 # Only the generated version header sits at the top of include/mrm/; everything else is in a layer.
-file(GLOB top "${ROOT}/include/mrm/*.hpp" "${ROOT}/src/*.cpp")
+file(GLOB top "${ROOT}/include/mrm/*.hpp" "${ROOT}/include/mrm/*.h" "${ROOT}/src/*.cpp")
 foreach(file ${top})
   file(RELATIVE_PATH rel "${ROOT}" "${file}")
   string(APPEND problems "  ${rel}: not in a layer's folder\n")

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # A guarantee is only as good as the test that would catch its violation. This builds the
 # library with a deliberate heap allocation (an Eigen::VectorXd) at the start of plant_step()
-# and of every controller's update() (-DMRM_TEST_INJECT_ALLOC=ON, src/realtime_violation.hpp)
+# and of every controller's update() and the C interface's init/reset/update
+# (-DMRM_TEST_INJECT_ALLOC=ON, src/realtime_violation.hpp)
 # and requires the real-time tests to FAIL: the plant-step and simulate-loop tests, and every
 # controller type of the factory's list. Exit 0 when they all fail as they must.
 # Cost: a second build of the library and two test executables (build-inject/, reused).
@@ -28,6 +29,6 @@ expect_failures() {
   fi
 }
 expect_failures test_realtime_alloc 'RealTime.PlantStep*:RealTime.SimulateLoop*:RealTime.SimulatorStep*:RealTime.CampaignEpisode*'
-expect_failures test_ctl_alloc 'Factory/EveryController.*:CtlAlloc.NnItsmcVariants*'
+expect_failures test_ctl_alloc 'Factory/EveryController.*:CtlAlloc.NnItsmcVariants*:CtlAlloc.CInterface*'
 [ "$status" -eq 0 ] && echo "OK: the real-time tests catch a heap allocation in plant_step and in every controller's update"
 exit "$status"

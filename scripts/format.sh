@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
-# The tree's C++ formatting (.clang-format, clang-format 14):
+# The tree's C and C++ formatting (.clang-format, clang-format 14):
 #   scripts/format.sh          format every tracked C++ file in place
 #   scripts/format.sh --check  list the files that are not formatted; exit 1 if any (CI)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cf=$(command -v clang-format-14 || command -v clang-format || true)
 [[ -n $cf ]] || { echo "format.sh: clang-format not found (Debian: apt-get install clang-format)" >&2; exit 1; }
-mapfile -t files < <(git ls-files --cached --others --exclude-standard '*.cpp' '*.hpp' '*.h' '*.cc' |
+mapfile -t files < <(git ls-files --cached --others --exclude-standard '*.cpp' '*.hpp' '*.h' '*.cc' '*.c' |
                      while read -r f; do [[ -f $f ]] && echo "$f"; done)
 if [[ ${1:-} == --check ]]; then
   bad=()

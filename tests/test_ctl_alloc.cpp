@@ -9,6 +9,8 @@
 #include <cmath>
 #include <set>
 
+#include "mrm/controllers/c_config.hpp"
+#include "mrm/controllers/joint_controller.h"
 #include "mrm/core/input_error.hpp"
 #include "mrm/simulation/controller_factory.hpp"
 #include "realtime_counter.hpp"
@@ -138,4 +140,45 @@ TEST(CtlAlloc, DiagnosticValuesNeverAllocateLockPrintOrThrow) {
   const rt::Counts counts = rt::stop();
   EXPECT_TRUE(counts.none()) << counts;
   EXPECT_TRUE(std::isfinite(sum));
+}
+
+// The C interface (joint_controller.h), what a module's firmware calls: init, reset and update
+// of every law in the caller's storage allocate, lock, print and throw nothing.
+TEST(CtlAlloc, CInterfaceNeverAllocatesLocksPrintsOrThrows) {
+  mrm_jc_config configs[4];
+  configs[0] = c_config::config_header(MRM_JC_NN_ITSMC, sizeof(mrm_jc_real));
+  configs[0].law.nn_itsmc.gains = c_config::to_c(NnItsmcGains{});
+  configs[0].law.nn_itsmc.options = c_config::to_c(NnItsmcOptions{});
+  configs[1] = c_config::config_header(MRM_JC_PID_SMC, sizeof(mrm_jc_real));
+  configs[1].law.pid_smc = c_config::to_c(PidSmcGains{});
+  configs[2] = c_config::config_header(MRM_JC_NFTSMC, sizeof(mrm_jc_real));
+  configs[2].law.nftsmc = c_config::to_c(NftsmcGains{});
+  configs[3] = c_config::config_header(MRM_JC_PD_JTF, sizeof(mrm_jc_real));
+  configs[3].law.pd_jtf = c_config::to_c(PdJtfGains{});
+  for (const mrm_jc_config& config : configs) {
+    SCOPED_TRACE(config.type);
+    mrm_jc_controller c;
+    rt::start();
+    mrm_jc_problem problem;
+    const mrm_jc_status init = mrm_jc_init(&c, &config, &problem);
+    mrm_jc_signals s{};
+    s.q = 0.1;
+    s.tau_s = 0.5;
+    mrm_jc_reset(&c, &s);
+    double u = 0.0;
+    for (int k = 0; k < 2000; ++k) {
+      const double t = k * 1e-4;
+      s.t = t;
+      s.q_ref = 0.5 * std::sin(t);
+      s.dq_ref = 0.5 * std::cos(t);
+      s.ddq_ref = -s.q_ref;
+      s.q = s.q_ref + 0.01 * std::cos(7 * t);
+      s.dq = s.dq_ref - 0.02 * std::sin(5 * t);
+      s.u_prev = u;
+      mrm_jc_update(&c, &s, 1e-4, &u);
+    }
+    const rt::Counts counts = rt::stop();
+    EXPECT_EQ(init, MRM_JC_OK);
+    EXPECT_TRUE(counts.none()) << counts;
+  }
 }

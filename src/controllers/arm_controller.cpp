@@ -12,6 +12,8 @@ const char* to_string(ControlStatus s) noexcept {
       return "invalid_period";
     case ControlStatus::non_finite:
       return "non_finite";
+    case ControlStatus::failed:
+      return "failed";
   }
   return "unknown";
 }

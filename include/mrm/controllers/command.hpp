@@ -2,12 +2,15 @@
 // The last step every joint law shares.
 #include <cmath>
 
+#include "mrm/controllers/scalar.hpp"
+
 namespace mrm {
 
 // A controller's last step: a finite command is issued; a non-finite one becomes 0 and false.
-inline bool accept_command(double command, double& u) noexcept {
+template <LawScalar Scalar>
+inline bool accept_command(Scalar command, Scalar& u) noexcept {
   const bool finite = std::isfinite(command);
-  u = finite ? command : 0.0;
+  u = finite ? command : Scalar(0);
   return finite;
 }
 

@@ -10,6 +10,8 @@
 //
 // Real-time contract: after construction, reset() and update() allocate nothing, throw nothing,
 // lock nothing and print nothing.
+//
+// ControlStatus values are the C interface's (joint_controller.h: MRM_JC_OK, ...): keep them equal.
 
 namespace mrm {
 
@@ -17,22 +19,30 @@ enum class ControlStatus {
   ok = 0,
   invalid_period,  // dt not finite or <= 0: the command is left unchanged
   non_finite,      // the law produced NaN/inf (reported, command set to 0)
+  failed,          // no command could be computed (e.g. a remote processor stopped answering,
+                   // src/pil/): the command is left unchanged and the run must stop
 };
 
 const char* to_string(ControlStatus s) noexcept;
 
-// What one joint module's controller may see at a control instant.
-struct JointSignals {
-  double t = 0.0;        // s, the module's own clock
-  double q = 0.0;        // rad, own encoder
-  double dq = 0.0;       // rad/s, own velocity estimate
-  double tau_s = 0.0;    // N m, JOINT side: own torque sensor (reducer output to link)
-  double q_ref = 0.0;    // rad
-  double dq_ref = 0.0;   // rad/s
-  double ddq_ref = 0.0;  // rad/s^2
-  double u_prev = 0.0;   // N m, MOTOR side: the command this controller issued last period
+// What one joint module's controller may see at a control instant, in the Scalar of its
+// arithmetic (double on the host; float on a Cortex-M4F's firmware, docs/embedded.md).
+template <class Scalar>
+struct BasicJointSignals {
+  Scalar t = Scalar(0);        // s, the module's own clock
+  Scalar q = Scalar(0);        // rad, own encoder
+  Scalar dq = Scalar(0);       // rad/s, own velocity estimate
+  Scalar tau_s = Scalar(0);    // N m, JOINT side: own torque sensor (reducer output to link)
+  Scalar q_ref = Scalar(0);    // rad
+  Scalar dq_ref = Scalar(0);   // rad/s
+  Scalar ddq_ref = Scalar(0);  // rad/s^2
+  Scalar u_prev = Scalar(0);   // N m, MOTOR side: the command this controller issued last period
 };
+using JointSignals = BasicJointSignals<double>;
 
+// The host's interface to one module's controller (double). The laws themselves are templates on
+// their scalar without virtual functions (e.g. NnItsmcJoint<Scalar>, nn_itsmc.hpp), which is what
+// a module's firmware runs; each law's JointController holds its double instance.
 class JointController {
  public:
   virtual ~JointController() = default;

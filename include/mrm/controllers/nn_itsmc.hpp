@@ -24,9 +24,13 @@
 //   eps_hat_dot = Psi |s|,   xi_dot = k2 sw(s)                                   (Eq. 29-32, 27)
 // (with optional leakage / projection on W_f, W_p, W_Gamma and eps_hat, decision (d)).
 // docs/controllers.md gives the equation-to-function table and the reasons for (a)-(e).
+//
+// The law is NnItsmcJoint<Scalar>: double on the host and a Cortex-M7, float on a Cortex-M4F
+// (docs/embedded.md), initialised by init() with a status (no exceptions, no allocation), no
+// virtual functions. NnItsmcJointController is the host's JointController around the double one.
 #include <array>
+#include <cmath>
 #include <limits>
-#include <vector>
 
 #include "mrm/controllers/gains.hpp"
 #include "mrm/controllers/joint_controller.hpp"
@@ -71,7 +75,9 @@ struct NnItsmcGains {
   // The paper's literal values (Section 5; leakage 0, no projection), as before the defaults changed.
   static NnItsmcGains paper();
   // Empty when valid (Eq. 9's exponent conditions, positive gains, rates >= 0, width > 0...).
-  GainProblem validate() const;
+  // check() allocates nothing (the firmware path); validate() is the same as strings.
+  GainCheck check() const noexcept;
+  GainProblem validate() const { return to_problem(check()); }
   static const std::array<GainField<NnItsmcGains>, 26>& fields();
 };
 
@@ -94,9 +100,56 @@ struct NnItsmcOptions {
   LoopResolution loop_resolution = LoopResolution::manifold;
 };
 
-// One joint of the proposed controller: the law in the file comment above (the manifold law
-// unless options.loop_resolution is full), computed from the states at t_k, after which the
-// states advance to t_{k+1}.
+// One joint of the proposed controller in Scalar arithmetic: the law in the file comment above
+// (the manifold law unless options.loop_resolution is full), computed from the states at t_k,
+// after which the states advance to t_{k+1}. Gains are converted to Scalar once, in init().
+template <class Scalar>
+class NnItsmcJoint {
+ public:
+  using Signals = BasicJointSignals<Scalar>;
+  static constexpr std::array<const char*, 10> kDiagnostics = {
+      "s", "chi", "chi_dot_cmd", "omega_hat", "f_hat", "p_hat", "gamma_hat", "eps_hat", "xi", "integral"};
+
+  // Not ready until init() succeeded.
+  NnItsmcJoint() noexcept = default;
+  // Validates the gains (check(), then gains_in_precision<Scalar>) and sets the law up; on a
+  // problem returns it and leaves *this not ready. Allocates and throws nothing.
+  GainCheck init(const NnItsmcGains& gains, const NnItsmcOptions& options) noexcept;
+  // Called once before the first update with the signals at t = 0 (u_prev = 0).
+  void reset(const Signals& initial) noexcept;
+  // One control period (JointController::update's contract); u: MOTOR-side torque, N m.
+  ControlStatus update(const Signals& in, Scalar dt, Scalar& u) noexcept;
+  static constexpr int diagnostic_count() noexcept { return static_cast<int>(kDiagnostics.size()); }
+  static const char* diagnostic_name(int k) noexcept {
+    return k >= 0 && k < diagnostic_count() ? kDiagnostics[static_cast<std::size_t>(k)] : "";
+  }
+  Scalar diagnostic(int k) const noexcept;
+  Scalar B() const noexcept { return B_; }
+
+ private:
+  // The gains the update uses, in Scalar.
+  struct Params {
+    Scalar lambda, mu, nu, gear_ratio, xi_f, xi_p, xi_gamma, psi, leakage, w_f_max, w_p_max, w_gamma_max, eps_max;
+  };
+  Params g_{};
+  NnItsmcOptions options_;
+  Scalar B_ = Scalar(0);
+  BasicFixedPower<Scalar> alpha1_{Scalar(1)};  // sig^a1 and the c-equation's a2, their special cases found once
+  BasicFixedPower<Scalar> alpha2_{Scalar(1)};
+  BasicSwitchingFunction<Scalar> switching_;
+  itsmc::BasicIntegralTerminalSurface<Scalar> surface_;
+  itsmc::AdaptiveRbfEstimator<2, Scalar> f_net_;      // inputs (q, dq)
+  itsmc::AdaptiveRbfEstimator<1, Scalar> p_net_;      // input |s|
+  itsmc::AdaptiveRbfEstimator<2, Scalar> gamma_net_;  // inputs (q_d, dq_d)
+  itsmc::BasicDisturbanceObserver<Scalar> observer_;
+  itsmc::BasicSuperTwisting<Scalar> twisting_;
+  Scalar eps_hat_ = Scalar(0);
+  // Last values, for diagnostics.
+  Scalar chi_ = Scalar(0), s_ = Scalar(0), chi_dot_cmd_ = Scalar(0), f_hat_ = Scalar(0), p_hat_ = Scalar(0),
+         gamma_hat_ = Scalar(0), omega_hat_ = Scalar(0);
+};
+
+// The host's nn_itsmc JointController: NnItsmcJoint<double>.
 class NnItsmcJointController final : public JointController {
  public:
   // Throws std::invalid_argument if gains.validate() fails (the factory reports InputError first).
@@ -104,29 +157,159 @@ class NnItsmcJointController final : public JointController {
 
   void reset(const JointSignals& initial) noexcept override;
   ControlStatus update(const JointSignals& in, double dt, double& u) noexcept override;
-  int diagnostic_count() const noexcept override;
-  const char* diagnostic_name(int k) const noexcept override;
+  int diagnostic_count() const noexcept override { return NnItsmcJoint<double>::diagnostic_count(); }
+  const char* diagnostic_name(int k) const noexcept override { return NnItsmcJoint<double>::diagnostic_name(k); }
   double diagnostic(int k) const noexcept override;
 
   const NnItsmcGains& gains() const noexcept { return gains_; }
-  double B() const noexcept { return B_; }
+  double B() const noexcept { return joint_.B(); }
 
  private:
   NnItsmcGains gains_;
-  NnItsmcOptions options_;
-  double B_;
-  FixedPower alpha1_;  // sig^a1 and the c-equation's a2, their special cases found once
-  FixedPower alpha2_;
-  SwitchingFunction switching_;
-  itsmc::IntegralTerminalSurface surface_;
-  itsmc::AdaptiveRbfEstimator<2> f_net_;      // inputs (q, dq)
-  itsmc::AdaptiveRbfEstimator<1> p_net_;      // input |s|
-  itsmc::AdaptiveRbfEstimator<2> gamma_net_;  // inputs (q_d, dq_d)
-  itsmc::DisturbanceObserver observer_;
-  itsmc::SuperTwisting twisting_;
-  double eps_hat_ = 0.0;
-  // Last values, for diagnostics.
-  double chi_ = 0.0, s_ = 0.0, chi_dot_cmd_ = 0.0, f_hat_ = 0.0, p_hat_ = 0.0, gamma_hat_ = 0.0, omega_hat_ = 0.0;
+  NnItsmcJoint<double> joint_;
 };
+
+// ---- NnItsmcJoint's definitions (instantiated for double in nn_itsmc.cpp) --------------------
+
+template <class Scalar>
+GainCheck NnItsmcJoint<Scalar>::init(const NnItsmcGains& gains, const NnItsmcOptions& options) noexcept {
+  if (const GainCheck c = gains.check()) return c;
+  if (const GainCheck c = gains_in_precision<Scalar>(gains)) return c;
+  const auto S = [](double x) { return static_cast<Scalar>(x); };
+  const Scalar B = S(1.0 / (gains.rotor_inertia * gains.gear_ratio));  // in double, rounded once
+  if (!(std::isfinite(B) && B > Scalar(0)))
+    return {"rotor_inertia", "rotor_inertia x gear_ratio whose inverse the law's precision can represent",
+            "gear_ratio"};
+  NnItsmcJoint next;
+  next.g_ = {S(gains.lambda),  S(gains.mu),          S(gains.nu),     S(gains.gear_ratio), S(gains.xi_f),
+             S(gains.xi_p),    S(gains.xi_gamma),    S(gains.psi),    S(gains.leakage),    S(gains.w_f_max),
+             S(gains.w_p_max), S(gains.w_gamma_max), S(gains.eps_max)};
+  next.options_ = options;
+  next.B_ = B;
+  next.alpha1_ = BasicFixedPower<Scalar>(S(gains.alpha1));
+  next.alpha2_ = BasicFixedPower<Scalar>(S(gains.alpha2));
+  next.switching_ = {options.switching, S(gains.boundary_layer)};
+  // Validated gains give valid bases (finite centres, width > 0, also after rounding).
+  if (!next.f_net_.init_diagonal(S(gains.rbf_centre_min), S(gains.rbf_centre_max), S(gains.rbf_width)) ||
+      !next.gamma_net_.init_diagonal(S(gains.rbf_centre_min), S(gains.rbf_centre_max), S(gains.rbf_width)))
+    return {"rbf_width", "a finite number > 0", ""};
+  if (!next.p_net_.init_diagonal(S(gains.p_centre_min), S(gains.p_centre_max), S(gains.p_width)))
+    return {"p_width", "a finite number > 0", ""};
+  next.observer_ = itsmc::BasicDisturbanceObserver<Scalar>(S(gains.sigma));
+  next.twisting_ = itsmc::BasicSuperTwisting<Scalar>(S(gains.k1), S(gains.k2));
+  *this = next;
+  return {};
+}
+
+template <class Scalar>
+void NnItsmcJoint<Scalar>::reset(const Signals& initial) noexcept {
+  surface_.reset();
+  f_net_.reset();
+  p_net_.reset();
+  gamma_net_.reset();
+  twisting_.reset();
+  eps_hat_ = Scalar(0);
+  chi_ = itsmc::filtered_error_eq7(initial.q - initial.q_ref, initial.dq - initial.dq_ref, g_.lambda);
+  s_ = surface_.sliding_variable(chi_);
+  // Omega_hat(0) = 0; non-finite initial signals must not poison the observer state for good.
+  observer_.reset(std::isfinite(s_) ? s_ : Scalar(0));
+  chi_dot_cmd_ = f_hat_ = p_hat_ = gamma_hat_ = omega_hat_ = Scalar(0);
+}
+
+template <class Scalar>
+ControlStatus NnItsmcJoint<Scalar>::update(const Signals& in, Scalar dt, Scalar& u) noexcept {
+  if (!(std::isfinite(dt) && dt > Scalar(0))) return ControlStatus::invalid_period;
+  const Params& g = g_;
+  using Input2 = typename itsmc::AdaptiveRbfEstimator<2, Scalar>::Basis::Input;
+  using Input1 = typename itsmc::AdaptiveRbfEstimator<1, Scalar>::Basis::Input;
+
+  // 1. Surface and estimates from the signals and states at t_k.
+  const Scalar e = in.q - in.q_ref;
+  const Scalar de = in.dq - in.dq_ref;
+  chi_ = itsmc::filtered_error_eq7(e, de, g.lambda);
+  s_ = surface_.sliding_variable(chi_);
+  const Scalar sw_s = switching_(s_);
+  const Scalar zero = Scalar(0);
+  f_hat_ = options_.f_network ? f_net_.estimate(Input2(in.q, in.dq)) : zero;
+  p_hat_ = options_.p_network ? p_net_.estimate(Input1(std::abs(s_))) : zero;
+  gamma_hat_ = options_.compensator ? gamma_net_.estimate(Input2(in.q_ref, in.dq_ref)) : zero;
+  omega_hat_ = options_.observer ? observer_.estimate(s_) : zero;
+  const Scalar eps_hat = options_.eps_adaptation ? eps_hat_ : zero;
+  const Scalar twisting = options_.super_twisting ? twisting_.term(s_) : zero;
+
+  // 2. The chi_dot the law asks for, and the command (Eq. 25-27, decisions (a), (b)).
+  const Scalar sig_a1_chi = alpha1_.sig(chi_);                 // sig^a1(chi), shared by w, Eq. 9 and Eq. 17
+  const Scalar robust = (p_hat_ + eps_hat) * sw_s + twisting;  // rad/s^2
+  Scalar command = zero;
+  itsmc::BasicChiDotCommand<Scalar> cmd;
+  if (options_.loop_resolution == LoopResolution::manifold) {
+    cmd = itsmc::solve_chi_dot_command(itsmc::chi_dot_demand_from_power(sig_a1_chi, zero, zero, zero, zero, g.mu), g.nu,
+                                       alpha2_);
+    chi_dot_cmd_ = cmd.c;
+    command = itsmc::control_law_eq25_manifold(B_, in.tau_s, g.gear_ratio, gamma_hat_, in.ddq_ref, g.lambda, de,
+                                               chi_dot_cmd_, f_hat_, omega_hat_, robust);
+  } else {
+    cmd = itsmc::solve_chi_dot_command(
+        itsmc::chi_dot_demand_from_power(sig_a1_chi, sw_s, p_hat_, eps_hat, twisting, g.mu), g.nu, alpha2_);
+    chi_dot_cmd_ = cmd.c;
+    command = itsmc::control_law_eq25(B_, in.tau_s, g.gear_ratio, gamma_hat_, in.ddq_ref, g.lambda, de, chi_dot_cmd_,
+                                      f_hat_, omega_hat_);
+  }
+  // sig^a2(c), from the solver (Eq. 9 and 17 use the same c).
+  const itsmc::BasicSurfacePowers<Scalar> powers{sig_a1_chi, std::copysign(cmd.abs_pow_a2, cmd.c)};
+  if (!accept_command(command, u)) return ControlStatus::non_finite;
+
+  // 3. Advance every enabled state to t_{k+1} (explicit Euler, values at t_k, the command u).
+  surface_.advance(dt, itsmc::surface_integrand_eq9(powers, g.mu, g.nu));
+  if (options_.observer) {
+    // Decision (c): B tau with tau = u + Gamma_hat, the controller's own command plus its own
+    // saturation estimate (the applied torque is not measured).
+    const Scalar bracket = itsmc::observer_bracket_eq17(B_, u + gamma_hat_, p_hat_, sw_s, in.tau_s, g.gear_ratio,
+                                                        f_hat_, in.ddq_ref, g.lambda, de, g.mu, g.nu, powers);
+    observer_.advance(dt, bracket, omega_hat_);
+  }
+  if (options_.f_network)
+    f_net_.adapt(itsmc::weight_rate_f_eq29(g.xi_f, s_, f_net_.activations()), g.leakage, g.w_f_max, dt);
+  if (options_.p_network)
+    p_net_.adapt(itsmc::weight_rate_p_eq30(g.xi_p, s_, p_net_.activations()), g.leakage, g.w_p_max, dt);
+  if (options_.compensator)
+    gamma_net_.adapt(itsmc::weight_rate_gamma_eq31(g.xi_gamma, B_, s_, gamma_net_.activations()), g.leakage,
+                     g.w_gamma_max, dt);
+  if (options_.eps_adaptation)
+    eps_hat_ =
+        itsmc::euler_step_with_leakage(eps_hat_, itsmc::switching_bound_rate_eq32(g.psi, s_), g.leakage, g.eps_max, dt);
+  if (options_.super_twisting) twisting_.advance(dt, sw_s);
+  return ControlStatus::ok;
+}
+
+template <class Scalar>
+Scalar NnItsmcJoint<Scalar>::diagnostic(int k) const noexcept {
+  switch (k) {
+    case 0:
+      return s_;
+    case 1:
+      return chi_;
+    case 2:
+      return chi_dot_cmd_;
+    case 3:
+      return omega_hat_;
+    case 4:
+      return f_hat_;
+    case 5:
+      return p_hat_;
+    case 6:
+      return gamma_hat_;
+    case 7:
+      return options_.eps_adaptation ? eps_hat_ : Scalar(0);
+    case 8:
+      return options_.super_twisting ? twisting_.xi() : Scalar(0);
+    case 9:
+      return surface_.integral();
+    default:
+      return Scalar(0);
+  }
+}
+
+extern template class NnItsmcJoint<double>;
 
 }  // namespace mrm

@@ -18,52 +18,75 @@
 // while their total may not, so the recurrence is used only while every exponent stays above
 // -kRecurrenceExponentLimit (then it agrees with the direct formula to ~1e-14 relative,
 // tests/test_ctl_fast_paths.cpp); otherwise (and for NaN) the direct formula is evaluated.
+//
+// Templated on the Scalar of the arithmetic (default double; float on a Cortex-M4F). Construction
+// either throws (the host's constructors and diagonal()) or reports a status (init(),
+// init_diagonal(): the firmware path, no exceptions).
 #include <Eigen/Core>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+
+#include "mrm/controllers/precision.hpp"
 
 namespace mrm {
 
 // The paper uses 5 nodes per network: centres [-2 -1 0 1 2] in every input.
 inline constexpr int kRbfNodes = 5;
 
-template <int Inputs, int Nodes = kRbfNodes>
+template <int Inputs, int Nodes = kRbfNodes, class Scalar = double>
 class RbfBasis {
  public:
-  using Input = Eigen::Matrix<double, Inputs, 1>;
-  using Activation = Eigen::Matrix<double, Nodes, 1>;
-  using Centres = Eigen::Matrix<double, Inputs, Nodes>;  // column j: centre c_j
+  using Input = Eigen::Matrix<Scalar, Inputs, 1>;
+  using Activation = Eigen::Matrix<Scalar, Nodes, 1>;
+  using Centres = Eigen::Matrix<Scalar, Inputs, Nodes>;  // column j: centre c_j
 
-  RbfBasis(const Centres& centres, double width) : centres_(centres), width_(width) {
-    if (!(width > 0.0) || !std::isfinite(width)) throw std::invalid_argument("RbfBasis: width must be finite and > 0");
+  // Not ready for activations() until init() succeeded.
+  RbfBasis() noexcept : centres_(Centres::Zero()), width_(Scalar(1)), inv_two_width_sq_(Scalar(0.5)) {}
+  // Throws std::invalid_argument for a width that is not finite and > 0 or centres not finite.
+  RbfBasis(const Centres& centres, Scalar width) {
+    if (!(width > Scalar(0)) || !std::isfinite(width))
+      throw std::invalid_argument("RbfBasis: width must be finite and > 0");
     if (!centres.allFinite()) throw std::invalid_argument("RbfBasis: centres must be finite");
-    inv_two_width_sq_ = 1.0 / (2.0 * width * width);
+    init(centres, width);
+  }
+
+  // The same without exceptions: false (and *this unchanged) for a bad width or centres.
+  bool init(const Centres& centres, Scalar width) noexcept {
+    if (!(width > Scalar(0)) || !std::isfinite(width) || !centres.allFinite()) return false;
+    centres_ = centres;
+    width_ = width;
+    inv_two_width_sq_ = Scalar(1) / (Scalar(2) * width * width);
+    progression_ = false;
     find_progression();
+    return true;
   }
 
   // The paper's layout: node j centred at (c_j, ..., c_j), c_j evenly spaced over [lo, hi]
   // (lo = -2, hi = 2 gives the paper's [-2 -1 0 1 2; -2 -1 0 1 2]).
-  static RbfBasis diagonal(double lo, double hi, double width) {
+  static Centres diagonal_centres(Scalar lo, Scalar hi) noexcept {
     Centres c;
     for (int j = 0; j < Nodes; ++j) {
-      const double cj = Nodes == 1 ? 0.5 * (lo + hi) : lo + (hi - lo) * static_cast<double>(j) / (Nodes - 1);
+      const Scalar cj = Nodes == 1 ? Scalar(0.5) * (lo + hi)
+                                   : lo + (hi - lo) * static_cast<Scalar>(j) / static_cast<Scalar>(Nodes - 1);
       c.col(j).setConstant(cj);
     }
-    return RbfBasis(c, width);
+    return c;
   }
+  static RbfBasis diagonal(Scalar lo, Scalar hi, Scalar width) { return RbfBasis(diagonal_centres(lo, hi), width); }
+  bool init_diagonal(Scalar lo, Scalar hi, Scalar width) noexcept { return init(diagonal_centres(lo, hi), width); }
 
   // Eq. (5), with the minus sign: Phi_j(x) = exp(-||x - c_j||^2 / (2 b^2)). Uses the
   // recurrence of the file comment when the centres allow it and x is not too far from them.
   void activations(const Input& x, Activation& phi) const noexcept {
     if (progression_) {
-      const double e0 = -(x - centres_.col(0)).squaredNorm() * inv_two_width_sq_;  // as activations_direct()
-      const double s1 = (x.array() - c0_).sum();
-      const double b = two_k_h_ * s1;
-      const double e_last = e0 + (Nodes - 1) * b + last_quadratic_;
+      const Scalar e0 = -(x - centres_.col(0)).squaredNorm() * inv_two_width_sq_;  // as activations_direct()
+      const Scalar s1 = (x.array() - c0_).sum();
+      const Scalar b = two_k_h_ * s1;
+      const Scalar e_last = e0 + static_cast<Scalar>(Nodes - 1) * b + last_quadratic_;
       if (e0 >= -kRecurrenceExponentLimit && e_last >= -kRecurrenceExponentLimit) {
-        double value = std::exp(e0);
-        double ratio = std::exp(b) * q_;  // Phi_1 / Phi_0 = r Q; Phi_(j+1) / Phi_j = r Q^(2j+1)
+        Scalar value = std::exp(e0);
+        Scalar ratio = std::exp(b) * q_;  // Phi_1 / Phi_0 = r Q; Phi_(j+1) / Phi_j = r Q^(2j+1)
         phi[0] = value;
         for (int j = 1; j < Nodes; ++j) {
           value *= ratio;
@@ -86,46 +109,46 @@ class RbfBasis {
   }
 
   const Centres& centres() const noexcept { return centres_; }
-  double width() const noexcept { return width_; }
+  Scalar width() const noexcept { return width_; }
   // True when the centres are (c_j, ..., c_j) with c_j = c_0 + j h (to a few ulps), so that
   // activations() may use the recurrence.
   bool uses_recurrence() const noexcept { return progression_; }
 
-  // Exponents below -limit make activations() evaluate the direct formula.
-  static constexpr double kRecurrenceExponentLimit = 40.0;
+  // Exponents below -limit make activations() evaluate the direct formula (precision.hpp).
+  static constexpr Scalar kRecurrenceExponentLimit = Precision<Scalar>::kRbfRecurrenceExponentLimit;
 
  private:
   void find_progression() noexcept {
     if (Nodes < 2) return;
-    const double c0 = centres_(0, 0);
-    const double h = (centres_(0, Nodes - 1) - c0) / (Nodes - 1);
-    const double tol = 4.0 * std::numeric_limits<double>::epsilon() * centres_.cwiseAbs().maxCoeff();
+    const Scalar c0 = centres_(0, 0);
+    const Scalar h = (centres_(0, Nodes - 1) - c0) / static_cast<Scalar>(Nodes - 1);
+    const Scalar tol = Scalar(4) * std::numeric_limits<Scalar>::epsilon() * centres_.cwiseAbs().maxCoeff();
     for (int j = 0; j < Nodes; ++j) {
       for (int i = 0; i < Inputs; ++i)
         if (centres_(i, j) != centres_(0, j)) return;
-      if (!(std::abs(centres_(0, j) - (c0 + j * h)) <= tol)) return;
+      if (!(std::abs(centres_(0, j) - (c0 + static_cast<Scalar>(j) * h)) <= tol)) return;
     }
-    const double k = inv_two_width_sq_;
-    const double kappa = k * Inputs * h * h;  // -ln Q
+    const Scalar k = inv_two_width_sq_;
+    const Scalar kappa = k * static_cast<Scalar>(Inputs) * h * h;  // -ln Q
     c0_ = c0;
-    two_k_h_ = 2.0 * k * h;
+    two_k_h_ = Scalar(2) * k * h;
     q_ = std::exp(-kappa);
-    q_squared_ = std::exp(-2.0 * kappa);
-    last_quadratic_ = -static_cast<double>((Nodes - 1) * (Nodes - 1)) * kappa;
+    q_squared_ = std::exp(Scalar(-2) * kappa);
+    last_quadratic_ = -static_cast<Scalar>((Nodes - 1) * (Nodes - 1)) * kappa;
     progression_ = true;
   }
 
   Centres centres_;
-  double width_;
-  double inv_two_width_sq_;
+  Scalar width_;
+  Scalar inv_two_width_sq_;
   bool progression_ = false;
-  double c0_ = 0.0, two_k_h_ = 0.0, q_ = 1.0, q_squared_ = 1.0, last_quadratic_ = 0.0;
+  Scalar c0_ = Scalar(0), two_k_h_ = Scalar(0), q_ = Scalar(1), q_squared_ = Scalar(1), last_quadratic_ = Scalar(0);
 };
 
 // Eq. (4) without the approximation error: the network output W_hat^T Phi.
-template <int Nodes>
-inline double rbf_output(const Eigen::Matrix<double, Nodes, 1>& weights,
-                         const Eigen::Matrix<double, Nodes, 1>& phi) noexcept {
+template <int Nodes, class Scalar>
+inline Scalar rbf_output(const Eigen::Matrix<Scalar, Nodes, 1>& weights,
+                         const Eigen::Matrix<Scalar, Nodes, 1>& phi) noexcept {
   return weights.dot(phi);
 }
 
