@@ -49,7 +49,7 @@ static_assert(sizeof(mrm_jc_signals) == sizeof(mrm::BasicJointSignals<Real>) &&
 
 State* ready_state(mrm_jc_controller* c) noexcept {
   if (!c) return nullptr;
-  State* st = std::launder(reinterpret_cast<State*>(c->storage.bytes));
+  State* st = std::launder(reinterpret_cast<State*>(c->bytes));
   return st->tag == kReady ? st : nullptr;
 }
 
@@ -83,13 +83,13 @@ mrm::GainCheck set_up(State& st, const mrm_jc_config& c, bool& bad_config) noexc
       return (new (&st.nn_itsmc) mrm::NnItsmcJoint<Real>())->init(cc::from_c(c.law.nn_itsmc.gains), options);
     }
     case MRM_JC_PID_SMC: {
-      mrm::Switching switching;
+      mrm::Switching switching = mrm::Switching::sign;
       if (const mrm::GainCheck p = cc::from_c(c.switching, switching)) return p;
       bad_config = false;
       return (new (&st.pid_smc) mrm::PidSmcJoint<Real>())->init(cc::from_c(c.law.pid_smc), switching);
     }
     case MRM_JC_NFTSMC: {
-      mrm::Switching switching;
+      mrm::Switching switching = mrm::Switching::sign;
       if (const mrm::GainCheck p = cc::from_c(c.switching, switching)) return p;
       bad_config = false;
       return (new (&st.nftsmc) mrm::NftsmcJoint<Real>())->init(cc::from_c(c.law.nftsmc), switching);
@@ -110,7 +110,7 @@ mrm_jc_status mrm_jc_init(mrm_jc_controller* controller, const mrm_jc_config* co
   MRM_REALTIME_VIOLATION_FOR_TESTS();
   if (problem) *problem = {"", "", ""};
   if (!controller) return fail(MRM_JC_NOT_READY, {"controller", "a controller to initialise (not NULL)", ""}, problem);
-  State* st = new (controller->storage.bytes) State();  // not ready until the end
+  State* st = new (controller->bytes) State();  // not ready until the end
   if (!config) return fail(MRM_JC_BAD_CONFIG, {"config", "a config (not NULL)", ""}, problem);
   if (config->abi_version != MRM_JC_ABI_VERSION)
     return fail(MRM_JC_BAD_CONFIG, {"abi_version", "MRM_JC_ABI_VERSION of this library's header", ""}, problem);

@@ -1,15 +1,12 @@
-// The host's nn_itsmc JointController: NnItsmcJoint<double> (nn_itsmc.hpp) behind the virtual
-// interface, and the explicit instantiation of the double law.
+// The host's nn_itsmc JointController: NnItsmcJoint<double> (nn_itsmc.hpp, instantiated in
+// nn_itsmc_law.cpp) behind the virtual interface.
 #include <stdexcept>
 #include <string>
 
 #include "../realtime_violation.hpp"
-#include "mrm/controllers/command.hpp"
 #include "mrm/controllers/nn_itsmc.hpp"
 
 namespace mrm {
-
-template class NnItsmcJoint<double>;
 
 NnItsmcJointController::NnItsmcJointController(const NnItsmcGains& gains, const NnItsmcOptions& options)
     : gains_(gains) {

@@ -135,15 +135,19 @@ typedef struct mrm_jc_problem {
 } mrm_jc_problem;
 
 /* The controller's state, owned by the caller (a static or a stack variable; no heap). Opaque:
- * only this library reads or writes it. 1 KiB holds every law in double with room to spare
- * (the implementation checks it at compile time). */
+ * only this library reads or writes it. 1 KiB holds every law in double with room to spare,
+ * aligned to 16 bytes for the fixed-size vectors of the laws' state (the implementation checks
+ * both at compile time). */
 #define MRM_JC_STORAGE_BYTES 1024
+#if defined(__cplusplus)
+#define MRM_JC_ALIGN16 alignas(16)
+#elif defined(__STDC_VERSION__) && __STDC_VERSION__ >= 201112L
+#define MRM_JC_ALIGN16 _Alignas(16)
+#else
+#define MRM_JC_ALIGN16 __attribute__((aligned(16))) /* C99 with GCC or Clang */
+#endif
 typedef struct mrm_jc_controller {
-  union {
-    double align_double; /* alignment for the state's doubles and 16-byte vectors of the host */
-    long double align_long_double;
-    unsigned char bytes[MRM_JC_STORAGE_BYTES];
-  } storage;
+  MRM_JC_ALIGN16 unsigned char bytes[MRM_JC_STORAGE_BYTES];
 } mrm_jc_controller;
 
 /* Validates `config` and sets the controller up (states at zero). On MRM_JC_BAD_GAIN or

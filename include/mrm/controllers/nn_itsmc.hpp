@@ -32,6 +32,7 @@
 #include <cmath>
 #include <limits>
 
+#include "mrm/controllers/command.hpp"
 #include "mrm/controllers/gains.hpp"
 #include "mrm/controllers/joint_controller.hpp"
 #include "mrm/controllers/nn_itsmc_parts.hpp"
@@ -169,7 +170,7 @@ class NnItsmcJointController final : public JointController {
   NnItsmcJoint<double> joint_;
 };
 
-// ---- NnItsmcJoint's definitions (instantiated for double in nn_itsmc.cpp) --------------------
+// ---- NnItsmcJoint's definitions (instantiated for double in nn_itsmc_law.cpp) --------------------
 
 template <class Scalar>
 GainCheck NnItsmcJoint<Scalar>::init(const NnItsmcGains& gains, const NnItsmcOptions& options) noexcept {

@@ -145,11 +145,48 @@ class RbfBasis {
   Scalar c0_ = Scalar(0), two_k_h_ = Scalar(0), q_ = Scalar(1), q_squared_ = Scalar(1), last_quadratic_ = Scalar(0);
 };
 
-// Eq. (4) without the approximation error: the network output W_hat^T Phi.
+namespace rbf_detail {
+
+// The sum of a[Start .. Start + 2 Length) taken as two lanes, lane l holding the elements
+// Start + l, Start + l + 2, ...: the lanes of the halves are added, recursively (halves of
+// floor(Length/2) and the rest).
+template <int Start, int Length, class Scalar>
+inline void lane_sums(const Scalar* a, Scalar& lane0, Scalar& lane1) noexcept {
+  if constexpr (Length == 1) {
+    lane0 = a[Start];
+    lane1 = a[Start + 1];
+  } else {
+    constexpr int half = Length / 2;
+    Scalar l0, l1, r0, r1;
+    lane_sums<Start, half>(a, l0, l1);
+    lane_sums<Start + 2 * half, Length - half>(a, r0, r1);
+    lane0 = l0 + r0;
+    lane1 = l1 + r1;
+  }
+}
+
+}  // namespace rbf_detail
+
+// Eq. (4) without the approximation error: the network output W_hat^T Phi, summed in one fixed
+// order on every processor: the products in two lanes (even and odd indices, pairs of pairs
+// added first), the lanes added, then the odd one out. That is the order Eigen's SSE2 dot product
+// has on the x86-64 host (the host's results are the ones it always had), written out so that
+// the same sum comes out of a scalar Cortex-M and of a host that vectorises otherwise (AVX): the
+// Cortex-M7's double firmware then equals the host bit for bit (docs/embedded.md).
 template <int Nodes, class Scalar>
 inline Scalar rbf_output(const Eigen::Matrix<Scalar, Nodes, 1>& weights,
                          const Eigen::Matrix<Scalar, Nodes, 1>& phi) noexcept {
-  return weights.dot(phi);
+  Scalar products[Nodes];
+  for (int j = 0; j < Nodes; ++j) products[j] = weights[j] * phi[j];
+  if constexpr (Nodes == 1) {
+    return products[0];
+  } else {
+    Scalar lane0, lane1;
+    rbf_detail::lane_sums<0, Nodes / 2>(products, lane0, lane1);
+    Scalar sum = lane0 + lane1;
+    if constexpr (Nodes % 2 == 1) sum = sum + products[Nodes - 1];
+    return sum;
+  }
 }
 
 }  // namespace mrm

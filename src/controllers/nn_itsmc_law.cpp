@@ -1,11 +1,14 @@
-// NnItsmcGains: its fields, the paper's values and the check of a set of gains. Compiled for the
-// host and for the firmware (no allocation, no exceptions here).
+// NnItsmcGains (its fields, the paper's values, the check of a set of gains) and the double
+// instantiation of the law, NnItsmcJoint<double>. Compiled for the host and for the firmware (no
+// allocation, no exceptions here).
 #include <cmath>
 #include <limits>
 
 #include "mrm/controllers/nn_itsmc.hpp"
 
 namespace mrm {
+
+template class NnItsmcJoint<double>;
 
 namespace {
 
