@@ -154,7 +154,31 @@ std::string summary_json_text(const RunSummary& s, const Simulator& sim) {
   return j.dump(2) + "\n";
 }
 
-RunSummary write_run(Simulator& sim, OutputTransaction& out, const std::string& prefix) {
+namespace {
+// Two sinks fed the same rows.
+class TeeSink final : public TrajectorySink {
+ public:
+  TeeSink(TrajectorySink& a, TrajectorySink& b) : a_(a), b_(b) {}
+  void begin(const Simulator& sim) override {
+    a_.begin(sim);
+    b_.begin(sim);
+  }
+  void row(const Simulator& sim) override {
+    a_.row(sim);
+    b_.row(sim);
+  }
+  void end(const Simulator& sim) override {
+    a_.end(sim);
+    b_.end(sim);
+  }
+
+ private:
+  TrajectorySink& a_;
+  TrajectorySink& b_;
+};
+}  // namespace
+
+RunSummary write_run(Simulator& sim, OutputTransaction& out, const std::string& prefix, TrajectorySink* also) {
   const std::string trajectory = prefix + "trajectory.csv";
   RunSummary summary;
   {
@@ -165,7 +189,12 @@ RunSummary write_run(Simulator& sim, OutputTransaction& out, const std::string& 
     } catch (const std::runtime_error&) {
       throw std::runtime_error("cannot write " + out.dir() + "/" + trajectory + ": " + std::strerror(errno));
     }
-    summary = sim.run(writer.get());
+    if (also) {
+      TeeSink tee(*writer, *also);
+      summary = sim.run(&tee);
+    } else {
+      summary = sim.run(writer.get());
+    }
     if (!writer->ok()) throw std::runtime_error("could not write " + out.dir() + "/" + trajectory);
   }
   out.write_text(prefix + "summary.json", summary_json_text(summary, sim));

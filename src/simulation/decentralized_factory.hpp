@@ -2,7 +2,8 @@
 // The shape every decentralized controller's factory shares: per-joint gains start from the
 // spec's preset (the defaults, or the paper's values) with each module's own motor (rotor inertia, gear ratio), the
 // scenario's `controller.gains` override them, the controller reads its options, unknown names are rejected, every
-// joint's gains are validated (InputError at the overriding entry), and one JointController is built per module.
+// joint's gains are validated (InputError at the overriding entry), and one JointController is built per module. The
+// firmware's configs (firmware_config.hpp) are read by the same function, read_decentralized().
 #include <memory>
 #include <vector>
 
@@ -13,22 +14,41 @@
 
 namespace mrm {
 
-// read_options(GainReader&) -> Options; make_joint(const Gains&, const Options&) -> unique_ptr<JointController>.
-template <class Gains, class ReadOptions, class MakeJoint>
-std::unique_ptr<ArmController> make_decentralized(const ControllerSpec& spec, const ControllerContext& ctx,
-                                                  const char* type, ReadOptions read_options, MakeJoint make_joint) {
+// One law's per-joint gains and its options, as the factory reads and checks them.
+template <class Gains, class Options>
+struct LawSetup {
+  std::vector<Gains> gains;  // one per joint
+  Options options;
+};
+
+// read_options(GainReader&) -> Options; finish(Gains&, const Options&) -> GainCheck runs on each
+// joint's gains after validate(): it may convert a gain (a switching gain's unit) and report a
+// problem (the firmware's precision), which becomes an InputError at the gain's entry.
+template <class Gains, class ReadOptions, class Finish>
+auto read_decentralized(const ControllerSpec& spec, const ControllerContext& ctx, const char* type,
+                        ReadOptions read_options, Finish finish) {
   require_reference(spec, ctx.has_reference);
   const int n = ctx.model.dof();
   GainReader reader(spec, type, n);
-  std::vector<Gains> gains = preset_with_module_motor<Gains>(spec, ctx.model);
-  reader.apply(Gains::fields(), gains);
-  const auto options = read_options(reader);
+  LawSetup<Gains, decltype(read_options(reader))> setup{preset_with_module_motor<Gains>(spec, ctx.model), {}};
+  reader.apply(Gains::fields(), setup.gains);
+  setup.options = read_options(reader);
   reader.reject_unknown();
   for (int i = 0; i < n; ++i)
-    if (const GainProblem p = gains[static_cast<std::size_t>(i)].validate()) reader.fail(p, i);
+    if (const GainProblem p = setup.gains[static_cast<std::size_t>(i)].validate()) reader.fail(p, i);
+  for (int i = 0; i < n; ++i)
+    if (const GainCheck c = finish(setup.gains[static_cast<std::size_t>(i)], setup.options))
+      reader.fail(to_problem(c), i);
+  return setup;
+}
+
+// One JointController per module from a setup: make_joint(const Gains&, const Options&) ->
+// unique_ptr<JointController>.
+template <class Setup, class MakeJoint>
+std::unique_ptr<ArmController> make_decentralized(const Setup& setup, MakeJoint make_joint) {
   std::vector<std::unique_ptr<JointController>> joints;
-  joints.reserve(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) joints.push_back(make_joint(gains[static_cast<std::size_t>(i)], options));
+  joints.reserve(setup.gains.size());
+  for (const auto& g : setup.gains) joints.push_back(make_joint(g, setup.options));
   return std::make_unique<DecentralizedController>(std::move(joints));
 }
 

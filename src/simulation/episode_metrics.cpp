@@ -17,6 +17,8 @@ const char* to_string(DivergenceCause cause) noexcept {
       return "plant: singular";
     case DivergenceCause::speed_limit:
       return "joint speed beyond simulation.max_speed";
+    case DivergenceCause::controller_failed:
+      return "the controller gave no command (ControlStatus::failed)";
   }
   return "";
 }
@@ -33,6 +35,8 @@ const char* divergence_cause_name(DivergenceCause cause) noexcept {
       return "plant_singular";
     case DivergenceCause::speed_limit:
       return "speed_limit";
+    case DivergenceCause::controller_failed:
+      return "controller_failed";
   }
   return "none";
 }

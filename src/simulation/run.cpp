@@ -11,24 +11,26 @@ std::unique_ptr<ArmController> make_scenario_controller(const Scenario& scenario
 }
 
 namespace {
-std::unique_ptr<Simulator> build(const Scenario& scenario) {
-  return std::make_unique<Simulator>(scenario, make_scenario_controller(scenario));
+std::unique_ptr<Simulator> build(const Scenario& scenario, const ControllerWrap& wrap) {
+  std::unique_ptr<ArmController> controller = make_scenario_controller(scenario);
+  return std::make_unique<Simulator>(scenario, wrap ? wrap(std::move(controller)) : std::move(controller));
 }
 }  // namespace
 
 std::unique_ptr<Simulator> make_simulator(const Scenario& scenario, const std::string& controller_type,
-                                          const SourceLocation& where) {
-  if (controller_type.empty() || controller_type == scenario.controller.type) return build(scenario);
-  ControllerSpec spec;
-  spec.type = controller_type;
-  spec.where = where;
-  return make_simulator(scenario, spec);
+                                          const SourceLocation& where, const ControllerWrap& wrap) {
+  if (controller_type.empty() || controller_type == scenario.controller.type) return build(scenario, wrap);
+  Scenario other = scenario;
+  other.controller = ControllerSpec{};
+  other.controller.type = controller_type;
+  other.controller.where = where;
+  return build(other, wrap);
 }
 
 std::unique_ptr<Simulator> make_simulator(const Scenario& scenario, const ControllerSpec& controller) {
   Scenario other = scenario;
   other.controller = controller;
-  return build(other);
+  return build(other, {});
 }
 
 }  // namespace mrm

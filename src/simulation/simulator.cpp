@@ -148,10 +148,11 @@ RunSummary Simulator::run(TrajectorySink* sink) {
     record(summary);
     ++instants;
     if (sink && k_ % every == 0) sink->row(*this);
-    if (cs == ControlStatus::non_finite) {
+    if (cs == ControlStatus::non_finite || cs == ControlStatus::failed) {
       summary.diverged = true;
       summary.diverged_at = t_;
-      summary.diverged_cause = DivergenceCause::controller_non_finite;
+      summary.diverged_cause =
+          cs == ControlStatus::non_finite ? DivergenceCause::controller_non_finite : DivergenceCause::controller_failed;
       break;
     }
     if (k_ == periods) break;

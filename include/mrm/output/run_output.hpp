@@ -68,6 +68,8 @@ std::string summary_json_text(const RunSummary& summary, const Simulator& sim);
 // Runs `sim` and writes PREFIX/trajectory.csv and PREFIX/summary.json into the transaction
 // (prefix "" or ending in '/'); `simulate` and studies write their runs here. Messages name
 // out.dir(), not the staging directory. Throws std::runtime_error when a file cannot be written.
-RunSummary write_run(Simulator& sim, OutputTransaction& out, const std::string& prefix = "");
+// `also` (may be null) receives the same rows as the trajectory file.
+RunSummary write_run(Simulator& sim, OutputTransaction& out, const std::string& prefix = "",
+                     TrajectorySink* also = nullptr);
 
 }  // namespace mrm

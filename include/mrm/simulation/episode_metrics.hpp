@@ -22,8 +22,10 @@ enum class DivergenceCause : int {
   plant_non_finite = 2,       // the integrator met a non-finite state or torque
   plant_singular = 3,         // the dynamics could not be solved
   speed_limit = 4,            // |dq| beyond simulation.max_speed, or a non-finite position
+  controller_failed = 5,      // the controller gave no command (ControlStatus::failed: e.g. an
+                              // emulated joint module that stopped answering; its owner says why)
 };
-inline constexpr int kDivergenceCauseCount = 5;
+inline constexpr int kDivergenceCauseCount = 6;
 
 // The message for a cause (summary.json's diverged_reason, the CLI's line), e.g.
 // "the controller produced a non-finite command"; "" for none.

@@ -7,7 +7,9 @@
 //   actuate   : what the actuators apply at t_k (saturation, faults), for the record
 //   record    : statistics at every instant, a trajectory row every `output.every` periods
 //   integrate : the plant advances `substeps` RK4 (or semi-implicit Euler) steps with u_k held
-// Divergence (a non-finite state or |dq| > max_speed) ends the run cleanly with diverged = true.
+// Divergence (a non-finite state or |dq| > max_speed) ends the run cleanly with diverged = true;
+// so does a controller that gives no command (ControlStatus::failed, e.g. an emulated module
+// that stopped answering: its owner reports why).
 // After construction, run() allocates nothing per step (the sink may buffer its output).
 //
 // Step by step (for torques computed outside, e.g. in Python): reset() puts the simulator at
