@@ -161,6 +161,43 @@ add_custom_command(OUTPUT ${MRM_BASH_COMPLETION}
   DEPENDS mrm-ftc COMMENT "Generating the bash completion of mrm-ftc" VERBATIM)
 add_custom_target(mrm_bash_completion ALL DEPENDS ${MRM_BASH_COMPLETION})
 
+# The joint modules' firmware (firmware/, docs/embedded.md): built with the ARM cross toolchain as
+# an ExternalProject into BUILD/share/mrm/firmware (where mrm-ftc pil and replay find it), when
+# arm-none-eabi-gcc is installed (scripts/install_deps.sh installs it); without it the host build
+# goes on and the firmware's tests are not registered.
+option(MRM_BUILD_FIRMWARE "Build the joint modules' firmware when the ARM cross toolchain is found" ON)
+set(MRM_FIRMWARE_DIR ${CMAKE_BINARY_DIR}/share/mrm/firmware)
+set(MRM_HAVE_FIRMWARE OFF)
+if(MRM_BUILD_FIRMWARE)
+  find_program(MRM_ARM_GCC arm-none-eabi-gcc)
+  find_program(MRM_QEMU_ARM qemu-system-arm)
+  if(MRM_ARM_GCC)
+    include(ExternalProject)
+    set(fw_launcher)
+    if(CMAKE_CXX_COMPILER_LAUNCHER)
+      set(fw_launcher -DCMAKE_C_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+                      -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER})
+    endif()
+    ExternalProject_Add(mrm_firmware
+      SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/firmware
+      BINARY_DIR ${CMAKE_BINARY_DIR}/firmware
+      CMAKE_ARGS -DCMAKE_TOOLCHAIN_FILE=${CMAKE_CURRENT_SOURCE_DIR}/cmake/arm-none-eabi.cmake
+                 -DMRM_FIRMWARE_OUTPUT_DIR=${MRM_FIRMWARE_DIR} ${fw_launcher}
+      BUILD_ALWAYS ON
+      INSTALL_COMMAND ""
+      USES_TERMINAL_BUILD OFF)
+    set(MRM_HAVE_FIRMWARE ON)
+    if(NOT MRM_QEMU_ARM)
+      message(WARNING "qemu-system-arm not found: the firmware is built but its replay and PIL tests are not run "
+                      "(scripts/install_deps.sh installs qemu-system-arm)")
+    endif()
+  else()
+    message(WARNING "arm-none-eabi-gcc not found: the joint modules' firmware and its tests are skipped "
+                    "(scripts/install_deps.sh installs gcc-arm-none-eabi, libnewlib-arm-none-eabi, "
+                    "libstdc++-arm-none-eabi-newlib and qemu-system-arm)")
+  endif()
+endif()
+
 # The Python module: Debian's interpreter and its pybind11 (python3-pybind11, pybind11-dev).
 if(MRM_BUILD_PYTHON)
   if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)

@@ -6,7 +6,7 @@ cmake_minimum_required(VERSION 3.25)
 # include) otherwise. C headers (*.h, the C interface) are checked the same way, and may include only
 # C headers: other *.h of the allowed layers and <NAME.h> system headers. The layers and what
 # each may use (docs/architecture.md):
-set(layers core controllers multibody plant simulation io output campaign tuning study)
+set(layers core controllers multibody plant simulation io output campaign tuning study pil)
 set(below_core "")
 set(below_controllers "")
 set(below_multibody core)
@@ -17,6 +17,7 @@ set(below_output core controllers multibody plant simulation)
 set(below_campaign core controllers multibody plant simulation io output)
 set(below_tuning core controllers multibody plant simulation io output campaign)
 set(below_study core controllers multibody plant simulation io output)
+set(below_pil core controllers multibody plant simulation output)
 # Third-party headers by library (an #include <...> that matches none of these is the C++ or the
 # C library's, or the operating system's, and is allowed everywhere).
 set(lib_eigen "^Eigen/")
@@ -39,6 +40,7 @@ set(uses_output eigen fmt json)
 set(uses_campaign eigen fmt json boost)
 set(uses_tuning eigen fmt json boost pagmo)
 set(uses_study eigen fmt json)
+set(uses_pil eigen fmt json)
 if(NOT ROOT)
   message(FATAL_ERROR "usage: cmake -DROOT=SOURCE_DIR -P check_layers.cmake")
 endif()

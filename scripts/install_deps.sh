@@ -1,12 +1,15 @@
 #!/usr/bin/env bash
 # Installs the Debian packages mrm-ftc needs that are not installed yet (apt-get; root or sudo).
+# The last four are the joint modules' firmware (docs/embedded.md): the ARM cross compiler with
+# newlib and its C++ library, and QEMU's Cortex-M machines.
 set -euo pipefail
 packages=(build-essential cmake pkg-config libeigen3-dev libyaml-cpp-dev libmuparser-dev libcli11-dev
           nlohmann-json3-dev libfmt-dev googletest libgtest-dev libgmock-dev libbenchmark-dev libmujoco-dev liburdfdom-dev
           libboost-math-dev libpagmo-dev libopenmpi-dev openmpi-bin
           python3 python3-matplotlib python3-numpy
           python3-dev pybind11-dev python3-pybind11 python3-pytest python3-pandas python3-yaml
-          clang-14 libclang-rt-14-dev clang-format-14 clang-tidy-14)
+          clang-14 libclang-rt-14-dev clang-format-14 clang-tidy-14
+          gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
