@@ -61,7 +61,7 @@ target_compile_options(mrm_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror
 #   mrm::controllers  the joint-controller interfaces and the paper's laws: Eigen alone
 #   mrm::sim          multibody, plant (muParser for expressions), simulation
 #   mrm::io           every file loader (yaml-cpp, urdfdom)
-#   mrm::experiments  output, campaign, study (nlohmann-json, Boost.Math)
+#   mrm::experiments  output, campaign, study, pil (nlohmann-json, Boost.Math)
 #   mrm::tuning       tuning (pagmo2: its libraries' static data cost every program that links
 #                     them ~65 ms CPU at start-up, so mrm-ftc leaves them to mrm-ftc-tune)
 #   mrm::mrm          all of them
@@ -95,7 +95,7 @@ mrm_add_layer(mrm_sim sim multibody plant simulation)
 target_link_libraries(mrm_sim PUBLIC mrm_core mrm_controllers Eigen3::Eigen PRIVATE muparser::muparser fmt::fmt)
 mrm_add_layer(mrm_io io io)
 target_link_libraries(mrm_io PUBLIC mrm_sim PRIVATE yaml-cpp urdfdom::urdfdom_model Boost::headers fmt::fmt)
-mrm_add_layer(mrm_experiments experiments output campaign study)
+mrm_add_layer(mrm_experiments experiments output campaign study pil)
 target_link_libraries(mrm_experiments PUBLIC mrm_io PRIVATE nlohmann_json::nlohmann_json Boost::headers fmt::fmt)
 mrm_add_layer(mrm_tuning tuning tuning)
 target_link_libraries(mrm_tuning PUBLIC mrm_experiments
@@ -133,7 +133,8 @@ endforeach()
 # start, 1.5 % of a 4 s campaign; tests check mrm-ftc does not need libpagmo). mrm-ftc-tune is
 # the same command line with the tuning layer linked and `tune` run in process.
 add_library(mrm_cli_commands OBJECT app/commands/simulate.cpp app/commands/validate.cpp
-            app/commands/export_mjcf.cpp app/commands/run_scenario.cpp app/commands/reproduce.cpp
+            app/commands/export_mjcf.cpp app/commands/export_firmware.cpp app/commands/replay.cpp
+            app/commands/pil.cpp app/commands/run_scenario.cpp app/commands/reproduce.cpp
             app/commands/campaign.cpp app/commands/progress.cpp app/commands/completion.cpp
             app/commands/argument_check.cpp)
 target_link_libraries(mrm_cli_commands PUBLIC mrm_experiments CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt

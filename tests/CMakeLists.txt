@@ -121,6 +121,18 @@ if(NOT MRM_ONLY_THREADED_TESTS)
   endif()
 endif()
 
+# The joint modules' firmware in the emulator (tests/firmware/, docs/embedded.md): the replay's
+# agreement, a 1 s processor-in-the-loop episode, bad input, no emulator outliving the run, a
+# module that stops answering. Only with the firmware built and QEMU installed.
+if(MRM_HAVE_FIRMWARE AND MRM_QEMU_ARM AND NOT MRM_ONLY_THREADED_TESTS)
+  foreach(check replay pil bad_input no_orphans timeout)
+    add_test(NAME firmware_${check}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/firmware/${check}_check.sh $<TARGET_FILE:mrm-ftc>
+                     ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/firmware_${check}_scratch)
+    set_tests_properties(firmware_${check} PROPERTIES TIMEOUT 600 ENVIRONMENT "MRM_FIRMWARE_DIR=${MRM_FIRMWARE_DIR}")
+  endforeach()
+endif()
+
 # The layer check passes on the tree and fails on deliberate violations (an upward include, a
 # library the layer does not link, a file outside the layers).
 add_test(NAME layer_check_red COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layer_check_red.sh ${PROJECT_SOURCE_DIR}

@@ -48,6 +48,9 @@ inline CLI::Validator non_negative_integer() {
 std::unique_ptr<Command> simulate_command();
 std::unique_ptr<Command> validate_command();
 std::unique_ptr<Command> export_mjcf_command();
+std::unique_ptr<Command> export_firmware_command();
+std::unique_ptr<Command> replay_command();
+std::unique_ptr<Command> pil_command();
 std::unique_ptr<Command> reproduce_command();
 std::unique_ptr<Command> campaign_command();
 std::unique_ptr<Command> tune_command();

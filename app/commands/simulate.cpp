@@ -1,11 +1,20 @@
-// `mrm-ftc simulate SCENARIO --out DIR [--controller TYPE]`: one run, DIR/trajectory.csv and
-// DIR/summary.json written as one transaction.
+// `mrm-ftc simulate SCENARIO --out DIR [--controller TYPE] [--record-signals]`: one run,
+// DIR/trajectory.csv and DIR/summary.json written as one transaction; with --record-signals also
+// DIR/signals/joint_I.bin, every control period's signals and command of each joint (what the
+// firmware's replay reads: docs/embedded.md).
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "command.hpp"
+#include "mrm/io/scenario_file.hpp"
+#include "mrm/output/run_output.hpp"
+#include "mrm/pil/signal_trace.hpp"
 #include "mrm/simulation/controller_factory.hpp"
+#include "mrm/simulation/firmware_config.hpp"
+#include "mrm/simulation/run.hpp"
 #include "run_scenario.hpp"
 
 namespace mrm::app {
@@ -24,13 +33,40 @@ class Simulate final : public Command {
     c->add_option("--controller", controller_,
                   "Run this controller type with its default gains instead (" + controller_type_list() + ")")
         ->type_name("TYPE");
+    c->add_flag(
+        "--record-signals", record_,
+        "Also write DIR/signals/joint_I.bin: each joint's signals and command every period (for mrm-ftc replay)");
     c->footer("Example: mrm-ftc simulate scenarios/paper_fault.yaml --out out/fault --controller nn_itsmc");
     return c;
   }
 
   int run() override {
-    PreparedRun p = prepare_run(scenario_, controller_);
-    const RunSummary summary = execute_run(p, out_dir_);
+    PreparedRun p;
+    pil::SignalRecorder* recorder = nullptr;
+    if (record_) {
+      const Scenario scenario = load_scenario_file(scenario_);
+      const long periods = std::lround(scenario.simulation.duration / scenario.simulation.control_period);
+      p.sim = make_simulator(
+          scenario, controller_, {"command line", 0, "--controller"}, [&](std::unique_ptr<ArmController> c) {
+            auto r = std::make_unique<pil::SignalRecorder>(std::move(c), periods, scenario.simulation.control_period,
+                                                           "", std::vector<mrm_jc_config>{});
+            recorder = r.get();
+            return r;
+          });
+      // The modules' configs, when the controller has a firmware form (in the host's precision).
+      const std::string& type = p.scenario().controller.type;
+      const auto firmware_types = firmware_controller_types();
+      recorder->set_controller(type,
+                               std::find(firmware_types.begin(), firmware_types.end(), type) != firmware_types.end()
+                                   ? firmware_configs(p.scenario(), 8)
+                                   : std::vector<mrm_jc_config>{});
+    } else {
+      p = prepare_run(scenario_, controller_);
+    }
+    OutputTransaction out(out_dir_);
+    const RunSummary summary = write_run(*p.sim, out);
+    if (recorder) recorder->write(out, "signals/");
+    out.commit();
     fmt::print("{}: {} on {} ({} joints), {} periods of {} s, wall {:.3f} s\n", scenario_, p.scenario().controller.type,
                p.scenario().model.name, p.scenario().model.dof(), summary.steps, p.scenario().simulation.control_period,
                summary.wall_time_s);
@@ -38,7 +74,8 @@ class Simulate final : public Command {
       for (std::size_t i = 0; i < summary.joints.size(); ++i)
         fmt::print("  joint {}: rmse {:.3e} rad, max |e| {:.3e} rad, max |tau| {:.3f} N m\n", i + 1,
                    summary.joints[i].rmse, summary.joints[i].max_abs_error, summary.joints[i].max_abs_tau);
-    fmt::print("  wrote {}/trajectory.csv and {}/summary.json\n", out_dir_, out_dir_);
+    fmt::print("  wrote {}/trajectory.csv and {}/summary.json{}\n", out_dir_, out_dir_,
+               recorder ? fmt::format(" and {}/signals/joint_*.bin", out_dir_) : "");
     if (summary.diverged) {
       fmt::print(stderr, "{}: diverged at t = {} s ({})\n", scenario_, summary.diverged_at, summary.diverged_reason());
       return kExitDiverged;
@@ -48,6 +85,7 @@ class Simulate final : public Command {
 
  private:
   std::string scenario_, out_dir_, controller_;
+  bool record_ = false;
 };
 
 }  // namespace
