@@ -125,7 +125,7 @@ endif()
 # agreement, a 1 s processor-in-the-loop episode, bad input, no emulator outliving the run, a
 # module that stops answering. Only with the firmware built and QEMU installed.
 if(MRM_HAVE_FIRMWARE AND MRM_QEMU_ARM AND NOT MRM_ONLY_THREADED_TESTS)
-  foreach(check replay pil bad_input no_orphans timeout)
+  foreach(check replay pil bad_input no_orphans timeout figures)
     add_test(NAME firmware_${check}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/firmware/${check}_check.sh $<TARGET_FILE:mrm-ftc>
                      ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/firmware_${check}_scratch)
