@@ -206,9 +206,37 @@ def main():
         w("**Cortex-M7, double: not every command equals the host's** (table); the per-second growth of the")
         w("difference is in each `replay.json` (`max_abs_difference_per_second_Nm`).")
     w("")
-    w("**Cortex-M4F, float**: the difference from the host's double is float's rounding carried through the")
-    w("laws' states; against the same law computed in float on the host (last column) what is left is the two")
-    w("libms and compilers (newlib's M4F multilib uses the older fdlibm `expf`, about 1 ulp from glibc's).")
+    w("**Cortex-M4F, float**: against the same law computed in float on the host (last column) what is left")
+    w("is the two libms and compilers (newlib's M4F multilib uses the older fdlibm `expf`, about 1 ulp from")
+    w("glibc's). The difference from the host's double is float itself, and how it grows over a trace")
+    w("depends on the law. The worst joint's largest difference within the given second of the trace, N m:")
+    w("")
+    secs = [0, 4, 9, 14, 19]
+    w("| scenario | controller | " + " | ".join(f"second {k + 1}" for k in secs) + " |")
+    w("|---|---|" + "---:|" * len(secs))
+    for s_, sname in SCENARIOS.items():
+        for c in CONTROLLERS:
+            m4 = [rep[k] for k in rep if k[0] == s_ and k[1] == c and k[3] == "m4f"]
+            if not m4:
+                continue
+            per = [r["agreement"]["max_abs_difference_per_second_Nm"] for r in m4]
+            cells = [g(max(p[k] for p in per if k < len(p))) if any(k < len(p) for p in per) else "" for k in secs]
+            w(f"| {sname} | {c} | " + " | ".join(cells) + " |")
+    w("")
+    w("How to read it. pid_smc and nftsmc switch with sign(s): where the host's s is within float's rounding")
+    w("of zero the float law may take the other sign, and the command differs by the whole switching step for")
+    w("that period, in isolated periods (`replay.csv` of each joint shows them); the largest difference per")
+    w("second does not grow. pd_jtf has no such switch and stays at float's rounding. nn_itsmc's difference")
+    w("grows over the trace. It has states that integrate every period (the integral of eq. (9), the")
+    w("super-twisting term, the adaptive weights, the observer), and in this open-loop replay nothing pulls")
+    w("the float law's states back: the recorded signals are the double law's closed loop, not the float")
+    w("law's. Which of these states carries the growth has not been traced. It is float without feedback, not")
+    w("the firmware: the float law on the host drifts the same way (last column of the first table). In the")
+    plain = [j["q_difference_max_abs_rad"] for n, p in pil.items() if n in ("fault_m4f", "no_fault_m4f") for j in p["joints"]]
+    w("closed loop the plant answers the float commands and the feedback removes the drift: see the PIL")
+    w(f"table below, where the M4F's joint angles stay within {g(max(plain)) if plain else '?'} rad of the host's double run. A module")
+    w("whose command must follow an external trajectory open loop would want compensated (Kahan) sums in")
+    w("these integrators; that is not done here.")
     w("")
     w("## Processor-in-the-loop")
     w("")
@@ -251,6 +279,22 @@ def main():
     w("last command; its next update gets the time since its last one as dt. `panda_fault_m4f` is")
     w("`scenarios/panda_fault.yaml`: seven emulated Cortex-M4F, one per joint of the Panda.")
     w("")
+    base = pil.get("fault_m4f")
+    variants = [n for n in pil if n.startswith("fault_m4f_")]
+    if base and variants:
+        w("What the computation delay and lost frames do to tracking on the paper's fault scenario (M4F): each")
+        w("joint's RMSE relative to the M4F PIL run without them, and the largest tracking error:")
+        w("")
+        n = len(base["joints"])
+        w("| run | " + " | ".join(f"joint {i + 1}: RMSE vs fault_m4f" for i in range(n)) + " | " +
+          " | ".join(f"joint {i + 1}: max abs error rad" for i in range(n)) + " |")
+        w("|---|" + "---:|" * (2 * n))
+        for name in ["fault_m4f"] + variants:
+            p = pil[name]
+            rel = [100.0 * (p["joints"][i]["rmse_rad"]["pil"] / base["joints"][i]["rmse_rad"]["pil"] - 1.0) for i in range(n)]
+            w(f"| {name} | " + " | ".join(f"{r:+.2f} %" for r in rel) + " | " +
+              " | ".join(g(p["joints"][i]["max_abs_error_rad"]["pil"], 4) for i in range(n)) + " |")
+        w("")
     w("### Wall time")
     w("")
     w("| run | joints (emulators) | simulated s | emulators' start s | PIL loop s | s per simulated second | host run, s per simulated second |")
