@@ -88,6 +88,16 @@ function(mrm_add_layer target export_name)
 endfunction()
 
 mrm_add_layer(mrm_core core core)
+# The source revision and build type (mrm/core/build_info.hpp), in one generated file rewritten
+# only when it changes (cmake/write_build_info.cmake): written now and checked at every build.
+set(MRM_BUILD_INFO_CPP ${CMAKE_CURRENT_BINARY_DIR}/generated/build_info.cpp)
+set(MRM_BUILD_INFO_COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR} -DOUT=${MRM_BUILD_INFO_CPP}
+  -DBUILD_TYPE=${CMAKE_BUILD_TYPE} -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/write_build_info.cmake)
+execute_process(COMMAND ${MRM_BUILD_INFO_COMMAND})
+add_custom_target(mrm_build_info ALL COMMAND ${MRM_BUILD_INFO_COMMAND} BYPRODUCTS ${MRM_BUILD_INFO_CPP}
+  COMMENT "Recording the source revision (cmake/write_build_info.cmake)" VERBATIM)
+target_sources(mrm_core PRIVATE ${MRM_BUILD_INFO_CPP})
+add_dependencies(mrm_core mrm_build_info)
 target_link_libraries(mrm_core PRIVATE fmt::fmt ${CMAKE_DL_LIBS})
 mrm_add_layer(mrm_controllers controllers controllers)
 target_link_libraries(mrm_controllers PUBLIC Eigen3::Eigen)
@@ -136,7 +146,7 @@ add_library(mrm_cli_commands OBJECT app/commands/simulate.cpp app/commands/valid
             app/commands/export_mjcf.cpp app/commands/export_firmware.cpp app/commands/replay.cpp
             app/commands/pil.cpp app/commands/run_scenario.cpp app/commands/reproduce.cpp
             app/commands/campaign.cpp app/commands/progress.cpp app/commands/completion.cpp
-            app/commands/argument_check.cpp)
+            app/commands/argument_check.cpp app/commands/rerun.cpp)
 target_link_libraries(mrm_cli_commands PUBLIC mrm_experiments CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt
                       PRIVATE mrm_warnings)
 # MPI (optional): `mpirun -n R mrm-ftc campaign ...` spreads a campaign's episodes over R ranks.

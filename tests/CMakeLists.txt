@@ -83,6 +83,13 @@ if(NOT MRM_ONLY_THREADED_TESTS)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage.sh $<TARGET_FILE:mrm-ftc> ${PROJECT_SOURCE_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/cli_usage_scratch)
 
+  # Every output says what made it (version, revision, the files read with their SHA-256, every
+  # controller as resolved), and `simulate --from SUMMARY` repeats a run bitwise.
+  add_test(NAME provenance
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/provenance.sh $<TARGET_FILE:mrm-ftc> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/provenance_scratch)
+  set_tests_properties(provenance PROPERTIES TIMEOUT 600)
+
   # Every figure the docs show is listed with the command that makes it (docs/figures/sources.yaml),
   # and the groups cheap enough for CI (the paper's study, the campaign example) are rerun and must
   # give the committed bytes. Skipped (77) without a python3 that has matplotlib, numpy and yaml.

@@ -26,17 +26,30 @@ class Simulate final : public Command {
  public:
   CLI::App* define(CLI::App& app) override {
     auto* c = app.add_subcommand("simulate", "Run a scenario; write DIR/trajectory.csv and DIR/summary.json");
-    c->add_option("scenario", scenario_, "Scenario file (YAML)")->required()->type_name("FILE");
+    auto* scenario = c->add_option("scenario", scenario_, "Scenario file (YAML)")->type_name("FILE");
     c->add_option("--out", out_dir_, "Output directory: new, empty, or written by mrm-ftc; replaced as a whole")
         ->required()
         ->type_name("DIR");
-    c->add_option("--controller", controller_,
-                  "Run this controller type with its default gains instead (" + controller_type_list() + ")")
-        ->type_name("TYPE");
-    c->add_flag(
+    auto* controller = c->add_option("--controller", controller_,
+                                     "Run this controller type instead, with its default gains (the scenario's own "
+                                     "type: its gains as the file gives them; " +
+                                         controller_type_list() + ")")
+                           ->type_name("TYPE");
+    auto* record = c->add_flag(
         "--record-signals", record_,
         "Also write DIR/signals/joint_I.bin: each joint's signals and command every period (for mrm-ftc replay)");
-    c->footer("Example: mrm-ftc simulate scenarios/paper_fault.yaml --out out/fault --controller nn_itsmc");
+    auto* from = c->add_option("--from", from_,
+                               "Run again the run that this summary.json records (its provenance block: the same "
+                               "files, checked by their SHA-256, and the same controller)")
+                     ->type_name("SUMMARY");
+    from->excludes(scenario)->excludes(controller)->excludes(record);
+    c->footer(
+        "Example: mrm-ftc simulate scenarios/paper_fault.yaml --out out/fault --controller nn_itsmc\n"
+        "         mrm-ftc simulate --from out/fault/summary.json --out out/again   (the same run, bitwise)");
+    // One of the two is required (CLI11 cannot say "this or that"): its own message, as CLI11's.
+    c->callback([this] {
+      if (scenario_.empty() && from_.empty()) throw CLI::RequiredError("scenario (or --from SUMMARY)");
+    });
     return c;
   }
 
@@ -61,7 +74,8 @@ class Simulate final : public Command {
                                    ? firmware_configs(p.scenario(), 8)
                                    : std::vector<mrm_jc_config>{});
     } else {
-      p = prepare_run(scenario_, controller_);
+      p = from_.empty() ? prepare_run(scenario_, controller_) : prepare_rerun(from_);
+      if (!from_.empty()) scenario_ = p.scenario().file;
     }
     OutputTransaction out(out_dir_);
     const RunSummary summary = write_run(*p.sim, out);
@@ -84,7 +98,7 @@ class Simulate final : public Command {
   }
 
  private:
-  std::string scenario_, out_dir_, controller_;
+  std::string scenario_, out_dir_, controller_, from_;
   bool record_ = false;
 };
 

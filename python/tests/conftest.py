@@ -46,8 +46,11 @@ def assert_same_trajectory(a, b):
 
 
 def without_wall_time(summary):
+    """The summary without what changes from run to run or caller to caller: the wall time and
+    the provenance block (which names the caller: the command line's --controller or mrm_ftc's)."""
     s = dict(summary)
     s.pop("wall_time_s")
+    s.pop("provenance")
     return s
 
 

@@ -43,6 +43,7 @@ def test_the_same_files_as_the_cli(tmp_path):
         if rel.name == "summary.json":
             a, b = json.loads(a), json.loads(b)
             a.pop("wall_time_s"), b.pop("wall_time_s")
+            a.pop("provenance"), b.pop("provenance")
         if rel.suffix == ".svg":
             continue  # matplotlib's SVG ids are not stable from run to run
         assert a == b, rel

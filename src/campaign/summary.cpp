@@ -10,6 +10,8 @@
 #include "mrm/campaign/campaign.hpp"
 #include "mrm/campaign/statistics.hpp"
 #include "mrm/core/number_text.hpp"
+#include "mrm/output/provenance.hpp"
+#include "mrm/simulation/run.hpp"
 
 namespace mrm {
 namespace {
@@ -191,6 +193,22 @@ std::string episodes_csv(const CampaignSpec& spec, const CampaignResult& r) {
   return out;
 }
 
+// What made the campaign (mrm/output/provenance.hpp): the files read and every controller as
+// episode 1 resolved it (a grid or vary path under controller. changes it per episode; episodes.csv
+// has the values).
+Json campaign_provenance(const CampaignSpec& spec) {
+  Json p = provenance::program<Json>();
+  p["sources"] = provenance::sources<Json>(spec.sources);
+  Json controllers = Json::object();
+  if (spec.episode_count() > 0)
+    for (std::size_t c = 0; c < spec.controllers.size(); ++c)
+      controllers[spec.controllers[c].name] =
+          provenance::controller<Json>(resolved_controller(episode_scenario(spec, 0, c)));
+  p["controllers"] = std::move(controllers);
+  p["controllers_note"] = "as episode 1 ran them; a grid or vary path under controller. changes them per episode";
+  return p;
+}
+
 std::string summary_json(const CampaignSpec& spec, const CampaignResult& r) {
   const Columns cols(r.dof);
   Json j;
@@ -252,6 +270,7 @@ std::string summary_json(const CampaignSpec& spec, const CampaignResult& r) {
                      {"wilcoxon_p_holm", number(p.wilcoxon_p_holm)},
                      {"verdict", verdict(p, r.controllers)}});
   j["pairs"] = std::move(pairs);
+  j["provenance"] = campaign_provenance(spec);
   return j.dump(2) + "\n";
 }
 

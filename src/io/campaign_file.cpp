@@ -230,6 +230,8 @@ CampaignSpec load_campaign_file(const std::string& path) {
   const std::string robot = robot_file_of(base);
   h = fnv1a64(robot.empty() ? base.robot_source : io::read_text_file(robot, "robot file"), h);
   spec.fingerprint = h;
+  spec.sources.push_back(SourceDigest{path, sha256_hex(text)});
+  for (const SourceDigest& f : base.sources) spec.sources.push_back(f);
   return spec;
 }
 

@@ -278,6 +278,7 @@ Scenario read_scenario(const std::string& file_label, const std::string& base_di
   s.controller =
       read_controller_block(m.require("controller", "a map {type, preset, torque, gains, options}"), dof, s.parameters);
   read_output(m, s.output);
+  s.sources = files.digests();
   return s;
 }
 

@@ -19,6 +19,11 @@ class SourceFiles {
   // The parsed YAML document of the file at `path` (read_text_file + parse_document with `what`
   // and `keys` for the messages); a file that cannot be read or parsed throws InputError each time.
   Value document(const std::string& path, const std::string& what, const std::string& keys);
+  // The digest of every file (or text) read through here, by path: a load's Scenario::sources.
+  std::vector<SourceDigest> digests() const;
+  // Records the bytes of a file read outside document() (a URDF).
+  void record_digest(const std::string& path, const std::string& bytes);
+
   // A YAML document given as text (a scenario from memory), kept under `label` like a file.
   void add_text(const std::string& label, const std::string& text, const std::string& what, const std::string& keys);
 
@@ -39,6 +44,8 @@ class SourceFiles {
 
  private:
   std::mutex mutex_;
+  mutable std::mutex digest_mutex_;  // its own: parsed()'s make() records a digest under mutex_
+  std::map<std::string, std::string> digests_;
   std::map<std::string, Value> documents_;
   std::map<std::string, std::shared_ptr<const void>> parsed_;
 };

@@ -4,6 +4,7 @@
 #include <optional>
 #include <set>
 
+#include "mrm/core/hashing.hpp"
 #include "mrm/core/input_error.hpp"
 #include "mrm/io/scenario_file.hpp"
 #include "mrm/io/study_file.hpp"
@@ -98,10 +99,12 @@ std::map<std::string, std::map<std::string, std::vector<double>>> read_published
 
 Study load_study_file(const std::string& path) {
   const std::string keys = "controllers, tables, scenarios, published, figures";
-  const Value top = io::parse_document(io::read_text_file(path, "study file"), path, "study file", keys);
+  const std::string text = io::read_text_file(path, "study file");
+  const Value top = io::parse_document(text, path, "study file", keys);
   const Map m(top, {"controllers", "tables", "scenarios", "published", "figures"}, "a map with keys " + keys);
   Study study;
   study.file = path;
+  study.sources.push_back(SourceDigest{path, sha256_hex(text)});
   study.tables = read_tables(m);
   study.published = read_published(m);
 

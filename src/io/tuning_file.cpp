@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <set>
 
+#include "mrm/core/hashing.hpp"
 #include "mrm/core/input_error.hpp"
 #include "mrm/core/number_text.hpp"
 #include "mrm/io/scenario_file.hpp"
@@ -197,6 +198,7 @@ TuningSpec load_tuning_file(const std::string& path) {
   const Value top = io::parse_document(text, path, "tuning file", io::join(kTopKeys));
   const Map m(top, kTopKeys, "a map with keys " + io::join(kTopKeys));
   TuningSpec s;
+  s.sources.push_back(SourceDigest{path, sha256_hex(text)});
   s.file = path;
   s.training = read_campaigns(m.require("training", "a map of fault class: campaign file"), path);
   if (auto v = m.get("held_out")) {

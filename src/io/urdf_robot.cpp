@@ -321,6 +321,7 @@ std::shared_ptr<const UrdfSource> urdf_source(const Map& top, const std::string&
               urdf_path.string() + " is not a file");
     auto s = std::make_shared<UrdfSource>();
     s->text = UrdfText{urdf_path.string(), read_text_file(urdf_path.string(), "URDF file")};
+    files.record_digest(urdf_path.string(), s->text.xml);
     s->model = parse_urdf(s->text);
     return std::shared_ptr<const UrdfSource>(std::move(s));
   });

@@ -8,6 +8,9 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "mrm/output/provenance.hpp"
+#include "mrm/simulation/run.hpp"
+
 namespace mrm {
 
 namespace {
@@ -151,6 +154,10 @@ std::string summary_json_text(const RunSummary& s, const Simulator& sim) {
   }
   j["joints"] = joints;
   j["units"] = {{"torques", "motor side, N m"}, {"errors", "rad, e = q - q_ref, every control instant"}};
+  nlohmann::json p = provenance::program<nlohmann::json>();
+  p["sources"] = provenance::sources<nlohmann::json>(sim.scenario().sources);
+  p["controller"] = provenance::controller<nlohmann::json>(resolved_controller(sim.scenario()));
+  j["provenance"] = std::move(p);
   return j.dump(2) + "\n";
 }
 

@@ -75,7 +75,7 @@ std::unique_ptr<ArmController> make_computed_torque_controller(const ControllerS
                                                                const ControllerContext& ctx) {
   require_reference(spec, ctx.has_reference);
   const int n = ctx.model.dof();
-  GainReader reader(spec, "computed_torque", n);
+  GainReader reader(spec, "computed_torque", n, ctx.resolved);
   std::vector<ComputedTorqueGains> gains(static_cast<std::size_t>(n), preset_gains<ComputedTorqueGains>(spec));
   reader.apply(ComputedTorqueGains::fields(), gains);
   reader.reject_unknown();

@@ -29,7 +29,7 @@ auto read_decentralized(const ControllerSpec& spec, const ControllerContext& ctx
                         ReadOptions read_options, Finish finish) {
   require_reference(spec, ctx.has_reference);
   const int n = ctx.model.dof();
-  GainReader reader(spec, type, n);
+  GainReader reader(spec, type, n, ctx.resolved);
   LawSetup<Gains, decltype(read_options(reader))> setup{preset_with_module_motor<Gains>(spec, ctx.model), {}};
   reader.apply(Gains::fields(), setup.gains);
   setup.options = read_options(reader);

@@ -16,8 +16,14 @@ std::string name_list(const std::vector<std::string>& names) {
 
 }  // namespace
 
-GainReader::GainReader(const ControllerSpec& spec, std::string controller_type, int dof)
-    : spec_(spec), type_(std::move(controller_type)), dof_(dof) {
+GainReader::GainReader(const ControllerSpec& spec, std::string controller_type, int dof, ControllerSpec* record)
+    : spec_(spec), type_(std::move(controller_type)), dof_(dof), record_(record) {
+  if (record_) {
+    *record_ = ControllerSpec{};
+    record_->type = spec_.type;
+    record_->preset = spec_.preset;
+    record_->where = spec_.where;
+  }
   // A name given twice is ambiguous (the scenario parser rejects duplicate keys already; this
   // guards specs built in code).
   for (const GainEntry& g : spec_.gains)
@@ -56,19 +62,34 @@ const OptionEntry* GainReader::take_option(const char* name) {
   return it == option_by_name_.end() ? nullptr : it->second;
 }
 
+void GainReader::record_option(const char* name, const std::string& value) {
+  if (record_) record_->options.push_back(OptionEntry{name, value, spec_.where});
+}
+
 bool GainReader::read_bool(const char* name, bool default_value) {
   const OptionEntry* o = take_option(name);
-  if (!o) return default_value;
-  if (const std::optional<bool> b = bool_from_word(o->value)) return *b;
-  throw InputError(o->where, "true or false (or yes/no, on/off); got \"" + excerpt(o->value) + "\"");
+  bool value = default_value;
+  if (o) {
+    const std::optional<bool> b = bool_from_word(o->value);
+    if (!b) throw InputError(o->where, "true or false (or yes/no, on/off); got \"" + excerpt(o->value) + "\"");
+    value = *b;
+  }
+  record_option(name, value ? "true" : "false");
+  return value;
 }
 
 std::string GainReader::read_word(const char* name, std::initializer_list<const char*> allowed,
                                   const char* default_value) {
   const OptionEntry* o = take_option(name);
-  if (!o) return default_value;
+  if (!o) {
+    record_option(name, default_value);
+    return default_value;
+  }
   for (const char* a : allowed)
-    if (o->value == a) return o->value;
+    if (o->value == a) {
+      record_option(name, o->value);
+      return o->value;
+    }
   throw InputError(o->where, fmt::format("one of {}; got \"{}\"", fmt::join(allowed, " | "), excerpt(o->value)));
 }
 

@@ -33,6 +33,7 @@ std::unique_ptr<ArmController> make_open_loop_controller(const ControllerSpec& s
   }
   for (const auto& g : spec.gains) throw InputError(g.where, "no gains: open_loop takes only controller.torque");
   for (const auto& o : spec.options) throw InputError(o.where, "no options: open_loop takes only controller.torque");
+  if (ctx.resolved) *ctx.resolved = spec;  // its torque expressions are all there is
   std::vector<std::unique_ptr<JointController>> joints;
   for (int i = 0; i < n; ++i) {
     SourceLocation where = spec.where;

@@ -10,6 +10,15 @@ std::unique_ptr<ArmController> make_scenario_controller(const Scenario& scenario
   return make_controller(scenario.controller, ctx);
 }
 
+ControllerSpec resolved_controller(const Scenario& scenario) {
+  ControllerSpec resolved;
+  ControllerContext ctx{scenario.model, scenario.simulation.control_period, scenario.reference.given,
+                        scenario.parameters};
+  ctx.resolved = &resolved;
+  make_controller(scenario.controller, ctx);
+  return resolved;
+}
+
 namespace {
 std::unique_ptr<Simulator> build(const Scenario& scenario, const ControllerWrap& wrap) {
   std::unique_ptr<ArmController> controller = make_scenario_controller(scenario);

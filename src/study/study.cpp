@@ -14,6 +14,7 @@
 
 #include "mrm/core/parallel_for.hpp"
 #include "mrm/output/output_transaction.hpp"
+#include "mrm/output/provenance.hpp"
 #include "mrm/output/run_output.hpp"
 #include "mrm/simulation/run.hpp"
 
@@ -133,6 +134,12 @@ std::string manifest_json(const Study& study) {
     manifest["scenarios"].push_back(
         {{"name", sc.name}, {"file", sc.file}, {"fault_times", fault_times(sc.scenario)}, {"faults", faults}});
   }
+  // What made it (mrm/output/provenance.hpp); each run's controller is in its own summary.json.
+  nlohmann::json p = provenance::program<nlohmann::json>();
+  std::vector<SourceDigest> files = study.sources;
+  for (const auto& sc : study.scenarios) provenance::merge_sources(files, sc.scenario.sources);
+  p["sources"] = provenance::sources<nlohmann::json>(files);
+  manifest["provenance"] = std::move(p);
   return manifest.dump(2) + "\n";
 }
 

@@ -6,6 +6,9 @@
 
 #include "internal.hpp"
 #include "mrm/core/number_text.hpp"
+#include "mrm/io/scenario_file.hpp"
+#include "mrm/output/provenance.hpp"
+#include "mrm/simulation/run.hpp"
 
 namespace mrm {
 namespace {
@@ -149,6 +152,24 @@ std::string tuning_json(const TuningSpec& spec, const TuningResult& result) {
                                     {"front_size", t.front.size()}};
   }
   j["controllers"] = cs;
+  // What made it (mrm/output/provenance.hpp): the files read, and each tuned controller resolved
+  // (every gain per joint, every option) on the first training class's base scenario.
+  Json p = provenance::program<Json>();
+  std::vector<SourceDigest> files = spec.sources;
+  for (const auto& t : spec.training) provenance::merge_sources(files, t.spec.sources);
+  for (const auto& t : spec.held_out) provenance::merge_sources(files, t.spec.sources);
+  p["sources"] = provenance::sources<Json>(files);
+  Json tuned = Json::object();
+  if (!spec.training.empty()) {
+    const CampaignSpec& first = spec.training.front().spec;
+    Scenario base = first.base_source ? first.base_source->load({}) : load_scenario_file(first.base);
+    for (std::size_t c = 0; c < spec.controllers.size(); ++c) {
+      base.controller = tuned_spec(spec, result, c);
+      tuned[spec.controllers[c].name + "_tuned"] = provenance::controller<Json>(resolved_controller(base));
+    }
+  }
+  p["controllers"] = std::move(tuned);
+  j["provenance"] = std::move(p);
   return j.dump(2) + "\n";
 }
 

@@ -2,6 +2,7 @@
 // Hashes with fixed, documented outputs (the same on every platform): seeds of random streams and
 // fingerprints of file bytes.
 #include <cstdint>
+#include <string>
 #include <string_view>
 
 namespace mrm {
@@ -23,5 +24,9 @@ inline std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t h = kFnvOffse
   }
   return h;
 }
+
+// SHA-256 of the bytes as 64 lowercase hex digits (what `sha256sum` prints): the digests of the
+// files an output was made from (its provenance block).
+std::string sha256_hex(std::string_view bytes);
 
 }  // namespace mrm

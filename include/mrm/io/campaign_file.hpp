@@ -47,6 +47,9 @@ struct CampaignSpec {
   // A hash of the bytes of the campaign file, the base scenario and its robot file: a journal
   // written for other bytes is refused on resume.
   std::uint64_t fingerprint = 0;
+  // The files read: the campaign file, then the base scenario's (Scenario::sources). Empty in a
+  // spec made in code.
+  std::vector<SourceDigest> sources;
   // The base scenario, read and parsed once: every episode is loaded from it (episode_scenario).
   // Null in a spec made in code: each episode then reads the base file.
   std::shared_ptr<const ScenarioSource> base_source;

@@ -53,6 +53,8 @@ struct Study {
   // type is compared with it)
   std::map<std::string, std::map<std::string, std::vector<double>>> published;
   std::vector<StudyFigure> figures;
+  // The study file's own digest (each scenario's files are in its Scenario::sources).
+  std::vector<SourceDigest> sources;
 };
 
 // Loads and checks a study file and every scenario it names. Throws InputError.

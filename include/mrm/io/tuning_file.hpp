@@ -66,6 +66,8 @@ struct TuningSpec {
   TuningObjective objective;
   std::vector<TuningController> controllers;
   int dof = 0;
+  // The tuning file's own digest (each campaign's files are in its CampaignSpec::sources).
+  std::vector<SourceDigest> sources;
 
   long generations() const { return budget / algorithm.population - 1; }
   long training_episodes() const;

@@ -63,6 +63,8 @@ class CsvTrajectoryWriter final : public TrajectorySink {
   std::atomic<bool> ok_{true};
 };
 
+// summary.json: the run's metrics (keys and units in the text), then its provenance block
+// (mrm/output/provenance.hpp: version, revision, the files read, the controller as resolved).
 std::string summary_json_text(const RunSummary& summary, const Simulator& sim);
 
 // Runs `sim` and writes PREFIX/trajectory.csv and PREFIX/summary.json into the transaction

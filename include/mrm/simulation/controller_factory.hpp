@@ -20,6 +20,12 @@ struct ControllerContext {
   double control_period;                       // s
   bool has_reference;                          // whether the scenario gives a reference
   std::vector<NamedConstant> parameters = {};  // the scenario's parameters (open_loop's torque expressions)
+  // When set, the factory writes here the controller as it resolved it: the type, the preset,
+  // every gain with one value per joint (the preset's or default value, the module's motor, or
+  // the scenario's) and every option with its value (given or default), in the order the
+  // controller reads them. Built into a simulator instead of the spec, it runs the same
+  // controller (the provenance block of every output records it; resolved_controller()).
+  ControllerSpec* resolved = nullptr;
 };
 
 std::unique_ptr<ArmController> make_controller(const ControllerSpec& spec, const ControllerContext& ctx);

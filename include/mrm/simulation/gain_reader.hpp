@@ -25,8 +25,9 @@ namespace mrm {
 
 class GainReader {
  public:
-  // controller_type is used in messages only; dof is the number of joints.
-  GainReader(const ControllerSpec& spec, std::string controller_type, int dof);
+  // controller_type is used in messages only; dof is the number of joints. `record` (may be
+  // null) receives every gain and option as resolved (ControllerContext::resolved).
+  GainReader(const ControllerSpec& spec, std::string controller_type, int dof, ControllerSpec* record = nullptr);
 
   // Overrides the fields of per_joint (size dof, already holding the defaults) from the spec.
   template <class G, std::size_t N>
@@ -35,6 +36,12 @@ class GainReader {
       const GainEntry* entry = take_gain(f.name);
       if (!entry) continue;
       for (int i = 0; i < dof_; ++i) per_joint[static_cast<std::size_t>(i)].*(f.member) = value_for(*entry, i);
+    }
+    if (!record_) return;
+    for (const GainField<G>& f : fields) {
+      GainEntry resolved{f.name, {}, spec_.where};
+      for (const G& g : per_joint) resolved.values.push_back(g.*(f.member));
+      record_->gains.push_back(std::move(resolved));
     }
   }
 
@@ -59,10 +66,12 @@ class GainReader {
   const GainEntry* find_gain(const std::string& name) const noexcept;
   const OptionEntry* take_option(const char* name);
   double value_for(const GainEntry& entry, int joint) const noexcept;
+  void record_option(const char* name, const std::string& value);
 
   const ControllerSpec& spec_;
   std::string type_;
   int dof_;
+  ControllerSpec* record_;
   std::vector<std::string> known_gains_, known_options_;
   // Name -> entry of spec_ (whose names the views point into): a map of n names is read in O(n).
   std::unordered_map<std::string_view, const GainEntry*> gain_by_name_;

@@ -30,6 +30,11 @@ std::unique_ptr<Simulator> make_simulator(const Scenario& scenario, const std::s
 // expression to check it, this is all that building the simulator could still reject.
 std::unique_ptr<ArmController> make_scenario_controller(const Scenario& scenario);
 
+// The scenario's controller as the factory resolves it (ControllerContext::resolved): every gain
+// per joint and every option, given or default. make_simulator(scenario, resolved_controller(s))
+// runs the same controller as make_simulator(s) (what `simulate --from` relies on).
+ControllerSpec resolved_controller(const Scenario& scenario);
+
 // A ready simulator for the scenario with `controller` (type, preset, gains, options) instead of
 // the scenario's own controller (a study's or a campaign's controller entry). Throws InputError
 // like the above, at the spec's locations.

@@ -40,9 +40,18 @@ struct OutputSettings {
   int every = 1;  // write one trajectory row every `every` control periods
 };
 
+// A file a load read, and the SHA-256 of its bytes (what `sha256sum` prints).
+struct SourceDigest {
+  std::string path;  // as the loader opened it (relative to the working directory, or absolute)
+  std::string sha256;
+};
+
 struct Scenario {
   std::string file;          // the scenario file's path
   std::string robot_source;  // path of the robot file, or the shipped model's name
+  // Every file the load read, by path: the scenario file (or the label of its text), its robot
+  // file (a shipped model's too) and the URDF that names. Outputs record them (provenance).
+  std::vector<SourceDigest> sources;
   Model model;
   std::vector<NamedConstant> parameters;  // in file order; compiled into every expression
   SimulationSettings simulation;
