@@ -1,5 +1,5 @@
-# As panda_fault.yaml with a smaller disturbance (the ranking of the controllers turns on it,
-# docs/arms.md).
+# As panda_fault.yaml with a disturbance at most a sixth of its (docs/arms.md gives what each
+# controller reaches with both).
 # The paper's decentralized controllers on a 7-joint arm: the Franka Emika Panda
 # (models/panda.yaml, from its published URDF; hand and fingers carried by joint 7) tracking a
 # smooth trajectory about its "ready" pose [0, -pi/4, 0, -3pi/4, 0, pi/2, pi/4] with a motor-side

@@ -1,5 +1,5 @@
-# As ur5_fault.yaml with a smaller disturbance (the ranking of the controllers turns on it,
-# docs/arms.md).
+# As ur5_fault.yaml with a disturbance at most a sixth of its (docs/arms.md gives what each
+# controller reaches with both).
 # The paper's decentralized controllers on a 6-joint arm: the UR5 (models/ur5.yaml, from its
 # published URDF) tracking a smooth trajectory with a motor-side disturbance and two faults of the
 # paper's kinds (Eq. 2: acceleration-domain fault functions added to the joint acceleration).

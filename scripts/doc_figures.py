@@ -1,14 +1,18 @@
 #!/usr/bin/env python3
-"""The figures the docs show, and the commands that make them (docs/figures/sources.yaml).
+"""The figures the docs show, the numbers they quote, and the commands that make them
+(docs/figures/sources.yaml; the numbers are written by scripts/doc_numbers.py between markers).
 
 Usage:
-  doc_figures.py check [--mrm-ftc BIN] [--listed-only]
+  doc_figures.py check [--mrm-ftc BIN] [--listed-only] [GROUP...]
       Fails (exit 1) when a doc (README.md, docs/*.md) shows an image under docs/figures/ that
       sources.yaml does not list or that is not committed, or a listed figure is shown by no doc;
       then reruns every group marked `ci: true` into a scratch directory and fails unless each of
-      its figures has the committed bytes (--listed-only: skip the reruns).
+      its figures has the committed bytes and each of its number fragments the committed text
+      (--listed-only: skip the reruns; GROUP...: rerun only these). A generated fragment that sources.yaml does not list, or
+      a listed one without its markers, fails too.
   doc_figures.py update [--mrm-ftc BIN] GROUP...
-      Reruns the groups' commands and copies their figures into docs/figures/.
+      Reruns the groups' commands, copies their figures into docs/figures/ and rewrites their
+      number fragments in the docs.
 BIN defaults to build/mrm-ftc. Needs PyYAML (Debian python3-yaml); the reruns need what the
 commands need (matplotlib, numpy).
 """
@@ -21,6 +25,9 @@ import sys
 import tempfile
 
 import yaml
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import doc_numbers  # noqa: E402
 
 HERE = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 FIGURES = os.path.join(HERE, "docs", "figures")
@@ -46,9 +53,31 @@ def load_sources():
         return yaml.safe_load(f)["groups"]
 
 
+def doc_text(doc):
+    with open(os.path.join(HERE, doc), encoding="utf-8") as f:
+        return f.read()
+
+
+def number_problems(groups):
+    """Markers in the docs that sources.yaml does not list (or under another group), and listed
+    fragments whose doc lacks their markers."""
+    problems = []
+    listed = {name: (n, doc) for n, g in groups.items() for name, doc in (g.get("numbers") or {}).items()}
+    docs = ["README.md"] + ["docs/" + f for f in sorted(os.listdir(os.path.join(HERE, "docs"))) if f.endswith(".md")]
+    for doc in docs:
+        for name, group in doc_numbers.markers_in(doc_text(doc)):
+            if name not in listed or listed[name] != (group, doc):
+                problems.append(f"{doc} has a generated fragment {name} (group {group}) that docs/figures/sources.yaml "
+                                "does not list there")
+    for name, (group, doc) in listed.items():
+        if doc_numbers.fragment_span(doc_text(doc), name) is None:
+            problems.append(f"docs/figures/sources.yaml lists the fragment {name} in {doc}, which lacks its markers")
+    return problems
+
+
 def run_group(name, group, mrm_ftc, scratch):
     out = os.path.join(scratch, name)
-    command = group["command"].format(mrm_ftc=mrm_ftc, out=out)
+    command = group["command"].format(mrm_ftc=mrm_ftc, out=out, python=sys.executable)
     print(f"doc_figures: {name}: {command}", flush=True)
     subprocess.run(command, shell=True, check=True, cwd=HERE, stdout=subprocess.DEVNULL)
     return out
@@ -82,14 +111,26 @@ def main(argv):
         with tempfile.TemporaryDirectory(prefix="doc_figures.") as scratch:
             for n in names:
                 out = run_group(n, groups[n], mrm_ftc, scratch)
-                for dst, src in groups[n]["figures"].items():
+                for dst, src in (groups[n].get("figures") or {}).items():
                     os.makedirs(os.path.dirname(os.path.join(FIGURES, dst)), exist_ok=True)
                     shutil.copyfile(os.path.join(out, src), os.path.join(FIGURES, dst))
                     print(f"  docs/figures/{dst}")
+                for name, doc in (groups[n].get("numbers") or {}).items():
+                    text = doc_text(doc)
+                    where = doc_numbers.fragment_span(text, name)
+                    if where is None:
+                        print(f"doc_figures.py: {doc} lacks the markers of {name}:\n  "
+                              f"{doc_numbers.BEGIN.format(name=name, group=n)}\n  {doc_numbers.END.format(name=name)}",
+                              file=sys.stderr)
+                        return 1
+                    text = text[:where[0]] + doc_numbers.render(name, out) + text[where[1]:]
+                    with open(os.path.join(HERE, doc), "w", encoding="utf-8") as f:
+                        f.write(text)
+                    print(f"  {doc}: {name}")
         return 0
 
-    problems = []
-    listed = {dst: n for n, g in groups.items() for dst in g["figures"]}
+    problems = number_problems(groups)
+    listed = {dst: n for n, g in groups.items() for dst in (g.get("figures") or {})}
     shown = shown_images()
     for image, docs in sorted(shown.items()):
         if image.startswith(".."):
@@ -104,11 +145,18 @@ def main(argv):
     if not listed_only and not problems:
         with tempfile.TemporaryDirectory(prefix="doc_figures.") as scratch:
             for n, g in groups.items():
+                if names and n not in names:
+                    continue
                 if not g.get("ci"):
                     print(f"doc_figures: {n}: not rerun here ({g['command']}: not in CI's time)")
                     continue
                 out = run_group(n, g, mrm_ftc, scratch)
-                for dst, src in g["figures"].items():
+                for name, doc in (g.get("numbers") or {}).items():
+                    where = doc_numbers.fragment_span(doc_text(doc), name)
+                    if doc_text(doc)[where[0]:where[1]] != doc_numbers.render(name, out):
+                        problems.append(f"{doc}: the numbers of {name} are not what `{g['command']}` gives now "
+                                        f"(run scripts/doc_figures.py update {n})")
+                for dst, src in (g.get("figures") or {}).items():
                     made = os.path.join(out, src)
                     if not os.path.isfile(made):
                         problems.append(f"{n}: the command made no {src}")
@@ -117,7 +165,8 @@ def main(argv):
                                         f"(run scripts/doc_figures.py update {n})")
     for p in problems:
         print(f"FAIL {p}")
-    print(f"doc_figures: {len(shown)} figures shown, {len(listed)} listed, "
+    fragments = sum(len(g.get("numbers") or {}) for g in groups.values())
+    print(f"doc_figures: {len(shown)} figures shown, {len(listed)} listed, {fragments} number fragments, "
           f"{'all fine' if not problems else str(len(problems)) + ' problem(s)'}")
     return 1 if problems else 0
 

@@ -90,9 +90,17 @@ if(NOT MRM_ONLY_THREADED_TESTS)
                    ${CMAKE_CURRENT_BINARY_DIR}/provenance_scratch)
   set_tests_properties(provenance PROPERTIES TIMEOUT 600)
 
-  # Every figure the docs show is listed with the command that makes it (docs/figures/sources.yaml),
-  # and the groups cheap enough for CI (the paper's study, the campaign example) are rerun and must
-  # give the committed bytes. Skipped (77) without a python3 that has matplotlib, numpy and yaml.
+  # The docs' example files: each block is its file's exact text, each scenario validates and
+  # runs and its faults fire (docs/examples/, tests/doc_examples.sh).
+  add_test(NAME doc_examples
+           COMMAND bash -c "/usr/bin/python3 -c 'import yaml' 2>/dev/null || exit 77; exec bash \"$1/tests/doc_examples.sh\" \"$2\" \"$1\" \"$3\"" _
+                   ${PROJECT_SOURCE_DIR} $<TARGET_FILE:mrm-ftc> ${CMAKE_CURRENT_BINARY_DIR}/doc_examples_scratch)
+  set_tests_properties(doc_examples PROPERTIES SKIP_RETURN_CODE 77)
+
+  # Every figure the docs show and every generated number fragment of the docs is listed with the
+  # command that makes it (docs/figures/sources.yaml), and the groups cheap enough for CI (the
+  # paper's study, the campaign example, the arms' runs) are rerun and must give the committed
+  # bytes and numbers (scripts/doc_numbers.py). Skipped (77) without a python3 that has matplotlib, numpy and yaml.
   if(MRM_SANITIZE STREQUAL "" AND NOT MRM_TEST_INJECT_ALLOC)
     add_test(NAME doc_figures
              COMMAND bash -c "/usr/bin/python3 -c 'import matplotlib, numpy, yaml' 2>/dev/null || exit 77; exec /usr/bin/python3 \"$1/scripts/doc_figures.py\" check --mrm-ftc \"$2\"" _ ${PROJECT_SOURCE_DIR} $<TARGET_FILE:mrm-ftc>)

@@ -1,6 +1,8 @@
-# Where every figure under docs/figures/ comes from: the command that makes it and the file of that
-# command's output it is a copy of ({mrm_ftc}: the mrm-ftc binary, {out}: a new output directory;
-# commands run in the source directory). `scripts/doc_figures.py update GROUP...` reruns a group's
+# Where every figure under docs/figures/ and every generated number of the docs comes from: the
+# command that makes it and the file of that command's output it is a copy of, or (`numbers`) the
+# fragments of a doc that scripts/doc_numbers.py writes from that output ({mrm_ftc}: the mrm-ftc
+# binary, {out}: a new output directory, {python}: the Python running the check; commands run in
+# the source directory). `scripts/doc_figures.py update GROUP...` reruns a group's
 # command and copies its figures here; `scripts/doc_figures.py check` (ctest `doc_figures`, so CI)
 # fails when a doc shows an image that is not listed here or not committed, and reruns the groups
 # marked `ci: true` and fails unless they give the committed bytes.
@@ -21,10 +23,21 @@ groups:
   campaign:  # the worked example of docs/campaigns.md
     command: "{mrm_ftc} campaign tests/fixtures/campaigns/fault_robustness.yaml --out {out} --workers 2"
     ci: true  # 40 episodes x 3 controllers of 2 s and 8 figures: about 1 min on 2 cores
+    numbers:
+      campaign_example: docs/campaigns.md
     figures:
       campaign_rmse_total_cdf.png: figures/rmse_total_cdf.png
       campaign_rmse_per_joint.png: figures/rmse_per_joint.png
       campaign_param_faults_0_fraction.png: figures/param_faults_0_fraction.png
+  arms:  # docs/arms.md: UR5 and Panda, 4 scenarios x 3 controllers, and nn_itsmc with saturation switching
+    command: "{python} scripts/doc_numbers.py arms {mrm_ftc} {out}"
+    ci: true  # 14 runs of 10 s at 10 kHz on 6 and 7 joints
+    numbers:
+      arms_table_ur5_fault: docs/arms.md
+      arms_table_panda_fault: docs/arms.md
+      arms_table_ur5_fault_small_disturbance: docs/arms.md
+      arms_table_panda_fault_small_disturbance: docs/arms.md
+      arms_findings: docs/arms.md
   fair_comparison:  # docs/fair_comparison.md, written by the same command from the same run
     command: "MRM_FTC={mrm_ftc} scripts/fair_comparison.sh {out}"
     ci: false  # the full-budget tuning: about 13 min on 2 idle cores (docs/performance.md)
