@@ -27,7 +27,7 @@ std::string resolve(const std::string& argv0) {
   while (start <= dirs.size()) {
     const std::size_t end = std::min(dirs.find(':', start), dirs.size());
     const std::string dir = end > start ? dirs.substr(start, end - start) : ".";
-    const std::string candidate = dir + "/" + argv0;
+    std::string candidate = dir + "/" + argv0;
     if (access(candidate.c_str(), X_OK) == 0) return candidate;
     start = end + 1;
   }
@@ -87,7 +87,7 @@ const char* to_string(IoStatus s) noexcept {
   return "unknown";
 }
 
-ChildProcess::ChildProcess(const std::vector<std::string>& argv, ChildOptions options)
+ChildProcess::ChildProcess(const std::vector<std::string>& argv, const ChildOptions& options)
     : name_(options.name.empty() && !argv.empty() ? argv[0] : options.name) {
   if (argv.empty()) throw std::invalid_argument("ChildProcess: empty argument vector");
   const std::string path = resolve(argv[0]);

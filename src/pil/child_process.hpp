@@ -59,7 +59,7 @@ class ChildProcess {
 
   // Starts argv[0] with the arguments argv[1..]. Throws std::runtime_error (naming the program
   // and why) when it cannot be started.
-  ChildProcess(const std::vector<std::string>& argv, ChildOptions options = {});
+  ChildProcess(const std::vector<std::string>& argv, const ChildOptions& options = {});
   ~ChildProcess();  // kills (SIGKILL) and reaps the child if it still runs
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;

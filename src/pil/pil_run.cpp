@@ -105,7 +105,7 @@ RunSummary run_pil(const Scenario& scenario, const PilOptions& options, OutputTr
     emulated = c.get();
     return c;
   });
-  const RunSummary summary = write_run(*pil, out, "", &pil_rows);
+  RunSummary summary = write_run(*pil, out, "", &pil_rows);
   if (!emulated->error().empty()) throw LinkError(emulated->error());
   emulated->finish();
 

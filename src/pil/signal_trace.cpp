@@ -98,7 +98,7 @@ void write_signal_trace(const SignalTrace& t, const std::string& path) {
 }
 
 SignalRecorder::SignalRecorder(std::unique_ptr<ArmController> inner, long periods, double control_period,
-                               std::string controller, std::vector<mrm_jc_config> configs)
+                               const std::string& controller, std::vector<mrm_jc_config> configs)
     : inner_(std::move(inner)), capacity_(static_cast<std::size_t>(periods + 1)) {
   const int n = inner_->dof();
   u_prev_ = Eigen::VectorXd::Zero(n);

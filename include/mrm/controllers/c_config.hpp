@@ -27,12 +27,21 @@ namespace mrm::c_config {
 // clang-format on
 
 #define MRM_C_CONFIG_COPY(name) to.name = from.name;
-#define MRM_C_CONFIG_COUNT(name) +1
+// Counts a list's fields: each adds one entry to an array (sizeof / 1 byte each).
+#define MRM_C_CONFIG_COUNT(name) char{},
+template <std::size_t N>
+constexpr std::size_t count_fields(const char (&)[N]) {
+  return N;
+}
 
-static_assert(0 MRM_NN_ITSMC_GAINS(MRM_C_CONFIG_COUNT) == 26 && sizeof(mrm_jc_nn_itsmc_gains) == 26 * sizeof(double));
-static_assert(0 MRM_PID_SMC_GAINS(MRM_C_CONFIG_COUNT) == 7 && sizeof(mrm_jc_pid_smc_gains) == 7 * sizeof(double));
-static_assert(0 MRM_NFTSMC_GAINS(MRM_C_CONFIG_COUNT) == 9 && sizeof(mrm_jc_nftsmc_gains) == 9 * sizeof(double));
-static_assert(0 MRM_PD_JTF_GAINS(MRM_C_CONFIG_COUNT) == 4 && sizeof(mrm_jc_pd_jtf_gains) == 4 * sizeof(double));
+static_assert(count_fields({MRM_NN_ITSMC_GAINS(MRM_C_CONFIG_COUNT)}) == 26 &&
+              sizeof(mrm_jc_nn_itsmc_gains) == 26 * sizeof(double));
+static_assert(count_fields({MRM_PID_SMC_GAINS(MRM_C_CONFIG_COUNT)}) == 7 &&
+              sizeof(mrm_jc_pid_smc_gains) == 7 * sizeof(double));
+static_assert(count_fields({MRM_NFTSMC_GAINS(MRM_C_CONFIG_COUNT)}) == 9 &&
+              sizeof(mrm_jc_nftsmc_gains) == 9 * sizeof(double));
+static_assert(count_fields({MRM_PD_JTF_GAINS(MRM_C_CONFIG_COUNT)}) == 4 &&
+              sizeof(mrm_jc_pd_jtf_gains) == 4 * sizeof(double));
 // The byte layout the processor-in-the-loop link relies on (no padding, the same on every target).
 static_assert(offsetof(mrm_jc_config, law) == 16 && sizeof(mrm_jc_config) == 16 + 26 * 8 + 8 * 4);
 

@@ -62,6 +62,7 @@ class EmulatedArmController final : public ArmController {
   // does not end cleanly.
   void finish();
   JointEmulator& joint(int i) { return *joints_[static_cast<std::size_t>(i)]; }
+  double control_period() const noexcept { return period_; }  // s
 
  private:
   JointSignals slice(const ArmSignals& in, int i) const noexcept;

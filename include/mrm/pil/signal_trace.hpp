@@ -50,8 +50,8 @@ void write_signal_trace(const SignalTrace& trace, const std::string& path);
 class SignalRecorder final : public ArmController {
  public:
   // configs: the joints' firmware configs (empty: the controller has none).
-  SignalRecorder(std::unique_ptr<ArmController> inner, long periods, double control_period, std::string controller,
-                 std::vector<mrm_jc_config> configs);
+  SignalRecorder(std::unique_ptr<ArmController> inner, long periods, double control_period,
+                 const std::string& controller, std::vector<mrm_jc_config> configs);
   int dof() const noexcept override { return inner_->dof(); }
   bool decentralized() const noexcept override { return inner_->decentralized(); }
   void reset(const ArmSignals& initial) noexcept override;
