@@ -61,6 +61,7 @@ std::string suggest(const std::string& typed, const std::vector<std::string>& na
   }
   if (!best.empty()) return best;
   std::vector<std::string> bare;
+  bare.reserve(names.size());
   for (const auto& n : names) bare.push_back(dashless(n));
   const std::string s = suggestion(t, bare);
   if (s.empty()) return "";
@@ -108,6 +109,7 @@ std::string unknown_argument(const CLI::App& root, int argc, const char* const* 
     if (sub->check_name(args[i])) return check_options(*sub, prog + " " + sub->get_name(), args, i + 1);
   // Not a command: suggest one, or a root option written without its dashes (`mrm-ftc version`).
   std::vector<std::string> names;
+  names.reserve(subs.size());
   for (const CLI::App* sub : subs) names.push_back(sub->get_name());
   std::string s = suggestion(args[i], names);
   if (s.empty())

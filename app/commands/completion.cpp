@@ -61,6 +61,7 @@ std::vector<std::string> names_of(const CLI::Option& o) {
 std::string bash_completion(const CLI::App& root) {
   const auto subs = root.get_subcommands([](const CLI::App*) { return true; });
   std::vector<std::string> top;
+  top.reserve(subs.size());
   for (const CLI::App* sub : subs) top.push_back(sub->get_name());
   for (const CLI::Option* o : root.get_options())
     for (auto& n : names_of(*o)) top.push_back(n);

@@ -21,10 +21,10 @@ inline double eval_memo(const Expression& e, ExpressionMemo& memo) noexcept {
   const std::size_t m = memo.inputs.size();
   if (memo.valid) {
     bool same = true;
-    // Bitwise on purpose: -0.0 and 0.0, or two NaNs, may give other values (NOLINTNEXTLINE below).
+    // Bitwise on purpose: -0.0 and 0.0, or two NaNs, may give other values.
     for (std::size_t k = 0; k < m && same; ++k)
-      same = std::memcmp(memo.inputs[k], &memo.last[k], sizeof(double)) ==
-             0;  // NOLINT(bugprone-suspicious-memory-comparison)
+      // NOLINTNEXTLINE(bugprone-suspicious-memory-comparison)
+      same = std::memcmp(memo.inputs[k], &memo.last[k], sizeof(double)) == 0;
     if (same) return memo.value;
   }
   for (std::size_t k = 0; k < m; ++k) memo.last[k] = *memo.inputs[k];
