@@ -24,7 +24,7 @@ DecentralizedController::DecentralizedController(std::vector<std::unique_ptr<Joi
     if (!j) throw std::invalid_argument("DecentralizedController: null joint controller");
 }
 
-JointSignals DecentralizedController::slice(const ArmSignals& in, int i) const noexcept {
+JointSignals joint_signals_of(const ArmSignals& in, int i, double u_prev) noexcept {
   JointSignals s;
   s.t = in.t;
   s.q = in.q[i];
@@ -33,8 +33,12 @@ JointSignals DecentralizedController::slice(const ArmSignals& in, int i) const n
   s.q_ref = in.q_ref[i];
   s.dq_ref = in.dq_ref[i];
   s.ddq_ref = in.ddq_ref[i];
-  s.u_prev = u_prev_[i];
+  s.u_prev = u_prev;
   return s;
+}
+
+JointSignals DecentralizedController::slice(const ArmSignals& in, int i) const noexcept {
+  return joint_signals_of(in, i, u_prev_[i]);
 }
 
 void DecentralizedController::reset(const ArmSignals& initial) noexcept {

@@ -24,16 +24,7 @@ EmulatedArmController::EmulatedArmController(std::vector<std::unique_ptr<JointEm
 }
 
 JointSignals EmulatedArmController::slice(const ArmSignals& in, int i) const noexcept {
-  JointSignals s;
-  s.t = in.t;
-  s.q = in.q[i];
-  s.dq = in.dq[i];
-  s.tau_s = in.tau_s[i];
-  s.q_ref = in.q_ref[i];
-  s.dq_ref = in.dq_ref[i];
-  s.ddq_ref = in.ddq_ref[i];
-  s.u_prev = computed_[static_cast<std::size_t>(i)];
-  return s;
+  return joint_signals_of(in, i, computed_[static_cast<std::size_t>(i)]);
 }
 
 void EmulatedArmController::fail(int joint, double t) noexcept {

@@ -26,6 +26,10 @@ struct ArmSignals {
   Eigen::Ref<const Eigen::VectorXd> ddq_ref;
 };
 
+// Module i's own signals out of the arm's, with its own last command: the one place the arm's
+// signals are sliced (DecentralizedController, and the PIL's EmulatedArmController).
+JointSignals joint_signals_of(const ArmSignals& in, int i, double u_prev) noexcept;
+
 class ArmController {
  public:
   virtual ~ArmController() = default;
