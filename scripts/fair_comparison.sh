@@ -2,9 +2,10 @@
 # The fair comparison (docs/fair_comparison.md), reproduced by one command:
 #   scripts/fair_comparison.sh [OUT] [--workers N] [--note TEXT]
 # tunes every controller of scenarios/fair_comparison/tuning.yaml with the same budget, runs the
-# held-out campaigns (mrm-ftc tune does both, into OUT, default out/fair_comparison), then writes
-# docs/fair_comparison.md and docs/figures/fair_comparison/ from OUT. Uses build/mrm-ftc unless
-# $MRM_FTC names another binary; the report script needs only /usr/bin/python3 (or python3).
+# held-out campaigns (mrm-ftc tune does both, into OUT, default out/fair_comparison), does the same
+# for the two objectives together (tuning_pareto.yaml, into OUT_pareto: NSGA-II, each front's
+# points held out), then writes docs/fair_comparison.md and docs/figures/fair_comparison/ from both. Uses build/mrm-ftc unless
+# $MRM_FTC names another binary; the report script needs /usr/bin/python3 (or a python3) with matplotlib.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 out=out/fair_comparison
@@ -20,10 +21,13 @@ while [[ $# -gt 0 ]]; do
 done
 cli=${MRM_FTC:-$here/build/mrm-ftc}
 [[ -x $cli ]] || { echo "$0: no mrm-ftc at $cli (build it, or set MRM_FTC)" >&2; exit 64; }
-python=/usr/bin/python3
-[[ -x $python ]] || python=$(command -v python3 || true)
-[[ -n $python ]] || { echo "$0: no python3 found for the report" >&2; exit 64; }
+python=""
+for p in /usr/bin/python3 "$(command -v python3 || true)"; do
+  [[ -n $p && -x $p ]] && "$p" -c 'import matplotlib' 2>/dev/null && { python=$p; break; }
+done
+[[ -n $python ]] || { echo "$0: no python3 with matplotlib for the report (Debian: python3-matplotlib)" >&2; exit 64; }
 "$cli" tune "$here/scenarios/fair_comparison/tuning.yaml" --out "$out" "${workers[@]}"
+"$cli" tune "$here/scenarios/fair_comparison/tuning_pareto.yaml" --out "${out}_pareto" "${workers[@]}"
 "$python" "$here/scripts/fair_comparison_report.py" "$out" "$here/docs/fair_comparison.md" \
-  "$here/docs/figures/fair_comparison" "$note"
+  "$here/docs/figures/fair_comparison" "$note" --pareto "${out}_pareto"
 echo "wrote $here/docs/fair_comparison.md and $here/docs/figures/fair_comparison/"

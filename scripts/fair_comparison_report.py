@@ -1,13 +1,15 @@
 #!/usr/bin/env python3
 """Writes docs/fair_comparison.md from an `mrm-ftc tune` output directory.
 
-Usage: fair_comparison_report.py TUNE_DIR REPORT.md FIGURES_DIR [NOTE]
+Usage: fair_comparison_report.py TUNE_DIR REPORT.md FIGURES_DIR [NOTE] [--pareto PARETO_DIR]
 TUNE_DIR is the output of `mrm-ftc tune scenarios/fair_comparison/tuning.yaml` (tuning.json,
-history.csv, held_out/CLASS/{summary.json,episodes.csv,figures/}, figures/convergence.png).
+history.csv, held_out/CLASS/{summary.json,episodes.csv,figures/}, figures/convergence.png);
+PARETO_DIR (optional) that of `mrm-ftc tune scenarios/fair_comparison/tuning_pareto.yaml` (the
+two objectives together: NAME/front.csv, held_out_front/CLASS/episodes.csv; two_objective.py).
 The figures are copied into FIGURES_DIR (linked from the report relative to it). Every verdict is
 computed here from those numbers by the rules the report states; nothing is written by hand.
 NOTE (optional) is one paragraph put under the title (e.g. which defaults were on main).
-Needs only the standard library.
+Needs the standard library, and matplotlib for the held-out fronts' figure (with --pareto).
 """
 import csv
 import json
@@ -15,6 +17,9 @@ import math
 import os
 import shutil
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import two_objective  # noqa: E402
 
 ALPHA = 0.05  # the significance level of every verdict
 GOOD_TRACKING = 0.01  # rad: "tracks well" = held-out median total RMSE below this, none diverged
@@ -87,39 +92,235 @@ class HeldOut:
         return {"n": pc["episodes"], "diverged": pc["diverged"], "ci": pc["divergence_rate_ci95"],
                 "median": m["median"], "p95": m["p95"], "max": m["max"], "tv": med_tv}
 
-    def pair(self, x, y):
-        """(x wins, y wins, ties, sign p, wilcoxon p, wilcoxon n) on the total RMSE."""
+    def _pair(self, x, y):
         for p in self.summary["pairs"]:
             if (p["a"], p["b"]) == (x, y):
-                return p["a_wins"], p["b_wins"], p["ties"], p["sign_test_p"], p["wilcoxon_p"], p["wilcoxon_n"]
+                return p, False
             if (p["a"], p["b"]) == (y, x):
-                return p["b_wins"], p["a_wins"], p["ties"], p["sign_test_p"], p["wilcoxon_p"], p["wilcoxon_n"]
+                return p, True
         fail(f"{self.name}: no pair {x} / {y}")
 
+    def pair(self, x, y):
+        """(x wins, y wins, ties, sign p, Holm-adjusted sign p, wilcoxon p, wilcoxon n) on the total RMSE."""
+        p, swap = self._pair(x, y)
+        xw, yw = (p["b_wins"], p["a_wins"]) if swap else (p["a_wins"], p["b_wins"])
+        return xw, yw, p["ties"], p["sign_test_p"], p["sign_test_p_holm"], p["wilcoxon_p"], p["wilcoxon_n"]
+
     def tv_pair(self, x, y):
-        """(x smoother, y smoother, sign p): paired on the total variation of u, both finished."""
-        by = {}
-        for r in self.rows:
-            if r["diverged"] == "0":
-                by.setdefault(r["episode"], {})[r["controller"]] = total_variation(r, self.dof)
-        xw = sum(1 for e in by.values() if x in e and y in e and e[x] < e[y])
-        yw = sum(1 for e in by.values() if x in e and y in e and e[y] < e[x])
-        return xw, yw, sign_test_p(xw, yw)
+        """(x smoother, y smoother, Holm-adjusted sign p): the summary's smoothness pair (total
+        variation of u, episodes where neither diverged)."""
+        p, swap = self._pair(x, y)
+        xs, ys = (p["b_smoother"], p["a_smoother"]) if swap else (p["a_smoother"], p["b_smoother"])
+        return xs, ys, p["smoothness_sign_test_p_holm"]
 
 
 def verdict(x_wins, y_wins, p, x, y):
-    if p is not None and p < ALPHA and x_wins > y_wins:
-        return "**holds**", f"{x} better in {x_wins}, {y} in {y_wins} episodes (sign test p = {pval(p)})"
-    if p is not None and p < ALPHA and y_wins > x_wins:
-        return "**reversed**", f"{y} better in {y_wins}, {x} in {x_wins} episodes (sign test p = {pval(p)})"
-    return "**not shown**", f"{x} better in {x_wins}, {y} in {y_wins} episodes (sign test p = {pval(p)})"
+    """p: the Holm-adjusted sign test p-value (None or NaN: no test)."""
+    ok = p is not None and math.isfinite(p) and p < ALPHA
+    if ok and x_wins > y_wins:
+        return "**holds**", f"{x} better in {x_wins}, {y} in {y_wins} episodes (Holm-adjusted sign test p = {pval(p)})"
+    if ok and y_wins > x_wins:
+        return "**reversed**", f"{y} better in {y_wins}, {x} in {x_wins} episodes (Holm-adjusted sign test p = {pval(p)})"
+    return "**not shown**", f"{x} better in {x_wins}, {y} in {y_wins} episodes (Holm-adjusted sign test p = {pval(p)})"
+
+BOOTSTRAP_RESAMPLES = 2000
+BOOTSTRAP_SEED = 2026
+U_RATED = 0.5  # N m, motor side: mrm3's rated torque limit (models/mrm3.yaml), every joint
+
+
+def read_front(path):
+    """[(row, training rmse, training tv rate)] of NAME/front.csv (rows 1-based)."""
+    rows = read_episodes(path)
+    return [(k + 1, float(r["rmse"]), float(r["total_variation"])) for k, r in enumerate(rows)]
+
+
+def episodes_by_controller(rows, dof, duration):
+    """{controller: [(rmse_total, tv per second) or None when diverged] by episode}."""
+    out = {}
+    for r in rows:
+        e = int(r["episode"])
+        v = None if r["diverged"] == "1" else (float(r["rmse_total"]), total_variation(r, dof) / duration)
+        lst = out.setdefault(r["controller"], [])
+        while len(lst) <= e:
+            lst.append(None)
+        lst[e] = v
+    return out
+
+
+def two_objective_section(pareto_dir, classes, fig_dir, rel):
+    """(lines, claims) of the section "Tracking and smoothness together"."""
+    tuning = load_json(os.path.join(pareto_dir, "tuning.json"))
+    if tuning["objective"]["form"] != "pareto" or not tuning.get("held_out_front"):
+        fail(f"{pareto_dir}: not a two-objective tuning with held_out_front")
+    tr = tuning["training"]
+    duration, dt = tr[0]["duration_s"], tr[0]["control_period_s"]
+    ctls = list(tuning["controllers"].keys())
+    types = {c: tuning["controllers"][c]["type"] for c in ctls}
+    by_type = {t: c for c, t in types.items()}
+    P, N, F = (by_type[t] for t in ("nn_itsmc", "pid_smc", "nftsmc"))
+    fronts = {c: read_front(os.path.join(pareto_dir, c, "front.csv")) for c in ctls}
+    dof = None
+    per_class = {}
+    for k in classes:
+        rows = read_episodes(os.path.join(pareto_dir, "held_out_front", k, "episodes.csv"))
+        if dof is None:
+            dof = max(int(c[len("rmse"):]) for c in rows[0] if c.startswith("rmse") and c[len("rmse"):].isdigit())
+        per_class[k] = episodes_by_controller(rows, dof, duration)
+    v_ref = dof * 2 * U_RATED / dt  # N m/s: every joint switching between the rated limits every period
+    ref = (GOOD_TRACKING, v_ref)
+    L = []
+    w = L.append
+    claims = []
+    w("## Tracking and smoothness together (two objectives)\n")
+    w("The verdicts above judge tracking (total RMSE) and smoothness (total variation of u) apart. Here they "
+      "are judged together, by a second tuning (`scenarios/fair_comparison/tuning_pareto.yaml`): the same "
+      f"classes, training episodes, seed, ranges and budget ({tuning['budget']} evaluations per controller), "
+      f"with {tuning['algorithm']['name']} (population {tuning['algorithm']['population']}) on the two "
+      "objectives (total RMSE, total variation of u per second, each summed over the training episodes). "
+      "Each controller's front (its non-dominated evaluations) has its points spread along it "
+      f"(up to {tuning['held_out_front']}, both ends) run on every held-out episode (`held_out_front/`). "
+      "The measures (scripts/two_objective.py, hand-checked by tests/two_objective_check.py):\n")
+    w("- a point's **held-out objectives** on a class: the means over the class's held-out episodes of the total "
+      "RMSE (rad) and of the total variation of u summed over the joints per second (N m/s, motor side); a "
+      "point that diverges in any of them is left out of that class;")
+    w(f"- **hypervolume**: the area a controller's held-out front dominates up to the reference point "
+      f"R = ({GOOD_TRACKING:g} rad, {v_ref:g} N m/s), measured in decades of both objectives (log10: they span "
+      f"several decades). {GOOD_TRACKING:g} rad is this report's \"tracks well\" bound; {v_ref:g} N m/s is every "
+      f"joint switching between its rated limits (±{U_RATED:g} N m, motor side) every control period "
+      f"({dt:g} s), the roughest command there is. Points beyond R add nothing; larger is better;")
+    w(f"- **interval**: {BOOTSTRAP_RESAMPLES} bootstrap resamples of the class's held-out episodes (the same "
+      "resample for every controller, so comparisons stay paired; seed "
+      f"{BOOTSTRAP_SEED}), the 2.5 and 97.5 percentiles. \"X's hypervolume is larger than Y's\" **holds** "
+      "when the paired difference is positive in all but a Bonferroni share of the resamples: its "
+      "(α/2m)-percentile above 0, α = 0.05, m the number of such claims;")
+    w("- **at matched smoothness**: for a smoothness budget V (N m/s), each controller's front point with the "
+      "least *training* RMSE among those whose *training* total variation per second is at most V (chosen on "
+      "training, judged on the held-out episodes); the proposed controller is compared with each baseline by "
+      "the exact sign test on the held-out total RMSE, Bonferroni over those comparisons.\n")
+    hv = {}
+    draws = {}
+    for k in classes:
+        pts = {c: {name: eps for name, eps in per_class[k].items() if name.startswith(c + "_f")} for c in ctls}
+        n = len(next(iter(per_class[k].values())))
+        hv[k], draws[k] = two_objective.bootstrap_hypervolumes(pts, n, ref, BOOTSTRAP_RESAMPLES,
+                                                               BOOTSTRAP_SEED)
+    m = len(classes) * 2
+    q = ALPHA / (2 * m)
+    w("| class | controller | front (training) | held-out points finished | hypervolume (decades²) | 95 % interval |")
+    w("|---|---|---|---|---|---|")
+    for k in classes:
+        for c in (P, N, F):
+            pts = [name for name in per_class[k] if name.startswith(c + "_f")]
+            done = sum(1 for name in pts if all(e is not None for e in per_class[k][name]))
+            h, lo, hi = hv[k][c]
+            w(f"| {k} | {c} | {len(fronts[c])} | {done} of {len(pts)} | {h:.3f} | [{lo:.3f}, {hi:.3f}] |")
+    w("")
+    for k in classes:
+        for y in (N, F):
+            diff = sorted(a - b for a, b in zip(draws[k][P], draws[k][y]))
+            lo_q, hi_q = two_objective.percentile(diff, q), two_objective.percentile(diff, 1 - q)
+            d0 = hv[k][P][0] - hv[k][y][0]
+            why = (f"hypervolume {hv[k][P][0]:.3f} vs {hv[k][y][0]:.3f} decades² (difference {d0:+.3f}, "
+                   f"{100 * (1 - 2 * q):.2f} % paired interval [{lo_q:+.3f}, {hi_q:+.3f}])")
+            v = "**holds**" if lo_q > 0 else ("**reversed**" if hi_q < 0 else "**not shown**")
+            claims.append((f"Tracking and smoothness together ({CLASS_TITLES.get(k, k)}): the proposed "
+                           f"controller's front dominates more than {PAPER[types[y]]}'s", v, why))
+    # matched smoothness
+    budgets = [v_ref / 1000, v_ref / 100, v_ref / 10]
+    w("At matched smoothness (held-out mean total RMSE in rad of each controller's point chosen on training; "
+      "the point's row of `NAME/front.csv` in brackets; – where no front point is that smooth on training):\n")
+    w("| V (N m/s) | class | " + " | ".join(f"{c}" for c in (P, N, F)) + " |")
+    w("|---|---|---|---|---|")
+    chosen = {V: {c: two_objective.matched_point(fronts[c], V) for c in (P, N, F)} for V in budgets}
+    tests = []
+    for V in budgets:
+        for k in classes:
+            cells = []
+            for c in (P, N, F):
+                row = chosen[V][c]
+                eps = per_class[k].get(f"{c}_f{row}") if row else None
+                if eps is None:
+                    cells.append("–" if not row else f"not run [{row}]")
+                    continue
+                fin = [e[0] for e in eps if e is not None]
+                div = sum(1 for e in eps if e is None)
+                cells.append(f"{sum(fin) / len(fin):.3g} [{row}]" + (f", {div} diverged" if div else "")
+                             if fin else f"all diverged [{row}]")
+            w(f"| {V:g} | {k} | " + " | ".join(cells) + " |")
+            for y in (N, F):
+                a, b = chosen[V][P], chosen[V][y]
+                ea = per_class[k].get(f"{P}_f{a}") if a else None
+                eb = per_class[k].get(f"{y}_f{b}") if b else None
+                if ea is None or eb is None:
+                    continue
+                aw = sum(1 for x, z in zip(ea, eb) if x is not None and (z is None or x[0] < z[0]))
+                bw = sum(1 for x, z in zip(ea, eb) if z is not None and (x is None or z[0] < x[0]))
+                tests.append((V, k, y, aw, bw, sign_test_p(aw, bw)))
+    w("")
+    mt = max(1, len(tests))
+    for V, k, y, aw, bw, p in tests:
+        padj = None if p is None else min(1.0, p * mt)
+        v, why = verdict(aw, bw, padj, P, y)
+        claims.append((f"At matched smoothness (V = {V:g} N m/s, {CLASS_TITLES.get(k, k)}) the proposed controller "
+                       f"tracks better than {PAPER[types[y]]}", v,
+                       why.replace("Holm-adjusted", f"Bonferroni ({mt} tests)")))
+    lines_fig = fronts_figure(pareto_dir, per_class, classes, ctls, types, ref, fig_dir)
+    for name in lines_fig:
+        w(f"![held-out fronts]({rel}/{name})\n")
+    return L, claims
+
+
+def fronts_figure(pareto_dir, per_class, classes, ctls, types, ref, fig_dir):
+    """figures: each class's held-out fronts (mean total RMSE against mean TV rate per point)."""
+    try:
+        from mrm_plot_style import Palette, plt, save
+    except ImportError as e:
+        fail(f"the held-out fronts' figure needs matplotlib (Debian python3-matplotlib): {e}")
+    palette = Palette(ctls, types)
+    fig, axes = plt.subplots(1, len(classes), figsize=(4.2 * len(classes), 3.8), sharey=True)
+    for ax, k in zip(axes, classes):
+        for c in palette.names:
+            pts = []
+            for name, eps in per_class[k].items():
+                if name.startswith(c + "_f"):
+                    mp = two_objective.point_means(eps, range(len(eps)))
+                    if mp is not None:
+                        pts.append(mp)
+            pts.sort(key=lambda p: p[1])
+            if not pts:
+                continue
+            ax.plot([p[1] for p in pts], [p[0] for p in pts], palette.marker(c), ls="-", lw=0.8, ms=4,
+                    color=palette.color(c), label=palette.label(c))
+        ax.axhline(ref[0], color="0.5", lw=0.8, ls=":")
+        ax.axvline(ref[1], color="0.5", lw=0.8, ls=":")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_title(CLASS_TITLES.get(k, k), fontsize=10)
+        ax.set_xlabel("mean total variation of u (N m/s, motor side)")
+        ax.grid(True, which="both", alpha=0.3)
+    axes[0].set_ylabel("mean total RMSE (rad)")
+    axes[-1].legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.02, 1.0), frameon=False)
+    fig.suptitle("Fronts on the held-out episodes (dotted: the hypervolume's reference point)", fontsize=10)
+    made = os.path.join(pareto_dir, "figures")  # beside the run's own figures, then copied into the docs
+    os.makedirs(made, exist_ok=True)
+    save(fig, made, "fronts_held_out")
+    shutil.copyfile(os.path.join(made, "fronts_held_out.png"), os.path.join(fig_dir, "fronts_held_out.png"))
+    return ["fronts_held_out.png"]
 
 
 def main(argv):
-    if len(argv) not in (4, 5):
-        fail("usage: fair_comparison_report.py TUNE_DIR REPORT.md FIGURES_DIR [NOTE]")
-    tune_dir, report, fig_dir = argv[1], argv[2], argv[3]
-    note = argv[4] if len(argv) == 5 else ""
+    args = list(argv[1:])
+    pareto_dir = None
+    if "--pareto" in args:
+        k = args.index("--pareto")
+        if k + 1 >= len(args):
+            fail("--pareto needs a directory")
+        pareto_dir = args[k + 1]
+        del args[k:k + 2]
+    if len(args) not in (3, 4):
+        fail("usage: fair_comparison_report.py TUNE_DIR REPORT.md FIGURES_DIR [NOTE] [--pareto PARETO_DIR]")
+    tune_dir, report, fig_dir = args[0], args[1], args[2]
+    note = args[3] if len(args) == 4 else ""
     tuning = load_json(os.path.join(tune_dir, "tuning.json"))
     classes = [t["class"] for t in tuning["training"]]
     held = {c: HeldOut(tune_dir, c) for c in classes}
@@ -169,8 +370,11 @@ def main(argv):
       "(`_tuned`), and where the held-out file lists them, the paper's gains (`_paper`, preset: paper). Paired on "
       "every episode (the same draws for every controller).")
     w(f"- **Verdict rule**: a claim \"X is better than Y\" **holds** when X has the smaller total RMSE in more "
-      f"held-out episodes than Y and the exact sign test gives p < {ALPHA} (a diverged run loses to a finished "
-      f"one); **reversed** when Y wins that way; **not shown** otherwise. Tuned is compared with tuned: that is "
+      f"held-out episodes than Y and the exact sign test, **Holm-adjusted** over the family of all the class's "
+      f"pairs (36 for nine controllers; the campaign summary's `sign_test_p_holm`, docs/campaigns.md), gives "
+      f"p < {ALPHA} (a diverged run loses to a finished one); **reversed** when Y wins that way; **not shown** "
+      "otherwise. \"Smoother\" is judged the same way on the total variation of u (the summary's "
+      "`smoothness_sign_test_p_holm`, its own family). Tuned is compared with tuned: that is "
       "the equal-budget comparison. \"Tracks well\" means: held-out median total RMSE below "
       f"{GOOD_TRACKING} rad (twice the paper's worst no-fault result, PID-SMC's 0.0047 rad total) and no "
       "divergence.\n")
@@ -191,18 +395,38 @@ def main(argv):
     w("")
     w("Why these ranges. **pid_smc**: on the surface s = kp e + ki ∫e + kd ė = 0 the error obeys "
       "kd ë + kp ė + ki e = 0, so only kp/kd and ki/kd shape the sliding dynamics: kd stays at the paper's 10 and "
-      "kp, ki span decades around the paper's 230 and 98 on a log scale (surface bandwidths from far below to "
-      "above what the 10 kHz loop and the 0.5 N m limit can follow). **k_switch and nftsmc's k** span 1 to "
+      "kp, ki span decades around the paper's 230 and 98 on a log scale. Their tops are the loop's: kp = kd/dt "
+      "= 1e5 makes the surface's time constant kd/kp one control period (dt = 1e-4 s), and ki = kd (0.1/dt)² "
+      "= 1e7 puts its natural frequency √(ki/kd) at a tenth of the control rate; beyond them the continuous "
+      "law the gains describe is not what the 10 kHz loop runs. **k_switch and nftsmc's k** span 1 to "
       "10,000 rad/s²: from far below the reaching condition (the paper's 0.3 N m disturbance is about 86 rad/s² "
       "on the motor side, docs/controllers.md) to far above the torque limit's equivalent (0.5 N m, about "
       "143 rad/s²), so a law that cannot reject the disturbance and a bang-bang law are both in the search "
-      "space and the objective (with its chattering term) decides. **nftsmc** keeps the paper's p/q = 5/3 "
-      "(the law needs 1 < p/q < 2); beta and alpha weight the ė and e terms over four decades, lambda >= 1 as "
-      "the law requires. **nn_itsmc**: the ranges of the `nn-params` task (docs/controllers.md, \"Tuning "
-      "ranges\"), every default inside. No controller tunes its switching function (all keep the paper's sign "
-      "function) or the module's rotor inertia and gear ratio (the model, not gains). The budget is the same "
-      "for every controller whatever the number of its gains, so the proposed controller searches a larger "
-      "space with the same number of evaluations: that is part of what equal budget means.\n")
+      "space and the objective decides. **nftsmc** keeps the paper's p/q = 5/3 "
+      "(the law needs 1 < p/q < 2); beta and alpha weight the ė and e terms over four and seven decades, "
+      "lambda >= 1 as the law requires. **nn_itsmc**: the ranges of the `nn-params` task (docs/controllers.md, "
+      "\"Tuning ranges\"), every default inside, widened where an earlier run's tuned gains sat at a bound "
+      "(mu and k1 to 1e4, xi_f to 1e6, nu down to 0.01, alpha2 down to 1.01, sigma up to 1000 1/s); the bounds "
+      "that remain are the law's own (alpha1 < 1 terminal and above the discrete chatter band, "
+      "1 < alpha2 < 2) or the loop's (sigma dt <= 0.1 for the observer). No controller tunes its switching "
+      "function (all keep the paper's sign function) or the module's rotor inertia and gear ratio (the model, "
+      "not gains). The budget is the same for every controller whatever the number of its gains, so the "
+      "proposed controller searches a larger space with the same number of evaluations: that is part of what "
+      "equal budget means.\n")
+    at_bound = []
+    for c, info in tuned.items():
+        for r in info["tuned"]:
+            lo, hi, v = r["range"][0], r["range"][1], info["best_gains"][r["gain"]]
+            if r["scale"] == "log":
+                u = (math.log(v) - math.log(lo)) / (math.log(hi) - math.log(lo))
+            else:
+                u = (v - lo) / (hi - lo)
+            if u <= 0.01 or u >= 0.99:
+                at_bound.append(f"{c} {r['gain']} = {v:.4g} ({'bottom' if u <= 0.01 else 'top'} of "
+                                f"[{lo:g}, {hi:g}])")
+    w("Tuned gains within 1 % of a bound of their range (of the range's span, on its scale): " +
+      ("; ".join(at_bound) if at_bound else "none") + ". A gain at a bound the paragraph above justifies is "
+      "where the loop or the law ends; any other would be a range still too narrow.\n")
     if "convergence.png" in figs:
         w(f"![best objective against evaluations]({rel}/convergence.png)\n")
 
@@ -218,16 +442,22 @@ def main(argv):
             w(f"| {ctl} | {s['diverged']}/{s['n']} [{g3(s['ci'][0])}, {g3(s['ci'][1])}] | {g3(s['median'])} | "
               f"{g3(s['p95'])} | {g3(s['max'])} | {g3(s['tv'])} |")
         w("")
-        w("| a | b | a better | b better | ties | sign test p | Wilcoxon p (n) |")
-        w("|---|---|---|---|---|---|---|")
+        w("| a | b | a better | b better | ties | sign test p | Holm | Wilcoxon p (n) |")
+        w("|---|---|---|---|---|---|---|---|")
         shown = [(P, N), (P, F), (F, N)] + [(t, t + "_tuned") for t in by_type.keys() if t in h.summary["controllers"]] + \
             [(t + "_paper", t + "_tuned") for t in by_type.keys() if t + "_paper" in h.summary["controllers"]]
         for a, b in shown:
-            aw, bw, ties, sp, wp, wn = h.pair(a, b)
-            w(f"| {a} | {b} | {aw} | {bw} | {ties} | {pval(sp)} | {pval(wp)} ({wn}) |")
+            aw, bw, ties, sp, hp, wp, wn = h.pair(a, b)
+            w(f"| {a} | {b} | {aw} | {bw} | {ties} | {pval(sp)} | {pval(hp)} | {pval(wp)} ({wn}) |")
         w("")
         if f"rmse_total_cdf_{c}.png" in figs:
             w(f"![CDF of the total RMSE, {c}]({rel}/rmse_total_cdf_{c}.png)\n")
+
+    # ---- two objectives together (its claims join the table below)
+    pareto_claims = []
+    if pareto_dir:
+        lines, pareto_claims = two_objective_section(pareto_dir, classes, fig_dir, rel)
+        out.extend(lines)
 
     # ---- claims
     w("## The paper's claims after a fair comparison\n")
@@ -257,8 +487,8 @@ def main(argv):
         for x, y, text in [(F, N, "Without fault NFTSMC tracks better than PID-SMC"),
                            (P, F, "Without fault the proposed controller tracks better than NFTSMC"),
                            (P, N, "Without fault the proposed controller tracks better than PID-SMC")]:
-            aw, bw, _, sp, _, _ = nf.pair(x, y)
-            v, why = verdict(aw, bw, sp, x, y)
+            aw, bw, _, _, hp, _, _ = nf.pair(x, y)
+            v, why = verdict(aw, bw, hp, x, y)
             claims.append((text, v, why))
         for y in (N, F):
             xw, yw, sp = nf.tv_pair(P, y)
@@ -269,8 +499,8 @@ def main(argv):
     for c in fault_classes:
         h = held[c]
         for y in (N, F):
-            aw, bw, _, sp, _, _ = h.pair(P, y)
-            v, why = verdict(aw, bw, sp, P, y)
+            aw, bw, _, _, hp, _, _ = h.pair(P, y)
+            v, why = verdict(aw, bw, hp, P, y)
             claims.append((f"Under faults ({CLASS_TITLES.get(c, c)}) the proposed controller is more robust than "
                            f"{PAPER[types[y[:-6]]]} (smaller total RMSE)", v, why))
         lost = []
@@ -283,6 +513,7 @@ def main(argv):
         claims.append((f"Under faults ({CLASS_TITLES.get(c, c)}) PID-SMC and NFTSMC lose stability "
                        "(read here: a tuned baseline diverges or its median total RMSE exceeds 0.1 rad)",
                        "**holds** for " + ", ".join(lost) if lost else "**does not hold**", nums))
+    claims += pareto_claims
     for text, v, why in claims:
         w(f"| {text} | {v} | {why} |")
     w("")

@@ -121,6 +121,13 @@ if(NOT MRM_ONLY_THREADED_TESTS)
     set_tests_properties(install_use PROPERTIES TIMEOUT 600)
   endif()
 
+  # The fair comparison's two-objective measures (front, hypervolume, bootstrap, matched
+  # smoothness: scripts/two_objective.py) on hand-computed cases; standard library only.
+  add_test(NAME two_objective_check
+           COMMAND bash -c "py=/usr/bin/python3; [ -x $py ] || py=$(command -v python3) || exit 77; exec $py \"$1/tests/two_objective_check.py\" \"$1/scripts\"" _
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(two_objective_check PROPERTIES SKIP_RETURN_CODE 77)
+
   # The campaign figure script on a small episode table (skipped without numpy/matplotlib).
   add_test(NAME plot_campaign_script
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plot_campaign_check.sh ${PROJECT_SOURCE_DIR}

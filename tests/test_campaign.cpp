@@ -265,6 +265,36 @@ TEST(Campaign, PairsCarryHolmAdjustedPValuesAndTheVerdictUsesThem) {
   EXPECT_NE(md.find("| pid_smc better |"), std::string::npos) << md;
 }
 
+// Smoothness pairs: the total variation of u summed over the joints, on the episodes where
+// neither diverged, its own family of sign tests with Holm's adjustment.
+TEST(Campaign, PairsCompareSmoothnessOnEpisodesWhereNeitherDiverged) {
+  TempDir dir("campaign");
+  short_base(dir);
+  const CampaignSpec spec =
+      load_campaign_file(dir.write("c.yaml", "base: base.yaml\ncontrollers: [pid_smc, nn_itsmc]\nepisodes: 10\n"));
+  // Per joint TV (3 joints): pid_smc 2 everywhere (total 6); nn_itsmc 1 (total 3) in episodes 0-7,
+  // 2 (a tie) in 8, and it diverges in 9 (left out). So nn_itsmc is smoother in 8, pid_smc in 0:
+  // sign p = 2/2^8 = 0.0078125, one test in the family so Holm changes nothing.
+  std::vector<EpisodeRow> rows;
+  for (long e = 0; e < 10; ++e)
+    for (std::size_t c = 0; c < 2; ++c) {
+      EpisodeRow r{e, c, {}};
+      const double tv = c == 0 ? 2.0 : (e < 8 ? 1.0 : 2.0);
+      r.metrics.joints.assign(3, JointStats{0, 0, 0, 0, tv, 0});
+      r.metrics.rmse_total = 1.0;
+      r.metrics.diverged = c == 1 && e == 9;
+      r.metrics.diverged_at = r.metrics.diverged ? 0.1 : NAN;
+      r.metrics.diverged_cause = r.metrics.diverged ? DivergenceCause::speed_limit : DivergenceCause::none;
+      rows.push_back(r);
+    }
+  const nlohmann::json pairs = nlohmann::json::parse(summary_json(spec, assemble_result(spec, 3, rows)))["pairs"];
+  ASSERT_EQ(pairs.size(), 1u);
+  EXPECT_EQ(pairs[0]["a_smoother"], 0);
+  EXPECT_EQ(pairs[0]["b_smoother"], 8);
+  EXPECT_EQ(pairs[0]["smoothness_sign_test_p"], 0.0078125);
+  EXPECT_EQ(pairs[0]["smoothness_sign_test_p_holm"], 0.0078125);
+}
+
 // A controller entry may be a named block (interfaces 2): it replaces the base's controller, its
 // rows carry its name, and it runs exactly what a base with that block runs under a plain type.
 TEST(Campaign, NamedBlockEntriesRunTheirOwnGains) {

@@ -10,6 +10,7 @@
 #include "input_error_checks.hpp"
 #include "mrm/campaign/campaign.hpp"
 #include "mrm/core/input_error.hpp"
+#include "mrm/core/number_text.hpp"
 #include "mrm/io/scenario_file.hpp"
 #include "mrm/tuning/tuning.hpp"
 #include "temp_dir.hpp"
@@ -174,6 +175,72 @@ TEST(TuningCli, TheTwoObjectiveFormWritesFronts) {
   EXPECT_GE(std::count(front.begin(), front.end(), '\n'), 2);
 }
 
+// held_out_front: n points spread along the front by row, both ends included.
+TEST(Tuning, HeldOutFrontRowsSpreadAlongTheFront) {
+  TuningSpec spec;
+  spec.controllers.resize(1);
+  TuningResult result;
+  result.controllers.resize(1);
+  auto rows = [&](std::size_t front, long n) {
+    spec.held_out_front = n;
+    result.controllers[0].front.assign(front, 0);
+    return held_out_front_rows(spec, result, 0);
+  };
+  EXPECT_EQ(rows(10, 4), (std::vector<std::size_t>{0, 3, 6, 9}));
+  EXPECT_EQ(rows(10, 3), (std::vector<std::size_t>{0, 5, 9}));  // 4.5 rounds up
+  EXPECT_EQ(rows(5, 8), (std::vector<std::size_t>{0, 1, 2, 3, 4}));
+  EXPECT_EQ(rows(7, 7), (std::vector<std::size_t>{0, 1, 2, 3, 4, 5, 6}));
+  EXPECT_EQ(rows(7, 1), (std::vector<std::size_t>{0}));
+  EXPECT_EQ(rows(7, 0), (std::vector<std::size_t>{}));
+  EXPECT_EQ(rows(0, 4), (std::vector<std::size_t>{}));
+}
+
+// Two objectives with held_out_front: each selected front point runs on the held-out episodes as
+// NAME_fR, and its rows are those of a scenario run with front.csv's gains for that row.
+TEST(TuningCli, FrontPointsRunOnTheHeldOutEpisodes) {
+  TempDir dir("tuning_front_held_out");
+  std::string t = replace(read_file(kDir + "/tune.yaml"), "algorithm: { name: cmaes, population: 8 }",
+                          "objective: { form: pareto }\nalgorithm: { name: nsga2, population: 8 }\nheld_out_front: 2");
+  write_case(dir, t);
+  ASSERT_EQ(run_cli("'" + (dir.path() / "tune.yaml").string() + "' --out '" + (dir.path() / "out").string() +
+                        "' --workers 2 --no-figures",
+                    dir.path()),
+            0)
+      << read_file(dir.path() / "stderr.txt");
+  const auto out = files_under(dir.path() / "out");
+  const std::string& csv = out.at("held_out_front/loss_of_effectiveness/episodes.csv");
+  const TuningSpec spec = load_tuning_file((dir.path() / "tune.yaml").string());
+  for (const std::string name : {"pid_smc", "nftsmc_fast"}) {
+    SCOPED_TRACE(name);
+    // front.csv's last row: the other end of the front (the first row is the least RMSE).
+    const std::string& front = out.at(name + "/front.csv");
+    const long points = std::count(front.begin(), front.end(), '\n') - 1;
+    ASSERT_GE(points, 1);
+    EXPECT_NE(csv.find("," + name + "_f1,"), std::string::npos) << csv.substr(0, 400);
+    EXPECT_NE(csv.find("," + name + "_f" + std::to_string(points) + ","), std::string::npos);
+    if (points > 2) EXPECT_EQ(csv.find("," + name + "_f2,"), std::string::npos);
+  }
+  // Rerun held-out episode 0 with pid_smc's front row 1 gains: the same rmse_total text.
+  const std::string& front = out.at("pid_smc/front.csv");
+  const std::string row1 =
+      front.substr(front.find('\n') + 1, front.find('\n', front.find('\n') + 1) - front.find('\n') - 1);
+  std::vector<double> cells;
+  for (std::size_t a = 0, b; a <= row1.size(); a = b + 1) {
+    b = row1.find(',', a);
+    if (b == std::string::npos) b = row1.size();
+    cells.push_back(std::stod(row1.substr(a, b - a)));
+  }
+  ASSERT_EQ(cells.size(), 5u);  // evaluation, rmse, total_variation, kp, k_switch
+  Scenario sc = episode_scenario(spec.held_out[0].spec, 0, 0);
+  sc.controller = spec_with(spec.controllers[0], {cells[3], cells[4]});
+  const EpisodeMetrics m = run_metrics(sc);
+  const std::string key = "\n0,pid_smc_f1,";
+  const std::size_t at = csv.find(key);
+  ASSERT_NE(at, std::string::npos);
+  const std::string line = csv.substr(at + 1, csv.find('\n', at + 1) - at - 1);
+  EXPECT_NE(line.find("," + fmt_number(m.rmse_total) + ","), std::string::npos) << line;
+}
+
 // Bad tuning files: one line FILE:LINE: KEY: EXPECTED, exit 2, no DIR.
 TEST(TuningFile, BadFilesAreOneMessageAtTheirLine) {
   struct Case {
@@ -198,6 +265,7 @@ TEST(TuningFile, BadFilesAreOneMessageAtTheirLine) {
        "at least 5"},
       {"tune.yaml", "name: nftsmc_fast", "name: pid_smc", 13, "controllers[1]", "not used before"},
       {"held.yaml", "seed: 6", "seed: 5", 4, "held_out.loss_of_effectiveness", "another seed"},
+      {"tune.yaml", "budget: 16", "held_out_front: 4\nbudget: 16", 5, "held_out_front", "objective.form: pareto"},
       {"held.yaml", "uniform: [0.0, 0.6]", "uniform: [0.0, 0.5]", 4, "held_out.loss_of_effectiveness", "the same"},
       {"train.yaml", "parameters.A:", "controller.gains.kp:", 9, "controller.gains.kp", "outside controller"},
   };

@@ -53,11 +53,18 @@ int run_tune_command(const TuneCommand& cmd) {
     fmt::print("  held out {}: {} episodes x {} controllers\n", tuning_spec->held_out[k].name, r.episodes,
                h.controllers.size());
   };
+  hooks.on_held_out_front = [&](std::size_t k, const CampaignSpec& h, const CampaignResult& r) {
+    fmt::print("  held out {}, front points: {} episodes x {} points\n", tuning_spec->held_out[k].name, r.episodes,
+               h.controllers.size());
+  };
   const TuningJobResult r = run_tuning_job(TuningJob{cmd.file, cmd.out_dir, cmd.workers, !cmd.no_figures}, hooks);
   const bool pareto = r.spec.objective.form == ObjectiveForm::pareto;
   const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   fmt::print("  wrote {}/history.csv, tuning.json, <controller>/tuned.yaml{}{}{} in {:.1f} s\n", cmd.out_dir,
-             pareto ? ", <controller>/front.csv" : "", r.spec.held_out.empty() ? "" : ", held_out/<class>/",
+             pareto ? ", <controller>/front.csv" : "",
+             r.spec.held_out.empty()     ? ""
+             : r.spec.held_out_front > 0 ? ", held_out/<class>/, held_out_front/<class>/"
+                                         : ", held_out/<class>/",
              cmd.no_figures      ? ""
              : r.figures_written ? ", figures/"
                                  : " (no figures)",

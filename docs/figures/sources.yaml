@@ -40,9 +40,11 @@ groups:
       arms_findings: docs/arms.md
   fair_comparison:  # docs/fair_comparison.md, written by the same command from the same run
     command: "MRM_FTC={mrm_ftc} scripts/fair_comparison.sh {out}"
-    ci: false  # the full-budget tuning: about 13 min on 2 idle cores (docs/performance.md)
+    ci: false  # the full-budget tunings (one objective, then two): about 30 min on 2 idle cores
     figures:
       fair_comparison/convergence.png: figures/convergence.png
       fair_comparison/rmse_total_cdf_no_fault.png: held_out/no_fault/figures/rmse_total_cdf.png
       fair_comparison/rmse_total_cdf_loss_of_effectiveness.png: held_out/loss_of_effectiveness/figures/rmse_total_cdf.png
       fair_comparison/rmse_total_cdf_additive.png: held_out/additive/figures/rmse_total_cdf.png
+      # the two-objective run goes to {out}_pareto (scripts/fair_comparison.sh)
+      fair_comparison/fronts_held_out.png: ../fair_comparison_pareto/figures/fronts_held_out.png

@@ -2,7 +2,8 @@
 # Every controller gets the same budget of objective evaluations, the same algorithm and the same
 # training episodes: 3 per fault class, drawn by the training campaigns; the verdict comes from the
 # held-out campaigns (the same distributions, another seed), which the tuner never sees.
-# The search ranges and why: docs/fair_comparison.md "Search ranges".
+# The search ranges and why: docs/fair_comparison.md "Why these ranges" (widened where the first
+# run's tuned gains sat at a bound; the bounds that remain are the laws' own or the loop's).
 training:
   no_fault: training_no_fault.yaml
   loss_of_effectiveness: training_loss_of_effectiveness.yaml
@@ -18,29 +19,29 @@ objective: { form: single, chattering_weight: 1.0e-6, rmse_cap: 100 }
 controllers:
   - type: pid_smc                 # kd stays 10 (the paper's): only kp/kd and ki/kd shape the surface
     tune:
-      kp: { range: [1, 10000], scale: log }         # 1/s
-      ki: { range: [0.1, 100000], scale: log }      # 1/s^2
+      kp: { range: [1, 1.0e5], scale: log }         # 1/s; top: kp/kd = 1/dt (below)
+      ki: { range: [0.1, 1.0e7], scale: log }       # 1/s^2; top: sqrt(ki/kd) = 0.1/dt
       k_switch: { range: [1, 10000], scale: log }   # rad/s^2
   - type: nftsmc                  # p/q stays 5/3 (the paper's)
     tune:
       beta: { range: [1, 10000], scale: log }       # (rad/s)^(p/q) / rad
-      alpha: { range: [0.01, 100], scale: log }     # rad^(lambda-1)
+      alpha: { range: [1.0e-5, 100], scale: log }   # rad^(lambda-1)
       lambda: { range: [1, 3] }                     # exponent of e
       k: { range: [1, 10000], scale: log }          # rad/s^2
-  - type: nn_itsmc                # the nn-params task's ranges (docs/controllers.md "Tuning ranges"); [default]
+  - type: nn_itsmc                # the nn-params ranges (docs/controllers.md), some widened; [default]
     tune:
       lambda: { range: [2, 50], scale: log }        # [10] 1/s
-      mu: { range: [1, 100], scale: log }           # [10]
-      nu: { range: [0.3, 30], scale: log }          # [3]
+      mu: { range: [1, 1.0e4], scale: log }         # [10]
+      nu: { range: [0.01, 30], scale: log }         # [3]
       alpha1: { range: [0.3, 1.2] }                 # [0.5] < 1 terminal; below ~0.3 the discrete chatter band (mu dt/2)^(1/(1-a1)) grows
-      alpha2: { range: [1.1, 1.9] }                 # [5/3] the paper's 1 < alpha2 < 2
-      sigma: { range: [3, 300], scale: log }        # [15] 1/s, observer bandwidth (sigma dt << 1)
-      k1: { range: [1, 100], scale: log }           # [15]
+      alpha2: { range: [1.01, 1.9] }                # [5/3] the paper's 1 < alpha2 < 2
+      sigma: { range: [3, 1000], scale: log }       # [15] 1/s, observer bandwidth (top: sigma dt = 0.1)
+      k1: { range: [1, 1.0e4], scale: log }         # [15]
       k2: { range: [1, 300], scale: log }           # [10]
       rbf_width: { range: [0.5, 6], scale: log }    # [3] F and Gamma networks
       p_width: { range: [0.05, 1], scale: log }     # [0.25] rad/s
       p_centre_max: { range: [0.1, 3], scale: log } # [1] rad/s
-      xi_f: { range: [1, 1e4], scale: log }         # [250]
+      xi_f: { range: [1, 1.0e6], scale: log }       # [250]
       xi_p: { range: [10, 1e4], scale: log }        # [1500]
       xi_gamma: { range: [1e-4, 0.1], scale: log }  # [0.003]
       psi: { range: [1, 1000], scale: log }         # [100]

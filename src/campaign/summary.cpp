@@ -101,7 +101,18 @@ struct Pair {
   long wilcoxon_n = 0;                              // episodes where neither diverged and the totals differ
   double wilcoxon_p = NAN;                          // two-sided signed-rank test, normal approximation
   double sign_p_holm = NAN, wilcoxon_p_holm = NAN;  // Holm-adjusted over all the pairs (all_pairs)
+  // Smoothness: the total variation of u summed over the joints, on the episodes where neither
+  // diverged; the smaller is smoother, equal totals tie (left out). A third family of tests.
+  long a_smoother = 0, b_smoother = 0;
+  double smooth_sign_p = NAN, smooth_sign_p_holm = NAN;
 };
+
+// The total variation of u summed over the joints (N m, motor side).
+double total_variation(const EpisodeMetrics& m) {
+  double v = 0.0;
+  for (const JointStats& js : m.joints) v += js.u_total_variation;
+  return v;
+}
 
 // Paired comparison on the total RMSE: a wins an episode when it did not diverge and b diverged
 // or had a larger total; both diverged or equal totals are ties (left out of both tests).
@@ -126,7 +137,13 @@ Pair compare(const CampaignResult& r, std::size_t a, std::size_t b) {
     else
       ++p.ties;
     if (!da && !db && ta != tb) diffs.push_back(ta - tb);
+    if (!da && !db) {
+      const double va = total_variation(ra), vb = total_variation(rb);
+      p.a_smoother += va < vb;
+      p.b_smoother += vb < va;
+    }
   }
+  p.smooth_sign_p = sign_test_p(p.a_smoother, p.b_smoother);
   const long decided = p.a_wins + p.b_wins;
   if (decided > 0) p.win_rate = static_cast<double>(p.a_wins) / static_cast<double>(decided);
   p.sign_p = sign_test_p(p.a_wins, p.b_wins);
@@ -135,21 +152,25 @@ Pair compare(const CampaignResult& r, std::size_t a, std::size_t b) {
   return p;
 }
 
-// Every pair of controllers, in file order. The sign tests of all pairs are one family and the
-// Wilcoxon tests another: each gets Holm's adjustment over its family.
+// Every pair of controllers, in file order. The sign tests of all pairs are one family, the
+// Wilcoxon tests another and the smoothness sign tests a third: each gets Holm's adjustment over
+// its family.
 std::vector<Pair> all_pairs(const CampaignResult& r) {
   std::vector<Pair> pairs;
   for (std::size_t a = 0; a < r.controllers.size(); ++a)
     for (std::size_t b = a + 1; b < r.controllers.size(); ++b) pairs.push_back(compare(r, a, b));
-  std::vector<double> sign, wilcoxon;
+  std::vector<double> sign, wilcoxon, smooth;
   for (const Pair& p : pairs) {
     sign.push_back(p.sign_p);
     wilcoxon.push_back(p.wilcoxon_p);
+    smooth.push_back(p.smooth_sign_p);
   }
-  const std::vector<double> sign_holm = holm_adjusted(sign), wilcoxon_holm = holm_adjusted(wilcoxon);
+  const std::vector<double> sign_holm = holm_adjusted(sign), wilcoxon_holm = holm_adjusted(wilcoxon),
+                            smooth_holm = holm_adjusted(smooth);
   for (std::size_t i = 0; i < pairs.size(); ++i) {
     pairs[i].sign_p_holm = sign_holm[i];
     pairs[i].wilcoxon_p_holm = wilcoxon_holm[i];
+    pairs[i].smooth_sign_p_holm = smooth_holm[i];
   }
   return pairs;
 }
@@ -229,8 +250,10 @@ std::string summary_json(const CampaignSpec& spec, const CampaignResult& r) {
        "a wins an episode if it did not diverge and b diverged or had a larger rmse_total; ties (both "
        "diverged, or equal) are left out; sign test: exact two-sided binomial; Wilcoxon: signed-rank on "
        "rmse_total differences where neither diverged, normal approximation with tie and continuity "
-       "corrections; *_holm: Holm's step-down adjustment over the family of all pairs (the sign tests one "
-       "family, the Wilcoxon tests another), the p-values to read when judging several pairs at once"},
+       "corrections; a_smoother/b_smoother: episodes where neither diverged and a's (b's) total variation of u "
+       "summed over the joints is the smaller, smoothness_sign_test_p their exact sign test; *_holm: Holm's "
+       "step-down adjustment over the family of all pairs (the sign tests one family, the Wilcoxon tests "
+       "another, the smoothness sign tests a third), the p-values to read when judging several pairs at once"},
       {"verdict", fmt::format("from sign_test_p_holm < {}: the pair's winner is better, otherwise no difference shown",
                               kVerdictAlpha)}};
   Json per = Json::object();
@@ -268,7 +291,11 @@ std::string summary_json(const CampaignSpec& spec, const CampaignResult& r) {
                      {"wilcoxon_n", p.wilcoxon_n},
                      {"wilcoxon_p", number(p.wilcoxon_p)},
                      {"wilcoxon_p_holm", number(p.wilcoxon_p_holm)},
-                     {"verdict", verdict(p, r.controllers)}});
+                     {"verdict", verdict(p, r.controllers)},
+                     {"a_smoother", p.a_smoother},
+                     {"b_smoother", p.b_smoother},
+                     {"smoothness_sign_test_p", number(p.smooth_sign_p)},
+                     {"smoothness_sign_test_p_holm", number(p.smooth_sign_p_holm)}});
   j["pairs"] = std::move(pairs);
   j["provenance"] = campaign_provenance(spec);
   return j.dump(2) + "\n";

@@ -22,8 +22,8 @@ using io::Map;
 using io::Range;
 using io::Value;
 
-const std::vector<std::string> kTopKeys{"training",  "held_out",  "budget",     "seed",
-                                        "algorithm", "objective", "controllers"};
+const std::vector<std::string> kTopKeys{"training", "held_out",  "held_out_front", "budget",
+                                        "seed",     "algorithm", "objective",      "controllers"};
 
 struct AlgorithmRule {
   const char* name;
@@ -108,6 +108,9 @@ void check_held_out(const std::vector<TuningCampaign>& training, const std::vect
     throw InputError(held.empty() ? SourceLocation{} : held.back().where,
                      "one held-out campaign per training class (" + std::to_string(training.size()) + ")");
 }
+
+// Each front point adds its controller to every held-out campaign: a bound on that cost.
+constexpr long kMaxHeldOutFront = 64;
 
 TunedGain read_tuned(const Map::Entry& e) {
   TunedGain g;
@@ -209,6 +212,12 @@ TuningSpec load_tuning_file(const std::string& path) {
   if (auto v = m.get("objective")) read_objective(*v, s.objective);
   if (s.objective.form == ObjectiveForm::pareto) s.algorithm.name = "nsga2";  // the default for two objectives
   if (auto v = m.get("algorithm")) read_algorithm(*v, s);
+  if (auto v = m.get("held_out_front")) {
+    if (s.objective.form != ObjectiveForm::pareto)
+      v->fail("only with objective.form: pareto (the front's points run on the held-out campaigns)");
+    if (s.held_out.empty()) v->fail("only with held_out (the campaigns the front's points run on)");
+    s.held_out_front = io::read_integer_in(*v, 1, kMaxHeldOutFront, "front points per controller");
+  }
   const Value budget_value = m.require("budget", "objective evaluations per controller (an integer)");
   s.budget = io::read_integer<long>(budget_value, 1, "evaluations");
   const long pop = s.algorithm.population;

@@ -39,6 +39,18 @@ TuningJobResult run_tuning_job(const TuningJob& job, const TuningJobHooks& hooks
     if (job.figures)
       figures = run_figure_script("mrm-ftc tune", "plot_campaign.py", dir.staging_dir() + "/" + sub) && figures;
   }
+  // The fronts on the held-out episodes (docs/tuning.md): episodes.csv only; the pairwise tests of
+  // a campaign summary mean nothing between points of one front.
+  if (pareto && spec.held_out_front > 0)
+    for (std::size_t k = 0; k < spec.held_out.size(); ++k) {
+      const CampaignSpec h = held_out_front_campaign(spec, out.result, k);
+      if (h.controllers.empty()) continue;
+      CampaignOptions options;
+      options.workers = out.workers;
+      const CampaignResult r = run_campaign(h, options);
+      dir.write_text("held_out_front/" + spec.held_out[k].name + "/episodes.csv", episodes_csv(h, r));
+      if (hooks.on_held_out_front) hooks.on_held_out_front(k, h, r);
+    }
   if (job.figures) figures = run_figure_script("mrm-ftc tune", "plot_tuning.py", dir.staging_dir()) && figures;
   dir.commit();
   out.figures_written = job.figures && figures;

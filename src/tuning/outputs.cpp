@@ -120,14 +120,21 @@ std::string tuning_json(const TuningSpec& spec, const TuningResult& result) {
       {"name", spec.algorithm.name}, {"population", spec.algorithm.population}, {"generations", spec.generations()}};
   j["budget"] = spec.budget;
   j["seed"] = spec.seed;
+  if (spec.held_out_front > 0) j["held_out_front"] = spec.held_out_front;
   j["objective"] = {{"form", spec.objective.form == ObjectiveForm::pareto ? "pareto" : "single"},
                     {"chattering_weight", spec.objective.chattering_weight},
                     {"rmse_cap", spec.objective.rmse_cap},
                     {"tv_cap", spec.objective.tv_cap}};
   Json classes = Json::array();
-  for (const auto& t : spec.training)
-    classes.push_back(
-        {{"class", t.name}, {"campaign", t.spec.file}, {"episodes", t.spec.episode_count()}, {"seed", t.spec.seed}});
+  for (const auto& t : spec.training) {
+    const SimulationSettings sim = episode_scenario(t.spec, 0, 0).simulation;  // episode 1's
+    classes.push_back({{"class", t.name},
+                       {"campaign", t.spec.file},
+                       {"episodes", t.spec.episode_count()},
+                       {"seed", t.spec.seed},
+                       {"duration_s", sim.duration},
+                       {"control_period_s", sim.control_period}});
+  }
   j["training"] = classes;
   Json cs = Json::object();
   for (std::size_t c = 0; c < spec.controllers.size(); ++c) {
@@ -150,6 +157,11 @@ std::string tuning_json(const TuningSpec& spec, const TuningResult& result) {
                                     {"best_diverged_episodes", best.diverged},
                                     {"best_gains", gains},
                                     {"front_size", t.front.size()}};
+    if (spec.held_out_front > 0) {
+      Json rows = Json::array();  // 1-based rows of front.csv, as in the names NAME_fR
+      for (std::size_t r : held_out_front_rows(spec, result, c)) rows.push_back(r + 1);
+      cs[spec.controllers[c].name]["held_out_front_rows"] = rows;
+    }
   }
   j["controllers"] = cs;
   // What made it (mrm/output/provenance.hpp): the files read, and each tuned controller resolved
@@ -182,6 +194,39 @@ CampaignSpec held_out_campaign(const TuningSpec& spec, const TuningResult& resul
     e.block = true;
     e.where = e.spec.where;
     s.controllers.push_back(std::move(e));
+  }
+  return s;
+}
+
+std::vector<std::size_t> held_out_front_rows(const TuningSpec& spec, const TuningResult& result, std::size_t c) {
+  const std::size_t size = result.controllers[c].front.size();
+  const auto n = static_cast<std::size_t>(spec.held_out_front);
+  std::vector<std::size_t> rows;
+  if (n == 0 || size == 0) return rows;
+  if (size <= n || n == 1) {
+    for (std::size_t r = 0; r < std::min(size, n); ++r) rows.push_back(r);
+    return rows;
+  }
+  for (std::size_t i = 0; i < n; ++i) {  // round(i (size - 1) / (n - 1)) in integers: distinct as n < size
+    const std::size_t r = (2 * i * (size - 1) + (n - 1)) / (2 * (n - 1));
+    if (rows.empty() || rows.back() != r) rows.push_back(r);
+  }
+  return rows;
+}
+
+CampaignSpec held_out_front_campaign(const TuningSpec& spec, const TuningResult& result, std::size_t k) {
+  CampaignSpec s = spec.held_out[k].spec;
+  s.controllers.clear();
+  for (std::size_t c = 0; c < spec.controllers.size(); ++c) {
+    const ControllerTuning& t = result.controllers[c];
+    for (std::size_t r : held_out_front_rows(spec, result, c)) {
+      CampaignController e;
+      e.name = spec.controllers[c].name + "_f" + std::to_string(r + 1);
+      e.spec = spec_with(spec.controllers[c], t.history[t.front[r]].gains);
+      e.block = true;
+      e.where = e.spec.where;
+      s.controllers.push_back(std::move(e));
+    }
   }
   return s;
 }

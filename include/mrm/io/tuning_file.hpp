@@ -65,6 +65,9 @@ struct TuningSpec {
   TuningAlgorithm algorithm;
   TuningObjective objective;
   std::vector<TuningController> controllers;
+  // Two objectives: up to this many points of each controller's front (spread evenly along it,
+  // both ends included) also run on every held-out campaign (0: none). docs/tuning.md.
+  long held_out_front = 0;
   int dof = 0;
   // The tuning file's own digest (each campaign's files are in its CampaignSpec::sources).
   std::vector<SourceDigest> sources;

@@ -4,7 +4,8 @@
 // InputError before anything runs or is written), open DIR's output transaction, tune every
 // controller with the same budget, write DIR/history.csv, tuning.json and per controller
 // tuned.yaml (and front.csv for the two-objective form), run the held-out campaigns into
-// DIR/held_out/CLASS/, draw the figures, and commit DIR as a whole (docs/tuning.md).
+// DIR/held_out/CLASS/ (and the fronts' points into DIR/held_out_front/CLASS/), draw the figures, and commit DIR as a
+// whole (docs/tuning.md).
 #include <functional>
 #include <string>
 
@@ -29,6 +30,8 @@ struct TuningJobHooks {
   std::function<void(const TuningSpec& spec, const TuningResult& result)> on_tuned;
   // After held-out class k ran (its campaign and result).
   std::function<void(std::size_t k, const CampaignSpec& campaign, const CampaignResult& result)> on_held_out;
+  // Two objectives with held_out_front: after the front's held-out campaign of class k ran.
+  std::function<void(std::size_t k, const CampaignSpec& campaign, const CampaignResult& result)> on_held_out_front;
 };
 
 struct TuningJobResult {

@@ -52,6 +52,15 @@ TuningResult run_tuning(const TuningSpec& spec, int workers,
 // The held-out campaign of class k: its own controllers, then NAME_tuned per tuned controller.
 CampaignSpec held_out_campaign(const TuningSpec& spec, const TuningResult& result, std::size_t k);
 
+// Two objectives with `held_out_front: n`: the rows of controller c's front.csv (0-based) that run
+// on the held-out campaigns: all of them when the front has at most n points, else n spread
+// evenly along it by row (rounded), both ends included.
+std::vector<std::size_t> held_out_front_rows(const TuningSpec& spec, const TuningResult& result, std::size_t c);
+// The front's held-out campaign of class k: the held-out campaign's base, episodes and draws, run
+// with NAME_fR (R: the 1-based row of NAME/front.csv) for every selected row of every controller,
+// and nothing else (the campaign's own controllers are in held_out_campaign's run).
+CampaignSpec held_out_front_campaign(const TuningSpec& spec, const TuningResult& result, std::size_t k);
+
 // ---- output texts (deterministic functions of the spec and result) ----
 // DIR/history.csv: controller,evaluation,objective[,objective2],<every tuned gain name>
 std::string history_csv(const TuningSpec& spec, const TuningResult& result);
