@@ -23,6 +23,7 @@ import two_objective  # noqa: E402
 
 ALPHA = 0.05  # the significance level of every verdict
 GOOD_TRACKING = 0.01  # rad: "tracks well" = held-out median total RMSE below this, none diverged
+LOST = 0.1  # rad: "loses stability" = a diverged episode or held-out median total RMSE above this
 PAPER = {"pid_smc": "PID-SMC", "nftsmc": "NFTSMC", "nn_itsmc": "the proposed controller"}
 CLASS_TITLES = {"no_fault": "no fault", "loss_of_effectiveness": "loss of effectiveness",
                 "additive": "additive faults (the paper's φ)"}
@@ -128,10 +129,11 @@ BOOTSTRAP_SEED = 2026
 U_RATED = 0.5  # N m, motor side: mrm3's rated torque limit (models/mrm3.yaml), every joint
 
 
-def read_front(path):
-    """[(row, training rmse, training tv rate)] of NAME/front.csv (rows 1-based)."""
+def read_front(path, episodes):
+    """[(row, training rmse, training tv rate)] of NAME/front.csv (rows 1-based), both as means
+    over the `episodes` training episodes (front.csv holds their sums)."""
     rows = read_episodes(path)
-    return [(k + 1, float(r["rmse"]), float(r["total_variation"])) for k, r in enumerate(rows)]
+    return [(k + 1, float(r["rmse"]) / episodes, float(r["total_variation"]) / episodes) for k, r in enumerate(rows)]
 
 
 def episodes_by_controller(rows, dof, duration):
@@ -158,7 +160,11 @@ def two_objective_section(pareto_dir, classes, fig_dir, rel):
     types = {c: tuning["controllers"][c]["type"] for c in ctls}
     by_type = {t: c for c, t in types.items()}
     P, N, F = (by_type[t] for t in ("nn_itsmc", "pid_smc", "nftsmc"))
-    fronts = {c: read_front(os.path.join(pareto_dir, c, "front.csv")) for c in ctls}
+    n_train = sum(t["episodes"] for t in tr)
+    fronts = {c: read_front(os.path.join(pareto_dir, c, "front.csv"), n_train) for c in ctls}
+    # the matched-smoothness choice is among the points that ran held out
+    held_rows = {c: set(tuning["controllers"][c]["held_out_front_rows"]) for c in ctls}
+    held_fronts = {c: [r for r in fronts[c] if r[0] in held_rows[c]] for c in ctls}
     dof = None
     per_class = {}
     for k in classes:
@@ -167,7 +173,7 @@ def two_objective_section(pareto_dir, classes, fig_dir, rel):
             dof = max(int(c[len("rmse"):]) for c in rows[0] if c.startswith("rmse") and c[len("rmse"):].isdigit())
         per_class[k] = episodes_by_controller(rows, dof, duration)
     v_ref = dof * 2 * U_RATED / dt  # N m/s: every joint switching between the rated limits every period
-    ref = (GOOD_TRACKING, v_ref)
+    ref = (LOST, v_ref)
     L = []
     w = L.append
     claims = []
@@ -184,18 +190,20 @@ def two_objective_section(pareto_dir, classes, fig_dir, rel):
       "RMSE (rad) and of the total variation of u summed over the joints per second (N m/s, motor side); a "
       "point that diverges in any of them is left out of that class;")
     w(f"- **hypervolume**: the area a controller's held-out front dominates up to the reference point "
-      f"R = ({GOOD_TRACKING:g} rad, {v_ref:g} N m/s), measured in decades of both objectives (log10: they span "
-      f"several decades). {GOOD_TRACKING:g} rad is this report's \"tracks well\" bound; {v_ref:g} N m/s is every "
-      f"joint switching between its rated limits (±{U_RATED:g} N m, motor side) every control period "
-      f"({dt:g} s), the roughest command there is. Points beyond R add nothing; larger is better;")
+      f"R = ({LOST:g} rad, {v_ref:g} N m/s), measured in decades of both objectives (log10: they span "
+      f"several decades). {LOST:g} rad is where this report calls a controller's tracking lost (below); "
+      f"{v_ref:g} N m/s is a bang-bang command on every joint, switching between the rated limits "
+      f"(±{U_RATED:g} N m, motor side) every control period ({dt:g} s); commands beyond the limits (u is the "
+      "command before saturation) can chatter more. Points beyond R in either objective add nothing; larger "
+      "is better;")
     w(f"- **interval**: {BOOTSTRAP_RESAMPLES} bootstrap resamples of the class's held-out episodes (the same "
       "resample for every controller, so comparisons stay paired; seed "
       f"{BOOTSTRAP_SEED}), the 2.5 and 97.5 percentiles. \"X's hypervolume is larger than Y's\" **holds** "
       "when the paired difference is positive in all but a Bonferroni share of the resamples: its "
       "(α/2m)-percentile above 0, α = 0.05, m the number of such claims;")
     w("- **at matched smoothness**: for a smoothness budget V (N m/s), each controller's front point with the "
-      "least *training* RMSE among those whose *training* total variation per second is at most V (chosen on "
-      "training, judged on the held-out episodes); the proposed controller is compared with each baseline by "
+      "least *training* mean total RMSE among those (of the points run held out) whose *training* mean total "
+      "variation of u per second is at most V (chosen on training, judged on the held-out episodes); the proposed controller is compared with each baseline by "
       "the exact sign test on the held-out total RMSE, Bonferroni over those comparisons.\n")
     hv = {}
     draws = {}
@@ -231,7 +239,7 @@ def two_objective_section(pareto_dir, classes, fig_dir, rel):
       "the point's row of `NAME/front.csv` in brackets; – where no front point is that smooth on training):\n")
     w("| V (N m/s) | class | " + " | ".join(f"{c}" for c in (P, N, F)) + " |")
     w("|---|---|---|---|---|")
-    chosen = {V: {c: two_objective.matched_point(fronts[c], V) for c in (P, N, F)} for V in budgets}
+    chosen = {V: {c: two_objective.matched_point(held_fronts[c], V) for c in (P, N, F)} for V in budgets}
     tests = []
     for V in budgets:
         for k in classes:
@@ -240,7 +248,7 @@ def two_objective_section(pareto_dir, classes, fig_dir, rel):
                 row = chosen[V][c]
                 eps = per_class[k].get(f"{c}_f{row}") if row else None
                 if eps is None:
-                    cells.append("–" if not row else f"not run [{row}]")
+                    cells.append("–")
                     continue
                 fin = [e[0] for e in eps if e is not None]
                 div = sum(1 for e in eps if e is None)
@@ -506,12 +514,12 @@ def main(argv):
         lost = []
         for y in (N, F):
             s = h.stats(y)
-            if s["diverged"] > 0 or (s["median"] is not None and s["median"] > 0.1):
+            if s["diverged"] > 0 or (s["median"] is not None and s["median"] > LOST):
                 lost.append(y)
         nums = "; ".join(f"{y}: {h.stats(y)['diverged']} diverged, median {g3(h.stats(y)['median'])} rad, "
                          f"p95 {g3(h.stats(y)['p95'])} rad" for y in (N, F))
         claims.append((f"Under faults ({CLASS_TITLES.get(c, c)}) PID-SMC and NFTSMC lose stability "
-                       "(read here: a tuned baseline diverges or its median total RMSE exceeds 0.1 rad)",
+                       f"(read here: a tuned baseline diverges or its median total RMSE exceeds {LOST:g} rad)",
                        "**holds** for " + ", ".join(lost) if lost else "**does not hold**", nums))
     claims += pareto_claims
     for text, v, why in claims:

@@ -218,27 +218,36 @@ TEST(TuningCli, FrontPointsRunOnTheHeldOutEpisodes) {
     ASSERT_GE(points, 1);
     EXPECT_NE(csv.find("," + name + "_f1,"), std::string::npos) << csv.substr(0, 400);
     EXPECT_NE(csv.find("," + name + "_f" + std::to_string(points) + ","), std::string::npos);
-    if (points > 2) EXPECT_EQ(csv.find("," + name + "_f2,"), std::string::npos);
+    if (points > 2) {
+      EXPECT_EQ(csv.find("," + name + "_f2,"), std::string::npos);
+    }
   }
-  // Rerun held-out episode 0 with pid_smc's front row 1 gains: the same rmse_total text.
+  // Rerun held-out episode 0 with pid_smc's first and last front rows' gains: the same rmse_total text.
   const std::string& front = out.at("pid_smc/front.csv");
-  const std::string row1 =
-      front.substr(front.find('\n') + 1, front.find('\n', front.find('\n') + 1) - front.find('\n') - 1);
-  std::vector<double> cells;
-  for (std::size_t a = 0, b; a <= row1.size(); a = b + 1) {
-    b = row1.find(',', a);
-    if (b == std::string::npos) b = row1.size();
-    cells.push_back(std::stod(row1.substr(a, b - a)));
+  std::vector<std::string> lines;
+  for (std::size_t a = front.find('\n') + 1, b; a < front.size(); a = b + 1) {
+    b = front.find('\n', a);
+    lines.push_back(front.substr(a, b - a));
   }
-  ASSERT_EQ(cells.size(), 5u);  // evaluation, rmse, total_variation, kp, k_switch
-  Scenario sc = episode_scenario(spec.held_out[0].spec, 0, 0);
-  sc.controller = spec_with(spec.controllers[0], {cells[3], cells[4]});
-  const EpisodeMetrics m = run_metrics(sc);
-  const std::string key = "\n0,pid_smc_f1,";
-  const std::size_t at = csv.find(key);
-  ASSERT_NE(at, std::string::npos);
-  const std::string line = csv.substr(at + 1, csv.find('\n', at + 1) - at - 1);
-  EXPECT_NE(line.find("," + fmt_number(m.rmse_total) + ","), std::string::npos) << line;
+  for (const std::size_t row : {std::size_t{1}, lines.size()}) {
+    SCOPED_TRACE("pid_smc_f" + std::to_string(row));
+    std::vector<double> cells;
+    const std::string& text = lines[row - 1];
+    for (std::size_t a = 0, b; a <= text.size(); a = b + 1) {
+      b = text.find(',', a);
+      if (b == std::string::npos) b = text.size();
+      cells.push_back(std::stod(text.substr(a, b - a)));
+    }
+    ASSERT_EQ(cells.size(), 5u);  // evaluation, rmse, total_variation, kp, k_switch
+    Scenario sc = episode_scenario(spec.held_out[0].spec, 0, 0);
+    sc.controller = spec_with(spec.controllers[0], {cells[3], cells[4]});
+    const EpisodeMetrics m = run_metrics(sc);
+    const std::string key = "\n0,pid_smc_f" + std::to_string(row) + ",";
+    const std::size_t at = csv.find(key);
+    ASSERT_NE(at, std::string::npos);
+    const std::string line = csv.substr(at + 1, csv.find('\n', at + 1) - at - 1);
+    EXPECT_NE(line.find("," + fmt_number(m.rmse_total) + ","), std::string::npos) << line;
+  }
 }
 
 // Bad tuning files: one line FILE:LINE: KEY: EXPECTED, exit 2, no DIR.
