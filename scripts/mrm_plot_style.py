@@ -154,10 +154,21 @@ def key_path_label(path):
 
 
 def save(fig, out_dir, name, dpi=130):
-    """NAME.png and NAME.svg in out_dir; the same figure gives the same bytes."""
+    """NAME.png and NAME.svg in out_dir; the same figure gives the same bytes.
+
+    Written without following symbolic links (docs/security.md): out_dir is opened with
+    O_DIRECTORY | O_NOFOLLOW and each file relative to it with O_NOFOLLOW, so that a link planted
+    at out_dir or at a figure's name makes the script fail instead of writing where it points."""
     import os
 
-    for ext in ("png", "svg"):
-        fig.savefig(os.path.join(out_dir, f"{name}.{ext}"), dpi=dpi, bbox_inches="tight",
-                    metadata={"Date": None} if ext == "svg" else None)
+    dir_fd = os.open(out_dir, os.O_RDONLY | os.O_DIRECTORY | os.O_NOFOLLOW | os.O_CLOEXEC)
+    try:
+        for ext in ("png", "svg"):
+            fd = os.open(f"{name}.{ext}", os.O_WRONLY | os.O_CREAT | os.O_TRUNC | os.O_NOFOLLOW | os.O_CLOEXEC,
+                         0o666, dir_fd=dir_fd)
+            with os.fdopen(fd, "wb") as f:
+                fig.savefig(f, format=ext, dpi=dpi, bbox_inches="tight",
+                            metadata={"Date": None} if ext == "svg" else None)
+    finally:
+        os.close(dir_fd)
     plt.close(fig)

@@ -155,6 +155,28 @@ if(MRM_HAVE_FIRMWARE AND MRM_QEMU_ARM AND NOT MRM_ONLY_THREADED_TESTS)
   endforeach()
 endif()
 
+# No child process through a shell (issue 18): src/, app/ and python/src/ hold no system( nor
+# popen( (no_shell_grep), the check finds a planted one (no_shell_grep_red), and campaign,
+# reproduce, tune and mrm_ftc.reproduce run no command injected through --out, --study,
+# MRM_SCRIPTS_DIR or MRM_PYTHON (no_shell_injection).
+add_test(NAME no_shell_grep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/no_shell.sh grep ${PROJECT_SOURCE_DIR})
+add_test(NAME no_shell_grep_red COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/no_shell.sh grep_red ${PROJECT_SOURCE_DIR})
+if(NOT MRM_ONLY_THREADED_TESTS)
+  add_test(NAME no_shell_injection
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/no_shell.sh inject $<TARGET_FILE:mrm-ftc>
+                   ${CMAKE_CURRENT_BINARY_DIR}/no_shell_scratch)
+  set(no_shell_env "MPLBACKEND=Agg")
+  if(TARGET mrm_ftc_python)
+    list(APPEND no_shell_env "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
+  endif()
+  set_tests_properties(no_shell_injection PROPERTIES TIMEOUT 600 ENVIRONMENT "${no_shell_env}")
+endif()
+
+# The figure scripts write no figure through a planted link (skipped without matplotlib).
+add_test(NAME no_follow_figures COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/no_follow_figures.sh ${PROJECT_SOURCE_DIR}
+                                        ${CMAKE_CURRENT_BINARY_DIR}/no_follow_figures_scratch)
+set_tests_properties(no_follow_figures PROPERTIES SKIP_RETURN_CODE 77)
+
 # The layer check passes on the tree and fails on deliberate violations (an upward include, a
 # library the layer does not link, a file outside the layers).
 add_test(NAME layer_check_red COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layer_check_red.sh ${PROJECT_SOURCE_DIR}

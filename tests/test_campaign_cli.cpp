@@ -68,10 +68,12 @@ std::pair<int, long> wait_for(Child c) {
 
 int run(const std::vector<std::string>& args, const fs::path& dir) { return wait_for(start(args, dir)).first; }
 
+// The journal's row lines (they start with the episode number; the header lines name the
+// campaign, the program and each file read).
 long line_count(const fs::path& p) {
   std::ifstream in(p);
   long n = 0;
-  for (std::string line; std::getline(in, line);) ++n;
+  for (std::string line; std::getline(in, line);) n += !line.empty() && line[0] >= '0' && line[0] <= '9';
   return n;
 }
 
@@ -87,18 +89,18 @@ TEST(CampaignCli, ResumeAfterKill9GivesTheUninterruptedBytes) {
   ASSERT_TRUE(fs::exists(full + "/episodes.csv"));
   EXPECT_FALSE(fs::exists(dir.path() / ".full.mrm-campaign")) << "the journal is removed once the outputs are in place";
 
-  // Kill -9 once the journal holds a few episodes (header + 2 lines per episode).
+  // Kill -9 once the journal holds a few episodes (2 lines per episode).
   const Child c = start({file, "--out", cut, "--workers", "1", "--no-figures"}, dir.path());
   const fs::path journal = dir.path() / ".cut.mrm-campaign" / "journal";
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(300);
-  while (line_count(journal) < 1 + 2 * 5 && std::chrono::steady_clock::now() < deadline)
+  while (line_count(journal) < 2 * 5 && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   ::kill(c.pid, SIGKILL);
   EXPECT_EQ(wait_for(c).first, -1) << "the run ended before it was killed; nothing was tested";
   EXPECT_FALSE(fs::exists(cut + "/episodes.csv"));
   const long journal_lines = line_count(journal);
-  ASSERT_GE(journal_lines, 11);
-  ASSERT_LT(journal_lines, 1 + 2 * 40);
+  ASSERT_GE(journal_lines, 10);
+  ASSERT_LT(journal_lines, 2 * 40);
 
   // A changed campaign file is refused (exit 2), and the journal is kept for the real resume.
   const std::string original = read_file(file);
@@ -112,7 +114,7 @@ TEST(CampaignCli, ResumeAfterKill9GivesTheUninterruptedBytes) {
   ASSERT_EQ(run({file, "--out", cut, "--resume", "--workers", "2", "--no-figures"}, dir.path()), 0)
       << read_file(dir.path() / "stderr.txt");
   const std::string err = read_file(dir.path() / "stderr.txt");
-  const long done_before = (journal_lines - 1) / 2;
+  const long done_before = journal_lines / 2;
   EXPECT_NE(err.find("resuming, " + std::to_string(done_before) + " of 40 episodes already done"), std::string::npos)
       << err;
   EXPECT_EQ(read_file(cut + "/episodes.csv"), read_file(full + "/episodes.csv"));

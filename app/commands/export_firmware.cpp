@@ -5,16 +5,18 @@
 // Bad input (the scenario, its controller block, a law without a firmware form, a gain the
 // target's precision cannot take, --joint out of range): the usual message, exit 2, no file.
 #include <fmt/format.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "command.hpp"
 #include "mrm/core/input_error.hpp"
+#include "mrm/core/no_follow.hpp"
 #include "mrm/io/scenario_file.hpp"
 #include "mrm/simulation/firmware_config.hpp"
 #include "mrm/simulation/run.hpp"
@@ -70,15 +72,15 @@ class ExportFirmware final : public Command {
     if (!controller_.empty()) provenance += " --controller " + controller_;
     const std::string text = firmware_config_header(scenario, configs, joints, provenance);
     // Written beside FILE and renamed over it: FILE is the old one or the new one, never a part.
-    const std::string temp = out_ + ".mrm-tmp";
-    {
-      std::ofstream f(temp, std::ios::binary | std::ios::trunc);
-      f << text;
-      f.close();
-      if (!f) {
-        std::remove(temp.c_str());
-        throw std::runtime_error("cannot write " + out_);
-      }
+    // The temporary is a new file (O_EXCL, not through a planted link: mrm/core/no_follow.hpp).
+    const std::string temp = out_ + ".mrm-tmp-" + std::to_string(::getpid());
+    struct stat st {};
+    const bool was_there = ::lstat(temp.c_str(), &st) == 0;
+    try {
+      mrm::core::write_file(temp, text, mrm::core::WriteMode::create_new, out_);
+    } catch (const std::runtime_error&) {
+      if (!was_there) std::remove(temp.c_str());  // ours, cut short
+      throw;
     }
     std::error_code ec;
     std::filesystem::rename(temp, out_, ec);

@@ -4,9 +4,12 @@
 #include <system_error>
 
 #include "mrm/campaign/journal.hpp"
+#include "mrm/core/input_error.hpp"
+#include "mrm/core/no_follow.hpp"
 #include "mrm/core/parallel_for.hpp"
 #include "mrm/output/figure_script.hpp"
 #include "mrm/output/output_transaction.hpp"
+#include "mrm/output/provenance.hpp"
 
 namespace mrm {
 
@@ -27,12 +30,27 @@ CampaignJobResult run_campaign_job(const CampaignJob& job, const CampaignJobHook
   const int dof = validate_campaign(spec, out.workers);
 
   // DIR is checked (and its transaction opened) before the run, not after hours of it.
+  // It also locks DIR (and so the state directory beside it) for this run alone.
   OutputTransaction dir(job.out_dir);
   const fs::path state = campaign_state_dir(job.out_dir);
   const std::string journal_path = (state / "journal").string();
-  std::vector<EpisodeRow> finished = job.resume ? read_journal(journal_path, spec, dof) : std::vector<EpisodeRow>{};
-  fs::create_directories(state);
-  CampaignJournal journal = job.resume ? CampaignJournal(journal_path) : CampaignJournal(journal_path, spec, dof);
+  // Every file the run read (validate_campaign loaded every drawn scenario): the campaign file,
+  // then what its base scenario's loads read, each with its SHA-256.
+  std::vector<SourceDigest> files = spec.sources;
+  if (spec.base_source) provenance::merge_sources(files, spec.base_source->digests());
+  // A state directory left by an earlier run must be a real directory of this user's (not a
+  // planted link); the journal in it is opened without following links.
+  const bool state_exists = core::own_directory(state.string());
+  std::vector<EpisodeRow> finished;
+  if (job.resume) {
+    if (!state_exists)
+      throw InputError(spec.file, 0, "",
+                       "a campaign to resume; found no journal at " + journal_path + " (run without --resume)");
+    finished = read_journal(journal_path, spec, dof, files);
+  }
+  core::make_own_directory(state.string());
+  CampaignJournal journal =
+      job.resume ? CampaignJournal(journal_path) : CampaignJournal(journal_path, spec, dof, files);
   out.already = static_cast<long>(finished.size() / spec.controllers.size());
   if (hooks.on_start) hooks.on_start(spec, spec.episode_count(), out.already);
   auto on_episode = [&](const std::vector<EpisodeRow>& rows) {

@@ -1,9 +1,13 @@
 // Journal lines (text, so that a person can read them):
-//   mrm-campaign-journal 2 <fingerprint hex> <dof> <controllers, comma-separated> *<checksum hex>
+//   mrm-campaign-journal 3 <fingerprint hex> <dof> <controllers, comma-separated> *<checksum hex>
+//   program <version> <revision> *<checksum hex>
+//   file <sha256 hex> <path> *<checksum hex>          (one per file the run read)
 //   <episode> <controller index> <metric> <metric> ... <divergence cause> *<checksum hex>
 // The metrics packed as pack_metrics() packs them (metric_columns order, then the cause's
 // number), each in shortest round-trip text (read back bitwise). The checksum is FNV-1a 64 of
-// the line before " *". Version 2 added the cause: a version-1 journal is refused on resume.
+// the line before " *". Version 2 added the cause; version 3 the program and the SHA-256 of
+// every file the run read (the URDF a robot file names, a shipped model's bytes): a journal of an
+// older version is refused on resume.
 #include "mrm/campaign/journal.hpp"
 
 #include <fmt/format.h>
@@ -14,8 +18,10 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "mrm/core/build_info.hpp"
 #include "mrm/core/hashing.hpp"
 #include "mrm/core/input_error.hpp"
+#include "mrm/core/no_follow.hpp"
 #include "mrm/core/number_text.hpp"
 
 namespace mrm {
@@ -34,9 +40,27 @@ bool checked_body(const std::string& line, std::string& body) {
   return res.ec == std::errc() && res.ptr == line.data() + line.size() && sum == fnv1a64(body);
 }
 
+constexpr const char* kMagic = "mrm-campaign-journal ";
+constexpr int kFormat = 3;
+
 std::string header(const CampaignSpec& spec, int dof) {
-  return fmt::format("mrm-campaign-journal 2 {:016x} {} {}", spec.fingerprint, dof,
+  return fmt::format("{}{} {:016x} {} {}", kMagic, kFormat, spec.fingerprint, dof,
                      fmt::join(spec.controller_names(), ","));
+}
+
+std::string program_line() {
+  const BuildInfo& b = build_info();
+  return fmt::format("program {} {}", b.version, b.revision);
+}
+
+std::string file_line(const SourceDigest& f) { return "file " + f.sha256 + " " + f.path; }
+
+// "mrm-ftc 0.4.0 (revision abc)" from a program line's body.
+std::string program_text(const std::string& body) {
+  std::istringstream in(body.substr(std::string("program ").size()));
+  std::string version, revision;
+  in >> version >> revision;
+  return "mrm-ftc " + version + " (revision " + revision + ")";
 }
 
 bool parse_row(const std::string& body, int dof, std::size_t controllers, EpisodeRow& row) {
@@ -55,17 +79,19 @@ bool parse_row(const std::string& body, int dof, std::size_t controllers, Episod
 
 }  // namespace
 
-CampaignJournal::CampaignJournal(const std::string& path, const CampaignSpec& spec, int dof) : path_(path) {
-  file_ = std::fopen(path.c_str(), "wb");
-  if (!file_) throw std::runtime_error("cannot write the campaign journal " + path);
-  const std::string h = with_checksum(header(spec, dof));
-  std::fwrite(h.data(), 1, h.size(), file_);
-  std::fflush(file_);
+CampaignJournal::CampaignJournal(const std::string& path, const CampaignSpec& spec, int dof,
+                                 const std::vector<SourceDigest>& files)
+    : path_(path) {
+  // Not through a planted link (mrm/core/no_follow.hpp): "cannot write the campaign journal ...".
+  file_ = core::fopen_for_writing(path, core::WriteMode::truncate, "the campaign journal " + path);
+  std::string h = with_checksum(header(spec, dof)) + with_checksum(program_line());
+  for (const SourceDigest& f : files) h += with_checksum(file_line(f));
+  if (std::fwrite(h.data(), 1, h.size(), file_) != h.size() || std::fflush(file_) != 0)
+    throw std::runtime_error("cannot write the campaign journal " + path);
 }
 
 CampaignJournal::CampaignJournal(const std::string& path) : path_(path) {
-  file_ = std::fopen(path.c_str(), "ab");
-  if (!file_) throw std::runtime_error("cannot append to the campaign journal " + path);
+  file_ = core::fopen_for_writing(path, core::WriteMode::append, "the campaign journal " + path);
 }
 
 CampaignJournal::~CampaignJournal() {
@@ -86,17 +112,59 @@ void CampaignJournal::append(const std::vector<EpisodeRow>& rows) {
     throw std::runtime_error("cannot append to the campaign journal " + path_);
 }
 
-std::vector<EpisodeRow> read_journal(const std::string& path, const CampaignSpec& spec, int dof) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
+std::vector<EpisodeRow> read_journal(const std::string& path, const CampaignSpec& spec, int dof,
+                                     const std::vector<SourceDigest>& files) {
+  std::string text;
+  if (!core::read_file(path, text, "the campaign journal " + path))
     throw InputError(spec.file, 0, "", "a campaign to resume; found no journal at " + path + " (run without --resume)");
+  std::istringstream in(text);
+  const std::string start_over = ", so its rows cannot be reused: run without --resume to start over";
   std::string line, body;
-  const bool header_ok = std::getline(in, line) && checked_body(line, body) && body == header(spec, dof);
-  if (!header_ok)
+  if (!std::getline(in, line) || !checked_body(line, body) || body.rfind(kMagic, 0) != 0)
+    throw InputError(spec.file, 0, "", "a campaign journal at " + path + "; it is damaged" + start_over);
+  if (body.rfind(std::string(kMagic) + std::to_string(kFormat) + " ", 0) != 0)
+    throw InputError(spec.file, 0, "",
+                     "a campaign journal of format " + std::to_string(kFormat) + " at " + path +
+                         "; it was written by an older mrm-ftc" + start_over);
+  const std::string first = body;
+  // The program, then every file the interrupted run read: each must be the same now.
+  if (!std::getline(in, line) || !checked_body(line, body) || body.rfind("program ", 0) != 0)
+    throw InputError(spec.file, 0, "", "a campaign journal at " + path + "; it is damaged" + start_over);
+  if (body != program_line())
+    throw InputError(spec.file, 0, "",
+                     "the same program as the interrupted run; its journal (" + path + ") was written by " +
+                         program_text(body) + ", this is " + program_text(program_line()) + start_over);
+  std::map<std::string, std::string> then;  // path -> sha256
+  std::streampos rows_start = in.tellg();
+  while (std::getline(in, line) && checked_body(line, body) && body.rfind("file ", 0) == 0) {
+    const std::size_t space = body.find(' ', 5);
+    if (space == std::string::npos) break;
+    then[body.substr(space + 1)] = body.substr(5, space - 5);
+    rows_start = in.tellg();
+  }
+  in.clear();
+  in.seekg(rows_start);
+  for (const SourceDigest& f : files) {
+    const auto it = then.find(f.path);
+    if (it == then.end())
+      throw InputError(spec.file, 0, "",
+                       "the same files as the interrupted run; " + f.path + " was not read by it (journal " + path +
+                           ")" + start_over);
+    if (it->second != f.sha256)
+      throw InputError(spec.file, 0, "",
+                       "the same files as the interrupted run; " + f.path + " changed since (SHA-256 " +
+                           it->second.substr(0, 12) + "... then, " + f.sha256.substr(0, 12) + "... now; journal " +
+                           path + ")" + start_over);
+    then.erase(it);
+  }
+  if (!then.empty())
+    throw InputError(spec.file, 0, "",
+                     "the same files as the interrupted run; it read " + then.begin()->first +
+                         ", which this one does not (journal " + path + ")" + start_over);
+  if (first != header(spec, dof))
     throw InputError(spec.file, 0, "",
                      "the same campaign as the interrupted run (" + path +
-                         "); the campaign file, its base scenario or its robot file changed since, so its rows "
-                         "cannot be reused: run without --resume to start over");
+                         "); the campaign file, its base scenario or its robot file changed since" + start_over);
   const std::size_t nc = spec.controllers.size();
   std::map<long, std::vector<EpisodeRow>> by_episode;
   while (std::getline(in, line)) {

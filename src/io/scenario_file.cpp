@@ -379,6 +379,8 @@ Scenario load_scenario_file(const std::string& path, const std::vector<ScenarioO
 ScenarioSource::ScenarioSource(std::string path)
     : path_(std::move(path)), files_(std::make_shared<io::SourceFiles>()) {}
 
+std::vector<SourceDigest> ScenarioSource::digests() const { return files_->digests(); }
+
 Scenario ScenarioSource::load(const std::vector<ScenarioOverride>& overrides) const {
   return blaming_overrides(overrides, [&] {
     return read_scenario(path_, std::filesystem::path(path_).parent_path().string(), overrides, *files_);

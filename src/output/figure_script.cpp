@@ -1,26 +1,68 @@
 #include "mrm/output/figure_script.hpp"
 
 #include <fmt/core.h>
-#include <sys/wait.h>
 
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
+#include <stdexcept>
 #include <vector>
 
+#include "mrm/core/child_process.hpp"
 #include "mrm/core/data_dirs.hpp"
 
 namespace mrm {
 
 namespace {
+
+using core::ChildOptions;
+using core::ChildProcess;
+
+// What the script's Python gets of our environment: what finds the interpreter's modules and
+// matplotlib's cache (PATH, HOME, PYTHONPATH, MPLCONFIGDIR, MPLBACKEND, TMPDIR), nothing else;
+// LC_ALL=C (Python then reads and writes UTF-8, PEP 540).
+std::vector<std::string> script_environment() {
+  std::vector<std::string> env;
+  for (const char* name : {"PATH", "HOME", "PYTHONPATH", "MPLCONFIGDIR", "MPLBACKEND", "TMPDIR"}) {
+    const char* v = std::getenv(name);
+    if (v != nullptr)
+      env.push_back(std::string(name) + "=" + v);
+    else if (std::string(name) == "PATH")
+      env.emplace_back("PATH=/usr/local/bin:/usr/bin:/bin");
+  }
+  env.emplace_back("LC_ALL=C");
+  return env;
+}
+
+// A script (or the interpreter's check) run to its end: its exit, or not started (false).
+bool run_child(const std::vector<std::string>& argv, const std::string& name, ChildProcess::Exit& exit,
+               std::string& stderr_tail, std::string& error) {
+  ChildOptions options;
+  options.name = name;
+  options.environment = script_environment();
+  try {
+    ChildProcess child(argv, options);
+    exit = child.finish(ChildProcess::deadline_in(7 * 24 * 3600.0));
+    stderr_tail = child.stderr_tail();
+    return true;
+  } catch (const std::runtime_error& e) {
+    error = e.what();
+    return false;
+  }
+}
+
+// The first of $MRM_PYTHON (one program: a path, or a name looked up on PATH; never a command
+// line), /usr/bin/python3, python3 on PATH that can import `modules`.
 std::string find_python(const std::string& modules) {
   std::vector<std::string> candidates;
   if (const char* p = std::getenv("MRM_PYTHON"); p && *p) candidates.emplace_back(p);
   candidates.emplace_back("/usr/bin/python3");
   candidates.emplace_back("python3");
   for (const auto& c : candidates) {
-    const std::string cmd = c + " -c 'import " + modules + "' > /dev/null 2>&1";
-    if (std::system(cmd.c_str()) == 0) return c;
+    ChildProcess::Exit e;
+    std::string tail, error;
+    if (run_child({c, "-c", "import " + modules}, c, e, tail, error) && e.exited && e.signal == 0 && e.code == 0)
+      return c;
   }
   return "";
 }
@@ -42,20 +84,28 @@ bool run_figure_script(const std::string& who, const std::string& script, const 
                who, modules);
     return false;
   }
-  std::string cmd = python + " '" + path + "' '" + dir + "'";
+  // An argument vector (no shell): DIR and the arguments reach the script as they are.
+  std::vector<std::string> argv{python, path, dir};
   std::string shown = "DIR";
   for (const auto& a : args) {
-    cmd += " '" + a + "'";
+    argv.push_back(a);
     shown += " " + a;
   }
-  cmd += " > /dev/null";
-  const int status = std::system(cmd.c_str());
-  // Ctrl-C or a kill reaches the script too (std::system ignores SIGINT meanwhile): the user
-  // stopped the command, so it ends as if the signal had reached us, with nothing committed.
-  const int sig = WIFSIGNALED(status) ? WTERMSIG(status) : WIFEXITED(status) ? WEXITSTATUS(status) - 128 : 0;
+  ChildProcess::Exit e;
+  std::string tail, error;
+  if (!run_child(argv, script, e, tail, error)) {
+    fmt::print(stderr, "{}: the figure script could not be started: {}\n", who, error);
+    return false;
+  }
+  if (!tail.empty()) fmt::print(stderr, "{}", tail);
+  // Ctrl-C or a kill that reached the script (it is in our process group) reached us too, or was
+  // meant to: the user stopped the command, so it ends as if the signal had reached us, with
+  // nothing committed.
+  const int sig = e.signal != 0 ? e.signal : e.code > 128 ? e.code - 128 : 0;
   if (sig == SIGINT || sig == SIGTERM || sig == SIGHUP) std::raise(sig);
-  if (status != 0) {
-    fmt::print(stderr, "{}: the figure script failed: {} {} {}\n", who, python, path, shown);
+  if (e.signal != 0 || e.code != 0) {
+    fmt::print(stderr, "{}: the figure script failed ({}): {} {} {}\n", who, ChildProcess::describe(e), python, path,
+               shown);
     return false;
   }
   return true;

@@ -18,6 +18,8 @@
 #include <vector>
 
 #include "mrm/core/input_error.hpp"
+#include "mrm/core/no_follow.hpp"
+#include "mrm/core/run_lock.hpp"
 
 namespace mrm {
 
@@ -158,12 +160,9 @@ void remove_stale_staging(const fs::path& parent, const std::string& base) {
 
 std::atomic<unsigned> g_sequence{0};
 
-// `shown` names the file in messages (its final name in DIR).
+// `shown` names the file in messages (its final name in DIR). Not through a planted link.
 void write_file(const std::string& path, const std::string& text, const std::string& shown) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw std::runtime_error("cannot write " + shown + ": " + std::strerror(errno));
+  core::write_file(path, text, core::WriteMode::truncate, shown);
 }
 
 // The missing ancestors of p, outermost first.
@@ -195,12 +194,29 @@ OutputTransaction::OutputTransaction(std::string dir) : dir_(std::move(dir)) {
   check_replaceable(target, dir_);
   target_ = target.string();
   const fs::path parent = target.parent_path();
-  for (const auto& p : missing_ancestors(parent)) {
-    if (!fs::create_directory(p, ec) && ec)
-      throw std::runtime_error("cannot create the output directory " + dir_ + ": " + p.string() + ": " + ec.message());
-    created_parents_.push_back(p.string());
-  }
   const std::string base = target.filename().string();
+  try {
+    for (const auto& p : missing_ancestors(parent)) {
+      if (!fs::create_directory(p, ec) && ec)
+        throw std::runtime_error("cannot create the output directory " + dir_ + ": " + p.string() + ": " +
+                                 ec.message());
+      created_parents_.push_back(p.string());
+    }
+    // One writer per DIR (run_lock.hpp), from here until the staging (and a campaign's state
+    // directory) is cleaned up.
+    lock_ = std::make_unique<core::RunLock>((parent / ("." + base + ".mrm-lock")).string());
+    lock_slot_ = register_staging((parent / ("." + base + ".mrm-lock")).string());
+    check_replaceable(target, dir_);  // again, now that no other run of ours writes it
+  } catch (const core::RunLock::Busy& busy) {
+    remove_created_parents();
+    throw InputError(kOutOption, "a directory no other run is writing; " + dir_ + " is being written by " +
+                                     busy.holder + " (wait for it to end, or choose another directory)");
+  } catch (...) {
+    lock_.reset();
+    unregister_staging(lock_slot_);
+    remove_created_parents();
+    throw;
+  }
   remove_stale_staging(parent, base);
   staging_ =
       (parent / (base + kStagingInfix + std::to_string(::getpid()) + "-" + std::to_string(g_sequence++))).string();
@@ -211,12 +227,16 @@ OutputTransaction::OutputTransaction(std::string dir) : dir_(std::move(dir)) {
 }
 
 OutputTransaction::~OutputTransaction() {
-  if (!committed_) {
-    remove_tree(staging_);
-    std::error_code ec;
-    for (auto p = created_parents_.rbegin(); p != created_parents_.rend(); ++p) fs::remove(*p, ec);  // only if empty
-  }
+  if (!committed_) remove_tree(staging_);
   unregister_staging(signal_slot_);
+  unregister_staging(lock_slot_);
+  lock_.reset();  // removes the lock file: DIR's parents below may be empty again
+  if (!committed_) remove_created_parents();
+}
+
+void OutputTransaction::remove_created_parents() noexcept {
+  std::error_code ec;
+  for (auto p = created_parents_.rbegin(); p != created_parents_.rend(); ++p) fs::remove(*p, ec);  // only if empty
 }
 
 std::string OutputTransaction::temp_path(const std::string& name) {

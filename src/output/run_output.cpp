@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "mrm/core/no_follow.hpp"
 #include "mrm/output/provenance.hpp"
 #include "mrm/simulation/run.hpp"
 
@@ -18,8 +19,7 @@ constexpr std::size_t kBufferCapacity = 1 << 20;
 }  // namespace
 
 CsvTrajectoryWriter::CsvTrajectoryWriter(const std::string& path, Formatting formatting) : formatting_(formatting) {
-  file_ = std::fopen(path.c_str(), "wb");
-  if (!file_) throw std::runtime_error("cannot write " + path);
+  file_ = core::fopen_for_writing(path, core::WriteMode::truncate);  // not through a planted link
   text_.reserve(kBufferCapacity);
 }
 

@@ -6,7 +6,7 @@
 #include <cstring>
 #include <filesystem>
 
-#include "child_process.hpp"
+#include "mrm/core/child_process.hpp"
 #include "mrm/core/input_error.hpp"
 
 namespace mrm::pil {
@@ -86,7 +86,7 @@ JointEmulator::JointEmulator(const Target& target, const std::string& image, std
            "shift=" + std::to_string(options.icount_shift),
            "-kernel",
            image};
-  ChildOptions child;
+  core::ChildOptions child;
   child.name = name_ + "'s emulator";
   try {
     qemu_ = std::make_unique<ChildProcess>(argv_, child);

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "mrm/core/input_error.hpp"
+#include "mrm/core/no_follow.hpp"
 
 namespace mrm::pil {
 
@@ -85,16 +86,14 @@ void write_signal_trace(const SignalTrace& t, const std::string& path) {
   h.control_period = t.control_period;
   h.config = t.config;
   std::strncpy(h.controller, t.controller.c_str(), sizeof h.controller - 1);
-  std::ofstream f(path, std::ios::binary | std::ios::trunc);
-  f.write(reinterpret_cast<const char*>(&h), sizeof h);
+  std::string bytes(reinterpret_cast<const char*>(&h), sizeof h);
   std::vector<Record> raw;
   raw.reserve(t.records.size());
   for (const SignalRecord& s : t.records)
     raw.push_back({s.signals.t, s.signals.q, s.signals.dq, s.signals.tau_s, s.signals.q_ref, s.signals.dq_ref,
                    s.signals.ddq_ref, s.signals.u_prev, s.u, static_cast<std::int32_t>(s.status), 0});
-  f.write(reinterpret_cast<const char*>(raw.data()), static_cast<std::streamsize>(raw.size() * sizeof(Record)));
-  f.close();
-  if (!f) throw std::runtime_error("cannot write " + path);
+  bytes.append(reinterpret_cast<const char*>(raw.data()), raw.size() * sizeof(Record));
+  core::write_file(path, bytes, core::WriteMode::truncate);  // not through a planted link
 }
 
 SignalRecorder::SignalRecorder(std::unique_ptr<ArmController> inner, long periods, double control_period,

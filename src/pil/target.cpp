@@ -5,11 +5,14 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "child_process.hpp"
+#include "mrm/core/child_process.hpp"
 #include "mrm/core/data_dirs.hpp"
 #include "mrm/core/input_error.hpp"
 
 namespace mrm::pil {
+
+using core::ChildProcess;
+using core::IoStatus;
 
 const std::vector<Target>& targets() {
   static const std::vector<Target> t = {

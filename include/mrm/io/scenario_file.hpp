@@ -33,6 +33,9 @@ class ScenarioSource {
   explicit ScenarioSource(std::string path);
   Scenario load(const std::vector<ScenarioOverride>& overrides = {}) const;
   const std::string& path() const noexcept { return path_; }
+  // Every file its loads have read so far (the scenario file, robot files, URDFs), by path, with
+  // the SHA-256 of the bytes they were read with.
+  std::vector<SourceDigest> digests() const;
 
  private:
   std::string path_;

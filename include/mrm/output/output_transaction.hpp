@@ -16,6 +16,10 @@
 // Leftovers: SIGINT, SIGTERM and SIGHUP remove the staging directory when the program called
 // remove_output_staging_on_signals(); a `kill -9` leaves it, and the next transaction on the same
 // DIR removes every `BASE.mrm-staging-PID-*` whose process no longer exists.
+// One writer: the transaction holds PARENT/.BASE.mrm-lock (mrm/core/run_lock.hpp) from its
+// construction to its destruction; a second transaction on the same DIR, in this process or
+// another, is refused with an InputError naming the holder's pid and command line.
+// Files are written without following symbolic links (mrm/core/no_follow.hpp).
 //
 // Which directories may be replaced: a DIR that does not exist, an empty one, or one written by
 // an OutputTransaction, recognised by its list of files (kMarkerName, written at commit) and
@@ -24,11 +28,16 @@
 // just before the swap: replacing the directory would delete those files, and carrying them over
 // could lose one created during the swap. A symbolic link as DIR is followed: the directory it
 // points to is replaced, the link stays.
+#include <memory>
 #include <mutex>
 #include <string>
 #include <vector>
 
 namespace mrm {
+
+namespace core {
+class RunLock;
+}  // namespace core
 
 class OutputTransaction {
  public:
@@ -59,12 +68,16 @@ class OutputTransaction {
   void commit();
 
  private:
+  void remove_created_parents() noexcept;
+
   std::string dir_;                           // as given
   std::string target_;                        // DIR with a symbolic link resolved, absolute
   std::string staging_;                       // absolute
   std::vector<std::string> created_parents_;  // DIR's parents made here, outermost first
   std::mutex mutex_;                          // temp_path() from several threads
+  std::unique_ptr<core::RunLock> lock_;       // PARENT/.BASE.mrm-lock (mrm/core/run_lock.hpp)
   int signal_slot_ = -1;
+  int lock_slot_ = -1;  // the lock file, removed by the signal handler too
   bool committed_ = false;
 };
 

@@ -16,12 +16,17 @@
 #include "mrm/pil/link.h"
 #include "mrm/pil/target.hpp"
 
-namespace mrm::pil {
-
-// The emulator's process (src/pil/child_process.hpp: private to the PIL code, started from an
-// argument vector, never a shell).
+// The emulator's process (mrm/core/child_process.hpp: started from an argument vector, never a
+// shell).
+namespace mrm::core {
 class ChildProcess;
 enum class IoStatus : int;
+}  // namespace mrm::core
+
+namespace mrm::pil {
+
+using core::ChildProcess;
+using core::IoStatus;
 
 // A module's link failed during a run (no answer within the timeout, the emulator exited, a
 // garbled reply). The message names the joint.

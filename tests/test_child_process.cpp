@@ -1,6 +1,6 @@
-// ChildProcess (src/pil/child_process.hpp, private to the PIL code): each guarantee of its header, with a child that
+// ChildProcess (include/mrm/core/child_process.hpp): each guarantee of its header, with a child that
 // would show its violation.
-#include "../src/pil/child_process.hpp"
+#include "mrm/core/child_process.hpp"
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
@@ -19,8 +19,8 @@
 
 #include "temp_dir.hpp"
 
-using mrm::pil::ChildProcess;
-using mrm::pil::IoStatus;
+using mrm::core::ChildProcess;
+using mrm::core::IoStatus;
 
 namespace {
 
@@ -60,7 +60,7 @@ TEST(ChildProcess, NoShellAndACleanEnvironment) {
   ChildProcess echo({"printf", "%s|", "a b", "*", "$HOME", ";", "x"});
   EXPECT_EQ(read_all(echo), "a b|*|$HOME|;|x|");
   setenv("MRM_CHILD_TEST_SECRET", "leaked", 1);
-  mrm::pil::ChildOptions only;
+  mrm::core::ChildOptions only;
   only.environment = {"ONLY=this"};
   ChildProcess env({"env"}, only);
   EXPECT_EQ(read_all(env), "ONLY=this\n");
@@ -101,7 +101,7 @@ TEST(ChildProcess, OnlyItsOwnDescriptorsSignalsAtTheirDefaults) {
 
 TEST(ChildProcess, AProgramThatCannotStartIsAnErrorNamingIt) {
   try {
-    mrm::pil::ChildOptions named;
+    mrm::core::ChildOptions named;
     named.name = "the emulator";
     ChildProcess c({"mrm-no-such-program-xyz"}, named);
     FAIL() << "started";

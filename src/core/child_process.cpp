@@ -1,4 +1,4 @@
-#include "child_process.hpp"
+#include "mrm/core/child_process.hpp"
 
 #include <fcntl.h>
 #include <poll.h>
@@ -14,7 +14,7 @@
 #include <cstring>
 #include <stdexcept>
 
-namespace mrm::pil {
+namespace mrm::core {
 
 namespace {
 
@@ -287,6 +287,19 @@ ChildProcess::Exit ChildProcess::wait(Clock::time_point deadline) {
   }
 }
 
+ChildProcess::Exit ChildProcess::finish(Clock::time_point deadline) {
+  close_stdin();
+  char buf[4096];
+  for (;;) {
+    std::size_t got = 0;
+    const IoStatus s = exchange(nullptr, 0, buf, sizeof buf, deadline, nullptr, &got);
+    if (s == IoStatus::ok) continue;  // a full buffer: there may be more
+    if (s == IoStatus::timeout) return kill();
+    break;  // closed: the child closed its stdout (it exited, or is about to)
+  }
+  return wait(deadline);
+}
+
 ChildProcess::Exit ChildProcess::kill() {
   if (pid_ <= 0 || exit_.exited) return exit_;
   ::kill(pid_, SIGKILL);
@@ -306,4 +319,4 @@ std::string ChildProcess::describe(const Exit& e) {
   return "exit status " + std::to_string(e.code);
 }
 
-}  // namespace mrm::pil
+}  // namespace mrm::core

@@ -3,15 +3,15 @@
 // through a shell), with a cleaned environment, dying with its parent, and read with deadlines,
 // so that a child that hangs is an error naming it, never a hang of the parent.
 //
-// Private to the processor-in-the-loop code (src/pil: the joint modules' emulators): issue 18's
-// shared child-process helper (include/mrm/core/, another branch) is meant to replace it; the
-// two have the same shape (argument vector, PR_SET_PDEATHSIG, deadlines) so the merge is a rename.
+// The one way the library starts a program (no std::system, no popen anywhere: a ctest greps
+// src/, app/ and python/src/ for them): the joint modules' emulators (src/pil) and the figure
+// scripts (src/output/figure_script.cpp).
 //
 //   ChildProcess qemu({"qemu-system-arm", "-M", "mps2-an386", ...}, {.name = "joint 2's emulator"});
 //   qemu.write_all(frame, sizeof frame, ChildProcess::deadline_in(2.0));
 //   if (qemu.read_exact(&reply, sizeof reply, ChildProcess::deadline_in(2.0)) != IoStatus::ok) ...
 //
-// Guarantees (tests/test_pil_child_process.cpp):
+// Guarantees (tests/test_child_process.cpp):
 //  - the program is found on the parent's PATH (or given with a '/'), executed with execve: no
 //    shell, so no word splitting, globbing or quoting of arguments;
 //  - the environment is exactly ChildOptions::environment (default: PATH and LC_ALL=C);
@@ -36,7 +36,7 @@
 #include <string>
 #include <vector>
 
-namespace mrm::pil {
+namespace mrm::core {
 
 struct ChildOptions {
   std::string name;                      // for messages ("joint 2's emulator"); default: argv[0]
@@ -95,6 +95,10 @@ class ChildProcess {
   Exit wait(Clock::time_point deadline);
   // Kills it now (SIGKILL) and reaps it.
   Exit kill();
+  // For a child that is only run (a script): closes its stdin, reads and discards its stdout
+  // until it closes it (its stderr kept as always), then waits for its exit; at the deadline it
+  // is killed (SIGKILL) and reaped.
+  Exit finish(Clock::time_point deadline);
   // "exit status 3", "killed by signal 9 (Killed)", "running".
   static std::string describe(const Exit& e);
 
@@ -112,4 +116,4 @@ class ChildProcess {
   Exit exit_;
 };
 
-}  // namespace mrm::pil
+}  // namespace mrm::core
