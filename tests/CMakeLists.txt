@@ -172,6 +172,14 @@ if(NOT MRM_ONLY_THREADED_TESTS)
   set_tests_properties(no_shell_injection PROPERTIES TIMEOUT 600 ENVIRONMENT "${no_shell_env}")
 endif()
 
+# Issue 18 through the command line: a planted journal link, two writers of one --out, a URDF
+# edited before --resume (tests/hardening_cli.sh; an older mrm-ftc fails each).
+if(NOT MRM_ONLY_THREADED_TESTS)
+  add_test(NAME hardening_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hardening_cli.sh $<TARGET_FILE:mrm-ftc>
+                                      ${CMAKE_CURRENT_BINARY_DIR}/hardening_cli_scratch)
+  set_tests_properties(hardening_cli PROPERTIES TIMEOUT 900)
+endif()
+
 # The figure scripts write no figure through a planted link (skipped without matplotlib).
 add_test(NAME no_follow_figures COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/no_follow_figures.sh ${PROJECT_SOURCE_DIR}
                                         ${CMAKE_CURRENT_BINARY_DIR}/no_follow_figures_scratch)
