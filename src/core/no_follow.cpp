@@ -90,7 +90,8 @@ UniqueFd open_for_writing(const std::string& path, WriteMode mode, const std::st
   } while (fd < 0 && errno == EINTR);
   if (fd < 0) fail("write", shown, link_reason(parent.get(), name, errno));
   struct stat st {};
-  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+  // A regular file, or a device such as /dev/null (a caller's choice of path, e.g. a test's sink).
+  if (::fstat(fd, &st) != 0 || !(S_ISREG(st.st_mode) || S_ISCHR(st.st_mode))) {
     ::close(fd);
     fail("write", shown, "not a regular file");
   }
