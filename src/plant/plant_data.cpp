@@ -14,6 +14,8 @@ const char* to_string(PlantStatus s) noexcept {
       return "non_finite";
     case PlantStatus::singular:
       return "singular";
+    case PlantStatus::engine_warning:
+      return "engine_warning";
   }
   return "unknown";
 }

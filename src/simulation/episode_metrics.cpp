@@ -19,6 +19,8 @@ const char* to_string(DivergenceCause cause) noexcept {
       return "joint speed beyond simulation.max_speed";
     case DivergenceCause::controller_failed:
       return "the controller gave no command (ControlStatus::failed)";
+    case DivergenceCause::plant_engine_warning:
+      return "plant: the engine (MuJoCo) warned (bad acceleration, position or velocity, or a full buffer)";
   }
   return "";
 }
@@ -37,6 +39,8 @@ const char* divergence_cause_name(DivergenceCause cause) noexcept {
       return "speed_limit";
     case DivergenceCause::controller_failed:
       return "controller_failed";
+    case DivergenceCause::plant_engine_warning:
+      return "plant_engine_warning";
   }
   return "none";
 }

@@ -42,7 +42,8 @@
 
 namespace mrm {
 
-enum class PlantStatus { ok = 0, non_finite, singular };
+// engine_warning: an engine other than ours (MuJoCo, mrm/simulation/plant_engine.hpp) warned.
+enum class PlantStatus { ok = 0, non_finite, singular, engine_warning };
 const char* to_string(PlantStatus s) noexcept;
 
 struct PlantModel {

@@ -24,8 +24,9 @@ enum class DivergenceCause : int {
   speed_limit = 4,            // |dq| beyond simulation.max_speed, or a non-finite position
   controller_failed = 5,      // the controller gave no command (ControlStatus::failed: e.g. an
                               // emulated joint module that stopped answering; its owner says why)
+  plant_engine_warning = 6,   // the plant's engine (MuJoCo) warned: e.g. mjWARN_BADQACC, a full contact buffer
 };
-inline constexpr int kDivergenceCauseCount = 6;
+inline constexpr int kDivergenceCauseCount = 7;
 
 // The message for a cause (summary.json's diverged_reason, the CLI's line), e.g.
 // "the controller produced a non-finite command"; "" for none.
