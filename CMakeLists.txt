@@ -29,19 +29,21 @@ find_package(Boost 1.74 REQUIRED)  # Boost.Math (header-only): the campaign stat
 # pagmo2 (Debian libpagmo-dev): the optimisers of `mrm-ftc tune` (src/tuning/optimizer.cpp).
 find_package(Pagmo REQUIRED)
 
-# MuJoCo (Debian libmujoco-dev) is the independent reference simulator for tests and benchmarks.
+# MuJoCo (Debian libmujoco-dev): the optional plant engine mrm::mujoco (src/mujoco/, a scenario's
+# plant: {engine: mujoco}) and the independent reference simulator for tests and benchmarks.
 # Debian's mujocoConfig.cmake names a qhull include directory that its -dev package does not
 # install, so the library is found directly instead of through that config file.
 find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
 find_library(MUJOCO_LIBRARY mujoco)
 if(MUJOCO_INCLUDE_DIR AND MUJOCO_LIBRARY)
-  add_library(mrm_mujoco INTERFACE)
-  target_include_directories(mrm_mujoco INTERFACE ${MUJOCO_INCLUDE_DIR})
-  target_link_libraries(mrm_mujoco INTERFACE ${MUJOCO_LIBRARY})
+  add_library(mrm_mujoco_lib INTERFACE)  # the library itself; mrm_mujoco is our layer on it
+  target_include_directories(mrm_mujoco_lib INTERFACE ${MUJOCO_INCLUDE_DIR})
+  target_link_libraries(mrm_mujoco_lib INTERFACE ${MUJOCO_LIBRARY})
   set(MRM_HAVE_MUJOCO ON)
 else()
   set(MRM_HAVE_MUJOCO OFF)
-  message(WARNING "MuJoCo (libmujoco-dev) not found: the independent-reference tests and comparisons are not built")
+  message(WARNING "MuJoCo (libmujoco-dev) not found: no MuJoCo plant (plant: {engine: mujoco}), and the "
+                  "independent-reference tests and comparisons are not built")
 endif()
 
 # GCC in ISO C++ mode never fuses a*b + c into one rounding; clang does by default (-ffp-contract=on,
@@ -103,8 +105,18 @@ mrm_add_layer(mrm_controllers controllers controllers)
 target_link_libraries(mrm_controllers PUBLIC Eigen3::Eigen)
 mrm_add_layer(mrm_sim sim multibody plant simulation)
 target_link_libraries(mrm_sim PUBLIC mrm_core mrm_controllers Eigen3::Eigen PRIVATE muparser::muparser fmt::fmt)
+if(MRM_HAVE_MUJOCO)
+  # mrm::mujoco, the optional MuJoCo plant: between sim and io (the scenario loader loads the MJCF).
+  mrm_add_layer(mrm_mujoco mujoco mujoco)
+  target_link_libraries(mrm_mujoco PUBLIC mrm_sim mrm_mujoco_lib)
+  list(APPEND MRM_LAYER_TARGETS mrm_mujoco)
+endif()
 mrm_add_layer(mrm_io io io)
 target_link_libraries(mrm_io PUBLIC mrm_sim PRIVATE yaml-cpp urdfdom::urdfdom_model Boost::headers fmt::fmt)
+if(MRM_HAVE_MUJOCO)
+  target_link_libraries(mrm_io PUBLIC mrm_mujoco)
+  target_compile_definitions(mrm_io PRIVATE MRM_HAVE_MUJOCO)
+endif()
 mrm_add_layer(mrm_experiments experiments output campaign study pil)
 target_link_libraries(mrm_experiments PUBLIC mrm_io PRIVATE nlohmann_json::nlohmann_json Boost::headers fmt::fmt)
 mrm_add_layer(mrm_tuning tuning tuning)
@@ -246,7 +258,12 @@ endif()
 include(CMakePackageConfigHelpers)
 # Installed as components of find_package(mrm), one export set each (cmake/mrmConfig.cmake.in):
 # find_package(mrm COMPONENTS controllers) finds Eigen and nothing else.
-foreach(layer core controllers sim io experiments tuning)
+set(MRM_INSTALLED_LAYERS core controllers sim io experiments tuning)
+if(MRM_HAVE_MUJOCO)
+  install(TARGETS mrm_mujoco_lib EXPORT mrm-mujoco-targets)
+  list(INSERT MRM_INSTALLED_LAYERS 3 mujoco)
+endif()
+foreach(layer ${MRM_INSTALLED_LAYERS})
   install(TARGETS mrm_${layer} EXPORT mrm-${layer}-targets
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
   install(EXPORT mrm-${layer}-targets NAMESPACE mrm:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mrm)

@@ -14,6 +14,9 @@
 #include "mrm/core/input_error.hpp"
 #include "mrm/core/words.hpp"
 #include "mrm/io/robot_file.hpp"
+#ifdef MRM_HAVE_MUJOCO
+#include "mrm/mujoco/mujoco_plant.hpp"
+#endif
 #include "mrm/plant/expression.hpp"
 #include "robot_parts.hpp"
 #include "source_files.hpp"
@@ -244,8 +247,86 @@ void read_output(const Map& top, OutputSettings& out) {
   if (auto e = m.get("every")) out.every = io::read_integer<int>(*e, 1, "control periods");
 }
 
+// `plant: {engine: mujoco, mjcf: FILE, modules: [{joint, motor, friction}], release}` (docs/file_formats.md):
+// the MJCF is the robot; the modules map our motors (and friction, if ours) onto its hinges.
+void read_plant(const Value& pv, const Map& top, const std::string& base_dir, io::SourceFiles& files, Scenario& s) {
+  const std::string what = "a map {engine, mjcf, modules, rotor_coupling, release}";
+  const Map p(pv, {"engine", "mjcf", "modules", "rotor_coupling", "release"}, what);
+  io::read_choice(p.require("engine", "the plant's engine: mujoco"), {"mujoco"});
+  if (top.has("robot"))
+    throw InputError(top.where_of("robot"),
+                     "no robot with plant engine mujoco: the MJCF (plant.mjcf) is the robot (remove robot)");
+  if (auto rc = p.get("rotor_coupling"); rc && io::read_bool(*rc))
+    rc->fail(
+        "false: MuJoCo has no counterpart of Eq. (1)'s rotor coupling terms (its armature is the reflected "
+        "rotor inertia I_m gamma^2 alone, rotor_coupling: false); use our plant (no plant key) for them");
+  if (auto sim = top.get("simulation"); sim && sim->is_map() && Map(*sim, "a map").has("integrator"))
+    throw InputError(Map(*sim, "a map").where_of("integrator"),
+                     "no integrator with plant engine mujoco: MuJoCo integrates with the MJCF's "
+                     "<option integrator=...> (Euler, RK4, implicit); remove simulation.integrator");
+  const Value mv = p.require("mjcf", "an MJCF file path relative to the scenario");
+  const std::string rel = io::read_string(mv, "an MJCF file path relative to the scenario");
+  const std::string path = std::filesystem::path(rel).is_absolute()
+                               ? rel
+                               : (std::filesystem::path(base_dir) / rel).lexically_normal().string();
+  s.robot_source = path;
+#ifndef MRM_HAVE_MUJOCO
+  (void)files;
+  mv.fail("a build with MuJoCo (libmujoco-dev): this mrm-ftc was built without it, so it has no MuJoCo plant");
+#else
+  MujocoPlantSpec spec;
+  spec.mjcf = path;
+  spec.where = mv.where();
+  const std::string mexp = "a list of modules, maps {joint, motor, friction}, one per mapped hinge joint";
+  const Value list = p.require("modules", mexp);
+  if (!list.is_list() || list.size() == 0) list.fail_got(mexp);
+  for (const Value& e : io::read_list(list, static_cast<int>(list.size()), mexp)) {
+    const Map mm(e, {"joint", "motor", "friction"}, "a module: a map {joint, motor, friction}");
+    MujocoModuleMap map;
+    const Value jv = mm.require("joint", "the name of a hinge joint of the MJCF");
+    map.joint = io::read_string(jv, "the name of a hinge joint of the MJCF");
+    map.where = jv.where();
+    JointModule mod;
+    const Map motor(mm.require("motor", "a map {rotor_inertia, gear_ratio, torque_limits}"), io::kMotorKeys,
+                    "a map {rotor_inertia, gear_ratio, torque_limits}");
+    io::read_motor(motor, mod, true);
+    if (auto fv = mm.get("friction")) {
+      io::read_friction(
+          Map(*fv, io::kFrictionKeys, "a map {viscous, coulomb, stribeck, stribeck_decay, smoothing_velocity}"),
+          mod.friction);
+      map.friction_ours = true;
+    }
+    spec.modules.push_back(std::move(map));
+    s.model.modules.push_back(std::move(mod));
+  }
+  if (auto rv = p.get("release")) {
+    const std::string rexp = "a list of releases, maps {equality, at}";
+    if (!rv->is_list()) rv->fail_got(rexp);
+    for (const Value& e : io::read_list(*rv, static_cast<int>(rv->size()), rexp)) {
+      const Map rm(e, {"equality", "at"}, "a release: a map {equality, at}");
+      MujocoRelease r;
+      const Value ev = rm.require("equality", "the name of an equality constraint of the MJCF");
+      r.equality = io::read_string(ev, "the name of an equality constraint of the MJCF");
+      r.where = ev.where();
+      r.at = io::read_number(rm.require("at", "a time >= 0 (s)"), Range::non_negative, "s");
+      spec.releases.push_back(std::move(r));
+    }
+  }
+  try {
+    const auto file = files.parsed<MujocoFile>("mjcf:" + path, [&] {
+      files.record_digest(path, io::read_text_file(path, "MJCF file"));
+      return load_mujoco_file(path);
+    });
+    s.plant_engine = mujoco_plant(file, spec, s.model);
+  } catch (const InputError& e) {
+    if (e.file() != path) throw;  // at the scenario's own line already
+    throw InputError(e.file(), e.line(), e.key(), e.expected() + " (" + mv.file() + ", " + mv.key() + ")");
+  }
+#endif
+}
+
 const char* const kScenarioKeys =
-    "robot, parameters, simulation, initial_state, reference, disturbance, faults, sensors, controller, output";
+    "robot, plant, parameters, simulation, initial_state, reference, disturbance, faults, sensors, controller, output";
 
 // The scenario document of `file_label` (in `files`) with the overrides, checked.
 Scenario read_scenario(const std::string& file_label, const std::string& base_dir,
@@ -254,18 +335,22 @@ Scenario read_scenario(const std::string& file_label, const std::string& base_di
   const Value doc = files.document(file_label, "scenario file", keys);
   const Value top = io::apply_overrides(doc, overrides, io::OverrideTarget::scenario);
   const Map m(top,
-              {"robot", "parameters", "simulation", "initial_state", "reference", "disturbance", "faults", "sensors",
-               "controller", "output"},
+              {"robot", "plant", "parameters", "simulation", "initial_state", "reference", "disturbance", "faults",
+               "sensors", "controller", "output"},
               "a map with keys " + keys);
   Scenario s;
   s.file = file_label;
 
-  const std::string rexp = "a robot file path relative to the scenario, or a shipped model name (e.g. mrm3)";
-  const Value rv = m.require("robot", rexp);
-  s.robot_source = io::read_string(rv, rexp);
-  const std::string robot_path = files.resolved(
-      base_dir + '\n' + s.robot_source, [&] { return resolve_robot_path(s.robot_source, base_dir, rv.where()); });
-  s.model = io::read_robot(robot_path, overrides, files);
+  if (auto pv = m.get("plant")) {
+    read_plant(*pv, m, base_dir, files, s);
+  } else {
+    const std::string rexp = "a robot file path relative to the scenario, or a shipped model name (e.g. mrm3)";
+    const Value rv = m.require("robot", rexp);
+    s.robot_source = io::read_string(rv, rexp);
+    const std::string robot_path = files.resolved(
+        base_dir + '\n' + s.robot_source, [&] { return resolve_robot_path(s.robot_source, base_dir, rv.where()); });
+    s.model = io::read_robot(robot_path, overrides, files);
+  }
   const int dof = s.model.dof();
 
   s.parameters = read_parameters(m);

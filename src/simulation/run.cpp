@@ -1,10 +1,16 @@
 #include "mrm/simulation/run.hpp"
 
+#include "mrm/core/input_error.hpp"
 #include "mrm/simulation/controller_factory.hpp"
 
 namespace mrm {
 
 std::unique_ptr<ArmController> make_scenario_controller(const Scenario& scenario) {
+  if (scenario.plant_engine && scenario.controller.type == "computed_torque")
+    throw InputError(scenario.controller.where,
+                     "a controller that needs no model of the links: computed_torque needs our model of them, and "
+                     "with plant engine " +
+                         scenario.plant_engine->name() + " the links are the engine's");
   const ControllerContext ctx{scenario.model, scenario.simulation.control_period, scenario.reference.given,
                               scenario.parameters};
   return make_controller(scenario.controller, ctx);

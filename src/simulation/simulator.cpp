@@ -27,6 +27,7 @@ Simulator::Simulator(const Scenario& scenario, std::unique_ptr<ArmController> co
   fault_onset_ = std::numeric_limits<double>::infinity();
   for (const FaultSpec& f : scenario.faults) fault_onset_ = std::min(fault_onset_, f.at);
   reference_.prepare_grid(dt_);  // the reference's sample cache, sized once
+  if (scenario.plant_engine) engine_ = scenario.plant_engine->instantiate(plant_, pd_);
 }
 
 void Simulator::initial_state() {
@@ -41,6 +42,7 @@ void Simulator::initial_state() {
     x_.q = q_ref_;  // without a reference both are zero: the arm starts at rest at q = 0
     x_.dq = dq_ref_;
   }
+  if (engine_) engine_->reset(x_);
   sensors_.reset();  // the noise sequence restarts with the run (a second run() repeats the first)
   u_.setZero();
   u_prev_.setZero();
@@ -55,7 +57,10 @@ void Simulator::sense() noexcept {
   // comes after the sample. The kinematics and factorization at x_k computed here are reused by
   // the first integrator stage (PlantData keys them on (q, dq)), and actuate()'s evaluation at
   // (t_k, x_k, u_k) by its actuation: that stage costs only a solve.
-  plant_forward(plant_, pd_, t_, x_.q, x_.dq, u_prev_);
+  if (engine_)
+    engine_->forward(t_, x_, u_prev_);  // a warning here shows again at the next integration
+  else
+    plant_forward(plant_, pd_, t_, x_.q, x_.dq, u_prev_);
   tau_s_ = pd_.tau_s;
   reference_.evaluate_at_step(k_, dt_, q_ref_, dq_ref_, ddq_ref_);
   sensors_.measure(x_.q, x_.dq, tau_s_, q_meas_, dq_meas_, tau_s_meas_);
@@ -105,7 +110,9 @@ PlantStatus Simulator::integrate() noexcept {
   double t_begin = t_;
   for (int s = 0; s < substeps; ++s) {
     const double t_end = s + 1 == substeps ? t_next : t_ + (s + 1) * h;
-    const PlantStatus st = plant_step(plant_, pd_, x_, t_begin, t_end - t_begin, u_, scenario_.simulation.integrator);
+    const PlantStatus st =
+        engine_ ? engine_->step(x_, t_begin, t_end - t_begin, u_)
+                : plant_step(plant_, pd_, x_, t_begin, t_end - t_begin, u_, scenario_.simulation.integrator);
     if (st != PlantStatus::ok) return st;
     t_begin = t_end;
   }
@@ -163,9 +170,10 @@ RunSummary Simulator::run(TrajectorySink* sink) {
     if (ps != PlantStatus::ok || too_fast || !x_.q.allFinite()) {
       summary.diverged = true;
       summary.diverged_at = static_cast<double>(k_ + 1) * dt_;
-      summary.diverged_cause = ps == PlantStatus::non_finite ? DivergenceCause::plant_non_finite
-                               : ps == PlantStatus::singular ? DivergenceCause::plant_singular
-                                                             : DivergenceCause::speed_limit;
+      summary.diverged_cause = ps == PlantStatus::non_finite       ? DivergenceCause::plant_non_finite
+                               : ps == PlantStatus::singular       ? DivergenceCause::plant_singular
+                               : ps == PlantStatus::engine_warning ? DivergenceCause::plant_engine_warning
+                                                                   : DivergenceCause::speed_limit;
       break;
     }
   }

@@ -1,6 +1,7 @@
 #pragma once
 // Everything a scenario file says, parsed and checked, before anything is compiled or run.
 // Expressions stay text here; the plant and the simulator compile them once (muParser).
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,7 @@
 #include "mrm/plant/faults.hpp"
 #include "mrm/plant/integrator.hpp"
 #include "mrm/simulation/controller_spec.hpp"
+#include "mrm/simulation/plant_engine.hpp"
 #include "mrm/simulation/reference.hpp"
 #include "mrm/simulation/sensors.hpp"
 
@@ -53,6 +55,10 @@ struct Scenario {
   // file (a shipped model's too) and the URDF that names. Outputs record them (provenance).
   std::vector<SourceDigest> sources;
   Model model;
+  // The engine that integrates the plant (plant: {engine: mujoco, mjcf: FILE}); null: ours.
+  // With an engine, `model` holds what the modules map (names, motors, friction if ours,
+  // gravity) but no links: the links are the engine's (plant_engine.hpp).
+  std::shared_ptr<const PlantEngineModel> plant_engine;
   std::vector<NamedConstant> parameters;  // in file order; compiled into every expression
   SimulationSettings simulation;
   InitialState initial_state;

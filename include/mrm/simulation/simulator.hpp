@@ -11,6 +11,8 @@
 // so does a controller that gives no command (ControlStatus::failed, e.g. an emulated module
 // that stopped answering: its owner reports why).
 // After construction, run() allocates nothing per step (the sink may buffer its output).
+// With Scenario::plant_engine set (plant: {engine: mujoco}), sense and integrate are the
+// engine's (plant_engine.hpp); actuate and every other stage stay the same.
 //
 // Step by step (for torques computed outside, e.g. in Python): reset() puts the simulator at
 // t_0 with the sensors sampled, step(u) runs one control period with the given motor-side
@@ -26,6 +28,7 @@
 #include "mrm/controllers/arm_controller.hpp"
 #include "mrm/plant/plant.hpp"
 #include "mrm/simulation/episode_metrics.hpp"
+#include "mrm/simulation/plant_engine.hpp"
 #include "mrm/simulation/reference.hpp"
 #include "mrm/simulation/scenario.hpp"
 #include "mrm/simulation/sensors.hpp"
@@ -110,6 +113,7 @@ class Simulator {
   Reference reference_;
   Sensors sensors_;
   std::unique_ptr<ArmController> controller_;
+  std::unique_ptr<PlantEngine> engine_;  // null: our plant integrates (Scenario::plant_engine)
   int n_ = 0;
   long k_ = 0;
   double t_ = 0.0, dt_ = 0.0;
