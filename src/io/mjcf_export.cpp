@@ -78,6 +78,13 @@ std::vector<std::string> module_names(const Model& model) {
 }  // namespace
 
 std::string export_mjcf(const Model& model, double timestep, const std::string& integrator) {
+  return export_mjcf(model, timestep, integrator, MjcfCollision{});
+}
+
+std::string export_mjcf(const Model& model, double timestep, const std::string& integrator,
+                        const MjcfCollision& collision) {
+  if (collision.capsules && !(collision.radius > 0.0 && std::isfinite(collision.radius)))
+    throw std::invalid_argument("export_mjcf: the capsule radius must be > 0");
   if (integrator != "RK4" && integrator != "Euler" && integrator != "implicit")
     throw std::invalid_argument("export_mjcf: integrator must be RK4, Euler or implicit, not \"" + integrator + "\"");
   if (!(timestep > 0.0) || !std::isfinite(timestep)) throw std::invalid_argument("export_mjcf: timestep must be > 0");
@@ -95,6 +102,10 @@ std::string export_mjcf(const Model& model, double timestep, const std::string& 
   x += "       the link COM; quat + diaginertia (principal axes, in the joint frame) the inertia about it.\n";
   x += "       The rated torque limits are not exported (ctrllimited=\"false\"): the plant saturates at\n";
   x += "       its true limits, which a scenario may change. -->\n";
+  if (collision.capsules)
+    x += "  <!-- Collision geometry: one capsule of radius " + num(collision.radius) +
+         " m along each link (contype 1, conaffinity 0:\n       it touches what has conaffinity 1, never the arm "
+         "itself), massless. -->\n";
 
   bool coulomb_or_stribeck = false;
   for (const JointModule& m : model.modules)
@@ -114,8 +125,12 @@ std::string export_mjcf(const Model& model, double timestep, const std::string& 
        "boundinertia=\"0\" settotalmass=\"-1\"/>\n";
   x += "  <option timestep=\"" + num(timestep) + "\" gravity=\"" + vec(model.gravity) + "\" integrator=\"" +
        integrator + "\">\n";
-  x += "    <flag contact=\"disable\" constraint=\"disable\" limit=\"disable\" frictionloss=\"disable\" "
-       "equality=\"disable\"\n";
+  if (collision.capsules)  // contacts (and the equality constraints a scene may add) act
+    x += "    <flag contact=\"enable\" constraint=\"enable\" limit=\"disable\" frictionloss=\"disable\" "
+         "equality=\"enable\"\n";
+  else
+    x += "    <flag contact=\"disable\" constraint=\"disable\" limit=\"disable\" frictionloss=\"disable\" "
+         "equality=\"disable\"\n";
   x += "          passive=\"enable\" gravity=\"enable\" actuation=\"enable\" clampctrl=\"disable\"/>\n";
   x += "  </option>\n";
   x += "  <default>\n";
@@ -156,6 +171,17 @@ std::string export_mjcf(const Model& model, double timestep, const std::string& 
     const double damping = m.gear_ratio * m.friction.viscous;
     x += in + "<joint name=\"" + name + "\" type=\"hinge\" pos=\"0 0 0\" axis=\"" + vec(m.axis) + "\" armature=\"" +
          num(armature) + "\" damping=\"" + num(damping) + "\" limited=\"false\" frictionloss=\"0\"/>\n";
+    if (collision.capsules) {
+      // Along the link: from the joint to the next joint's origin (the last link: to twice its
+      // COM, its far end if the COM is mid-link). Massless (the inertial above is the link's).
+      const Eigen::Vector3d end = i + 1 < n ? model.modules[static_cast<std::size_t>(i) + 1].origin : 2.0 * m.com;
+      if (end.norm() > collision.radius)  // else a sphere at the joint
+        x += in + "<geom name=\"" + name + "_capsule\" type=\"capsule\" fromto=\"0 0 0 " + vec(end) + "\" size=\"" +
+             num(collision.radius) + "\" mass=\"0\" contype=\"1\" conaffinity=\"0\"/>\n";
+      else
+        x += in + "<geom name=\"" + name + "_capsule\" type=\"sphere\" size=\"" + num(collision.radius) +
+             "\" mass=\"0\" contype=\"1\" conaffinity=\"0\"/>\n";
+    }
     indent += "  ";
   }
   for (int i = n - 1; i >= 0; --i) {

@@ -283,9 +283,10 @@ std::shared_ptr<const PlantEngineModel> mujoco_plant(const std::shared_ptr<const
       throw InputError(
           mm.where, "a joint whose armature is 0 or the module's I_m gamma^2 = " + std::to_string(armature) +
                         " kg m^2; \"" + mm.joint + "\" has armature " + std::to_string(m->dof_armature[v]) + in_file);
-    if (mm.friction_ours && m->dof_damping[v] != 0.0)
-      throw InputError(mm.where, "friction given once: the module's friction or the joint's damping; \"" + mm.joint +
-                                     "\" has damping " + std::to_string(m->dof_damping[v]) + in_file + " (remove one)");
+    if (mm.friction_ours && mod.friction.viscous != 0.0 && m->dof_damping[v] != 0.0)
+      throw InputError(
+          mm.where, "viscous friction given once: the module's friction.viscous or the joint's damping; \"" + mm.joint +
+                        "\" has damping " + std::to_string(m->dof_damping[v]) + in_file + " (remove one)");
   }
   const SourceLocation whole{spec.where.file, spec.where.line, "plant.modules"};
   for (int a = 0; a < m->nu; ++a) {

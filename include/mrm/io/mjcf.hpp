@@ -20,4 +20,15 @@ namespace mrm {
 // Throws std::invalid_argument on an unknown integrator or a non-positive timestep.
 std::string export_mjcf(const Model& model, double timestep, const std::string& integrator);
 
+// Optional collision geometry (the URDF meshes are not shipped, and MuJoCo 2.2.2 reads no DAE):
+// a massless capsule along each link, from its joint to the next joint (the last link: to twice
+// its COM; a sphere where that is shorter than the radius), with contype 1 and conaffinity 0 (it touches geoms with
+// conaffinity 1, e.g. a table, never the arm itself); contacts and equality constraints are then enabled.
+struct MjcfCollision {
+  bool capsules = false;
+  double radius = 0.04;  // m
+};
+std::string export_mjcf(const Model& model, double timestep, const std::string& integrator,
+                        const MjcfCollision& collision);
+
 }  // namespace mrm

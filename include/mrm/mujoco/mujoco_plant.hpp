@@ -32,7 +32,7 @@ namespace mrm {
 
 struct MujocoModuleMap {
   std::string joint;           // the MJCF hinge joint's name
-  bool friction_ours = false;  // the module gives `friction:` (then the joint's damping must be 0)
+  bool friction_ours = false;  // the module gives `friction:` (with viscous != 0, the joint's damping must be 0)
   SourceLocation where;        // plant.modules[i].joint
 };
 
