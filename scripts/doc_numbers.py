@@ -165,6 +165,16 @@ def arms_table_panda_fault_small_disturbance(out):
     return arms_table(out, "panda_fault_small_disturbance")
 
 
+def contact_rmse(out):
+    """The RMSE tables of the contact study (docs/arms.md): reproduce's contact_rmse.md, its
+    two scenario tables (without its title and the paper-ratio note, which has no paper here)."""
+    with open(os.path.join(out, "contact_rmse.md")) as f:
+        lines = f.read().splitlines()
+    keep = [line.replace("## ", "#### ", 1) if line.startswith("## ") else line
+            for line in lines if not line.startswith("# ") and not line.startswith("Each cell:")]
+    return "\n".join(keep).strip("\n") + "\n"
+
+
 def span(values):
     return f"{g3(min(values))}–{g3(max(values))}"
 

@@ -48,3 +48,13 @@ groups:
       fair_comparison/rmse_total_cdf_additive.png: held_out/additive/figures/rmse_total_cdf.png
       # the two-objective run goes to {out}_pareto (scripts/fair_comparison.sh)
       fair_comparison/fronts_held_out.png: ../fair_comparison_pareto/figures/fronts_held_out.png
+  contact:  # docs/arms.md "Contact on the MuJoCo plant": the UR5 on MuJoCo, payload released and table met
+    command: "{mrm_ftc} reproduce --study scenarios/contact/contact_study.yaml --out {out}"
+    ci: false  # 6 runs of 8-10 s at 10 kHz on MuJoCo with contacts: about 1-2 min on 2 busy cores
+    numbers:
+      contact_rmse: docs/arms.md
+    figures:
+      contact_payload_errors.png: contact_payload_errors.png
+      contact_payload_inputs.png: contact_payload_inputs.png
+      contact_table_errors.png: contact_table_errors.png
+      contact_table_inputs.png: contact_table_inputs.png
