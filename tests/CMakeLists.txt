@@ -62,6 +62,12 @@ if(MRM_HAVE_MUJOCO AND NOT MRM_ONLY_THREADED_TESTS)
   file(GLOB MRM_MJ_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mujoco/test_*.cpp)
   foreach(src ${MRM_MJ_TEST_SOURCES})
     get_filename_component(name ${src} NAME_WE)
+    if(NOT MRM_SANITIZE STREQUAL "")  # as above: realtime_counter.hpp and a sanitizer's runtime clash
+      file(READ ${src} test_source)
+      if(test_source MATCHES "realtime_counter\\.hpp")
+        continue()
+      endif()
+    endif()
     add_executable(${name} ${src})
     target_link_libraries(${name} PRIVATE mrm mrm_mujoco GTest::gtest GTest::gtest_main mrm_warnings)
     target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/bench)  # mujoco_support.hpp

@@ -10,6 +10,7 @@
 #include <regex>
 #include <stdexcept>
 
+#include "../realtime_violation.hpp"
 #include "mrm/core/input_error.hpp"
 
 namespace mrm {
@@ -146,6 +147,7 @@ class MujocoEngine final : public PlantEngine {
   }
 
   PlantStatus step(PlantState& x, double t, double h, const Eigen::VectorXd& u) noexcept override {
+    MRM_REALTIME_VIOLATION_FOR_TESTS();
     u_ = u;
     data_->time = t;
     model_->opt.timestep = h;

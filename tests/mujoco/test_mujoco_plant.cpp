@@ -65,10 +65,10 @@ struct Pair {
 };
 
 Pair make_pair(const TempDir& dir, const std::string& controller, bool faults, double gear_scale = 1.0,
-               double duration = 1.0, bool every_fault = true) {
+               double duration = 1.0, bool every_fault = true, bool keep_armature = false) {
   const mrm::Model model = mrm::load_robot_file(kRobot);
   std::string xml = mrm::export_mjcf(model, 1e-4, "RK4");
-  xml = std::regex_replace(xml, std::regex("armature=\"[^\"]*\""), "armature=\"0\"");
+  if (!keep_armature) xml = std::regex_replace(xml, std::regex("armature=\"[^\"]*\""), "armature=\"0\"");
   dir.write("arm.xml", xml);
   const std::string body = common(controller, faults, duration, every_fault);
   Pair p;
@@ -159,6 +159,18 @@ TEST(MujocoPlant, ClosedLoopNnItsmcSaturationAgrees) {
   report("nn_itsmc (switching: saturation), no faults", c);
   EXPECT_FALSE(c.diverged);
   EXPECT_LT(c.max_q, 1e-9);
+}
+
+// Both directions: export-mjcf's output as it is (armature I_m gamma^2 in the MJCF, damping gamma *
+// viscous), read back as a MuJoCo plant with the plant: block export-mjcf --plant writes, runs the
+// robot file's trajectories.
+TEST(MujocoPlant, ExportReadBackAsPlantGivesTheRobotFilesTrajectories) {
+  const TempDir dir("mujoco_plant");
+  const Compared c = run_both(make_pair(dir, "{type: pd_jtf}", true, 1.0, 1.0, true, true));
+  report("export-mjcf read back (armature in the MJCF), pd_jtf, faults", c);
+  EXPECT_FALSE(c.diverged);
+  EXPECT_LT(c.max_q, 1e-9);
+  EXPECT_LT(c.max_tau_s, 1e-9);
 }
 
 // nn_itsmc's super-twisting term goes with |s|^(1/2): continuous, but not Lipschitz at s = 0, so
