@@ -74,6 +74,11 @@ if(MRM_HAVE_MUJOCO AND NOT MRM_ONLY_THREADED_TESTS)
     target_compile_options(${name} PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/test_paths.hpp)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "${MRM_TEST_ENV}")
   endforeach()
+  # The command line on the MuJoCo plant: simulate, campaign (1 and 2 workers alike), tune.
+  add_test(NAME mujoco_cli
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mujoco_cli.sh $<TARGET_FILE:mrm-ftc>
+                   ${CMAKE_CURRENT_BINARY_DIR}/mujoco_cli_scratch)
+  set_tests_properties(mujoco_cli PROPERTIES TIMEOUT 600)
 endif()
 
 # Bad input through the command line: exit code 2, one message, no output directory.

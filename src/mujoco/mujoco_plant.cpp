@@ -132,6 +132,7 @@ class MujocoEngine final : public PlantEngine {
                       const Eigen::VectorXd& u) noexcept override {
     u_ = u;
     data_->time = t;
+    release(t);
     {
       const ActiveEngine active(this);
       mj_forward(model_.get(), data_.get());
@@ -150,6 +151,7 @@ class MujocoEngine final : public PlantEngine {
     MRM_REALTIME_VIOLATION_FOR_TESTS();
     u_ = u;
     data_->time = t;
+    release(t);
     model_->opt.timestep = h;
     {
       const ActiveEngine active(this);
@@ -168,8 +170,6 @@ class MujocoEngine final : public PlantEngine {
 
   // The control callback's work: our actuation chain at MuJoCo's stage time and state.
   void apply(mjData* d) noexcept {
-    for (std::size_t r = 0; r < shared_.release_eq.size(); ++r)
-      if (d->time >= shared_.release_at[r]) model_->eq_active[shared_.release_eq[r]] = 0;
     for (int i = 0; i < n_; ++i) {
       q_[i] = d->qpos[shared_.qpos_adr[static_cast<std::size_t>(i)]];
       dq_[i] = d->qvel[shared_.dof_adr[static_cast<std::size_t>(i)]];
@@ -188,6 +188,13 @@ class MujocoEngine final : public PlantEngine {
   const mjData* data() const noexcept { return data_.get(); }
 
  private:
+  // An equality whose release time has come is off from this evaluation or step on (MuJoCo builds
+  // the constraints before the control callback, so the switch is made before MuJoCo is called).
+  void release(double t) noexcept {
+    for (std::size_t r = 0; r < shared_.release_eq.size(); ++r)
+      if (t >= shared_.release_at[r]) model_->eq_active[shared_.release_eq[r]] = 0;
+  }
+
   PlantStatus status() noexcept {
     int count = 0;
     for (int w = 0; w < mjNWARNING; ++w)

@@ -39,7 +39,7 @@ struct MujocoModuleMap {
 // A weld (or other) equality constraint switched off at a time: a payload released.
 struct MujocoRelease {
   std::string equality;  // the MJCF equality's name
-  double at = 0.0;       // s; off from the first force evaluation at or after it
+  double at = 0.0;       // s; off from the first plant step (or sensor sample) starting at or after it
   SourceLocation where;
 };
 
