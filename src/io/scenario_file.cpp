@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <functional>
+#include <regex>
 #include <sstream>
 #include <utility>
 #include <variant>
@@ -314,7 +315,16 @@ void read_plant(const Value& pv, const Map& top, const std::string& base_dir, io
   }
   try {
     const auto file = files.parsed<MujocoFile>("mjcf:" + path, [&] {
-      files.record_digest(path, io::read_text_file(path, "MJCF file"));
+      // The MJCF and the files it includes (<include file="..."/>, relative to the including file),
+      // for the outputs' provenance. Meshes and textures are not followed.
+      std::vector<std::string> todo{path};
+      for (std::size_t k = 0; k < todo.size() && k < 64; ++k) {
+        const std::string text = io::read_text_file(todo[k], "MJCF file");
+        files.record_digest(todo[k], text);
+        static const std::regex include_re("<include[^>]*file=\"([^\"]+)\"");
+        for (std::sregex_iterator it(text.begin(), text.end(), include_re), end; it != end; ++it)
+          todo.push_back((std::filesystem::path(todo[k]).parent_path() / (*it)[1].str()).lexically_normal().string());
+      }
       return load_mujoco_file(path);
     });
     s.plant_engine = mujoco_plant(file, spec, s.model);
