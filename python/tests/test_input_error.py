@@ -40,7 +40,10 @@ def test_bad_file_message_equals_the_cli(path, tmp_path):
         assert err.key == want["key"]
     if "word" in want:
         assert want["word"] in err.expected
-    assert err.file.endswith(".yaml") and str(err).startswith(err.file)
+    if "file" in want:  # an error in a file the scenario names (e.g. its MJCF), at that file
+        assert err.file.endswith(want["file"]) and str(err).startswith(err.file)
+    else:
+        assert err.file.endswith(".yaml") and str(err).startswith(err.file)
     assert not (tmp_path / "out").exists()
 
 
