@@ -104,7 +104,7 @@ target_link_libraries(mrm_core PRIVATE fmt::fmt ${CMAKE_DL_LIBS})
 mrm_add_layer(mrm_controllers controllers controllers)
 target_link_libraries(mrm_controllers PUBLIC Eigen3::Eigen)
 mrm_add_layer(mrm_sim sim multibody plant simulation)
-target_link_libraries(mrm_sim PUBLIC mrm_core mrm_controllers Eigen3::Eigen PRIVATE muparser::muparser fmt::fmt)
+target_link_libraries(mrm_sim PUBLIC mrm_core mrm_controllers Eigen3::Eigen PRIVATE muparser::muparser fmt::fmt ${CMAKE_DL_LIBS})
 if(MRM_HAVE_MUJOCO)
   # mrm::mujoco, the optional MuJoCo plant: between sim and io (the scenario loader loads the MJCF).
   mrm_add_layer(mrm_mujoco mujoco mujoco)

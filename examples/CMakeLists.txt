@@ -21,3 +21,22 @@ if(MRM_BUILD_TESTS)
   add_test(NAME example_embed_joint_controller COMMAND example_embed_joint_controller)
   add_test(NAME example_run_scenario COMMAND example_run_scenario ${PROJECT_SOURCE_DIR}/tests/fixtures/open_loop_viscous.yaml)
 endif()
+
+# A controller plugin (examples/plugins/pd_torque_feedback.c, docs/benchmark.md): the pd_jtf law in
+# C against the plugin ABI of mrm/controllers/joint_controller.h, a shared library in
+# build/plugins. Its ctest runs a small campaign with it beside the built-in pd_jtf and requires
+# equal rows (examples/plugins/check_plugin_campaign.sh).
+if(CMAKE_C_COMPILER)
+  add_library(mrm_example_pd_torque_feedback MODULE plugins/pd_torque_feedback.c)
+  target_include_directories(mrm_example_pd_torque_feedback PRIVATE ${PROJECT_SOURCE_DIR}/include)
+  set_target_properties(mrm_example_pd_torque_feedback PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
+                        C_EXTENSIONS OFF LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/plugins)
+  target_compile_options(mrm_example_pd_torque_feedback PRIVATE -Wall -Wextra -Wpedantic -Werror)
+  target_link_libraries(mrm_example_pd_torque_feedback PRIVATE m)
+endif()
+if(CMAKE_C_COMPILER AND MRM_BUILD_TESTS)
+  add_test(NAME example_plugin_campaign
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plugins/check_plugin_campaign.sh $<TARGET_FILE:mrm-ftc>
+                   ${PROJECT_SOURCE_DIR} $<TARGET_FILE:mrm_example_pd_torque_feedback>
+                   ${CMAKE_CURRENT_BINARY_DIR}/plugin_campaign_scratch)
+endif()

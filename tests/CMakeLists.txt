@@ -200,3 +200,47 @@ set_tests_properties(no_follow_figures PROPERTIES SKIP_RETURN_CODE 77)
 # library the layer does not link, a file outside the layers).
 add_test(NAME layer_check_red COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layer_check_red.sh ${PROJECT_SOURCE_DIR}
                                       ${CMAKE_CURRENT_BINARY_DIR}/layer_check_scratch)
+
+# The plugin tests' controller libraries (tests/plugins/test_plugin.c), in build/plugins beside
+# the example plugin (examples/CMakeLists.txt): a well-formed one, one of another ABI version and
+# one without mrm_jc_plugin_update (the loader must refuse both).
+include(CheckLanguage)
+check_language(C)
+if(CMAKE_C_COMPILER)
+  enable_language(C)
+  foreach(variant "mrm_test_plugin|" "mrm_test_plugin_abi2|TEST_ABI_VERSION=2" "mrm_test_plugin_noupdate|TEST_NO_UPDATE")
+    string(REPLACE "|" ";" parts "${variant}")
+    list(GET parts 0 name)
+    list(LENGTH parts n)
+    add_library(${name} MODULE plugins/test_plugin.c)
+    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/include)
+    if(n GREATER 1)
+      list(GET parts 1 definition)
+      if(NOT definition STREQUAL "")
+        target_compile_definitions(${name} PRIVATE ${definition})
+      endif()
+    endif()
+    set_target_properties(${name} PROPERTIES C_STANDARD 99 LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/plugins)
+    target_link_libraries(${name} PRIVATE m)
+  endforeach()
+  foreach(test test_plugin test_plugin_realtime)
+    if(TARGET ${test})
+      add_dependencies(${test} mrm_test_plugin mrm_test_plugin_abi2 mrm_test_plugin_noupdate
+                       mrm_example_pd_torque_feedback)
+    endif()
+  endforeach()
+endif()
+
+# A campaign survives a plugin that crashes the process: the journal keeps the finished episodes and
+# --resume gives the uninterrupted bytes (tests/plugin_crash_resume.sh).
+if(TARGET mrm_test_plugin AND NOT MRM_ONLY_THREADED_TESTS)
+  add_test(NAME plugin_crash_resume
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plugin_crash_resume.sh $<TARGET_FILE:mrm-ftc> ${PROJECT_SOURCE_DIR}
+                   $<TARGET_FILE:mrm_test_plugin> ${CMAKE_CURRENT_BINARY_DIR}/plugin_crash_resume_scratch)
+endif()
+if(TARGET mrm_test_plugin AND NOT MRM_ONLY_THREADED_TESTS)
+  add_test(NAME plugin_cli
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plugin_cli.sh $<TARGET_FILE:mrm-ftc> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_BINARY_DIR}/plugins ${CMAKE_CURRENT_BINARY_DIR}/plugin_cli_scratch)
+  set_tests_properties(plugin_cli PROPERTIES TIMEOUT 600)
+endif()

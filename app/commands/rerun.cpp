@@ -57,6 +57,11 @@ ControllerSpec controller_of(const Json& c, const std::string& file) {
     return spec;
   }
   spec.preset = require(c, file, key + ".preset", "preset", str, "the preset").get<std::string>();
+  if (spec.type == "plugin") {
+    spec.library = require(c, file, key + ".library", "library", str, "the plugin's library").get<std::string>();
+    spec.library_where = SourceLocation{file, 0, key + ".library"};
+    if (c.contains("name") && c["name"].is_string()) spec.name = c["name"].get<std::string>();
+  }
   for (const auto& [name, values] :
        require(c, file, key + ".gains", "gains", Json::value_t::object, "a map of gains").items()) {
     GainEntry g{name, {}, SourceLocation{file, 0, key + ".gains." + name}};

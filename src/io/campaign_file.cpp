@@ -229,9 +229,20 @@ CampaignSpec load_campaign_file(const std::string& path) {
   h = fnv1a64(io::read_text_file(spec.base, "scenario file"), h);
   const std::string robot = robot_file_of(base);
   h = fnv1a64(robot.empty() ? base.robot_source : io::read_text_file(robot, "robot file"), h);
+  // A plugin's library is part of what made the rows (a rebuilt plugin must not resume them). One
+  // that does not exist is reported when its controller is built, at its `library` key.
+  std::vector<SourceDigest> libraries;
+  for (const auto& c : spec.controllers) {
+    std::error_code ec;
+    if (c.spec.library.empty() || !std::filesystem::is_regular_file(c.spec.library, ec)) continue;
+    const std::string bytes = io::read_text_file(c.spec.library, "plugin library");
+    h = fnv1a64(bytes, h);
+    libraries.push_back(SourceDigest{c.spec.library, sha256_hex(bytes)});
+  }
   spec.fingerprint = h;
   spec.sources.push_back(SourceDigest{path, sha256_hex(text)});
   for (const SourceDigest& f : base.sources) spec.sources.push_back(f);
+  for (const SourceDigest& f : libraries) spec.sources.push_back(f);
   return spec;
 }
 

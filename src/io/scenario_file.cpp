@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
@@ -381,8 +382,10 @@ Scenario read_scenario(const std::string& file_label, const std::string& base_di
 
 ControllerSpec read_controller_block(const Value& block, int dof, const std::vector<NamedConstant>& params,
                                      const std::vector<std::string>& extra_keys) {
-  std::vector<std::string> keys{"type", "preset", "torque", "gains", "options"};
+  std::vector<std::string> keys{"type", "preset", "torque", "gains", "options", "library"};
   keys.insert(keys.end(), extra_keys.begin(), extra_keys.end());
+  const bool name_is_callers = std::find(extra_keys.begin(), extra_keys.end(), "name") != extra_keys.end();
+  if (!name_is_callers) keys.emplace_back("name");
   const std::string what = "a map {" + io::join(keys) + "}";
   const Map m(block, keys, what);
   ControllerSpec c;
@@ -395,6 +398,33 @@ ControllerSpec read_controller_block(const Value& block, int dof, const std::vec
     c.preset = io::read_choice(*pv, {std::begin(kControllerPresets), std::end(kControllerPresets)});
     if (c.type == "open_loop" && c.preset != "default")
       pv->fail("no preset for the open_loop controller (it has no gains; remove " + pv->key() + ")");
+    if (c.type == "plugin" && c.preset != "default")
+      pv->fail("only preset default for a plugin (its defaults are its schema's; remove " + pv->key() + ")");
+  }
+
+  // plugin: `library` (a path relative to the file that holds this block) and `name`.
+  const std::string lexp = "a shared library's path (relative to this file), e.g. plugins/libmine.so";
+  if (auto lv = m.get("library")) {
+    if (c.type != "plugin")
+      lv->fail("only for the plugin controller (this controller is \"" + excerpt(c.type) + "\"; remove " + lv->key() +
+               ")");
+    const std::filesystem::path lib = io::read_string(*lv, lexp);
+    if (lib.empty()) lv->fail_got(lexp);
+    c.library = lib.is_absolute()
+                    ? lib.string()
+                    : std::filesystem::absolute(std::filesystem::path(lv->where().file).parent_path() / lib)
+                          .lexically_normal()
+                          .string();
+    c.library_where = lv->where();
+  } else if (c.type == "plugin") {
+    throw InputError(m.where_of("library"), "missing; the plugin controller needs " + lexp);
+  }
+  if (auto nv = m.get("name")) {
+    if (c.type == "plugin")
+      c.name = io::read_string(*nv, "the controller's name (a word)");
+    else if (!name_is_callers)
+      nv->fail("only for the plugin controller (this controller is \"" + excerpt(c.type) + "\"; remove " + nv->key() +
+               ")");
   }
 
   const std::string te = per_joint(dof, "expressions of t", "N m, motor side");

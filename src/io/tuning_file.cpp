@@ -132,8 +132,8 @@ TunedGain read_tuned(const Map::Entry& e) {
 
 // An entry: a controller block (the scenario loader's reader) with a name and the tuned gains.
 TuningController read_controller(const Value& v, int dof, const std::vector<NamedConstant>& params) {
-  const Map m(v, {"name", "type", "preset", "torque", "gains", "options", "tune"},
-              "a controller: a map {name, type, preset, gains, options, tune}");
+  const Map m(v, {"name", "type", "preset", "torque", "gains", "options", "tune", "library"},
+              "a controller: a map {name, type, preset, gains, options, tune} (plugin: and library)");
   if (auto tv = m.get("type")) (void)io::read_choice(*tv, controller_types());
   TuningController c;
   c.spec = read_controller_block(v, dof, params, {"name", "tune"});

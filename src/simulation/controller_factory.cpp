@@ -7,6 +7,7 @@
 #include "mrm/core/words.hpp"
 #include "mrm/simulation/computed_torque.hpp"
 #include "mrm/simulation/open_loop.hpp"
+#include "mrm/simulation/plugin_controller.hpp"
 
 namespace mrm {
 
@@ -21,6 +22,7 @@ constexpr RegisteredController kControllers[] = {
     {"open_loop", make_open_loop_controller}, {"nn_itsmc", make_nn_itsmc_controller},
     {"pid_smc", make_pid_smc_controller},     {"nftsmc", make_nftsmc_controller},
     {"pd_jtf", make_pd_jtf_controller},       {"computed_torque", make_computed_torque_controller},
+    {"plugin", make_plugin_controller},
 };
 }  // namespace
 

@@ -52,6 +52,20 @@ const GainEntry* GainReader::take_gain(const char* name) {
   return entry;
 }
 
+void GainReader::apply_named(const std::vector<std::string>& names, std::vector<std::vector<double>>& per_joint) {
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    const GainEntry* entry = take_gain(names[k].c_str());
+    if (!entry) continue;
+    for (int i = 0; i < dof_; ++i) per_joint[static_cast<std::size_t>(i)][k] = value_for(*entry, i);
+  }
+  if (!record_) return;
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    GainEntry resolved{names[k], {}, spec_.where};
+    for (const auto& g : per_joint) resolved.values.push_back(g[k]);
+    record_->gains.push_back(std::move(resolved));
+  }
+}
+
 double GainReader::value_for(const GainEntry& entry, int joint) const noexcept {
   return entry.values.size() == 1 ? entry.values[0] : entry.values[static_cast<std::size_t>(joint)];
 }

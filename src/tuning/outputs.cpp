@@ -47,6 +47,10 @@ ControllerSpec tuned_spec(const TuningSpec& spec, const TuningResult& result, st
 // tuned.yaml's block: `controller:` with type, gains and options.
 std::string controller_block_yaml(const ControllerSpec& s) {
   std::vector<std::string> parts{"type: " + s.type, "preset: " + s.preset};
+  if (s.type == "plugin") {
+    parts.push_back("library: " + scalar_yaml(s.library));
+    if (!s.name.empty()) parts.push_back("name: " + scalar_yaml(s.name));
+  }
   auto map_of = [&](const std::string& key, const std::vector<std::string>& entries) {
     if (entries.empty()) return;
     std::string b = key + ":";

@@ -1,5 +1,6 @@
 /* mrm/controllers/joint_controller.h: one joint module's controller, for firmware written in C
- * (and, in a later version, for controllers loaded as plugins: the same ABI).
+ * and for one joint's controller loaded as a plugin (the second part of this header: the same
+ * signals, statuses and problem report, versioned by MRM_JC_PLUGIN_ABI_VERSION).
  *
  * A module's program fills an mrm_jc_config (the law's type, its gains and options: e.g. the
  * initialiser `mrm-ftc export-firmware SCENARIO --joint i --out FILE.h` writes from a scenario's
@@ -159,6 +160,82 @@ mrm_jc_status mrm_jc_reset(mrm_jc_controller* controller, const mrm_jc_signals* 
 
 /* One control period of dt seconds: *u becomes the MOTOR-side torque command (N m). */
 mrm_jc_status mrm_jc_update(mrm_jc_controller* controller, const mrm_jc_signals* in, mrm_jc_real dt, mrm_jc_real* u);
+
+/* ---------------------------------------------------------------------------------------------
+ * Plugins: one joint's controller in a shared library (docs/benchmark.md, "The plugin ABI").
+ *
+ * A scenario names it as `controller: {type: plugin, library: path/to/libmine.so, name: mine,
+ * gains: {...}}`. The library exports, with C linkage, the five functions declared below
+ * (mrm_jc_plugin_describe, _create, _reset, _update, _destroy); the loader (mrm-ftc, the Python
+ * module) refuses a library that lacks one, whose describe() is NULL, whose abi_version is not
+ * MRM_JC_PLUGIN_ABI_VERSION or whose real_size is not 8 (plugins compute in double: do not define
+ * MRM_JC_SINGLE_PRECISION for them), or whose gain schema is malformed.
+ *
+ * The host reads the gains a scenario gives against the schema (unknown names, lists of the wrong
+ * length and values outside [min, max] are the scenario's errors at their file, line and key),
+ * then calls create() once per joint module with that module's gains in the schema's order and its
+ * nominal data; create() may refuse them (MRM_JC_BAD_GAIN with *problem naming the gain), which is
+ * reported at the gain's entry in the same way. reset() and update() then follow the contract of
+ * mrm_jc_reset()/mrm_jc_update() above: the signals are exactly those of mrm_jc_signals (the
+ * module's own; never the applied torque, the fault or another joint's), u is the MOTOR-side
+ * command in N m, and update() must not allocate, lock, print or block (the host's real-time tests
+ * count it). A non-finite u, or MRM_JC_NON_FINITE, ends the episode as diverged (the
+ * controller produced a non-finite command); MRM_JC_FAILED ends it as "gave no command".
+ *
+ * Several states of one library run at once on different threads (one per joint of each episode a
+ * campaign's workers run): keep all mutable state in the state create() returns. The host never
+ * unloads a plugin library. Raised on any change a plugin built against an older header would
+ * misread: */
+#define MRM_JC_PLUGIN_ABI_VERSION 1
+
+/* One gain of the plugin's schema, per joint; values outside [min, max] are refused by the host
+ * (use -INFINITY / INFINITY from <math.h> for no bound). */
+typedef struct mrm_jc_gain_schema {
+  const char* name; /* lower case, digits and '_' (a scenario key) */
+  const char* unit; /* for messages and docs; "" when dimensionless */
+  double default_value;
+  double min;
+  double max;
+} mrm_jc_gain_schema;
+
+/* What the plugin declares about itself: static data of the library. */
+typedef struct mrm_jc_plugin_info {
+  uint32_t abi_version; /* MRM_JC_PLUGIN_ABI_VERSION */
+  uint32_t real_size;   /* sizeof(mrm_jc_real): 8 */
+  const char* name;     /* the controller's own name (recorded in outputs' provenance) */
+  int32_t gain_count;   /* 0 ... 256 */
+  const mrm_jc_gain_schema* gains;
+} mrm_jc_plugin_info;
+
+/* What a module's controller may know of its own module: nominal values, as configured. */
+typedef struct mrm_jc_module {
+  int32_t joint;           /* 0-based index of the module in the arm */
+  int32_t dof;             /* the arm's number of modules */
+  double rotor_inertia;    /* kg m^2, motor side, nominal */
+  double gear_ratio;       /* motor turns per joint turn */
+  double rated_torque_min; /* N m, MOTOR side, rated (nominal) limits */
+  double rated_torque_max; /* N m, MOTOR side */
+  double control_period;   /* s */
+} mrm_jc_module;
+
+#if defined(_WIN32)
+#define MRM_JC_PLUGIN_EXPORT __declspec(dllexport)
+#elif defined(__GNUC__)
+#define MRM_JC_PLUGIN_EXPORT __attribute__((visibility("default")))
+#else
+#define MRM_JC_PLUGIN_EXPORT
+#endif
+
+/* Implemented by the plugin, looked up by the host (declared here for the plugin's compiler). */
+MRM_JC_PLUGIN_EXPORT const mrm_jc_plugin_info* mrm_jc_plugin_describe(void);
+/* gains: gain_count values in the schema's order, each within its [min, max]. On MRM_JC_OK *state
+ * is the plugin's own (non-NULL); on MRM_JC_BAD_GAIN *problem names the gain (string literals). */
+MRM_JC_PLUGIN_EXPORT mrm_jc_status mrm_jc_plugin_create(const double* gains, const mrm_jc_module* module, void** state,
+                                                        mrm_jc_problem* problem);
+MRM_JC_PLUGIN_EXPORT mrm_jc_status mrm_jc_plugin_reset(void* state, const mrm_jc_signals* initial);
+MRM_JC_PLUGIN_EXPORT mrm_jc_status mrm_jc_plugin_update(void* state, const mrm_jc_signals* in, mrm_jc_real dt,
+                                                        mrm_jc_real* u);
+MRM_JC_PLUGIN_EXPORT void mrm_jc_plugin_destroy(void* state);
 
 #ifdef __cplusplus
 }

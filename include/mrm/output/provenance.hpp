@@ -40,7 +40,8 @@ Json sources(const std::vector<SourceDigest>& files) {
 }
 
 // A resolved controller (mrm/simulation/run.hpp, resolved_controller): {type, preset, gains:
-// {name: [one per joint]}, options: {name: value}} (open_loop: {type, torque: [...]}), in the order
+// {name: [one per joint]}, options: {name: value}} (open_loop: {type, torque: [...]}; plugin: also
+// library (absolute path), library_sha256 and name), in the order
 // the controller reads them. `named_by`: the file that chose this controller ("command line"
 // for simulate --controller: that type's default gains).
 template <class Json>
@@ -53,6 +54,11 @@ Json controller(const ControllerSpec& resolved) {
     return c;
   }
   c["preset"] = resolved.preset;
+  if (resolved.type == "plugin") {
+    c["library"] = resolved.library;
+    c["library_sha256"] = resolved.library_sha256;
+    c["name"] = resolved.name;
+  }
   Json gains = Json::object();
   for (const GainEntry& g : resolved.gains) gains[g.name] = g.values;
   c["gains"] = std::move(gains);

@@ -28,12 +28,19 @@ struct OptionEntry {
 inline constexpr const char* kControllerPresets[] = {"default", "paper"};
 
 struct ControllerSpec {
-  std::string type;                 // open_loop, nn_itsmc, pid_smc, nftsmc, pd_jtf, computed_torque
+  std::string type;                 // open_loop, nn_itsmc, pid_smc, nftsmc, pd_jtf, computed_torque, plugin
   std::string preset = "default";   // one of kControllerPresets
   std::vector<std::string> torque;  // open_loop: motor-side N m, one expression of t per joint
   std::vector<GainEntry> gains;
   std::vector<OptionEntry> options;
   SourceLocation where;
+  // plugin only (docs/benchmark.md): the shared library's path as the loader opens it (the file's
+  // `library`, relative to the file that names it, made absolute), the entry's `name`, and where
+  // `library` was written. In a resolved spec, library_sha256 is the library file's SHA-256.
+  std::string library;
+  std::string name;
+  SourceLocation library_where;
+  std::string library_sha256;
 };
 
 }  // namespace mrm

@@ -45,6 +45,10 @@ class GainReader {
     }
   }
 
+  // The same for gains known only at run time (a plugin's schema): per_joint[i][k] is joint i's
+  // gain names[k], already holding its default.
+  void apply_named(const std::vector<std::string>& names, std::vector<std::vector<double>>& per_joint);
+
   // A boolean option (bool_from_word: true/false, yes/no, on/off, any case). Absent: default_value.
   bool read_bool(const char* name, bool default_value);
   // A word option that must be one of `allowed`. Absent: default_value.
