@@ -47,7 +47,8 @@ def campaign(file: str | PathLike[str], workers: int | None = None, out: str | P
     CLI's episodes.csv, ready for pandas.DataFrame: 'episode' (int64 array), 'controller' (list of str), one
     column per grid/vary key path (float64 array, or list of str for words), then per joint j rmse{j},
     max_abs_e{j} (rad), max_abs_tau{j} (applied, MOTOR side, N m), saturated_fraction{j},
-    u_total_variation{j} (MOTOR side, N m), rmse_after_fault{j} (rad), and rmse_total (rad), diverged (0/1),
+    u_total_variation{j} (MOTOR side, N m), rmse_after_fault{j} (rad), peak_e_after_fault{j} (rad),
+    recovery_time_s{j} (s, inf = never), control_effort{j} (N^2 m^2 s), and rmse_total (rad), diverged (0/1),
     diverged_at_s (s); NaN where not applicable. workers: threads (None = all cores); the same table for any
     number. Without out, writes no files; with out, does what `mrm-ftc campaign FILE --out OUT [--resume]
     [--no-figures]` does (the same files in OUT, one transaction) and returns the same table. Raises

@@ -24,7 +24,8 @@ bool same_bits(double a, double b) { return a == b || (std::isnan(a) && std::isn
 EpisodeMetrics example(int dof) {
   EpisodeMetrics m;
   for (int j = 0; j < dof; ++j)
-    m.joints.push_back({0.1 * (j + 1), 0.2 + j, 1.5 * j, 0.25, 300.0 + j, j == 0 ? kNaN : 0.01 * j});
+    m.joints.push_back({0.1 * (j + 1), 0.2 + j, 1.5 * j, 0.25, 300.0 + j, j == 0 ? kNaN : 0.01 * j, 0.03 * j,
+                        j == 0 ? std::numeric_limits<double>::infinity() : 0.5, 2.0 + j});
   m.rmse_total = 0.7;
   m.diverged = true;
   m.diverged_at = 1.25;
@@ -58,19 +59,35 @@ class ErrorAfter final : public TrajectorySink {
 }  // namespace
 
 TEST(EpisodeMetrics, ColumnsAreTheTablesInEpisodesCsvOrder) {
-  EXPECT_EQ(
-      metric_columns(2),
-      (std::vector<std::string>{"rmse1", "max_abs_e1", "max_abs_tau1", "saturated_fraction1", "u_total_variation1",
-                                "rmse_after_fault1", "rmse2", "max_abs_e2", "max_abs_tau2", "saturated_fraction2",
-                                "u_total_variation2", "rmse_after_fault2", "rmse_total", "diverged", "diverged_at_s"}));
+  EXPECT_EQ(metric_columns(2), (std::vector<std::string>{"rmse1",
+                                                         "max_abs_e1",
+                                                         "max_abs_tau1",
+                                                         "saturated_fraction1",
+                                                         "u_total_variation1",
+                                                         "rmse_after_fault1",
+                                                         "peak_e_after_fault1",
+                                                         "recovery_time_s1",
+                                                         "control_effort1",
+                                                         "rmse2",
+                                                         "max_abs_e2",
+                                                         "max_abs_tau2",
+                                                         "saturated_fraction2",
+                                                         "u_total_variation2",
+                                                         "rmse_after_fault2",
+                                                         "peak_e_after_fault2",
+                                                         "recovery_time_s2",
+                                                         "control_effort2",
+                                                         "rmse_total",
+                                                         "diverged",
+                                                         "diverged_at_s"}));
   const EpisodeMetrics m = example(2);
   const std::vector<double> row = metric_row(m);
   ASSERT_EQ(row.size(), metric_columns(2).size());
   EXPECT_EQ(row[4], 300.0);  // u_total_variation1
-  EXPECT_EQ(row[11], 0.01);  // rmse_after_fault2
-  EXPECT_EQ(row[12], 0.7);   // rmse_total
-  EXPECT_EQ(row[13], 1.0);   // diverged
-  EXPECT_EQ(row[14], 1.25);  // diverged_at_s
+  EXPECT_EQ(row[14], 0.01);  // rmse_after_fault2
+  EXPECT_EQ(row[18], 0.7);   // rmse_total
+  EXPECT_EQ(row[19], 1.0);   // diverged
+  EXPECT_EQ(row[20], 1.25);  // diverged_at_s
   for (std::size_t k = 0; k < row.size(); ++k) EXPECT_TRUE(same_bits(metric_value(m, k), row[k])) << k;
 }
 

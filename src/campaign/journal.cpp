@@ -1,12 +1,13 @@
 // Journal lines (text, so that a person can read them):
-//   mrm-campaign-journal 3 <fingerprint hex> <dof> <controllers, comma-separated> *<checksum hex>
+//   mrm-campaign-journal 4 <fingerprint hex> <dof> <controllers, comma-separated> *<checksum hex>
 //   program <version> <revision> *<checksum hex>
 //   file <sha256 hex> <path> *<checksum hex>          (one per file the run read)
 //   <episode> <controller index> <metric> <metric> ... <divergence cause> *<checksum hex>
 // The metrics packed as pack_metrics() packs them (metric_columns order, then the cause's
 // number), each in shortest round-trip text (read back bitwise). The checksum is FNV-1a 64 of
 // the line before " *". Version 2 added the cause; version 3 the program and the SHA-256 of
-// every file the run read (the URDF a robot file names, a shipped model's bytes): a journal of an
+// every file the run read (the URDF a robot file names, a shipped model's bytes); version 4 the
+// benchmark's measures (peak error after onset, recovery time, control effort): a journal of an
 // older version is refused on resume.
 #include "mrm/campaign/journal.hpp"
 
@@ -41,7 +42,7 @@ bool checked_body(const std::string& line, std::string& body) {
 }
 
 constexpr const char* kMagic = "mrm-campaign-journal ";
-constexpr int kFormat = 3;
+constexpr int kFormat = 4;
 
 std::string header(const CampaignSpec& spec, int dof) {
   return fmt::format("{}{} {:016x} {} {}", kMagic, kFormat, spec.fingerprint, dof,

@@ -20,7 +20,7 @@ using Json = nlohmann::ordered_json;
 
 struct Stats {
   std::size_t n = 0;
-  double mean = NAN, median = NAN, p95 = NAN, max = NAN;
+  double mean = NAN, median = NAN, p95 = NAN, cvar90 = NAN, max = NAN;
 };
 
 // Linear interpolation between order statistics (numpy's default, "type 7").
@@ -41,6 +41,7 @@ Stats stats_of(std::vector<double> x) {
   std::sort(x.begin(), x.end());
   s.median = quantile_sorted(x, 0.5);
   s.p95 = quantile_sorted(x, 0.95);
+  s.cvar90 = cvar_sorted(x, 0.9);
   s.max = x.back();
   return s;
 }
@@ -244,7 +245,8 @@ std::string summary_json(const CampaignSpec& spec, const CampaignResult& r) {
       {"rmse_total", "root-sum-square over the joints of rmse{j} (rad)"},
       {"metrics",
        "over the episodes that did not diverge (diverged_at_s: over those that did); p95 by linear "
-       "interpolation between order statistics"},
+       "interpolation between order statistics; cvar90: the mean of the largest ceil(0.1 n) values; "
+       "recovery_time_s: over the episodes that recovered (inf, never, is left out)"},
       {"divergence_rate_ci95", "Clopper-Pearson exact 95 % interval"},
       {"pairs",
        "a wins an episode if it did not diverge and b diverged or had a larger rmse_total; ties (both "
@@ -272,6 +274,7 @@ std::string summary_json(const CampaignSpec& spec, const CampaignResult& r) {
                           {"mean", number(s.mean)},
                           {"median", number(s.median)},
                           {"p95", number(s.p95)},
+                          {"cvar90", number(s.cvar90)},
                           {"max", number(s.max)}};
     }
     jc["metrics"] = std::move(m);
@@ -332,13 +335,13 @@ std::string summary_md(const CampaignSpec& spec, const CampaignResult& r) {
   for (std::size_t c = 0; c < r.controllers.size(); ++c) {
     md += fmt::format(
         "\n## {}\n\nOver the episodes that did not diverge (diverged_at_s: those that did).\n\n"
-        "| metric | n | mean | median | p95 | max |\n|---|---|---|---|---|---|\n",
+        "| metric | n | mean | median | p95 | CVaR90 | max |\n|---|---|---|---|---|---|---|\n",
         r.controllers[c]);
     for (std::size_t k = 0; k < cols.names.size(); ++k) {
       if (k == cols.diverged) continue;
       const Stats s = metric_stats(r, cols, c, k);
-      md += fmt::format("| {} | {} | {} | {} | {} | {} |\n", cols.names[k], s.n, g4(s.mean), g4(s.median), g4(s.p95),
-                        g4(s.max));
+      md += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", cols.names[k], s.n, g4(s.mean), g4(s.median),
+                        g4(s.p95), g4(s.cvar90), g4(s.max));
     }
   }
   return md;

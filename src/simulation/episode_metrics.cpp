@@ -1,5 +1,6 @@
 #include "mrm/simulation/episode_metrics.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -59,14 +60,17 @@ const JointStats& joint(const EpisodeMetrics& m, int j) { return m.joints[static
 
 }  // namespace
 
-const std::array<MetricColumn, 9>& metric_table() noexcept {
-  static const std::array<MetricColumn, 9> table = {{
+const std::array<MetricColumn, 12>& metric_table() noexcept {
+  static const std::array<MetricColumn, 12> table = {{
       MRM_JOINT_COLUMN("rmse", "rad", rmse),
       MRM_JOINT_COLUMN("max_abs_e", "rad", max_abs_error),
       MRM_JOINT_COLUMN("max_abs_tau", "N m", max_abs_tau),
       MRM_JOINT_COLUMN("saturated_fraction", "", saturated_fraction),
       MRM_JOINT_COLUMN("u_total_variation", "N m", u_total_variation),
       MRM_JOINT_COLUMN("rmse_after_fault", "rad", rmse_after_fault),
+      MRM_JOINT_COLUMN("peak_e_after_fault", "rad", peak_error_after_fault),
+      MRM_JOINT_COLUMN("recovery_time_s", "s", recovery_time),
+      MRM_JOINT_COLUMN("control_effort", "N^2 m^2 s", control_effort),
       {"rmse_total", "rad", false, [](const EpisodeMetrics& m, int) { return m.rmse_total; },
        [](EpisodeMetrics& m, int, double v) { m.rmse_total = v; }},
       {"diverged", "", false, [](const EpisodeMetrics& m, int) { return m.diverged ? 1.0 : 0.0; },
@@ -78,6 +82,21 @@ const std::array<MetricColumn, 9>& metric_table() noexcept {
 }
 
 #undef MRM_JOINT_COLUMN
+
+double recovery_time(const std::vector<double>& t, const std::vector<double>& e, double onset, double threshold) {
+  RecoveryClock clock(onset, threshold);
+  for (std::size_t k = 0; k < t.size() && k < e.size(); ++k) clock.add(t[k], std::abs(e[k]));
+  return clock.result();
+}
+
+double cvar_sorted(const std::vector<double>& sorted, double alpha) {
+  if (sorted.empty()) return std::numeric_limits<double>::quiet_NaN();
+  const double tail = std::ceil((1.0 - alpha) * static_cast<double>(sorted.size()) - 1e-9);
+  const auto m = std::max<std::size_t>(1, static_cast<std::size_t>(tail));
+  double sum = 0.0;
+  for (std::size_t k = sorted.size() - m; k < sorted.size(); ++k) sum += sorted[k];
+  return sum / static_cast<double>(m);
+}
 
 std::vector<std::string> metric_columns(int dof) {
   std::vector<std::string> names;

@@ -20,12 +20,14 @@ Simulator::Simulator(const Scenario& scenario, std::unique_ptr<ArmController> co
   const double periods = std::round(scenario.simulation.duration / dt_);
   if (!(periods >= 0.0 && periods <= kMaxRunSteps))
     throw std::invalid_argument("Simulator: duration / control_period must be a period count from 0 to 1e12");
-  for (Eigen::VectorXd* v : {&u_, &u_prev_, &tau_, &tau_s_, &d_, &q_ref_, &dq_ref_, &ddq_ref_, &q_meas_, &dq_meas_,
-                             &tau_s_meas_, &sum_sq_error_, &sum_sq_error_after_fault_, &x_.q, &x_.dq})
+  for (Eigen::VectorXd* v :
+       {&u_, &u_prev_, &tau_, &tau_s_, &d_, &q_ref_, &dq_ref_, &ddq_ref_, &q_meas_, &dq_meas_, &tau_s_meas_,
+        &sum_sq_error_, &sum_sq_error_after_fault_, &peak_error_after_fault_, &x_.q, &x_.dq})
     *v = Eigen::VectorXd::Zero(n_);
   saturated_count_.assign(static_cast<std::size_t>(n_), 0);
   fault_onset_ = std::numeric_limits<double>::infinity();
   for (const FaultSpec& f : scenario.faults) fault_onset_ = std::min(fault_onset_, f.at);
+  recovery_.assign(static_cast<std::size_t>(n_), RecoveryClock(fault_onset_, kRecoveryThreshold));
   reference_.prepare_grid(dt_);  // the reference's sample cache, sized once
   if (scenario.plant_engine) engine_ = scenario.plant_engine->instantiate(plant_, pd_);
 }
@@ -48,6 +50,8 @@ void Simulator::initial_state() {
   u_prev_.setZero();
   sum_sq_error_.setZero();
   sum_sq_error_after_fault_.setZero();
+  peak_error_after_fault_.setZero();
+  std::fill(recovery_.begin(), recovery_.end(), RecoveryClock(fault_onset_, kRecoveryThreshold));
   instants_after_fault_ = 0;
   std::fill(saturated_count_.begin(), saturated_count_.end(), 0);
 }
@@ -86,6 +90,8 @@ void Simulator::record(RunSummary& summary) noexcept {
     if (after_fault) {
       const double e = x_.q[i] - q_ref_[i];
       sum_sq_error_after_fault_[i] += e * e;
+      peak_error_after_fault_[i] = std::max(peak_error_after_fault_[i], std::abs(e));
+      recovery_[static_cast<std::size_t>(i)].add(t_, std::abs(e));
     }
     JointStats& js = summary.joints[static_cast<std::size_t>(i)];
     if (reference_.given()) {
@@ -163,6 +169,8 @@ RunSummary Simulator::run(TrajectorySink* sink) {
       break;
     }
     if (k_ == periods) break;
+    for (int i = 0; i < n_; ++i)  // u_k is held over [t_k, t_k+1]
+      summary.joints[static_cast<std::size_t>(i)].control_effort += control_effort_step(u_[i], dt_);
     const PlantStatus ps = integrate();
     u_prev_ = u_;
     summary.steps = k_ + 1;
@@ -185,10 +193,14 @@ RunSummary Simulator::run(TrajectorySink* sink) {
     js.rmse = reference_.given() ? std::sqrt(sum_sq_error_[i] / static_cast<double>(instants)) : 0.0;
     js.saturated_fraction =
         static_cast<double>(saturated_count_[static_cast<std::size_t>(i)]) / static_cast<double>(instants);
-    if (std::isfinite(fault_onset_))
+    if (std::isfinite(fault_onset_)) {
       js.rmse_after_fault = instants_after_fault_ == 0
                                 ? std::numeric_limits<double>::quiet_NaN()
                                 : std::sqrt(sum_sq_error_after_fault_[i] / static_cast<double>(instants_after_fault_));
+      js.peak_error_after_fault =
+          instants_after_fault_ == 0 ? std::numeric_limits<double>::quiet_NaN() : peak_error_after_fault_[i];
+      js.recovery_time = recovery_[static_cast<std::size_t>(i)].result();
+    }
   }
   double sum_sq = 0.0;
   for (const JointStats& js : summary.joints) sum_sq += js.rmse * js.rmse;

@@ -8,6 +8,7 @@
 // order: its names, units and accessors. Rows of numbers (metric_row) are only for files and
 // messages; code reads the struct's fields.
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <limits>
 #include <string>
@@ -43,7 +44,57 @@ struct JointStats {
   // rad, over the control instants at or after the earliest fault's onset; NaN without faults
   // (or when the run ended before the onset).
   double rmse_after_fault = std::numeric_limits<double>::quiet_NaN();
+  // The benchmark's measures (docs/benchmark.md, "Measures"):
+  // rad: max |e| over the control instants at or after the earliest fault's onset (NaN as above).
+  double peak_error_after_fault = std::numeric_limits<double>::quiet_NaN();
+  // s: recovery_time() with kRecoveryThreshold: +inf ("never") when |e| is above the threshold at
+  // the run's last instant; NaN as above.
+  double recovery_time = std::numeric_limits<double>::quiet_NaN();
+  // N^2 m^2 s, motor side: the integral of u^2 over the run (control_effort_step()).
+  double control_effort = 0.0;
 };
+
+// The recovery threshold the benchmark states: |e| <= 0.01 rad (0.57 degrees).
+inline constexpr double kRecoveryThreshold = 0.01;
+
+// Recovery time, from the onset t_f until |e| stays at or below the threshold: fed the control
+// instants in order, it is t_r - t_f with t_r the first instant at or after t_f from which on every
+// instant has |e| <= threshold; +inf when the last instant fed has |e| > threshold ("never"); NaN
+// when no instant was at or after t_f. Allocation-free (the simulator's record stage runs it).
+class RecoveryClock {
+ public:
+  RecoveryClock() = default;
+  RecoveryClock(double onset, double threshold) noexcept : onset_(onset), threshold_(threshold) {}
+  void add(double t, double abs_e) noexcept {
+    if (!(t >= onset_)) return;
+    seen_ = true;
+    if (!(abs_e <= threshold_))
+      recovered_at_ = std::numeric_limits<double>::quiet_NaN();
+    else if (std::isnan(recovered_at_))
+      recovered_at_ = t;
+  }
+  double result() const noexcept {
+    if (!seen_) return std::numeric_limits<double>::quiet_NaN();
+    return std::isnan(recovered_at_) ? std::numeric_limits<double>::infinity() : recovered_at_ - onset_;
+  }
+
+ private:
+  double onset_ = std::numeric_limits<double>::infinity();
+  double threshold_ = kRecoveryThreshold;
+  double recovered_at_ = std::numeric_limits<double>::quiet_NaN();
+  bool seen_ = false;
+};
+
+// The same over a whole signal: instants t[k] (increasing) with errors e[k].
+double recovery_time(const std::vector<double>& t, const std::vector<double>& e, double onset, double threshold);
+
+// One control period's share of the control effort E = integral of u(t)^2 dt: the command u is held
+// over the period dt (zero-order hold), so the integral is exactly the sum of u_k^2 dt.
+inline double control_effort_step(double u, double dt) noexcept { return u * u * dt; }
+
+// CVaR at level alpha (e.g. 0.9) of a sample: the mean of its largest ceil((1 - alpha) n) values
+// (at least one); NaN for an empty sample. The values are sorted ascending.
+double cvar_sorted(const std::vector<double>& sorted, double alpha);
 
 struct EpisodeMetrics {
   std::vector<JointStats> joints;  // one per joint
@@ -65,9 +116,10 @@ struct MetricColumn {
   void (*set)(EpisodeMetrics& m, int joint, double value);
 };
 
-// rmse, max_abs_e, max_abs_tau, saturated_fraction, u_total_variation, rmse_after_fault (per
-// joint); rmse_total, diverged (0/1), diverged_at_s.
-const std::array<MetricColumn, 9>& metric_table() noexcept;
+// rmse, max_abs_e, max_abs_tau, saturated_fraction, u_total_variation, rmse_after_fault,
+// peak_e_after_fault, recovery_time_s, control_effort (per joint); rmse_total, diverged (0/1),
+// diverged_at_s.
+const std::array<MetricColumn, 12>& metric_table() noexcept;
 
 // The column names of a row for dof joints (episodes.csv's metric columns), in row order.
 std::vector<std::string> metric_columns(int dof);

@@ -120,9 +120,10 @@ class Simulator {
   PlantState x_;
   Eigen::VectorXd u_, u_prev_, tau_, tau_s_, d_, q_ref_, dq_ref_, ddq_ref_;
   Eigen::VectorXd q_meas_, dq_meas_, tau_s_meas_;
-  Eigen::VectorXd sum_sq_error_, sum_sq_error_after_fault_;
+  Eigen::VectorXd sum_sq_error_, sum_sq_error_after_fault_, peak_error_after_fault_;
   std::vector<long> saturated_count_;
-  double fault_onset_ = 0.0;  // s: the earliest fault's onset (+inf without faults)
+  std::vector<RecoveryClock> recovery_;  // one per joint, from the earliest fault's onset
+  double fault_onset_ = 0.0;             // s: the earliest fault's onset (+inf without faults)
   long instants_after_fault_ = 0;
 };
 
