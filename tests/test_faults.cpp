@@ -154,3 +154,31 @@ TEST(Faults, ReuseOfTheActuationSeesAChangeOfTheStateAnExpressionReads) {
   plant_actuate(g.pm, g.pd, 0.75, g.q, dq2, u);
   EXPECT_DOUBLE_EQ(g.pd.d[0], 0.75 + 2.0);
 }
+
+// Incipient faults (docs/file_formats.md, faults: ramp): the applied torque, by hand.
+TEST(IncipientFaults, LossOfEffectivenessAndBiasRampInLinearly) {
+  Fixture f({fault(LossOfEffectiveness{.fraction = 0.5, .ramp = 0.2}, 1, 1.0),
+             fault(BiasFault{.torque = 0.02, .ramp = 0.1}, 2, 1.0)});
+  const Eigen::VectorXd u = Eigen::Vector3d(0.1, 0.1, 0.1);  // within every joint's rated limits
+  auto applied = [&](double t) {
+    plant_actuate(f.pm, f.pd, t, f.q, f.dq, u);
+    return Eigen::Vector3d(f.pd.tau);
+  };
+  // Before the onset: nothing.
+  EXPECT_EQ(applied(0.9), Eigen::Vector3d(0.1, 0.1, 0.1));
+  // At the onset r = 0; half way through the loss's ramp (t = 1.1): 0.1 (1 - 0.5 * 0.5) = 0.075;
+  // the bias at t = 1.05, half its ramp: 0.1 + 0.01.
+  EXPECT_EQ(applied(1.0), Eigen::Vector3d(0.1, 0.1, 0.1));
+  EXPECT_NEAR(applied(1.1)[1], 0.075, 1e-15);
+  EXPECT_NEAR(applied(1.05)[2], 0.11, 1e-15);
+  // Full size after the ramp: 0.05 and 0.12; joint 1 untouched.
+  const Eigen::Vector3d late = applied(1.5);
+  EXPECT_NEAR(late[1], 0.05, 1e-15);
+  EXPECT_NEAR(late[2], 0.12, 1e-15);
+  EXPECT_EQ(late[0], 0.1);
+  // ramp 0 is the abrupt fault.
+  EXPECT_EQ(ramp_in(1.0, 1.0, 0.0), 1.0);
+  EXPECT_DOUBLE_EQ(ramp_in(1.05, 1.0, 0.1), 0.5);
+  EXPECT_EQ(ramp_in(0.9, 1.0, 0.1), 0.0);
+  EXPECT_EQ(ramp_in(1.2, 1.0, 0.1), 1.0);
+}

@@ -269,6 +269,17 @@ TEST(ScenarioFileBad, WrongType) {
   expect_scenario_error(good_scenario() + "output: {every: 0}\n", 10, "output.every", "from 1 to");
 }
 
+TEST(ScenarioFile, IncipientFaultsReadTheirRamp) {
+  const mrm::Scenario s = mrm::load_scenario_text(
+      good_scenario() +
+          "faults:\n  - {type: loss_of_effectiveness, joint: 1, at: 0.2, fraction: 0.5, ramp: 0.3}\n"
+          "  - {type: bias, joint: 2, at: 0, torque: 0.1, ramp: 1.5}\n  - {type: bias, joint: 3, at: 0, torque: 0.1}\n",
+      "scenario.yaml", MRM_FIXTURES_DIR);
+  EXPECT_EQ(std::get<mrm::LossOfEffectiveness>(s.faults[0].kind).ramp, 0.3);
+  EXPECT_EQ(std::get<mrm::BiasFault>(s.faults[1].kind).ramp, 1.5);
+  EXPECT_EQ(std::get<mrm::BiasFault>(s.faults[2].kind).ramp, 0.0);  // abrupt by default
+}
+
 TEST(ScenarioFileBad, NaN) {
   expect_scenario_error(replace(good_scenario(), "q: [0.1, -0.2, 0.3]", "q: [0.1, .NaN, 0.3]"), 6, "initial_state.q[1]",
                         "finite");
@@ -287,6 +298,14 @@ TEST(ScenarioFileBad, Ranges) {
   expect_scenario_error(good_scenario() + "faults: [{type: loss_of_effectiveness, joint: 1, at: 0, fraction: 1.5}]\n",
                         10, "faults[0].fraction", "[0, 1]");
   expect_scenario_error(good_scenario() + "faults: [{type: failure, joint: 1, at: -1}]\n", 10, "faults[0].at", ">= 0");
+  // An incipient fault's ramp (s) is >= 0, and only for the types that ramp in.
+  expect_scenario_error(
+      good_scenario() + "faults: [{type: loss_of_effectiveness, joint: 1, at: 0, fraction: 0.5, ramp: -0.1}]\n", 10,
+      "faults[0].ramp", ">= 0");
+  expect_scenario_error(good_scenario() + "faults: [{type: bias, joint: 1, at: 0, torque: 0.1, ramp: .inf}]\n", 10,
+                        "faults[0].ramp", "finite");
+  expect_scenario_error(good_scenario() + "faults: [{type: failure, joint: 1, at: 0, ramp: 0.2}]\n", 10,
+                        "faults[0].ramp", "failure fault");
   expect_scenario_error(good_scenario() + "faults: [{type: torque_limits, joint: 1, at: 0, limits: [0.3, -0.2]}]\n", 10,
                         "faults[0].limits", "min < max");
 }

@@ -150,9 +150,11 @@ void read_fault_fields(const Map& m, int dof, const std::vector<NamedConstant>& 
 }
 void read_fault_fields(const Map& m, int, const std::vector<NamedConstant>&, LossOfEffectiveness& f) {
   f.fraction = io::read_number(m.require("fraction", "a finite number in [0, 1]"), Range::unit_interval);
+  if (auto r = m.get("ramp")) f.ramp = io::read_number(*r, Range::non_negative, "s (the time to full size)");
 }
 void read_fault_fields(const Map& m, int, const std::vector<NamedConstant>&, BiasFault& f) {
   f.torque = io::read_number(m.require("torque", "a finite number (N m, motor side)"), Range::any, "N m, motor side");
+  if (auto r = m.get("ramp")) f.ramp = io::read_number(*r, Range::non_negative, "s (the time to full size)");
 }
 void read_fault_fields(const Map& m, int, const std::vector<NamedConstant>&, TorqueLimitsFault& f) {
   const std::string lim = "a list [min, max] of 2 numbers with min < max (N m, motor side)";

@@ -55,8 +55,8 @@ void actuate(const PlantModel& pm, PlantData& pd, double t, const Eigen::VectorX
     if (!active(f, t)) continue;
     const int i = f.joint;
     std::visit(Overloaded{
-                   [&](const LossOfEffectiveness& l) { pd.tau[i] *= 1.0 - l.fraction; },
-                   [&](const BiasFault& b) { pd.tau[i] += b.torque; },
+                   [&](const LossOfEffectiveness& l) { pd.tau[i] *= 1.0 - l.fraction * ramp_in(t, f.at, l.ramp); },
+                   [&](const BiasFault& b) { pd.tau[i] += b.torque * ramp_in(t, f.at, b.ramp); },
                    [&](const ActuatorFailure&) { pd.failed[static_cast<std::size_t>(i)] = 1; },
                    [&](const TorqueLimitsFault&) {},  // applied above, before the saturation
                    [&](const AdditiveFault& a) {

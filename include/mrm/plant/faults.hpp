@@ -22,19 +22,29 @@ struct AdditiveFault {
   std::string expr;
 };
 
-// tau <- (1 - rho) tau.
+// tau <- (1 - rho r(t)) tau, r = ramp_in(t, at, ramp): abrupt (ramp 0) or incipient.
 struct LossOfEffectiveness {
   static constexpr const char* type = "loss_of_effectiveness";
-  static constexpr std::array keys{"fraction"};
+  static constexpr std::array keys{"fraction", "ramp"};
   double fraction = 0.0;  // rho in [0, 1]
+  double ramp = 0.0;      // s: the time the fault takes to reach its full size (0: at once)
 };
 
-// A constant motor-side torque added.
+// A motor-side torque b r(t) added, r = ramp_in(t, at, ramp): abrupt (ramp 0) or incipient.
 struct BiasFault {
   static constexpr const char* type = "bias";
-  static constexpr std::array keys{"torque"};
+  static constexpr std::array keys{"torque", "ramp"};
   double torque = 0.0;  // N m, motor side
+  double ramp = 0.0;    // s, as LossOfEffectiveness::ramp
 };
+
+// An incipient fault's share of its full size at time t >= at: min(1, (t - at) / ramp), a
+// linear ramp from 0 at the onset to 1 at at + ramp; 1 from the onset on when ramp is 0.
+inline double ramp_in(double t, double at, double ramp) noexcept {
+  if (!(ramp > 0.0)) return 1.0;
+  const double r = (t - at) / ramp;
+  return r < 1.0 ? (r > 0.0 ? r : 0.0) : 1.0;
+}
 
 // New TRUE motor-side limits (a later one on the same joint replaces an earlier one).
 struct TorqueLimitsFault {
