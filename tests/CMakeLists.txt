@@ -223,7 +223,7 @@ if(CMAKE_C_COMPILER)
     set_target_properties(${name} PROPERTIES C_STANDARD 99 LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/plugins)
     target_link_libraries(${name} PRIVATE m)
   endforeach()
-  foreach(test test_plugin test_plugin_realtime)
+  foreach(test test_plugin test_plugin_realtime test_ctl_alloc)
     if(TARGET ${test})
       add_dependencies(${test} mrm_test_plugin mrm_test_plugin_abi2 mrm_test_plugin_noupdate
                        mrm_example_pd_torque_feedback)

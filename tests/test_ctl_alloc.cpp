@@ -28,6 +28,10 @@ namespace {
 ControllerSpec buildable_spec(const std::string& type) {
   ControllerSpec s = spec_of(type);
   if (type == "open_loop") s.torque = {"0.05*sin(3*t)", "0.08*sin(2*t+1.5708)", "0.03*sin(5*t+0.5)"};
+  if (type == "plugin") {  // the plugin tests' library, in build/plugins beside mrm-ftc (tests/CMakeLists.txt)
+    const std::string cli = MRM_CLI;
+    s.library = cli.substr(0, cli.rfind('/')) + "/plugins/libmrm_test_plugin.so";
+  }
   return s;
 }
 

@@ -437,7 +437,8 @@ TEST(CtlPresets, ThePaperPresetHoldsThePapersValues) {
   EXPECT_EQ(g.rotor_inertia, arm().modules[1].rotor_inertia);
   // Every type builds with either preset.
   for (const std::string& type : controller_types()) {
-    if (type == "open_loop") continue;
+    // open_loop has no gains; a plugin's defaults are its library's schema (no presets: test_plugin).
+    if (type == "open_loop" || type == "plugin") continue;
     for (const char* preset : {"default", "paper"}) {
       ControllerSpec t = spec_of(type);
       t.preset = preset;

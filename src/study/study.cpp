@@ -53,10 +53,10 @@ nlohmann::json fault_json(const FaultSpec& f) {
           j["expr"] = k.expr;
         } else if constexpr (std::is_same_v<K, LossOfEffectiveness>) {
           j["fraction"] = k.fraction;
-          j["ramp"] = k.ramp;
+          if (k.ramp > 0.0) j["ramp"] = k.ramp;  // incipient only: an abrupt fault's JSON is as before
         } else if constexpr (std::is_same_v<K, BiasFault>) {
           j["torque"] = k.torque;
-          j["ramp"] = k.ramp;
+          if (k.ramp > 0.0) j["ramp"] = k.ramp;
         } else if constexpr (std::is_same_v<K, TorqueLimitsFault>) {
           j["limits"] = {k.limit_min, k.limit_max};
         }
