@@ -65,7 +65,7 @@ struct Columns {
 Stats metric_stats(const CampaignResult& r, const Columns& cols, std::size_t c, std::size_t k) {
   std::vector<double> x;
   for (const auto& row : r.rows) {
-    if (row.controller != c) continue;
+    if (row.controller != c || is_input_failure(row.metrics.diverged_cause)) continue;
     const bool diverged = row.metrics.diverged;
     if (k == cols.diverged || (k == cols.diverged_at) != diverged) continue;
     if (const double v = metric_value(row.metrics, k); std::isfinite(v)) x.push_back(v);
@@ -73,8 +73,10 @@ Stats metric_stats(const CampaignResult& r, const Columns& cols, std::size_t c, 
   return stats_of(std::move(x));
 }
 
+// The controller's divergences over the episodes whose inputs stayed finite: an episode whose
+// reference or disturbance went non-finite (is_input_failure) is counted apart, in input_failed.
 struct Divergence {
-  long episodes = 0, diverged = 0;
+  long episodes = 0, diverged = 0, input_failed = 0;
   double rate = NAN, lo = NAN, hi = NAN;  // Clopper-Pearson 95 % interval
 };
 
@@ -82,6 +84,10 @@ Divergence divergence(const CampaignResult& r, std::size_t c) {
   Divergence d;
   for (const auto& row : r.rows)
     if (row.controller == c) {
+      if (is_input_failure(row.metrics.diverged_cause)) {
+        ++d.input_failed;
+        continue;
+      }
       ++d.episodes;
       if (row.metrics.diverged) ++d.diverged;
     }
@@ -126,6 +132,8 @@ Pair compare(const CampaignResult& r, std::size_t a, std::size_t b) {
   for (long e = 0; e < r.episodes; ++e) {
     const auto& ra = r.rows[static_cast<std::size_t>(e) * nc + a].metrics;
     const auto& rb = r.rows[static_cast<std::size_t>(e) * nc + b].metrics;
+    // An episode whose inputs went non-finite for either says nothing about the controllers.
+    if (is_input_failure(ra.diverged_cause) || is_input_failure(rb.diverged_cause)) continue;
     const bool da = ra.diverged, db = rb.diverged;
     const double ta = ra.rmse_total, tb = rb.rmse_total;
     // A run that diverged loses to one that did not; two that diverged, or equal (or NaN) errors, tie.
@@ -266,6 +274,8 @@ std::string summary_json(const CampaignSpec& spec, const CampaignResult& r) {
     jc["diverged"] = d.diverged;
     jc["divergence_rate"] = number(d.rate);
     jc["divergence_rate_ci95"] = {number(d.lo), number(d.hi)};
+    // Only where there are some (a campaign whose inputs stayed finite writes what it always did).
+    if (d.input_failed > 0) jc["input_non_finite"] = d.input_failed;
     Json m = Json::object();
     for (std::size_t k = 0; k < cols.names.size(); ++k) {
       if (k == cols.diverged) continue;
@@ -316,6 +326,15 @@ std::string summary_md(const CampaignSpec& spec, const CampaignResult& r) {
     md += fmt::format("| {} | {} / {} | {} | [{}, {}] |\n", r.controllers[c], d.diverged, d.episodes, g4(d.rate),
                       g4(d.lo), g4(d.hi));
   }
+  std::string apart;
+  for (std::size_t c = 0; c < r.controllers.size(); ++c)
+    if (const Divergence d = divergence(r, c); d.input_failed > 0)
+      apart += fmt::format("{}{}: {}", apart.empty() ? "" : ", ", r.controllers[c], d.input_failed);
+  if (!apart.empty())
+    md +=
+        "\nEpisodes whose reference or disturbance went non-finite (not counted above, nor in any statistic "
+        "below): " +
+        apart + ".\n";
   const auto pairs = all_pairs(r);
   if (!pairs.empty()) {
     md += fmt::format(

@@ -115,6 +115,7 @@ void plant_actuate(const PlantModel& pm, PlantData& pd, double t, const Eigen::V
   }
   actuate(pm, pd, t, u);
   disturb(pm, pd);
+  pd.d_time = t;
   std::memcpy(in.actuation_u.data(), u.data(), bytes);
   in.actuation_t = t;
   if (reads_state) {

@@ -22,6 +22,10 @@ const char* to_string(DivergenceCause cause) noexcept {
       return "the controller gave no command (ControlStatus::failed)";
     case DivergenceCause::plant_engine_warning:
       return "plant: the engine (MuJoCo) warned (bad acceleration, position or velocity, or a full buffer)";
+    case DivergenceCause::reference_non_finite:
+      return "the reference gave a non-finite value (not the controller)";
+    case DivergenceCause::disturbance_non_finite:
+      return "the disturbance gave a non-finite value (not the controller)";
   }
   return "";
 }
@@ -42,6 +46,10 @@ const char* divergence_cause_name(DivergenceCause cause) noexcept {
       return "controller_failed";
     case DivergenceCause::plant_engine_warning:
       return "plant_engine_warning";
+    case DivergenceCause::reference_non_finite:
+      return "reference_non_finite";
+    case DivergenceCause::disturbance_non_finite:
+      return "disturbance_non_finite";
   }
   return "none";
 }

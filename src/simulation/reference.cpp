@@ -2,6 +2,7 @@
 
 #include <climits>
 #include <cmath>
+#include <limits>
 
 namespace mrm {
 
@@ -60,6 +61,30 @@ void Reference::evaluate(double t, Eigen::VectorXd& q, Eigen::VectorXd& dq, Eige
     }
     if (!need_ddq) ddq[i] = value(ddq_[k], t);
   }
+}
+
+double Reference::non_finite_time(double t, int& joint) const noexcept {
+  const double h = kDifferenceStep;
+  double earliest = std::numeric_limits<double>::infinity();
+  joint = 0;
+  for (int i = 0; i < n_; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    auto note = [&](double at) {
+      if (at < earliest) {
+        earliest = at;
+        joint = i;
+      }
+    };
+    const bool differences = dq_.empty() || ddq_.empty();
+    for (int m = differences ? -4 : 0; m <= (differences ? 4 : 0); ++m)
+      if (!std::isfinite(value(q_[k], t + m * h))) {
+        note(t + m * h);
+        break;
+      }
+    if (!dq_.empty() && !std::isfinite(value(dq_[k], t))) note(t);
+    if (!ddq_.empty() && !std::isfinite(value(ddq_[k], t))) note(t);
+  }
+  return std::isfinite(earliest) ? earliest : t;
 }
 
 void Reference::prepare_grid(double step) {

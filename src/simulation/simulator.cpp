@@ -7,6 +7,14 @@
 #include <stdexcept>
 
 namespace mrm {
+namespace {
+// The first index whose value is not finite, or -1.
+int first_non_finite(const Eigen::VectorXd& v) noexcept {
+  for (Eigen::Index i = 0; i < v.size(); ++i)
+    if (!std::isfinite(v[i])) return static_cast<int>(i);
+  return -1;
+}
+}  // namespace
 
 Simulator::Simulator(const Scenario& scenario, std::unique_ptr<ArmController> controller)
     : scenario_(scenario),
@@ -153,9 +161,27 @@ RunSummary Simulator::run(TrajectorySink* sink) {
   const auto wall_start = std::chrono::steady_clock::now();  // the loop and the trajectory output
   if (sink) sink->begin(*this);
   long instants = 0;
+  // A scenario input that went non-finite stops the run as its own cause, at its own time,
+  // before the controller is handed it (it would otherwise be blamed for the NaN it gets).
+  auto input_failure = [&](DivergenceCause cause, double at, int joint) {
+    summary.diverged = true;
+    summary.diverged_at = at;
+    summary.diverged_cause = cause;
+    summary.diverged_joint = joint;
+  };
   for (k_ = 0; k_ <= periods; ++k_) {
     t_ = static_cast<double>(k_) * dt_;
     sense();
+    if (!q_ref_.allFinite() || !dq_ref_.allFinite() || !ddq_ref_.allFinite()) {
+      int joint = 0;
+      const double at = reference_.non_finite_time(t_, joint);
+      input_failure(DivergenceCause::reference_non_finite, at, joint);
+      break;
+    }
+    if (const int j = first_non_finite(pd_.d); j >= 0) {
+      input_failure(DivergenceCause::disturbance_non_finite, pd_.d_time, j);
+      break;
+    }
     const ControlStatus cs = control();
     actuate();
     record(summary);
@@ -175,6 +201,10 @@ RunSummary Simulator::run(TrajectorySink* sink) {
     u_prev_ = u_;
     summary.steps = k_ + 1;
     const bool too_fast = x_.dq.cwiseAbs().maxCoeff() > max_speed;
+    if (const int j = ps == PlantStatus::non_finite ? first_non_finite(pd_.d) : -1; j >= 0) {
+      input_failure(DivergenceCause::disturbance_non_finite, pd_.d_time, j);
+      break;
+    }
     if (ps != PlantStatus::ok || too_fast || !x_.q.allFinite()) {
       summary.diverged = true;
       summary.diverged_at = static_cast<double>(k_ + 1) * dt_;

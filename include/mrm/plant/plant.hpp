@@ -122,7 +122,8 @@ class PlantData {
   Eigen::VectorXd phi;                // n, rad/s^2, acceleration-domain fault (Eq. 2)
   std::vector<unsigned char> failed;  // n, 1 where a `failure` fault is active
   // Written by the disturb stage:
-  Eigen::VectorXd d;  // n, motor-side disturbance tau_id of Eq. (2)
+  Eigen::VectorXd d;    // n, motor-side disturbance tau_id of Eq. (2)
+  double d_time = 0.0;  // s, the time d was evaluated at
   // Written by the dynamics stage:
   Eigen::VectorXd friction;     // n, motor side f_i(dq_i)
   Eigen::VectorXd ddq;          // n, rad/s^2

@@ -26,8 +26,20 @@ enum class DivergenceCause : int {
   controller_failed = 5,      // the controller gave no command (ControlStatus::failed: e.g. an
                               // emulated joint module that stopped answering; its owner says why)
   plant_engine_warning = 6,   // the plant's engine (MuJoCo) warned: e.g. mjWARN_BADQACC, a full contact buffer
+  // The scenario's inputs, not the controller or the plant: the run stops at the first instant
+  // that needs the non-finite value, and diverged_at is the input's own time (a reference's
+  // finite-difference sample lies up to 4 x 0.01 s ahead of the instant). Campaign statistics
+  // keep these episodes apart from the controllers' divergences (docs/campaigns.md).
+  reference_non_finite = 7,    // a reference expression (q, dq or ddq) gave NaN or inf
+  disturbance_non_finite = 8,  // a disturbance expression gave NaN or inf
 };
-inline constexpr int kDivergenceCauseCount = 7;
+inline constexpr int kDivergenceCauseCount = 9;
+
+// Whether a run stopped because of a scenario input (reference, disturbance) rather than the
+// controller or the plant.
+constexpr bool is_input_failure(DivergenceCause cause) noexcept {
+  return cause == DivergenceCause::reference_non_finite || cause == DivergenceCause::disturbance_non_finite;
+}
 
 // The message for a cause (summary.json's diverged_reason, the CLI's line), e.g.
 // "the controller produced a non-finite command"; "" for none.

@@ -38,6 +38,11 @@ class Reference {
   // the first call with a given step.
   void evaluate_at_step(long k, double step, Eigen::VectorXd& q, Eigen::VectorXd& dq, Eigen::VectorXd& ddq) noexcept;
 
+  // After q, dq or ddq at instant t came out non-finite: the time of the expression value that
+  // did (q at t or one of its difference samples t + j h, j = -4..4, the earliest; dq or ddq at
+  // t), and its joint (0-based). t and joint 0 when none is found. Allocates nothing.
+  double non_finite_time(double t, int& joint) const noexcept;
+
   // Sizes the grid cache for `step` (called by the simulator's constructor; optional).
   void prepare_grid(double step);
 

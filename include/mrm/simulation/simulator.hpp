@@ -41,8 +41,15 @@ struct RunSummary : EpisodeMetrics {
   double duration = 0.0;  // s, simulated
   bool has_reference = false;
   double wall_time_s = 0.0;  // s: the loop and the sink (begin to end, output finished)
-  // Why the run stopped early (to_string(diverged_cause)); "" when it did not diverge.
-  std::string diverged_reason() const { return to_string(diverged_cause); }
+  // The joint (0-based) whose reference or disturbance went non-finite; -1 for other causes.
+  int diverged_joint = -1;
+  // Why the run stopped early (to_string(diverged_cause), with the joint where it is one's
+  // input); "" when it did not diverge.
+  std::string diverged_reason() const {
+    std::string r = to_string(diverged_cause);
+    if (diverged_joint >= 0) r += ", joint " + std::to_string(diverged_joint + 1);
+    return r;
+  }
 };
 
 class Simulator;
