@@ -5,7 +5,7 @@ foreach(layer ${MRM_LAYER_TARGETS})
   target_compile_options(${layer} PRIVATE -fsanitize=fuzzer-no-link)
 endforeach()
 
-foreach(name fuzz_scenario_loader fuzz_robot_loader fuzz_expression)
+foreach(name fuzz_scenario_loader fuzz_robot_loader fuzz_expression fuzz_urdf)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE mrm mrm_warnings)
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer)

@@ -10,8 +10,16 @@ cd "$(dirname "$0")/.."
 build=${1:?usage: scripts/fuzz.sh BUILD [SECONDS_PER_TARGET] [libFuzzer flags...]}
 seconds=${2:-30}
 shift $(( $# >= 2 ? 2 : 1 ))
-# target:seed directory:dictionary
-targets=(fuzz_scenario_loader:scenarios:yaml_keys fuzz_robot_loader:robots:yaml_keys fuzz_expression:expressions:expression)
+# target:seed directories (comma-separated, in fuzz/corpus/):dictionary
+targets=(fuzz_scenario_loader:scenarios:yaml_keys fuzz_robot_loader:robots:yaml_keys fuzz_expression:expressions:expression
+  fuzz_urdf:urdf_files,urdf:urdf)
+# MRM_FUZZ_ONLY=NAME runs that target alone (scripts/fuzz_record.sh).
+if [ -n "${MRM_FUZZ_ONLY:-}" ]; then
+  selected=()
+  for entry in "${targets[@]}"; do [ "${entry%%:*}" = "$MRM_FUZZ_ONLY" ] && selected+=("$entry"); done
+  [ ${#selected[@]} -eq 1 ] || { echo "fuzz.sh: no target $MRM_FUZZ_ONLY" >&2; exit 1; }
+  targets=("${selected[@]}")
+fi
 declare -A pid
 for entry in "${targets[@]}"; do
   IFS=: read -r name seeds dict <<<"$entry"
@@ -19,7 +27,9 @@ for entry in "${targets[@]}"; do
   [ -x "$exe" ] || { echo "fuzz.sh: $exe not built (configure with -DMRM_BUILD_FUZZ=ON)" >&2; exit 1; }
   mkdir -p "$build/fuzz-corpus/$name" "$build/fuzz-findings/$name"
   echo "-- $name: ${seconds} s (log: $build/fuzz-$name.log)"
-  "$exe" "$build/fuzz-corpus/$name" "fuzz/corpus/$seeds" -dict="fuzz/dict/$dict.dict" -max_total_time="$seconds" \
+  seed_dirs=()
+  for s in ${seeds//,/ }; do seed_dirs+=("fuzz/corpus/$s"); done
+  "$exe" "$build/fuzz-corpus/$name" "${seed_dirs[@]}" -dict="fuzz/dict/$dict.dict" -max_total_time="$seconds" \
     -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$build/fuzz-findings/$name/" "$@" \
     >"$build/fuzz-$name.log" 2>&1 &
   pid[$name]=$!

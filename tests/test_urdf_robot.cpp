@@ -340,6 +340,101 @@ TEST(UrdfRobotBad, RobotFileKeys) {
   expect_urdf_error(dir, e, 21, "joint \"j2\"", "<limit effort>");
 }
 
+// Hostile files are refused before urdfdom and TinyXML see them (issue 18, class 3): TinyXML
+// parses recursively, and 100,000 nested elements overflowed the stack of `validate`.
+TEST(UrdfRobotHostile, DeepNestingIsRefusedBeforeTheParser) {
+  TempDir dir;
+  std::string deep;
+  for (int i = 0; i < 100000; ++i) deep += "<a>";
+  for (int i = 0; i < 100000; ++i) deep += "</a>";
+  const InputError e =
+      load_error(dir, replace(small_urdf(), "  <link name=\"tcp\"/>\n", "  " + deep + "\n"), small_robot());
+  expect_urdf_error(dir, e, 37, "", "at most 100 nested elements");
+  // 99 levels inside <robot> are still a URDF's business (urdfdom ignores unknown elements)
+  std::string fine;
+  for (int i = 0; i < 99; ++i) fine += "<a>";
+  for (int i = 0; i < 99; ++i) fine += "</a>";
+  EXPECT_NO_THROW((void)load(
+      dir, replace(small_urdf(), "  <link name=\"tcp\"/>\n", "  <link name=\"tcp\"/>" + fine + "\n"), small_robot()));
+}
+
+TEST(UrdfRobotHostile, AFileOverTheSizeLimitIsNotRead) {
+  TempDir dir;
+  const std::string urdf = small_urdf();
+  std::string big =
+      urdf.substr(0, urdf.size() - 9) + "<!--" + std::string((std::size_t{64} << 20), 'x') + "-->\n</robot>\n";
+  const InputError e = load_error(dir, big, small_robot());
+  expect_urdf_error(dir, e, 0, "", "at most 64 MiB");
+}
+
+// Numbers urdfdom would drop without a word (issue 18, class 4): each is an error at its element's
+// line naming the element and attribute (not the mass sum of the module it would leave massless).
+TEST(UrdfRobotBad, NumbersThatAreNotWholeFiniteNumbers) {
+  for (const std::string bad : {"nan", "inf", "-inf", "1.0abc", "", "1 2", "0x1"})
+    expect_broken_urdf("<mass value=\"2\"/>", "<mass value=\"" + bad + "\"/>", 12, "link \"l1\"",
+                       "<inertial><mass value>: a finite number (kg); got \"" + bad + "\"");
+  expect_broken_urdf("ixx=\"0.001\" iyy=\"0.002\"", "ixx=\"nan\" iyy=\"0.002\"", 13, "link \"l1\"",
+                     "<inertial><inertia ixx>: a finite number (kg m^2); got \"nan\"");
+  expect_broken_urdf("<inertial><origin xyz=\"0.1 0 0\"/>", "<inertial><origin xyz=\"nan 0 0\"/>", 12, "link \"l1\"",
+                     "<inertial><origin xyz>: 3 finite numbers");
+  expect_broken_urdf("<inertial><origin xyz=\"0.1 0 0\"/>", "<inertial><origin xyz=\"0.1 0\"/>", 12, "link \"l1\"",
+                     "<inertial><origin xyz>: 3 finite numbers");
+  expect_broken_urdf("<origin xyz=\"0 0 0.1\" rpy=\"0 0 1.5707963267948966\"/>",
+                     "<origin xyz=\"0 0 0.1\" rpy=\"0 inf 1.5707963267948966\"/>", 6, "joint \"j1\"", "<origin rpy>");
+  expect_broken_urdf("<axis xyz=\"1 0 0\"/>", "<axis xyz=\"1 0 nan\"/>", 7, "joint \"j1\"", "<axis xyz>");
+  expect_broken_urdf("<dynamics damping=\"0.5\"", "<dynamics damping=\"nan\"", 9, "joint \"j1\"", "<dynamics damping>");
+  // what urdfdom reads as numbers still loads ('+' and exponents)
+  TempDir dir;
+  EXPECT_NO_THROW(
+      (void)load(dir, replace(small_urdf(), "<mass value=\"2\"/>", "<mass value=\"+2.0e0\"/>"), small_robot()));
+}
+
+// Graphs that are not one tree are refused before urdfdom (which leaks the links of a cyclic or
+// multiply parented graph when it refuses it), each at the joint or link that breaks the tree.
+TEST(UrdfRobotBad, GraphsThatAreNotOneTree) {
+  expect_broken_urdf("  <link name=\"tcp\"/>\n", "  <link name=\"tcp\"/>\n  <link name=\"l1\"/>\n", 38, "link \"l1\"",
+                     "line 11 has a link of the same name");
+  expect_broken_urdf("<joint name=\"f1\"", "<joint name=\"j1\"", 15, "joint \"j1\"", "line 4 has a joint");
+  expect_broken_urdf("  <link name=\"tcp\"/>\n", "  <link name=\"tcp\"/>\n  <link name=\"lonely\"/>\n", 38,
+                     "link \"lonely\"", "both the child of none");
+  expect_broken_urdf("<parent link=\"l1\"/><child link=\"l2\"/>", "<parent link=\"l2\"/><child link=\"l2\"/>", 21,
+                     "joint \"j2\"", "both link \"l2\"");
+  expect_broken_urdf("<parent link=\"l1\"/><child link=\"l2\"/>", "<parent link=\"l1\"/>", 21, "joint \"j2\"",
+                     "<child link=");
+}
+
+// Files that are not URDF are told so, without quoting their contents (issue 18, class 8).
+TEST(UrdfRobotBad, NotXmlAndXacroAreNamedForWhatTheyAre) {
+  {
+    TempDir dir;
+    const InputError e = load_error(dir, "secret: first line of a file\n", small_robot());
+    expect_urdf_error(dir, e, 1, "", "not a URDF");
+    EXPECT_EQ(std::string(e.what()).find("secret"), std::string::npos) << e.what();
+  }
+  {
+    TempDir dir;
+    const InputError e = load_error(
+        dir, replace(small_urdf(), "<robot name=\"small\">", "<robot name=\"small\" xmlns:xacro=\"http://x\">"),
+        small_robot());
+    expect_urdf_error(dir, e, 2, "", "xacro file");
+  }
+  {
+    TempDir dir;
+    dir.write("small.urdf.xacro", small_urdf());
+    try {
+      (void)mrm::load_robot_file(dir.write("robot.yaml", replace(small_robot(), "small.urdf", "small.urdf.xacro")));
+      ADD_FAILURE() << "no InputError";
+    } catch (const InputError& e) {
+      expect_robot_error(dir, e, 2, "urdf", "xacro file");
+    }
+  }
+  {
+    TempDir dir;
+    const InputError e = load_error(dir, "<?xml version=\"1.0\"?>\n<sdf version=\"1.6\"/>\n", small_robot());
+    expect_urdf_error(dir, e, 2, "", "root element is <robot>; got <sdf>");
+  }
+}
+
 // Through the command line: exit code 2, exactly one line on stderr naming the URDF file, nothing
 // on stdout (export-mjcf would print the model there).
 TEST(UrdfRobotBad, CommandLineExitCodeTwoAndNoOutput) {

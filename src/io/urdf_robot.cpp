@@ -26,8 +26,10 @@
 #include <vector>
 
 #include "mrm/core/input_error.hpp"
+#include "mrm/core/words.hpp"
 #include "robot_parts.hpp"
 #include "source_files.hpp"
+#include "urdf_prescan.hpp"
 #include "yaml_reader.hpp"
 
 namespace mrm::io {
@@ -92,7 +94,8 @@ class CollectErrors : public console_bridge::OutputHandler {
 // The message urdfdom gave for a file it refused, at the line of the first element it names
 // ("joint [j2] ...", "link 'a' ...") or, for broken XML, where TinyXML stopped.
 [[noreturn]] void fail_parse(const UrdfText& u, const std::vector<std::string>& errors) {
-  std::string what = errors.empty() ? std::string("urdfdom refused it without a message") : join(errors, "; ");
+  const std::string what =
+      errors.empty() ? std::string("urdfdom refused it without a message") : excerpt(join(errors, "; "), 200);
   TiXmlDocument doc;
   doc.Parse(u.xml.c_str());
   if (doc.Error())
@@ -312,16 +315,21 @@ Options read_options(const Map& top) {
 std::shared_ptr<const UrdfSource> urdf_source(const Map& top, const std::string& robot_file, SourceFiles& files) {
   namespace fs = std::filesystem;
   const Value uv = top.require("urdf", "a URDF file path (relative to this robot file)");
-  const std::string rel = read_string(uv, "a URDF file path (relative to this robot file)");
+  const std::string rel = read_path(uv, "a URDF file path (relative to this robot file)");
   const fs::path urdf_path = (fs::path(robot_file).parent_path() / rel).lexically_normal();
   return files.parsed<UrdfSource>(urdf_path.string(), [&] {
     std::error_code ec;
     if (!fs::is_regular_file(urdf_path, ec))
       uv.fail("an existing URDF file (path relative to this robot file); got \"" + rel + "\", and " +
               urdf_path.string() + " is not a file");
+    if (urdf_path.extension() == ".xacro")
+      uv.fail(
+          "a URDF file; got a xacro file (xacro macros), which must be expanded first: "
+          "`xacro FILE.xacro > FILE.urdf`, then name the .urdf");
     auto s = std::make_shared<UrdfSource>();
-    s->text = UrdfText{urdf_path.string(), read_text_file(urdf_path.string(), "URDF file")};
+    s->text = UrdfText{urdf_path.string(), read_text_file(urdf_path.string(), "URDF file", kMaxUrdfBytes)};
     files.record_digest(urdf_path.string(), s->text.xml);
+    prescan_urdf(s->text.path, s->text.xml);
     s->model = parse_urdf(s->text);
     return std::shared_ptr<const UrdfSource>(std::move(s));
   });

@@ -108,17 +108,27 @@ Value parse_document(const std::string& text, const std::string& file, const std
     throw InputError(file, mark_line(*docs[1]), "",
                      "a single YAML document; found " + std::to_string(docs.size()) + " (remove the '---')");
   Value top(docs.front(), file, "", std::max(1, mark_line(*docs.front())));
-  if (!top.is_map()) top.fail_got("a " + what + ": a YAML map with keys " + keys);
+  // Not a map: the file is not one of ours, so none of its text is quoted (it may be any file the
+  // user can read, e.g. a key or a password file named by mistake).
+  if (!top.is_map())
+    top.fail("a " + what + ": a YAML map with keys " + keys + "; got " +
+             (top.is_null() || top.doc().is_map() || top.doc().is_list() ? top.describe()
+                                                                         : std::string("text that is not a YAML map")) +
+             ", so it is not a " + what);
   check_file_kind(top, what);  // a file of another kind is named for what it is
   return top;
 }
 
-std::string read_text_file(const std::string& path, const std::string& what) {
+std::string read_text_file(const std::string& path, const std::string& what, std::uintmax_t max_bytes) {
   namespace fs = std::filesystem;
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);
   if (ec || !fs::exists(st)) throw InputError(path, 0, "", "an existing " + what + "; no such file");
   if (!fs::is_regular_file(st)) throw InputError(path, 0, "", "a " + what + "; this is not a regular file");
+  if (const std::uintmax_t size = fs::file_size(path, ec); !ec && size > max_bytes)
+    throw InputError(path, 0, "",
+                     "a " + what + " of at most " + std::to_string(max_bytes >> 20) + " MiB; it has " +
+                         std::to_string(size) + " bytes");
   std::ifstream in(path, std::ios::binary);
   std::ostringstream ss;
   if (in) ss << in.rdbuf();
@@ -270,6 +280,12 @@ bool read_bool(const Value& v) {
   if (v.is_scalar() && !v.is_null() && !is_quoted(v.doc()))
     if (const std::optional<bool> b = bool_from_word(v.doc().text)) return *b;
   v.fail_got("true or false (or yes/no, on/off)");
+}
+
+std::string read_path(const Value& v, const std::string& expected) {
+  std::string s = read_string(v, expected);
+  if (s.empty() || s.back() == '/') v.fail_got(expected + " (a file's path, not empty nor a directory)");
+  return s;
 }
 
 std::string read_string(const Value& v, const std::string& expected) {

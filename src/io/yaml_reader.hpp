@@ -80,8 +80,10 @@ class Value {
 Value parse_document(const std::string& text, const std::string& file, const std::string& what,
                      const std::string& keys);
 
-// Reads a whole file; a missing, non-regular or unreadable file throws InputError.
-std::string read_text_file(const std::string& path, const std::string& what);
+// Reads a whole file; a missing, non-regular, unreadable or larger file throws InputError.
+inline constexpr std::uintmax_t kMaxTextFileBytes = std::uintmax_t{64} << 20;  // 64 MiB
+std::string read_text_file(const std::string& path, const std::string& what,
+                           std::uintmax_t max_bytes = kMaxTextFileBytes);
 
 // A map value whose keys are checked once: duplicate keys and keys not in `allowed` are errors
 // (with a "did you mean" suggestion).
@@ -137,6 +139,8 @@ std::uint64_t read_unsigned(const Value& v);
 bool read_bool(const Value& v);
 // Any non-null scalar, as written.
 std::string read_string(const Value& v, const std::string& expected = "a string");
+// A file path: a string that names a file (not empty, not ending in '/').
+std::string read_path(const Value& v, const std::string& expected);
 // One of `choices`.
 std::string read_choice(const Value& v, const std::vector<std::string>& choices);
 
