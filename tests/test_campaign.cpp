@@ -449,3 +449,132 @@ TEST(Campaign, ADrawnNumberIsPutAsANumber) {
     EXPECT_EQ(std::string(e.what()).rfind("c.yaml:7: faults[0].fraction: ", 0), 0u) << e.what();
   }
 }
+
+// Issue 18, class 4: a range wider than the largest double (b - a overflows) is drawn over the
+// whole range, not at b every time; ranges that do not overflow keep their draws (the fixtures'
+// episodes.csv are compared byte for byte by scripts/compare_outputs.sh).
+TEST(Campaign, AUniformRangeWiderThanTheLargestDoubleIsDrawnOverIt) {
+  TempDir dir("campaign");
+  short_base(dir);
+  const CampaignSpec spec = load_campaign_file(
+      dir.write("c.yaml",
+                "base: base.yaml\ncontrollers: [pid_smc]\nepisodes: 200\nseed: 3\n"
+                "vary:\n  parameters.A: { uniform: [-1.0e308, 1.0e308] }\n  parameters.B: { uniform: [0.1, 0.4] }\n"));
+  int negative = 0, positive = 0;
+  for (long e = 0; e < 200; ++e) {
+    const double a = std::stod(episode_values(spec, e)[0]);
+    ASSERT_TRUE(std::isfinite(a));
+    EXPECT_LT(a, 1.0e308) << e;  // before the fix: 1e308 in every episode
+    (a < 0 ? negative : positive) += 1;
+  }
+  EXPECT_GT(negative, 50);
+  EXPECT_GT(positive, 50);
+}
+
+// Issue 18, class 6: the limits are fixed numbers, checked at the file's line with the limit.
+TEST(Campaign, EpisodeGridAndBudgetLimitsAreCheckedAtTheirLine) {
+  TempDir dir("campaign");
+  short_base(dir);
+  std::string m = message_of(dir.write("c.yaml", "base: base.yaml\ncontrollers: [pid_smc]\nepisodes: 2147483647\n"));
+  EXPECT_NE(m.find("c.yaml:3: episodes: "), std::string::npos) << m;
+  EXPECT_NE(m.find("1000000"), std::string::npos) << m;
+  EXPECT_EQ(load_campaign_file(dir.write("ok.yaml", "base: base.yaml\ncontrollers: [pid_smc]\nepisodes: 1000000\n"))
+                .episode_count(),
+            1000000);
+  // A grid of 10^21 points (seven lists of 1000 values): the count is named exactly.
+  std::string grid = "base: base.yaml\ncontrollers: [pid_smc]\ngrid:\n";
+  std::string list = "[";
+  for (int i = 0; i < 1000; ++i) list += (i ? ", " : "") + std::to_string(i);
+  list += "]";
+  for (const char* p : {"parameters.A", "parameters.B", "faults[0].at", "faults[0].fraction", "faults[0].joint",
+                        "simulation.max_speed", "sensors.noise.q"})
+    grid += std::string("  ") + p + ": " + list + "\n";
+  m = message_of(dir.write("g.yaml", grid));
+  EXPECT_NE(m.find("g.yaml:3: grid: "), std::string::npos) << m.substr(0, 300);
+  EXPECT_NE(m.find("it has 1000000000000000000000 "), std::string::npos) << m.substr(0, 300);
+  // Within the grid's limit, but not with the episodes per point.
+  m = message_of(
+      dir.write("e.yaml", "base: base.yaml\ncontrollers: [pid_smc]\nepisodes: 1000\ngrid:\n  parameters.A: " + list +
+                              "\n  parameters.B: [1, 2]\n"));
+  EXPECT_NE(m.find("e.yaml:3: episodes: "), std::string::npos) << m.substr(0, 300);
+  EXPECT_NE(m.find("2000 x 1000 = 2000000"), std::string::npos) << m.substr(0, 300);
+}
+
+// Issue 18, class 7: a reference or disturbance that yields NaN is its own cause, at its own time,
+// and is kept out of the controller's divergence rate.
+TEST(Campaign, ANonFiniteInputIsNotTheControllersDivergence) {
+  TempDir dir("campaign");
+  std::string base = read_file(short_base(dir));
+  // q of joint 2 is NaN from t = 0.1 s on (sqrt of a negative number); the finite differences
+  // reach that sample 4 x 0.01 s earlier.
+  dir.write("ref.yaml", replaced(base, "\"0.5*sin(0.4*t) + 0.5*(cos(2*t) - 1)\"", "\"sqrt(0.1 - t)\""));
+  dir.write("dist.yaml", replaced(base, "\"A*sin(t) - B*cos(t)^2\"", "\"A / (t < 0.1 ? 1 : 0)\""));
+  for (const auto& [file, cause] : {std::pair{"ref.yaml", DivergenceCause::reference_non_finite},
+                                    std::pair{"dist.yaml", DivergenceCause::disturbance_non_finite}}) {
+    const CampaignSpec spec = load_campaign_file(
+        dir.write("c.yaml", std::string("base: ") + file + "\ncontrollers: [pid_smc, nn_itsmc]\nepisodes: 2\n"));
+    const CampaignResult r = run_campaign(spec, {});
+    ASSERT_EQ(r.rows.size(), 4u);
+    for (const EpisodeRow& row : r.rows) {
+      EXPECT_EQ(row.metrics.diverged_cause, cause) << file << " " << divergence_cause_name(row.metrics.diverged_cause);
+      EXPECT_TRUE(row.metrics.diverged);
+      // the expression's own time: the first sample past 0.1 s
+      EXPECT_GE(row.metrics.diverged_at, 0.1) << file;
+      EXPECT_LT(row.metrics.diverged_at, 0.1 + 2e-3) << file;
+    }
+    const std::string json = summary_json(spec, r);
+    EXPECT_NE(json.find("\"input_non_finite\": 2"), std::string::npos) << json;
+    EXPECT_EQ(json.find("\"diverged\": 2"), std::string::npos) << json;  // not the controllers' divergences
+    EXPECT_NE(json.find("\"diverged\": 0"), std::string::npos) << json;
+    EXPECT_NE(summary_md(spec, r).find("reference or disturbance went non-finite"), std::string::npos);
+  }
+}
+
+// Issue 18, class 8: messages quote only keys and short tokens of the input's own grammar.
+TEST(Campaign, MessagesQuoteNeitherOtherFilesNorHugeValues) {
+  TempDir dir("campaign");
+  short_base(dir);
+  // A robot "file" that is some other readable file: its first line is not shown.
+  dir.write("secret.txt", "root:$6$saltsalt$hashhashhashhash:19000:0:99999:7:::\n");
+  std::string base = read_file(dir.path() / "base.yaml");
+  const auto at = base.find("robot: ");
+  base.replace(at, base.find('\n', at) - at, "robot: secret.txt");
+  dir.write("leak.yaml", base);
+  std::string m = message_of(dir.write("c1.yaml", "base: leak.yaml\ncontrollers: [pid_smc]\n"));
+  EXPECT_NE(m.find("secret.txt"), std::string::npos) << m;
+  EXPECT_EQ(m.find("hash"), std::string::npos) << m;
+  EXPECT_EQ(m.find("root:"), std::string::npos) << m;
+  // An empty base names the file, the line and the key.
+  m = message_of(dir.write("c2.yaml", "controllers: [pid_smc]\nbase: ''\n"));
+  EXPECT_NE(m.find("c2.yaml:2: base: "), std::string::npos) << m;
+  // A 100 KB choice value that the scenario cannot take: a short line.
+  const std::string huge(100000, 'x');
+  TempDir d2("campaign");
+  short_base(d2);
+  const CampaignSpec spec = load_campaign_file(d2.write(
+      "c.yaml",
+      "base: base.yaml\ncontrollers: [pid_smc]\nseed: 1\nvary:\n  faults[0].joint: { choice: [" + huge + "] }\n"));
+  try {
+    (void)validate_campaign(spec, 1);
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_LT(std::string(e.what()).size(), 600u) << std::string(e.what()).substr(0, 700);
+  }
+}
+
+// Issue 18, class 4: a quoted grid value is a string, refused where the key takes a number (as
+// the scenario file refuses `at: "0.3"`).
+TEST(Campaign, AQuotedGridValueIsAStringNotANumber) {
+  TempDir dir("campaign");
+  short_base(dir);
+  const CampaignSpec spec = load_campaign_file(
+      dir.write("c.yaml", "base: base.yaml\ncontrollers: [pid_smc]\ngrid:\n  parameters.A: [0.1, \"0.3\"]\n"));
+  EXPECT_EQ(episode_values(spec, 0)[0], "0.1");
+  try {
+    (void)validate_campaign(spec, 1);
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("quoted"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("(episode 1"), std::string::npos) << e.what();
+  }
+}

@@ -161,3 +161,42 @@ TEST(CampaignCli, PeakMemoryDoesNotGrowWithTheNumberOfEpisodes) {
   // 1800 more episodes: the table (about 0.5 kB a row, kept to write the outputs) and its text.
   EXPECT_LT(rss[1] - rss[0], 4 * 1024) << "kB";
 }
+
+// Issue 18, class 3: --workers is 1 .. 1024 (bad input, exit 2); a thread that cannot start
+// (here: an address space too small for 1024 stacks) is an error with exit code 1 and one
+// message, after the threads already started are joined (it was std::terminate).
+TEST(CampaignCli, WorkersBeyondTheLimitOrThatCannotStartAreErrorsNotAborts) {
+  TempDir dir("campaign_cli");
+  write_base(dir, "0.001");
+  const std::string file = dir.write("c.yaml", campaign_text(2000, "[pid_smc]"));
+  const std::string out = (dir.path() / "out").string();
+  for (const char* n : {"0", "1025", "100000", "99999999999"}) {
+    EXPECT_EQ(run({file, "--out", out, "--workers", n, "--no-figures"}, dir.path()), 2) << n;
+    const std::string err = read_file(dir.path() / "stderr.txt");
+    EXPECT_NE(err.find("from 1 to 1024"), std::string::npos) << err;
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  }
+#ifdef MRM_SANITIZED_BUILD
+  GTEST_SKIP() << "a sanitizer's runtime needs more address space than the limit set below";
+#endif
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const rlimit limit{1UL << 30, 1UL << 30};  // 1 GB: the program, but not 1024 stacks of 8 MB
+    if (setrlimit(RLIMIT_AS, &limit) != 0) std::_Exit(126);
+    std::string cli = MRM_CLI, cmd = "campaign", o = "--out", w = "--workers", k = "1024", nf = "--no-figures";
+    std::string f = file, d = out;
+    char* argv[] = {cli.data(), cmd.data(), f.data(), o.data(), d.data(), w.data(), k.data(), nf.data(), nullptr};
+    std::freopen((dir.path() / "stdout.txt").c_str(), "w", stdout);
+    std::freopen((dir.path() / "stderr.txt").c_str(), "w", stderr);
+    ::execv(argv[0], argv);
+    std::_Exit(127);
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  const std::string err = read_file(dir.path() / "stderr.txt");
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status) << ": " << err;
+  EXPECT_EQ(WEXITSTATUS(status), 1) << err;
+  EXPECT_NE(err.find("could not start worker thread"), std::string::npos) << err;
+  EXPECT_EQ(err.find("terminate called"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(out));
+}

@@ -46,7 +46,7 @@ TEST(ParallelFor, AThreadThatCannotStartIsAnErrorNotAnAbort) {
     if (setrlimit(RLIMIT_AS, &limit) != 0) _exit(10);
     try {
       std::atomic<long> ran{0};
-      parallel_for_each(10000, 100000, [&](long) { ++ran; });
+      parallel_for_each(kMaxWorkers, 100000, [&](long) { ++ran; });
       _exit(11);  // every thread started: the limit did not bite
     } catch (const std::runtime_error& e) {
       _exit(std::strstr(e.what(), "could not start worker thread") ? 0 : 12);
@@ -58,4 +58,12 @@ TEST(ParallelFor, AThreadThatCannotStartIsAnErrorNotAnAbort) {
   ASSERT_EQ(waitpid(child, &status, 0), child);
   ASSERT_TRUE(WIFEXITED(status)) << "the child was killed by signal " << WTERMSIG(status);
   EXPECT_EQ(WEXITSTATUS(status), 0);
+}
+
+// More workers than the documented limit is an error, never clamped (issue 18, class 3).
+TEST(ParallelFor, MoreWorkersThanTheLimitIsAnError) {
+  EXPECT_THROW(parallel_for_each(kMaxWorkers + 1, 10, [](long) {}), std::invalid_argument);
+  std::atomic<long> ran{0};
+  parallel_for_each(kMaxWorkers, 10, [&](long) { ++ran; });
+  EXPECT_EQ(ran.load(), 10);
 }

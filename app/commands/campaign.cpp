@@ -44,9 +44,16 @@ int run_campaign_command(const CampaignCommand& cmd) {
     return 0;
   }
 
-  std::unique_ptr<Progress> progress;
+  std::unique_ptr<Progress> progress, check_progress;
   CampaignJobHooks hooks;
+  // A long pre-check shows its progress (a line every few seconds, a bar on a terminal).
+  hooks.on_check = [&](long checked, long total) {
+    if (!check_progress)
+      check_progress = std::make_unique<Progress>(total, 0, "campaign pre-check", "episodes checked");
+    check_progress->set_done(checked);
+  };
   hooks.on_start = [&](const CampaignSpec& spec, long episodes, long already) {
+    if (check_progress && check_progress->elapsed() > 5.0) check_progress->finish();
     if (cmd.resume) fmt::print(stderr, "campaign: resuming, {} of {} episodes already done\n", already, episodes);
     (void)spec;
     progress = std::make_unique<Progress>(episodes, already);
@@ -84,8 +91,9 @@ class Campaign final : public Command {
     c->add_option("--out", cmd_.out_dir, "Output directory (replaced as a whole when the campaign ends)")
         ->required()
         ->type_name("DIR");
-    c->add_option("--workers", cmd_.workers, "Threads (default: the hardware threads; 1 per rank under mpirun)")
-        ->check(positive_number());
+    c->add_option("--workers", cmd_.workers,
+                  "Threads, 1 to 1024 (default: the hardware threads; 1 per rank under mpirun)")
+        ->check(worker_count());
     c->add_flag("--resume", cmd_.resume,
                 "Continue an interrupted run into the same DIR: only unfinished episodes run again");
     c->add_flag("--no-figures", cmd_.no_figures, "Skip DIR/figures/ (everything else is the same)");

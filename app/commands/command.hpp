@@ -7,6 +7,9 @@
 #include <memory>
 #include <string>
 
+#include "mrm/core/parallel_for.hpp"
+#include "mrm/core/words.hpp"
+
 namespace mrm::app {
 
 inline constexpr int kExitError = 1;
@@ -34,6 +37,19 @@ inline CLI::Validator positive_number() {
         return used == s.size() && std::isfinite(x) && x > 0 ? std::string() : "a number > 0; got \"" + s + "\"";
       },
       "> 0");
+}
+// --workers: a whole number 1 .. mrm::kMaxWorkers (threads).
+inline CLI::Validator worker_count() {
+  return CLI::Validator(
+      [](std::string& s) {
+        const bool digits = !s.empty() && s.size() <= 9 && s.find_first_not_of("0123456789") == std::string::npos;
+        const long n = digits ? std::stol(s) : 0;
+        return n >= 1 && n <= mrm::kMaxWorkers
+                   ? std::string()
+                   : "a whole number of threads from 1 to " + std::to_string(mrm::kMaxWorkers) + "; got \"" +
+                         mrm::excerpt(s, 20) + "\"";
+      },
+      "1.." + std::to_string(mrm::kMaxWorkers));
 }
 inline CLI::Validator non_negative_integer() {
   return CLI::Validator(

@@ -43,6 +43,10 @@ void Progress::set_done(long done) {
 
 void Progress::finish() { print(true); }
 
+double Progress::elapsed() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
 void Progress::print(bool final_line) {
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   const long fresh = done_ - already_;

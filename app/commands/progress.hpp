@@ -14,6 +14,7 @@ class Progress {
   void episode_done();       // not thread-safe: call under the caller's lock
   void set_done(long done);  // the same, for several at once
   void finish();             // the last line (ends the bar with a newline)
+  double elapsed() const;    // s since construction
 
  private:
   void print(bool final_line);

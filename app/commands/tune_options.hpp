@@ -24,7 +24,7 @@ inline CLI::App* define_tune(CLI::App& app, TuneCommand& cmd) {
   c->add_option("--out", cmd.out_dir, "Output directory (replaced as a whole at the end)")
       ->required()
       ->type_name("DIR");
-  c->add_option("--workers", cmd.workers, "Threads (default: the hardware threads)")->check(positive_number());
+  c->add_option("--workers", cmd.workers, "Threads, 1 to 1024 (default: the hardware threads)")->check(worker_count());
   c->add_flag("--no-figures", cmd.no_figures, "Skip the figures (everything else is the same)");
   c->footer("Example: mrm-ftc tune scenarios/fair_comparison/tuning.yaml --out out/tuning --workers 2");
   return c;

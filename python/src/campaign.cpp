@@ -5,11 +5,13 @@
 #include <cmath>
 #include <cstdlib>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "common.hpp"
 #include "mrm/campaign/campaign.hpp"
 #include "mrm/campaign/job.hpp"
+#include "mrm/core/parallel_for.hpp"
 #include "mrm/tuning/job.hpp"
 
 namespace mrm::python {
@@ -34,7 +36,9 @@ py::object parameter_column(const std::vector<std::vector<std::string>>& values,
 }
 
 int checked_workers(std::optional<int> workers) {
-  if (workers && *workers < 1) throw py::value_error("workers: a whole number >= 1 (threads), or None for all cores");
+  if (workers && (*workers < 1 || *workers > kMaxWorkers))
+    throw py::value_error("workers: a whole number of threads from 1 to " + std::to_string(kMaxWorkers) +
+                          ", or None for all cores; got " + std::to_string(*workers));
   return workers.value_or(0);
 }
 

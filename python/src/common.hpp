@@ -16,6 +16,19 @@ namespace mrm::python {
 
 namespace py = pybind11;
 
+// Numbers from Python as numbers only: an int or float (or an array of them), never a str, bytes
+// or bool that numpy's cast would turn into one. `what` names the argument in the ValueError.
+inline py::array_t<double, py::array::c_style | py::array::forcecast> numbers_only(const py::handle& obj,
+                                                                                   const std::string& what) {
+  const py::array raw = py::array::ensure(obj);
+  const char kind = raw ? raw.dtype().kind() : '?';
+  if (!raw || (kind != 'i' && kind != 'u' && kind != 'f'))
+    throw py::value_error(what + ": numbers (int or float); got " +
+                          std::string(py::str(py::type::of(obj).attr("__name__"))) +
+                          (raw ? " of dtype " + std::string(py::str(raw.dtype())) : std::string()));
+  return py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(raw);
+}
+
 // `scenario` is a path (str or os.PathLike) or a dict with the scenario file's schema (paths in
 // it relative to the working directory). Throws InputError; for a dict, its file is kDictLabel
 // and its lines are those of json.dumps(scenario, indent=2).

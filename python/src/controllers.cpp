@@ -97,7 +97,7 @@ Eigen::VectorXd signal(const py::dict& signals, const char* key, int n, bool req
     if (required) throw py::key_error(std::string("signals: missing \"") + key + "\"");
     return Eigen::VectorXd::Zero(n);
   }
-  const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(signals[key]);
+  const auto a = numbers_only(signals[key], std::string("signals[\"") + key + "\"]");
   if (!a || a.size() != n || a.ndim() > 1)
     throw std::invalid_argument(std::string("signals[\"") + key +
                                 "\"]: " + (n == 1 ? "a number" : "an array of " + std::to_string(n)));
@@ -142,7 +142,9 @@ class PyController {
   void read(const py::dict& s) {
     const int n = c_->dof();
     if (!s.contains("t")) throw py::key_error("signals: missing \"t\"");
-    t_ = s["t"].cast<double>();
+    const auto t = numbers_only(s["t"], "signals[\"t\"]");
+    if (t.size() != 1 || t.ndim() > 1) throw std::invalid_argument("signals[\"t\"]: a number (s)");
+    t_ = *t.data();
     q_ = signal(s, "q", n, true);
     dq_ = signal(s, "dq", n, true);
     tau_s_ = signal(s, "tau_s", n, true);

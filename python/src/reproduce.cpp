@@ -1,8 +1,10 @@
 // mrm_ftc.reproduce: a study (by default the paper's) run as `mrm-ftc reproduce` runs it
 // (mrm::reproduce_study), the GIL released meanwhile; returns what the CLI prints.
 #include <optional>
+#include <string>
 
 #include "common.hpp"
+#include "mrm/core/parallel_for.hpp"
 #include "mrm/study/study.hpp"
 
 namespace mrm::python {
@@ -12,7 +14,9 @@ py::dict reproduce(const py::object& out, const std::optional<py::object>& study
   const auto fspath = py::module_::import("os").attr("fspath");
   const std::string out_dir = fspath(out).cast<std::string>();
   const std::string study_file = study ? fspath(*study).cast<std::string>() : default_study_file();
-  if (workers && *workers < 1) throw py::value_error("workers: a whole number >= 1 (threads), or None for all cores");
+  if (workers && (*workers < 1 || *workers > kMaxWorkers))
+    throw py::value_error("workers: a whole number of threads from 1 to " + std::to_string(kMaxWorkers) +
+                          ", or None for all cores; got " + std::to_string(*workers));
   StudyResult result;
   {
     py::gil_scoped_release release;

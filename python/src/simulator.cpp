@@ -1,5 +1,6 @@
 // mrm_ftc.Simulator: a scenario's plant stepped one control period at a time with torques
 // computed in Python (mrm::Simulator::reset / step).
+#include <cmath>
 #include <stdexcept>
 
 #include "common.hpp"
@@ -20,13 +21,19 @@ class PySimulator {
     sim_->reset();
     failed_.clear();
   }
-  void step(const py::array_t<double, py::array::c_style | py::array::forcecast>& u) {
+  void step(const py::object& u_obj) {
+    const auto u = numbers_only(u_obj, "Simulator.step: u");
     if (u.ndim() != 1 || u.shape(0) != sim_->dof())
       throw std::invalid_argument("Simulator.step: u must be a 1-D array of " + std::to_string(sim_->dof()) +
                                   " motor-side torques (N m), got shape " + shape_text(u));
     if (!failed_.empty())
       throw std::runtime_error("Simulator.step: the plant failed earlier (" + failed_ + "); call reset()");
     std::copy(u.data(), u.data() + sim_->dof(), u_.data());
+    // NaN and inf alike: saturating an infinite command at the limits would hide it.
+    for (int i = 0; i < sim_->dof(); ++i)
+      if (!std::isfinite(u_[i]))
+        throw std::invalid_argument("Simulator.step: u must hold finite torques (N m, motor side); u[" +
+                                    std::to_string(i) + "] is " + (std::isnan(u_[i]) ? "nan" : "inf"));
     PlantStatus st;
     {
       py::gil_scoped_release release;

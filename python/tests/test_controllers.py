@@ -104,3 +104,13 @@ def test_bad_gain_motor_and_signals():
         c.update({"t": 0.0, "q": 0.0, "dq": 0.0, "tau_s": 0.0, "qref": 0.0}, 1e-4)  # misspelt
     with pytest.raises(ValueError):
         c.update({"t": 0.0, "q": 0.0, "dq": 0.0, "tau_s": 0.0}, 0.0)  # dt must be > 0
+
+
+def test_update_refuses_strings_for_numbers():
+    # issue 18, class 4: numpy's cast turned '0.5' into 0.5
+    c = mrm_ftc.JointController("nn_itsmc", MRM3_MOTOR)
+    with pytest.raises(ValueError, match="numbers"):
+        c.update({"t": 0.0, "q": "0.5", "dq": 0.0, "tau_s": 0.0}, 1e-4)
+    with pytest.raises(ValueError, match="numbers"):
+        c.update({"t": 0.0, "q": 0.0, "dq": b"1", "tau_s": 0.0}, 1e-4)
+    c.update({"t": 0.0, "q": 1, "dq": 0.0, "tau_s": 0.0}, 1e-4)

@@ -89,3 +89,18 @@ def test_results_are_copies(monkeypatch):
     q = sim.q
     q[0] = 99.0
     assert sim.q[0] == 0.1
+
+
+def test_step_refuses_inf_as_it_refuses_nan_and_strings(monkeypatch):
+    # issue 18, class 4: inf was saturated at the limits without a word
+    sim = mrm_ftc.Simulator(open_loop_every_period(monkeypatch))
+    for bad in ([np.inf, 0.0, 0.0], [0.0, -np.inf, 0.0], [np.nan, 0.0, 0.0]):
+        with pytest.raises(ValueError, match="finite"):
+            sim.step(np.array(bad))
+    with pytest.raises(ValueError, match="numbers"):
+        sim.step(["0.5", "0", "0"])
+    with pytest.raises(ValueError, match="numbers"):
+        sim.step([True, False, False])
+    assert sim.k == 0
+    sim.step([0, 0, 0])  # ints are numbers
+    assert sim.k == 1

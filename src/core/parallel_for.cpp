@@ -15,7 +15,10 @@ namespace mrm {
 int default_workers() noexcept { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
 
 void parallel_for(int workers, const std::function<long()>& next, const std::function<void(long)>& body) {
-  const int n = workers > 0 ? workers : default_workers();
+  if (workers > kMaxWorkers)
+    throw std::invalid_argument("workers: at most " + std::to_string(kMaxWorkers) + " threads; got " +
+                                std::to_string(workers));
+  const int n = workers > 0 ? workers : std::min(default_workers(), kMaxWorkers);
   std::atomic<bool> stop{false};
   std::exception_ptr error;
   std::mutex error_mutex;
@@ -34,14 +37,21 @@ void parallel_for(int workers, const std::function<long()>& next, const std::fun
   std::vector<std::thread> threads;
   threads.reserve(static_cast<std::size_t>(n - 1));
   for (int w = 1; w < n; ++w) {
+    // Any failure to start one (std::system_error from pthread_create, std::bad_alloc for its
+    // state) stops the pool: nothing may leave this loop with started threads unjoined.
+    std::string why;
     try {
       threads.emplace_back(work);
-    } catch (const std::system_error& e) {
-      fail(std::make_exception_ptr(std::runtime_error("could not start worker thread " + std::to_string(w + 1) +
-                                                      " of " + std::to_string(n) + " (" + e.what() +
-                                                      "): ask for fewer workers")));
-      break;
+      continue;
+    } catch (const std::exception& e) {
+      why = e.what();
+    } catch (...) {
+      why = "unknown error";
     }
+    fail(std::make_exception_ptr(std::runtime_error("could not start worker thread " + std::to_string(w + 1) + " of " +
+                                                    std::to_string(n) + " (" + why + "); the " + std::to_string(w) +
+                                                    " started were stopped and joined: ask for fewer workers")));
+    break;
   }
   work();  // the calling thread is one of the workers
   for (auto& t : threads) t.join();

@@ -13,6 +13,7 @@
 #include "mrm/core/hashing.hpp"
 #include "mrm/core/input_error.hpp"
 #include "mrm/core/number_text.hpp"
+#include "mrm/core/words.hpp"
 #include "mrm/io/campaign_file.hpp"
 #include "mrm/io/scenario_file.hpp"
 
@@ -36,8 +37,14 @@ Draw number(double x) { return Draw{fmt_number(x), x}; }
 // One draw of a vary axis from one 64-bit output of the episode's stream.
 Draw draw(const CampaignAxis& axis, std::uint64_t bits) {
   switch (axis.kind) {
-    case CampaignAxis::Kind::uniform:
-      return number(std::clamp(axis.a + (axis.b - axis.a) * unit_closed_open(bits), axis.a, axis.b));
+    case CampaignAxis::Kind::uniform: {
+      const double u = unit_closed_open(bits);
+      // b - a overflows only for ranges wider than the largest double (e.g. [-1e308, 1e308]);
+      // those are drawn at half scale (a/2, b/2 exact), every other range as it always was.
+      const double x = std::isfinite(axis.b - axis.a) ? axis.a + (axis.b - axis.a) * u
+                                                      : 2.0 * (axis.a / 2.0 + (axis.b / 2.0 - axis.a / 2.0) * u);
+      return number(std::clamp(x, axis.a, axis.b));
+    }
     case CampaignAxis::Kind::log_uniform: {
       const double la = std::log(axis.a), lb = std::log(axis.b);
       return number(std::clamp(std::exp(la + (lb - la) * unit_closed_open(bits)), axis.a, axis.b));
@@ -109,7 +116,7 @@ Scenario episode_scenario(const CampaignSpec& spec, long episode, std::size_t co
     // Say which episode's draws the scenario could not take.
     std::string drawn;
     for (std::size_t i = 0; i < values.size(); ++i)
-      drawn += (drawn.empty() ? "" : ", ") + overrides[i].path + " = " + values[i].text;
+      drawn += (drawn.empty() ? "" : ", ") + excerpt(overrides[i].path) + " = " + excerpt(values[i].text);
     throw InputError(e.file(), e.line(), e.key(),
                      e.expected() + " (episode " + std::to_string(episode) + ", controller " + entry.name +
                          (drawn.empty() ? "" : ": " + drawn) + ")");

@@ -3,10 +3,12 @@
 // validate_campaign.
 #include <yaml-cpp/yaml.h>
 
+#include <fmt/core.h>
 #include <boost/math/distributions/normal.hpp>
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <optional>
 
 #include "mrm/core/hashing.hpp"
 #include "mrm/core/input_error.hpp"
@@ -29,8 +31,14 @@ const std::vector<std::string> kDistributions{"uniform", "log_uniform", "normal"
 // A value as YAML text for an override: scalars as written, anything else in flow style.
 std::string yaml_text(const Value& v) {
   if (v.is_null()) v.fail_got("a value (a number, a word, or a list)");
-  if (v.is_scalar()) return v.scalar();
+  // A quoted scalar stays quoted: "0.3" is a string where the key takes one, and refused where
+  // the key takes a number, as in the scenario file itself.
+  if (v.is_scalar() && !v.doc().quoted()) return v.scalar();
   YAML::Emitter e;
+  if (v.is_scalar()) {
+    e << YAML::DoubleQuoted << v.scalar();
+    return e.c_str();
+  }
   e << YAML::Flow;
   io::emit(e, v.doc());
   return e.c_str();
@@ -154,6 +162,26 @@ void read_controllers(const std::vector<Value>& entries, const Scenario& base, C
 
 }  // namespace
 
+// The product of the grid lists' lengths in decimal, exact whatever its size ("1" for no grid).
+std::string grid_point_count(const std::vector<CampaignAxis>& grid) {
+  std::vector<std::uint32_t> limbs{1};  // base 10^9, least significant first
+  for (const auto& g : grid) {
+    std::uint64_t carry = 0;
+    for (std::uint32_t& l : limbs) {
+      const std::uint64_t x = std::uint64_t{l} * g.values.size() + carry;
+      l = static_cast<std::uint32_t>(x % 1000000000U);
+      carry = x / 1000000000U;
+    }
+    while (carry > 0) {
+      limbs.push_back(static_cast<std::uint32_t>(carry % 1000000000U));
+      carry /= 1000000000U;
+    }
+  }
+  std::string text = std::to_string(limbs.back());
+  for (std::size_t i = limbs.size() - 1; i-- > 0;) text += fmt::format("{:09}", limbs[i]);
+  return text;
+}
+
 long CampaignSpec::grid_points() const {
   long n = 1;
   for (const auto& g : grid) n *= static_cast<long>(g.values.size());
@@ -182,7 +210,7 @@ CampaignSpec load_campaign_file(const std::string& path) {
 
   const std::string base_expected = "a scenario file path, relative to the campaign file";
   const Value base_value = m.require("base", base_expected);
-  const std::filesystem::path base_rel = io::read_string(base_value, base_expected);
+  const std::filesystem::path base_rel = io::read_path(base_value, base_expected);
   spec.base = base_rel.is_absolute()
                   ? base_rel.string()
                   : (std::filesystem::path(path).parent_path() / base_rel).lexically_normal().string();
@@ -199,8 +227,12 @@ CampaignSpec load_campaign_file(const std::string& path) {
       (void)io::read_choice(*tv, controller_types());
   }
 
-  if (auto v = m.get("episodes"))
-    spec.episodes_per_point = static_cast<long>(io::read_integer(*v, 1, "episodes per grid point"));
+  std::optional<SourceLocation> episodes_where;
+  if (auto v = m.get("episodes")) {
+    spec.episodes_per_point =
+        static_cast<long>(io::read_integer_in(*v, 1, kMaxCampaignEpisodes, "episodes per grid point"));
+    episodes_where = v->where();
+  }
   if (auto v = m.get("grid")) {
     const Map g(*v, "a map of key path: [values...]");
     for (const auto& e : g.entries()) spec.grid.push_back(read_grid_axis(e, path));
@@ -215,7 +247,17 @@ CampaignSpec load_campaign_file(const std::string& path) {
   for (const auto& g : spec.grid)
     for (const auto& v : spec.vary)
       if (g.path == v.path) throw InputError(v.where, "a path in either grid or vary, not both");
-  if (spec.episode_count() > (1L << 40)) throw InputError(path, 0, "grid", "fewer than 2^40 episodes in all");
+  // The episodes in all, counted exactly (the grid's product can exceed any integer type).
+  if (const std::string points = grid_point_count(spec.grid);
+      points.size() > 7 || std::stol(points) > kMaxCampaignEpisodes)
+    throw InputError(m.where_of("grid"), "a grid of at most " + std::to_string(kMaxCampaignEpisodes) +
+                                             " points (the campaign limit of episodes); it has " + points +
+                                             " (the product of its lists' lengths)");
+  else if (spec.episode_count() > kMaxCampaignEpisodes)
+    throw InputError(episodes_where ? *episodes_where : m.where_of("episodes"),
+                     "at most " + std::to_string(kMaxCampaignEpisodes) +
+                         " episodes in all (the campaign limit); grid points x episodes = " + points + " x " +
+                         std::to_string(spec.episodes_per_point) + " = " + std::to_string(spec.episode_count()));
 
   // The base is loaded once here, so that its own problems are reported as its own, and for the
   // bytes of its robot file (the journal's fingerprint). Every episode loads from the same parse.

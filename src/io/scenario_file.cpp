@@ -359,7 +359,7 @@ Scenario read_scenario(const std::string& file_label, const std::string& base_di
   } else {
     const std::string rexp = "a robot file path relative to the scenario, or a shipped model name (e.g. mrm3)";
     const Value rv = m.require("robot", rexp);
-    s.robot_source = io::read_string(rv, rexp);
+    s.robot_source = io::read_path(rv, rexp);
     const std::string robot_path = files.resolved(
         base_dir + '\n' + s.robot_source, [&] { return resolve_robot_path(s.robot_source, base_dir, rv.where()); });
     s.model = io::read_robot(robot_path, overrides, files);

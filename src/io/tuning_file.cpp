@@ -64,7 +64,7 @@ std::vector<TuningCampaign> read_campaigns(const Value& v, const std::string& fi
     TuningCampaign c;
     c.name = e.name;
     c.where = e.value.where();
-    c.spec = load_campaign_file(resolve(file, io::read_string(e.value, "a campaign file path")));
+    c.spec = load_campaign_file(resolve(file, io::read_path(e.value, "a campaign file path")));
     for (const auto* axes : {&c.spec.grid, &c.spec.vary})
       for (const auto& a : *axes)
         if (a.path.rfind("controller.", 0) == 0)
@@ -219,7 +219,7 @@ TuningSpec load_tuning_file(const std::string& path) {
     s.held_out_front = io::read_integer_in(*v, 1, kMaxHeldOutFront, "front points per controller");
   }
   const Value budget_value = m.require("budget", "objective evaluations per controller (an integer)");
-  s.budget = io::read_integer<long>(budget_value, 1, "evaluations");
+  s.budget = static_cast<long>(io::read_integer_in(budget_value, 1, kMaxTuningBudget, "evaluations"));
   const long pop = s.algorithm.population;
   if (s.budget % pop != 0 || s.budget < 2 * pop)
     budget_value.fail("a multiple of the population (" + std::to_string(pop) +

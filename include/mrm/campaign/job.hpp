@@ -29,6 +29,8 @@ using EpisodeDistributor =
                        const std::function<void(std::vector<EpisodeRow>&&)>& done)>;
 
 struct CampaignJobHooks {
+  // During the pre-check (validate_campaign), one call at a time: episodes checked, in all.
+  CheckProgress on_check;
   // After the checks, before the first episode: the episodes in all and those already finished.
   std::function<void(const CampaignSpec& spec, long episodes, long already)> on_start;
   // After each newly finished episode (journaled), one call at a time.

@@ -2,6 +2,7 @@
 // A campaign file (docs/campaigns.md) as parsed and checked: the base scenario, the controllers,
 // the grid and the drawn parameters. The campaign layer (mrm/campaign/campaign.hpp) runs it.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -35,6 +36,10 @@ struct CampaignController {
   SourceLocation where;
 };
 
+// The most episodes a campaign runs in all (grid points x `episodes`), and so the most of each:
+// a fixed number, the same on every machine, that one machine can run (docs/campaigns.md).
+inline constexpr long kMaxCampaignEpisodes = 1000000;
+
 struct CampaignSpec {
   std::string file;                             // the campaign file
   std::string base;                             // the base scenario file (resolved against the campaign file)
@@ -61,6 +66,9 @@ struct CampaignSpec {
   std::vector<std::string> controller_names() const;
 };
 
+// The product of the grid lists' lengths as exact decimal text ("1" for no grid), whatever its size.
+std::string grid_point_count(const std::vector<CampaignAxis>& grid);
+
 // Parses and checks a campaign file (strict: unknown keys, types, ranges; InputError
 // FILE:LINE: KEY: EXPECTED). Does not load the scenario (see validate_campaign).
 CampaignSpec load_campaign_file(const std::string& path);
@@ -75,7 +83,10 @@ Scenario episode_scenario(const CampaignSpec& spec, long episode, std::size_t co
 
 // Loads every episode's scenario with every controller and builds its simulator (then drops
 // it), on `workers` threads; throws the InputError of the lowest failing episode. Nothing runs.
-// Returns the robot's joint count (the same in every episode, or an InputError).
-int validate_campaign(const CampaignSpec& spec, int workers);
+// Returns the robot's joint count (the same in every episode, or an InputError). Keeps nothing
+// per episode; `progress` (if set) is called, one call at a time, with the episodes checked so
+// far and the total (the CLI's progress line of a long pre-check).
+using CheckProgress = std::function<void(long checked, long total)>;
+int validate_campaign(const CampaignSpec& spec, int workers, const CheckProgress& progress = {});
 
 }  // namespace mrm

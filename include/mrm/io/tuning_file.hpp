@@ -56,6 +56,10 @@ struct TuningCampaign {
   SourceLocation where;
 };
 
+// The most objective evaluations per controller (`budget`): a fixed number, the same on every
+// machine, that one machine can run (docs/tuning.md).
+inline constexpr long kMaxTuningBudget = 100000;
+
 struct TuningSpec {
   std::string file;
   std::vector<TuningCampaign> training;
