@@ -413,10 +413,13 @@ TEST(UrdfRobotBad, NotXmlAndXacroAreNamedForWhatTheyAre) {
   }
   {
     TempDir dir;
+    // xmlns:xacro alone is no sign (the shipped arms, expanded by xacro, keep it); a macro is
     const InputError e = load_error(
-        dir, replace(small_urdf(), "<robot name=\"small\">", "<robot name=\"small\" xmlns:xacro=\"http://x\">"),
+        dir,
+        replace(small_urdf(), "<robot name=\"small\">",
+                "<robot name=\"small\" xmlns:xacro=\"http://x\">\n  <xacro:include filename=\"arm.xacro\"/>"),
         small_robot());
-    expect_urdf_error(dir, e, 2, "", "xacro file");
+    expect_urdf_error(dir, e, 3, "", "xacro file");
   }
   {
     TempDir dir;

@@ -59,6 +59,9 @@ void parallel_for(int workers, const std::function<long()>& next, const std::fun
 }
 
 void parallel_for_each(int workers, long count, const std::function<void(long)>& body) {
+  if (workers > kMaxWorkers)
+    throw std::invalid_argument("workers: at most " + std::to_string(kMaxWorkers) + " threads; got " +
+                                std::to_string(workers));
   if (count <= 0) return;
   std::atomic<long> next{0};
   const int n = workers > 0 ? workers : default_workers();

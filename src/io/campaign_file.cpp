@@ -182,6 +182,15 @@ std::string grid_point_count(const std::vector<CampaignAxis>& grid) {
   return text;
 }
 
+namespace {
+// The line of a top-level key (0 when absent).
+int key_line_of(const Map& m, std::string_view key) {
+  for (const auto& e : m.entries())
+    if (e.name == key) return e.key_line;
+  return 0;
+}
+}  // namespace
+
 long CampaignSpec::grid_points() const {
   long n = 1;
   for (const auto& g : grid) n *= static_cast<long>(g.values.size());
@@ -227,12 +236,9 @@ CampaignSpec load_campaign_file(const std::string& path) {
       (void)io::read_choice(*tv, controller_types());
   }
 
-  std::optional<SourceLocation> episodes_where;
-  if (auto v = m.get("episodes")) {
+  if (auto v = m.get("episodes"))
     spec.episodes_per_point =
         static_cast<long>(io::read_integer_in(*v, 1, kMaxCampaignEpisodes, "episodes per grid point"));
-    episodes_where = v->where();
-  }
   if (auto v = m.get("grid")) {
     const Map g(*v, "a map of key path: [values...]");
     for (const auto& e : g.entries()) spec.grid.push_back(read_grid_axis(e, path));
@@ -250,11 +256,12 @@ CampaignSpec load_campaign_file(const std::string& path) {
   // The episodes in all, counted exactly (the grid's product can exceed any integer type).
   if (const std::string points = grid_point_count(spec.grid);
       points.size() > 7 || std::stol(points) > kMaxCampaignEpisodes)
-    throw InputError(m.where_of("grid"), "a grid of at most " + std::to_string(kMaxCampaignEpisodes) +
-                                             " points (the campaign limit of episodes); it has " + points +
-                                             " (the product of its lists' lengths)");
+    throw InputError(SourceLocation{path, key_line_of(m, "grid"), "grid"},
+                     "a grid of at most " + std::to_string(kMaxCampaignEpisodes) +
+                         " points (the campaign limit of episodes); it has " + points +
+                         " (the product of its lists' lengths)");
   else if (spec.episode_count() > kMaxCampaignEpisodes)
-    throw InputError(episodes_where ? *episodes_where : m.where_of("episodes"),
+    throw InputError(SourceLocation{path, key_line_of(m, "episodes"), "episodes"},
                      "at most " + std::to_string(kMaxCampaignEpisodes) +
                          " episodes in all (the campaign limit); grid points x episodes = " + points + " x " +
                          std::to_string(spec.episodes_per_point) + " = " + std::to_string(spec.episode_count()));

@@ -208,7 +208,7 @@ class Checks {
       }
     if (root == nullptr) throw InputError(path_, 0, "", "a URDF (a <robot> element); the file has no element");
     for (const Element& e : el_)
-      if (e.tag.rfind("xacro:", 0) == 0 || (e.parent < 0 && e.attribute("xmlns:xacro") != nullptr)) xacro(e.line);
+      if (e.tag.rfind("xacro:", 0) == 0) xacro(e.line);  // (xmlns:xacro alone stays in expanded files)
     if (root->tag != "robot")
       throw InputError(path_, root->line, "",
                        "a URDF, whose root element is <robot>; got <" + excerpt(root->tag, 40) + ">");

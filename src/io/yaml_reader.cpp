@@ -3,6 +3,7 @@
 #include "file_kind.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -177,6 +178,17 @@ void Map::read() {
 void Map::restrict_keys(const std::vector<std::string>& allowed, const std::string& context) const {
   for (const auto& e : entries_) {
     if (std::find(allowed.begin(), allowed.end(), e.name) != allowed.end()) continue;
+    // A key that is no word of any of our grammars (e.g. the first line of some other file
+    // named by mistake, "root:*:19000:0:..." parsed as a key) is not shown.
+    const bool word = e.name.size() <= kExcerptChars && std::all_of(e.name.begin(), e.name.end(), [](char c) {
+                        return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' || c == '-' || c == '.' ||
+                               c == '[' || c == ']' || c == ' ';
+                      });
+    if (!word)
+      throw InputError(e.value.file(), e.key_line, self_.key(),
+                       "keys that are words (letters, digits, _); this one is not (it is not shown), so this is "
+                       "not such a file or the key is mistyped; expected one of: " +
+                           join(allowed));
     std::string msg = context.empty() ? std::string("unknown key") : "not a key " + context;
     const std::string s = suggestion(e.name, allowed);
     if (!s.empty()) msg += " (did you mean \"" + s + "\"?)";
