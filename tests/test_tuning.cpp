@@ -262,6 +262,8 @@ TEST(TuningFile, BadFilesAreOneMessageAtTheirLine) {
       {"tune.yaml", "budget: 16", "budget: 17", 5, "budget", "multiple of the population"},
       {"tune.yaml", "budget: 16", "budget: 8", 5, "budget", "at least 2 populations"},
       {"tune.yaml", "budget: 16", "budgett: 16", 5, "budgett", "did you mean"},
+      // issue 18, class 6: a fixed limit (2^31 allocated and ran for hours)
+      {"tune.yaml", "budget: 16", "budget: 2147483648", 5, "budget", "from 1 to 100000"},
       {"tune.yaml", "range: [10, 1000], scale: log", "range: [0, 1000], scale: log", 11, "controllers[0].tune.kp.range",
        "0 < lo"},
       {"tune.yaml", "range: [10, 1000], scale: log", "range: [1000, 10], scale: linear", 11,
