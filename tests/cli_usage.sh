@@ -64,8 +64,10 @@ expect_error "a command far from any" 2 "unknown command 'frobnicate'" "commands
 # A negative number is a value, not an option; an option's value is not checked as an option.
 expect_error "a negative value is a value (and checked)" 2 "mrm-ftc export-mjcf: --timestep: a number > 0; got \"-1\"" \
   -- export-mjcf mrm3 --timestep -1
-expect_error "a count that is not one" 2 "mrm-ftc campaign: --workers: a number > 0; got \"0\"" \
+expect_error "a count that is not one" 2 "mrm-ftc campaign: --workers: a whole number of threads from 1 to 1024; got \"0\"" \
   -- campaign "$fx/campaigns/gain_grid.yaml" --out D --workers 0
+expect_error "more workers than the limit" 2 "mrm-ftc campaign: --workers: a whole number of threads from 1 to 1024; got \"100000\"" \
+  -- campaign "$fx/campaigns/gain_grid.yaml" --out D --workers 100000
 
 # --- a file of another kind, named for what it is
 expect_error "validate a campaign file" 2 "a campaign file, not a scenario file: run \`mrm-ftc campaign $fx/campaigns/fault_robustness.yaml --out DIR\`" \

@@ -180,10 +180,10 @@ void Map::restrict_keys(const std::vector<std::string>& allowed, const std::stri
     if (std::find(allowed.begin(), allowed.end(), e.name) != allowed.end()) continue;
     // A key that is no word of any of our grammars (e.g. the first line of some other file
     // named by mistake, "root:*:19000:0:..." parsed as a key) is not shown.
-    const bool word = e.name.size() <= kExcerptChars && std::all_of(e.name.begin(), e.name.end(), [](char c) {
-                        return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' || c == '-' || c == '.' ||
-                               c == '[' || c == ']' || c == ' ';
-                      });
+    const bool word = std::all_of(e.name.begin(), e.name.end(), [](char c) {
+      return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' || c == '-' || c == '.' || c == '[' ||
+             c == ']' || c == ' ';
+    });
     if (!word)
       throw InputError(e.value.file(), e.key_line, self_.key(),
                        "keys that are words (letters, digits, _); this one is not (it is not shown), so this is "
