@@ -269,7 +269,7 @@ void read_plant(const Value& pv, const Map& top, const std::string& base_dir, io
                      "no integrator with plant engine mujoco: MuJoCo integrates with the MJCF's "
                      "<option integrator=...> (Euler, RK4, implicit); remove simulation.integrator");
   const Value mv = p.require("mjcf", "an MJCF file path relative to the scenario");
-  const std::string rel = io::read_string(mv, "an MJCF file path relative to the scenario");
+  const std::string rel = io::read_path(mv, "an MJCF file path relative to the scenario");
   const std::string path = std::filesystem::path(rel).is_absolute()
                                ? rel
                                : (std::filesystem::path(base_dir) / rel).lexically_normal().string();
@@ -410,7 +410,7 @@ ControllerSpec read_controller_block(const Value& block, int dof, const std::vec
     if (c.type != "plugin")
       lv->fail("only for the plugin controller (this controller is \"" + excerpt(c.type) + "\"; remove " + lv->key() +
                ")");
-    const std::filesystem::path lib = io::read_string(*lv, lexp);
+    const std::filesystem::path lib = io::read_path(*lv, lexp);
     if (lib.empty()) lv->fail_got(lexp);
     c.library = lib.is_absolute()
                     ? lib.string()
