@@ -28,7 +28,7 @@ rc=$?
 [ "$rc" -ne 0 ] || fail "the crashing run exited 0"
 [ ! -e "$scratch/out" ] || fail "the crashed run left an output directory"
 [ -f "$journal" ] || fail "no journal after the crash"
-kept=$(($(wc -l < "$journal") - 1))
+kept=$(grep -c '^[0-9]' "$journal")  # episode rows (the header, program and file lines start otherwise)
 [ "$kept" -eq 2 ] || fail "the journal holds $kept episode rows after the crash, expected 2"
 
 "$cli" campaign "$scratch/campaign.yaml" --out "$scratch/out" --workers 1 --no-figures --resume \
