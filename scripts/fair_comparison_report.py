@@ -414,9 +414,11 @@ def main(argv):
       "(the law needs 1 < p/q < 2); beta and alpha weight the ė and e terms over four and seven decades, "
       "lambda >= 1 as the law requires. **nn_itsmc**: the ranges of the `nn-params` task (docs/controllers.md, "
       "\"Tuning ranges\"), every default inside, widened where an earlier run's tuned gains sat at a bound "
-      "(mu and k1 to 1e4, xi_f to 1e6, nu down to 0.01, alpha2 down to 1.01, sigma up to 1000 1/s); the bounds "
-      "that remain are the law's own (alpha1 < 1 terminal and above the discrete chatter band, "
-      "1 < alpha2 < 2) or the loop's (sigma dt <= 0.1 for the observer). No controller tunes its switching "
+      "(mu and k1 to 1e4, xi_f to 1e6, nu down to 0.01, alpha2 down to 1.01, sigma up to 1000 1/s). Bounds "
+      "with a reason: alpha2 < 2 (the law needs 1 < alpha2 < 2), alpha1 >= 0.3 (below it the discrete chatter "
+      "band (mu dt/2)^(1/(1-alpha1)) grows), sigma dt <= 0.1 (the observer's bandwidth against the loop's). "
+      "The others are search ranges only: a tuned gain at one of them (listed below) means the range is "
+      "still too narrow. No controller tunes its switching "
       "function (all keep the paper's sign function) or the module's rotor inertia and gear ratio (the model, "
       "not gains). The budget is the same for every controller whatever the number of its gains, so the "
       "proposed controller searches a larger space with the same number of evaluations: that is part of what "
@@ -433,8 +435,8 @@ def main(argv):
                 at_bound.append(f"{c} {r['gain']} = {v:.4g} ({'bottom' if u <= 0.01 else 'top'} of "
                                 f"[{lo:g}, {hi:g}])")
     w("Tuned gains within 1 % of a bound of their range (of the range's span, on its scale): " +
-      ("; ".join(at_bound) if at_bound else "none") + ". A gain at a bound the paragraph above justifies is "
-      "where the loop or the law ends; any other would be a range still too narrow.\n")
+      ("; ".join(at_bound) if at_bound else "none") + ". A gain at a bound the paragraph above gives a reason "
+      "for is where the loop or the law ends; any other is a range still too narrow for this budget.\n")
     if "convergence.png" in figs:
         w(f"![best objective against evaluations]({rel}/convergence.png)\n")
 
