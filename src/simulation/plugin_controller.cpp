@@ -11,6 +11,7 @@
 #include <mutex>
 #include <sstream>
 
+#include "../realtime_violation.hpp"
 #include "mrm/controllers/joint_controller.h"
 #include "mrm/core/hashing.hpp"
 #include "mrm/core/input_error.hpp"
@@ -143,6 +144,7 @@ class PluginJointController final : public JointController {
   }
 
   ControlStatus update(const JointSignals& in, double dt, double& u) noexcept override {
+    MRM_REALTIME_VIOLATION_FOR_TESTS();  // the host's part of the update, as every controller's
     if (reset_status_ != MRM_JC_OK) return ControlStatus::failed;
     const mrm_jc_signals s = to_c(in);
     double out = u;
