@@ -33,6 +33,12 @@ if(CMAKE_C_COMPILER)
                         C_EXTENSIONS OFF LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/plugins)
   target_compile_options(mrm_example_pd_torque_feedback PRIVATE -Wall -Wextra -Wpedantic -Werror)
   target_link_libraries(mrm_example_pd_torque_feedback PRIVATE m)
+  # The plugin tests load it (tests/ is configured before examples/, so the dependency is added here).
+  foreach(test test_plugin test_plugin_realtime test_ctl_alloc)
+    if(TARGET ${test})
+      add_dependencies(${test} mrm_example_pd_torque_feedback)
+    endif()
+  endforeach()
 endif()
 if(CMAKE_C_COMPILER AND MRM_BUILD_TESTS)
   add_test(NAME example_plugin_campaign
