@@ -114,13 +114,6 @@ struct Pair {
   double smooth_sign_p = NAN, smooth_sign_p_holm = NAN;
 };
 
-// The total variation of u summed over the joints (N m, motor side).
-double total_variation(const EpisodeMetrics& m) {
-  double v = 0.0;
-  for (const JointStats& js : m.joints) v += js.u_total_variation;
-  return v;
-}
-
 // Paired comparison on the total RMSE: a wins an episode when it did not diverge and b diverged
 // or had a larger total; both diverged or equal totals are ties (left out of both tests).
 Pair compare(const CampaignResult& r, std::size_t a, std::size_t b) {
@@ -147,7 +140,7 @@ Pair compare(const CampaignResult& r, std::size_t a, std::size_t b) {
       ++p.ties;
     if (!da && !db && ta != tb) diffs.push_back(ta - tb);
     if (!da && !db) {
-      const double va = total_variation(ra), vb = total_variation(rb);
+      const double va = ra.u_total_variation(), vb = rb.u_total_variation();
       p.a_smoother += va < vb;
       p.b_smoother += vb < va;
     }

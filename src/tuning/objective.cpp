@@ -20,11 +20,7 @@ double divergence_factor(double diverged_at, double duration) {
 double capped(double x, double cap) { return std::isfinite(x) ? std::min(x, cap) : cap; }
 
 // The total variation of u summed over the joints per second of the episode, N m/s (motor side).
-double total_variation_rate(const EpisodeMetrics& m, double duration) {
-  double v = 0.0;
-  for (const JointStats& js : m.joints) v += js.u_total_variation;
-  return v / duration;
-}
+double total_variation_rate(const EpisodeMetrics& m, double duration) { return m.u_total_variation() / duration; }
 
 }  // namespace
 

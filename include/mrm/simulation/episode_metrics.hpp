@@ -116,6 +116,13 @@ struct EpisodeMetrics {
   DivergenceCause diverged_cause = DivergenceCause::none;
 
   int dof() const noexcept { return static_cast<int>(joints.size()); }
+  // N m, motor side: the joints' u_total_variation summed in joint order (the smoothness the
+  // campaign pairs compare and the tuning objective charges).
+  double u_total_variation() const noexcept {
+    double v = 0.0;
+    for (const JointStats& js : joints) v += js.u_total_variation;
+    return v;
+  }
 };
 
 // One column of the metric table: per_joint columns appear once per joint (NAME1 ... NAMEn, the
