@@ -13,6 +13,7 @@
 #include "mrm/campaign/job.hpp"
 #include "mrm/core/parallel_for.hpp"
 #include "mrm/tuning/job.hpp"
+#include "python_controller.hpp"
 
 namespace mrm::python {
 namespace {
@@ -46,14 +47,28 @@ py::dict episode_table(const CampaignSpec& spec, const CampaignResult& result);
 
 // Without `out`: the table only (no files). With `out`: what `mrm-ftc campaign FILE --out OUT`
 // does (mrm::run_campaign_job: the same files, resume and figures), and the same table.
+// Python controllers run on one thread (the GIL): workers None means 1 with them, another number
+// than 1 is refused (docs/python.md).
+int workers_with(const ExternalControllers& external, std::optional<int> workers) {
+  if (external.empty()) return checked_workers(workers);
+  if (workers && *workers != 1)
+    throw py::value_error(
+        "workers: 1 (or None) with Python controllers, which run on one thread (the GIL; "
+        "docs/python.md); got " +
+        std::to_string(*workers));
+  return 1;
+}
+
 py::dict campaign(const py::object& file, std::optional<int> workers, const std::optional<py::object>& out, bool resume,
-                  bool figures) {
+                  bool figures, const py::object& controllers) {
   const auto fspath = py::module_::import("os").attr("fspath");
   const std::string path = fspath(file).cast<std::string>();
-  const int threads = checked_workers(workers);
+  const ExternalControllers external = python_controllers(controllers, "controllers");
+  const int threads = workers_with(external, workers);
+  const SourceLocation where{"mrm_ftc", 0, "controllers"};
   if (!out && resume) throw py::value_error("resume: only with out (the journal is beside OUT)");
   if (out) {
-    CampaignJob job{path, fspath(*out).cast<std::string>(), threads, resume, figures};
+    CampaignJob job{path, fspath(*out).cast<std::string>(), threads, resume, figures, external, where};
     CampaignJobResult r;
     {
       py::gil_scoped_release release;
@@ -61,7 +76,8 @@ py::dict campaign(const py::object& file, std::optional<int> workers, const std:
     }
     return episode_table(r.spec, r.result);
   }
-  const CampaignSpec spec = load_campaign_file(path);
+  CampaignSpec spec = load_campaign_file(path);
+  bind_external_controllers(spec, external, where);
   CampaignOptions options;
   options.workers = threads;
   CampaignResult result;
@@ -73,9 +89,12 @@ py::dict campaign(const py::object& file, std::optional<int> workers, const std:
 }
 
 // mrm::run_tuning_job, as `mrm-ftc tune FILE --out OUT` runs it; returns each controller's best.
-py::dict tune(const py::object& file, const py::object& out, std::optional<int> workers, bool figures) {
+py::dict tune(const py::object& file, const py::object& out, std::optional<int> workers, bool figures,
+              const py::object& controllers) {
   const auto fspath = py::module_::import("os").attr("fspath");
-  TuningJob job{fspath(file).cast<std::string>(), fspath(out).cast<std::string>(), checked_workers(workers), figures};
+  const ExternalControllers external = python_controllers(controllers, "controllers");
+  TuningJob job{fspath(file).cast<std::string>(), fspath(out).cast<std::string>(), workers_with(external, workers),
+                figures, external};
   TuningJobResult r;
   {
     py::gil_scoped_release release;
@@ -131,7 +150,7 @@ py::dict episode_table(const CampaignSpec& spec, const CampaignResult& result) {
 
 void bind_campaign(py::module_& m) {
   m.def("campaign", &campaign, py::arg("file"), py::arg("workers") = py::none(), py::arg("out") = py::none(),
-        py::arg("resume") = false, py::arg("figures") = true,
+        py::arg("resume") = false, py::arg("figures") = true, py::arg("controllers") = py::none(),
         "Runs a campaign file (docs/campaigns.md) and returns its episode table as a dict of columns in the\n"
         "order of the CLI's episodes.csv, ready for pandas.DataFrame(table): 'episode' (int64 array),\n"
         "'controller' (list of str), one column per grid/vary key path (float64 array, or list of str for words),\n"
@@ -143,12 +162,19 @@ void bind_campaign(py::module_& m) {
         "workers: threads (None = all cores); the table is the same for any number. Without out it writes no\n"
         "files; with out it does what `mrm-ftc campaign FILE --out OUT [--resume] [--no-figures]` does (OUT's\n"
         "episodes.csv, summary.json, summary.md, figures/, one transaction; resume goes on from an interrupted\n"
-        "run's journal) and returns the same table. Bad input raises mrm_ftc.InputError before anything is written.");
+        "run's journal) and returns the same table. Bad input raises mrm_ftc.InputError before anything is written.\n"
+        "controllers: {name: Class} of Python controller classes (docs/python.md): a `type: python` entry of the\n"
+        "file named `name` runs Class with the entry's gains; every other class runs beside the file's controllers\n"
+        "(on the same draws, its default gains), its rows named `name`. With them the campaign runs on one thread:\n"
+        "workers None or 1 (another number is a ValueError).");
   m.def("tune", &tune, py::arg("file"), py::arg("out"), py::arg("workers") = py::none(), py::arg("figures") = true,
+        py::arg("controllers") = py::none(),
         "Tunes as `mrm-ftc tune FILE --out OUT [--no-figures]` does (docs/tuning.md: the same files in OUT, one\n"
         "transaction). Returns {'file', 'out', 'controllers': {name: {'gains': {gain: value}, 'objectives': [...],\n"
         "'evaluations': n}}, 'figures': bool}: each controller's best evaluation. workers: threads (None = all\n"
-        "cores); the files are the same for any number. Bad input raises mrm_ftc.InputError before anything runs.");
+        "cores); the files are the same for any number. Bad input raises mrm_ftc.InputError before anything runs.\n"
+        "controllers: {name: Class} of Python controller classes, each bound to the file's `type: python` entry\n"
+        "of that name (its `tune` ranges name the class's keyword gains); with them workers is None or 1.");
 }
 
 }  // namespace mrm::python

@@ -48,5 +48,6 @@ void bind_simulator(py::module_& m);
 void bind_controllers(py::module_& m);
 void bind_campaign(py::module_& m);
 void bind_reproduce(py::module_& m);
+void bind_python_controller(py::module_& m);
 
 }  // namespace mrm::python

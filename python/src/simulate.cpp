@@ -5,7 +5,9 @@
 
 #include "common.hpp"
 #include "mrm/output/run_output.hpp"
+#include "mrm/simulation/run.hpp"
 #include "mrm/simulation/trajectory_columns.hpp"
+#include "python_controller.hpp"
 
 namespace mrm::python {
 namespace {
@@ -51,9 +53,22 @@ struct SimulationResult {
   py::dict trajectory;
 };
 
-SimulationResult simulate(const py::object& scenario_arg, const std::optional<std::string>& controller) {
-  const Scenario scenario = load_scenario_arg(scenario_arg);
-  std::unique_ptr<Simulator> sim = make_simulator_for(scenario, controller.value_or(""));
+SimulationResult simulate(const py::object& scenario_arg, const py::object& controller) {
+  Scenario scenario = load_scenario_arg(scenario_arg);
+  std::unique_ptr<Simulator> sim;
+  if (controller.is_none() || py::isinstance<py::str>(controller)) {
+    sim = make_simulator_for(scenario, controller.is_none() ? "" : controller.cast<std::string>());
+  } else {
+    // A Python class: it binds the scenario's `type: python` block (with its gains), or replaces
+    // the scenario's controller with its default gains.
+    const SourceLocation where{"mrm_ftc", 0, "controller"};
+    const auto factory = python_controller_factory(controller, "controller", where);
+    if (scenario.controller.type == kExternalControllerType)
+      bind_external(scenario.controller, factory);
+    else
+      scenario.controller = external_controller_spec(factory, where);
+    sim = make_simulator(scenario);
+  }
   const long periods = std::lround(scenario.simulation.duration / scenario.simulation.control_period);
   ArraySink sink(static_cast<std::size_t>(periods / scenario.output.every + 1));
   RunSummary summary;
@@ -94,8 +109,10 @@ void bind_simulate(py::module_& m) {
         "Runs a scenario as `mrm-ftc simulate` does (bitwise the same numbers), without writing files.\n\n"
         "scenario: a scenario file's path, or a dict with the same schema (docs/file_formats.md; relative\n"
         "  paths in a dict, e.g. `robot:`, are relative to the working directory).\n"
-        "controller: None for the scenario's controller with its gains, or a type name from\n"
-        "  controller_types() to run that controller with its default gains (the CLI's --controller).\n"
+        "controller: None for the scenario's controller with its gains, a type name from\n"
+        "  controller_types() to run that controller with its default gains (the CLI's --controller), or a\n"
+        "  Python controller class, built as Class(joint) per module (docs/python.md): with the scenario's\n"
+        "  gains if its controller is `type: python`, else with the class's defaults.\n"
         "Raises InputError on bad input. The GIL is released while the simulation runs, so threads\n"
         "running simulate() at once run in parallel. A run that diverges is not an error: see\n"
         "summary['diverged'].");

@@ -141,7 +141,7 @@ void read_controllers(const std::vector<Value>& entries, const Scenario& base, C
       c.name = m.has("name") ? io::read_string(*m.get("name"), "the entry's name (its rows' controller column)")
                              : c.spec.type;
     } else {
-      c.spec.type = c.name = io::read_choice(v, controller_types());
+      c.spec.type = c.name = io::read_choice(v, controller_types_in_files());
       c.where.key = "controllers[" + std::to_string(i) + "]";
     }
     for (const auto& prev : spec.controllers)
@@ -224,16 +224,16 @@ CampaignSpec load_campaign_file(const std::string& path) {
                   ? base_rel.string()
                   : (std::filesystem::path(path).parent_path() / base_rel).lexically_normal().string();
 
-  const std::string cexp = "a non-empty list of controllers: a type (" + io::join(controller_types()) +
+  const std::string cexp = "a non-empty list of controllers: a type (" + io::join(controller_types_in_files()) +
                            ") or a map {name, type, preset, gains, options}";
   const Value cv = m.require("controllers", cexp);
   spec.controllers_where = cv.where();
   const std::vector<Value> entries = io::read_list(cv, -1, cexp);
   for (const Value& v : entries) {  // the types now; a block's rest once the base is loaded (its joints)
     if (!v.is_map())
-      (void)io::read_choice(v, controller_types());
+      (void)io::read_choice(v, controller_types_in_files());
     else if (auto tv = Map(v, "a controller block").get("type"))
-      (void)io::read_choice(*tv, controller_types());
+      (void)io::read_choice(*tv, controller_types_in_files());
   }
 
   if (auto v = m.get("episodes"))
@@ -293,6 +293,53 @@ CampaignSpec load_campaign_file(const std::string& path) {
   for (const SourceDigest& f : base.sources) spec.sources.push_back(f);
   for (const SourceDigest& f : libraries) spec.sources.push_back(f);
   return spec;
+}
+
+void bind_external_controllers(CampaignSpec& spec, const ExternalControllers& external, const SourceLocation& where) {
+  if (external.empty()) return;
+  std::vector<bool> bound(external.size(), false);
+  for (CampaignController& c : spec.controllers) {
+    std::size_t k = 0;
+    while (k < external.size() && external[k].name != c.name) ++k;
+    if (c.spec.type != kExternalControllerType) {
+      if (k < external.size())
+        throw InputError(where, "a name that is not one of the campaign's own controllers (" + spec.file + " lists \"" +
+                                    c.name + "\" at line " + std::to_string(c.where.line) +
+                                    "); rename the Python class's entry");
+      continue;
+    }
+    if (k == external.size())
+      throw InputError(c.where, "a Python class for this type: python entry, given as controllers={\"" + c.name +
+                                    "\": Class} (the entry's name, default python)");
+    bind_external(c.spec, external[k].factory);
+    bound[k] = true;
+  }
+  for (std::size_t k = 0; k < external.size(); ++k) {
+    if (bound[k]) continue;
+    const std::string& name = external[k].name;
+    if (name.empty() || name.find_first_of(",\"\n\r") != std::string::npos)
+      throw InputError(where, "a name without commas, quotes or line breaks, not empty; got \"" + name + "\"");
+    for (const auto* axes : {&spec.grid, &spec.vary})
+      for (const auto& a : *axes)
+        if (a.path.rfind("controller.", 0) == 0)
+          throw InputError(a.where, "a path outside controller (the Python controller " + name +
+                                        " is a whole block; give it its own campaign)");
+    CampaignController c;
+    c.name = name;
+    c.block = true;
+    c.where = where;
+    c.spec = external_controller_spec(external[k].factory, where);
+    spec.controllers.push_back(std::move(c));
+  }
+  for (const ExternalController& e : external) {
+    spec.fingerprint =
+        fnv1a64(e.name + '\n' + e.factory->class_name() + '\n' + e.factory->source_sha256(), spec.fingerprint);
+    const std::string file = e.factory->source_file();
+    if (file.empty()) continue;
+    bool seen = false;
+    for (const SourceDigest& d : spec.sources) seen = seen || d.path == file;
+    if (!seen) spec.sources.push_back(SourceDigest{file, e.factory->source_sha256()});
+  }
 }
 
 }  // namespace mrm

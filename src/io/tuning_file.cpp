@@ -9,6 +9,7 @@
 #include "mrm/core/hashing.hpp"
 #include "mrm/core/input_error.hpp"
 #include "mrm/core/number_text.hpp"
+#include "mrm/core/words.hpp"
 #include "mrm/io/scenario_file.hpp"
 #include "mrm/io/tuning_file.hpp"
 #include "mrm/simulation/controller_factory.hpp"
@@ -16,6 +17,16 @@
 #include "yaml_reader.hpp"
 
 namespace mrm {
+
+namespace {
+void provenance_merge(std::vector<SourceDigest>& into, const std::vector<SourceDigest>& more) {
+  for (const SourceDigest& f : more) {
+    bool seen = false;
+    for (const SourceDigest& g : into) seen = seen || g.path == f.path;
+    if (!seen) into.push_back(f);
+  }
+}
+}  // namespace
 namespace {
 
 using io::Map;
@@ -134,7 +145,7 @@ TunedGain read_tuned(const Map::Entry& e) {
 TuningController read_controller(const Value& v, int dof, const std::vector<NamedConstant>& params) {
   const Map m(v, {"name", "type", "preset", "torque", "gains", "options", "tune", "library"},
               "a controller: a map {name, type, preset, gains, options, tune} (plugin: and library)");
-  if (auto tv = m.get("type")) (void)io::read_choice(*tv, controller_types());
+  if (auto tv = m.get("type")) (void)io::read_choice(*tv, controller_types_in_files());
   TuningController c;
   c.spec = read_controller_block(v, dof, params, {"name", "tune"});
   c.name = c.spec.type;
@@ -196,7 +207,7 @@ long TuningSpec::training_episodes() const {
   return n;
 }
 
-TuningSpec load_tuning_file(const std::string& path) {
+TuningSpec load_tuning_file(const std::string& path, const ExternalControllers& external) {
   const std::string text = io::read_text_file(path, "tuning file");
   const Value top = io::parse_document(text, path, "tuning file", io::join(kTopKeys));
   const Map m(top, kTopKeys, "a map with keys " + io::join(kTopKeys));
@@ -243,8 +254,27 @@ TuningSpec load_tuning_file(const std::string& path) {
   for (const Value& v : io::read_list(m.require("controllers", cexp), -1, cexp)) {
     TuningController c = read_controller(v, s.dof, first.parameters);
     if (!names.insert(c.name).second) v.fail("a name not used before in the list; got \"" + c.name + "\" again");
+    for (const ExternalController& e : external) {
+      if (e.name != c.name) continue;
+      if (c.spec.type != kExternalControllerType)
+        throw InputError(c.spec.where, "type python for the Python class given as controllers={\"" + c.name +
+                                           "\": Class}; this entry is \"" + excerpt(c.spec.type) + "\"");
+      bind_external(c.spec, e.factory);
+      if (!e.factory->source_file().empty())
+        provenance_merge(s.sources, {SourceDigest{e.factory->source_file(), e.factory->source_sha256()}});
+    }
+    if (c.spec.type == kExternalControllerType && !c.spec.external && !external.empty())
+      throw InputError(c.spec.where, "a Python class for this type: python entry, given as controllers={\"" + c.name +
+                                         "\": Class} (the entry's name, default python)");
     s.controllers.push_back(std::move(c));
   }
+  for (const ExternalController& e : external)
+    if (names.count(e.name) == 0)
+      throw InputError(path, 0, "controllers",
+                       "an entry {name: " + e.name +
+                           ", type: python, tune: {GAIN: {range: [lo, hi]}}} for the "
+                           "Python class given as controllers={\"" +
+                           e.name + "\": Class} (its gains' ranges)");
   // Each controller builds at the middle of its ranges.
   for (const auto& c : s.controllers) {
     first.controller = spec_with(c, gains_of(c, std::vector<double>(c.tuned.size(), 0.5)));

@@ -6,10 +6,13 @@
 #include "mrm/core/input_error.hpp"
 #include "mrm/core/words.hpp"
 #include "mrm/simulation/computed_torque.hpp"
+#include "mrm/simulation/external_controller.hpp"
 #include "mrm/simulation/open_loop.hpp"
 #include "mrm/simulation/plugin_controller.hpp"
 
 namespace mrm {
+
+std::unique_ptr<ArmController> make_external_controller(const ControllerSpec& spec, const ControllerContext& ctx);
 
 namespace {
 using ControllerMaker = std::unique_ptr<ArmController> (*)(const ControllerSpec&, const ControllerContext&);
@@ -32,8 +35,16 @@ std::vector<std::string> controller_types() {
   return types;
 }
 
+std::vector<std::string> controller_types_in_files() {
+  std::vector<std::string> types = controller_types();
+  types.emplace_back(kExternalControllerType);
+  return types;
+}
+
 std::unique_ptr<ArmController> make_controller(const ControllerSpec& spec, const ControllerContext& ctx) {
   if (ctx.model.dof() <= 0) throw InputError(spec.where, "a controller needs a robot with at least one joint");
+  // type: python is not in the table: it is built by the factory its spec carries (set from Python only).
+  if (spec.type == kExternalControllerType) return make_external_controller(spec, ctx);
   for (const auto& c : kControllers)
     if (spec.type == c.type) return c.make(spec, ctx);
   throw InputError(spec.where, fmt::format("a controller type: one of {} (got \"{}\")",

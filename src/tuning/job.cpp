@@ -8,7 +8,7 @@ namespace mrm {
 
 TuningJobResult run_tuning_job(const TuningJob& job, const TuningJobHooks& hooks) {
   TuningJobResult out;
-  out.spec = load_tuning_file(job.file);  // everything checked before DIR is touched
+  out.spec = load_tuning_file(job.file, job.external);  // everything checked before DIR is touched
   const TuningSpec& spec = out.spec;
   OutputTransaction dir(job.out_dir);
   out.workers = job.workers > 0 ? job.workers : default_workers();

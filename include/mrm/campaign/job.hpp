@@ -19,6 +19,9 @@ struct CampaignJob {
   int workers = 0;      // threads of this process; 0: default_workers()
   bool resume = false;  // go on from the journal of an interrupted run into the same DIR
   bool figures = true;  // DIR/figures/ (scripts/plot_campaign.py)
+  // mrm_ftc.campaign(..., controllers={name: Class}): bind_external_controllers (campaign_file.hpp).
+  ExternalControllers external = {};
+  SourceLocation external_where = {};  // where the classes were given (messages)
 };
 
 // Runs episodes somewhere else too (e.g. on MPI ranks): runs the episodes `todo` of the checked

@@ -10,6 +10,7 @@
 #include "mrm/core/source_location.hpp"
 #include "mrm/io/scenario_file.hpp"
 #include "mrm/simulation/controller_spec.hpp"
+#include "mrm/simulation/external_controller.hpp"
 #include "mrm/simulation/scenario.hpp"
 
 namespace mrm {
@@ -72,6 +73,15 @@ std::string grid_point_count(const std::vector<CampaignAxis>& grid);
 // Parses and checks a campaign file (strict: unknown keys, types, ranges; InputError
 // FILE:LINE: KEY: EXPECTED). Does not load the scenario (see validate_campaign).
 CampaignSpec load_campaign_file(const std::string& path);
+
+// mrm_ftc.campaign(..., controllers={name: Class}) (docs/python.md): each `type: python` entry of
+// the file takes the class of its name (its gains from the entry); every other class is appended
+// after the file's entries, in the given order, as a block with its default gains, its rows named
+// by its name. InputError (at `where`, or at the entry) for a name that an entry of another type
+// has, a python entry without a class of its name, and a grid/vary controller.* path (the
+// appended blocks are whole controllers). The class's file joins the sources and the journal's
+// fingerprint. Without classes, does nothing (a python entry then fails when it is built).
+void bind_external_controllers(CampaignSpec& spec, const ExternalControllers& external, const SourceLocation& where);
 
 // Episode e's parameter values as YAML/CSV text, in parameter_columns() order. Pure function of
 // (spec, e).

@@ -9,6 +9,7 @@
 #include "mrm/core/source_location.hpp"
 #include "mrm/io/campaign_file.hpp"
 #include "mrm/simulation/controller_spec.hpp"
+#include "mrm/simulation/external_controller.hpp"
 
 namespace mrm {
 
@@ -82,7 +83,9 @@ struct TuningSpec {
 
 // Parses and checks a tuning file (strict, InputError FILE:LINE: KEY: EXPECTED), loads its
 // campaign files and builds every controller at the middle of its ranges. Nothing runs.
-TuningSpec load_tuning_file(const std::string& path);
+// mrm_ftc.tune(..., controllers={name: Class}): each class binds the `type: python` entry of its
+// name (an InputError for a class without one, or whose entry has another type; docs/python.md).
+TuningSpec load_tuning_file(const std::string& path, const ExternalControllers& external = {});
 
 // The gain values of decision vector x (each component in [0, 1], mapped onto [lo, hi]
 // linearly or logarithmically).

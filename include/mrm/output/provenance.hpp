@@ -41,7 +41,8 @@ Json sources(const std::vector<SourceDigest>& files) {
 
 // A resolved controller (mrm/simulation/run.hpp, resolved_controller): {type, preset, gains:
 // {name: [one per joint]}, options: {name: value}} (open_loop: {type, torque: [...]}; plugin: also
-// library (absolute path), library_sha256 and name), in the order
+// library (absolute path), library_sha256 and name; python: class, module_file and
+// module_sha256, "" for a class without a file), in the order
 // the controller reads them. `named_by`: the file that chose this controller ("command line"
 // for simulate --controller: that type's default gains).
 template <class Json>
@@ -58,6 +59,11 @@ Json controller(const ControllerSpec& resolved) {
     c["library"] = resolved.library;
     c["library_sha256"] = resolved.library_sha256;
     c["name"] = resolved.name;
+  }
+  if (resolved.type == "python") {  // mrm/simulation/external_controller.hpp
+    c["class"] = resolved.name;
+    c["module_file"] = resolved.library;
+    c["module_sha256"] = resolved.library_sha256;
   }
   Json gains = Json::object();
   for (const GainEntry& g : resolved.gains) gains[g.name] = g.values;

@@ -35,4 +35,8 @@ std::unique_ptr<ArmController> make_controller(const ControllerSpec& spec, const
 // cover every controller.
 std::vector<std::string> controller_types();
 
+// The types a file may name: controller_types() and python (a Python class, which only the module
+// mrm_ftc can bind: mrm/simulation/external_controller.hpp; elsewhere it is an InputError saying so).
+std::vector<std::string> controller_types_in_files();
+
 }  // namespace mrm

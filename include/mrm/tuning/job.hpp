@@ -19,6 +19,8 @@ struct TuningJob {
   std::string out_dir;  // DIR
   int workers = 0;      // threads; 0: default_workers()
   bool figures = true;  // DIR/figures/ and held_out/CLASS/figures/
+  // mrm_ftc.tune(..., controllers={name: Class}): the classes the file's type: python entries name.
+  ExternalControllers external = {};
 };
 
 struct TuningJobHooks {
