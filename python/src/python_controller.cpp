@@ -165,11 +165,15 @@ class PythonClassFactory final : public ExternalControllerFactory {
     if (first) throw bad("takes no argument (Class(joint) passes the joint index)");
     class_name_ = py::str(cls_.attr("__module__")).cast<std::string>() + "." +
                   py::str(py::getattr(cls_, "__qualname__", py::str(type_name(cls_)))).cast<std::string>();
-    try {
-      const py::object f = inspect.attr("getsourcefile")(cls_);
-      if (!f.is_none()) file_ = py::str(py::module_::import("os.path").attr("abspath")(f));
-    } catch (const py::error_already_set&) {
-      file_.clear();  // a class without a file (defined in an interactive session, built-in)
+    // The class's file (through its module), else its update's (a module not in sys.modules).
+    for (const py::object& of : {cls_, update}) {
+      try {
+        const py::object f = inspect.attr("getsourcefile")(of);
+        if (!f.is_none()) file_ = py::str(py::module_::import("os.path").attr("abspath")(f));
+      } catch (const py::error_already_set&) {
+        file_.clear();  // none: defined in an interactive session, or built in
+      }
+      if (!file_.empty()) break;
     }
     if (!file_.empty()) {
       std::ifstream in(file_, std::ios::binary);

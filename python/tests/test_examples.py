@@ -9,7 +9,7 @@ from conftest import SOURCE_DIR
 
 EXAMPLES = SOURCE_DIR / "examples" / "python"
 OUTPUTS = {"paper_figure.py": ["errors_fault.png"], "external_torque_loop.py": ["external_loop.csv"],
-           "fault_sweep_pandas.py": ["fault_sweep.csv"]}
+           "fault_sweep_pandas.py": ["fault_sweep.csv"], "python_controller.py": ["python_controller.csv"]}
 
 
 def test_every_example_is_listed():
