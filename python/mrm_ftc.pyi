@@ -3,7 +3,7 @@
 SI units: rad, rad/s, s, N m. Torques are MOTOR side unless named tau_s (JOINT side).
 """
 from os import PathLike
-from typing import Any, Mapping, Sequence, Union
+from typing import Any, Mapping, Protocol, Sequence, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -36,13 +36,42 @@ class SimulationResult:
 
 __version__: str
 
-def simulate(scenario: ScenarioArg, controller: str | None = None) -> SimulationResult:
+class JointSignals:
+    """What one module's Python controller sees in reset(signals) and update(signals, dt): read-only, the
+    same object every call, rewritten in place (copy a value to keep it). docs/python.md."""
+    @property
+    def t(self) -> float: """s, the module's clock."""
+    @property
+    def q(self) -> float: """rad, own encoder."""
+    @property
+    def dq(self) -> float: """rad/s, own velocity estimate."""
+    @property
+    def tau_s(self) -> float: """N m, JOINT side: own torque sensor."""
+    @property
+    def q_ref(self) -> float: """rad."""
+    @property
+    def dq_ref(self) -> float: """rad/s."""
+    @property
+    def ddq_ref(self) -> float: """rad/s^2."""
+    @property
+    def u_prev(self) -> float: """N m, MOTOR side: the command issued last period."""
+
+class _PythonController(Protocol):
+    """A Python controller class (docs/python.md): Class(joint, **gains) per module (joint 0-based; gains =
+    the keyword parameters with int/float defaults), reset(signals) optional, update(signals, dt) -> u the
+    MOTOR-side command in N m."""
+    def __init__(self, joint: int, **gains: float) -> None: ...
+    def update(self, signals: JointSignals, dt: float) -> float: ...
+
+def simulate(scenario: ScenarioArg, controller: str | type[_PythonController] | None = None) -> SimulationResult:
     """Run a scenario as `mrm-ftc simulate` does (bitwise the same numbers), without writing files.
-    controller: None = the scenario's, or a type from controller_types() with its default gains.
-    Raises InputError. Releases the GIL while running."""
+    controller: None = the scenario's, a type from controller_types() with its default gains, or a Python
+    controller class (its defaults, or the gains of the scenario's `type: python` block).
+    Raises InputError. Releases the GIL while running (a Python controller takes it for each call)."""
 
 def campaign(file: str | PathLike[str], workers: int | None = None, out: str | PathLike[str] | None = None,
-             resume: bool = False, figures: bool = True) -> dict[str, Any]:
+             resume: bool = False, figures: bool = True,
+             controllers: dict[str, type[_PythonController]] | None = None) -> dict[str, Any]:
     """Run a campaign file (docs/campaigns.md); its episode table as a dict of columns in the order of the
     CLI's episodes.csv, ready for pandas.DataFrame: 'episode' (int64 array), 'controller' (list of str), one
     column per grid/vary key path (float64 array, or list of str for words), then per joint j rmse{j},
@@ -52,14 +81,18 @@ def campaign(file: str | PathLike[str], workers: int | None = None, out: str | P
     diverged_at_s (s); NaN where not applicable. workers: threads (None = all cores); the same table for any
     number. Without out, writes no files; with out, does what `mrm-ftc campaign FILE --out OUT [--resume]
     [--no-figures]` does (the same files in OUT, one transaction) and returns the same table. Raises
-    InputError before anything is written. Releases the GIL while running."""
+    InputError before anything is written. Releases the GIL while running.
+    controllers: {name: Class} of Python controllers: the file's `type: python` entry of that name runs Class
+    with its gains; other classes run beside the file's controllers on the same draws (rows named `name`).
+    With them, workers is None or 1 (one thread: the GIL); another number is a ValueError."""
 
 def tune(file: str | PathLike[str], out: str | PathLike[str], workers: int | None = None,
-         figures: bool = True) -> dict[str, Any]:
+         figures: bool = True, controllers: dict[str, type[_PythonController]] | None = None) -> dict[str, Any]:
     """Tune as `mrm-ftc tune FILE --out OUT [--no-figures]` does (docs/tuning.md; the same files in OUT).
     Returns {'file', 'out', 'controllers': {name: {'gains': {gain: value}, 'objectives': [float, ...],
     'evaluations': int}}, 'figures': bool}. workers: threads (None = all cores). Raises InputError before
-    anything runs. Releases the GIL while running."""
+    anything runs. Releases the GIL while running. controllers: {name: Class}, each bound to the file's
+    `type: python` entry of that name (its tune ranges name the class's keyword gains); workers None or 1."""
 
 def reproduce(out: str | PathLike[str], study: str | PathLike[str] | None = None,
               workers: int | None = None) -> dict[str, Any]:
