@@ -142,7 +142,7 @@ def test_a_failing_class_is_a_diverged_row_and_the_campaign_goes_on(tmp_path, ca
     rows = mrm_ftc.campaign(str(campaign_file(tmp_path, episodes=3)), controllers={"bad": cls})
     assert rows["controller"] == ["pd_jtf", "bad"] * 3
     assert list(rows["diverged"]) == [0.0, 1.0] * 3
-    assert np.allclose(rows["diverged_at_s"][1::2], 0.05, atol=1e-4)
+    assert list(rows["diverged_at_s"][1::2]) == [500 * 1e-4] * 3  # the first instant with t >= 0.05 s
     err = capfd.readouterr().err
     if reason:
         assert err.count(reason) == 3, err

@@ -402,6 +402,9 @@ ControllerSpec read_controller_block(const Value& block, int dof, const std::vec
       pv->fail("no preset for the open_loop controller (it has no gains; remove " + pv->key() + ")");
     if (c.type == "plugin" && c.preset != "default")
       pv->fail("only preset default for a plugin (its defaults are its schema's; remove " + pv->key() + ")");
+    if (c.type == "python" && c.preset != "default")
+      pv->fail("only preset default for a Python controller (its defaults are its keyword arguments'; remove " +
+               pv->key() + ")");
   }
 
   // plugin: `library` (a path relative to the file that holds this block) and `name`.
