@@ -197,6 +197,16 @@ def test_names_and_workers(tmp_path):
     assert np.array_equal(rows["rmse_total"][0::2], rows["rmse_total"][1::2])
     with pytest.raises(mrm_ftc.InputError, match='controllers=\\{"mine": Class\\}'):
         mrm_ftc.campaign(str(bound), controllers={"other": example_pd_jtf()})
+    # A plain `python` entry takes the class named python, with the class's defaults (not the base's
+    # nn_itsmc gains).
+    plain = campaign_file(tmp_path, controllers=("pd_jtf", "python"))
+    rows = mrm_ftc.campaign(str(plain), controllers={"python": example_pd_jtf()})
+    assert rows["controller"] == ["pd_jtf", "python"] * 2
+    assert np.array_equal(rows["rmse_total"][0::2], rows["rmse_total"][1::2])
+    # A swept controller.* path has no block to edit in a Python controller.
+    swept = campaign_file(tmp_path, extra="grid:\n  controller.gains.kp: [100.0, 200.0]\n")
+    with pytest.raises(mrm_ftc.InputError, match="a path outside controller"):
+        mrm_ftc.campaign(str(swept), controllers={"pd": example_pd_jtf()})
 
 
 def test_the_cli_refuses_type_python_with_one_line(tmp_path):

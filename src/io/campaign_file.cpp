@@ -311,9 +311,22 @@ void bind_external_controllers(CampaignSpec& spec, const ExternalControllers& ex
     if (k == external.size())
       throw InputError(c.where, "a Python class for this type: python entry, given as controllers={\"" + c.name +
                                     "\": Class} (the entry's name, default python)");
-    bind_external(c.spec, external[k].factory);
+    if (c.block) {
+      bind_external(c.spec, external[k].factory);
+    } else {  // a plain `python`: the base's controller gains are another type's; the class's defaults
+      c.spec = external_controller_spec(external[k].factory, c.where);
+      c.block = true;
+    }
     bound[k] = true;
   }
+  // A python entry is a whole block: a drawn or swept controller.* path would have no block to edit.
+  for (const auto& c : spec.controllers)
+    if (c.spec.external)
+      for (const auto* axes : {&spec.grid, &spec.vary})
+        for (const auto& a : *axes)
+          if (a.path.rfind("controller.", 0) == 0)
+            throw InputError(a.where, "a path outside controller (the Python controller " + c.name +
+                                          " is a whole block; give it its own campaign)");
   for (std::size_t k = 0; k < external.size(); ++k) {
     if (bound[k]) continue;
     const std::string& name = external[k].name;
@@ -324,6 +337,8 @@ void bind_external_controllers(CampaignSpec& spec, const ExternalControllers& ex
         if (a.path.rfind("controller.", 0) == 0)
           throw InputError(a.where, "a path outside controller (the Python controller " + name +
                                         " is a whole block; give it its own campaign)");
+    for (const CampaignController& other : spec.controllers)
+      if (other.name == name) throw InputError(where, "each name once; \"" + name + "\" is given twice");
     CampaignController c;
     c.name = name;
     c.block = true;
