@@ -219,6 +219,259 @@ def arms_findings(out):
     return "\n".join(lines)
 
 
+# ---- docs/controllers.md: the design decisions (scenarios/design/controller_decisions.yaml, a
+# study on scenarios/paper_no_fault.yaml: runs in OUT/no_fault/NAME/) and the paper-against-default
+# table (the paper's study, scenarios/paper_study.yaml: runs in OUT/SCENARIO/CONTROLLER/) ----
+
+_runs = {}
+
+
+def _run(out, scenario, name):
+    key = (out, scenario, name)
+    if key not in _runs:
+        _runs[key] = Run(out, scenario, name)
+    return _runs[key]
+
+
+def _design(out, name):
+    return _run(out, "no_fault", name)
+
+
+def sci(x):
+    """Two significant digits, as docs/controllers.md writes them: 0.28, 12, 1.4e-4, 2.1e3."""
+    if x is None or not math.isfinite(x):
+        return "-"
+    if x == 0:
+        return "0"
+    if 100 <= abs(x) < 1000:
+        return f"{x:.0f}"
+    if 0.01 <= abs(x) < 100:
+        return f"{x:.2g}"
+    m, e = f"{x:.1e}".split("e")
+    return f"{m}e{int(e)}"
+
+
+def _j(values, fmt=sci):
+    """Per-joint values as the doc writes them: a / b / c."""
+    return " / ".join(fmt(v) for v in values)
+
+
+def _pct(x):
+    return "0" if x == 0 else f"{100 * x:.2g}"
+
+
+def _after(r, t0=1.0):
+    return [r.window_rmse(j, t0, r.summary["duration_s"] + 1.0) for j in range(1, r.dof + 1)]
+
+
+def _gain(r, name, j=0):
+    return r.summary["provenance"]["controller"]["gains"][name][j]
+
+
+def _b(r, j=0):
+    """B = 1/(I_m gamma) of joint j+1, from the gains the run recorded (1/(kg m^2))."""
+    return 1.0 / (_gain(r, "rotor_inertia", j) * _gain(r, "gear_ratio", j))
+
+
+def _median(values):
+    v = sorted(values)
+    n = len(v)
+    return v[n // 2] if n % 2 else 0.5 * (v[n // 2 - 1] + v[n // 2])
+
+
+def _quantile(values, q):
+    v = sorted(values)
+    return v[min(len(v) - 1, int(q * (len(v) - 1) + 0.5))]
+
+
+def _rms(values):
+    return math.sqrt(sum(x * x for x in values) / len(values))
+
+
+def _tv(r):
+    return [j["u_total_variation_Nm"] for j in r.summary["joints"]]
+
+
+def _sat(r):
+    return [j["saturated_fraction"] for j in r.summary["joints"]]
+
+
+def _max_abs(r, column):
+    return [max(abs(x) for x in r.column(f"{column}{j}")) for j in range(1, r.dof + 1)]
+
+
+def _at(r, column, j, t):
+    """The value of column j at the written row nearest to t (s)."""
+    ts = r.column("t")
+    k = min(range(len(ts)), key=lambda i: abs(ts[i] - t))
+    return r.column(f"{column}{j}")[k]
+
+
+def controllers_loop_resolution(out):
+    full, manifold = _design(out, "paper_full"), _design(out, "nn_itsmc_paper")
+    return (f"- *Measured* (`scenarios/paper_no_fault.yaml`, `preset: paper`, whole-run RMSE, joints 1–3): "
+            f"`full` {_j(full.rmse())} rad, `manifold` {_j(manifold.rmse())} rad.")
+
+
+def controllers_alpha1(out):
+    paper, dflt = _design(out, "nn_itsmc_paper"), _design(out, "nn_itsmc")
+    rates = []
+    for j in range(1, paper.dof + 1):
+        mu, a1 = _gain(paper, "mu", j - 1), _gain(paper, "alpha1", j - 1)
+        rates.append(_median([mu * abs(c) ** (a1 - 1) for c in paper.column(f"chi{j}") if c != 0.0]))
+    chi = [_median([abs(c) for c in dflt.column(f"chi{j}")]) for j in range(1, dflt.dof + 1)]
+    lines = [f"- *Paper values, measured:* the median of mu \\|chi\\|^(a1−1) over the run is {_j(rates)} 1/s on "
+             f"joints 1–3, a time constant of {_j([1 / x for x in rates])} s. After 1 s the RMSE is still "
+             f"{_j(_after(paper))} rad. With the defaults the median \\|chi\\| is {_j(chi)} rad/s.",
+             "- *Measured, with the other defaults held:* the RMSE after 1 s, joints 1–3, is"]
+    for name, label in (("alpha1_3", "3"), ("alpha1_1", "1"), ("alpha1_2_3", "2/3"), ("nn_itsmc", "1/2 (default)")):
+        lines.append(f"  - alpha1 = {label}: {_j(_after(_design(out, name)))} rad;")
+    lines[-1] = lines[-1][:-1] + "."
+    return "\n".join(lines)
+
+
+def controllers_f_network(out):
+    paper, paper_off = _design(out, "nn_itsmc_paper"), _design(out, "paper_f_off")
+    dflt, off, big = _design(out, "nn_itsmc"), _design(out, "f_off"), _design(out, "xi_f_2500")
+
+    def share(r):
+        return [x / _b(r, j) for j, x in enumerate(_max_abs(r, "f_hat"))]
+
+    def rms_ratio(r):
+        return [_rms(r.column(f"f_hat{j}")) / _b(r, j - 1) / _rms(r.column(f"u{j}")) for j in range(1, r.dof + 1)]
+
+    same = max(abs(a - b) / b for a, b in zip(paper.rmse(), paper_off.rmse()))
+    u_rms = [_rms(paper.column(f"u{j}")) for j in range(1, paper.dof + 1)]
+    ratios = rms_ratio(dflt)
+    return "\n".join([
+        f"- *Paper values, measured:* max \\|F_hat\\|/B, the F network's share of the command, is {_j(share(paper))} "
+        f"N m; the RMS command is {_j(u_rms)} N m. Runs with and without the network (`f_network: false`) differ "
+        f"in RMSE by at most {sci(same)} relative.",
+        f"- *Measured, defaults:* max \\|F_hat\\|/B is {_j(share(dflt))} N m, and its RMS is "
+        f"{100 * min(ratios):.2g}–{100 * max(ratios):.2g} % of the RMS command. Whole-run RMSE with and without "
+        "the network:",
+        "",
+        "  | F network | RMSE joints 1–3 (rad) |",
+        "  |---|---|",
+        f"  | on (default) | {_j(dflt.rmse())} |",
+        f"  | off (`f_network: false`) | {_j(off.rmse())} |",
+        "",
+        f"  xi_f = 2500 gives {_j(big.rmse())} rad."])
+
+
+def _p_rank(r, samples):
+    """Singular values of [Phi_p(|s_k|)] (5 nodes of the run's p layout) over the visited |s|, and
+    how many are above 1 % of the largest; the largest variation of one activation."""
+    import numpy as np
+    out = []
+    for j in range(1, r.dof + 1):
+        lo, hi, b = (_gain(r, n, j - 1) for n in ("p_centre_min", "p_centre_max", "p_width"))
+        centres = np.linspace(lo, hi, 5)
+        x = np.abs(np.array(r.column(f"s{j}")))[samples]
+        phi = np.exp(-(x[:, None] - centres[None, :]) ** 2 / (2 * b * b))
+        sv = np.linalg.svd(phi, compute_uv=False)
+        out.append((int((sv > 0.01 * sv[0]).sum()), sv[1] / sv[0], float((phi.max(0) - phi.min(0)).max())))
+    return out
+
+
+def controllers_p_network(out):
+    paper, dflt = _design(out, "nn_itsmc_paper"), _design(out, "nn_itsmc")
+    layout, unscaled = _design(out, "p_paper_layout"), _design(out, "p_unscaled")
+    abs_s = [[abs(x) for x in dflt.column(f"s{j}")] for j in range(1, dflt.dof + 1)]
+    p99 = [_quantile(a, 0.99) for a in abs_s]
+    smax = [max(a) for a in abs_s]
+    everything = slice(None)
+    rp, rd = _p_rank(paper, everything), _p_rank(dflt, everything)
+    return "\n".join([
+        f"- *Visited input, measured (defaults):* \\|s\\| has a 99th percentile of {_j(p99)} rad/s and a maximum "
+        f"(the start-up) of {_j(smax)} rad/s.",
+        f"- *Paper values, measured:* the largest variation of one activation over the visited \\|s\\| is "
+        f"{_j([x[2] for x in rp], p2)}; the effective rank (singular values of [Phi(\\|s_k\\|)] above 1 % of the "
+        f"largest) is **{_j([x[0] for x in rp], str)}** (the second singular value is {_j([x[1] for x in rp], p2)} "
+        "of the first).",
+        f"- *Measured, defaults:* the effective rank is {_j([x[0] for x in rd], str)}.",
+        f"- *Effect on tracking, measured:* with the paper's layout (and xi_p = 500, other defaults held) the RMSE "
+        f"after 1 s is {_j(_after(layout))} rad; with the default layout it is {_j(_after(dflt))} rad. The default "
+        f"layout *without* the xi_p scaling has a whole-run RMSE of {sci(unscaled.rmse()[1])} rad on joint 2, "
+        f"against {sci(dflt.rmse()[1])} with it."])
+
+
+def controllers_windup(out):
+    paper, dflt = _design(out, "nn_itsmc_paper"), _design(out, "nn_itsmc")
+    growth = [f"{sci(_at(paper, 'p_hat', j, 5.0))} → {sci(_at(paper, 'p_hat', j, 20.0))}" for j in range(1, paper.dof + 1)]
+    lines = [f"*Paper values, no fault, measured:* p_hat reaches {', '.join(growth)} rad/s² on joints 1–3 (5 s → "
+             "20 s). The sgn command chatters between the limits:",
+             "",
+             "| joint | 1 | 2 | 3 |",
+             "|---|---|---|---|",
+             "| time saturated | " + " | ".join(f"{_pct(x)} %" for x in _sat(paper)) + " |",
+             "| TV of u (N m) | " + " | ".join(sci(x) for x in _tv(paper)) + " |"]
+    return "\n".join(lines)
+
+
+def controllers_leakage(out):
+    lines = ["    | leakage (1/s) | time saturated, joints 2 / 3 | TV of u, joint 2 (N m) | RMSE after 1 s, joint 3 (rad) |",
+             "    |---|---|---|---|"]
+    for name, label in (("leakage_0", "0"), ("leakage_0_3", "0.3"), ("nn_itsmc", "1 (default)"), ("leakage_3", "3")):
+        r = _design(out, name)
+        s = _sat(r)
+        lines.append(f"    | {label} | {_pct(s[1])} % / {_pct(s[2])} % | {sci(_tv(r)[1])} | {sci(_after(r)[2])} |")
+    d = _design(out, "nn_itsmc")
+    lines += ["", f"  - Defaults, no fault: saturated {' / '.join(_pct(x) + ' %' for x in _sat(d))}, TV of u "
+              f"{_j(_tv(d))} N m on joints 1–3."]
+    return "\n".join(lines)
+
+
+def controllers_observation4(out):
+    rows = [("nn_itsmc_paper", "nn_itsmc (paper; manifold, sign)"), ("paper_saturation", "nn_itsmc, switching: saturation"),
+            ("paper_p_off", "nn_itsmc, p_network: false"),
+            ("paper_p_eps_off", "nn_itsmc, p_network and eps_adaptation false"),
+            ("paper_full", "nn_itsmc, loop_resolution: full"), ("pd_jtf", "pd_jtf"),
+            ("computed_torque", "computed_torque"), ("pid_smc_paper", "pid_smc (paper, k = 20 rad/s²)"),
+            ("nftsmc_paper", "nftsmc (paper, k = 20 rad/s²)")]
+    lines = ["   | controller | RMSE, joints 1–3 (rad) | saturated (%) | TV of u (N m) |", "   |---|---|---|---|"]
+    for name, label in rows:
+        r = _design(out, name)
+        lines.append(f"   | {label} | {_j(r.rmse())} | {_j(_sat(r), _pct)} | {_j(_tv(r))} |")
+    return "\n".join(lines)
+
+
+def controllers_switching(out):
+    rows = [("pid_smc", "pid_smc, default (117 rad/s², sign)"),
+            ("pid_smc_saturation", "pid_smc, 117 rad/s², saturation (φ = 0.05)"),
+            ("nftsmc", "nftsmc, default (117 rad/s², sign)"),
+            ("nftsmc_saturation", "nftsmc, 117 rad/s², saturation (φ = 1e-3)")]
+    lines = ["| controller | joint 1 | joint 2 | joint 3 |", "|---|---|---|---|"]
+    for name, label in rows:
+        r = _design(out, name)
+        lines.append(f"| {label} | " + " | ".join(f"{sci(e)} / {_pct(s)} % / {sci(v)}" for e, s, v in
+                                                  zip(r.rmse(), _sat(r), _tv(r))) + " |")
+    return "\n".join(lines)
+
+
+def controllers_paper_vs_default(out):
+    """Reads the paper's study (group reproduce): nn_itsmc_paper and nn_itsmc on each scenario."""
+    lines = ["| scenario | gains | RMSE, joints 1 / 2 / 3 | RMSE after 1 s | saturated (%) | TV of u (N m) | max \\|u\\| (N m) |",
+             "|---|---|---|---|---|---|---|"]
+    for sc in ("no_fault", "fault", "fault_physical"):
+        for name, label in (("nn_itsmc_paper", "paper"), ("nn_itsmc", "default")):
+            r = _run(out, sc, name)
+            lines.append(f"| {sc} | {label} | {_j(r.rmse())} | {_j(_after(r))} | {_j(_sat(r), _pct)} | {_j(_tv(r))} | "
+                         f"{_j(_max_abs(r, 'u'))} |")
+    lines.append("")
+    for sc in ("no_fault_joint_side", "fault_joint_side"):
+        d, p = _run(out, sc, "nn_itsmc"), _run(out, sc, "nn_itsmc_paper")
+        lines.append(f"- `{sc}` (the disturbance read on the joint side): RMSE {_j(d.rmse())} rad with the defaults, "
+                     f"{_j(p.rmse())} with the paper's values.")
+    p, d = _run(out, "fault_physical", "nn_itsmc_paper"), _run(out, "fault_physical", "nn_itsmc")
+    lines.append(f"- `fault_physical`, joint 2: the largest eps_hat is {sci(_max_abs(p, 'eps_hat')[1])} rad/s², "
+                 f"\\|Gamma_hat\\| {sci(_max_abs(p, 'gamma_hat')[1])} N m and \\|u\\| {sci(_max_abs(p, 'u')[1])} N m with "
+                 f"the paper's values; {sci(_max_abs(d, 'eps_hat')[1])}, {sci(_max_abs(d, 'gamma_hat')[1])} and "
+                 f"{sci(_max_abs(d, 'u')[1])} with the defaults. The largest \\|I\\| (the surface's integral) with the "
+                 f"defaults: {sci(max(_max_abs(d, 'integral')))} rad/s.")
+    return "\n".join(lines)
+
+
 # ---- the markers ----
 
 def fragment_span(text, name):

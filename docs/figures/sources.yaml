@@ -38,6 +38,14 @@ groups:
       arms_table_ur5_fault_small_disturbance: docs/arms.md
       arms_table_panda_fault_small_disturbance: docs/arms.md
       arms_findings: docs/arms.md
+  controllers:  # docs/controllers.md: the design decisions and engineered defaults of nn_itsmc, the baselines' switching
+    command: "{mrm_ftc} reproduce --study scenarios/design/controller_decisions.yaml --out {out} --jobs 2"
+    ci: true  # 25 runs of 20 s at 10 kHz on mrm3 (about 30 s on 2 busy cores), then about 30 s reading their trajectories
+    numbers:
+      controllers_loop_resolution: docs/controllers.md
+      controllers_alpha1: docs/controllers.md
+      controllers_f_network: docs/controllers.md
+      controllers_p_network: docs/controllers.md
   fair_comparison:  # docs/fair_comparison.md, written by the same command from the same run
     command: "MRM_FTC={mrm_ftc} scripts/fair_comparison.sh {out}"
     ci: false  # the full-budget tunings (one objective, then two): about 30 min on 2 idle cores
