@@ -98,7 +98,7 @@ def simulate(mrm_ftc, scenario, out, extra):
 
 
 class Run:
-    """One run's summary.json and trajectory.csv (every written row)."""
+    """One run's summary.json and trajectory.csv (every written row; columns as lists of float)."""
 
     def __init__(self, out, scenario, controller):
         d = os.path.join(out, scenario, controller)
@@ -107,12 +107,15 @@ class Run:
         with open(os.path.join(d, "trajectory.csv")) as f:
             rows = list(csv.reader(f))
         self.columns = {name: i for i, name in enumerate(rows[0])}
-        self.rows = [[float(x) for x in r] for r in rows[1:]]
+        self.rows = rows[1:]  # text; each column is converted once, when it is read
+        self._column = {}
         self.dof = len(self.summary["joints"])
 
     def column(self, name):
-        i = self.columns[name]
-        return [r[i] for r in self.rows]
+        if name not in self._column:
+            i = self.columns[name]
+            self._column[name] = [float(r[i]) for r in self.rows]
+        return self._column[name]
 
     def rmse(self):
         return [j["rmse_rad"] for j in self.summary["joints"]]
