@@ -260,7 +260,9 @@ def _j(values, fmt=sci):
 
 
 def _pct(x):
-    return "0" if x == 0 else f"{100 * x:.2g}"
+    """A fraction in per cent, two significant digits ("0", "0.62", "29", "100")."""
+    v = 100 * x
+    return "0" if v == 0 else f"{v:.0f}" if v >= 10 else f"{v:.2g}"
 
 
 def _after(r, t0=1.0):
@@ -472,6 +474,114 @@ def controllers_paper_vs_default(out):
                  f"the paper's values; {sci(_max_abs(d, 'eps_hat')[1])}, {sci(_max_abs(d, 'gamma_hat')[1])} and "
                  f"{sci(_max_abs(d, 'u')[1])} with the defaults. The largest \\|I\\| (the surface's integral) with the "
                  f"defaults: {sci(max(_max_abs(d, 'integral')))} rad/s.")
+    return "\n".join(lines)
+
+
+# ---- docs/reproduction.md: the paper's study (group reproduce) and the switching-gain sensitivity
+# (the design study's pid_smc_k150 and nftsmc_k150, group controllers) ----
+
+def _study_table(out, table, level):
+    """A table reproduce wrote (OUT/TABLE.md) without its title and note, its sections at LEVEL."""
+    with open(os.path.join(out, table + ".md")) as f:
+        lines = f.read().splitlines()
+    keep = [("#" * level + " " + line[3:]) if line.startswith("## ") else line
+            for line in lines if not line.startswith("# ") and not line.startswith("Each cell:")]
+    return "\n".join(keep).strip("\n") + "\n"
+
+
+def reproduction_table1(out):
+    return _study_table(out, "table1", 3)
+
+
+def reproduction_joint_side(out):
+    return _study_table(out, "sensitivity_disturbance_side", 4)
+
+
+def reproduction_saturation(out):
+    """The saturated fractions and total variations of the baselines' three readings, no fault."""
+    def spans(names):
+        runs = [_run(out, "no_fault", n) for n in names]
+        sat = [x for r in runs for x in _sat(r)]
+        tv = [x for r in runs for x in _tv(r)]
+        s = _pct(min(sat)) if _pct(min(sat)) == _pct(max(sat)) else f"{_pct(min(sat))}–{_pct(max(sat))}"
+        return f"{s} %", f"{sci(min(tv))}–{sci(max(tv))} N m"
+    nm, dflt, lit = (spans([f"{c}{s}" for c in ("pid_smc", "nftsmc")]) for s in ("_paper_Nm", "", "_paper"))
+    return (f"Without fault, the k = 20 N m rows are saturated {nm[0]} of the time (total variation of u "
+            f"{nm[1]} over 20 s, per joint), the default baselines {dflt[0]} ({dflt[1]}), the literal "
+            f"k = 20 rad/s² rows {lit[0]} ({lit[1]}).")
+
+
+def reproduction_observer(out):
+    """Claim 5: the observer's gap Omega_hat - Upsilon after 2 s, no fault."""
+    lines = ["| Ω̂ − Υ after 2 s (rad/s²) | paper's values | defaults |", "|---|---|---|"]
+    gaps = {}
+    for name in ("nn_itsmc_paper", "nn_itsmc"):
+        r = _run(out, "no_fault", name)
+        t = r.column("t")
+        gaps[name] = [[o - u for ti, o, u in zip(t, r.column(f"omega_hat{j}"), r.column(f"upsilon{j}")) if ti >= 2.0]
+                      for j in range(1, r.dof + 1)]
+    row1 = [f"{sci(_rms(g[0]))} / {sci(max(abs(x) for x in g[0]))}" for g in gaps.values()]
+    row23 = [f"{sci(max(abs(x) for x in g[1]))} / {sci(max(abs(x) for x in g[2]))}" for g in gaps.values()]
+    lines.append(f"| joint 1, RMS / at most | {row1[0]} | {row1[1]} |")
+    lines.append(f"| joints 2 / 3, at most | {row23[0]} | {row23[1]} |")
+    return "\n".join(lines)
+
+
+def reproduction_k150(out):
+    rows = [("pid_smc_k150", "PID-SMC, k_switch = 150"), ("nftsmc_k150", "NFTSMC, k = 150"),
+            ("nn_itsmc_paper", "Proposed (`preset: paper`)"), ("nn_itsmc", "Proposed (defaults)")]
+    lines = ["| controller | RMSE joints 1 / 2 / 3 (rad) | time saturated, joints 1 / 2 / 3 | total variation of u (N m) |",
+             "|---|---|---|---|"]
+    for name, label in rows:
+        r = _design(out, name)
+        lines.append(f"| {label} | {_j(r.rmse())} | {' / '.join(_pct(x) + ' %' for x in _sat(r))} | {_j(_tv(r))} |")
+    return "\n".join(lines)
+
+
+def reproduction_claims(out):
+    """The numbers behind docs/reproduction.md's "Which of the paper's claims hold"."""
+    import yaml
+    with open(os.path.join(HERE, "scenarios", "paper_study.yaml")) as f:
+        published = yaml.safe_load(f)["published"]
+
+    def r(sc, name):
+        return _run(out, sc, name)
+
+    def rng(values):
+        return f"{sci(min(values))}–{sci(max(values))}"
+
+    names = [n for n in os.listdir(os.path.join(out, "no_fault")) if os.path.isdir(os.path.join(out, "no_fault", n))]
+    lit = [x for c in ("pid_smc_paper", "nftsmc_paper") for x in r("no_fault", c).rmse()]
+    side = [x for sc in ("no_fault_joint_side", "fault_joint_side") for n in names for x in r(sc, n).rmse()]
+    paper, dflt = r("no_fault", "nn_itsmc_paper"), r("no_fault", "nn_itsmc")
+    ratio = [a / b for a, b in zip(paper.rmse(), published["no_fault"]["nn_itsmc"])]
+    def order(suffix):
+        side_runs = {c: r("no_fault_joint_side", c + suffix) for c in ("pid_smc", "nftsmc", "nn_itsmc")}
+        return " < ".join(f"{c} ({sci(max(side_runs[c].rmse()))})"
+                          for c in sorted(side_runs, key=lambda c: max(side_runs[c].rmse())))
+    change = max(abs(a / b - 1) for n in names for a, b in zip(r("fault", n).rmse(), r("no_fault", n).rmse()))
+    phys = {n: r("fault_physical", n) for n in names}
+    pp, pd = phys["nn_itsmc_paper"], phys["nn_itsmc"]
+    p_hat = [_at(paper, "p_hat", j, 20.0) for j in range(1, paper.dof + 1)]
+    lines = [
+        f"- (1) no fault, RMSE over the joints: the literal k = 20 rad/s² baselines {rng(lit)} rad; the defaults "
+        f"PID-SMC {rng(r('no_fault', 'pid_smc').rmse())} and NFTSMC {rng(r('no_fault', 'nftsmc').rmse())} rad; "
+        f"every row of the joint-side reading {rng(side)} rad.",
+        f"- (2) the proposed controller, no fault: paper values {_j(paper.rmse())} rad ({_j(ratio)} × the paper's "
+        f"Table 1); defaults {_j(dflt.rmse())} rad, {_j(_after(dflt))} after the first second. Joint-side "
+        f"reading, no fault, by the largest joint RMSE (rad): with the paper's gains {order('_paper')}; with the "
+        f"defaults {order('')}.",
+        f"- (3) paper values, no fault: p_hat at 20 s {_j(p_hat)} rad/s², the command up to {_j(_max_abs(paper, 'u'))} "
+        f"N m, saturated {' / '.join(_pct(x) + ' %' for x in _sat(paper))}; defaults: saturated at most "
+        f"{_pct(max(_sat(dflt)))} %, total variation of u {rng(_tv(dflt))} N m over 20 s.",
+        f"- (4) the faults as Eq. 2 writes them change a run's RMSE by at most {100 * change:.2g} % (any controller, "
+        f"joint). Physical reading: joint 2's RMSE {rng([x.rmse()[1] for x in phys.values()])} rad over the "
+        f"controllers; the proposed controller's joint 1 {sci(pd.rmse()[0])} rad (defaults); joint 3 "
+        f"{sci(pd.rmse()[2])} rad with the defaults, {sci(pp.rmse()[2])} with the paper's values. Paper values: "
+        f"joint 2's eps_hat up to {sci(_max_abs(pp, 'eps_hat')[1])} rad/s², its command up to "
+        f"{sci(_max_abs(pp, 'u')[1])} N m; defaults: eps_hat up to {sci(_max_abs(pd, 'eps_hat')[1])}, the command "
+        f"up to {sci(_max_abs(pd, 'u')[1])} N m.",
+    ]
     return "\n".join(lines)
 
 

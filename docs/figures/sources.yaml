@@ -22,6 +22,11 @@ groups:
       fig4_errors_no_fault_joint_side.png: fig4_errors_no_fault_joint_side.png
     numbers:
       controllers_paper_vs_default: docs/controllers.md  # nn_itsmc_paper against nn_itsmc on each scenario
+      reproduction_table1: docs/reproduction.md
+      reproduction_joint_side: docs/reproduction.md
+      reproduction_saturation: docs/reproduction.md
+      reproduction_observer: docs/reproduction.md
+      reproduction_claims: docs/reproduction.md
   campaign:  # the worked example of docs/campaigns.md
     command: "{mrm_ftc} campaign tests/fixtures/campaigns/fault_robustness.yaml --out {out} --workers 2"
     ci: true  # 40 episodes x 3 controllers of 2 s and 8 figures: about 1 min on 2 cores
@@ -42,7 +47,7 @@ groups:
       arms_findings: docs/arms.md
   controllers:  # docs/controllers.md: the design decisions and engineered defaults of nn_itsmc, the baselines' switching
     command: "{mrm_ftc} reproduce --study scenarios/design/controller_decisions.yaml --out {out} --jobs 2"
-    ci: true  # 25 runs of 20 s at 10 kHz on mrm3 and reading their trajectories: about 1 min on 2 busy cores
+    ci: true  # 27 runs of 20 s at 10 kHz on mrm3 and reading their trajectories: about 1 min on 2 busy cores
     numbers:
       controllers_loop_resolution: docs/controllers.md
       controllers_alpha1: docs/controllers.md
@@ -52,6 +57,7 @@ groups:
       controllers_leakage: docs/controllers.md
       controllers_observation4: docs/controllers.md
       controllers_switching: docs/controllers.md
+      reproduction_k150: docs/reproduction.md
   fair_comparison:  # docs/fair_comparison.md, written by the same command from the same run
     command: "MRM_FTC={mrm_ftc} scripts/fair_comparison.sh {out}"
     ci: false  # the full-budget tunings (one objective, then two): about 30 min on 2 idle cores

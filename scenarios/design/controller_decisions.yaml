@@ -1,7 +1,7 @@
 # The measurements behind docs/controllers.md's design decisions and engineered defaults: the
 # paper's no-fault scenario run with nn_itsmc's paper values, its defaults and one default changed
 # at a time, the ablations of the paper's controller, and the baselines with sign and saturation
-# switching. `mrm-ftc reproduce --study scenarios/design/controller_decisions.yaml --out DIR` runs
+# switching, and docs/reproduction.md's switching-gain sensitivity. `mrm-ftc reproduce --study scenarios/design/controller_decisions.yaml --out DIR` runs
 # it; scripts/doc_numbers.py writes docs/controllers.md's tables from DIR (docs/figures/sources.yaml,
 # group `controllers`). Runs go to DIR/no_fault/NAME/.
 controllers:
@@ -45,6 +45,9 @@ controllers:
   - { type: pid_smc, name: pid_smc_saturation, options: { switching: saturation }, title: "pid_smc, 117 rad/s^2, saturation" }
   - { type: nftsmc, title: "nftsmc, default (117 rad/s^2, sign)" }
   - { type: nftsmc, name: nftsmc_saturation, options: { switching: saturation }, title: "nftsmc, 117 rad/s^2, saturation" }
+  # docs/reproduction.md's switching-gain sensitivity: the gains of scenarios/sensitivity_{pid_smc,nftsmc}_k150.yaml
+  - { type: pid_smc, name: pid_smc_k150, gains: { k_switch: 150 }, title: "pid_smc, k_switch = 150 rad/s^2" }
+  - { type: nftsmc, name: nftsmc_k150, gains: { k: 150 }, title: "nftsmc, k = 150 rad/s^2" }
 tables:
   - { name: decisions_rmse, title: "RMSE on the paper's no-fault scenario (rad)" }
 scenarios:
