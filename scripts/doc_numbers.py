@@ -415,14 +415,14 @@ def controllers_windup(out):
 
 
 def controllers_leakage(out):
-    lines = ["    | leakage (1/s) | time saturated, joints 2 / 3 | TV of u, joint 2 (N m) | RMSE after 1 s, joint 3 (rad) |",
-             "    |---|---|---|---|"]
+    lines = ["| leakage (1/s) | time saturated, joints 2 / 3 | TV of u, joint 2 (N m) | RMSE after 1 s, joint 3 (rad) |",
+             "|---|---|---|---|"]
     for name, label in (("leakage_0", "0"), ("leakage_0_3", "0.3"), ("nn_itsmc", "1 (default)"), ("leakage_3", "3")):
         r = _design(out, name)
         s = _sat(r)
-        lines.append(f"    | {label} | {_pct(s[1])} % / {_pct(s[2])} % | {sci(_tv(r)[1])} | {sci(_after(r)[2])} |")
+        lines.append(f"| {label} | {_pct(s[1])} % / {_pct(s[2])} % | {sci(_tv(r)[1])} | {sci(_after(r)[2])} |")
     d = _design(out, "nn_itsmc")
-    lines += ["", f"  - Defaults, no fault: saturated {' / '.join(_pct(x) + ' %' for x in _sat(d))}, TV of u "
+    lines += ["", f"Defaults, no fault: saturated {' / '.join(_pct(x) + ' %' for x in _sat(d))}, TV of u "
               f"{_j(_tv(d))} N m on joints 1–3."]
     return "\n".join(lines)
 
