@@ -98,20 +98,23 @@ def simulate(mrm_ftc, scenario, out, extra):
 
 
 class Run:
-    """One run's summary.json and trajectory.csv (every written row; columns as lists of float)."""
+    """One run's summary.json and trajectory.csv (every written row; columns as lists of float,
+    the file read when a column is first asked for)."""
 
     def __init__(self, out, scenario, controller):
-        d = os.path.join(out, scenario, controller)
-        with open(os.path.join(d, "summary.json")) as f:
+        self.dir = os.path.join(out, scenario, controller)
+        with open(os.path.join(self.dir, "summary.json")) as f:
             self.summary = json.load(f)
-        with open(os.path.join(d, "trajectory.csv")) as f:
-            rows = list(csv.reader(f))
-        self.columns = {name: i for i, name in enumerate(rows[0])}
-        self.rows = rows[1:]  # text; each column is converted once, when it is read
+        self.rows = None  # text; each column is converted once, when it is read
         self._column = {}
         self.dof = len(self.summary["joints"])
 
     def column(self, name):
+        if self.rows is None:
+            with open(os.path.join(self.dir, "trajectory.csv")) as f:
+                rows = list(csv.reader(f))
+            self.columns = {n: i for i, n in enumerate(rows[0])}
+            self.rows = rows[1:]
         if name not in self._column:
             i = self.columns[name]
             self._column[name] = [float(r[i]) for r in self.rows]
