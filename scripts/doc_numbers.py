@@ -15,6 +15,9 @@ group's output directory and returns the fragment's Markdown.
 Also a group command itself:
   doc_numbers.py arms MRM_FTC OUT    the runs of docs/arms.md (four scenarios x three
                                      controllers, and nn_itsmc with saturation switching)
+  doc_numbers.py mujoco_agreement MRM_FTC OUT
+                                     the MuJoCo plant's agreement test (the build's
+                                     tests/test_mujoco_plant beside MRM_FTC), its report kept
 """
 import csv
 import json
@@ -608,6 +611,38 @@ def render(name, out):
     return fn(out).rstrip("\n") + "\n"
 
 
+# ---- docs/model.md: the MuJoCo plant against ours (tests/mujoco/test_mujoco_plant.cpp) ----
+
+AGREEMENT = re.compile(r"\[ MuJoCo   \] (.*): max \|q_ours - q_mujoco\| = (\S+) rad, "
+                       r"max \|tau_s diff\| = (\S+) N m over (\d+) instants")
+
+
+def mujoco_agreement_run(mrm_ftc, out):
+    test = os.path.join(os.path.dirname(os.path.abspath(mrm_ftc)), "tests", "test_mujoco_plant")
+    if not os.path.exists(test):
+        raise SystemExit(f"doc_numbers: {test} does not exist (the build has no MuJoCo: libmujoco-dev)")
+    os.makedirs(out, exist_ok=True)
+    env = dict(os.environ, MRM_SOURCE_DIR=HERE)
+    r = subprocess.run([test, "--gtest_filter=MujocoPlant.*"], env=env, capture_output=True, text=True)
+    if r.returncode != 0:
+        raise SystemExit(f"doc_numbers: {test} failed ({r.returncode}):\n{r.stdout[-2000:]}")
+    with open(os.path.join(out, "agreement.txt"), "w") as f:
+        f.write(r.stdout)
+
+
+def mujoco_agreement(out):
+    """The table of the agreement test's own report lines (two significant digits)."""
+    with open(os.path.join(out, "agreement.txt")) as f:
+        found = AGREEMENT.findall(f.read())
+    if not found:
+        raise SystemExit("doc_numbers: the agreement test printed no report line")
+    lines = ["| run (both plants, 1 s at 10 kHz) | max \\|q_ours − q_MuJoCo\\| (rad) | max \\|τ_s diff\\| (N m, joint side) |",
+             "|---|---|---|"]
+    for what, q, tau, _ in found:
+        lines.append(f"| {what} | {float(q):.2g} | {float(tau):.2g} |")
+    return "\n".join(lines)
+
+
 def markers_in(text):
     """[(name, group)] of every BEGIN marker in the text."""
     return MARKER.findall(text)
@@ -616,6 +651,9 @@ def markers_in(text):
 def main(argv):
     if len(argv) == 4 and argv[1] == "arms":
         arms_run(argv[2], argv[3])
+        return 0
+    if len(argv) == 4 and argv[1] == "mujoco_agreement":
+        mujoco_agreement_run(argv[2], argv[3])
         return 0
     print(__doc__, file=sys.stderr)
     return 64

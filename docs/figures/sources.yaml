@@ -78,3 +78,8 @@ groups:
       contact_payload_inputs.png: contact_payload_inputs.png
       contact_table_errors.png: contact_table_errors.png
       contact_table_inputs.png: contact_table_inputs.png
+  mujoco_agreement:  # docs/model.md "Agreement": tests/mujoco/test_mujoco_plant's report lines
+    command: "{python} scripts/doc_numbers.py mujoco_agreement {mrm_ftc} {out}"
+    ci: true  # 20 runs of 1 s at 10 kHz on 3 joints: about 2 s
+    numbers:
+      mujoco_agreement: docs/model.md

@@ -1,16 +1,20 @@
 // The MuJoCo plant (plant: {engine: mujoco}, src/mujoco/) against our plant where the two models
 // are the same: the armature model (rotor_coupling: false), viscous friction, no contacts, RK4.
 // The MJCF is export_mjcf's of the robot file; the scenario maps its hinges to the same motors.
-// Open loop, closed loop with the continuous laws (pd_jtf, nn_itsmc with switching: saturation),
-// faults of every type and a disturbance: the same trajectories to 1e-9 rad. A sign-switching
-// law (pid_smc): the per-joint RMSE within 1 %. And the deliberate mismatch: the mapping's gear
-// ratio off by 1 % moves the trajectories far beyond 1e-9 rad (so the agreement check is not
-// one that cannot fail).
+// Open loop, closed loop with the laws whose command is Lipschitz in the state (pd_jtf, nn_itsmc
+// with switching: saturation and the super-twisting term off), faults of every type, a
+// disturbance, our Coulomb/Stribeck friction: the same trajectories to 1e-9 rad. The full
+// nn_itsmc with saturation (its sig^1/2 term is continuous, not Lipschitz) to 1e-7 rad and the
+// RMSE to 1 %; a sign-switching law (pid_smc): the per-joint RMSE within 1 %. And the deliberate
+// mismatches: the mapping's gear ratio off by 1 %, the friction left out of MuJoCo's side, move
+// the trajectories far beyond 1e-9 rad (so the agreement checks are not ones that cannot fail).
+// docs/model.md "Agreement" shows this test's report lines (scripts/doc_numbers.py).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 #include <regex>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -64,20 +68,36 @@ struct Pair {
   mrm::Scenario ours, mujoco;
 };
 
+// `friction`, when given, is our nonlinear friction beyond the fixture's viscous term (e.g.
+// "coulomb: 0.004, stribeck: 0.002"): in our robot file beside `viscous`, and in the MuJoCo
+// plant's module mapping (its viscous part is the exported MJCF's damping) unless
+// `friction_on_mujoco` is false (the deliberate mismatch: MuJoCo's side without it).
 Pair make_pair(const TempDir& dir, const std::string& controller, bool faults, double gear_scale = 1.0,
-               double duration = 1.0, bool every_fault = true, bool keep_armature = false) {
+               double duration = 1.0, bool every_fault = true, bool keep_armature = false,
+               const std::string& friction = "", bool friction_on_mujoco = true) {
   const mrm::Model model = mrm::load_robot_file(kRobot);
   std::string xml = mrm::export_mjcf(model, 1e-4, "RK4");
   if (!keep_armature) xml = std::regex_replace(xml, std::regex("armature=\"[^\"]*\""), "armature=\"0\"");
   dir.write("arm.xml", xml);
   const std::string body = common(controller, faults, duration, every_fault);
   Pair p;
-  p.ours = mrm::load_scenario_text("robot: " + kRobot + "\n" + body, "ours.yaml", dir.path().string());
+  std::string robot = kRobot;
+  if (!friction.empty()) {
+    const std::string text = mrm::test_support::read_file(kRobot);
+    const std::string viscous = "friction: { viscous: 2.0e-4 }";
+    if (text.find(viscous) == std::string::npos)
+      throw std::runtime_error(kRobot + ": no \"" + viscous + "\" to extend");
+    dir.write("robot.yaml", std::regex_replace(text, std::regex("friction: \\{ viscous: 2.0e-4 \\}"),
+                                               "friction: { viscous: 2.0e-4, " + friction + " }"));
+    robot = (dir.path() / "robot.yaml").string();
+  }
+  p.ours = mrm::load_scenario_text("robot: " + robot + "\n" + body, "ours.yaml", dir.path().string());
   std::string plant = "plant:\n  engine: mujoco\n  mjcf: arm.xml\n  modules:\n";
   for (const auto& m : model.modules)
     plant += "    - {joint: " + m.name + ", motor: {rotor_inertia: " + fmt_double(m.rotor_inertia) +
              ", gear_ratio: " + fmt_double(m.gear_ratio * gear_scale) + ", torque_limits: [" +
-             fmt_double(m.rated_torque_min) + ", " + fmt_double(m.rated_torque_max) + "]}}\n";
+             fmt_double(m.rated_torque_min) + ", " + fmt_double(m.rated_torque_max) + "]}" +
+             (!friction.empty() && friction_on_mujoco ? ", friction: {" + friction + "}" : std::string()) + "}\n";
   p.mujoco = mrm::load_scenario_text(plant + body, "mujoco.yaml", dir.path().string());
   return p;
 }
@@ -173,11 +193,15 @@ TEST(MujocoPlant, ExportReadBackAsPlantGivesTheRobotFilesTrajectories) {
   EXPECT_LT(c.max_tau_s, 1e-9);
 }
 
-// nn_itsmc's super-twisting term goes with |s|^(1/2): continuous, but not Lipschitz at s = 0, so
-// a round-off difference of 1e-16 in s near 0 moves the command by ~1e-8 of its scale. Without
-// faults the trajectories agree to 1e-11 rad (the test above); with every fault type (a
-// failing joint sweeps its surface through 0 many times) they part by up to 2.8e-8 rad (measured),
-// so here the bound is 1e-7 rad, and the per-joint RMSE agrees to 1 %.
+// nn_itsmc's super-twisting term k1 sig^1/2(s) (Eq. 27) is continuous but not Lipschitz at
+// s = 0: its slope k1 / (2 |s|^1/2) is unbounded, so near s = 0 the sampled loop expands a
+// difference (measured: a round-off difference in the command grows ~1.7x per period while the
+// surface crosses 0, and settles at ~1e-8 of the command's scale). Without faults the
+// trajectories still agree to 1e-11 rad (the test above); with every fault type (a failing
+// joint sweeps its surface through 0 many times) they part by up to 2.8e-8 rad (measured), so
+// the full law's bound is 1e-7 rad, and the per-joint RMSE agrees to 1 % (docs/model.md,
+// "Agreement"). The 1e-9 agreement with faults is asserted for the Lipschitz part of the law,
+// the next test.
 TEST(MujocoPlant, ClosedLoopNnItsmcSaturationWithFaultsAgrees) {
   const TempDir dir("mujoco_plant");
   const Compared c = run_both(make_pair(dir, "{type: nn_itsmc, options: {switching: saturation}}", true));
@@ -186,6 +210,37 @@ TEST(MujocoPlant, ClosedLoopNnItsmcSaturationWithFaultsAgrees) {
   EXPECT_LT(c.max_q, 1e-7);
   for (std::size_t j = 0; j < c.rmse_ours.size(); ++j)
     EXPECT_LT(std::abs(c.rmse_ours[j] - c.rmse_mujoco[j]), 0.01 * c.rmse_ours[j]) << "joint " << j + 1;
+}
+
+// nn_itsmc with a command Lipschitz in the state (switching: saturation, the super-twisting term
+// off: every other term, the observer, the three networks and eps_hat adapting): every fault
+// type, 1e-9 rad (measured 3.4e-11).
+TEST(MujocoPlant, ClosedLoopNnItsmcLipschitzWithEveryFaultAgreesTo1e9) {
+  const TempDir dir("mujoco_plant");
+  const Compared c =
+      run_both(make_pair(dir, "{type: nn_itsmc, options: {switching: saturation, super_twisting: false}}", true));
+  report("nn_itsmc (switching: saturation, super_twisting: false), faults", c);
+  EXPECT_FALSE(c.diverged);
+  EXPECT_LT(c.max_q, 1e-9);
+}
+
+// Our nonlinear friction (Coulomb and Stribeck, smoothed with tanh) in the module mapping: the
+// MuJoCo plant evaluates it with our friction_torque() in the control callback, not mapped to
+// MuJoCo's frictionloss (a hard Coulomb constraint of another shape), so the trajectories agree
+// as with viscous friction alone; without it on MuJoCo's side they do not.
+TEST(MujocoPlant, OurStribeckFrictionInTheMappingAgrees) {
+  const TempDir dir("mujoco_plant");
+  const std::string friction = "coulomb: 0.004, stribeck: 0.003, stribeck_decay: 20";
+  const Compared open = run_both(make_pair(dir, "open_loop", false, 1.0, 1.0, true, false, friction));
+  report("open loop, Coulomb + Stribeck friction", open);
+  EXPECT_LT(open.max_q, 1e-9);
+  const Compared closed = run_both(make_pair(dir, "{type: pd_jtf}", true, 1.0, 1.0, true, false, friction));
+  report("pd_jtf, faults, Coulomb + Stribeck friction", closed);
+  EXPECT_LT(closed.max_q, 1e-9);
+  const Compared missing =
+      run_both(make_pair(dir, "open_loop", false, 1.0, 1.0, true, false, friction, /*friction_on_mujoco=*/false));
+  report("open loop, Stribeck friction on our side only (the mismatch)", missing);
+  EXPECT_GT(missing.max_q, 1e-6);
 }
 
 // A sign-switching law: one ulp can flip a sign, so the trajectories part by ~1e-7 rad; the
@@ -212,4 +267,8 @@ TEST(MujocoPlant, GearRatioOffByOnePercentIsSeen) {
   const Compared closed = run_both(make_pair(dir, "{type: pd_jtf}", true, 1.01));
   report("pd_jtf, gear ratio 1 % off", closed);
   EXPECT_GT(closed.max_q, 1e-9 * 100);
+  const Compared lipschitz =
+      run_both(make_pair(dir, "{type: nn_itsmc, options: {switching: saturation, super_twisting: false}}", true, 1.01));
+  report("nn_itsmc (super_twisting: false), gear ratio 1 % off", lipschitz);
+  EXPECT_GT(lipschitz.max_q, 1e-9 * 100);
 }
