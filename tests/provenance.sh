@@ -65,6 +65,14 @@ digests_match "sources' sha256 = sha256sum's" own/summary.json
 check "a URDF robot: the URDF is a source" "any(s['path'].endswith('.urdf') for s in j['provenance']['sources'])" \
   ur5/summary.json
 digests_match "URDF robot's sources' sha256 = sha256sum's" ur5/summary.json
+# The resolved modules are on record: one per URDF joint, each link mass the URDF's (the child
+# link's <inertial><mass>), read here from the recorded URDF itself.
+check "a URDF robot: the resolved modules, link masses as the URDF gives them" "
+(lambda urdf: (lambda et: (lambda root: [m['mass'] for m in j['provenance']['robot']['modules']] == [
+   float(root.find(\"link[@name='%s']/inertial/mass\" % root.find(\"joint[@name='%s']/child\" % m['name']).get('link')).get('value'))
+   for m in j['provenance']['robot']['modules']] and len(j['provenance']['robot']['modules']) == 6)(et.parse(urdf).getroot()))(
+   __import__('xml.etree.ElementTree', fromlist=['x'])))(
+ next(s['path'] for s in j['provenance']['sources'] if s['path'].endswith('.urdf')))" ur5/summary.json
 
 # Rerun from the summary alone, from another working directory.
 mkdir -p elsewhere

@@ -229,6 +229,12 @@ Json campaign_provenance(const CampaignSpec& spec) {
           provenance::controller<Json>(resolved_controller(episode_scenario(spec, 0, c)));
   p["controllers"] = std::move(controllers);
   p["controllers_note"] = "as episode 1 ran them; a grid or vary path under controller. changes them per episode";
+  if (spec.episode_count() > 0) {
+    const Scenario first = episode_scenario(spec, 0, 0);
+    p["robot"] = provenance::robot<Json>(first.model);
+    p["robot_note"] = std::string("as episode 1 resolved it; a vary or grid path under robot. changes it per episode") +
+                      (first.plant_engine ? "; links, inertias and gravity are the MJCF's (sources)" : "");
+  }
   return p;
 }
 

@@ -157,6 +157,9 @@ std::string summary_json_text(const RunSummary& s, const Simulator& sim) {
   nlohmann::json p = provenance::program<nlohmann::json>();
   p["sources"] = provenance::sources<nlohmann::json>(sim.scenario().sources);
   p["controller"] = provenance::controller<nlohmann::json>(resolved_controller(sim.scenario()));
+  p["robot"] = provenance::robot<nlohmann::json>(sim.scenario().model);
+  if (sim.scenario().plant_engine)
+    p["robot_note"] = "links, inertias and gravity are the MJCF's (sources); modules hold the mapping's motors";
   j["provenance"] = std::move(p);
   return j.dump(2) + "\n";
 }

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "mrm/core/build_info.hpp"
+#include "mrm/multibody/model.hpp"
 #include "mrm/simulation/controller_spec.hpp"
 #include "mrm/simulation/scenario.hpp"
 
@@ -72,6 +73,45 @@ Json controller(const ControllerSpec& resolved) {
   for (const OptionEntry& o : resolved.options) options[o.name] = o.value;
   c["options"] = std::move(options);
   return c;
+}
+
+// The robot as it resolved (a robot file's, a shipped model's or a URDF's modules with the
+// motors and friction added; the URDF's content hash is in `sources`): {name, gravity (m/s^2),
+// rotor_coupling, modules: [{name, axis, origin (m), mass (kg), com (m), inertia [Ixx, Iyy, Izz,
+// Ixy, Ixz, Iyz] (kg m^2, about the COM, joint frame), rotor_inertia (kg m^2), gear_ratio,
+// torque_limits [min, max] (N m, motor side, rated), friction {viscous, coulomb, stribeck,
+// stribeck_decay, smoothing_velocity} (motor side)}]}, in the units of the robot file.
+template <class Json>
+Json robot(const Model& model) {
+  const auto vec = [](const Eigen::Vector3d& v) { return Json::array({v.x(), v.y(), v.z()}); };
+  Json modules = Json::array();
+  for (const JointModule& m : model.modules) {
+    Json mod = Json::object();
+    mod["name"] = m.name;
+    mod["axis"] = vec(m.axis);
+    mod["origin"] = vec(m.origin);
+    mod["mass"] = m.mass;
+    mod["com"] = vec(m.com);
+    mod["inertia"] = Json::array(
+        {m.inertia(0, 0), m.inertia(1, 1), m.inertia(2, 2), m.inertia(0, 1), m.inertia(0, 2), m.inertia(1, 2)});
+    mod["rotor_inertia"] = m.rotor_inertia;
+    mod["gear_ratio"] = m.gear_ratio;
+    mod["torque_limits"] = Json::array({m.rated_torque_min, m.rated_torque_max});
+    Json f = Json::object();
+    f["viscous"] = m.friction.viscous;
+    f["coulomb"] = m.friction.coulomb;
+    f["stribeck"] = m.friction.stribeck;
+    f["stribeck_decay"] = m.friction.stribeck_decay;
+    f["smoothing_velocity"] = m.friction.smoothing_velocity;
+    mod["friction"] = std::move(f);
+    modules.push_back(std::move(mod));
+  }
+  Json r = Json::object();
+  r["name"] = model.name;
+  r["gravity"] = vec(model.gravity);
+  r["rotor_coupling"] = model.rotor_coupling;
+  r["modules"] = std::move(modules);
+  return r;
 }
 
 // Appends the files of `more` not yet in `into` (by path), keeping the first one's digest.
