@@ -2,9 +2,11 @@
 // and the summary's statistics against the trajectory.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -143,4 +145,42 @@ TEST(Simulate, NoSummaryStatisticIsNullForAnyPeriodCount) {
   for (const auto& joint : json["joints"])
     for (const char* metric : {"max_abs_tau_Nm", "saturated_fraction", "u_total_variation_Nm"})
       EXPECT_TRUE(joint[metric].is_number()) << metric << " in " << json.dump();
+}
+
+// The benchmark's measures in summary.json are the run's own (EpisodeMetrics, tested by hand in
+// test_benchmark_measures), with null where they do not apply and "never" for a recovery that
+// did not happen by the run's end.
+TEST(Simulate, SummaryCarriesTheBenchmarkMeasures) {
+  mrm::Scenario sc = mrm::load_scenario_text(
+      "robot: mrm3\nsimulation: {duration: 0.3, control_period: 1.0e-4}\n"
+      "reference: {q: [\"0.1*sin(t)\", \"0.1*sin(t)\", \"0.1*sin(t)\"]}\n"
+      "controller: {type: pd_jtf}\n"
+      "faults:\n  - {type: loss_of_effectiveness, joint: 2, at: 0.1, fraction: 0.5}\n",
+      "measures.yaml", ".");
+  const mrm::ControllerContext ctx{sc.model, sc.simulation.control_period, sc.reference.given};
+  mrm::Simulator sim(sc, mrm::make_controller(sc.controller, ctx));
+  mrm::RunSummary summary = sim.run(nullptr);
+  auto json = nlohmann::json::parse(mrm::summary_json_text(summary, sim));
+  ASSERT_EQ(json["joints"].size(), 3u);
+  for (std::size_t j = 0; j < 3; ++j) {
+    const mrm::JointStats& js = summary.joints[j];
+    const auto& o = json["joints"][j];
+    ASSERT_TRUE(std::isfinite(js.rmse_after_fault) && !std::isnan(js.recovery_time)) << j;
+    EXPECT_EQ(o["rmse_after_fault_rad"].get<double>(), js.rmse_after_fault) << j;
+    EXPECT_EQ(o["peak_error_after_fault_rad"].get<double>(), js.peak_error_after_fault) << j;
+    if (std::isinf(js.recovery_time))
+      EXPECT_EQ(o["recovery_time_s"], "never") << j;
+    else
+      EXPECT_EQ(o["recovery_time_s"].get<double>(), js.recovery_time) << j;
+    EXPECT_EQ(o["control_effort_N2m2s"].get<double>(), js.control_effort) << j;
+    EXPECT_GT(js.control_effort, 0.0) << j;
+  }
+  summary.joints[0].recovery_time = std::numeric_limits<double>::infinity();
+  summary.joints[2].rmse_after_fault = summary.joints[2].peak_error_after_fault = summary.joints[2].recovery_time =
+      std::numeric_limits<double>::quiet_NaN();
+  json = nlohmann::json::parse(mrm::summary_json_text(summary, sim));
+  EXPECT_EQ(json["joints"][0]["recovery_time_s"], "never");
+  EXPECT_TRUE(json["joints"][2]["rmse_after_fault_rad"].is_null());
+  EXPECT_TRUE(json["joints"][2]["peak_error_after_fault_rad"].is_null());
+  EXPECT_TRUE(json["joints"][2]["recovery_time_s"].is_null());
 }

@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <charconv>
+#include <cmath>
 #include <cstring>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -150,10 +151,23 @@ std::string summary_json_text(const RunSummary& s, const Simulator& sim) {
     o["max_abs_tau_Nm"] = js.max_abs_tau;
     o["saturated_fraction"] = js.saturated_fraction;
     o["u_total_variation_Nm"] = js.u_total_variation;
+    // The benchmark's measures (docs/benchmark.md): null without a fault (or a reference) in the
+    // run; recovery_time_s "never" when |e| is above the threshold at the run's last instant.
+    const auto number_or_null = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
+    o["rmse_after_fault_rad"] = s.has_reference ? number_or_null(js.rmse_after_fault) : nlohmann::json(nullptr);
+    o["peak_error_after_fault_rad"] =
+        s.has_reference ? number_or_null(js.peak_error_after_fault) : nlohmann::json(nullptr);
+    o["recovery_time_s"] = !s.has_reference || std::isnan(js.recovery_time) ? nlohmann::json(nullptr)
+                           : std::isinf(js.recovery_time)                   ? nlohmann::json("never")
+                                                                            : nlohmann::json(js.recovery_time);
+    o["control_effort_N2m2s"] = js.control_effort;
     joints.push_back(o);
   }
   j["joints"] = joints;
-  j["units"] = {{"torques", "motor side, N m"}, {"errors", "rad, e = q - q_ref, every control instant"}};
+  j["units"] = {{"torques", "motor side, N m"},
+                {"errors", "rad, e = q - q_ref, every control instant"},
+                {"control_effort", "N^2 m^2 s, motor side: the integral of u^2"},
+                {"recovery_threshold_rad", kRecoveryThreshold}};
   nlohmann::json p = provenance::program<nlohmann::json>();
   p["sources"] = provenance::sources<nlohmann::json>(sim.scenario().sources);
   p["controller"] = provenance::controller<nlohmann::json>(resolved_controller(sim.scenario()));

@@ -63,7 +63,11 @@ class CsvTrajectoryWriter final : public TrajectorySink {
   std::atomic<bool> ok_{true};
 };
 
-// summary.json: the run's metrics (keys and units in the text), then its provenance block
+// summary.json: the run's metrics (keys and units in the text: per joint rmse_rad,
+// max_abs_error_rad, max_abs_tau_Nm (applied, motor side), saturated_fraction,
+// u_total_variation_Nm, and the benchmark's measures rmse_after_fault_rad,
+// peak_error_after_fault_rad, recovery_time_s (null without a fault, "never" when not recovered
+// by the run's end) and control_effort_N2m2s (motor side)), then its provenance block
 // (mrm/output/provenance.hpp: version, revision, the files read, the controller as resolved).
 std::string summary_json_text(const RunSummary& summary, const Simulator& sim);
 
