@@ -87,6 +87,19 @@ for j in (a,b):
 sys.exit(a!=b)" other/summary.json again/summary.json; then
   ok "--from: summary.json the same (but wall time, provenance and the scenario's path, now absolute)"; else
   bad "--from: summary.json the same"; fi
+# The paper preset's infinite projection bounds (no projection): recorded as "inf", read back.
+cat > paper_preset.yaml <<'EOF2'
+robot: mrm3
+simulation: {duration: 0.2, control_period: 1.0e-4}
+reference: {q: ["0.1*sin(t)", "0.1*sin(t)", "0.1*sin(t)"]}
+controller: {type: nn_itsmc, preset: paper}
+EOF2
+"$cli" simulate paper_preset.yaml --out paper > /dev/null || bad "simulate preset paper ran"
+check "an infinite gain (the paper preset's w_f_max) is recorded as \"inf\", not null" \
+  "j['provenance']['controller']['gains']['w_f_max'] == ['inf']*3" paper/summary.json
+"$cli" simulate --from paper/summary.json --out paper_again > /dev/null 2> err.txt || bad "--from with inf gains ran: $(cat err.txt)"
+if cmp -s paper/trajectory.csv paper_again/trajectory.csv; then ok "--from with inf gains: trajectory.csv bitwise the same"
+else bad "--from with inf gains: trajectory.csv bitwise the same"; fi
 echo "# edited" >> k150.yaml
 "$cli" simulate --from own/summary.json --out changed > out.txt 2> err.txt; rc=$?
 if [[ $rc -eq 2 && $(wc -l < err.txt) -eq 1 && ! -e changed ]] && grep -q "k150.yaml has changed since" err.txt; then

@@ -4,6 +4,7 @@
 // joint, every option), so the new run repeats the recorded one bitwise.
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -65,10 +66,17 @@ ControllerSpec controller_of(const Json& c, const std::string& file) {
   for (const auto& [name, values] :
        require(c, file, key + ".gains", "gains", Json::value_t::object, "a map of gains").items()) {
     GainEntry g{name, {}, SourceLocation{file, 0, key + ".gains." + name}};
-    if (!values.is_array()) throw InputError(g.where, "one number per joint; got " + values.dump());
+    const std::string expected = "one number per joint (or \"inf\" / \"-inf\"); got ";
+    if (!values.is_array()) throw InputError(g.where, expected + values.dump());
     for (const Json& v : values) {
-      if (!v.is_number()) throw InputError(g.where, "one number per joint; got " + values.dump());
-      g.values.push_back(v.get<double>());
+      if (v == "inf")
+        g.values.push_back(std::numeric_limits<double>::infinity());
+      else if (v == "-inf")
+        g.values.push_back(-std::numeric_limits<double>::infinity());
+      else if (v.is_number())
+        g.values.push_back(v.get<double>());
+      else
+        throw InputError(g.where, expected + values.dump());
     }
     spec.gains.push_back(std::move(g));
   }

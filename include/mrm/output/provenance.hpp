@@ -8,6 +8,7 @@
 // out wall times. A template for either key order of nlohmann's JSON (json sorts keys,
 // ordered_json keeps them); it includes no JSON header itself, so it is usable without nlohmann.
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -66,8 +67,21 @@ Json controller(const ControllerSpec& resolved) {
     c["module_file"] = resolved.library;
     c["module_sha256"] = resolved.library_sha256;
   }
+  // A gain of +-inf (e.g. the paper preset's projection bounds: none) is the string "inf" /
+  // "-inf": JSON has no infinity (nlohmann would write null), and simulate --from reads it back.
   Json gains = Json::object();
-  for (const GainEntry& g : resolved.gains) gains[g.name] = g.values;
+  for (const GainEntry& g : resolved.gains) {
+    Json values = Json::array();
+    for (const double v : g.values) {
+      if (v == std::numeric_limits<double>::infinity())
+        values.push_back("inf");
+      else if (v == -std::numeric_limits<double>::infinity())
+        values.push_back("-inf");
+      else
+        values.push_back(v);
+    }
+    gains[g.name] = std::move(values);
+  }
   c["gains"] = std::move(gains);
   Json options = Json::object();
   for (const OptionEntry& o : resolved.options) options[o.name] = o.value;
