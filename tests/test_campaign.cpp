@@ -219,6 +219,31 @@ TEST(Campaign, StatisticsOfAKnownTable) {
   EXPECT_NE(json.find("\"median\": 4.5"), std::string::npos);
 }
 
+// recovery_time_s: an episode that never recovered (+inf) is counted in "never", not dropped
+// in silence and not in n, the mean or the quantiles.
+TEST(Campaign, NeverRecoveredEpisodesAreCountedApart) {
+  TempDir dir("campaign");
+  short_base(dir);
+  const CampaignSpec spec =
+      load_campaign_file(dir.write("c.yaml", "base: base.yaml\ncontrollers: [pid_smc]\nepisodes: 5\n"));
+  std::vector<EpisodeRow> rows;
+  for (long e = 0; e < 5; ++e) {
+    EpisodeRow r{e, 0, {}};
+    r.metrics.joints.assign(3, JointStats{0, 0, 0, 0, 0, 0});
+    // joint 1 recovers in 0.1, 0.2, 0.3 s and never in episodes 3 and 4
+    r.metrics.joints[0].recovery_time = e < 3 ? 0.1 * static_cast<double>(e + 1) : INFINITY;
+    r.metrics.rmse_total = 1.0;
+    rows.push_back(r);
+  }
+  const auto json = nlohmann::json::parse(summary_json(spec, assemble_result(spec, 3, rows)));
+  const auto& m = json["per_controller"]["pid_smc"]["metrics"]["recovery_time_s1"];
+  EXPECT_EQ(m["n"], 3) << m.dump();
+  EXPECT_EQ(m["never"], 2) << m.dump();
+  EXPECT_NEAR(m["mean"].get<double>(), 0.2, 1e-15);
+  EXPECT_NEAR(m["max"].get<double>(), 0.3, 1e-15);
+  EXPECT_EQ(json["per_controller"]["pid_smc"]["metrics"]["rmse_total"]["never"], 0);
+}
+
 TEST(Campaign, PairsCarryHolmAdjustedPValuesAndTheVerdictUsesThem) {
   TempDir dir("campaign");
   short_base(dir);

@@ -20,6 +20,7 @@ using Json = nlohmann::ordered_json;
 
 struct Stats {
   std::size_t n = 0;
+  std::size_t never = 0;  // episodes whose value is +inf (recovery_time_s: never recovered), not in n
   double mean = NAN, median = NAN, p95 = NAN, cvar90 = NAN, max = NAN;
 };
 
@@ -64,13 +65,20 @@ struct Columns {
 // episodes, every other metric over the episodes that did not diverge (finite values only).
 Stats metric_stats(const CampaignResult& r, const Columns& cols, std::size_t c, std::size_t k) {
   std::vector<double> x;
+  std::size_t never = 0;
   for (const auto& row : r.rows) {
     if (row.controller != c || is_input_failure(row.metrics.diverged_cause)) continue;
     const bool diverged = row.metrics.diverged;
     if (k == cols.diverged || (k == cols.diverged_at) != diverged) continue;
-    if (const double v = metric_value(row.metrics, k); std::isfinite(v)) x.push_back(v);
+    const double v = metric_value(row.metrics, k);
+    if (std::isfinite(v))
+      x.push_back(v);
+    else if (v == INFINITY)
+      ++never;
   }
-  return stats_of(std::move(x));
+  Stats s = stats_of(std::move(x));
+  s.never = never;
+  return s;
 }
 
 // The controller's divergences over the episodes whose inputs stayed finite: an episode whose
@@ -253,7 +261,7 @@ std::string summary_json(const CampaignSpec& spec, const CampaignResult& r) {
       {"metrics",
        "over the episodes that did not diverge (diverged_at_s: over those that did); p95 by linear "
        "interpolation between order statistics; cvar90: the mean of the largest ceil(0.1 n) values; "
-       "recovery_time_s: over the episodes that recovered (inf, never, is left out)"},
+       "recovery_time_s: over the episodes that recovered; never: the episodes that did not (inf), not in n"},
       {"divergence_rate_ci95", "Clopper-Pearson exact 95 % interval"},
       {"pairs",
        "a wins an episode if it did not diverge and b diverged or had a larger rmse_total; ties (both "
@@ -280,6 +288,7 @@ std::string summary_json(const CampaignSpec& spec, const CampaignResult& r) {
       if (k == cols.diverged) continue;
       const Stats s = metric_stats(r, cols, c, k);
       m[cols.names[k]] = {{"n", s.n},
+                          {"never", s.never},
                           {"mean", number(s.mean)},
                           {"median", number(s.median)},
                           {"p95", number(s.p95)},
@@ -352,14 +361,15 @@ std::string summary_md(const CampaignSpec& spec, const CampaignResult& r) {
   }
   for (std::size_t c = 0; c < r.controllers.size(); ++c) {
     md += fmt::format(
-        "\n## {}\n\nOver the episodes that did not diverge (diverged_at_s: those that did).\n\n"
-        "| metric | n | mean | median | p95 | CVaR90 | max |\n|---|---|---|---|---|---|---|\n",
+        "\n## {}\n\nOver the episodes that did not diverge (diverged_at_s: those that did); never: the episodes whose "
+        "value is inf (recovery_time_s: not recovered by the end), not in n.\n\n"
+        "| metric | n | never | mean | median | p95 | CVaR90 | max |\n|---|---|---|---|---|---|---|---|\n",
         r.controllers[c]);
     for (std::size_t k = 0; k < cols.names.size(); ++k) {
       if (k == cols.diverged) continue;
       const Stats s = metric_stats(r, cols, c, k);
-      md += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", cols.names[k], s.n, g4(s.mean), g4(s.median),
-                        g4(s.p95), g4(s.cvar90), g4(s.max));
+      md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", cols.names[k], s.n, s.never, g4(s.mean),
+                        g4(s.median), g4(s.p95), g4(s.cvar90), g4(s.max));
     }
   }
   return md;
