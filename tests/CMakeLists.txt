@@ -238,6 +238,12 @@ if(TARGET mrm_test_plugin AND NOT MRM_ONLY_THREADED_TESTS)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plugin_crash_resume.sh $<TARGET_FILE:mrm-ftc> ${PROJECT_SOURCE_DIR}
                    $<TARGET_FILE:mrm_test_plugin> ${CMAKE_CURRENT_BINARY_DIR}/plugin_crash_resume_scratch)
 endif()
+# campaign --isolate: one crashing episode is its own row (tests/plugin_isolate.sh).
+if(TARGET mrm_test_plugin AND NOT MRM_ONLY_THREADED_TESTS)
+  add_test(NAME plugin_isolate
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plugin_isolate.sh $<TARGET_FILE:mrm-ftc> ${PROJECT_SOURCE_DIR}
+                   $<TARGET_FILE:mrm_test_plugin> ${CMAKE_CURRENT_BINARY_DIR}/plugin_isolate_scratch)
+endif()
 if(TARGET mrm_test_plugin AND NOT MRM_ONLY_THREADED_TESTS)
   add_test(NAME plugin_cli
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plugin_cli.sh $<TARGET_FILE:mrm-ftc> ${PROJECT_SOURCE_DIR}

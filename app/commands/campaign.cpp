@@ -19,16 +19,14 @@ struct CampaignCommand {
   int workers = 0;  // 0: hardware threads (1 per rank under mpirun)
   bool resume = false;
   bool no_figures = false;
+  bool isolate = false;
 };
 
 int run_campaign_command(const CampaignCommand& cmd) {
   const auto start = std::chrono::steady_clock::now();
   MpiSession mpi;
-  CampaignJob job{cmd.file, cmd.out_dir,
-                  cmd.workers > 0  ? cmd.workers
-                  : mpi.size() > 1 ? 1
-                                   : 0,
-                  cmd.resume, !cmd.no_figures};
+  CampaignJob job{cmd.file,   cmd.out_dir,     cmd.workers > 0 ? cmd.workers : mpi.size() > 1 ? 1 : 0,
+                  cmd.resume, !cmd.no_figures, cmd.isolate};
   if (mpi.rank() != 0) {
     // Every rank checks every drawn scenario (the same answer everywhere, no rank waits for
     // another); rank 0 says what is wrong, the others only stop.
@@ -36,6 +34,7 @@ int run_campaign_command(const CampaignCommand& cmd) {
     int dof = 0;
     try {
       spec = load_campaign_file(cmd.file);
+      spec.isolate_plugins = cmd.isolate;
       dof = validate_campaign(spec, job.workers);
     } catch (const InputError&) {
       return 2;
@@ -97,6 +96,9 @@ class Campaign final : public Command {
     c->add_flag("--resume", cmd_.resume,
                 "Continue an interrupted run into the same DIR: only unfinished episodes run again");
     c->add_flag("--no-figures", cmd_.no_figures, "Skip DIR/figures/ (everything else is the same)");
+    c->add_flag("--isolate", cmd_.isolate,
+                "Run each plugin controller's episode in a child process: a plugin that crashes ends its "
+                "own row (diverged, controller_crashed), not the campaign");
     c->footer(
         "Example: mrm-ftc campaign tests/fixtures/campaigns/fault_robustness.yaml --out out/robustness --workers 2\n"
         "Under MPI: mpirun -n 4 mrm-ftc campaign FILE --out DIR (rank 0 writes DIR; as root OpenMPI also wants\n"

@@ -68,7 +68,7 @@ py::dict campaign(const py::object& file, std::optional<int> workers, const std:
   const SourceLocation where{"mrm_ftc", 0, "controllers"};
   if (!out && resume) throw py::value_error("resume: only with out (the journal is beside OUT)");
   if (out) {
-    CampaignJob job{path, fspath(*out).cast<std::string>(), threads, resume, figures, external, where};
+    CampaignJob job{path, fspath(*out).cast<std::string>(), threads, resume, figures, false, external, where};
     CampaignJobResult r;
     {
       py::gil_scoped_release release;

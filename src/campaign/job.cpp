@@ -26,6 +26,7 @@ CampaignJobResult run_campaign_job(const CampaignJob& job, const CampaignJobHook
   out.workers = job.workers > 0 ? job.workers : default_workers();
   out.spec = load_campaign_file(job.file);
   bind_external_controllers(out.spec, job.external, job.external_where);
+  out.spec.isolate_plugins = job.isolate;
   const CampaignSpec& spec = out.spec;
   // Every drawn scenario is checked before anything runs or is written.
   const int dof = validate_campaign(spec, out.workers, hooks.on_check);

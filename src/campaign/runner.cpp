@@ -21,8 +21,14 @@ namespace mrm {
 std::vector<EpisodeRow> run_episode(const CampaignSpec& spec, long episode) {
   std::vector<EpisodeRow> rows;
   rows.reserve(spec.controllers.size());
-  for (std::size_t c = 0; c < spec.controllers.size(); ++c)
-    rows.push_back({episode, c, run_metrics(episode_scenario(spec, episode, c))});
+  for (std::size_t c = 0; c < spec.controllers.size(); ++c) {
+    const Scenario sc = episode_scenario(spec, episode, c);
+    const bool isolate = spec.isolate_plugins && sc.controller.type == "plugin";
+    rows.push_back({episode, c,
+                    isolate ? run_metrics_isolated(
+                                  sc, "episode " + std::to_string(episode) + ", controller " + spec.controllers[c].name)
+                            : run_metrics(sc)});
+  }
   return rows;
 }
 

@@ -207,7 +207,7 @@ std::string episodes_csv(const CampaignSpec& spec, const CampaignResult& r) {
   std::string out = "episode,controller";
   for (const auto& p : r.parameter_columns) out += "," + csv_field(p);
   for (const auto& m : metric_columns(r.dof)) out += "," + m;
-  out += '\n';
+  out += ",diverged_cause\n";  // the cause's word (episode_metrics.hpp) when diverged, else empty
   std::vector<std::string> values;
   for (const auto& row : r.rows) {
     if (row.controller == 0) values = episode_values(spec, row.episode);
@@ -219,6 +219,8 @@ std::string episodes_csv(const CampaignSpec& spec, const CampaignResult& r) {
       out += ',';
       if (!std::isnan(x)) out += fmt_number(x);
     }
+    out += ',';
+    if (row.metrics.diverged) out += divergence_cause_name(row.metrics.diverged_cause);
     out += '\n';
   }
   return out;

@@ -26,6 +26,8 @@ const char* to_string(DivergenceCause cause) noexcept {
       return "the reference gave a non-finite value (not the controller)";
     case DivergenceCause::disturbance_non_finite:
       return "the disturbance gave a non-finite value (not the controller)";
+    case DivergenceCause::controller_crashed:
+      return "the episode's child process died (campaign --isolate: e.g. the plugin crashed)";
   }
   return "";
 }
@@ -50,6 +52,8 @@ const char* divergence_cause_name(DivergenceCause cause) noexcept {
       return "reference_non_finite";
     case DivergenceCause::disturbance_non_finite:
       return "disturbance_non_finite";
+    case DivergenceCause::controller_crashed:
+      return "controller_crashed";
   }
   return "none";
 }

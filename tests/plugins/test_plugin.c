@@ -6,7 +6,9 @@
  * Gains: kp, kd as pd_jtf's; nan_after (s): u = NaN from that time on; allocate (0 or 1): update()
  * mallocs and frees (the real-time test's red case). create() refuses kd > kp ("kd" relation).
  * Environment: MRM_TEST_PLUGIN_CRASH_AT=N aborts the process in the first update of the N-th
- * episode this process runs (counted by joint 0's reset), to test that a campaign survives it. */
+ * episode this process runs (counted by joint 0's reset), to test that a campaign survives it;
+ * MRM_TEST_PLUGIN_SEGV_IF_QREF_ABOVE=X writes through a null pointer (SIGSEGV) in joint 0's first
+ * update with q_ref > X, so that a campaign can make one chosen episode crash (campaign --isolate). */
 #include <math.h>
 #include <stdlib.h>
 
@@ -27,6 +29,7 @@ static const mrm_jc_plugin_info kInfo = {TEST_ABI_VERSION, (uint32_t)sizeof(mrm_
 
 typedef struct state {
   double kp, kd, nan_after, allocate, gear_ratio, B;
+  double segv_above; /* MRM_TEST_PLUGIN_SEGV_IF_QREF_ABOVE, or +inf */
   int joint, crash;
 } state;
 
@@ -53,6 +56,10 @@ mrm_jc_status mrm_jc_plugin_create(const double* gains, const mrm_jc_module* mod
   s->B = 1.0 / (module->rotor_inertia * module->gear_ratio);
   s->joint = module->joint;
   s->crash = 0;
+  {
+    const char* segv = getenv("MRM_TEST_PLUGIN_SEGV_IF_QREF_ABOVE");
+    s->segv_above = segv != NULL ? atof(segv) : INFINITY;
+  }
   *out = s;
   return MRM_JC_OK;
 }
@@ -73,6 +80,7 @@ mrm_jc_status mrm_jc_plugin_update(void* st, const mrm_jc_signals* in, mrm_jc_re
   const state* s = (const state*)st;
   double a;
   if (s->crash) abort();
+  if (s->joint == 0 && in->q_ref > s->segv_above) *(volatile int*)0 = 1; /* SIGSEGV on purpose */
   if (!(isfinite(dt) && dt > 0.0)) return MRM_JC_INVALID_PERIOD;
   if (s->allocate > 0.0) {
     volatile char* p = (volatile char*)malloc(64);

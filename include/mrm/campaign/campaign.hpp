@@ -25,6 +25,14 @@ namespace mrm {
 // is a row with diverged set (and its cause).
 EpisodeMetrics run_metrics(const Scenario& scenario);
 
+// The same in a child process (fork; src/campaign/isolated_run.cpp): the child runs run_metrics
+// and sends the packed row back through a pipe. When the child dies (a signal, e.g. a plugin's
+// segmentation fault) or exits without a whole row, the row is diverged with the cause
+// controller_crashed (diverged_at NaN, every joint metric NaN), and one line on stderr names the
+// run (`what`, e.g. "episode 2, controller mine", episodes.csv's numbering) and the signal. Not for the real-time loop:
+// it forks per run. An exception in the child is rethrown here (as std::runtime_error).
+EpisodeMetrics run_metrics_isolated(const Scenario& scenario, const std::string& what);
+
 struct EpisodeRow {
   long episode = 0;
   std::size_t controller = 0;  // index into CampaignSpec::controllers

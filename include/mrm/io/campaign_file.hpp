@@ -59,6 +59,10 @@ struct CampaignSpec {
   // The base scenario, read and parsed once: every episode is loaded from it (episode_scenario).
   // Null in a spec made in code: each episode then reads the base file.
   std::shared_ptr<const ScenarioSource> base_source;
+  // Not a file key: the command line's `campaign --isolate` (docs/benchmark.md). When set, the runs
+  // of `type: plugin` controllers each run in a child process (fork), so that a plugin that
+  // crashes ends its own row (diverged, cause controller_crashed) and not the campaign.
+  bool isolate_plugins = false;
 
   long grid_points() const;
   long episode_count() const { return grid_points() * episodes_per_point; }

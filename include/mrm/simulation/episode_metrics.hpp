@@ -32,8 +32,11 @@ enum class DivergenceCause : int {
   // keep these episodes apart from the controllers' divergences (docs/campaigns.md).
   reference_non_finite = 7,    // a reference expression (q, dq or ddq) gave NaN or inf
   disturbance_non_finite = 8,  // a disturbance expression gave NaN or inf
+  // The episode ran isolated in a child process (campaign --isolate) and the process died (a
+  // signal, e.g. a plugin's segmentation fault) or exited without its row; diverged_at is NaN.
+  controller_crashed = 9,
 };
-inline constexpr int kDivergenceCauseCount = 9;
+inline constexpr int kDivergenceCauseCount = 10;
 
 // Whether a run stopped because of a scenario input (reference, disturbance) rather than the
 // controller or the plant.
