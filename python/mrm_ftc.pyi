@@ -78,7 +78,8 @@ def campaign(file: str | PathLike[str], workers: int | None = None, out: str | P
     max_abs_e{j} (rad), max_abs_tau{j} (applied, MOTOR side, N m), saturated_fraction{j},
     u_total_variation{j} (MOTOR side, N m), rmse_after_fault{j} (rad), peak_e_after_fault{j} (rad),
     recovery_time_s{j} (s, inf = never), control_effort{j} (N^2 m^2 s), and rmse_total (rad), diverged (0/1),
-    diverged_at_s (s); NaN where not applicable. workers: threads (None = all cores); the same table for any
+    diverged_at_s (s), diverged_cause (list of str: the cause's word, "" when not diverged); NaN where not
+    applicable. workers: threads (None = all cores); the same table for any
     number. Without out, writes no files; with out, does what `mrm-ftc campaign FILE --out OUT [--resume]
     [--no-figures]` does (the same files in OUT, one transaction) and returns the same table. Raises
     InputError before anything is written. Releases the GIL while running.

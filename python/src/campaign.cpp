@@ -143,6 +143,10 @@ py::dict episode_table(const CampaignSpec& spec, const CampaignResult& result) {
     table[py::str(result.parameter_columns[c])] = parameter_column(values, c);
   for (std::size_t m = 0; m < metrics.size(); ++m)
     table[py::str(metrics[m])] = py::array_t<double>(static_cast<py::ssize_t>(rows), metric_values[m].data());
+  py::list cause;  // episodes.csv's diverged_cause: the cause's word when diverged, else ""
+  for (const EpisodeRow& row : result.rows)
+    cause.append(py::str(row.metrics.diverged ? divergence_cause_name(row.metrics.diverged_cause) : ""));
+  table["diverged_cause"] = cause;
   return table;
 }
 
@@ -158,7 +162,8 @@ void bind_campaign(py::module_& m) {
         "saturated_fraction{j}, u_total_variation{j} (MOTOR side, N m), rmse_after_fault{j} (rad),\n"
         "peak_e_after_fault{j} (rad), recovery_time_s{j} (s, inf = never), control_effort{j} (N^2 m^2 s), and "
         "rmse_total\n"
-        "(rad, root-sum-square over the joints), diverged (0/1), diverged_at_s (s); NaN where not applicable.\n"
+        "(rad, root-sum-square over the joints), diverged (0/1), diverged_at_s (s), diverged_cause (list of str, \"\" "
+        "when not diverged); NaN where not applicable.\n"
         "workers: threads (None = all cores); the table is the same for any number. Without out it writes no\n"
         "files; with out it does what `mrm-ftc campaign FILE --out OUT [--resume] [--no-figures]` does (OUT's\n"
         "episodes.csv, summary.json, summary.md, figures/, one transaction; resume goes on from an interrupted\n"
