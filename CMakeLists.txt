@@ -135,7 +135,7 @@ include(GNUInstallDirs)
 set_source_files_properties(src/core/data_dirs.cpp PROPERTIES COMPILE_DEFINITIONS
   "MRM_INSTALLED_DATA_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/mrm\"")
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/mrm)
-foreach(kind models scenarios scripts)
+foreach(kind models scenarios scripts benchmarks)
   file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${kind} ${CMAKE_BINARY_DIR}/share/mrm/${kind} SYMBOLIC)
 endforeach()
 
@@ -158,7 +158,7 @@ add_library(mrm_cli_commands OBJECT app/commands/simulate.cpp app/commands/valid
             app/commands/export_mjcf.cpp app/commands/export_firmware.cpp app/commands/replay.cpp
             app/commands/pil.cpp app/commands/run_scenario.cpp app/commands/reproduce.cpp
             app/commands/campaign.cpp app/commands/progress.cpp app/commands/completion.cpp
-            app/commands/argument_check.cpp app/commands/rerun.cpp)
+            app/commands/argument_check.cpp app/commands/rerun.cpp app/commands/benchmark.cpp)
 target_link_libraries(mrm_cli_commands PUBLIC mrm_experiments CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt
                       PRIVATE mrm_warnings)
 # MPI (optional): `mpirun -n R mrm-ftc campaign ...` spreads a campaign's episodes over R ranks.
@@ -273,7 +273,7 @@ install(EXPORT mrm-mrm-targets NAMESPACE mrm:: DESTINATION ${CMAKE_INSTALL_LIBDI
 install(TARGETS mrm-ftc mrm-ftc-tune RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/mrm DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/mrm/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mrm)
-install(DIRECTORY models scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/mrm)
+install(DIRECTORY models scenarios benchmarks DESTINATION ${CMAKE_INSTALL_DATADIR}/mrm)
 install(PROGRAMS scripts/plot_figures.py scripts/plot_campaign.py scripts/plot_tuning.py DESTINATION ${CMAKE_INSTALL_DATADIR}/mrm/scripts)
 install(FILES scripts/mrm_plot_style.py DESTINATION ${CMAKE_INSTALL_DATADIR}/mrm/scripts)
 install(FILES ${MRM_BASH_COMPLETION} DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions)

@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
       "  mrm-ftc reproduce --out out/reproduction\n"
       "  mrm-ftc campaign tests/fixtures/campaigns/fault_robustness.yaml --out out/robustness\n"
       "  mrm-ftc tune scenarios/fair_comparison/tuning.yaml --out out/tuning\n"
+      "  mrm-ftc benchmark --controller pd_jtf --suite ci --out out/bench\n"
       "  mrm-ftc export-mjcf mrm3 > mrm3.xml\n"
       "  mrm-ftc export-firmware scenarios/paper_fault.yaml --joint 1 --out joint1.h\n"
       "  mrm-ftc pil scenarios/paper_fault.yaml --out out/pil --target m4f\n"
@@ -36,8 +37,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   std::vector<std::pair<std::unique_ptr<Command>, CLI::App*>> commands;
-  for (auto make : {simulate_command, validate_command, export_mjcf_command, export_firmware_command, replay_command,
-                    pil_command, reproduce_command, campaign_command, tune_command, completion_command}) {
+  for (auto make :
+       {simulate_command, validate_command, export_mjcf_command, export_firmware_command, replay_command, pil_command,
+        reproduce_command, campaign_command, tune_command, benchmark_command, completion_command}) {
     std::unique_ptr<Command> c = make();
     CLI::App* sub = c->define(app);
     commands.emplace_back(std::move(c), sub);

@@ -46,3 +46,12 @@ if(CMAKE_C_COMPILER AND MRM_BUILD_TESTS)
                    ${PROJECT_SOURCE_DIR} $<TARGET_FILE:mrm_example_pd_torque_feedback>
                    ${CMAKE_CURRENT_BINARY_DIR}/plugin_campaign_scratch)
 endif()
+# mrm-ftc benchmark on the ci suite with a built-in law, this plugin and a controller file; its bad
+# input (the test plugins of another ABI or a missing symbol among it). Here because the example
+# plugin is defined here (tests/ is configured first).
+if(CMAKE_C_COMPILER AND MRM_BUILD_TESTS AND TARGET mrm_test_plugin AND NOT MRM_ONLY_THREADED_TESTS)
+  add_test(NAME benchmark_cli
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/benchmark_cli.sh $<TARGET_FILE:mrm-ftc> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_BINARY_DIR}/plugins ${CMAKE_CURRENT_BINARY_DIR}/benchmark_cli_scratch)
+  set_tests_properties(benchmark_cli PROPERTIES TIMEOUT 300)
+endif()

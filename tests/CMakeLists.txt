@@ -244,3 +244,14 @@ if(TARGET mrm_test_plugin AND NOT MRM_ONLY_THREADED_TESTS)
                    ${CMAKE_BINARY_DIR}/plugins ${CMAKE_CURRENT_BINARY_DIR}/plugin_cli_scratch)
   set_tests_properties(plugin_cli PROPERTIES TIMEOUT 600)
 endif()
+# The benchmark's committed reference rows (benchmarks/reference/ci) are what the code makes now,
+# bitwise; and the check turns red on an altered row (docs/benchmark.md, "Reference rows").
+if(NOT MRM_ONLY_THREADED_TESTS)
+  add_test(NAME benchmark_reference_ci
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/benchmark_reference_check.sh $<TARGET_FILE:mrm-ftc> ci
+                   ${PROJECT_SOURCE_DIR}/benchmarks/reference/ci ${CMAKE_CURRENT_BINARY_DIR}/benchmark_reference_scratch)
+  add_test(NAME benchmark_reference_ci_red
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/benchmark_reference_red.sh $<TARGET_FILE:mrm-ftc>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/benchmark_reference_red_scratch)
+  set_tests_properties(benchmark_reference_ci benchmark_reference_ci_red PROPERTIES TIMEOUT 300)
+endif()

@@ -70,6 +70,7 @@ std::unique_ptr<Command> pil_command();
 std::unique_ptr<Command> reproduce_command();
 std::unique_ptr<Command> campaign_command();
 std::unique_ptr<Command> tune_command();
+std::unique_ptr<Command> benchmark_command();
 std::unique_ptr<Command> completion_command();
 
 }  // namespace mrm::app

@@ -58,4 +58,92 @@ std::vector<double> holm_adjusted(const std::vector<double>& p) {
   return adjusted;
 }
 
+namespace {
+// Linear interpolation between order statistics (numpy's default, "type 7").
+double quantile_sorted(const std::vector<double>& x, double p) {
+  const double h = (static_cast<double>(x.size()) - 1.0) * p;
+  const auto lo = static_cast<std::size_t>(std::floor(h));
+  const std::size_t hi = std::min(lo + 1, x.size() - 1);
+  return x[lo] + (h - static_cast<double>(lo)) * (x[hi] - x[lo]);
+}
+}  // namespace
+
+SampleStats sample_stats(std::vector<double> x) {
+  SampleStats s;
+  s.n = x.size();
+  if (x.empty()) return s;
+  double sum = 0.0;
+  for (double v : x) sum += v;
+  s.mean = sum / static_cast<double>(x.size());
+  std::sort(x.begin(), x.end());
+  s.median = quantile_sorted(x, 0.5);
+  s.p95 = quantile_sorted(x, 0.95);
+  s.cvar90 = cvar_sorted(x, 0.9);
+  s.max = x.back();
+  return s;
+}
+
+RateInterval clopper_pearson_95(long n, long k) {
+  RateInterval r;
+  if (n <= 0) return r;
+  using B = boost::math::binomial_distribution<double>;
+  const auto nn = static_cast<double>(n), kk = static_cast<double>(k);
+  r.rate = kk / nn;
+  r.lo = k == 0 ? 0.0 : B::find_lower_bound_on_p(nn, kk, 0.025);
+  r.hi = k == n ? 1.0 : B::find_upper_bound_on_p(nn, kk, 0.025);
+  return r;
+}
+
+PairedComparison compare_paired(const std::vector<const EpisodeMetrics*>& a,
+                                const std::vector<const EpisodeMetrics*>& b) {
+  PairedComparison p;
+  std::vector<double> diffs;
+  for (std::size_t e = 0; e < a.size() && e < b.size(); ++e) {
+    const EpisodeMetrics& ra = *a[e];
+    const EpisodeMetrics& rb = *b[e];
+    // An episode whose inputs went non-finite for either says nothing about the controllers.
+    if (is_input_failure(ra.diverged_cause) || is_input_failure(rb.diverged_cause)) continue;
+    const bool da = ra.diverged, db = rb.diverged;
+    const double ta = ra.rmse_total, tb = rb.rmse_total;
+    // A run that diverged loses to one that did not; two that diverged, or equal (or NaN) errors, tie.
+    const bool a_better = !da && (db || ta < tb);
+    const bool b_better = !db && (da || tb < ta);
+    if (a_better)
+      ++p.a_wins;
+    else if (b_better)
+      ++p.b_wins;
+    else
+      ++p.ties;
+    if (!da && !db && ta != tb) diffs.push_back(ta - tb);
+    if (!da && !db) {
+      const double va = ra.u_total_variation(), vb = rb.u_total_variation();
+      p.a_smoother += va < vb;
+      p.b_smoother += vb < va;
+    }
+  }
+  p.smooth_sign_p = sign_test_p(p.a_smoother, p.b_smoother);
+  const long decided = p.a_wins + p.b_wins;
+  if (decided > 0) p.win_rate = static_cast<double>(p.a_wins) / static_cast<double>(decided);
+  p.sign_p = sign_test_p(p.a_wins, p.b_wins);
+  p.wilcoxon_n = static_cast<long>(diffs.size());
+  p.wilcoxon_p = wilcoxon_signed_rank_p(diffs);
+  return p;
+}
+
+void holm_adjust_family(std::vector<PairedComparison*>& family) {
+  std::vector<double> sign, wilcoxon, smooth;
+  for (const PairedComparison* p : family) {
+    sign.push_back(p->sign_p);
+    wilcoxon.push_back(p->wilcoxon_p);
+    smooth.push_back(p->smooth_sign_p);
+  }
+  const std::vector<double> sign_holm = holm_adjusted(sign), wilcoxon_holm = holm_adjusted(wilcoxon),
+                            smooth_holm = holm_adjusted(smooth);
+  for (std::size_t i = 0; i < family.size(); ++i) {
+    family[i]->sign_p_holm = sign_holm[i];
+    family[i]->wilcoxon_p_holm = wilcoxon_holm[i];
+    family[i]->smooth_sign_p_holm = smooth_holm[i];
+  }
+}
+
 }  // namespace mrm

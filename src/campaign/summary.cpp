@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <boost/math/distributions/binomial.hpp>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -18,33 +17,7 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-struct Stats {
-  std::size_t n = 0;
-  double mean = NAN, median = NAN, p95 = NAN, cvar90 = NAN, max = NAN;
-};
-
-// Linear interpolation between order statistics (numpy's default, "type 7").
-double quantile_sorted(const std::vector<double>& x, double p) {
-  const double h = (static_cast<double>(x.size()) - 1.0) * p;
-  const auto lo = static_cast<std::size_t>(std::floor(h));
-  const std::size_t hi = std::min(lo + 1, x.size() - 1);
-  return x[lo] + (h - static_cast<double>(lo)) * (x[hi] - x[lo]);
-}
-
-Stats stats_of(std::vector<double> x) {
-  Stats s;
-  s.n = x.size();
-  if (x.empty()) return s;
-  double sum = 0.0;
-  for (double v : x) sum += v;
-  s.mean = sum / static_cast<double>(x.size());
-  std::sort(x.begin(), x.end());
-  s.median = quantile_sorted(x, 0.5);
-  s.p95 = quantile_sorted(x, 0.95);
-  s.cvar90 = cvar_sorted(x, 0.9);
-  s.max = x.back();
-  return s;
-}
+using Stats = SampleStats;
 
 Json number(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }
 
@@ -70,7 +43,7 @@ Stats metric_stats(const CampaignResult& r, const Columns& cols, std::size_t c, 
     if (k == cols.diverged || (k == cols.diverged_at) != diverged) continue;
     if (const double v = metric_value(row.metrics, k); std::isfinite(v)) x.push_back(v);
   }
-  return stats_of(std::move(x));
+  return sample_stats(std::move(x));
 }
 
 // The controller's divergences over the episodes whose inputs stayed finite: an episode whose
@@ -91,67 +64,24 @@ Divergence divergence(const CampaignResult& r, std::size_t c) {
       ++d.episodes;
       if (row.metrics.diverged) ++d.diverged;
     }
-  if (d.episodes == 0) return d;
-  using B = boost::math::binomial_distribution<double>;
-  const auto n = static_cast<double>(d.episodes), k = static_cast<double>(d.diverged);
-  d.rate = k / n;
-  d.lo = d.diverged == 0 ? 0.0 : B::find_lower_bound_on_p(n, k, 0.025);
-  d.hi = d.diverged == d.episodes ? 1.0 : B::find_upper_bound_on_p(n, k, 0.025);
+  const RateInterval ci = clopper_pearson_95(d.episodes, d.diverged);
+  d.rate = ci.rate;
+  d.lo = ci.lo;
+  d.hi = ci.hi;
   return d;
 }
 
-struct Pair {
+// A pair of controllers (indices into the result's controllers) and their paired comparison.
+struct Pair : PairedComparison {
   std::size_t a = 0, b = 0;
-  long a_wins = 0, b_wins = 0, ties = 0;
-  double win_rate = NAN;                            // a_wins / (a_wins + b_wins)
-  double sign_p = NAN;                              // two-sided exact sign test on the wins
-  long wilcoxon_n = 0;                              // episodes where neither diverged and the totals differ
-  double wilcoxon_p = NAN;                          // two-sided signed-rank test, normal approximation
-  double sign_p_holm = NAN, wilcoxon_p_holm = NAN;  // Holm-adjusted over all the pairs (all_pairs)
-  // Smoothness: the total variation of u summed over the joints, on the episodes where neither
-  // diverged; the smaller is smoother, equal totals tie (left out). A third family of tests.
-  long a_smoother = 0, b_smoother = 0;
-  double smooth_sign_p = NAN, smooth_sign_p_holm = NAN;
 };
 
-// Paired comparison on the total RMSE: a wins an episode when it did not diverge and b diverged
-// or had a larger total; both diverged or equal totals are ties (left out of both tests).
-Pair compare(const CampaignResult& r, std::size_t a, std::size_t b) {
-  Pair p;
-  p.a = a;
-  p.b = b;
+// The rows of controller c in episode order.
+std::vector<const EpisodeMetrics*> rows_of(const CampaignResult& r, std::size_t c) {
+  std::vector<const EpisodeMetrics*> rows;
   const std::size_t nc = r.controllers.size();
-  std::vector<double> diffs;
-  for (long e = 0; e < r.episodes; ++e) {
-    const auto& ra = r.rows[static_cast<std::size_t>(e) * nc + a].metrics;
-    const auto& rb = r.rows[static_cast<std::size_t>(e) * nc + b].metrics;
-    // An episode whose inputs went non-finite for either says nothing about the controllers.
-    if (is_input_failure(ra.diverged_cause) || is_input_failure(rb.diverged_cause)) continue;
-    const bool da = ra.diverged, db = rb.diverged;
-    const double ta = ra.rmse_total, tb = rb.rmse_total;
-    // A run that diverged loses to one that did not; two that diverged, or equal (or NaN) errors, tie.
-    const bool a_better = !da && (db || ta < tb);
-    const bool b_better = !db && (da || tb < ta);
-    if (a_better)
-      ++p.a_wins;
-    else if (b_better)
-      ++p.b_wins;
-    else
-      ++p.ties;
-    if (!da && !db && ta != tb) diffs.push_back(ta - tb);
-    if (!da && !db) {
-      const double va = ra.u_total_variation(), vb = rb.u_total_variation();
-      p.a_smoother += va < vb;
-      p.b_smoother += vb < va;
-    }
-  }
-  p.smooth_sign_p = sign_test_p(p.a_smoother, p.b_smoother);
-  const long decided = p.a_wins + p.b_wins;
-  if (decided > 0) p.win_rate = static_cast<double>(p.a_wins) / static_cast<double>(decided);
-  p.sign_p = sign_test_p(p.a_wins, p.b_wins);
-  p.wilcoxon_n = static_cast<long>(diffs.size());
-  p.wilcoxon_p = wilcoxon_signed_rank_p(diffs);
-  return p;
+  for (long e = 0; e < r.episodes; ++e) rows.push_back(&r.rows[static_cast<std::size_t>(e) * nc + c].metrics);
+  return rows;
 }
 
 // Every pair of controllers, in file order. The sign tests of all pairs are one family, the
@@ -160,20 +90,16 @@ Pair compare(const CampaignResult& r, std::size_t a, std::size_t b) {
 std::vector<Pair> all_pairs(const CampaignResult& r) {
   std::vector<Pair> pairs;
   for (std::size_t a = 0; a < r.controllers.size(); ++a)
-    for (std::size_t b = a + 1; b < r.controllers.size(); ++b) pairs.push_back(compare(r, a, b));
-  std::vector<double> sign, wilcoxon, smooth;
-  for (const Pair& p : pairs) {
-    sign.push_back(p.sign_p);
-    wilcoxon.push_back(p.wilcoxon_p);
-    smooth.push_back(p.smooth_sign_p);
-  }
-  const std::vector<double> sign_holm = holm_adjusted(sign), wilcoxon_holm = holm_adjusted(wilcoxon),
-                            smooth_holm = holm_adjusted(smooth);
-  for (std::size_t i = 0; i < pairs.size(); ++i) {
-    pairs[i].sign_p_holm = sign_holm[i];
-    pairs[i].wilcoxon_p_holm = wilcoxon_holm[i];
-    pairs[i].smooth_sign_p_holm = smooth_holm[i];
-  }
+    for (std::size_t b = a + 1; b < r.controllers.size(); ++b) {
+      Pair p;
+      static_cast<PairedComparison&>(p) = compare_paired(rows_of(r, a), rows_of(r, b));
+      p.a = a;
+      p.b = b;
+      pairs.push_back(p);
+    }
+  std::vector<PairedComparison*> family;
+  for (Pair& p : pairs) family.push_back(&p);
+  holm_adjust_family(family);
   return pairs;
 }
 

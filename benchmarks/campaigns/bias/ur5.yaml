@@ -1,0 +1,16 @@
+# Benchmark fault class "bias" on ur5 (docs/benchmark.md, "The suite"): a constant torque added to one actuator (e.g. a current-sensor offset).
+# The fault is a one-point grid on `faults` (the class's template), its numbers drawn by `vary`;
+# `controllers` are the shipped laws with their default gains (the reference rows; mrm-ftc benchmark
+# replaces them by the submitted controller, on the same draws).
+base: ../../arms/ur5.yaml
+controllers: [nn_itsmc, pid_smc, nftsmc, pd_jtf]
+episodes: 12
+seed: 1103
+grid:
+  faults: [[{type: bias, joint: 1, at: 0.8, torque: 0.1}]]
+vary:
+  faults[0].joint: { choice: [1, 2, 3, 4, 5, 6] }
+  faults[0].at: { uniform: [0.5, 1.0] }                 # s
+  faults[0].torque: { uniform: [-0.3, 0.3] }            # N m, motor side, added to the applied torque
+  parameters.A: { uniform: [0.1, 0.4] }                 # N m, motor side: disturbance amplitude (the paper: 0.3)
+  sensors.noise.q: { log_uniform: [1.0e-6, 1.0e-4] }    # rad, encoder noise
