@@ -221,6 +221,56 @@ def arms_findings(out):
 
 # ---- the markers ----
 
+# ---- docs/benchmark.md: the shipped controllers' scorecards (mrm-ftc benchmark, standard suite) ----
+
+def benchmark_scorecards(out):
+    """From scorecard.json of `mrm-ftc benchmark --controller nn_itsmc --suite standard`: per fault
+    class, every controller's failures and total RMSE (mean / CVaR90) and recovery per arm (all from
+    the committed reference rows but the submitted one, whose rows equal the reference nn_itsmc's);
+    then the proposed law's Holm-adjusted verdicts."""
+    with open(os.path.join(out, "scorecard.json")) as f:
+        card = json.load(f)
+    sub = card["submitted"]["name"]
+    entries = card["entries"]
+    classes = []
+    for e in entries:
+        if e["class"] not in classes:
+            classes.append(e["class"])
+    lines = [f"Suite `{card['suite']}` ({len(entries)} entries), program {card['provenance']['version']} "
+             f"(revision {card['provenance']['revision']}); reference rows of revision "
+             f"{card['provenance']['reference']['revision']}. Cells: failed/episodes; total RMSE mean / CVaR90 (rad); "
+             "recovery time median (s) and, in brackets, the episodes never recovered.", ""]
+    for cls in classes:
+        es = [e for e in entries if e["class"] == cls]
+        lines.append(f"**{cls}**")
+        lines.append("")
+        lines.append("| controller | " + " | ".join(f"{e['arm']} ({e['episodes']} episodes)" for e in es) + " |")
+        lines.append("|---|" + "---|" * len(es))
+        for c in es[0]["controllers"]:
+            if c == sub:
+                continue
+            cells = []
+            for e in es:
+                s = e["controllers"][c]
+                m = s["measures"]
+                rt = m["rmse_total"]
+                cells.append(f"{s['failed']}/{s['episodes']}; {g3(rt['mean'])} / {g3(rt['cvar90'])}; "
+                             f"{g3(m['recovery_time_s']['median'])} [{s['never_recovered']}]")
+            lines.append(f"| {c} | " + " | ".join(cells) + " |")
+        lines.append("")
+    lines.append(f"The proposed law ({sub}, default gains) against each reference controller, sign test "
+                 f"Holm-adjusted over each entry's {len(entries[0]['pairs'])} comparisons (p < 0.05): "
+                 "shown better than / worse than.")
+    lines.append("")
+    lines.append("| class | arm | better than | worse than |")
+    lines.append("|---|---|---|---|")
+    for e in entries:
+        better = [p["b"] for p in e["pairs"] if p["verdict"] == f"{sub} better"]
+        worse = [p["b"] for p in e["pairs"] if p["verdict"] == f"{p['b']} better"]
+        lines.append(f"| {e['class']} | {e['arm']} | {', '.join(better) or '-'} | {', '.join(worse) or '-'} |")
+    return "\n".join(lines)
+
+
 def fragment_span(text, name):
     """(start, end) of the text between NAME's markers (the lines after BEGIN up to END), or None."""
     m = re.search(r"<!-- generated: " + re.escape(name) + r" \(.*?\) -->\n", text)

@@ -28,5 +28,17 @@ for f in $b; do
     status=1
   fi
 done
+# The ci suite's entries are the standard suite's first episodes: its committed rows must be the
+# first lines of the standard suite's (which CI does not rerun), so the two cannot drift apart.
+standard="$committed/../standard"
+if [ "$suite" = ci ] && [ -d "$standard" ]; then
+  for f in $b; do
+    n=$(wc -l < "$committed/$f")
+    if ! cmp -s "$committed/$f" <(head -n "$n" "$standard/$f"); then
+      echo "FAIL: $committed/$f is not the first $n lines of $standard/$f (the standard suite's rows are stale; regenerate them: scripts/benchmark_reference.sh BUILD_DIR)"
+      status=1
+    fi
+  done
+fi
 [ "$status" -eq 0 ] && echo "the committed reference rows of suite $suite are the rows the code makes now ($(echo $b | wc -w) files, bitwise)"
 exit $status

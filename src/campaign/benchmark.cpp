@@ -266,10 +266,12 @@ std::string scorecard_md(const BenchmarkSuite& suite, const SubmittedController&
       "**Paired comparison**: the submitted controller wins an episode when it did not diverge and the other "
       "diverged or had a larger total RMSE (both diverged, or equal: a tie); the exact two-sided **sign test** on "
       "the wins, and the **Wilcoxon signed-rank test** on the total-RMSE differences where neither diverged "
-      "(normal approximation with tie and continuity corrections). Each test kind is one family over the {} "
-      "comparisons of this card (every entry x every reference controller), corrected by **Holm's** step-down "
-      "method; the verdict is the winner when the Holm-adjusted sign test p < {}, otherwise no difference is "
-      "shown.\n",
+      "(normal approximation with tie and continuity corrections). Each entry is one campaign, and its {} comparisons "
+      "(the submitted "
+      "controller against each reference controller) are one family per test kind, corrected by **Holm's** "
+      "step-down method as in a campaign summary; the verdict is the winner when the Holm-adjusted sign test p < "
+      "{}, otherwise no difference is shown. The entries are not corrected for one another: across many entries "
+      "an occasional verdict comes by chance.\n",
       sub.name, suite.name, sub.description, shown(suite.file), suite.entries.size(),
       fmt::format("{}", fmt::join(suite.classes(), ", ")), build_info().version, family_size, kVerdictAlpha);
   md +=
@@ -645,10 +647,16 @@ BenchmarkJobResult run_benchmark(const BenchmarkJob& job, const SubmittedControl
     for (std::size_t c = 1; c < nc; ++c) card.pairs.push_back(compare_paired(by[0], by[c]));
     cards.push_back(std::move(card));
   }
-  std::vector<PairedComparison*> family;
-  for (auto& c : cards)
+  // Each entry's comparisons (the submitted controller against every reference controller) are one
+  // family per test kind, as a campaign summary's pairs are (the entry is one campaign).
+  std::size_t family_size = 0;
+  for (auto& c : cards) {
+    std::vector<PairedComparison*> family;
+    family.reserve(c.pairs.size());
     for (auto& p : c.pairs) family.push_back(&p);
-  holm_adjust_family(family);
+    holm_adjust_family(family);
+    family_size = std::max(family_size, family.size());
+  }
 
   Json j;
   j["suite"] = suite.name;
@@ -660,9 +668,9 @@ BenchmarkJobResult run_benchmark(const BenchmarkJob& job, const SubmittedControl
       "diverged or had a larger rmse_total (both diverged, or equal: a tie); sign_test_p: exact two-sided sign test "
       "on the wins; wilcoxon_p: Wilcoxon signed-rank test on the rmse_total differences where neither diverged "
       "(normal approximation, tie and continuity corrections); *_holm: Holm's step-down adjustment over the family "
-      "of all {} comparisons of this scorecard (each test kind its own family); verdict: the winner when "
-      "sign_test_p_holm < {}",
-      family.size(), kVerdictAlpha);
+      "of one entry's {} comparisons (the submitted controller against each reference controller; each "
+      "test kind its own family, as in a campaign summary); verdict: the winner when sign_test_p_holm < {}",
+      family_size, kVerdictAlpha);
   j["failure_rate"] = "diverged episodes / episodes (input failures left out), Clopper-Pearson exact 95 % interval";
   Json entries = Json::array();
   for (const EntryCard& c : cards) {
@@ -707,7 +715,7 @@ BenchmarkJobResult run_benchmark(const BenchmarkJob& job, const SubmittedControl
   j["provenance"] = std::move(p);
   dir.write_text("scorecard.json", j.dump(2) + "\n");
   dir.write_text("scorecard.md",
-                 scorecard_md(suite, SubmittedController{name, submitted.description, {}}, cards, family.size()));
+                 scorecard_md(suite, SubmittedController{name, submitted.description, {}}, cards, family_size));
   out.figures_written = job.figures && run_figure_script("mrm-ftc benchmark", "plot_benchmark.py", dir.staging_dir());
   dir.commit();
   return out;

@@ -98,6 +98,7 @@ std::vector<Pair> all_pairs(const CampaignResult& r) {
       pairs.push_back(p);
     }
   std::vector<PairedComparison*> family;
+  family.reserve(pairs.size());
   for (Pair& p : pairs) family.push_back(&p);
   holm_adjust_family(family);
   return pairs;

@@ -28,7 +28,7 @@ bool is_word(const std::string& s) {
 }
 
 std::string read_word(const Value& v, const std::string& what) {
-  const std::string s = io::read_string(v, what);
+  std::string s = io::read_string(v, what);
   if (!is_word(s)) v.fail_got(what + " (a word of lower-case letters, digits and _)");
   return s;
 }
@@ -68,7 +68,7 @@ std::string benchmark_suite_file(const std::string& name_or_path) {
       throw InputError(where, "a suite file; " + name_or_path + " is not one");
     return name_or_path;
   }
-  const std::string file = (fs::path(benchmarks_dir()) / "suites" / (name_or_path + ".yaml")).string();
+  std::string file = (fs::path(benchmarks_dir()) / "suites" / (name_or_path + ".yaml")).string();
   if (!is_word(name_or_path) || !fs::is_regular_file(file, ec)) {
     const std::vector<std::string> names = shipped_suites();
     throw InputError(where, "a benchmark suite: " + (names.empty() ? std::string("(none found)") : io::join(names)) +
