@@ -274,7 +274,7 @@ install(TARGETS mrm-ftc mrm-ftc-tune RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
 install(DIRECTORY include/mrm DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/mrm/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mrm)
 install(DIRECTORY models scenarios benchmarks DESTINATION ${CMAKE_INSTALL_DATADIR}/mrm)
-install(PROGRAMS scripts/plot_figures.py scripts/plot_campaign.py scripts/plot_tuning.py DESTINATION ${CMAKE_INSTALL_DATADIR}/mrm/scripts)
+install(PROGRAMS scripts/plot_figures.py scripts/plot_campaign.py scripts/plot_tuning.py scripts/plot_benchmark.py DESTINATION ${CMAKE_INSTALL_DATADIR}/mrm/scripts)
 install(FILES scripts/mrm_plot_style.py DESTINATION ${CMAKE_INSTALL_DATADIR}/mrm/scripts)
 install(FILES ${MRM_BASH_COMPLETION} DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions)
 configure_package_config_file(cmake/mrmConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/mrmConfig.cmake

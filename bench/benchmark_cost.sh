@@ -16,7 +16,7 @@ run() {  # run LABEL ARGS...
   start=$(date +%s.%N)
   "$build/mrm-ftc" benchmark "$@" --workers 2 > "$tmp/out.log" 2>&1
   end=$(date +%s.%N)
-  printf '%-44s %7.1f s   (%s)\n' "$label" "$(echo "$end - $start" | bc)" "$(head -1 "$tmp/out.log" | sed 's/ on 2 worker.*//')" >> "$report"
+  printf '%-44s %7.1f s   (%s)\n' "$label" "$(echo "$end - $start" | bc)" "$(grep "^suite" "$tmp/out.log" | sed 's/ on 2 worker.*//')" >> "$report"
 }
 run "standard suite, reference rows (8 laws)" --reference --suite standard --out "$tmp/ref_standard"
 run "standard suite, one submitted (pd_jtf)" --controller pd_jtf --suite standard --out "$tmp/sub_standard" --no-figures

@@ -44,7 +44,7 @@ completion="$prefix/share/bash-completion/completions/mrm-ftc"
 cmp -s "$completion" <("$cli" completion bash) || fail "the installed completion is not what the installed mrm-ftc generates"
 "$cli" export-mjcf mrm3 | grep -q "<mujoco" || fail "the installed export-mjcf does not find the shipped model mrm3"
 if /usr/bin/python3 -c "import matplotlib, numpy" 2>/dev/null; then
-  /usr/bin/python3 -c "import sys; sys.path.insert(0, '$prefix/share/mrm/scripts'); import plot_figures, plot_campaign, plot_tuning" ||
+  /usr/bin/python3 -c "import sys; sys.path.insert(0, '$prefix/share/mrm/scripts'); import plot_figures, plot_campaign, plot_tuning, plot_benchmark" ||
     fail "the installed figure scripts do not import (is mrm_plot_style.py beside them?)"
 fi
 "$cli" tune no_such_tuning.yaml --out tuned > tune.out 2>&1 && fail "the installed mrm-ftc tuned a missing file"

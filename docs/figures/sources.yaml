@@ -60,7 +60,7 @@ groups:
       contact_table_inputs.png: contact_table_inputs.png
   benchmark:  # docs/benchmark.md "The shipped controllers' scorecards": nn_itsmc on the standard suite
     command: "{mrm_ftc} benchmark --controller nn_itsmc --suite standard --out {out} --workers 2"
-    ci: false  # 528 runs of 2 s on 3, 6 and 7 joints: about 1-2 min on 2 shared cores; the rows it reads are checked by benchmark_reference_ci (ci suite)
+    ci: false  # 264 runs of 2 s on 3, 6 and 7 joints: about 1-2 min on 2 shared cores; the rows it reads are checked by benchmark_reference_ci (ci suite)
     numbers:
       benchmark_scorecards: docs/benchmark.md
     figures:
