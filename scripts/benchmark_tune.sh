@@ -23,5 +23,6 @@ for arm in "${arms[@]}"; do
     # The comment line names the tuning file by the path given above: made relative to the tree.
     sed "1s#$root/##" "$d/tuned.yaml" > "$root/benchmarks/tuned/$arm/$name.yaml"
   done
-  sed "s#$root/##g" "$tmp/$arm/tuning.json" > "$root/benchmarks/tuned/$arm/tuning.json"
+  # Paths relative to the tree, the working directory "." (installed files name no build machine's tree).
+  sed "s#$root/##g; s#\"$root\"#\".\"#g" "$tmp/$arm/tuning.json" > "$root/benchmarks/tuned/$arm/tuning.json"
 done

@@ -104,6 +104,12 @@ for e in card["entries"]:
     assert pair["verdict"] == "no difference shown", pair
     assert set(e["controllers"]) == {name, "nn_itsmc", "pid_smc", "nftsmc", "pd_jtf", "nn_itsmc_tuned",
                                      "pid_smc_tuned", "nftsmc_tuned", "pd_jtf_tuned"}, e["controllers"].keys()
+# The provenance names every reference rows file read, with its SHA-256.
+import hashlib
+srcs = {os.path.basename(s["path"]): s["sha256"] for s in card["provenance"]["sources"]}
+for e in card["entries"]:
+    assert f"{e['id']}.csv" in srcs, f"{e['id']}.csv not in the provenance's sources"
+assert "reference.json" in srcs, "reference.json not in the provenance's sources"
 md = open(f"{d}/scorecard.md").read()
 assert "Holm" in md and "Wilcoxon" in md and "sign test" in md, "the card does not state its tests"
 PY

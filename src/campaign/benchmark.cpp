@@ -123,6 +123,13 @@ bool parse_double(const std::string& s, double& x) {
 }
 
 // ---- reading the committed provenance of the reference rows ----
+std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
 Json read_json_file(const std::string& path) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec))
@@ -560,6 +567,8 @@ BenchmarkJobResult write_benchmark_reference(const BenchmarkJob& job, const Benc
   }
   ref["entries"] = std::move(entries);
   Json p = provenance::program<Json>();
+  // Committed and installed: the working directory as the other paths, relative to the tree (".").
+  p["working_directory"] = shown(p["working_directory"].get<std::string>());
   p["sources"] = provenance::sources<Json>(shown(sources));
   p["workers"] = out.workers;
   ref["provenance"] = std::move(p);
@@ -581,13 +590,17 @@ BenchmarkJobResult run_benchmark(const BenchmarkJob& job, const SubmittedControl
   // Everything is read and checked before DIR is touched: the reference rows, the submitted
   // controller built on every drawn episode of every entry.
   std::vector<ReferenceRows> refs;
+  std::vector<SourceDigest> reference_files;  // the reference rows read and their provenance, with SHA-256
   std::vector<CampaignSpec> specs;
   std::vector<int> dofs;
   for (const BenchmarkEntry& e : suite.entries) {
     const int dof = e.campaign.base_source->load({}).model.dof();
-    refs.push_back(read_reference_rows((fs::path(suite.reference_dir) / (e.id() + ".csv")).string(), e.campaign, dof));
+    const std::string rows_file = (fs::path(suite.reference_dir) / (e.id() + ".csv")).string();
+    refs.push_back(read_reference_rows(rows_file, e.campaign, dof));
     dofs.push_back(dof);
+    reference_files.push_back(SourceDigest{rows_file, sha256_hex(read_bytes(rows_file))});
   }
+  reference_files.push_back(SourceDigest{ref_file, sha256_hex(read_bytes(ref_file))});
   std::string name = submitted.name;
   for (bool clash = true; clash;) {
     clash = false;
@@ -704,6 +717,7 @@ BenchmarkJobResult run_benchmark(const BenchmarkJob& job, const SubmittedControl
     entries.push_back(std::move(je));
   }
   j["entries"] = std::move(entries);
+  provenance::merge_sources(sources, reference_files);
   Json p = provenance::program<Json>();
   p["sources"] = provenance::sources<Json>(shown(sources));
   p["reference"] =
