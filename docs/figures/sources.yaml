@@ -83,3 +83,10 @@ groups:
     ci: true  # 20 runs of 1 s at 10 kHz on 3 joints: about 2 s
     numbers:
       mujoco_agreement: docs/model.md
+  benchmark:  # docs/benchmark.md "The shipped controllers' scorecards": nn_itsmc on the standard suite
+    command: "{mrm_ftc} benchmark --controller nn_itsmc --suite standard --out {out} --workers 2"
+    ci: false  # 264 runs of 2 s on 3, 6 and 7 joints: about 1-2 min on 2 shared cores; the rows it reads are checked by benchmark_reference_ci (ci suite)
+    numbers:
+      benchmark_scorecards: docs/benchmark.md
+    figures:
+      benchmark_loss_of_effectiveness.png: figures/loss_of_effectiveness.png
