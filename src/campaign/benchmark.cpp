@@ -437,19 +437,9 @@ SubmittedController submitted_controller(const std::string& spec) {
   return s;
 }
 
+// episodes.csv's bytes: its last column is diverged_cause (empty when the run did not diverge).
 std::string reference_rows_csv(const CampaignSpec& spec, const CampaignResult& result) {
-  const std::string csv = episodes_csv(spec, result);
-  std::string out;
-  std::size_t start = 0, row = 0;
-  while (start < csv.size()) {
-    const std::size_t end = csv.find('\n', start);
-    out += csv.substr(start, end - start);
-    out += start == 0 ? ",diverged_cause"
-                      : "," + std::string(divergence_cause_name(result.rows[row++].metrics.diverged_cause));
-    out += '\n';
-    start = end + 1;
-  }
-  return out;
+  return episodes_csv(spec, result);
 }
 
 ReferenceRows read_reference_rows(const std::string& file, const CampaignSpec& spec, int dof) {
@@ -511,14 +501,16 @@ ReferenceRows read_reference_rows(const std::string& file, const CampaignSpec& s
         if (col.per_joint) col.set(m, j, x[k++]);
     for (const MetricColumn& col : table)
       if (!col.per_joint) col.set(m, 0, x[k++]);
-    const std::string& cause = f.back();
-    bool known = false;
-    for (int i = 0; i < kDivergenceCauseCount; ++i)
+    const std::string& cause = f.back();  // episodes.csv's: empty when the run did not diverge
+    bool known = cause.empty();
+    for (int i = 1; i < kDivergenceCauseCount && !known; ++i)
       if (cause == divergence_cause_name(static_cast<DivergenceCause>(i))) {
         m.diverged_cause = static_cast<DivergenceCause>(i);
         known = true;
       }
-    if (!known) bad("a divergence cause (none, controller_non_finite, ...); got " + cause);
+    if (!known) bad("a divergence cause (empty, controller_non_finite, ...); got " + cause);
+    if ((m.diverged_cause != DivergenceCause::none) != m.diverged)
+      bad("a divergence cause exactly when diverged is 1; got \"" + cause + "\"");
     r.rows[c].push_back(std::move(m));
   }
   for (std::size_t c = 0; c < r.controllers.size(); ++c)
