@@ -9,6 +9,7 @@
 #include <functional>
 #include <regex>
 #include <sstream>
+#include <string_view>
 #include <utility>
 #include <variant>
 
@@ -165,6 +166,61 @@ void read_fault_fields(const Map& m, int, const std::vector<NamedConstant>&, Tor
   f.limit_max = l[1];
 }
 void read_fault_fields(const Map&, int, const std::vector<NamedConstant>&, ActuatorFailure&) {}
+void read_fault_fields(const Map&, int, const std::vector<NamedConstant>&, StuckActuator&) {}
+
+// A sensor fault's `signal` and the unit its values take.
+SensedSignal read_signal(const Map& m) {
+  const std::string s =
+      io::read_choice(m.require("signal", "one of: q, dq, tau_s (encoder, velocity estimate, joint torque sensor)"),
+                      {"q", "dq", "tau_s"});
+  return s == "q" ? SensedSignal::q : s == "dq" ? SensedSignal::dq : SensedSignal::tau_s;
+}
+std::string unit_of(SensedSignal s) {
+  return s == SensedSignal::q ? "rad" : s == SensedSignal::dq ? "rad/s" : "N m, joint side";
+}
+void read_fault_fields(const Map& m, int, const std::vector<NamedConstant>&, SensorBias& f) {
+  f.signal = read_signal(m);
+  const std::string u = unit_of(f.signal);
+  f.value = io::read_number(m.require("value", "a finite number (" + u + ")"), Range::any, u);
+}
+void read_fault_fields(const Map& m, int, const std::vector<NamedConstant>&, SensorDrift& f) {
+  f.signal = read_signal(m);
+  const std::string u = unit_of(f.signal) + " per s";
+  f.rate = io::read_number(m.require("rate", "a finite number (" + u + ")"), Range::any, u);
+}
+void read_fault_fields(const Map& m, int, const std::vector<NamedConstant>&, SensorGain& f) {
+  f.signal = read_signal(m);
+  f.gain = io::read_number(m.require("gain", "a finite number (the reading's factor, 1 = no error)"));
+}
+void read_fault_fields(const Map& m, int, const std::vector<NamedConstant>&, SensorNoise& f) {
+  f.signal = read_signal(m);
+  const std::string u = unit_of(f.signal);
+  f.std =
+      io::read_number(m.require("std", "a finite number > 0 (" + u + ", a standard deviation)"), Range::positive, u);
+}
+void read_fault_fields(const Map& m, int, const std::vector<NamedConstant>&, SensorDropout& f) {
+  f.signal = read_signal(m);
+}
+void read_fault_fields(const Map& m, int, const std::vector<NamedConstant>&, SensorQuantization& f) {
+  f.signal = read_signal(m);
+  const std::string u = unit_of(f.signal);
+  f.step =
+      io::read_number(m.require("step", "a finite number > 0 (" + u + ", the quantization step)"), Range::positive, u);
+}
+
+// `period` and `duty` of an intermittent fault (the types whose keys include them): both or neither.
+void read_intermittence(const Map& m, FaultSpec& f) {
+  const auto pv = m.get("period");
+  const auto dv = m.get("duty");
+  if (!pv && !dv) return;
+  if (!pv) dv->fail("duty together with period (an intermittent fault: on for duty * period of each period)");
+  if (!dv) pv->fail("period together with duty (an intermittent fault: on for duty * period of each period)");
+  f.period = io::read_number(*pv, Range::positive, "s");
+  const std::string dexp = "a number strictly between 0 and 1 (the on share of each period)";
+  const double d = io::read_number(*dv, Range::any);
+  if (!(d > 0.0 && d < 1.0)) dv->fail_got(dexp);
+  f.duty = d;
+}
 
 // The FaultKind alternative whose `type` is `name` (one of fault_type_names()).
 template <std::size_t I = 0>
@@ -225,6 +281,12 @@ void read_faults(const Map& top, int dof, const std::vector<NamedConstant>& para
     f.at = io::read_number(m.require("at", "a finite number >= 0 (s)"), Range::non_negative, "s");
 
     std::visit([&](auto& k) { read_fault_fields(m, dof, params, k); }, f.kind);
+    std::visit(
+        [&](const auto& k) {
+          if (std::find(k.keys.begin(), k.keys.end(), std::string_view("period")) != k.keys.end())
+            read_intermittence(m, f);
+        },
+        f.kind);
     faults.push_back(std::move(f));
   }
 }

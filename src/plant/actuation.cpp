@@ -11,7 +11,7 @@ namespace mrm {
 
 namespace {
 
-bool active(const FaultSpec& f, double t) noexcept { return t >= f.at; }
+bool active(const FaultSpec& f, double t) noexcept { return fault_active(f, t); }
 
 // One callable from several lambdas, for std::visit: what each fault type does.
 template <class... F>
@@ -22,7 +22,7 @@ template <class... F>
 Overloaded(F...) -> Overloaded<F...>;  // clang before 17 does not deduce an aggregate's arguments
 
 // Stage "actuate": true limits, saturation, actuator faults, applied torque; and phi (Eq. 2).
-void actuate(const PlantModel& pm, PlantData& pd, double t, const Eigen::VectorXd& u) noexcept {
+void actuate(const PlantModel& pm, PlantData& pd, double t, const Eigen::VectorXd& u, bool control_instant) noexcept {
   detail::PlantInternal& in = detail::internal(pd);
   const int n = pm.model.dof();
   for (int i = 0; i < n; ++i) {
@@ -59,6 +59,15 @@ void actuate(const PlantModel& pm, PlantData& pd, double t, const Eigen::VectorX
                    [&](const BiasFault& b) { pd.tau[i] += b.torque * ramp_in(t, f.at, b.ramp); },
                    [&](const ActuatorFailure&) { pd.failed[static_cast<std::size_t>(i)] = 1; },
                    [&](const TorqueLimitsFault&) {},  // applied above, before the saturation
+                   [&](const StuckActuator&) {
+                     if (!in.stuck_locked[k]) {
+                       if (!control_instant) return;  // not locked yet: the torque passes
+                       in.stuck_locked[k] = 1;
+                       in.stuck_value[k] = pd.tau[i];
+                     }
+                     pd.tau[i] = in.stuck_value[k];
+                   },
+                   [&](const auto&) {},  // sensor faults: the sense stage's (Sensors)
                    [&](const AdditiveFault& a) {
                      const auto e = static_cast<std::size_t>(in.fault_expr_index[k]);
                      const double value = detail::eval_memo(in.fault_expr[e], in.fault_memo[e]);
@@ -91,12 +100,21 @@ void disturb(const PlantModel& pm, PlantData& pd) noexcept {
 
 }  // namespace
 
-void plant_actuate(const PlantModel& pm, PlantData& pd, double t, const Eigen::VectorXd& q, const Eigen::VectorXd& dq,
-                   const Eigen::VectorXd& u) noexcept {
+void plant_reset_faults(PlantData& pd) noexcept {
   detail::PlantInternal& in = detail::internal(pd);
+  std::fill(in.stuck_locked.begin(), in.stuck_locked.end(), 0);
+  in.actuation_valid = false;  // the outputs kept may hold a lock's value
+}
+
+void plant_actuate(const PlantModel& pm, PlantData& pd, double t, const Eigen::VectorXd& q, const Eigen::VectorXd& dq,
+                   const Eigen::VectorXd& u, bool control_instant) noexcept {
+  detail::PlantInternal& in = detail::internal(pd);
+  // A control instant may lock a stuck fault: its outputs are computed afresh, and a lock taken
+  // changes what later calls with the same inputs give.
+  if (control_instant && in.has_stuck) in.actuation_valid = false;
   const bool has_expr = !in.disturbance_expr.empty() || !in.fault_expr.empty();
   if (!has_expr && pm.faults.empty()) {  // saturation only: cheaper than any reuse check
-    actuate(pm, pd, t, u);
+    actuate(pm, pd, t, u, control_instant);
     return;
   }
   // The outputs depend on u, t, and on (q, dq) only through expressions that read them.
@@ -113,7 +131,7 @@ void plant_actuate(const PlantModel& pm, PlantData& pd, double t, const Eigen::V
     std::memcpy(in.expr_theta.data(), q.data(), bytes);
     std::memcpy(in.expr_dtheta.data(), dq.data(), bytes);
   }
-  actuate(pm, pd, t, u);
+  actuate(pm, pd, t, u, control_instant);
   disturb(pm, pd);
   pd.d_time = t;
   std::memcpy(in.actuation_u.data(), u.data(), bytes);

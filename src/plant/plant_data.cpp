@@ -89,6 +89,10 @@ PlantData::PlantData(const PlantModel& pm) : dyn(pm.model) {
       in.fault_expr_index.push_back(-1);
     }
   }
+  in.stuck_locked.assign(pm.faults.size(), 0);
+  in.stuck_value.assign(pm.faults.size(), 0.0);
+  in.has_stuck = std::any_of(pm.faults.begin(), pm.faults.end(),
+                             [](const FaultSpec& f) { return std::holds_alternative<StuckActuator>(f.kind); });
   // Whether any expression reads theta or dtheta.
   auto reads_state = [&](const detail::ExpressionMemo& memo) {
     for (const double* p : memo.inputs)

@@ -21,7 +21,7 @@ Simulator::Simulator(const Scenario& scenario, std::unique_ptr<ArmController> co
       plant_{scenario.model, scenario.disturbance, scenario.faults, scenario.parameters},
       pd_(plant_),
       reference_(scenario.reference, scenario.model.dof(), scenario.parameters),
-      sensors_(scenario.sensors, scenario.model.dof()),
+      sensors_(scenario.sensors, scenario.faults, scenario.model.dof()),
       controller_(std::move(controller)),
       n_(scenario.model.dof()),
       dt_(scenario.simulation.control_period) {
@@ -53,7 +53,8 @@ void Simulator::initial_state() {
     x_.dq = dq_ref_;
   }
   if (engine_) engine_->reset(x_);
-  sensors_.reset();  // the noise sequence restarts with the run (a second run() repeats the first)
+  sensors_.reset();         // the noise sequence restarts with the run (a second run() repeats the first)
+  plant_reset_faults(pd_);  // stuck faults lock afresh
   u_.setZero();
   u_prev_.setZero();
   sum_sq_error_.setZero();
@@ -75,7 +76,7 @@ void Simulator::sense() noexcept {
     plant_forward(plant_, pd_, t_, x_.q, x_.dq, u_prev_);
   tau_s_ = pd_.tau_s;
   reference_.evaluate_at_step(k_, dt_, q_ref_, dq_ref_, ddq_ref_);
-  sensors_.measure(x_.q, x_.dq, tau_s_, q_meas_, dq_meas_, tau_s_meas_);
+  sensors_.measure(t_, x_.q, x_.dq, tau_s_, q_meas_, dq_meas_, tau_s_meas_);
 }
 
 ControlStatus Simulator::control() noexcept {
@@ -85,7 +86,7 @@ ControlStatus Simulator::control() noexcept {
 }
 
 void Simulator::actuate() noexcept {
-  plant_actuate(plant_, pd_, t_, x_.q, x_.dq, u_);
+  plant_actuate(plant_, pd_, t_, x_.q, x_.dq, u_, /*control_instant=*/true);
   tau_ = pd_.tau;
   d_ = pd_.d;
 }

@@ -60,8 +60,19 @@ nlohmann::json fault_json(const FaultSpec& f) {
         } else if constexpr (std::is_same_v<K, TorqueLimitsFault>) {
           j["limits"] = {k.limit_min, k.limit_max};
         }
+        if constexpr (requires { k.signal; })
+          j["signal"] = k.signal == SensedSignal::q ? "q" : k.signal == SensedSignal::dq ? "dq" : "tau_s";
+        if constexpr (std::is_same_v<K, SensorBias>) j["value"] = k.value;
+        if constexpr (std::is_same_v<K, SensorDrift>) j["rate"] = k.rate;
+        if constexpr (std::is_same_v<K, SensorGain>) j["gain"] = k.gain;
+        if constexpr (std::is_same_v<K, SensorNoise>) j["std"] = k.std;
+        if constexpr (std::is_same_v<K, SensorQuantization>) j["step"] = k.step;
       },
       f.kind);
+  if (f.period > 0.0) {  // intermittent only: other faults' JSON is as before
+    j["period"] = f.period;
+    j["duty"] = f.duty;
+  }
   return j;
 }
 

@@ -1,10 +1,13 @@
 #pragma once
-// The actuator faults the plant applies (paper Eq. 2 and beyond), as a scenario file gives them.
+// The faults a scenario file gives: the actuator faults the plant applies (paper Eq. 2 and
+// beyond) and the sensor faults on a module's own signals, which only the controller sees.
 //
 // One struct per fault type: `type` is its name in files, `keys` its file keys beside type,
 // joint and at. A new fault is one struct here (added to FaultKind), its reader in
-// src/io/scenario_file.cpp and what it does in the plant's actuate stage (src/plant/actuation.cpp).
+// src/io/scenario_file.cpp and what it does in the plant's actuate stage (src/plant/actuation.cpp)
+// or, for a sensor fault, in the simulator's sense stage (src/simulation/sensors.cpp).
 #include <array>
+#include <cmath>
 #include <string>
 #include <variant>
 
@@ -25,7 +28,7 @@ struct AdditiveFault {
 // tau <- (1 - rho r(t)) tau, r = ramp_in(t, at, ramp): abrupt (ramp 0) or incipient.
 struct LossOfEffectiveness {
   static constexpr const char* type = "loss_of_effectiveness";
-  static constexpr std::array keys{"fraction", "ramp"};
+  static constexpr std::array keys{"fraction", "ramp", "period", "duty"};
   double fraction = 0.0;  // rho in [0, 1]
   double ramp = 0.0;      // s: the time the fault takes to reach its full size (0: at once)
 };
@@ -33,7 +36,7 @@ struct LossOfEffectiveness {
 // A motor-side torque b r(t) added, r = ramp_in(t, at, ramp): abrupt (ramp 0) or incipient.
 struct BiasFault {
   static constexpr const char* type = "bias";
-  static constexpr std::array keys{"torque", "ramp"};
+  static constexpr std::array keys{"torque", "ramp", "period", "duty"};
   double torque = 0.0;  // N m, motor side
   double ramp = 0.0;    // s, as LossOfEffectiveness::ramp
 };
@@ -57,16 +60,106 @@ struct TorqueLimitsFault {
 // The actuator applies no torque at all.
 struct ActuatorFailure {
   static constexpr const char* type = "failure";
+  static constexpr std::array keys{"period", "duty"};
+};
+
+// Lock-in-place: from the first CONTROL INSTANT t_k >= at on, the applied motor-side torque is
+// frozen at the value it has at t_k at this fault's place in the chain (after the saturation at
+// the true limits and the faults listed before it, with the command u_k issued at t_k). Between
+// the onset and that instant the torque passes unchanged. Faults listed after it still act on
+// the frozen value, and the true limits still bound it. Only the simulator's actuate stage is a
+// control instant (plant_actuate's control_instant); the integrator stages, ours or MuJoCo's,
+// see the frozen value.
+struct StuckActuator {
+  static constexpr const char* type = "stuck";
   static constexpr std::array<const char*, 0> keys{};
 };
 
-using FaultKind = std::variant<AdditiveFault, LossOfEffectiveness, BiasFault, TorqueLimitsFault, ActuatorFailure>;
+// The module signal a sensor fault acts on: encoder angle (rad), velocity estimate (rad/s), or
+// joint torque sensor (N m, joint side), as the `sensors.noise` keys name them.
+enum class SensedSignal { q, dq, tau_s };
+
+// Sensor faults: the reading the controller gets is changed; the plant and the metrics keep
+// using the true value. Each acts at every sensor sample t_k >= at (the sense stage), on the
+// reading as the sensor noise, the encoder counts and the sensor faults listed before it left it.
+
+// reading += value (an encoder offset on q; a torque-sensor bias on tau_s).
+struct SensorBias {
+  static constexpr const char* type = "sensor_bias";
+  static constexpr std::array keys{"signal", "value", "period", "duty"};
+  SensedSignal signal = SensedSignal::tau_s;
+  double value = 0.0;  // the signal's unit
+};
+
+// reading += rate (t_k - at): a drift growing linearly from the onset.
+struct SensorDrift {
+  static constexpr const char* type = "sensor_drift";
+  static constexpr std::array keys{"signal", "rate"};
+  SensedSignal signal = SensedSignal::tau_s;
+  double rate = 0.0;  // the signal's unit per s
+};
+
+// reading *= gain: a gain (scale-factor) error, e.g. 0.8 reads 80 %.
+struct SensorGain {
+  static constexpr const char* type = "sensor_gain";
+  static constexpr std::array keys{"signal", "gain", "period", "duty"};
+  SensedSignal signal = SensedSignal::tau_s;
+  double gain = 1.0;
+};
+
+// reading += std * N(0, 1): more noise, drawn from a stream seeded by sensors.seed and the
+// fault's place in the list (the same scenario gives the same draws).
+struct SensorNoise {
+  static constexpr const char* type = "sensor_noise";
+  static constexpr std::array keys{"signal", "std", "period", "duty"};
+  SensedSignal signal = SensedSignal::tau_s;
+  double std = 0.0;  // the signal's unit
+};
+
+// Dropout: the reading is held at its value at the first sensor sample t_k >= at (as this
+// fault receives it) from then on.
+struct SensorDropout {
+  static constexpr const char* type = "sensor_dropout";
+  static constexpr std::array keys{"signal"};
+  SensedSignal signal = SensedSignal::tau_s;
+};
+
+// reading <- step round(reading / step): quantization to multiples of step (e.g. a coarse encoder).
+struct SensorQuantization {
+  static constexpr const char* type = "sensor_quantization";
+  static constexpr std::array keys{"signal", "step"};
+  SensedSignal signal = SensedSignal::q;
+  double step = 0.0;  // the signal's unit, > 0
+};
+
+using FaultKind =
+    std::variant<AdditiveFault, LossOfEffectiveness, BiasFault, TorqueLimitsFault, ActuatorFailure, StuckActuator,
+                 SensorBias, SensorDrift, SensorGain, SensorNoise, SensorDropout, SensorQuantization>;
+
+// True for the fault types that act on a sensor reading (not on the plant).
+inline bool is_sensor_fault(const FaultKind& k) noexcept {
+  return std::holds_alternative<SensorBias>(k) || std::holds_alternative<SensorDrift>(k) ||
+         std::holds_alternative<SensorGain>(k) || std::holds_alternative<SensorNoise>(k) ||
+         std::holds_alternative<SensorDropout>(k) || std::holds_alternative<SensorQuantization>(k);
+}
 
 struct FaultSpec {
   int joint = 0;    // 0-based here (1-based in files)
-  double at = 0.0;  // s; active from the first integrator stage with time >= at
+  double at = 0.0;  // s; active from the first integrator stage (or sensor sample) with time >= at
   FaultKind kind;
   SourceLocation where;
+  // Intermittent (the types whose keys include period and duty): with period > 0 the fault is on
+  // only in the first duty * period of each period from the onset, off in the rest.
+  double period = 0.0;  // s; 0: not intermittent
+  double duty = 1.0;    // in (0, 1)
 };
+
+// Whether fault f acts at time t: t >= at and, if intermittent, t - at within the on part of its
+// period: fmod(t - at, period) < duty * period (on in [at + m period, at + (m + duty) period)).
+inline bool fault_active(const FaultSpec& f, double t) noexcept {
+  if (!(t >= f.at)) return false;
+  if (!(f.period > 0.0)) return true;
+  return std::fmod(t - f.at, f.period) < f.duty * f.period;
+}
 
 }  // namespace mrm

@@ -97,6 +97,13 @@ struct PlantInternal {
   std::vector<int> fault_expr_index;         // per fault: index into fault_expr, or -1
   std::vector<Expression> fault_expr;
   std::vector<ExpressionMemo> disturbance_memo, fault_memo;  // parallel to the two above
+
+  // Per fault (parallel to PlantModel::faults): a stuck fault's lock and its frozen torque
+  // (motor side, N m), set at its first control instant >= at (plant_actuate), cleared by
+  // plant_reset_faults.
+  std::vector<unsigned char> stuck_locked;
+  std::vector<double> stuck_value;
+  bool has_stuck = false;
 };
 
 struct PlantAccess;  // defined in src/plant/internal.hpp
@@ -141,8 +148,15 @@ PlantStatus plant_forward(const PlantModel& pm, PlantData& pd, double t, const E
 
 // Only the actuate and disturb stages at (t, q, dq) with command u: fills the limits, tau_sat,
 // tau, phi and d, without the dynamics (for reporting what the actuators apply at t).
+// control_instant: t is a control instant t_k and u the command u_k issued there (the
+// simulator's actuate stage); a stuck fault active at t and not yet locked locks here at the
+// torque it receives (faults.hpp, StuckActuator). Every other call (integrator stages, ours or an
+// engine's) leaves the locks as they are.
 void plant_actuate(const PlantModel& pm, PlantData& pd, double t, const Eigen::VectorXd& q, const Eigen::VectorXd& dq,
-                   const Eigen::VectorXd& u) noexcept;
+                   const Eigen::VectorXd& u, bool control_instant = false) noexcept;
+
+// Clears the stuck faults' locks (a new run from t = 0); allocates nothing.
+void plant_reset_faults(PlantData& pd) noexcept;
 
 // Advances x from t by h with u held (RK4 or semi-implicit Euler). On return pd holds the
 // outputs of the last stage evaluated (not of the new state).
