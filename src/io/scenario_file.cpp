@@ -213,8 +213,8 @@ void read_intermittence(const Map& m, FaultSpec& f) {
   const auto pv = m.get("period");
   const auto dv = m.get("duty");
   if (!pv && !dv) return;
-  if (!pv) dv->fail("duty together with period (an intermittent fault: on for duty * period of each period)");
-  if (!dv) pv->fail("period together with duty (an intermittent fault: on for duty * period of each period)");
+  if (!pv) dv->fail("only together with period (s): an intermittent fault is on for duty * period of each period");
+  if (!dv) pv->fail("only together with duty: an intermittent fault is on for duty * period of each period");
   f.period = io::read_number(*pv, Range::positive, "s");
   const std::string dexp = "a number strictly between 0 and 1 (the on share of each period)";
   const double d = io::read_number(*dv, Range::any);
