@@ -154,12 +154,21 @@ struct FaultSpec {
   double duty = 1.0;    // in (0, 1)
 };
 
-// Whether fault f acts at time t: t >= at and, if intermittent, t - at within the on part of its
-// period: fmod(t - at, period) < duty * period (on in [at + m period, at + (m + duty) period)).
+// The tolerance, in periods, within which an intermittent fault's switching time counts as
+// reached: with period 0.1 s and a 0.01 s control grid, t = 30 * 0.01 is a switch-on instant
+// although (t - at) / period computes to 1.9999999999999996.
+inline constexpr double kSwitchTolerance = 1e-9;
+
+// Whether fault f acts at time t: t >= at and, if intermittent, in the on part of its period:
+// with x = (t - at) / period and phase = x - floor(x + tol), on iff phase < duty - tol (on in
+// [at + m period, at + (m + duty) period), m = 0, 1, ..., each end taken as reached within
+// tol = kSwitchTolerance periods).
 inline bool fault_active(const FaultSpec& f, double t) noexcept {
   if (!(t >= f.at)) return false;
   if (!(f.period > 0.0)) return true;
-  return std::fmod(t - f.at, f.period) < f.duty * f.period;
+  const double x = (t - f.at) / f.period;
+  const double phase = x - std::floor(x + kSwitchTolerance);
+  return phase < f.duty - kSwitchTolerance;
 }
 
 }  // namespace mrm
