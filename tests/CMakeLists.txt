@@ -87,6 +87,11 @@ if(NOT MRM_ONLY_THREADED_TESTS)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh $<TARGET_FILE:mrm-ftc>
                    ${CMAKE_CURRENT_BINARY_DIR}/cli_bad_input_scratch)
 
+  # The benchmark's fault-class scenarios (scenarios/faults/) validate and run.
+  add_test(NAME fault_class_scenarios
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fault_class_scenarios.sh $<TARGET_FILE:mrm-ftc> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/fault_class_scenarios_scratch)
+
   # The command line as users expect it: --version, unknown commands and options named with a
   # suggestion, files of another kind recognised, the generated bash completion, export-mjcf of a
   # shipped model, reproduce's progress, the quickstart's last step.
