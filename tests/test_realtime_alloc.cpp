@@ -96,6 +96,41 @@ TEST(RealTime, SimulatorStepNeverAllocatesLocksPrintsOrThrows) {
   EXPECT_TRUE(counts.none()) << counts;
 }
 
+// The benchmark's fault classes (stuck, intermittent, every sensor fault) in the step loop: the
+// lock, the on/off test, the readings' faults and their noise streams allocate nothing either.
+// (Named SimulatorStep* so that scripts/check_realtime_tests.sh requires it to fail too.)
+TEST(RealTime, SimulatorStepWithStuckIntermittentAndSensorFaultsNeverAllocates) {
+  Scenario sc = load_scenario_file(std::string(MRM_FIXTURES_DIR) + "/open_loop_viscous.yaml");
+  sc.sensors.dq_noise_std = 1e-3;
+  auto add = [&](FaultKind kind, int joint, double at, double period = 0.0, double duty = 1.0) {
+    FaultSpec f{joint, at, std::move(kind), {}};
+    f.period = period;
+    f.duty = duty;
+    sc.faults.push_back(f);
+  };
+  add(StuckActuator{}, 0, 0.05);
+  add(BiasFault{.torque = 0.01}, 1, 0.02, 0.01, 0.3);
+  add(ActuatorFailure{}, 2, 0.1, 0.02, 0.5);
+  add(SensorBias{.signal = SensedSignal::tau_s, .value = 0.1}, 0, 0.01, 0.02, 0.5);
+  add(SensorDrift{.signal = SensedSignal::tau_s, .rate = 0.5}, 1, 0.01);
+  add(SensorGain{.signal = SensedSignal::tau_s, .gain = 0.8}, 2, 0.01);
+  add(SensorNoise{.signal = SensedSignal::dq, .std = 0.01}, 0, 0.01);
+  add(SensorDropout{.signal = SensedSignal::tau_s}, 2, 0.15);
+  add(SensorQuantization{.signal = SensedSignal::q, .step = 0.001}, 1, 0.01);
+  const auto simulator = make_simulator(sc);
+  Simulator& sim = *simulator;
+  const Eigen::VectorXd u = Eigen::Vector3d(0.01, 0.05, 0.02);
+  int failures = 0;
+  rt::start();
+  for (int pass = 0; pass < 2; ++pass) {
+    sim.reset();
+    for (int k = 0; k < 2000; ++k) failures += sim.step(u) != PlantStatus::ok;
+  }
+  const rt::Counts counts = rt::stop();
+  EXPECT_EQ(failures, 0);
+  EXPECT_TRUE(counts.none()) << counts;
+}
+
 // A campaign episode (load the drawn scenario, build, run every controller with the after-fault
 // statistics sink, keep the row) allocates the same for 500 as for 5000 periods a run.
 TEST(RealTime, CampaignEpisodeAllocationsDoNotGrowWithTheNumberOfSteps) {

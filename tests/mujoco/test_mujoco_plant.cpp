@@ -34,7 +34,8 @@ std::string fmt_double(double x) {
 const std::string kRobot = std::string(MRM_FIXTURES_DIR) + "/robots/mrm3_viscous.yaml";
 
 // What both scenarios share: timing, initial state, reference, disturbance, faults, controller.
-std::string common(const std::string& controller, bool faults, double duration, bool every_fault) {
+std::string common(const std::string& controller, bool faults, double duration, bool every_fault,
+                   const std::string& extra_faults = "") {
   std::string s = "simulation: {duration: " + std::to_string(duration) + ", control_period: 1.0e-4}\n";
   if (controller == "open_loop") {
     s += "initial_state: {q: [0.1, -0.2, 0.3], dq: [0, 0, 0]}\n";
@@ -55,6 +56,7 @@ std::string common(const std::string& controller, bool faults, double duration, 
   if (faults && every_fault)
     s += "  - {type: torque_limits, joint: 2, at: 0.6, limits: [-0.2, 0.25]}\n"
          "  - {type: failure, joint: 3, at: 0.8}\n";
+  if (!extra_faults.empty()) s += (faults ? "" : "faults:\n") + extra_faults;
   return s;
 }
 
@@ -65,12 +67,13 @@ struct Pair {
 };
 
 Pair make_pair(const TempDir& dir, const std::string& controller, bool faults, double gear_scale = 1.0,
-               double duration = 1.0, bool every_fault = true, bool keep_armature = false) {
+               double duration = 1.0, bool every_fault = true, bool keep_armature = false,
+               const std::string& extra_faults = "") {
   const mrm::Model model = mrm::load_robot_file(kRobot);
   std::string xml = mrm::export_mjcf(model, 1e-4, "RK4");
   if (!keep_armature) xml = std::regex_replace(xml, std::regex("armature=\"[^\"]*\""), "armature=\"0\"");
   dir.write("arm.xml", xml);
-  const std::string body = common(controller, faults, duration, every_fault);
+  const std::string body = common(controller, faults, duration, every_fault, extra_faults);
   Pair p;
   p.ours = mrm::load_scenario_text("robot: " + kRobot + "\n" + body, "ours.yaml", dir.path().string());
   std::string plant = "plant:\n  engine: mujoco\n  mjcf: arm.xml\n  modules:\n";
@@ -151,6 +154,26 @@ TEST(MujocoPlant, ClosedLoopPdJtfWithFaultsAgrees) {
   report("pd_jtf, faults", c);
   EXPECT_FALSE(c.diverged);
   EXPECT_LT(c.max_q, 1e-9);
+}
+
+// The benchmark's fault classes on MuJoCo: a stuck actuator (onset between two control instants:
+// it locks at the next one, in the simulator's actuate stage; MuJoCo's control callback then gets
+// the locked torque from the shared actuation chain), an intermittent bias and sensor faults
+// (the sense stage is shared). pd_jtf feeds tau_s back, so the sensor faults change its commands.
+TEST(MujocoPlant, StuckIntermittentAndSensorFaultsAgree) {
+  const TempDir dir("mujoco_plant");
+  const std::string extra =
+      "  - {type: stuck, joint: 1, at: 0.30005}\n"
+      "  - {type: bias, joint: 2, at: 0.2, torque: 0.02, period: 0.1, duty: 0.3}\n"
+      "  - {type: sensor_bias, joint: 3, at: 0.1, signal: tau_s, value: 0.5}\n"
+      "  - {type: sensor_noise, joint: 2, at: 0.1, signal: dq, std: 0.01}\n"
+      "  - {type: sensor_dropout, joint: 1, at: 0.6, signal: tau_s}\n"
+      "sensors: {seed: 3}\n";
+  const Compared c = run_both(make_pair(dir, "{type: pd_jtf}", false, 1.0, 1.0, true, false, extra));
+  report("pd_jtf, stuck, intermittent and sensor faults", c);
+  EXPECT_FALSE(c.diverged);
+  EXPECT_LT(c.max_q, 1e-9);
+  EXPECT_LT(c.max_tau_s, 1e-9);
 }
 
 TEST(MujocoPlant, ClosedLoopNnItsmcSaturationAgrees) {
