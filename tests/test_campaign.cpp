@@ -578,3 +578,51 @@ TEST(Campaign, AQuotedGridValueIsAStringNotANumber) {
     EXPECT_NE(std::string(e.what()).find("(episode 1"), std::string::npos) << e.what();
   }
 }
+
+// The new fault classes' keys are campaign paths like any other: a grid over an intermittent
+// fault's period and duty and a sensor fault's value reaches the episodes' scenarios, and a
+// drawn value the type cannot take is reported at the campaign file's line.
+TEST(Campaign, FaultClassKeysAreCampaignPaths) {
+  const TempDir dir("campaign_fault_classes");
+  std::string base = read_file(MRM_FIXTURES_DIR + "/campaign_base.yaml");
+  base = replaced(base, "duration: 2.0", "duration: 0.05");
+  base = replaced(base, "robot: robots/", "robot: " + MRM_FIXTURES_DIR + "/robots/");
+  base = replaced(base, "  - { type: loss_of_effectiveness, joint: 2, at: 1.0, fraction: 0.0 }",
+                  "  - { type: bias, joint: 2, at: 0.01, torque: 0.1, period: 0.02, duty: 0.5 }\n"
+                  "  - { type: sensor_bias, joint: 1, at: 0.01, signal: tau_s, value: 0.0 }\n"
+                  "  - { type: stuck, joint: 3, at: 0.02 }");
+  dir.write("base.yaml", base);
+  const std::string file = dir.write("c.yaml",
+                                     "base: base.yaml\ncontrollers: [pd_jtf]\ngrid:\n"
+                                     "  faults[0].period: [0.01, 0.03]\n"
+                                     "  faults[0].duty: [0.25]\n"
+                                     "  faults[1].value: [2.5]\n"
+                                     "  faults[2].at: [0.015]\n");
+  const CampaignSpec spec = load_campaign_file(file);
+  ASSERT_EQ(spec.episode_count(), 2);
+  for (long e = 0; e < 2; ++e) {
+    const Scenario s = episode_scenario(spec, e, 0);
+    ASSERT_EQ(s.faults.size(), 3U);
+    EXPECT_EQ(s.faults[0].period, e == 0 ? 0.01 : 0.03);
+    EXPECT_EQ(s.faults[0].duty, 0.25);
+    EXPECT_EQ(std::get<SensorBias>(s.faults[1].kind).value, 2.5);
+    EXPECT_EQ(s.faults[2].at, 0.015);
+    EXPECT_TRUE(std::holds_alternative<StuckActuator>(s.faults[2].kind));
+    const std::vector<EpisodeRow> rows = run_episode(spec, e);
+    ASSERT_EQ(rows.size(), 1U);
+    EXPECT_FALSE(rows[0].metrics.diverged);
+  }
+  const std::string bad = dir.write("bad.yaml",
+                                    "base: base.yaml\ncontrollers: [pd_jtf]\ngrid:\n"
+                                    "  faults[0].duty: [0.5, 1.5]\n");
+  const CampaignSpec bad_spec = load_campaign_file(bad);
+  try {
+    episode_scenario(bad_spec, 1, 0);
+    FAIL() << "duty 1.5 was accepted";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("bad.yaml:4"), std::string::npos) << m;
+    EXPECT_NE(m.find("faults[0].duty"), std::string::npos) << m;
+    EXPECT_NE(m.find("strictly between 0 and 1"), std::string::npos) << m;
+  }
+}
