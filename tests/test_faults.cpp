@@ -182,3 +182,47 @@ TEST(IncipientFaults, LossOfEffectivenessAndBiasRampInLinearly) {
   EXPECT_EQ(ramp_in(0.9, 1.0, 0.1), 0.0);
   EXPECT_EQ(ramp_in(1.2, 1.0, 0.1), 1.0);
 }
+
+// Intermittent (period, duty): on in [at + m period, at + (m + duty) period), by hand on
+// dyadic times; a ramp still runs from the onset.
+TEST(IntermittentFaults, LossOfEffectivenessSwitchesOnAndOff) {
+  FaultSpec loe = fault(LossOfEffectiveness{.fraction = 0.5, .ramp = 1.0}, 0, 1.0);
+  loe.period = 0.5;
+  loe.duty = 0.25;  // on in [1, 1.125), [1.5, 1.625), [2, 2.125), ...
+  Fixture f({loe});
+  const Eigen::VectorXd u = Eigen::Vector3d(0.4, 0, 0);
+  auto tau_at = [&](double t) {
+    plant_actuate(f.pm, f.pd, t, f.q, f.dq, u);
+    return f.pd.tau[0];
+  };
+  EXPECT_EQ(tau_at(0.75), 0.4);
+  EXPECT_EQ(tau_at(1.0), 0.4);                          // on, r = 0
+  EXPECT_EQ(tau_at(1.0625), 0.4 * (1 - 0.5 * 0.0625));  // on, r = 0.0625
+  EXPECT_EQ(tau_at(1.125), 0.4);                        // off
+  EXPECT_EQ(tau_at(1.25), 0.4);
+  EXPECT_EQ(tau_at(1.5), 0.4 * (1 - 0.5 * 0.5));  // on again, r = 0.5
+  EXPECT_EQ(tau_at(1.75), 0.4);
+  EXPECT_EQ(tau_at(2.0), 0.4 * 0.5);  // on, full size
+  EXPECT_EQ(tau_at(2.25), 0.4);
+}
+
+// A stuck fault locks only at a control instant (plant_actuate's control_instant): integrator
+// stages before it pass the torque; after it every call gets the locked value; plant_reset_faults
+// releases it.
+TEST(StuckFaults, LockOnlyAtAControlInstant) {
+  Fixture f({fault(StuckActuator{}, 1, 1.0)});
+  auto tau_at = [&](double t, double u1, bool control) {
+    plant_actuate(f.pm, f.pd, t, f.q, f.dq, Eigen::Vector3d(0, u1, 0), control);
+    return f.pd.tau[1];
+  };
+  EXPECT_EQ(tau_at(0.5, 0.1, true), 0.1);    // before the onset
+  EXPECT_EQ(tau_at(1.05, 0.2, false), 0.2);  // after it, but not a control instant: not locked
+  EXPECT_EQ(tau_at(1.1, 0.3, true), 0.3);    // the first control instant >= at: locks at 0.3
+  EXPECT_EQ(tau_at(1.15, -0.4, false), 0.3);
+  EXPECT_EQ(tau_at(1.2, 0.45, true), 0.3);
+  EXPECT_EQ(tau_at(1.2, 0.45, false), 0.3);
+  plant_reset_faults(f.pd);
+  EXPECT_EQ(tau_at(1.2, 0.45, false), 0.45);
+  EXPECT_EQ(tau_at(1.3, 0.25, true), 0.25);
+  EXPECT_EQ(tau_at(1.4, 0.0, true), 0.25);
+}

@@ -2,9 +2,11 @@
 // The closed-loop simulator: a fixed-step loop over control periods, each run as explicit stages
 // (like MuJoCo's mj_step1/mj_step2):
 //   sense     : torque sensors at t_k (dynamics with the command still held from t_{k-1}),
-//               encoders; sensor noise/quantization; the reference at t_k
+//               encoders; sensor noise/quantization, then the sensor faults (the controller's
+//               readings only); the reference at t_k
 //   control   : u_k from the controller (zero-order hold over [t_k, t_{k+1}))
-//   actuate   : what the actuators apply at t_k (saturation, faults), for the record
+//   actuate   : what the actuators apply at t_k (saturation, faults), for the record; the
+//               control instant at which a stuck actuator locks (plant_actuate's control_instant)
 //   record    : statistics at every instant, a trajectory row every `output.every` periods
 //   integrate : the plant advances `substeps` RK4 (or semi-implicit Euler) steps with u_k held
 // Divergence (a non-finite state or |dq| > max_speed) ends the run cleanly with diverged = true;
@@ -97,8 +99,8 @@ class Simulator {
   const Eigen::VectorXd& q_ref() const noexcept { return q_ref_; }
   const Eigen::VectorXd& dq_ref() const noexcept { return dq_ref_; }
   const Eigen::VectorXd& ddq_ref() const noexcept { return ddq_ref_; }
-  // What the controller sees at t_k (after noise and quantization; equal to the true values
-  // with ideal sensors): rad, rad/s, N m joint side.
+  // What the controller sees at t_k (after noise, quantization and sensor faults; equal to the
+  // true values with ideal sensors): rad, rad/s, N m joint side.
   const Eigen::VectorXd& measured_q() const noexcept { return q_meas_; }
   const Eigen::VectorXd& measured_dq() const noexcept { return dq_meas_; }
   const Eigen::VectorXd& measured_tau_s() const noexcept { return tau_s_meas_; }
