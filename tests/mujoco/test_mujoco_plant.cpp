@@ -38,7 +38,8 @@ std::string fmt_double(double x) {
 const std::string kRobot = std::string(MRM_FIXTURES_DIR) + "/robots/mrm3_viscous.yaml";
 
 // What both scenarios share: timing, initial state, reference, disturbance, faults, controller.
-std::string common(const std::string& controller, bool faults, double duration, bool every_fault) {
+std::string common(const std::string& controller, bool faults, double duration, bool every_fault,
+                   const std::string& extra_faults = "") {
   std::string s = "simulation: {duration: " + std::to_string(duration) + ", control_period: 1.0e-4}\n";
   if (controller == "open_loop") {
     s += "initial_state: {q: [0.1, -0.2, 0.3], dq: [0, 0, 0]}\n";
@@ -59,6 +60,7 @@ std::string common(const std::string& controller, bool faults, double duration, 
   if (faults && every_fault)
     s += "  - {type: torque_limits, joint: 2, at: 0.6, limits: [-0.2, 0.25]}\n"
          "  - {type: failure, joint: 3, at: 0.8}\n";
+  if (!extra_faults.empty()) s += (faults ? "" : "faults:\n") + extra_faults;
   return s;
 }
 
@@ -74,12 +76,13 @@ struct Pair {
 // `friction_on_mujoco` is false (the deliberate mismatch: MuJoCo's side without it).
 Pair make_pair(const TempDir& dir, const std::string& controller, bool faults, double gear_scale = 1.0,
                double duration = 1.0, bool every_fault = true, bool keep_armature = false,
-               const std::string& friction = "", bool friction_on_mujoco = true) {
+               const std::string& extra_faults = "", const std::string& friction = "",
+               bool friction_on_mujoco = true) {
   const mrm::Model model = mrm::load_robot_file(kRobot);
   std::string xml = mrm::export_mjcf(model, 1e-4, "RK4");
   if (!keep_armature) xml = std::regex_replace(xml, std::regex("armature=\"[^\"]*\""), "armature=\"0\"");
   dir.write("arm.xml", xml);
-  const std::string body = common(controller, faults, duration, every_fault);
+  const std::string body = common(controller, faults, duration, every_fault, extra_faults);
   Pair p;
   std::string robot = kRobot;
   if (!friction.empty()) {
@@ -173,6 +176,26 @@ TEST(MujocoPlant, ClosedLoopPdJtfWithFaultsAgrees) {
   EXPECT_LT(c.max_q, 1e-9);
 }
 
+// The benchmark's fault classes on MuJoCo: a stuck actuator (onset between two control instants:
+// it locks at the next one, in the simulator's actuate stage; MuJoCo's control callback then gets
+// the locked torque from the shared actuation chain), an intermittent bias and sensor faults
+// (the sense stage is shared). pd_jtf feeds tau_s back, so the sensor faults change its commands.
+TEST(MujocoPlant, StuckIntermittentAndSensorFaultsAgree) {
+  const TempDir dir("mujoco_plant");
+  const std::string extra =
+      "  - {type: stuck, joint: 1, at: 0.30005}\n"
+      "  - {type: bias, joint: 2, at: 0.2, torque: 0.02, period: 0.1, duty: 0.3}\n"
+      "  - {type: sensor_bias, joint: 3, at: 0.1, signal: tau_s, value: 0.5}\n"
+      "  - {type: sensor_noise, joint: 2, at: 0.1, signal: dq, std: 0.01}\n"
+      "  - {type: sensor_dropout, joint: 1, at: 0.6, signal: tau_s}\n"
+      "sensors: {seed: 3}\n";
+  const Compared c = run_both(make_pair(dir, "{type: pd_jtf}", false, 1.0, 1.0, true, false, extra));
+  report("pd_jtf, stuck, intermittent and sensor faults", c);
+  EXPECT_FALSE(c.diverged);
+  EXPECT_LT(c.max_q, 1e-9);
+  EXPECT_LT(c.max_tau_s, 1e-9);
+}
+
 TEST(MujocoPlant, ClosedLoopNnItsmcSaturationAgrees) {
   const TempDir dir("mujoco_plant");
   const Compared c = run_both(make_pair(dir, "{type: nn_itsmc, options: {switching: saturation}}", false));
@@ -231,14 +254,14 @@ TEST(MujocoPlant, ClosedLoopNnItsmcLipschitzWithEveryFaultAgreesTo1e9) {
 TEST(MujocoPlant, OurStribeckFrictionInTheMappingAgrees) {
   const TempDir dir("mujoco_plant");
   const std::string friction = "coulomb: 0.004, stribeck: 0.003, stribeck_decay: 20";
-  const Compared open = run_both(make_pair(dir, "open_loop", false, 1.0, 1.0, true, false, friction));
+  const Compared open = run_both(make_pair(dir, "open_loop", false, 1.0, 1.0, true, false, "", friction));
   report("open loop, Coulomb + Stribeck friction", open);
   EXPECT_LT(open.max_q, 1e-9);
-  const Compared closed = run_both(make_pair(dir, "{type: pd_jtf}", true, 1.0, 1.0, true, false, friction));
+  const Compared closed = run_both(make_pair(dir, "{type: pd_jtf}", true, 1.0, 1.0, true, false, "", friction));
   report("pd_jtf, faults, Coulomb + Stribeck friction", closed);
   EXPECT_LT(closed.max_q, 1e-9);
   const Compared missing =
-      run_both(make_pair(dir, "open_loop", false, 1.0, 1.0, true, false, friction, /*friction_on_mujoco=*/false));
+      run_both(make_pair(dir, "open_loop", false, 1.0, 1.0, true, false, "", friction, /*friction_on_mujoco=*/false));
   report("open loop, Stribeck friction on our side only (the mismatch)", missing);
   EXPECT_GT(missing.max_q, 1e-6);
 }
