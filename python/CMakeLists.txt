@@ -1,7 +1,7 @@
 # The Python module mrm_ftc (pybind11 + NumPy), built with the interpreter's own pybind11.
 pybind11_add_module(mrm_ftc_python MODULE
   src/module.cpp src/input_error.cpp src/scenario_arg.cpp src/simulate.cpp src/simulator.cpp src/controllers.cpp src/campaign.cpp
-  src/reproduce.cpp src/python_controller.cpp)
+  src/reproduce.cpp src/python_controller.cpp src/benchmark.cpp)
 set_target_properties(mrm_ftc_python PROPERTIES OUTPUT_NAME mrm_ftc LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(mrm_ftc_python PRIVATE mrm mrm_warnings)
 # The stubs beside the module, in the build tree and installed.

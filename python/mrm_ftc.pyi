@@ -95,6 +95,17 @@ def tune(file: str | PathLike[str], out: str | PathLike[str], workers: int | Non
     anything runs. Releases the GIL while running. controllers: {name: Class}, each bound to the file's
     `type: python` entry of that name (its tune ranges name the class's keyword gains); workers None or 1."""
 
+def benchmark(controller: str | PathLike[str] | type[_PythonController], out: str | PathLike[str],
+              suite: str = "standard", workers: int | None = None, figures: bool = True,
+              name: str | None = None) -> dict[str, Any]:
+    """What `mrm-ftc benchmark --controller SPEC --suite SUITE --out OUT` does (docs/benchmark.md): the
+    submitted controller on every entry of the suite, on the committed reference rows' draws, paired with the
+    shipped controllers; writes OUT/scorecard.md, scorecard.json, episodes/ and figures/. controller: a
+    Python controller class (its keyword defaults; workers None or 1: the GIL) or a SPEC as the command line
+    takes it (a built-in type, a plugin .so, a controller file). name: the rows' controller name. Returns
+    {'suite', 'out', 'submitted', 'runs', 'diverged_runs', 'figures'}. Raises InputError before anything is
+    written. Releases the GIL while running."""
+
 def reproduce(out: str | PathLike[str], study: str | PathLike[str] | None = None,
               workers: int | None = None) -> dict[str, Any]:
     """Rerun a study as `mrm-ftc reproduce --out OUT [--study STUDY]` does (the same files; by default the paper's,

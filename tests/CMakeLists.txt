@@ -79,6 +79,10 @@ if(MRM_HAVE_MUJOCO AND NOT MRM_ONLY_THREADED_TESTS)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mujoco_cli.sh $<TARGET_FILE:mrm-ftc>
                    ${CMAKE_CURRENT_BINARY_DIR}/mujoco_cli_scratch)
   set_tests_properties(mujoco_cli PROPERTIES TIMEOUT 600)
+  # The benchmark on the MuJoCo plant: a one-entry suite (tests/mujoco_benchmark.sh).
+  add_test(NAME mujoco_benchmark
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mujoco_benchmark.sh $<TARGET_FILE:mrm-ftc> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/mujoco_benchmark_scratch)
 endif()
 
 # Bad input through the command line: exit code 2, one message, no output directory.

@@ -80,7 +80,8 @@ MRM_BENCHMARKS_DIR="$scratch/tree/benchmarks" bad "missing rows" "failure_mrm3.c
 check_run() {  # check_run DIR NAME
   local dir=$1 name=$2
   for f in scorecard.md scorecard.json; do [ -s "$dir/$f" ] || fail "$name: no $f"; done
-  for c in additive loss_of_effectiveness bias incipient torque_limits failure; do
+  for c in additive loss_of_effectiveness bias incipient torque_limits failure stuck intermittent \
+    sensor_torque_bias sensor_torque_dropout sensor_encoder_offset; do
     [ -s "$dir/figures/$c.png" ] || fail "$name: no figures/$c.png"
   done
   python3 - "$dir" "$name" <<'PY' || exit 1
@@ -89,7 +90,7 @@ d, name = sys.argv[1], sys.argv[2]
 card = json.load(open(f"{d}/scorecard.json"))
 assert card["submitted"]["name"] == name, card["submitted"]
 assert card["provenance"]["version"], card["provenance"]
-assert len(card["entries"]) == 7, len(card["entries"])
+assert len(card["entries"]) == 12, len(card["entries"])
 for e in card["entries"]:
     rows = list(csv.reader(open(f"{d}/episodes/{e['id']}.csv")))
     header, body = rows[0], rows[1:]

@@ -11,4 +11,9 @@ entries:
   - { class: incipient, arm: mrm3, campaign: ../campaigns/incipient/mrm3.yaml, episodes: 4 }
   - { class: torque_limits, arm: mrm3, campaign: ../campaigns/torque_limits/mrm3.yaml, episodes: 4 }
   - { class: failure, arm: mrm3, campaign: ../campaigns/failure/mrm3.yaml, episodes: 4 }
+  - { class: stuck, arm: mrm3, campaign: ../campaigns/stuck/mrm3.yaml, episodes: 4 }
+  - { class: intermittent, arm: mrm3, campaign: ../campaigns/intermittent/mrm3.yaml, episodes: 4 }
+  - { class: sensor_torque_bias, arm: mrm3, campaign: ../campaigns/sensor_torque_bias/mrm3.yaml, episodes: 4 }
+  - { class: sensor_torque_dropout, arm: mrm3, campaign: ../campaigns/sensor_torque_dropout/mrm3.yaml, episodes: 4 }
+  - { class: sensor_encoder_offset, arm: mrm3, campaign: ../campaigns/sensor_encoder_offset/mrm3.yaml, episodes: 4 }
   - { class: loss_of_effectiveness, arm: ur5, campaign: ../campaigns/loss_of_effectiveness/ur5.yaml, episodes: 2 }

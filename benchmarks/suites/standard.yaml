@@ -24,3 +24,18 @@ entries:
   - { class: failure, arm: mrm3, campaign: ../campaigns/failure/mrm3.yaml }
   - { class: failure, arm: ur5, campaign: ../campaigns/failure/ur5.yaml }
   - { class: failure, arm: panda, campaign: ../campaigns/failure/panda.yaml }
+  - { class: stuck, arm: mrm3, campaign: ../campaigns/stuck/mrm3.yaml }
+  - { class: stuck, arm: ur5, campaign: ../campaigns/stuck/ur5.yaml }
+  - { class: stuck, arm: panda, campaign: ../campaigns/stuck/panda.yaml }
+  - { class: intermittent, arm: mrm3, campaign: ../campaigns/intermittent/mrm3.yaml }
+  - { class: intermittent, arm: ur5, campaign: ../campaigns/intermittent/ur5.yaml }
+  - { class: intermittent, arm: panda, campaign: ../campaigns/intermittent/panda.yaml }
+  - { class: sensor_torque_bias, arm: mrm3, campaign: ../campaigns/sensor_torque_bias/mrm3.yaml }
+  - { class: sensor_torque_bias, arm: ur5, campaign: ../campaigns/sensor_torque_bias/ur5.yaml }
+  - { class: sensor_torque_bias, arm: panda, campaign: ../campaigns/sensor_torque_bias/panda.yaml }
+  - { class: sensor_torque_dropout, arm: mrm3, campaign: ../campaigns/sensor_torque_dropout/mrm3.yaml }
+  - { class: sensor_torque_dropout, arm: ur5, campaign: ../campaigns/sensor_torque_dropout/ur5.yaml }
+  - { class: sensor_torque_dropout, arm: panda, campaign: ../campaigns/sensor_torque_dropout/panda.yaml }
+  - { class: sensor_encoder_offset, arm: mrm3, campaign: ../campaigns/sensor_encoder_offset/mrm3.yaml }
+  - { class: sensor_encoder_offset, arm: ur5, campaign: ../campaigns/sensor_encoder_offset/ur5.yaml }
+  - { class: sensor_encoder_offset, arm: panda, campaign: ../campaigns/sensor_encoder_offset/panda.yaml }

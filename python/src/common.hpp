@@ -49,5 +49,6 @@ void bind_controllers(py::module_& m);
 void bind_campaign(py::module_& m);
 void bind_reproduce(py::module_& m);
 void bind_python_controller(py::module_& m);
+void bind_benchmark(py::module_& m);
 
 }  // namespace mrm::python

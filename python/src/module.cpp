@@ -15,4 +15,5 @@ PYBIND11_MODULE(mrm_ftc, m) {
   mrm::python::bind_campaign(m);
   mrm::python::bind_reproduce(m);
   mrm::python::bind_python_controller(m);
+  mrm::python::bind_benchmark(m);
 }

@@ -416,6 +416,11 @@ SubmittedController submitted_controller(const std::string& spec) {
     };
     return s;
   }
+  if (ends_with(spec, ".py") || spec.find(".py:") != std::string::npos)
+    throw InputError(kControllerArg, expected +
+                                         "; a Python controller class is submitted from the module: "
+                                         "mrm_ftc.benchmark(Class, suite=..., out=...) (docs/benchmark.md); got \"" +
+                                         spec + "\"");
   if (ends_with(spec, ".yaml") || ends_with(spec, ".yml") || ends_with(spec, ".json")) {
     if (!fs::is_regular_file(spec, ec)) throw InputError(kControllerArg, "a controller file; there is no file " + spec);
     s.name = fs::path(spec).stem().string();

@@ -76,8 +76,7 @@ struct Pair {
 // `friction_on_mujoco` is false (the deliberate mismatch: MuJoCo's side without it).
 Pair make_pair(const TempDir& dir, const std::string& controller, bool faults, double gear_scale = 1.0,
                double duration = 1.0, bool every_fault = true, bool keep_armature = false,
-               const std::string& extra_faults = "", const std::string& friction = "",
-               bool friction_on_mujoco = true) {
+               const std::string& extra_faults = "", const std::string& friction = "", bool friction_on_mujoco = true) {
   const mrm::Model model = mrm::load_robot_file(kRobot);
   std::string xml = mrm::export_mjcf(model, 1e-4, "RK4");
   if (!keep_armature) xml = std::regex_replace(xml, std::regex("armature=\"[^\"]*\""), "armature=\"0\"");

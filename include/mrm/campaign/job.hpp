@@ -14,11 +14,11 @@
 namespace mrm {
 
 struct CampaignJob {
-  std::string file;     // the campaign file
-  std::string out_dir;  // DIR
-  int workers = 0;      // threads of this process; 0: default_workers()
-  bool resume = false;  // go on from the journal of an interrupted run into the same DIR
-  bool figures = true;  // DIR/figures/ (scripts/plot_campaign.py)
+  std::string file;      // the campaign file
+  std::string out_dir;   // DIR
+  int workers = 0;       // threads of this process; 0: default_workers()
+  bool resume = false;   // go on from the journal of an interrupted run into the same DIR
+  bool figures = true;   // DIR/figures/ (scripts/plot_campaign.py)
   bool isolate = false;  // each plugin controller's run in a child process (CampaignSpec::isolate_plugins)
   // mrm_ftc.campaign(..., controllers={name: Class}): bind_external_controllers (campaign_file.hpp).
   ExternalControllers external = {};

@@ -1,0 +1,15 @@
+# Benchmark fault class "stuck" on ur5 (docs/benchmark.md, "The suite"): one actuator locks in place: its applied torque frozen at the first control instant at or after the onset (a jammed drive).
+# The fault is a one-point grid on `faults` (the class's template), its numbers drawn by `vary`;
+# `controllers` are the shipped laws with their default gains (the reference rows; mrm-ftc benchmark
+# replaces them by the submitted controller, on the same draws).
+base: ../../arms/ur5.yaml
+controllers: [nn_itsmc, pid_smc, nftsmc, pd_jtf]
+episodes: 12
+seed: 1107
+grid:
+  faults: [[{type: stuck, joint: 1, at: 0.8}]]
+vary:
+  faults[0].joint: { choice: [1, 2, 3, 4, 5, 6] }
+  faults[0].at: { uniform: [0.5, 1.0] }                 # s
+  parameters.A: { uniform: [0.1, 0.4] }                 # N m, motor side: disturbance amplitude (the paper: 0.3)
+  sensors.noise.q: { log_uniform: [1.0e-6, 1.0e-4] }    # rad, encoder noise
