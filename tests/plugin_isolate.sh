@@ -27,6 +27,9 @@ grid:
   parameters.Q0: [0.0, 0.5, 0.0, 0.0]
 YAML
 export MRM_TEST_PLUGIN_SEGV_IF_QREF_ABOVE=0.4
+# Under AddressSanitizer the child's SIGSEGV would be caught by ASan's handler, which reports and
+# exits with status 1; let the signal kill the child as it does in a plain build.
+export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}handle_segv=0"
 
 "$cli" campaign "$scratch/campaign.yaml" --out "$scratch/iso" --workers 2 --no-figures --isolate \
   > "$scratch/iso.log" 2> "$scratch/iso.err" || fail "--isolate: the campaign did not finish: $(cat "$scratch/iso.err")"
