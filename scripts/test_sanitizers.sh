@@ -26,8 +26,12 @@ cmake --preset asan -B "$asan" "${launcher[@]}"
 cmake --build "$asan" -j"$jobs"
 # The full paper study (Study.ReproduceWritesTablesRunsAndFigures: every run of 20 s; 293 s
 # under ASan) is left to the Release suite; StudyFile.ATwoJointStudyRunsAndTablesEveryJoint runs a
-# small study through the same reproduce code here.
-ctest --test-dir "$asan" --output-on-failure -j"$jobs" -E '^Study\.ReproduceWritesTablesRunsAndFigures$'
+# small study through the same reproduce code here. So are the benchmark's reference-rows checks
+# (benchmark_reference_ci and its red case: each regenerates the ci suite's 368 runs, about 220 s
+# under ASan); benchmark_cli and mujoco_benchmark run the same benchmark code (submitted runs,
+# reference rows written and read back) here.
+ctest --test-dir "$asan" --output-on-failure -j"$jobs" \
+  -E '^(Study\.ReproduceWritesTablesRunsAndFigures|benchmark_reference_ci|benchmark_reference_ci_red)$'
 echo "== libFuzzer targets, briefly"
 scripts/fuzz.sh "$asan" "${MRM_FUZZ_SECONDS:-30}"
 
