@@ -31,7 +31,13 @@ export MRM_TEST_PLUGIN_SEGV_IF_QREF_ABOVE=0.4
 # exits with status 1; let the signal kill the child as it does in a plain build.
 export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}handle_segv=0"
 
+# --isolate with more than one worker is refused (fork is safe only from a process with one thread).
 "$cli" campaign "$scratch/campaign.yaml" --out "$scratch/iso" --workers 2 --no-figures --isolate \
+  > /dev/null 2> "$scratch/two.err"
+rc=$?
+[ "$rc" -eq 2 ] && [ "$(wc -l < "$scratch/two.err")" -eq 1 ] && grep -q -- "--isolate: one worker" "$scratch/two.err" &&
+  [ ! -e "$scratch/iso" ] || fail "--isolate --workers 2: expected exit 2 and one line, got $rc: $(cat "$scratch/two.err")"
+"$cli" campaign "$scratch/campaign.yaml" --out "$scratch/iso" --no-figures --isolate \
   > "$scratch/iso.log" 2> "$scratch/iso.err" || fail "--isolate: the campaign did not finish: $(cat "$scratch/iso.err")"
 [ "$(grep -c '^campaign --isolate:' "$scratch/iso.err")" -eq 1 ] ||
   fail "--isolate: expected one line about the crash, got: $(cat "$scratch/iso.err")"

@@ -27,6 +27,9 @@ int run_campaign_command(const CampaignCommand& cmd) {
   MpiSession mpi;
   CampaignJob job{cmd.file,   cmd.out_dir,     cmd.workers > 0 ? cmd.workers : mpi.size() > 1 ? 1 : 0,
                   cmd.resume, !cmd.no_figures, cmd.isolate};
+  if (cmd.isolate && mpi.size() > 1)
+    throw InputError(SourceLocation{"command line", 0, "--isolate"},
+                     "a run without mpirun (--isolate forks from a process with one thread; MPI's are not)");
   if (mpi.rank() != 0) {
     // Every rank checks every drawn scenario (the same answer everywhere, no rank waits for
     // another); rank 0 says what is wrong, the others only stop.
@@ -98,7 +101,7 @@ class Campaign final : public Command {
     c->add_flag("--no-figures", cmd_.no_figures, "Skip DIR/figures/ (everything else is the same)");
     c->add_flag("--isolate", cmd_.isolate,
                 "Run each plugin controller's episode in a child process: a plugin that crashes ends its "
-                "own row (diverged, controller_crashed), not the campaign");
+                "own row (diverged, controller_crashed), not the campaign (one worker; not under MPI)");
     c->footer(
         "Example: mrm-ftc campaign tests/fixtures/campaigns/fault_robustness.yaml --out out/robustness --workers 2\n"
         "Under MPI: mpirun -n 4 mrm-ftc campaign FILE --out DIR (rank 0 writes DIR; as root OpenMPI also wants\n"

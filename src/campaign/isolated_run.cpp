@@ -4,10 +4,11 @@
 // memory), runs the scenario on its one thread and writes the packed metrics row (the journal's
 // form, episode_metrics.hpp) into a pipe; the parent reads it and reaps the child.
 //
-// Forking a process that has other threads is safe here because the child only runs the
-// simulation and leaves with _exit(): glibc's malloc is reinitialised in the child at fork, and
-// no lock the simulation takes (none: the plant step and the controller update take none, the
-// set-up is the child's own) can be held by a thread that does not exist in the child.
+// The fork is made from a process with one thread (run_campaign_job refuses --isolate with more
+// than one worker, the CLI refuses it under MPI): a lock that another thread held at the fork (in
+// malloc, in ASan's allocator, in a registry) would stay locked in the child forever. Measured:
+// with 2 workers under ASan a child hung on such a futex. The child runs the simulation and
+// leaves with _exit().
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <sys/types.h>

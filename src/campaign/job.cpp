@@ -23,7 +23,14 @@ std::string campaign_state_dir(const std::string& out_dir) {
 
 CampaignJobResult run_campaign_job(const CampaignJob& job, const CampaignJobHooks& hooks) {
   CampaignJobResult out;
-  out.workers = job.workers > 0 ? job.workers : default_workers();
+  // --isolate forks from the campaign's process, which is safe only while it has one thread (a
+  // lock another thread holds at the fork, in malloc or elsewhere, stays locked in the child).
+  if (job.isolate && job.workers > 1)
+    throw InputError(SourceLocation{"command line", 0, "--isolate"},
+                     "one worker (--isolate forks a child per plugin run, which is safe only from a "
+                     "process with one thread); got --workers " +
+                         std::to_string(job.workers));
+  out.workers = job.isolate ? 1 : job.workers > 0 ? job.workers : default_workers();
   out.spec = load_campaign_file(job.file);
   bind_external_controllers(out.spec, job.external, job.external_where);
   out.spec.isolate_plugins = job.isolate;

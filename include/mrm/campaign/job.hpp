@@ -19,7 +19,8 @@ struct CampaignJob {
   int workers = 0;       // threads of this process; 0: default_workers()
   bool resume = false;   // go on from the journal of an interrupted run into the same DIR
   bool figures = true;   // DIR/figures/ (scripts/plot_campaign.py)
-  bool isolate = false;  // each plugin controller's run in a child process (CampaignSpec::isolate_plugins)
+  bool isolate = false;  // each plugin controller's run in a child process (CampaignSpec::isolate_plugins);
+                         // one worker (workers 0 or 1; more is an InputError): fork needs one thread
   // mrm_ftc.campaign(..., controllers={name: Class}): bind_external_controllers (campaign_file.hpp).
   ExternalControllers external = {};
   SourceLocation external_where = {};  // where the classes were given (messages)
