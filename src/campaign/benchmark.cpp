@@ -24,16 +24,18 @@
 #include "mrm/output/provenance.hpp"
 #include "mrm/simulation/controller_factory.hpp"
 #include "mrm/simulation/run.hpp"
+#include "paired_json.hpp"
 
 namespace mrm {
 namespace {
 
 namespace fs = std::filesystem;
-using Json = nlohmann::ordered_json;
+using Json = campaign_json::Json;
+using campaign_json::number;
+using campaign_json::verdict;
 
 const SourceLocation kControllerArg{"command line", 0, "--controller"};
 
-Json number(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }
 std::string g4(double x) {
   if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
   return std::isfinite(x) ? fmt::format("{:.4g}", x) : std::string("-");
@@ -244,11 +246,6 @@ struct EntryCard {
   std::vector<ControllerStats> controllers;  // the submitted first, then the references
   std::vector<PairedComparison> pairs;       // the submitted against each reference, in order
 };
-
-std::string verdict(const PairedComparison& p, const std::string& a, const std::string& b) {
-  if (!(p.sign_p_holm < kVerdictAlpha)) return "no difference shown";
-  return (p.a_wins > p.b_wins ? a : b) + " better";
-}
 
 // Index of a measure by name.
 std::size_t measure_index(const char* name) {
@@ -695,21 +692,8 @@ BenchmarkJobResult run_benchmark(const BenchmarkJob& job, const SubmittedControl
     for (const ControllerStats& s : c.controllers) jc[s.name] = controller_json(s);
     je["controllers"] = std::move(jc);
     Json pairs = Json::array();
-    for (std::size_t k = 0; k < c.pairs.size(); ++k) {
-      const PairedComparison& p = c.pairs[k];
-      pairs.push_back({{"a", name},
-                       {"b", c.controllers[k + 1].name},
-                       {"a_wins", p.a_wins},
-                       {"b_wins", p.b_wins},
-                       {"ties", p.ties},
-                       {"a_win_rate", number(p.win_rate)},
-                       {"sign_test_p", number(p.sign_p)},
-                       {"sign_test_p_holm", number(p.sign_p_holm)},
-                       {"wilcoxon_n", p.wilcoxon_n},
-                       {"wilcoxon_p", number(p.wilcoxon_p)},
-                       {"wilcoxon_p_holm", number(p.wilcoxon_p_holm)},
-                       {"verdict", verdict(p, name, c.controllers[k + 1].name)}});
-    }
+    for (std::size_t k = 0; k < c.pairs.size(); ++k)
+      pairs.push_back(campaign_json::pair_json(c.pairs[k], name, c.controllers[k + 1].name));
     je["pairs"] = std::move(pairs);
     entries.push_back(std::move(je));
   }

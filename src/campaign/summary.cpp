@@ -11,19 +11,19 @@
 #include "mrm/core/number_text.hpp"
 #include "mrm/output/provenance.hpp"
 #include "mrm/simulation/run.hpp"
+#include "paired_json.hpp"
 
 namespace mrm {
 namespace {
 
-using Json = nlohmann::ordered_json;
+using Json = campaign_json::Json;
+using campaign_json::number;
 
 // A metric's statistics (statistics.hpp) and the episodes whose value is +inf (recovery_time_s:
 // never recovered), counted apart and not in n.
 struct Stats : SampleStats {
   std::size_t never = 0;
 };
-
-Json number(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }
 
 struct Columns {
   std::vector<std::string> names;
@@ -118,8 +118,7 @@ std::vector<Pair> all_pairs(const CampaignResult& r) {
 
 // The verdict a summary words for a pair: the Holm-adjusted sign test at kVerdictAlpha.
 std::string verdict(const Pair& p, const std::vector<std::string>& names) {
-  if (!(p.sign_p_holm < kVerdictAlpha)) return "no difference shown";
-  return (p.a_wins > p.b_wins ? names[p.a] : names[p.b]) + " better";
+  return campaign_json::verdict(p, names[p.a], names[p.b]);
 }
 
 // A CSV field: NaN (not applicable) is empty; text with a comma or quote is quoted.
@@ -233,23 +232,14 @@ std::string summary_json(const CampaignSpec& spec, const CampaignResult& r) {
   }
   j["per_controller"] = std::move(per);
   Json pairs = Json::array();
-  for (const Pair& p : all_pairs(r))
-    pairs.push_back({{"a", r.controllers[p.a]},
-                     {"b", r.controllers[p.b]},
-                     {"a_wins", p.a_wins},
-                     {"b_wins", p.b_wins},
-                     {"ties", p.ties},
-                     {"a_win_rate", number(p.win_rate)},
-                     {"sign_test_p", number(p.sign_p)},
-                     {"sign_test_p_holm", number(p.sign_p_holm)},
-                     {"wilcoxon_n", p.wilcoxon_n},
-                     {"wilcoxon_p", number(p.wilcoxon_p)},
-                     {"wilcoxon_p_holm", number(p.wilcoxon_p_holm)},
-                     {"verdict", verdict(p, r.controllers)},
-                     {"a_smoother", p.a_smoother},
-                     {"b_smoother", p.b_smoother},
-                     {"smoothness_sign_test_p", number(p.smooth_sign_p)},
-                     {"smoothness_sign_test_p_holm", number(p.smooth_sign_p_holm)}});
+  for (const Pair& p : all_pairs(r)) {
+    Json jp = campaign_json::pair_json(p, r.controllers[p.a], r.controllers[p.b]);
+    jp["a_smoother"] = p.a_smoother;
+    jp["b_smoother"] = p.b_smoother;
+    jp["smoothness_sign_test_p"] = number(p.smooth_sign_p);
+    jp["smoothness_sign_test_p_holm"] = number(p.smooth_sign_p_holm);
+    pairs.push_back(std::move(jp));
+  }
   j["pairs"] = std::move(pairs);
   j["provenance"] = campaign_provenance(spec);
   return j.dump(2) + "\n";
