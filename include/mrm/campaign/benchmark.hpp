@@ -60,8 +60,8 @@ BenchmarkJobResult run_benchmark(const BenchmarkJob& job, const SubmittedControl
 // provenance: version, every controller's resolved gains, the inputs' digests).
 BenchmarkJobResult write_benchmark_reference(const BenchmarkJob& job, const BenchmarkHooks& hooks = {});
 
-// The reference rows file of a result: episodes.csv's columns (episodes_csv) and a last column
-// `diverged_cause` (divergence_cause_name: the journal's cause, which tells input failures apart).
+// The reference rows file of a result: episodes.csv's bytes (episodes_csv), whose last column
+// `diverged_cause` (the cause's word, empty when not diverged) tells input failures apart.
 std::string reference_rows_csv(const CampaignSpec& spec, const CampaignResult& result);
 
 // The reference rows of an entry read back: every controller's rows in episode order. Checked
