@@ -35,20 +35,20 @@ controllers:
     tune:
       lambda: { range: [2, 50], scale: log }        # [10] 1/s
       mu: { range: [1, 1.0e4], scale: log }         # [10]
-      nu: { range: [0.01, 30], scale: log }         # [3]
-      alpha1: { range: [0.3, 1.2] }                 # [0.5] < 1 terminal; below ~0.3 the discrete chatter band (mu dt/2)^(1/(1-a1)) grows
-      alpha2: { range: [1.01, 1.9] }                # [5/3] the paper's 1 < alpha2 < 2
+      nu: { range: [1.0e-4, 30], scale: log }       # [3] bottom: the nu sig^a2 term is off
+      alpha1: { range: [0.3, 3] }                   # [0.5] < 1 terminal; top: the paper's 3; below ~0.3 the discrete chatter band (mu dt/2)^(1/(1-a1)) grows
+      alpha2: { range: [1.01, 1.99] }               # [5/3] the law's 1 < alpha2 < 2
       sigma: { range: [3, 1000], scale: log }       # [15] 1/s, observer bandwidth (top: sigma dt = 0.1)
       k1: { range: [1, 1.0e4], scale: log }         # [15]
       k2: { range: [1, 300], scale: log }           # [10]
       rbf_width: { range: [0.5, 6], scale: log }    # [3] F and Gamma networks
-      p_width: { range: [0.05, 1], scale: log }     # [0.25] rad/s
+      p_width: { range: [0.005, 1], scale: log }    # [0.25] rad/s
       p_centre_max: { range: [0.1, 3], scale: log } # [1] rad/s
       xi_f: { range: [1, 1.0e6], scale: log }       # [250]
       xi_p: { range: [10, 1e4], scale: log }        # [1500]
-      xi_gamma: { range: [1e-4, 0.1], scale: log }  # [0.003]
+      xi_gamma: { range: [1e-7, 0.1], scale: log }  # [0.003] bottom: the Gamma network's adaptation is off
       psi: { range: [1, 1000], scale: log }         # [100]
-      leakage: { range: [0.01, 10], scale: log }    # [1] 1/s
+      leakage: { range: [0.01, 1000], scale: log }  # [1] 1/s; top: leakage dt = 0.1
       w_f_max: { range: [5, 140], scale: log }      # [35] rad/s^2 per weight
       w_p_max: { range: [2, 60], scale: log }       # [25] rad/s^2 per weight
       w_gamma_max: { range: [0.01, 0.5], scale: log }# [0.12] N m per weight
