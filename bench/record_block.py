@@ -1,18 +1,26 @@
 #!/usr/bin/python3
 """Writes a measurement into a doc: replaces what stands between "<!-- begin LABEL -->" and
-"<!-- end LABEL -->" in FILE with REPORT's text, dated and naming the script that measured it.
+"<!-- end LABEL -->" in FILE with REPORT's text, dated and naming the script that measured it, and
+seals the end marker with the text's digest (scripts/doc_seal.py: ctest doc_seals fails when the
+block is then edited by hand).
 Usage: record_block.py FILE LABEL REPORT SCRIPT  (bench/campaign_overhead.sh, bench/compare_builds.sh)"""
 import datetime
 import os
+import re
 import sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "scripts"))
+import doc_seal  # noqa: E402
+
 path, label, report, script = sys.argv[1:]
-begin, end = f"<!-- begin {label} -->", f"<!-- end {label} -->"
+begin = f"<!-- begin {label} -->"
+end = re.compile(r"<!-- end " + re.escape(label) + r"(?: sha256=[0-9a-f]+)? -->")
 text = open(path).read()
-if begin not in text or end not in text:
-    sys.exit(f"record_block.py: {path} has no {begin} ... {end} block")
+if begin not in text or not end.search(text, text.find(begin) + 1):
+    sys.exit(f"record_block.py: {path} has no {begin} ... <!-- end {label} --> block")
 day = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d")
-block = (f"{begin}\nMeasured {day} on {os.cpu_count()} cores (written by {script}):\n\n"
-         f"```\n{open(report).read().rstrip()}\n```\n{end}")
+body = (f"Measured {day} on {os.cpu_count()} cores (written by {script}):\n\n"
+        f"```\n{open(report).read().rstrip()}\n```\n")
 head, rest = text.split(begin, 1)
-open(path, "w").write(head + block + rest.split(end, 1)[1])
+tail = rest[end.search(rest).end():]
+open(path, "w").write(f"{head}{begin}\n{body}<!-- end {label} sha256={doc_seal.digest(body)} -->{tail}")

@@ -83,6 +83,30 @@ def run_group(name, group, mrm_ftc, scratch):
     return out
 
 
+def firmware_problems(mrm_ftc):
+    """docs/embedded.md against the build's firmware images: the page names the images it measured
+    (scripts/embedded_report.py); other images mean a change to the laws or the firmware since."""
+    import embedded_report
+    named = dict(embedded_report.IMAGE_DIGEST.findall(doc_text("docs/embedded.md")))
+    if sorted(named) != ["m4f", "m7"]:
+        return ["docs/embedded.md does not name the two firmware images it measured (rerun scripts/embedded_figures.sh)"]
+    fw = os.path.join(os.path.dirname(mrm_ftc), "share", "mrm", "firmware")
+    objcopy = shutil.which("arm-none-eabi-objcopy")
+    if objcopy is None or not os.path.isfile(os.path.join(fw, "mrm_joint_m4f.elf")):
+        print(f"doc_figures: docs/embedded.md's images not compared (no firmware in {fw} or no arm-none-eabi-objcopy)")
+        return []
+    problems = []
+    with tempfile.TemporaryDirectory(prefix="doc_figures.") as scratch:
+        for t, recorded in sorted(named.items()):
+            binary = os.path.join(scratch, f"mrm_joint_{t}.bin")
+            subprocess.run([objcopy, "-O", "binary", os.path.join(fw, f"mrm_joint_{t}.elf"), binary], check=True)
+            if embedded_report.image_digest(binary) != recorded:
+                problems.append(f"docs/embedded.md measured mrm_joint_{t} {recorded}, the build's is "
+                                f"{embedded_report.image_digest(binary)}: the laws or the firmware changed since "
+                                "(rerun scripts/embedded_figures.sh)")
+    return problems
+
+
 def main(argv):
     args = argv[1:]
     if not args or args[0] not in ("check", "update"):
@@ -123,13 +147,13 @@ def main(argv):
                               f"{doc_numbers.BEGIN.format(name=name, group=n)}\n  {doc_numbers.END.format(name=name)}",
                               file=sys.stderr)
                         return 1
-                    text = text[:where[0]] + doc_numbers.render(name, out) + text[where[1]:]
+                    text = doc_numbers.replace_fragment(text, name, doc_numbers.render(name, out))
                     with open(os.path.join(HERE, doc), "w", encoding="utf-8") as f:
                         f.write(text)
                     print(f"  {doc}: {name}")
         return 0
 
-    problems = number_problems(groups)
+    problems = number_problems(groups) + firmware_problems(mrm_ftc)
     listed = {dst: n for n, g in groups.items() for dst in (g.get("figures") or {})}
     shown = shown_images()
     for image, docs in sorted(shown.items()):

@@ -27,10 +27,13 @@ import re
 import subprocess
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import doc_seal  # noqa: E402
+
 HERE = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 BEGIN = "<!-- generated: {name} (scripts/doc_figures.py update {group}; not by hand) -->"
-END = "<!-- end generated: {name} -->"
+END = "<!-- end generated: {name} -->"  # sealed when written: replace_fragment
 MARKER = re.compile(r"<!-- generated: ([a-z0-9_]+) \(scripts/doc_figures\.py update ([a-z0-9_]+); not by hand\) -->")
 
 
@@ -648,10 +651,18 @@ def fragment_span(text, name):
     m = re.search(r"<!-- generated: " + re.escape(name) + r" \(.*?\) -->\n", text)
     if not m:
         return None
-    end = text.find(END.format(name=name), m.end())
-    if end < 0:
+    end = re.compile(r"<!-- end generated: " + re.escape(name) + r"(?: sha256=[0-9a-f]+)? -->").search(text, m.end())
+    if end is None:
         return None
-    return m.end(), end
+    return m.end(), end.start()
+
+
+def replace_fragment(text, name, body):
+    """TEXT with NAME's fragment replaced by BODY and its closing marker sealed with BODY's digest
+    (scripts/doc_seal.py: ctest doc_seals fails when the text is then edited by hand)."""
+    start, end = fragment_span(text, name)
+    close = text.index("-->", end) + len("-->")
+    return text[:start] + body + f"<!-- end generated: {name} sha256={doc_seal.digest(body)} -->" + text[close:]
 
 
 def render(name, out):

@@ -69,6 +69,9 @@ for t in m4f m7; do
   cp "$fw_dir/mrm_joint_$t.elf.size" "$out/sizes/"
   arm-none-eabi-size -B "$fw_dir/mrm_joint_$t.elf" > "$out/sizes/mrm_joint_$t.berkeley.txt"
   arm-none-eabi-nm -C --size-sort -S "$fw_dir/mrm_joint_$t.elf" > "$out/sizes/mrm_joint_$t.symbols.txt"
+  # the loadable bytes, without the ELF's debug paths: their digest names the images measured
+  # (docs/embedded.md; ctest doc_figures fails when the build's images are others)
+  arm-none-eabi-objcopy -O binary "$fw_dir/mrm_joint_$t.elf" "$out/sizes/mrm_joint_$t.bin"
 done
 
 # Replay: every controller, both paper scenarios, every joint, both targets.

@@ -3,9 +3,15 @@
     embedded_report.py OUT DOC.md
 Every number in the document is read from OUT here (replay.json, pil.json, the size reports,
 env.txt); the prose around them is this file's."""
+import hashlib
 import json
+import os
 import pathlib
+import re
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import doc_seal  # noqa: E402
 
 CONTROLLERS = ["nn_itsmc", "pid_smc", "nftsmc", "pd_jtf"]
 SCENARIOS = {"paper_fault": "paper fault", "paper_no_fault": "paper no fault"}
@@ -36,6 +42,15 @@ def sizes(out, target):
         if len(parts) == 3 and parts[0].startswith(".") and parts[1].isdigit():
             s[parts[0]] = int(parts[1])
     return s
+
+
+# The images a page measured, as it names them: "`mrm_joint_m4f` 0123456789abcdef"
+IMAGE_DIGEST = re.compile(r"`mrm_joint_(m4f|m7)` ([0-9a-f]{16})")
+
+
+def image_digest(binary):
+    """The first 16 hex digits of the SHA-256 of an image's loadable bytes (objcopy -O binary)."""
+    return hashlib.sha256(pathlib.Path(binary).read_bytes()).hexdigest()[:16]
 
 
 def g(x, digits=3):
@@ -125,6 +140,12 @@ def main():
         s = sizes(out, t)
         w(f"| `mrm_joint_{t}.elf` ({cpu}, {prec}) | {s.get('.text', 0) + s.get('.data', 0):,} | "
           f"{s.get('.data', 0) + s.get('.bss', 0):,} | 1,024 (`mrm_jc_controller`) |")
+    w("")
+    w("The images measured (first 16 hex digits of the SHA-256 of `arm-none-eabi-objcopy -O binary`, the")
+    w("loadable bytes without the ELF's debug paths): " + ", ".join(
+        f"`mrm_joint_{t}` {image_digest(out / 'sizes' / f'mrm_joint_{t}.bin')}" for t in TARGETS) + ". ctest")
+    w("`doc_figures` fails when the build's images are others (a change to the laws or the firmware makes")
+    w("this page stale: rerun `scripts/embedded_figures.sh`).")
     w("")
     w("## Instructions per update, and the share of a 10 kHz period")
     w("")
@@ -347,7 +368,7 @@ def main():
     w("* Time the update on the silicon with DWT->CYCCNT (which QEMU does not model) to replace this page's CPI")
     w("  assumption with a measurement.")
     w("")
-    doc.write_text("\n".join(L) + "\n")
+    doc.write_text(doc_seal.seal_whole("\n".join(L) + "\n", "scripts/embedded_figures.sh (scripts/embedded_report.py)"))
 
 
 if __name__ == "__main__":

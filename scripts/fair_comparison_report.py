@@ -19,6 +19,7 @@ import shutil
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import doc_seal  # noqa: E402
 import two_objective  # noqa: E402
 
 ALPHA = 0.05  # the significance level of every verdict
@@ -537,7 +538,7 @@ def main(argv):
       "outside them. The tuner optimised a sum over only " + str(ep) + " training episodes, so a controller's "
       "tuned gains can be worse than its defaults on held-out episodes (the `X` vs `X_tuned` rows say where).\n")
     with open(report, "w") as f:
-        f.write("\n".join(out))
+        f.write(doc_seal.seal_whole("\n".join(out), "scripts/fair_comparison.sh (scripts/fair_comparison_report.py)"))
 
 
 if __name__ == "__main__":

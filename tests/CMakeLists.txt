@@ -127,6 +127,14 @@ if(NOT MRM_ONLY_THREADED_TESTS)
     set_tests_properties(doc_figures PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1200)
   endif()
 
+  # The generated text CI does not regenerate (measurement blocks, the fair comparison, the firmware
+  # page, the non-ci groups' fragments) is sealed with its digest (scripts/doc_seal.py); a hand edit
+  # fails doc_seals, and doc_seals_red shows each kind of edit is caught.
+  add_test(NAME doc_seals COMMAND bash -c "/usr/bin/python3 -c 'import yaml' 2>/dev/null || exit 77; exec /usr/bin/python3 \"$1/scripts/doc_seal.py\" check" _ ${PROJECT_SOURCE_DIR})
+  add_test(NAME doc_seals_red COMMAND bash -c "/usr/bin/python3 -c 'import yaml' 2>/dev/null || exit 77; exec bash \"$1/tests/doc_seals_red.sh\" \"$1\" \"$2\"" _
+                                      ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/doc_seals_scratch)
+  set_tests_properties(doc_seals doc_seals_red PROPERTIES SKIP_RETURN_CODE 77)
+
   # mrm-ftc leaves pagmo2 to mrm-ftc-tune (its start-up cost); the check must see it there.
   add_test(NAME cli_links_no_pagmo COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_links_no_pagmo.sh $<TARGET_FILE:mrm-ftc>)
   add_test(NAME cli_links_no_pagmo_red

@@ -61,6 +61,7 @@ groups:
   fair_comparison:  # docs/fair_comparison.md, written by the same command from the same run
     command: "MRM_FTC={mrm_ftc} scripts/fair_comparison.sh {out}"
     ci: false  # the full-budget tunings (one objective, then two): about 30 min on 2 idle cores
+    docs: [docs/fair_comparison.md]  # written whole by the command, sealed (scripts/doc_seal.py)
     figures:
       fair_comparison/convergence.png: figures/convergence.png
       fair_comparison/rmse_total_cdf_no_fault.png: held_out/no_fault/figures/rmse_total_cdf.png
@@ -90,3 +91,7 @@ groups:
       benchmark_scorecards: docs/benchmark.md
     figures:
       benchmark_loss_of_effectiveness.png: figures/loss_of_effectiveness.png
+  embedded:  # docs/embedded.md, written whole by the command from one run (QEMU, both targets)
+    command: "MRM_FTC={mrm_ftc} scripts/embedded_figures.sh {out}"
+    ci: false  # 16 replays of 20 s traces and 9 PIL runs in QEMU; CI runs it with --short (tests/firmware/figures_check.sh) and compares the page's firmware digests with the build's (doc_figures)
+    docs: [docs/embedded.md]  # sealed (scripts/doc_seal.py)
