@@ -149,6 +149,14 @@ if(NOT MRM_ONLY_THREADED_TESTS)
     set_tests_properties(install_use PROPERTIES TIMEOUT 600)
   endif()
 
+  # scripts/fair_comparison.sh end to end with --short (tests/fair_comparison_short.sh).
+  if(MRM_SANITIZE STREQUAL "" AND NOT MRM_TEST_INJECT_ALLOC)
+    add_test(NAME fair_comparison_short
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fair_comparison_short.sh ${PROJECT_SOURCE_DIR}
+                     $<TARGET_FILE:mrm-ftc> ${CMAKE_CURRENT_BINARY_DIR}/fair_comparison_short_scratch)
+    set_tests_properties(fair_comparison_short PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+  endif()
+
   # The fair comparison's two-objective measures (front, hypervolume, bootstrap, matched
   # smoothness: scripts/two_objective.py) on hand-computed cases; standard library only.
   add_test(NAME two_objective_check

@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# ctest fair_comparison_short: scripts/fair_comparison.sh end to end with --short (a budget of 40,
+# 2 front points held out): both tunings, the held-out campaigns and the report, into SCRATCH,
+# never docs/. The page must have its verdict and a valid seal (scripts/doc_seal.py).
+#   fair_comparison_short.sh SOURCE_DIR MRM_FTC SCRATCH
+set -euo pipefail
+src=$1
+cli=$2
+scratch=$3
+/usr/bin/python3 -c 'import matplotlib, numpy' 2>/dev/null || exit 77
+rm -rf "$scratch"
+MRM_FTC=$cli bash "$src/scripts/fair_comparison.sh" "$scratch/out" --short --workers 2
+page=$scratch/out.files/fair_comparison.md
+grep -q '^\*\*In short' "$page" || { echo "FAIL: $page has no 'In short' verdict"; exit 1; }
+/usr/bin/python3 - "$src/scripts" "$page" <<'PY'
+import sys
+sys.path.insert(0, sys.argv[1])
+import doc_seal
+text = open(sys.argv[2], encoding="utf-8").read()
+m = doc_seal.WHOLE.search(text)
+if not m or m.group(1) != doc_seal.digest(text[:m.start() + 1]):
+    sys.exit(f"FAIL: {sys.argv[2]} has no valid seal line")
+print(f"fair_comparison_short: {sys.argv[2]} written and sealed")
+PY
