@@ -160,6 +160,11 @@ if(NOT MRM_ONLY_THREADED_TESTS)
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign_mpi.sh $<TARGET_FILE:mrm-ftc> ${MPIEXEC_EXECUTABLE}
                      ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/campaign_mpi_scratch)
     set_tests_properties(campaign_mpi PROPERTIES TIMEOUT 600)
+    # Bad input under MPI: one message (rank 0's), exit 2, no output; and no rank left waiting.
+    add_test(NAME campaign_mpi_bad_input
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign_mpi_bad_input.sh $<TARGET_FILE:mrm-ftc>
+                     ${MPIEXEC_EXECUTABLE} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/campaign_mpi_bad_input_scratch)
+    set_tests_properties(campaign_mpi_bad_input PROPERTIES TIMEOUT 600)
   endif()
 endif()
 

@@ -31,14 +31,14 @@ int run_campaign_command(const CampaignCommand& cmd) {
     throw InputError(SourceLocation{"command line", 0, "--isolate"},
                      "a run without mpirun (--isolate forks from a process with one thread; MPI's are not)");
   if (mpi.rank() != 0) {
-    // Every rank checks every drawn scenario (the same answer everywhere, no rank waits for
-    // another); rank 0 says what is wrong, the others only stop.
+    // The ranks split the check of the drawn scenarios and agree on its answer
+    // (mpi_validate_campaign); rank 0 says what is wrong, the others only stop.
     CampaignSpec spec;
     int dof = 0;
     try {
       spec = load_campaign_file(cmd.file);
       spec.isolate_plugins = cmd.isolate;
-      dof = validate_campaign(spec, job.workers);
+      dof = mpi_validate_campaign(mpi, spec, job.workers, {});
     } catch (const InputError&) {
       return 2;
     }
@@ -61,12 +61,28 @@ int run_campaign_command(const CampaignCommand& cmd) {
     progress = std::make_unique<Progress>(episodes, already);
   };
   hooks.on_episode = [&](const std::vector<EpisodeRow>&) { progress->episode_done(); };
-  if (mpi.size() > 1)
+  // Under MPI: between a passed pre-check and the hand-out the other ranks wait for work; an
+  // error of rank 0's there (--resume without a journal, DIR unusable) must tell them to stop.
+  bool ranks_waiting = false;
+  if (mpi.size() > 1) {
+    hooks.validator = [&](const CampaignSpec& spec, int workers, const CheckProgress& progress) {
+      const int dof = mpi_validate_campaign(mpi, spec, workers, progress);
+      ranks_waiting = true;
+      return dof;
+    };
     hooks.distributor = [&](const CampaignSpec& spec, int dof, int workers, const std::vector<long>& todo,
                             const std::function<void(std::vector<EpisodeRow> &&)>& done) {
+      ranks_waiting = false;
       mpi_run_episodes(mpi, spec, dof, workers, todo, done);
     };
-  const CampaignJobResult r = run_campaign_job(job, hooks);
+  }
+  CampaignJobResult r;
+  try {
+    r = run_campaign_job(job, hooks);
+  } catch (...) {
+    if (ranks_waiting) mpi_stop_ranks(mpi);
+    throw;
+  }
   if (progress) progress->finish();
 
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

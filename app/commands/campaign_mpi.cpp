@@ -6,10 +6,14 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <mutex>
 #include <stdexcept>
+#include <string>
 #include <thread>
+
+#include "mrm/core/input_error.hpp"
 
 namespace mrm::app {
 namespace {
@@ -76,6 +80,9 @@ void serve(const CampaignSpec& spec, int dof, int rank) {
 
 MpiSession::MpiSession() {
   if (!launched_by_mpi()) return;
+#ifdef OPEN_MPI
+  setenv("OMPI_MCA_pml", "ob1", 0);  // not replacing the user's choice (campaign_mpi.hpp)
+#endif
   int provided = 0;
   MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
   initialized_ = true;
@@ -89,6 +96,34 @@ MpiSession::MpiSession() {
 
 MpiSession::~MpiSession() {
   if (initialized_) MPI_Finalize();
+}
+
+int mpi_validate_campaign(const MpiSession& mpi, const CampaignSpec& spec, int workers, const CheckProgress& progress) {
+  const CampaignShareCheck mine = check_campaign_share(spec, workers, mpi.size(), mpi.rank(), progress);
+  long first_bad = mine.first_bad;
+  MPI_Allreduce(MPI_IN_PLACE, &first_bad, 1, MPI_LONG, MPI_MIN, MPI_COMM_WORLD);
+  if (first_bad >= spec.episode_count()) return mine.dof;
+  if (first_bad == mine.first_bad) std::rethrow_exception(mine.error);
+  if (mpi.rank() == 0) {
+    // Another rank's episode: the check is a pure function of (spec, episode), so rank 0 finds
+    // the same error (the share of stride n and offset first_bad is that episode alone, after 0).
+    const CampaignShareCheck again = check_campaign_share(spec, 1, spec.episode_count(), first_bad);
+    if (again.error) std::rethrow_exception(again.error);
+    throw std::logic_error("campaign (MPI): episode " + std::to_string(first_bad) +
+                           " failed its check on another rank and passed it on rank 0");
+  }
+  throw InputError(spec.file, 0, "", "episode " + std::to_string(first_bad) + " to pass its check (rank 0 says why)");
+}
+
+void mpi_stop_ranks(const MpiSession& mpi) {
+  if (mpi.rank() != 0) return;
+  // Each other rank's first request (serve() sends it before anything else), answered with stop.
+  for (int left = mpi.size() - 1; left > 0; --left) {
+    MPI_Status st;
+    MPI_Recv(nullptr, 0, MPI_DOUBLE, MPI_ANY_SOURCE, kTagAsk, MPI_COMM_WORLD, &st);
+    const long long stop = -1;
+    MPI_Send(&stop, 1, MPI_LONG_LONG, st.MPI_SOURCE, kTagWork, MPI_COMM_WORLD);
+  }
 }
 
 void mpi_run_episodes(const MpiSession& mpi, const CampaignSpec& spec, int dof, int workers,

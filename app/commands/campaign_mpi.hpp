@@ -21,7 +21,10 @@ inline bool launched_by_mpi() {
 
 // MPI_Init_thread (MPI_THREAD_FUNNELED: only the main thread calls MPI) when launched_by_mpi(),
 // MPI_Finalize at the end; rank 0 of 1 otherwise. Throws when launched by mpirun but built
-// without MPI (every rank would run the whole campaign).
+// without MPI (every rank would run the whole campaign). With OpenMPI, asks for its ob1
+// point-to-point layer (OMPI_MCA_pml=ob1) unless OMPI_MCA_pml is set (mpirun --mca pml X sets it):
+// the default selection probes the cm layer's fabric libraries first, which cost ~0.2 s of
+// MPI_Init on every rank (docs/performance.md), and a campaign's messages are few and small.
 class MpiSession {
  public:
   MpiSession();
@@ -35,6 +38,17 @@ class MpiSession {
   int rank_ = 0, size_ = 1;
   bool initialized_ = false;
 };
+
+// The campaign's pre-check split across the ranks (every rank calls it): rank r checks episode 0
+// and the episodes e with e % size() == r (check_campaign_share), then the ranks agree on the
+// lowest bad episode. Returns the joint count; when an episode is bad, throws on every rank, and
+// on rank 0 the InputError validate_campaign would throw (rank 0 checks the bad episode again
+// when it was another rank's), so that only rank 0 need print it.
+int mpi_validate_campaign(const MpiSession& mpi, const CampaignSpec& spec, int workers, const CheckProgress& progress);
+
+// Rank 0, when it fails after mpi_validate_campaign and before mpi_run_episodes (e.g. --resume
+// without a journal, DIR unusable): tells every other rank to stop (they wait for work).
+void mpi_stop_ranks(const MpiSession& mpi);
 
 // Rank 0: runs the episodes `todo` on `workers` local threads and on the other ranks, calling
 // done() for each finished episode (one call at a time, from any thread). Other ranks: run what

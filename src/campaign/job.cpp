@@ -36,7 +36,8 @@ CampaignJobResult run_campaign_job(const CampaignJob& job, const CampaignJobHook
   out.spec.isolate_plugins = job.isolate;
   const CampaignSpec& spec = out.spec;
   // Every drawn scenario is checked before anything runs or is written.
-  const int dof = validate_campaign(spec, out.workers, hooks.on_check);
+  const int dof = hooks.validator ? hooks.validator(spec, out.workers, hooks.on_check)
+                                  : validate_campaign(spec, out.workers, hooks.on_check);
 
   // DIR is checked (and its transaction opened) before the run, not after hours of it.
   // It also locks DIR (and so the state directory beside it) for this run alone.

@@ -42,6 +42,10 @@ struct CampaignJobHooks {
   std::function<void(const std::vector<EpisodeRow>& rows)> on_episode;
   // Empty: the episodes run on this process's threads (run_episodes).
   EpisodeDistributor distributor;
+  // Empty: validate_campaign(spec, workers, on_check). Otherwise the pre-check in its place (e.g.
+  // split across MPI ranks): returns the joint count, or throws the InputError of the lowest bad
+  // episode, as validate_campaign does.
+  std::function<int(const CampaignSpec& spec, int workers, const CheckProgress& progress)> validator;
 };
 
 struct CampaignJobResult {

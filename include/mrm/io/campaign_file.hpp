@@ -2,6 +2,7 @@
 // A campaign file (docs/campaigns.md) as parsed and checked: the base scenario, the controllers,
 // the grid and the drawn parameters. The campaign layer (mrm/campaign/campaign.hpp) runs it.
 #include <cstdint>
+#include <exception>
 #include <functional>
 #include <memory>
 #include <string>
@@ -102,5 +103,19 @@ Scenario episode_scenario(const CampaignSpec& spec, long episode, std::size_t co
 // far and the total (the CLI's progress line of a long pre-check).
 using CheckProgress = std::function<void(long checked, long total)>;
 int validate_campaign(const CampaignSpec& spec, int workers, const CheckProgress& progress = {});
+
+// validate_campaign's check of a share of the episodes (MPI ranks split the pass): episode 0
+// (whose joint count every other must have) and the episodes e > 0 with e % stride == offset
+// (stride >= 1, 0 <= offset < stride; stride 1: all of them). A bad episode does not throw:
+// first_bad is the lowest bad episode of the share (episode_count() when none) and error its
+// InputError; an error of any other kind is thrown. validate_campaign(spec, w, p) is
+// check_campaign_share(spec, w, 1, 0, p) with the error rethrown.
+struct CampaignShareCheck {
+  int dof = 0;  // episode 0's joint count (0 when episode 0 is bad)
+  long first_bad = 0;
+  std::exception_ptr error;  // set when first_bad < episode_count()
+};
+CampaignShareCheck check_campaign_share(const CampaignSpec& spec, int workers, long stride, long offset,
+                                        const CheckProgress& progress = {});
 
 }  // namespace mrm
