@@ -21,3 +21,8 @@ endif()
 # Campaign throughput on threads (a plain program; docs/performance.md has the commands).
 add_executable(campaign_bench ${CMAKE_CURRENT_SOURCE_DIR}/campaign_bench.cpp)
 target_link_libraries(campaign_bench PRIVATE mrm fmt::fmt mrm_warnings)
+# The parts of an MPI campaign's fixed and per-message costs (run under mpirun; docs/performance.md).
+if(MPI_CXX_FOUND)
+  add_executable(mpi_costs ${CMAKE_CURRENT_SOURCE_DIR}/mpi_costs.cpp)
+  target_link_libraries(mpi_costs PRIVATE mrm fmt::fmt MPI::MPI_CXX mrm_warnings)
+endif()
