@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The MPI path: `mpirun -n 2 mrm-ftc campaign` writes the same episodes.csv bytes as the threaded
-# run (and the same summary), rank 0 alone writing DIR.
+# run (and the same summary), rank 0 alone writing DIR; and resumes a killed run to the same bytes.
 # Usage: campaign_mpi.sh PATH/TO/mrm-ftc MPIEXEC SOURCE_DIR SCRATCH_DIR
 set -euo pipefail
 cli=$1 mpiexec=$2 src=$3 scratch=$4
@@ -36,3 +36,27 @@ grep -q "x 2 ranks" "$scratch/mpi.log" || { echo "not run on 2 ranks:"; cat "$sc
 cmp "$scratch/threads/episodes.csv" "$scratch/mpi/episodes.csv"
 cmp "$scratch/threads/summary.json" "$scratch/mpi/summary.json"
 echo "campaign_mpi: 2 ranks give the threaded run's bytes ($(($(wc -l < "$scratch/mpi/episodes.csv") - 1)) rows)"
+
+# Resume under MPI: a threaded run killed (-9) part way, then resumed on 2 ranks, gives the
+# uninterrupted run's bytes (rank 0 reads the journal and hands out only the unfinished episodes).
+sed -e "s|duration: 0.3|duration: 1.0|" "$scratch/base.yaml" > "$scratch/base_long.yaml"
+sed -e "s|base: base.yaml|base: base_long.yaml|" -e "s|episodes: 16|episodes: 24|" "$scratch/c.yaml" > "$scratch/r.yaml"
+"$cli" campaign "$scratch/r.yaml" --out "$scratch/r_full" --workers 2 --no-figures > /dev/null
+"$cli" campaign "$scratch/r.yaml" --out "$scratch/r_cut" --workers 1 --no-figures > /dev/null 2>&1 &
+pid=$!
+journal="$scratch/.r_cut.mrm-campaign/journal"
+for _ in $(seq 1 6000); do
+  [ -f "$journal" ] && [ "$(wc -l < "$journal")" -ge 12 ] && break
+  sleep 0.01
+done
+kill -9 "$pid"
+wait "$pid" 2> /dev/null && { echo "the run ended before it was killed; nothing was tested"; exit 1; }
+[ ! -e "$scratch/r_cut/episodes.csv" ] || { echo "the killed run wrote its outputs"; exit 1; }
+"$mpiexec" "${flags[@]}" -n 2 "$cli" campaign "$scratch/r.yaml" --out "$scratch/r_cut" --resume --no-figures \
+  > "$scratch/resume.log" 2>&1 || { cat "$scratch/resume.log"; exit 1; }
+grep -q "x 2 ranks" "$scratch/resume.log" || { echo "not resumed on 2 ranks:"; cat "$scratch/resume.log"; exit 1; }
+grep -Eq "resuming, ([1-9]|1[0-9]|2[0-3]) of 24 episodes already done" "$scratch/resume.log" ||
+  { echo "not resumed part way:"; cat "$scratch/resume.log"; exit 1; }
+cmp "$scratch/r_full/episodes.csv" "$scratch/r_cut/episodes.csv"
+cmp "$scratch/r_full/summary.json" "$scratch/r_cut/summary.json"
+echo "campaign_mpi: resumed on 2 ranks after kill -9: the uninterrupted bytes ($(grep -o 'resuming, [0-9]* of 24' "$scratch/resume.log"))"
