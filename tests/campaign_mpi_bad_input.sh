@@ -12,6 +12,11 @@ rm -rf "$scratch" && mkdir -p "$scratch"
 sed -e "s|duration: 2.0|duration: 0.05|" -e "s|robot: robots/|robot: $src/tests/fixtures/robots/|" \
   "$src/tests/fixtures/campaign_base.yaml" > "$scratch/base.yaml"
 flags=()
+if [ -n "${LSAN_OPTIONS:-}" ]; then
+  # Under LeakSanitizer, as in campaign_mpi.sh: OpenMPI's own finalize-time leaks are attributed
+  # to its libraries and suppressed by name (scripts/sanitizer_suppressions/lsan.supp).
+  export OMPI_MCA_mca_base_component_disable_dlclose=1 LSAN_OPTIONS="$LSAN_OPTIONS:fast_unwind_on_malloc=0"
+fi
 [ "$(id -u)" -eq 0 ] && flags+=(--allow-run-as-root)
 flags+=(--oversubscribe)
 fail() { echo "campaign_mpi_bad_input: $*"; exit 1; }
