@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
@@ -148,6 +149,58 @@ TEST(Campaign, ADrawTheScenarioCannotTakeIsReportedAtTheCampaignLine) {
       EXPECT_NE(std::string(e.what()).find(dir.path().string() + "/" + where), std::string::npos) << e.what();
     }
   }
+}
+
+// The MPI ranks' split of the pre-check (check_campaign_share): every share checks episode 0 and
+// its own episodes; the lowest first_bad over the shares of any stride is validate_campaign's
+// error, and each share's first bad episode is one of its own.
+TEST(Campaign, ShareChecksSplitThePreCheckAndFindTheSameFirstBadEpisode) {
+  TempDir dir("campaign");
+  short_base(dir);
+  // Link masses below 0 (rejected) in about 30 % of the episodes; seed 1's first is episode 3.
+  const CampaignSpec spec =
+      load_campaign_file(dir.write("c.yaml",
+                                   "base: base.yaml\ncontrollers: [pid_smc]\nepisodes: 16\nseed: 1\nvary:\n"
+                                   "  robot.modules[2].link.mass: { uniform: [-0.5, 1.2] }\n"));
+  std::string whole;
+  try {
+    validate_campaign(spec, 1);
+    FAIL() << "no bad episode: the test checks nothing";
+  } catch (const InputError& e) {
+    whole = e.what();
+  }
+  const long n = spec.episode_count();
+  for (long stride : {1L, 2L, 3L, 5L}) {
+    long lowest = n;
+    std::string lowest_message;
+    for (long offset = 0; offset < stride; ++offset) {
+      long checked = 0;
+      const CampaignShareCheck r = check_campaign_share(spec, 2, stride, offset, [&](long done, long total) {
+        checked = done;
+        EXPECT_EQ(total, 1 + (n - 1 - (offset > 0 ? offset : stride)) / stride + 1);
+      });
+      if (r.first_bad < n) {
+        EXPECT_TRUE(r.first_bad == 0 || r.first_bad % stride == offset)
+            << stride << " " << offset << " " << r.first_bad;
+        ASSERT_TRUE(r.error);
+        if (r.first_bad < lowest) {
+          lowest = r.first_bad;
+          try {
+            std::rethrow_exception(r.error);
+          } catch (const InputError& e) {
+            lowest_message = e.what();
+          }
+        }
+      } else {
+        EXPECT_FALSE(r.error);
+        EXPECT_GT(r.dof, 0);
+      }
+      EXPECT_GE(checked, 1);
+    }
+    EXPECT_EQ(lowest_message, whole) << "stride " << stride;
+  }
+  EXPECT_THROW(check_campaign_share(spec, 1, 0, 0), std::logic_error);
+  EXPECT_THROW(check_campaign_share(spec, 1, 2, 2), std::logic_error);
 }
 
 TEST(Campaign, TheTableIsTheSameBytesForOneOrTwoWorkers) {
