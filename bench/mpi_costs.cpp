@@ -103,9 +103,10 @@ int main(int argc, char** argv) {
                argv[1], spec.episode_count(), spec.controllers.size(), size, messages, width);
     for (int r = 0; r < size; ++r) {
       const double* v = all.data() + static_cast<std::ptrdiff_t>(r) * kN;
-      fmt::print("rank {}: MPI_Init {:.3f} s, load {:.1f} ms, pre-check of all {:.1f} ms, of its share {:.1f} ms + "
-                 "allreduce {:.2f} ms",
-                 r, v[0], 1e3 * v[1], 1e3 * v[2], 1e3 * v[3], 1e3 * v[4]);
+      fmt::print(
+          "rank {}: MPI_Init {:.3f} s, load {:.1f} ms, pre-check of all {:.1f} ms, of its share {:.1f} ms + "
+          "allreduce {:.2f} ms",
+          r, v[0], 1e3 * v[1], 1e3 * v[2], 1e3 * v[3], 1e3 * v[4]);
       if (r == 0)
         fmt::print(", serving {:.1f} us CPU a message\n", 1e6 * v[7]);
       else
