@@ -22,6 +22,22 @@ DecentralizedController::DecentralizedController(std::vector<std::unique_ptr<Joi
     : joints_(std::move(joints)), u_prev_(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(joints_.size()))) {
   for (const auto& j : joints_)
     if (!j) throw std::invalid_argument("DecentralizedController: null joint controller");
+  for (const auto& j : joints_) {
+    auto* nn = dynamic_cast<NnItsmcJointController*>(j.get());
+    if (nn == nullptr) {
+      lockstep_.clear();
+      break;
+    }
+    lockstep_.push_back(nn);
+  }
+  if (lockstep_.size() < 2) {
+    lockstep_.clear();
+    return;
+  }
+  lockstep_laws_.assign(lockstep_.size(), nullptr);
+  lockstep_in_.assign(lockstep_.size(), JointSignals{});
+  lockstep_u_.assign(lockstep_.size(), 0.0);
+  lockstep_status_.assign(lockstep_.size(), ControlStatus::ok);
 }
 
 JointSignals joint_signals_of(const ArmSignals& in, int i, double u_prev) noexcept {
@@ -48,6 +64,23 @@ void DecentralizedController::reset(const ArmSignals& initial) noexcept {
 
 ControlStatus DecentralizedController::update(const ArmSignals& in, double dt, Eigen::Ref<Eigen::VectorXd> u) noexcept {
   ControlStatus worst = ControlStatus::ok;
+  if (!lockstep_.empty()) {
+    for (int i = 0; i < dof(); ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      lockstep_in_[k] = slice(in, i);
+      lockstep_u_[k] = u_prev_[i];
+    }
+    NnItsmcJointController::update_lockstep(lockstep_.data(), lockstep_laws_.data(), lockstep_in_.data(), dof(), dt,
+                                            lockstep_u_.data(), lockstep_status_.data());
+    for (int i = 0; i < dof(); ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      const ControlStatus st = lockstep_status_[k];
+      if (st != ControlStatus::ok && worst == ControlStatus::ok) worst = st;
+      u[i] = lockstep_u_[k];
+      u_prev_[i] = lockstep_u_[k];
+    }
+    return worst;
+  }
   for (int i = 0; i < dof(); ++i) {
     double ui = u_prev_[i];
     const ControlStatus st = joints_[static_cast<std::size_t>(i)]->update(slice(in, i), dt, ui);

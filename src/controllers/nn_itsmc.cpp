@@ -23,6 +23,16 @@ ControlStatus NnItsmcJointController::update(const JointSignals& in, double dt, 
   return joint_.update(in, dt, u);
 }
 
+void NnItsmcJointController::update_lockstep(NnItsmcJointController* const* joints, NnItsmcJoint<double>** laws,
+                                             const JointSignals* in, int n, double dt, double* u,
+                                             ControlStatus* status) noexcept {
+  for (int i = 0; i < n; ++i) {
+    MRM_REALTIME_VIOLATION_FOR_TESTS();  // as in each update()
+    laws[i] = &joints[i]->joint_;
+  }
+  NnItsmcJoint<double>::update_lockstep(laws, in, n, dt, u, status);
+}
+
 double NnItsmcJointController::diagnostic(int k) const noexcept { return joint_.diagnostic(k); }
 
 }  // namespace mrm

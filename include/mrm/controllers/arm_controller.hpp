@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "mrm/controllers/joint_controller.hpp"
+#include "mrm/controllers/nn_itsmc.hpp"
 
 namespace mrm {
 
@@ -59,6 +60,14 @@ class DecentralizedController final : public ArmController {
   JointSignals slice(const ArmSignals& in, int i) const noexcept;
   std::vector<std::unique_ptr<JointController>> joints_;
   Eigen::VectorXd u_prev_;
+  // When every joint runs nn_itsmc, update() runs them in lockstep
+  // (NnItsmcJointController::update_lockstep: the same bits, their solves interleaved); the
+  // scratch it needs, sized at construction.
+  std::vector<NnItsmcJointController*> lockstep_;
+  std::vector<NnItsmcJoint<double>*> lockstep_laws_;
+  std::vector<JointSignals> lockstep_in_;
+  std::vector<double> lockstep_u_;
+  std::vector<ControlStatus> lockstep_status_;
 };
 
 }  // namespace mrm

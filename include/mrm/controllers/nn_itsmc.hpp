@@ -120,6 +120,13 @@ class NnItsmcJoint {
   void reset(const Signals& initial) noexcept;
   // One control period (JointController::update's contract); u: MOTOR-side torque, N m.
   ControlStatus update(const Signals& in, Scalar dt, Scalar& u) noexcept;
+  // update() of n joints (joints[i] with in[i], u[i], status[i]; dt shared), their operations
+  // interleaved: each joint's first part, then the iterations of their c-equation solves in
+  // turn, then each joint's last part, so that the chains of divisions of different joints
+  // overlap in the processor. Every joint computes the same operations on the same operands as
+  // in update(): the same bits (tests/test_ctl_lockstep.cpp).
+  static void update_lockstep(NnItsmcJoint* const* joints, const Signals* in, int n, Scalar dt, Scalar* u,
+                              ControlStatus* status) noexcept;
   static constexpr int diagnostic_count() noexcept { return static_cast<int>(kDiagnostics.size()); }
   static const char* diagnostic_name(int k) noexcept {
     return k >= 0 && k < diagnostic_count() ? kDiagnostics[static_cast<std::size_t>(k)] : "";
@@ -132,6 +139,17 @@ class NnItsmcJoint {
   struct Params {
     Scalar lambda, mu, nu, gear_ratio, xi_f, xi_p, xi_gamma, psi, leakage, w_f_max, w_p_max, w_gamma_max, eps_max;
   };
+  // What begin_update() leaves for finish_update().
+  struct Pending {
+    Scalar de, sw_s, eps_hat, twisting, sig_a1_chi;
+    itsmc::BasicChiDotSolve<Scalar> solve;  // c's solve, started by begin_update()
+  };
+  // update() in its parts: begin_update() (the surface, the estimates, the start of c's solve),
+  // the solve's steps, finish_update() (the command, the states' advance).
+  void begin_update(const Signals& in, Pending& pending) noexcept;
+  ControlStatus finish_update(const Signals& in, Scalar dt, const Pending& pending, Scalar& u) noexcept;
+  static constexpr int kLockstepChunk = 8;  // joints interleaved at a time (their Pending on the stack)
+
   Params g_{};
   NnItsmcOptions options_;
   Scalar B_ = Scalar(0);
@@ -164,6 +182,10 @@ class NnItsmcJointController final : public JointController {
 
   const NnItsmcGains& gains() const noexcept { return gains_; }
   double B() const noexcept { return joint_.B(); }
+  // update() of n of them at once, interleaved (NnItsmcJoint::update_lockstep): the same bits
+  // as n update() calls. laws: n pointers of scratch (no allocation here).
+  static void update_lockstep(NnItsmcJointController* const* joints, NnItsmcJoint<double>** laws,
+                              const JointSignals* in, int n, double dt, double* u, ControlStatus* status) noexcept;
 
  private:
   NnItsmcGains gains_;
@@ -220,6 +242,38 @@ void NnItsmcJoint<Scalar>::reset(const Signals& initial) noexcept {
 template <class Scalar>
 ControlStatus NnItsmcJoint<Scalar>::update(const Signals& in, Scalar dt, Scalar& u) noexcept {
   if (!(std::isfinite(dt) && dt > Scalar(0))) return ControlStatus::invalid_period;
+  Pending pending;
+  begin_update(in, pending);
+  while (!pending.solve.done()) pending.solve.step();
+  return finish_update(in, dt, pending, u);
+}
+
+template <class Scalar>
+void NnItsmcJoint<Scalar>::update_lockstep(NnItsmcJoint* const* joints, const Signals* in, int n, Scalar dt, Scalar* u,
+                                           ControlStatus* status) noexcept {
+  if (!(std::isfinite(dt) && dt > Scalar(0))) {
+    for (int i = 0; i < n; ++i) status[i] = ControlStatus::invalid_period;
+    return;
+  }
+  for (int first = 0; first < n; first += kLockstepChunk) {
+    const int m = n - first < kLockstepChunk ? n - first : kLockstepChunk;
+    Pending pending[kLockstepChunk];
+    for (int i = 0; i < m; ++i) joints[first + i]->begin_update(in[first + i], pending[i]);
+    for (bool stepped = true; stepped;) {
+      stepped = false;
+      for (int i = 0; i < m; ++i) {
+        if (pending[i].solve.done()) continue;
+        pending[i].solve.step();
+        stepped = true;
+      }
+    }
+    for (int i = 0; i < m; ++i)
+      status[first + i] = joints[first + i]->finish_update(in[first + i], dt, pending[i], u[first + i]);
+  }
+}
+
+template <class Scalar>
+void NnItsmcJoint<Scalar>::begin_update(const Signals& in, Pending& pending) noexcept {
   const Params& g = g_;
   using Input2 = typename itsmc::AdaptiveRbfEstimator<2, Scalar>::Basis::Input;
   using Input1 = typename itsmc::AdaptiveRbfEstimator<1, Scalar>::Basis::Input;
@@ -238,24 +292,36 @@ ControlStatus NnItsmcJoint<Scalar>::update(const Signals& in, Scalar dt, Scalar&
   const Scalar eps_hat = options_.eps_adaptation ? eps_hat_ : zero;
   const Scalar twisting = options_.super_twisting ? twisting_.term(s_) : zero;
 
-  // 2. The chi_dot the law asks for, and the command (Eq. 25-27, decisions (a), (b)).
-  const Scalar sig_a1_chi = alpha1_.sig(chi_);                 // sig^a1(chi), shared by w, Eq. 9 and Eq. 17
+  // 2. The chi_dot the law asks for (decision (a)): the start of the solve of its c-equation.
+  const Scalar sig_a1_chi = alpha1_.sig(chi_);  // sig^a1(chi), shared by w, Eq. 9 and Eq. 17
+  if (options_.loop_resolution == LoopResolution::manifold)
+    pending.solve.start(itsmc::chi_dot_demand_from_power(sig_a1_chi, zero, zero, zero, zero, g.mu), g.nu, alpha2_);
+  else
+    pending.solve.start(itsmc::chi_dot_demand_from_power(sig_a1_chi, sw_s, p_hat_, eps_hat, twisting, g.mu), g.nu,
+                        alpha2_);
+  pending.de = de;
+  pending.sw_s = sw_s;
+  pending.eps_hat = eps_hat;
+  pending.twisting = twisting;
+  pending.sig_a1_chi = sig_a1_chi;
+}
+
+template <class Scalar>
+ControlStatus NnItsmcJoint<Scalar>::finish_update(const Signals& in, Scalar dt, const Pending& pending,
+                                                  Scalar& u) noexcept {
+  const Params& g = g_;
+  const Scalar de = pending.de, sw_s = pending.sw_s, eps_hat = pending.eps_hat, twisting = pending.twisting;
+  const Scalar sig_a1_chi = pending.sig_a1_chi;
+
+  // 2. (continued) The command (Eq. 25-27, decisions (a), (b)).
   const Scalar robust = (p_hat_ + eps_hat) * sw_s + twisting;  // rad/s^2
-  Scalar command = zero;
-  itsmc::BasicChiDotCommand<Scalar> cmd;
-  if (options_.loop_resolution == LoopResolution::manifold) {
-    cmd = itsmc::solve_chi_dot_command(itsmc::chi_dot_demand_from_power(sig_a1_chi, zero, zero, zero, zero, g.mu), g.nu,
-                                       alpha2_);
-    chi_dot_cmd_ = cmd.c;
-    command = itsmc::control_law_eq25_manifold(B_, in.tau_s, g.gear_ratio, gamma_hat_, in.ddq_ref, g.lambda, de,
-                                               chi_dot_cmd_, f_hat_, omega_hat_, robust);
-  } else {
-    cmd = itsmc::solve_chi_dot_command(
-        itsmc::chi_dot_demand_from_power(sig_a1_chi, sw_s, p_hat_, eps_hat, twisting, g.mu), g.nu, alpha2_);
-    chi_dot_cmd_ = cmd.c;
-    command = itsmc::control_law_eq25(B_, in.tau_s, g.gear_ratio, gamma_hat_, in.ddq_ref, g.lambda, de, chi_dot_cmd_,
-                                      f_hat_, omega_hat_);
-  }
+  const itsmc::BasicChiDotCommand<Scalar> cmd = pending.solve.result();
+  chi_dot_cmd_ = cmd.c;
+  const Scalar command = options_.loop_resolution == LoopResolution::manifold
+                             ? itsmc::control_law_eq25_manifold(B_, in.tau_s, g.gear_ratio, gamma_hat_, in.ddq_ref,
+                                                                g.lambda, de, chi_dot_cmd_, f_hat_, omega_hat_, robust)
+                             : itsmc::control_law_eq25(B_, in.tau_s, g.gear_ratio, gamma_hat_, in.ddq_ref, g.lambda, de,
+                                                       chi_dot_cmd_, f_hat_, omega_hat_);
   // sig^a2(c), from the solver (Eq. 9 and 17 use the same c).
   const itsmc::BasicSurfacePowers<Scalar> powers{sig_a1_chi, std::copysign(cmd.abs_pow_a2, cmd.c)};
   if (!accept_command(command, u)) return ControlStatus::non_finite;

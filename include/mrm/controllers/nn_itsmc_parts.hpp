@@ -102,32 +102,86 @@ namespace detail {
 // increasing on x >= 0) started from the upper bound min(|w|, (|w|/nu)^(1/a2)) decreases
 // monotonically to the root; a bisection bracket [0, x_hi] guards against rounding. At most 60
 // iterations (each one std::pow; bisection alone reaches double's 53 bits, and float's 24, in
-// fewer); typically 3-6. The tolerance is 4 eps |w| in the Scalar's own eps.
+// fewer); typically 3-6. The tolerance is 4 eps |w| in the Scalar's own eps. Written as a solve
+// that advances one iteration per step() (GenericChiDotSolve on a ChiDotSolveState), so that the solves of several
+// joints can be interleaved (NnItsmcJoint::update_lockstep): each is the same sequence of
+// operations whether it runs alone or beside others.
+// The state of one solve of c + nu sig^a2(c) = w, advanced one iteration at a time by
+// GenericChiDotSolve or RationalChiDotSolve (start(), step() until done, result()).
+template <class Scalar>
+struct ChiDotSolveState {
+  Scalar w = Scalar(0), nu = Scalar(0), alpha2 = Scalar(0);
+  Scalar lo = Scalar(0), hi = Scalar(0), x = Scalar(0), tol = Scalar(0);
+  int iterations = 0;
+  bool done = true;
+  bool early = true;  // done in start(): the result is x (c) and hi (|c|^a2)
+};
+
+template <class Scalar>
+struct GenericChiDotSolve {
+  using State = ChiDotSolveState<Scalar>;
+  static void start(State& st, Scalar w, Scalar nu, Scalar alpha2) noexcept {
+    st.w = w;
+    st.nu = nu;
+    st.alpha2 = alpha2;
+    st.iterations = 0;
+    st.done = true;
+    st.early = true;
+    if (!std::isfinite(w)) {  // NaN/inf propagate to the finiteness check
+      st.x = w;
+      st.hi = std::abs(w);
+      return;
+    }
+    const Scalar target = std::abs(w);
+    if (target == Scalar(0)) {
+      st.x = Scalar(0);
+      st.hi = Scalar(0);
+      return;
+    }
+    st.lo = Scalar(0);
+    st.hi = std::min(target, std::pow(target / nu, Scalar(1) / alpha2));
+    st.x = st.hi;
+    st.tol = Scalar(4) * std::numeric_limits<Scalar>::epsilon() * target;
+    st.early = false;
+    st.done = false;
+  }
+  // One iteration (not done only).
+  static void step(State& st) noexcept {
+    const Scalar target = std::abs(st.w);
+    const Scalar xa1 = std::pow(st.x, st.alpha2 - Scalar(1));
+    const Scalar f = st.x + st.nu * xa1 * st.x - target;
+    if (std::abs(f) <= st.tol) {
+      st.done = true;
+      return;
+    }
+    if (f > Scalar(0))
+      st.hi = st.x;
+    else
+      st.lo = st.x;
+    const Scalar df = Scalar(1) + st.nu * st.alpha2 * xa1;
+    Scalar next = st.x - f / df;
+    if (!(next > st.lo && next < st.hi)) next = Scalar(0.5) * (st.lo + st.hi);  // Newton left the bracket: bisect
+    if (next == st.x) {
+      st.done = true;
+      return;
+    }
+    st.x = next;
+    if (++st.iterations == 60) st.done = true;
+  }
+  // The root and |c|^a2 (once done).
+  static BasicChiDotCommand<Scalar> result(const State& st) noexcept {
+    if (st.early) return {st.x, st.hi};
+    return {std::copysign(st.x, st.w), std::pow(st.x, st.alpha2)};
+  }
+};
+
 template <LawScalar Scalar>
 inline BasicChiDotCommand<Scalar> solve_chi_dot_command_generic(Scalar w, Same<Scalar> nu,
                                                                 Same<Scalar> alpha2) noexcept {
-  if (!std::isfinite(w)) return {w, std::abs(w)};  // NaN/inf propagate to the finiteness check
-  const Scalar target = std::abs(w);
-  if (target == Scalar(0)) return {Scalar(0), Scalar(0)};
-  Scalar lo = Scalar(0);
-  Scalar hi = std::min(target, std::pow(target / nu, Scalar(1) / alpha2));
-  Scalar x = hi;
-  const Scalar tol = Scalar(4) * std::numeric_limits<Scalar>::epsilon() * target;
-  for (int it = 0; it < 60; ++it) {
-    const Scalar xa1 = std::pow(x, alpha2 - Scalar(1));
-    const Scalar f = x + nu * xa1 * x - target;
-    if (std::abs(f) <= tol) break;
-    if (f > Scalar(0))
-      hi = x;
-    else
-      lo = x;
-    const Scalar df = Scalar(1) + nu * alpha2 * xa1;
-    Scalar next = x - f / df;
-    if (!(next > lo && next < hi)) next = Scalar(0.5) * (lo + hi);  // Newton left the bracket: bisect
-    if (next == x) break;
-    x = next;
-  }
-  return {std::copysign(x, w), std::pow(x, alpha2)};
+  ChiDotSolveState<Scalar> st;
+  GenericChiDotSolve<Scalar>::start(st, w, nu, alpha2);
+  while (!st.done) GenericChiDotSolve<Scalar>::step(st);
+  return GenericChiDotSolve<Scalar>::result(st);
 }
 
 // Coefficients of the root z = 1 + a e + b e^2 + c e^3 + O(e^4) of z^n (1 + e z^(m-n)) = 1
@@ -163,53 +217,102 @@ inline Scalar nth_root(Scalar t) noexcept {
 // to |g| <= 8 eps |w| (4 eps in the generic solver, whose f has fewer roundings), eps the
 // Scalar's. The series limit 1/4 is about the start's quality (0.25^4 ~ 0.4 %), not about the
 // precision, and is the same for float; the negligible-nu threshold is in precision.hpp.
+// Step-wise (RationalChiDotSolve) as the generic solver is.
 template <int N, int M, class Scalar>
-inline BasicChiDotCommand<Scalar> solve_chi_dot_command_rational(Scalar w, Scalar nu) noexcept {
+struct RationalChiDotSolve {
   static_assert(N < M && M < 2 * N);
   using Power = BasicFixedPower<Scalar>;
-  if (!std::isfinite(w)) return {w, std::abs(w)};
-  const Scalar t = std::abs(w);
-  if (t == Scalar(0)) return {Scalar(0), Scalar(0)};
-  constexpr Scalar kEps = std::numeric_limits<Scalar>::epsilon();
-  constexpr Scalar kSeriesLimit = Scalar(0.25);
-  constexpr RootSeries<Scalar> linear = root_series<Scalar>(N, M), power = root_series<Scalar>(M, N);
-  const Scalar ya = nth_root<N>(t);
-  const Scalar e_a = nu * Power::whole_power(ya, M - N);  // nu |c|^(a2-1) at c = |w|
-  // The nu term is below half an ulp of |w|: the root is |w| (as the generic solver finds).
-  if (e_a <= Precision<Scalar>::kNegligibleNuTerm) return {std::copysign(t, w), t * Power::whole_power(ya, M - N)};
-  Scalar hi = ya * (Scalar(1) + Scalar(4) * kEps);  // g(y_a) >= 0 (with a margin for the root's rounding)
-  Scalar y;
-  if (e_a <= kSeriesLimit) {
-    y = ya * (Scalar(1) + e_a * (linear.a + e_a * (linear.b + e_a * linear.c)));
-  } else {
-    const Scalar ratio = t / nu;  // out of range (huge |w|, huge nu): the two roots separately
-    const Scalar yb = ratio >= std::numeric_limits<Scalar>::min() && ratio <= std::numeric_limits<Scalar>::max()
-                          ? std::pow(ratio, Scalar(1) / Scalar(M))
-                          : std::pow(t, Scalar(1) / Scalar(M)) / std::pow(nu, Scalar(1) / Scalar(M));
-    hi = std::min(hi, yb * (Scalar(1) + Scalar(4) * kEps));
-    const Scalar e_b = Scalar(1) / (nu * Power::whole_power(yb, M - N));
-    y = e_b <= kSeriesLimit ? yb * (Scalar(1) + e_b * (power.a + e_b * (power.b + e_b * power.c))) : hi;
+  using State = ChiDotSolveState<Scalar>;
+
+  // st.x holds y = |c|^(1/N) while iterating.
+  static void start(State& st, Scalar w, Scalar nu) noexcept {
+    st.w = w;
+    st.nu = nu;
+    st.iterations = 0;
+    st.done = true;
+    st.early = true;
+    if (!std::isfinite(w)) {
+      st.x = w;
+      st.hi = std::abs(w);
+      return;
+    }
+    const Scalar t = std::abs(w);
+    if (t == Scalar(0)) {
+      st.x = Scalar(0);
+      st.hi = Scalar(0);
+      return;
+    }
+    constexpr Scalar kEps = std::numeric_limits<Scalar>::epsilon();
+    constexpr Scalar kSeriesLimit = Scalar(0.25);
+    constexpr RootSeries<Scalar> linear = root_series<Scalar>(N, M), power = root_series<Scalar>(M, N);
+    const Scalar ya = nth_root<N>(t);
+    const Scalar e_a = nu * Power::whole_power(ya, M - N);  // nu |c|^(a2-1) at c = |w|
+    // The nu term is below half an ulp of |w|: the root is |w| (as the generic solver finds).
+    if (e_a <= Precision<Scalar>::kNegligibleNuTerm) {
+      st.x = std::copysign(t, w);
+      st.hi = t * Power::whole_power(ya, M - N);
+      return;
+    }
+    Scalar hi = ya * (Scalar(1) + Scalar(4) * kEps);  // g(y_a) >= 0 (with a margin for the root's rounding)
+    Scalar y;
+    if (e_a <= kSeriesLimit) {
+      y = ya * (Scalar(1) + e_a * (linear.a + e_a * (linear.b + e_a * linear.c)));
+    } else {
+      const Scalar ratio = t / nu;  // out of range (huge |w|, huge nu): the two roots separately
+      const Scalar yb = ratio >= std::numeric_limits<Scalar>::min() && ratio <= std::numeric_limits<Scalar>::max()
+                            ? std::pow(ratio, Scalar(1) / Scalar(M))
+                            : std::pow(t, Scalar(1) / Scalar(M)) / std::pow(nu, Scalar(1) / Scalar(M));
+      hi = std::min(hi, yb * (Scalar(1) + Scalar(4) * kEps));
+      const Scalar e_b = Scalar(1) / (nu * Power::whole_power(yb, M - N));
+      y = e_b <= kSeriesLimit ? yb * (Scalar(1) + e_b * (power.a + e_b * (power.b + e_b * power.c))) : hi;
+    }
+    if (!(y > Scalar(0) && y <= hi)) y = hi;
+    st.x = y;
+    st.hi = hi;
+    st.lo = Scalar(0);
+    st.tol = Scalar(8) * kEps * t;
+    st.early = false;
+    st.done = false;
   }
-  if (!(y > Scalar(0) && y <= hi)) y = hi;
-  Scalar lo = Scalar(0);
-  const Scalar tol = Scalar(8) * kEps * t;
-  for (int it = 0; it < 60; ++it) {
+  // One Newton (or bisection) iteration (not done only).
+  static void step(State& st) noexcept {
+    const Scalar t = std::abs(st.w);
+    const Scalar y = st.x;
     const Scalar yn = Power::whole_power(y, N);
-    const Scalar p = nu * Power::whole_power(y, M - N);
+    const Scalar p = st.nu * Power::whole_power(y, M - N);
     const Scalar g = (yn + yn * p) - t;
-    if (std::abs(g) <= tol) break;
+    if (std::abs(g) <= st.tol) {
+      st.done = true;
+      return;
+    }
     if (g > Scalar(0))
-      hi = y;
+      st.hi = y;
     else
-      lo = y;
+      st.lo = y;
     // g'(y) y = N y^N + M nu y^M = y^N (N + M p).
     Scalar next = y - g * y / (yn * (Scalar(N) + Scalar(M) * p));
-    if (!(next > lo && next < hi)) next = Scalar(0.5) * (lo + hi);  // Newton left the bracket: bisect
-    if (next == y) break;
-    y = next;
+    if (!(next > st.lo && next < st.hi)) next = Scalar(0.5) * (st.lo + st.hi);  // Newton left the bracket: bisect
+    if (next == y) {
+      st.done = true;
+      return;
+    }
+    st.x = next;
+    if (++st.iterations == 60) st.done = true;
   }
-  const Scalar yn = Power::whole_power(y, N);
-  return {std::copysign(yn, w), yn * Power::whole_power(y, M - N)};
+  // The root and |c|^a2 (once done).
+  static BasicChiDotCommand<Scalar> result(const State& st) noexcept {
+    if (st.early) return {st.x, st.hi};
+    const Scalar yn = Power::whole_power(st.x, N);
+    return {std::copysign(yn, st.w), yn * Power::whole_power(st.x, M - N)};
+  }
+};
+
+template <int N, int M, class Scalar>
+inline BasicChiDotCommand<Scalar> solve_chi_dot_command_rational(Scalar w, Scalar nu) noexcept {
+  ChiDotSolveState<Scalar> st;
+  RationalChiDotSolve<N, M, Scalar>::start(st, w, nu);
+  while (!st.done) RationalChiDotSolve<N, M, Scalar>::step(st);
+  return RationalChiDotSolve<N, M, Scalar>::result(st);
 }
 
 }  // namespace detail
@@ -219,6 +322,61 @@ inline BasicChiDotCommand<Scalar> solve_chi_dot_command_rational(Scalar w, Scala
 // alpha2 = 3/2, 4/3 or 5/3 (the default) use detail::solve_chi_dot_command_rational() (no
 // std::pow in the iterations), every other alpha2 detail::solve_chi_dot_command_generic(). Both
 // allocate nothing and agree to round-off (tests/test_ctl_fast_paths.cpp).
+// The solve of solve_chi_dot_command() below, one iteration per step(): start(), step() until
+// done(), result(). Several of them can be stepped in turn (NnItsmcJoint::update_lockstep), so
+// that their chains of divisions overlap in the processor; each gives the same bits as alone.
+template <class Scalar>
+class BasicChiDotSolve {
+ public:
+  void start(Scalar w, Scalar nu, const BasicFixedPower<Scalar>& alpha2) noexcept {
+    if (alpha2.denominator() == 3 && alpha2.numerator() == 5) {
+      kind_ = Kind::five_thirds;
+      detail::RationalChiDotSolve<3, 5, Scalar>::start(st_, w, nu);
+    } else if (alpha2.denominator() == 3 && alpha2.numerator() == 4) {
+      kind_ = Kind::four_thirds;
+      detail::RationalChiDotSolve<3, 4, Scalar>::start(st_, w, nu);
+    } else if (alpha2.denominator() == 2 && alpha2.numerator() == 3) {
+      kind_ = Kind::three_halves;
+      detail::RationalChiDotSolve<2, 3, Scalar>::start(st_, w, nu);
+    } else {
+      kind_ = Kind::generic;
+      detail::GenericChiDotSolve<Scalar>::start(st_, w, nu, alpha2.exponent());
+    }
+  }
+  bool done() const noexcept { return st_.done; }
+  void step() noexcept {
+    switch (kind_) {
+      case Kind::five_thirds:
+        return detail::RationalChiDotSolve<3, 5, Scalar>::step(st_);
+      case Kind::four_thirds:
+        return detail::RationalChiDotSolve<3, 4, Scalar>::step(st_);
+      case Kind::three_halves:
+        return detail::RationalChiDotSolve<2, 3, Scalar>::step(st_);
+      case Kind::generic:
+        break;
+    }
+    detail::GenericChiDotSolve<Scalar>::step(st_);
+  }
+  BasicChiDotCommand<Scalar> result() const noexcept {
+    switch (kind_) {
+      case Kind::five_thirds:
+        return detail::RationalChiDotSolve<3, 5, Scalar>::result(st_);
+      case Kind::four_thirds:
+        return detail::RationalChiDotSolve<3, 4, Scalar>::result(st_);
+      case Kind::three_halves:
+        return detail::RationalChiDotSolve<2, 3, Scalar>::result(st_);
+      case Kind::generic:
+        break;
+    }
+    return detail::GenericChiDotSolve<Scalar>::result(st_);
+  }
+
+ private:
+  enum class Kind { generic, five_thirds, four_thirds, three_halves };
+  Kind kind_ = Kind::generic;
+  detail::ChiDotSolveState<Scalar> st_;
+};
+
 template <LawScalar Scalar>
 inline BasicChiDotCommand<Scalar> solve_chi_dot_command(Scalar w, Same<Scalar> nu,
                                                         const Same<BasicFixedPower<Scalar>>& alpha2) noexcept {
