@@ -142,11 +142,13 @@ class NnItsmcJoint {
   // What begin_update() leaves for finish_update().
   struct Pending {
     Scalar de, sw_s, eps_hat, twisting, sig_a1_chi;
-    itsmc::BasicChiDotSolve<Scalar> solve;  // c's solve, started by begin_update()
+    Scalar w;                               // the right side of c's equation
+    itsmc::BasicChiDotSolve<Scalar> solve;  // its solve, started by start_solve()
   };
-  // update() in its parts: begin_update() (the surface, the estimates, the start of c's solve),
-  // the solve's steps, finish_update() (the command, the states' advance).
+  // update() in its parts: begin_update() (the surface, the estimates, c's equation),
+  // start_solve() and the solve's steps, finish_update() (the command, the states' advance).
   void begin_update(const Signals& in, Pending& pending) noexcept;
+  void start_solve(Pending& pending) const noexcept { pending.solve.start(pending.w, g_.nu, alpha2_); }
   ControlStatus finish_update(const Signals& in, Scalar dt, const Pending& pending, Scalar& u) noexcept;
   static constexpr int kLockstepChunk = 8;  // joints interleaved at a time (their Pending on the stack)
 
@@ -244,6 +246,7 @@ ControlStatus NnItsmcJoint<Scalar>::update(const Signals& in, Scalar dt, Scalar&
   if (!(std::isfinite(dt) && dt > Scalar(0))) return ControlStatus::invalid_period;
   Pending pending;
   begin_update(in, pending);
+  start_solve(pending);
   while (!pending.solve.done()) pending.solve.step();
   return finish_update(in, dt, pending, u);
 }
@@ -259,6 +262,7 @@ void NnItsmcJoint<Scalar>::update_lockstep(NnItsmcJoint* const* joints, const Si
     const int m = n - first < kLockstepChunk ? n - first : kLockstepChunk;
     Pending pending[kLockstepChunk];
     for (int i = 0; i < m; ++i) joints[first + i]->begin_update(in[first + i], pending[i]);
+    for (int i = 0; i < m; ++i) joints[first + i]->start_solve(pending[i]);
     for (bool stepped = true; stepped;) {
       stepped = false;
       for (int i = 0; i < m; ++i) {
@@ -294,11 +298,9 @@ void NnItsmcJoint<Scalar>::begin_update(const Signals& in, Pending& pending) noe
 
   // 2. The chi_dot the law asks for (decision (a)): the start of the solve of its c-equation.
   const Scalar sig_a1_chi = alpha1_.sig(chi_);  // sig^a1(chi), shared by w, Eq. 9 and Eq. 17
-  if (options_.loop_resolution == LoopResolution::manifold)
-    pending.solve.start(itsmc::chi_dot_demand_from_power(sig_a1_chi, zero, zero, zero, zero, g.mu), g.nu, alpha2_);
-  else
-    pending.solve.start(itsmc::chi_dot_demand_from_power(sig_a1_chi, sw_s, p_hat_, eps_hat, twisting, g.mu), g.nu,
-                        alpha2_);
+  pending.w = options_.loop_resolution == LoopResolution::manifold
+                  ? itsmc::chi_dot_demand_from_power(sig_a1_chi, zero, zero, zero, zero, g.mu)
+                  : itsmc::chi_dot_demand_from_power(sig_a1_chi, sw_s, p_hat_, eps_hat, twisting, g.mu);
   pending.de = de;
   pending.sw_s = sw_s;
   pending.eps_hat = eps_hat;
