@@ -55,6 +55,7 @@ builds=(new)
 report="$scratch/report.txt"
 {
   echo "closed_loop_vs_mujoco.sh: $pairs pairs of 10 s runs (100000 periods), ratio = MuJoCo's open-loop time / our closed loop's"
+  echo "machine: $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores; this script's tree at commit $(git -C "$(dirname "$0")" rev-parse --short HEAD 2> /dev/null || echo unknown)"
   for side in "${builds[@]}"; do
     b=${!side}
     echo "  $side: $b ($("$b/mrm-ftc" --version 2> /dev/null | head -1))"

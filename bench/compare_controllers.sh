@@ -18,6 +18,7 @@ names=(BM_NnItsmcUpdate BM_NnItsmcUpdatePaper BM_NnItsmcArmUpdate BM_NnItsmcArmU
 filter="^($(IFS='|'; echo "${names[*]}"))\$"
 {
   echo "compare_controllers.sh: old $old, new $new, $rounds rounds, CPU time per update (ns), median of 5 repetitions"
+  echo "machine: $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores; this script's tree at commit $(git -C "$(dirname "$0")" rev-parse --short HEAD 2> /dev/null || echo unknown)"
   for r in $(seq 1 "$rounds"); do
     for side in old new; do
       b=${!side}
