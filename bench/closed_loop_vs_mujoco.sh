@@ -11,8 +11,11 @@
 #           mrm3_viscous.xml, the export of mrm3_viscous; RK4): the open_loop controller's
 #           torques of the acceptance fixture open_loop_viscous.yaml, no reference, no disturbance.
 # ratio = MuJoCo's time / ours, per pair, on CPU time and on wall time; the median and [min..max]
-# over the pairs, each pair's MuJoCo CPU time per step beside it (the machine's fast state: under
-# 4.5 us; its slow state: above).
+# over the pairs, each pair's MuJoCo CPU time per step beside it. That time includes the open-loop
+# run's own overhead (the open_loop controller's three expressions, the simulator's loop: about
+# 1.7 us), so the machine's fast state (MuJoCo's bare step about 3.5 us in process,
+# mujoco_compare) shows here as about 5.2 us; its slow state (about 5.5 us in process) would show
+# proportionally at about 8 us (not seen while this script was written): the split is at 6.5 us.
 # With two builds, each round runs the pair with the old build then with the new one.
 # Usage: closed_loop_vs_mujoco.sh BUILD [OLD_BUILD] [--record DOC]   (PAIRS=7 by default)
 set -euo pipefail
@@ -78,8 +81,8 @@ rows = [re.match(r"pair \d+ (\w+): CPU ours (\d+) ns .* MuJoCo (\d+) ns .* ratio
                  l).groups() for l in open(sys.argv[1])]
 for side in sys.argv[2:]:
     mine = [r for r in rows if r[0] == side]
-    for state, keep in (("all", lambda mj: True), ("fast state (MuJoCo < 4500 ns)", lambda mj: mj < 4500),
-                        ("slow state (MuJoCo >= 4500 ns)", lambda mj: mj >= 4500)):
+    for state, keep in (("all", lambda mj: True), ("fast state (MuJoCo < 6500 ns)", lambda mj: mj < 6500),
+                        ("slow state (MuJoCo >= 6500 ns)", lambda mj: mj >= 6500)):
         sel = [r for r in mine if keep(int(r[2]))]
         if not sel:
             continue
