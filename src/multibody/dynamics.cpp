@@ -75,7 +75,7 @@ void forward_kinematics(const Model& model, DynamicsData& d, const Eigen::Vector
     V3 p, z;
     double s, co;
     sin_cos(q[i], d.angle_cell[k], s, co);
-    joint_frame(m, d.axis_kind[k], s, co, Rp, pp, R, p, z);
+    joint_frame(m.origin.data(), m.axis.data(), d.axis_kind[k], s, co, Rp, pp, R, p, z);
     store3(d.p[k], p);
     store3(d.z[k], z);
     stm(d.R[k], R);

@@ -15,18 +15,22 @@ namespace mrm {
 // axes and link i's joint origin p_i as reference point, angular part first: a spatial inertia
 // is [A B; B^T C], a motion [angular; linear], a force [moment; force]. Symmetric 3x3 blocks
 // are stored as (xx, yy, zz, xy, xz, yz), vectors as (x, y, z). The articulated inertias
-// themselves are passed from link to link in registers, not stored.
-struct ArticulatedLink {
-  double A[6];          // the link's own rotational inertia about p_i (world axes; not for link 0)
-  double mc[3];         // mass * (c_i - p_i)
-  double r[3];          // p_i - p_{i-1}, m (p_{-1} = base origin)
-  double Ua[3], Ub[3];  // U = I^A S_i, S_i = [z_i; 0]
-  double Va[3], Vb[3];  // coupled variant only: V = I^A^T S_i + kappa_i S_i (q''_i reads V)
-  double inv_D;         // 1 / (S^T I^A S + armature_i)
-  double cn[3], cf[3];  // velocity-product acceleration v_i x S_i dq_i
-  double bn[3], bf[3];  // the link's bias force v x* I v, plus the child's I^a c
-  double u;             // Q_i - S^T p^A_i (written by aba_solve)
+// themselves are passed from link to link in registers, not stored. Templated on the scalar:
+// ArticulatedLinkT<double> is the scalar path's; the batched path (batched_dynamics.hpp) keeps
+// one per link with one lane per episode in each field.
+template <class T>
+struct ArticulatedLinkT {
+  T A[6];          // the link's own rotational inertia about p_i (world axes; not for link 0)
+  T mc[3];         // mass * (c_i - p_i)
+  T r[3];          // p_i - p_{i-1}, m (p_{-1} = base origin)
+  T Ua[3], Ub[3];  // U = I^A S_i, S_i = [z_i; 0]
+  T Va[3], Vb[3];  // coupled variant only: V = I^A^T S_i + kappa_i S_i (q''_i reads V)
+  T inv_D;         // 1 / (S^T I^A S + armature_i)
+  T cn[3], cf[3];  // velocity-product acceleration v_i x S_i dq_i
+  T bn[3], bf[3];  // the link's bias force v x* I v, plus the child's I^a c
+  T u;             // Q_i - S^T p^A_i (written by aba_solve)
 };
+using ArticulatedLink = ArticulatedLinkT<double>;
 
 struct DynamicsData {
   explicit DynamicsData(const Model& model);
