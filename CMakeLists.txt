@@ -23,6 +23,7 @@ find_package(muparser REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
+find_package(xsimd 8 REQUIRED)  # the batched plant's lanes (docs/performance.md, "Episodes in lockstep")
 # URDF robots (src/io/urdf_robot.cpp): Debian's liburdfdom-dev ships urdfdom-config.cmake.
 find_package(urdfdom REQUIRED)
 find_package(Boost 1.74 REQUIRED)  # Boost.Math (header-only): the campaign statistics
@@ -104,6 +105,16 @@ target_link_libraries(mrm_core PRIVATE fmt::fmt ${CMAKE_DL_LIBS})
 mrm_add_layer(mrm_controllers controllers controllers)
 target_link_libraries(mrm_controllers PUBLIC Eigen3::Eigen)
 mrm_add_layer(mrm_sim sim multibody plant simulation)
+# The batched articulated-body kernels (src/multibody/batched_aba_*.cpp), one translation unit per
+# instruction set, dispatched at run time (include/mrm/multibody/batched_dynamics.hpp). Each is
+# compiled with -ffp-contract=off: GCC would otherwise fuse a * b + c into an FMA on AVX2/AVX-512
+# targets, and a lane's bytes would differ from the scalar path's (which has no FMA on x86-64).
+# (-mfma beside -mavx512f only because Eigen's headers refuse AVX-512 without it.)
+set_source_files_properties(src/multibody/batched_aba_sse2.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+set_source_files_properties(src/multibody/batched_aba_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-ffp-contract=off")
+set_source_files_properties(src/multibody/batched_aba_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mfma;-ffp-contract=off")
+# Headers only (xsimd's CMake target would also link xtl, which Debian's package does not need).
+target_include_directories(mrm_sim SYSTEM PRIVATE $<TARGET_PROPERTY:xsimd,INTERFACE_INCLUDE_DIRECTORIES>)
 target_link_libraries(mrm_sim PUBLIC mrm_core mrm_controllers Eigen3::Eigen PRIVATE muparser::muparser fmt::fmt ${CMAKE_DL_LIBS})
 if(MRM_HAVE_MUJOCO)
   # mrm::mujoco, the optional MuJoCo plant: between sim and io (the scenario loader loads the MJCF).

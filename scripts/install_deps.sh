@@ -3,7 +3,7 @@
 # The last four are the joint modules' firmware (docs/embedded.md): the ARM cross compiler with
 # newlib and its C++ library, and QEMU's Cortex-M machines.
 set -euo pipefail
-packages=(build-essential cmake pkg-config libeigen3-dev libyaml-cpp-dev libmuparser-dev libcli11-dev
+packages=(build-essential cmake pkg-config libeigen3-dev libxsimd-dev libyaml-cpp-dev libmuparser-dev libcli11-dev
           nlohmann-json3-dev libfmt-dev googletest libgtest-dev libgmock-dev libbenchmark-dev libmujoco-dev liburdfdom-dev
           libboost-math-dev libpagmo-dev libopenmpi-dev openmpi-bin
           python3 python3-matplotlib python3-numpy

@@ -1,0 +1,81 @@
+#pragma once
+// The articulated-body algorithm (aba_factor/aba_solve and their coupled variant, dynamics.hpp)
+// for K chains of the same structure at once, one SIMD lane per chain: the batched plant's
+// dynamics (docs/performance.md, "Episodes in lockstep"). The lane width is chosen at run time
+// from the processor (lane_width()): 8 doubles with AVX-512, 4 with AVX2, 2 on baseline x86-64
+// (SSE2), one binary. The kernels are those of the scalar path, one template source
+// (src/multibody/aba_kernels.hpp), and sin/cos of the joint angles come from the scalar path's
+// function per lane, so lane l's outputs are bitwise those of aba_factor/aba_solve on chain l.
+//
+// After construction nothing allocates, throws, locks or prints.
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include "mrm/multibody/dynamics.hpp"
+#include "mrm/multibody/model.hpp"
+
+namespace mrm {
+namespace lanes {
+struct Kernels;
+}
+
+// Doubles per SIMD register of the instruction set the dispatch picked on this processor (2, 4
+// or 8), and its name ("sse2", "avx2" or "avx512").
+int lane_width() noexcept;
+const char* lane_isa() noexcept;
+// For tests: use the kernels of isa ("sse2", "avx2", "avx512", or "best" for the dispatch's
+// choice) from now on; false when the processor lacks it. BatchedAba objects take the width at
+// construction: set it before building one.
+bool force_lane_isa_for_tests(const char* isa) noexcept;
+
+// True when chains a and b can share a batch: same joint count, axis kinds, diagonal inertias
+// and rotor coupling (the values may differ).
+bool same_chain_structure(const Model& a, const Model& b);
+
+class BatchedAba {
+ public:
+  // One chain per lane (models outlive nothing: their values are copied); all of the same
+  // structure (throws std::invalid_argument otherwise). armature and kappa per lane as in
+  // aba_factor / aba_factor_coupled (kappa is read only with rotor_coupling true).
+  BatchedAba(const std::vector<const Model*>& lanes, const std::vector<const Eigen::VectorXd*>& armature,
+             const std::vector<const Eigen::VectorXd*>& kappa);
+  ~BatchedAba();
+  BatchedAba(const BatchedAba&) = delete;
+  BatchedAba& operator=(const BatchedAba&) = delete;
+
+  int lanes() const noexcept { return lanes_; }
+  int dof() const noexcept { return n_; }
+
+  // Inputs of lane l, joint i: q, dq for factor(), Q (link side, N m) for solve().
+  void set_state(int lane, const double* q, const double* dq) noexcept;
+  void set_joint_force(int lane, int i, double Q) noexcept;
+  // factor(): aba_factor (or _coupled) on every lane whose active flag is set; ok(l) is its
+  // return value. solve(): aba_solve on the same lanes; ddq and tau_link are its outputs.
+  void factor(const unsigned char* active) noexcept;
+  bool ok(int lane) const noexcept { return ok_[static_cast<std::size_t>(lane)] != 0; }
+  void solve() noexcept;
+  double ddq(int lane, int i) const noexcept;
+  double tau_link(int lane, int i) const noexcept;
+
+  // For tests: exchange the joint forces Q of two lanes (a deliberate lane mix-up; the
+  // batch-independence tests must then fail).
+  void swap_lanes_for_tests(int a, int b) noexcept;
+
+ private:
+  double* slot_at(int lane, int i, std::size_t field) const noexcept;
+  int lanes_ = 0, n_ = 0, width_ = 0, blocks_ = 0;
+  bool coupled_ = false;
+  std::size_t block_doubles_ = 0;
+  struct Free {
+    void operator()(double* p) const noexcept;
+  };
+  std::unique_ptr<double[], Free> buf_;
+  std::vector<signed char> kind_;
+  std::vector<unsigned char> diag_;
+  std::vector<DynamicsData::AngleCell> cells_;  // lanes x n
+  std::vector<unsigned char> ok_, block_active_;
+  const lanes::Kernels* kernels_ = nullptr;  // the dispatch's choice at construction
+};
+
+}  // namespace mrm
