@@ -7,6 +7,7 @@
 #include "mrm/campaign/campaign.hpp"
 #include "mrm/io/scenario_file.hpp"
 #include "mrm/output/run_output.hpp"
+#include "mrm/plant/batched_plant.hpp"
 #include "mrm/plant/plant.hpp"
 #include "mrm/simulation/run.hpp"
 #include "mrm/simulation/simulator.hpp"
@@ -34,6 +35,39 @@ TEST(RealTime, PlantStepAllocatesNothingOver10000Steps) {
       rt::start();
       for (int k = 0; k < 10000; ++k)
         failures += plant_step(pm, pd, x, k * 1e-4, 1e-4, u, integrator) != PlantStatus::ok;
+      const rt::Counts counts = rt::stop();
+      EXPECT_EQ(failures, 0);
+      EXPECT_TRUE(counts.none()) << counts << ", coupling " << coupling;
+    }
+  }
+}
+
+TEST(RealTime, PlantStepBatchedAllocatesNothingOver10000Steps) {
+  // The batched plant (episodes in lockstep): its sensor evaluation and its step, 3 lanes.
+  for (bool coupling : {false, true}) {
+    Model model = test_support::mrm3();
+    model.rotor_coupling = coupling;
+    const FaultSpec add{0, 0.2, AdditiveFault{.domain = FaultDomain::acceleration, .expr = "1.5*sin(theta)"}, {}};
+    const FaultSpec loe{1, 0.1, LossOfEffectiveness{.fraction = 0.4, .ramp = 0.0}, {}};
+    DisturbanceSpec dist{
+        true, DisturbanceSide::motor, {"0.3*sin(t)", "0.3*sin(t)-0.2*cos(t)^2", "0.3*sin(t)^2-0.2*cos(t)"}, {}};
+    PlantModel pm{model, dist, {add, loe}};
+    PlantData pd0(pm), pd1(pm), pd2(pm);
+    std::vector<PlantState> x(3, PlantState{Eigen::Vector3d(0.1, -0.2, 0.3), Eigen::Vector3d::Zero()});
+    const Eigen::VectorXd u = Eigen::Vector3d(0.01, 0.05, 0.02);
+    BatchedPlant plant({&pm, &pm, &pm}, {&pd0, &pd1, &pd2});
+    PlantState* xp[3] = {&x[0], &x[1], &x[2]};
+    const Eigen::VectorXd* up[3] = {&u, &u, &u};
+    const unsigned char active[3] = {1, 1, 1};
+    PlantStatus st[3];
+    for (Integrator integrator : {Integrator::rk4, Integrator::semi_implicit_euler}) {
+      int failures = 0;
+      rt::start();
+      for (int k = 0; k < 10000; ++k) {
+        plant.forward(k * 1e-4, xp, up, active, st);
+        plant.step(xp, k * 1e-4, 1e-4, up, integrator, active, st);
+        for (PlantStatus s : st) failures += s != PlantStatus::ok;
+      }
       const rt::Counts counts = rt::stop();
       EXPECT_EQ(failures, 0);
       EXPECT_TRUE(counts.none()) << counts << ", coupling " << coupling;

@@ -6,21 +6,6 @@
 
 namespace mrm::detail {
 
-namespace {
-// friction_torque() without the terms whose coefficients are zero (the same value: a zero
-// coefficient times a finite exp or tanh adds an exact zero).
-inline double friction_of(const Friction& f, unsigned char kind, double dq) noexcept {
-  switch (kind) {
-    case 0:
-      return f.viscous * dq;
-    case 1:
-      return f.viscous * dq + f.coulomb * std::tanh(dq / f.smoothing_velocity);
-    default:
-      return friction_torque(f, dq);
-  }
-}
-}  // namespace
-
 PlantStatus dynamics_state(const PlantModel& pm, PlantData& pd, const Eigen::VectorXd& q, const Eigen::VectorXd& dq,
                            bool remember) noexcept {
   PlantInternal& in = internal(pd);
@@ -53,9 +38,7 @@ PlantStatus dynamics_solve(const PlantModel& pm, PlantData& pd) noexcept {
   const double *gear = in.gear.data(), *rotor = in.rotor.data();
   double* Q = pd.joint_force.data();
   for (int i = 0; i < n; ++i) {
-    const double g = gear[i], Im = rotor[i];
-    const double motor_side = tau[i] - d[i] - fr[i] + Im * g * phi[i];
-    Q[i] = g * motor_side;
+    Q[i] = joint_force_of(tau[i], d[i], fr[i], phi[i], gear[i], rotor[i]);
   }
   // tau_s = M q'' + b: the link side of each joint's equation (Q minus the rotor terms).
   if (model.rotor_coupling)

@@ -21,7 +21,7 @@ namespace {
 PlantStatus later_stage(const PlantModel& pm, PlantData& pd, double t, const Eigen::VectorXd& q,
                         const Eigen::VectorXd& dq, const Eigen::VectorXd& u) noexcept {
   // Saturation alone (no faults, no expressions) depends on u only: already done.
-  if (!pm.faults.empty() || !detail::internal(pd).disturbance_expr.empty()) plant_actuate(pm, pd, t, q, dq, u);
+  if (detail::later_stage_actuates(pm, pd)) plant_actuate(pm, pd, t, q, dq, u);
   const PlantStatus st = detail::dynamics_state(pm, pd, q, dq, false);
   if (st != PlantStatus::ok) return st;
   return detail::dynamics_solve(pm, pd);
@@ -41,8 +41,6 @@ PlantStatus plant_step(const PlantModel& pm, PlantData& pd, PlantState& x, doubl
   // Classical RK4 on (q, dq); each stage at its own time, so a fault starting inside the step
   // acts from the first stage whose time is at or after its start. rk4_sum_q and rk4_sum_dq
   // collect k1 + 2 k2 + 2 k3 + k4 (in that order); the stage state is built in `stage`.
-  static constexpr double stage_c[4] = {0.0, 0.5, 0.5, 1.0};
-  static constexpr double weight[4] = {1.0, 2.0, 2.0, 1.0};
   detail::PlantInternal& in = detail::internal(pd);
   const int n = static_cast<int>(x.q.size());
   double* sum_q = in.rk4_sum_q.data();
@@ -54,34 +52,11 @@ PlantStatus plant_step(const PlantModel& pm, PlantData& pd, PlantState& x, doubl
   const double* ddq = pd.ddq.data();
   for (int k = 0; k < 4; ++k) {
     const PlantStatus st = k == 0 ? plant_forward(pm, pd, t, x.q, x.dq, u)
-                                  : later_stage(pm, pd, t + stage_c[k] * h, in.stage.q, in.stage.dq, u);
+                                  : later_stage(pm, pd, t + detail::rk4_stage_c[k] * h, in.stage.q, in.stage.dq, u);
     if (st != PlantStatus::ok) return st;
-    const double* dq = k == 0 ? xdq : sdq;
-    const double a = k < 3 ? stage_c[k + 1] * h : 0.0;
-    for (int i = 0; i < n; ++i) {
-      const double vi = dq[i], ai = ddq[i];
-      if (k == 0) {
-        sum_q[i] = vi;
-        sum_dq[i] = ai;
-      } else {
-        sum_q[i] += weight[k] * vi;
-        sum_dq[i] += weight[k] * ai;
-      }
-      if (k < 3) {  // the next stage's state
-        sq[i] = xq[i] + a * vi;
-        sdq[i] = xdq[i] + a * ai;
-      }
-    }
+    detail::rk4_accumulate(k, n, h, xq, xdq, k == 0 ? xdq : sdq, ddq, sum_q, sum_dq, sq, sdq);
   }
-  const double h6 = h / 6.0;
-  bool finite = true;
-  for (int i = 0; i < n; ++i) {
-    const double qi = xq[i] + h6 * sum_q[i], dqi = xdq[i] + h6 * sum_dq[i];
-    x.q[i] = qi;
-    x.dq[i] = dqi;
-    finite = finite && std::isfinite(qi) && std::isfinite(dqi);
-  }
-  return finite ? PlantStatus::ok : PlantStatus::non_finite;
+  return detail::rk4_finish(n, h, xq, xdq, sum_q, sum_dq, x) ? PlantStatus::ok : PlantStatus::non_finite;
 }
 
 }  // namespace mrm
