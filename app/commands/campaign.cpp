@@ -8,11 +8,26 @@
 #include "mrm/campaign/campaign.hpp"
 #include "mrm/campaign/job.hpp"
 #include "mrm/core/input_error.hpp"
+#include "mrm/multibody/batched_dynamics.hpp"
 #include "progress.hpp"
 
 namespace mrm::app {
 
 namespace {
+
+// --lanes: a whole number 1 .. mrm::kMaxLanes (episodes per lockstep batch).
+inline CLI::Validator lane_count() {
+  return CLI::Validator(
+      [](std::string& s) {
+        const bool digits = !s.empty() && s.size() <= 9 && s.find_first_not_of("0123456789") == std::string::npos;
+        const long n = digits ? std::stol(s) : 0;
+        return n >= 1 && n <= mrm::kMaxLanes
+                   ? std::string()
+                   : "a whole number of episodes per batch from 1 to " + std::to_string(mrm::kMaxLanes) + "; got \"" +
+                         mrm::excerpt(s, 20) + "\"";
+      },
+      "1.." + std::to_string(mrm::kMaxLanes));
+}
 
 struct CampaignCommand {
   std::string file, out_dir;
@@ -20,6 +35,7 @@ struct CampaignCommand {
   bool resume = false;
   bool no_figures = false;
   bool isolate = false;
+  int lanes = 1;  // episodes per lockstep batch
 };
 
 int run_campaign_command(const CampaignCommand& cmd) {
@@ -27,6 +43,12 @@ int run_campaign_command(const CampaignCommand& cmd) {
   MpiSession mpi;
   CampaignJob job{cmd.file,   cmd.out_dir,     cmd.workers > 0 ? cmd.workers : mpi.size() > 1 ? 1 : 0,
                   cmd.resume, !cmd.no_figures, cmd.isolate};
+  job.lanes = cmd.lanes;
+  if (cmd.lanes > 1 && mpi.size() > 1)
+    throw InputError(
+        SourceLocation{"command line", 0, "--lanes"},
+        "a run without mpirun (under MPI each rank runs its episodes one at a time for now); got --lanes " +
+            std::to_string(cmd.lanes));
   if (cmd.isolate && mpi.size() > 1)
     throw InputError(SourceLocation{"command line", 0, "--isolate"},
                      "a run without mpirun (--isolate forks from a process with one thread; MPI's are not)");
@@ -70,9 +92,14 @@ int run_campaign_command(const CampaignCommand& cmd) {
   if (progress) progress->finish();
 
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  fmt::print("{}: {} episodes x {} controllers ({} runs, {} diverged) on {} worker(s){} in {:.2f} s\n", cmd.file,
+  fmt::print("{}: {} episodes x {} controllers ({} runs, {} diverged) on {} worker(s){}{} in {:.2f} s\n", cmd.file,
              r.result.episodes, r.spec.controllers.size(), r.result.rows.size(), r.diverged_runs, r.workers,
-             mpi.size() > 1 ? fmt::format(" x {} ranks", mpi.size()) : std::string(), wall);
+             mpi.size() > 1 ? fmt::format(" x {} ranks", mpi.size()) : std::string(),
+             cmd.lanes > 1 && mpi.size() == 1
+                 ? fmt::format(", in lockstep batches of up to {} ({}: {} doubles per instruction)", cmd.lanes,
+                               lane_isa(), lane_width())
+                 : std::string(),
+             wall);
   fmt::print("  wrote {0}/episodes.csv, {0}/summary.json, {0}/summary.md{1}\n", cmd.out_dir,
              cmd.no_figures      ? ""
              : r.figures_written ? fmt::format(", {}/figures/", cmd.out_dir)
@@ -96,6 +123,10 @@ class Campaign final : public Command {
     c->add_option("--workers", cmd_.workers,
                   "Threads, 1 to 1024 (default: the hardware threads; 1 per rank under mpirun)")
         ->check(worker_count());
+    c->add_option("--lanes", cmd_.lanes,
+                  "Episodes stepped together per thread, 1 to " + std::to_string(mrm::kMaxLanes) +
+                      " (default 1: one at a time; docs/performance.md, \"Episodes in lockstep\")")
+        ->check(lane_count());
     c->add_flag("--resume", cmd_.resume,
                 "Continue an interrupted run into the same DIR: only unfinished episodes run again");
     c->add_flag("--no-figures", cmd_.no_figures, "Skip DIR/figures/ (everything else is the same)");

@@ -78,6 +78,7 @@ CampaignJobResult run_campaign_job(const CampaignJob& job, const CampaignJobHook
   } else {
     CampaignOptions options;
     options.workers = out.workers;
+    options.lanes = job.lanes;
     options.finished = std::move(finished);
     options.on_episode = on_episode;
     options.validate = false;  // done above

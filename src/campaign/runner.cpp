@@ -1,4 +1,5 @@
-// Running a campaign's episodes on a pool of threads pulling episode indices from one counter.
+// Running a campaign's episodes on a pool of threads pulling episode indices from one counter,
+// one at a time or in lockstep batches (run_episode_batch, --lanes).
 // Each (episode, controller) loads its scenario, runs it without trajectory output and keeps only
 // its row of metrics: memory does not grow with the number of episodes beyond the table.
 #include <algorithm>
@@ -6,6 +7,8 @@
 #include <cmath>
 #include <exception>
 #include <limits>
+#include <map>
+#include <memory>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
@@ -13,6 +16,7 @@
 #include "mrm/campaign/campaign.hpp"
 #include "mrm/core/input_error.hpp"
 #include "mrm/core/parallel_for.hpp"
+#include "mrm/simulation/lockstep.hpp"
 #include "mrm/simulation/run.hpp"
 #include "mrm/simulation/simulator.hpp"
 
@@ -32,18 +36,80 @@ std::vector<EpisodeRow> run_episode(const CampaignSpec& spec, long episode) {
   return rows;
 }
 
+std::vector<std::vector<EpisodeRow>> run_episode_batch(const CampaignSpec& spec, const std::vector<long>& episodes,
+                                                       int lanes) {
+  if (lanes < 1 || lanes > kMaxLanes) throw std::invalid_argument("run_episode_batch: lanes out of range");
+  std::vector<std::vector<EpisodeRow>> rows(episodes.size());
+  for (auto& r : rows) r.reserve(spec.controllers.size());
+  for (std::size_t c = 0; c < spec.controllers.size(); ++c) {
+    // This controller's runs of the episodes: those in this process in lockstep (run_all groups
+    // what can share a batch), isolated plugins alone.
+    std::vector<std::unique_ptr<Simulator>> sims;
+    std::vector<std::size_t> of;  // episode slot of each simulator
+    std::vector<EpisodeMetrics> metrics(episodes.size());
+    for (std::size_t k = 0; k < episodes.size(); ++k) {
+      const Scenario sc = episode_scenario(spec, episodes[k], c);
+      if (spec.isolate_plugins && sc.controller.type == "plugin") {
+        metrics[k] = run_metrics_isolated(
+            sc, "episode " + std::to_string(episodes[k]) + ", controller " + spec.controllers[c].name);
+        continue;
+      }
+      sims.push_back(make_simulator(sc));
+      of.push_back(k);
+    }
+    std::vector<Simulator*> ptrs;
+    for (auto& s : sims) ptrs.push_back(s.get());
+    std::vector<RunSummary> summaries = run_all(ptrs, lanes);
+    for (std::size_t j = 0; j < summaries.size(); ++j) metrics[of[j]] = std::move(summaries[j]);
+    for (std::size_t k = 0; k < episodes.size(); ++k) rows[k].push_back({episodes[k], c, std::move(metrics[k])});
+  }
+  return rows;
+}
+
 EpisodeMetrics run_metrics(const Scenario& sc) {
   RunSummary summary = make_simulator(sc)->run();
   return summary;  // the metrics part (the simulator's record stage computed them)
 }
 
 void run_episodes(const CampaignSpec& spec, int workers, const std::function<long()>& next,
-                  const std::function<void(std::vector<EpisodeRow>&&)>& done) {
+                  const std::function<void(std::vector<EpisodeRow>&&)>& done, int lanes) {
   std::mutex m;
-  parallel_for(workers, next, [&](long e) {
-    std::vector<EpisodeRow> rows = run_episode(spec, e);
+  if (lanes <= 1) {
+    parallel_for(workers, next, [&](long e) {
+      std::vector<EpisodeRow> rows = run_episode(spec, e);
+      std::lock_guard<std::mutex> lock(m);
+      done(std::move(rows));
+    });
+    return;
+  }
+  // A worker takes up to `lanes` episodes at a time: a batch, named by a number that the pool
+  // hands out (its episodes kept until the worker takes them).
+  std::mutex batches_m;
+  std::map<long, std::vector<long>> batches;
+  long next_batch = 0;
+  auto take = [&]() -> long {
+    std::vector<long> b;
+    for (int i = 0; i < lanes; ++i) {
+      const long e = next();
+      if (e < 0) break;
+      b.push_back(e);
+    }
+    if (b.empty()) return -1;
+    std::lock_guard<std::mutex> lock(batches_m);
+    batches.emplace(next_batch, std::move(b));
+    return next_batch++;
+  };
+  parallel_for(workers, take, [&](long id) {
+    std::vector<long> b;
+    {
+      std::lock_guard<std::mutex> lock(batches_m);
+      auto it = batches.find(id);
+      b = std::move(it->second);
+      batches.erase(it);
+    }
+    std::vector<std::vector<EpisodeRow>> rows = run_episode_batch(spec, b, lanes);
     std::lock_guard<std::mutex> lock(m);
-    done(std::move(rows));
+    for (auto& r : rows) done(std::move(r));
   });
 }
 
@@ -100,7 +166,8 @@ CampaignResult run_campaign(const CampaignSpec& spec, const CampaignOptions& opt
       [&](std::vector<EpisodeRow>&& done) {
         if (options.on_episode) options.on_episode(done);
         for (auto& r : done) rows.push_back(std::move(r));
-      });
+      },
+      options.lanes);
   return assemble_result(spec, dof, std::move(rows));
 }
 

@@ -70,10 +70,18 @@ void Simulator::sense() noexcept {
   // comes after the sample. The kinematics and factorization at x_k computed here are reused by
   // the first integrator stage (PlantData keys them on (q, dq)), and actuate()'s evaluation at
   // (t_k, x_k, u_k) by its actuation: that stage costs only a solve.
+  sense_plant();
+  sense_rest();
+}
+
+void Simulator::sense_plant() noexcept {
   if (engine_)
     engine_->forward(t_, x_, u_prev_);  // a warning here shows again at the next integration
   else
     plant_forward(plant_, pd_, t_, x_.q, x_.dq, u_prev_);
+}
+
+void Simulator::sense_rest() noexcept {
   tau_s_ = pd_.tau_s;
   reference_.evaluate_at_step(k_, dt_, q_ref_, dq_ref_, ddq_ref_);
   sensors_.measure(t_, x_.q, x_.dq, tau_s_, q_meas_, dq_meas_, tau_s_meas_);
@@ -120,11 +128,9 @@ PlantStatus Simulator::integrate() noexcept {
   // ends are within a factor of two), so the last RK4 stage's time t + h is bitwise t_{k+1}, the
   // next sensor sample's time, and an expression of t alone evaluated there is reused.
   const int substeps = scenario_.simulation.substeps;
-  const double h = dt_ / substeps;
-  const double t_next = static_cast<double>(k_ + 1) * dt_;
   double t_begin = t_;
   for (int s = 0; s < substeps; ++s) {
-    const double t_end = s + 1 == substeps ? t_next : t_ + (s + 1) * h;
+    const double t_end = substep_end(s);
     const PlantStatus st =
         engine_ ? engine_->step(x_, t_begin, t_end - t_begin, u_)
                 : plant_step(plant_, pd_, x_, t_begin, t_end - t_begin, u_, scenario_.simulation.integrator);
@@ -132,6 +138,13 @@ PlantStatus Simulator::integrate() noexcept {
     t_begin = t_end;
   }
   return PlantStatus::ok;
+}
+
+double Simulator::substep_end(int s) const noexcept {
+  const int substeps = scenario_.simulation.substeps;
+  const double h = dt_ / substeps;
+  const double t_next = static_cast<double>(k_ + 1) * dt_;
+  return s + 1 == substeps ? t_next : t_ + (s + 1) * h;
 }
 
 void Simulator::reset() noexcept {
@@ -152,70 +165,100 @@ PlantStatus Simulator::step(const Eigen::Ref<const Eigen::VectorXd>& u) noexcept
 }
 
 RunSummary Simulator::run(TrajectorySink* sink) {
-  RunSummary summary;
+  RunState rs;
+  run_begin(rs, sink);
+  for (;;) {
+    sense_plant();
+    if (!run_control(rs)) break;
+    if (!run_after_integrate(rs, integrate())) break;
+  }
+  return run_end(rs);
+}
+
+void Simulator::run_begin(RunState& rs, TrajectorySink* sink) {
+  RunSummary& summary = rs.summary;
   summary.has_reference = reference_.given();
   summary.joints.assign(static_cast<std::size_t>(n_), JointStats{});
-  const long periods = std::lround(scenario_.simulation.duration / dt_);
-  const int every = scenario_.output.every;
-  const double max_speed = scenario_.simulation.max_speed;
+  rs.periods = std::lround(scenario_.simulation.duration / dt_);
+  rs.sink = sink;
   initial_state();
-  const auto wall_start = std::chrono::steady_clock::now();  // the loop and the trajectory output
+  rs.wall_start = std::chrono::steady_clock::now();  // the loop and the trajectory output
   if (sink) sink->begin(*this);
-  long instants = 0;
-  // A scenario input that went non-finite stops the run as its own cause, at its own time,
-  // before the controller is handed it (it would otherwise be blamed for the NaN it gets).
-  auto input_failure = [&](DivergenceCause cause, double at, int joint) {
-    summary.diverged = true;
-    summary.diverged_at = at;
-    summary.diverged_cause = cause;
-    summary.diverged_joint = joint;
-  };
-  for (k_ = 0; k_ <= periods; ++k_) {
-    t_ = static_cast<double>(k_) * dt_;
-    sense();
-    if (!q_ref_.allFinite() || !dq_ref_.allFinite() || !ddq_ref_.allFinite()) {
-      int joint = 0;
-      const double at = reference_.non_finite_time(t_, joint);
-      input_failure(DivergenceCause::reference_non_finite, at, joint);
-      break;
-    }
-    if (const int j = first_non_finite(pd_.d); j >= 0) {
-      input_failure(DivergenceCause::disturbance_non_finite, pd_.d_time, j);
-      break;
-    }
-    const ControlStatus cs = control();
-    actuate();
-    record(summary);
-    ++instants;
-    if (sink && k_ % every == 0) sink->row(*this);
-    if (cs == ControlStatus::non_finite || cs == ControlStatus::failed) {
-      summary.diverged = true;
-      summary.diverged_at = t_;
-      summary.diverged_cause =
-          cs == ControlStatus::non_finite ? DivergenceCause::controller_non_finite : DivergenceCause::controller_failed;
-      break;
-    }
-    if (k_ == periods) break;
-    for (int i = 0; i < n_; ++i)  // u_k is held over [t_k, t_k+1]
-      summary.joints[static_cast<std::size_t>(i)].control_effort += control_effort_step(u_[i], dt_);
-    const PlantStatus ps = integrate();
-    u_prev_ = u_;
-    summary.steps = k_ + 1;
-    const bool too_fast = x_.dq.cwiseAbs().maxCoeff() > max_speed;
-    if (const int j = ps == PlantStatus::non_finite ? first_non_finite(pd_.d) : -1; j >= 0) {
-      input_failure(DivergenceCause::disturbance_non_finite, pd_.d_time, j);
-      break;
-    }
-    if (ps != PlantStatus::ok || too_fast || !x_.q.allFinite()) {
-      summary.diverged = true;
-      summary.diverged_at = static_cast<double>(k_ + 1) * dt_;
-      summary.diverged_cause = ps == PlantStatus::non_finite       ? DivergenceCause::plant_non_finite
-                               : ps == PlantStatus::singular       ? DivergenceCause::plant_singular
-                               : ps == PlantStatus::engine_warning ? DivergenceCause::plant_engine_warning
-                                                                   : DivergenceCause::speed_limit;
-      break;
-    }
+  rs.instants = 0;
+  k_ = 0;
+  t_ = 0.0;
+}
+
+namespace {
+// A scenario input that went non-finite stops the run as its own cause, at its own time,
+// before the controller is handed it (it would otherwise be blamed for the NaN it gets).
+void input_failure(RunSummary& summary, DivergenceCause cause, double at, int joint) noexcept {
+  summary.diverged = true;
+  summary.diverged_at = at;
+  summary.diverged_cause = cause;
+  summary.diverged_joint = joint;
+}
+}  // namespace
+
+bool Simulator::run_control(RunState& rs) noexcept {
+  RunSummary& summary = rs.summary;
+  sense_rest();
+  if (!q_ref_.allFinite() || !dq_ref_.allFinite() || !ddq_ref_.allFinite()) {
+    int joint = 0;
+    const double at = reference_.non_finite_time(t_, joint);
+    input_failure(summary, DivergenceCause::reference_non_finite, at, joint);
+    return false;
   }
+  if (const int j = first_non_finite(pd_.d); j >= 0) {
+    input_failure(summary, DivergenceCause::disturbance_non_finite, pd_.d_time, j);
+    return false;
+  }
+  const ControlStatus cs = control();
+  actuate();
+  record(summary);
+  ++rs.instants;
+  if (rs.sink && k_ % scenario_.output.every == 0) rs.sink->row(*this);
+  if (cs == ControlStatus::non_finite || cs == ControlStatus::failed) {
+    summary.diverged = true;
+    summary.diverged_at = t_;
+    summary.diverged_cause =
+        cs == ControlStatus::non_finite ? DivergenceCause::controller_non_finite : DivergenceCause::controller_failed;
+    return false;
+  }
+  if (k_ == rs.periods) return false;
+  for (int i = 0; i < n_; ++i)  // u_k is held over [t_k, t_k+1]
+    summary.joints[static_cast<std::size_t>(i)].control_effort += control_effort_step(u_[i], dt_);
+  return true;
+}
+
+bool Simulator::run_after_integrate(RunState& rs, PlantStatus ps) noexcept {
+  RunSummary& summary = rs.summary;
+  u_prev_ = u_;
+  summary.steps = k_ + 1;
+  const bool too_fast = x_.dq.cwiseAbs().maxCoeff() > scenario_.simulation.max_speed;
+  if (const int j = ps == PlantStatus::non_finite ? first_non_finite(pd_.d) : -1; j >= 0) {
+    input_failure(summary, DivergenceCause::disturbance_non_finite, pd_.d_time, j);
+    return false;
+  }
+  if (ps != PlantStatus::ok || too_fast || !x_.q.allFinite()) {
+    summary.diverged = true;
+    summary.diverged_at = static_cast<double>(k_ + 1) * dt_;
+    summary.diverged_cause = ps == PlantStatus::non_finite       ? DivergenceCause::plant_non_finite
+                             : ps == PlantStatus::singular       ? DivergenceCause::plant_singular
+                             : ps == PlantStatus::engine_warning ? DivergenceCause::plant_engine_warning
+                                                                 : DivergenceCause::speed_limit;
+    return false;
+  }
+  ++k_;
+  t_ = static_cast<double>(k_) * dt_;
+  return true;
+}
+
+RunSummary Simulator::run_end(RunState& rs) {
+  RunSummary& summary = rs.summary;
+  TrajectorySink* sink = rs.sink;
+  const long instants = rs.instants;
+  const auto wall_start = rs.wall_start;
   if (sink) sink->end(*this);  // a sink may finish its output here (CsvTrajectoryWriter's formatter)
   summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   summary.duration = static_cast<double>(summary.steps) * dt_;
@@ -236,7 +279,7 @@ RunSummary Simulator::run(TrajectorySink* sink) {
   double sum_sq = 0.0;
   for (const JointStats& js : summary.joints) sum_sq += js.rmse * js.rmse;
   summary.rmse_total = std::sqrt(sum_sq);
-  return summary;
+  return std::move(summary);
 }
 
 }  // namespace mrm

@@ -51,14 +51,28 @@ struct CampaignResult {
 // diverged = 1. Throws InputError only for a scenario that episode_scenario rejects.
 std::vector<EpisodeRow> run_episode(const CampaignSpec& spec, long episode);
 
+// The most episodes a lockstep batch takes (--lanes: 1 .. kMaxLanes; docs/performance.md,
+// "Episodes in lockstep"). More is an error, never clamped.
+inline constexpr int kMaxLanes = 256;
+
+// run_episode of each of `episodes`, their plants stepped together: for each controller, the
+// episodes' runs in lockstep batches of at most `lanes` (mrm/simulation/lockstep.hpp: those that
+// can share a batch; the others, and plugins run in a child process, one at a time). Each row is
+// bitwise run_episode's. The rows of each episode, in the order of `episodes`.
+std::vector<std::vector<EpisodeRow>> run_episode_batch(const CampaignSpec& spec, const std::vector<long>& episodes,
+                                                       int lanes);
+
 // Runs the episodes handed out by next() (a thread-safe function returning the next episode
 // index, or -1 when none are left) on `workers` threads; done() is called with each finished
 // episode's rows, one call at a time. An exception stops the pool and is rethrown.
+// With lanes > 1 each worker takes up to `lanes` episodes from next() at a time and runs them
+// with run_episode_batch (the same rows).
 void run_episodes(const CampaignSpec& spec, int workers, const std::function<long()>& next,
-                  const std::function<void(std::vector<EpisodeRow>&&)>& done);
+                  const std::function<void(std::vector<EpisodeRow>&&)>& done, int lanes = 1);
 
 struct CampaignOptions {
   int workers = 0;  // threads; 0 = default_workers() (core/parallel_for.hpp)
+  int lanes = 1;    // episodes per lockstep batch (run_episodes); 1: one at a time
   // Episodes already finished (e.g. read back from a journal): not run again, their rows kept.
   std::vector<EpisodeRow> finished;
   // Called with each newly finished episode's rows, one call at a time (journal, progress).

@@ -24,6 +24,7 @@ struct CampaignJob {
   // mrm_ftc.campaign(..., controllers={name: Class}): bind_external_controllers (campaign_file.hpp).
   ExternalControllers external = {};
   SourceLocation external_where = {};  // where the classes were given (messages)
+  int lanes = 1;                       // episodes per lockstep batch on this process's threads (CampaignOptions::lanes)
 };
 
 // Runs episodes somewhere else too (e.g. on MPI ranks): runs the episodes `todo` of the checked

@@ -22,6 +22,7 @@
 // stages in the same order as run(), so stepping with the commands run() issued reproduces its
 // states bitwise. The controller is not used in this mode.
 #include <Eigen/Core>
+#include <chrono>
 #include <limits>
 #include <memory>
 #include <string>
@@ -109,8 +110,31 @@ class Simulator {
   const Scenario& scenario() const noexcept { return scenario_; }
 
  private:
+  friend class Lockstep;  // mrm/simulation/lockstep.hpp: runs several simulators' run() together
+  friend bool can_run_in_lockstep(const Simulator& a);
+  friend bool can_run_together(const Simulator& a, const Simulator& b);
+
+  // run() in phases, so that Lockstep can run the plant of several simulators at once:
+  // run_begin; then per period: the plant's sensor evaluation (sense_plant), run_control, the
+  // plant's integration (integrate), run_after_integrate; stop at the first false; run_end.
+  struct RunState {
+    RunSummary summary;
+    long periods = 0;
+    long instants = 0;
+    TrajectorySink* sink = nullptr;
+    std::chrono::steady_clock::time_point wall_start;
+  };
+  void run_begin(RunState& rs, TrajectorySink* sink);
+  bool run_control(RunState& rs) noexcept;  // sense's rest, the input checks, control, actuate, record
+  bool run_after_integrate(RunState& rs, PlantStatus ps) noexcept;  // the state checks; t_k -> t_{k+1}
+  RunSummary run_end(RunState& rs);
+  // Substep s of the period: [t_k + s h, its end], the last one ending exactly at t_{k+1}.
+  double substep_end(int s) const noexcept;
+
   void initial_state();  // t = 0, the initial state, noise restarted, the run's sums cleared
   void sense() noexcept;
+  void sense_plant() noexcept;  // the plant's evaluation at (t_k, x_k, u_{k-1}) (part of sense)
+  void sense_rest() noexcept;   // the rest of sense: reference, sensors
   ControlStatus control() noexcept;
   void actuate() noexcept;
   void record(RunSummary& summary) noexcept;

@@ -1,0 +1,46 @@
+#pragma once
+// Episodes in lockstep (docs/performance.md, "Episodes in lockstep"): several simulators' run()
+// together, the plant of all of them stepped at once by a BatchedPlant (one SIMD lane per
+// episode, mrm/plant/batched_plant.hpp), and per simulator its own sensors, reference,
+// controller and record stage. A simulator that stops (diverged, or at its last period) is
+// masked; the others go on. Each summary is bitwise the one the simulator's own run() gives.
+//
+// Simulators can run together when can_run_together() says so: our plant (no other engine), the
+// same chain structure, control period, substeps and integrator. Anything else runs alone.
+#include <memory>
+#include <vector>
+
+#include "mrm/plant/batched_plant.hpp"
+#include "mrm/simulation/simulator.hpp"
+
+namespace mrm {
+
+// Whether a can run in lockstep at all (our plant integrates it).
+bool can_run_in_lockstep(const Simulator& a);
+// Whether a and b can share one lockstep batch.
+bool can_run_together(const Simulator& a, const Simulator& b);
+
+class Lockstep {
+ public:
+  // The simulators (not owned; all pairwise can_run_together); throws std::invalid_argument
+  // otherwise. Builds the batched plant (allocates); run() then allocates nothing per period.
+  explicit Lockstep(const std::vector<Simulator*>& sims);
+  // run() of every simulator, without trajectory output; the summaries in the simulators' order.
+  std::vector<RunSummary> run();
+  // For tests: a deliberate lane mix-up (BatchedPlant::mix_up_lanes_for_tests).
+  void mix_up_lanes_for_tests(int a, int b) noexcept { plant_->mix_up_lanes_for_tests(a, b); }
+
+ private:
+  std::vector<Simulator*> sims_;
+  std::unique_ptr<BatchedPlant> plant_;
+  std::vector<PlantState*> x_;
+  std::vector<const Eigen::VectorXd*> u_prev_, u_;
+  std::vector<unsigned char> active_, stepping_;
+  std::vector<PlantStatus> status_, step_status_;
+};
+
+// run() of each simulator, in lockstep batches of at most `lanes` (grouped by can_run_together, in
+// order of first appearance; alone when it cannot batch): the summaries in the simulators' order.
+std::vector<RunSummary> run_all(const std::vector<Simulator*>& sims, int lanes);
+
+}  // namespace mrm

@@ -1,0 +1,115 @@
+// Lockstep (lockstep.hpp): several simulators' run() with one batched plant.
+#include "mrm/simulation/lockstep.hpp"
+
+#include <stdexcept>
+
+namespace mrm {
+
+bool can_run_in_lockstep(const Simulator& a) { return a.engine_ == nullptr; }
+
+bool can_run_together(const Simulator& a, const Simulator& b) {
+  const SimulationSettings& sa = a.scenario_.simulation;
+  const SimulationSettings& sb = b.scenario_.simulation;
+  return can_run_in_lockstep(a) && can_run_in_lockstep(b) && sa.control_period == sb.control_period &&
+         sa.substeps == sb.substeps && sa.integrator == sb.integrator && same_plant_structure(a.plant_, b.plant_);
+}
+
+Lockstep::Lockstep(const std::vector<Simulator*>& sims) : sims_(sims) {
+  if (sims.empty()) throw std::invalid_argument("Lockstep: no simulator");
+  std::vector<const PlantModel*> models;
+  std::vector<PlantData*> data;
+  for (Simulator* s : sims) {
+    if (!can_run_together(*sims[0], *s)) throw std::invalid_argument("Lockstep: simulators that cannot run together");
+    models.push_back(&s->plant_);
+    data.push_back(&s->pd_);
+    x_.push_back(&s->x_);
+    u_prev_.push_back(&s->u_prev_);
+    u_.push_back(&s->u_);
+  }
+  plant_ = std::make_unique<BatchedPlant>(models, data);
+  active_.assign(sims.size(), 0);
+  stepping_.assign(sims.size(), 0);
+  status_.assign(sims.size(), PlantStatus::ok);
+  step_status_.assign(sims.size(), PlantStatus::ok);
+}
+
+std::vector<RunSummary> Lockstep::run() {
+  const std::size_t K = sims_.size();
+  std::vector<Simulator::RunState> rs(K);
+  for (std::size_t l = 0; l < K; ++l) {
+    sims_[l]->run_begin(rs[l], nullptr);
+    active_[l] = 1;
+  }
+  const Simulator& s0 = *sims_[0];
+  const int substeps = s0.scenario_.simulation.substeps;
+  const Integrator integrator = s0.scenario_.simulation.integrator;
+  for (bool any = true; any;) {
+    // All active simulators are at the same period k (they started together at t = 0).
+    double t = 0.0;
+    const Simulator* lead = nullptr;
+    for (std::size_t l = 0; l < K; ++l)
+      if (active_[l]) {
+        lead = sims_[l];
+        t = lead->t_;
+        break;
+      }
+    plant_->forward(t, x_.data(), u_prev_.data(), active_.data(), status_.data());  // sense_plant
+    for (std::size_t l = 0; l < K; ++l)
+      if (active_[l] && !sims_[l]->run_control(rs[l])) active_[l] = 0;
+    // integrate(): the substeps, each stopping the lanes that fail at it.
+    for (std::size_t l = 0; l < K; ++l) {
+      stepping_[l] = active_[l];
+      step_status_[l] = PlantStatus::ok;
+    }
+    double t_begin = t;
+    for (int s = 0; s < substeps; ++s) {
+      const double t_end = lead->substep_end(s);
+      plant_->step(x_.data(), t_begin, t_end - t_begin, u_.data(), integrator, stepping_.data(), status_.data());
+      for (std::size_t l = 0; l < K; ++l)
+        if (stepping_[l] && status_[l] != PlantStatus::ok) {
+          step_status_[l] = status_[l];
+          stepping_[l] = 0;
+        }
+      t_begin = t_end;
+    }
+    any = false;
+    for (std::size_t l = 0; l < K; ++l) {
+      if (!active_[l]) continue;
+      if (!sims_[l]->run_after_integrate(rs[l], step_status_[l]))
+        active_[l] = 0;
+      else
+        any = true;
+    }
+  }
+  std::vector<RunSummary> out;
+  out.reserve(K);
+  for (std::size_t l = 0; l < K; ++l) out.push_back(sims_[l]->run_end(rs[l]));
+  return out;
+}
+
+std::vector<RunSummary> run_all(const std::vector<Simulator*>& sims, int lanes) {
+  std::vector<RunSummary> out(sims.size());
+  std::vector<unsigned char> done(sims.size(), 0);
+  for (std::size_t i = 0; i < sims.size(); ++i) {
+    if (done[i]) continue;
+    std::vector<std::size_t> group{i};
+    done[i] = 1;
+    if (lanes > 1 && can_run_in_lockstep(*sims[i]))
+      for (std::size_t j = i + 1; j < sims.size() && group.size() < static_cast<std::size_t>(lanes); ++j)
+        if (!done[j] && can_run_together(*sims[i], *sims[j])) {
+          group.push_back(j);
+          done[j] = 1;
+        }
+    if (group.size() == 1) {
+      out[i] = sims[i]->run();
+      continue;
+    }
+    std::vector<Simulator*> g;
+    for (std::size_t j : group) g.push_back(sims[j]);
+    std::vector<RunSummary> r = Lockstep(g).run();
+    for (std::size_t j = 0; j < group.size(); ++j) out[group[j]] = std::move(r[j]);
+  }
+  return out;
+}
+
+}  // namespace mrm

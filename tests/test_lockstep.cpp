@@ -1,0 +1,340 @@
+// Episodes in lockstep (docs/performance.md, "Episodes in lockstep"): the batched articulated-body
+// algorithm, the batched plant and the lockstep runs give each lane the bytes of the scalar path,
+// whatever the lane, the batch size and the instruction set; and a deliberate lane mix-up is seen.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "mrm/campaign/campaign.hpp"
+#include "mrm/io/campaign_file.hpp"
+#include "mrm/io/robot_file.hpp"
+#include "mrm/multibody/batched_dynamics.hpp"
+#include "mrm/plant/batched_plant.hpp"
+#include "mrm/simulation/lockstep.hpp"
+#include "mrm/simulation/run.hpp"
+#include "temp_dir.hpp"
+#include "test_support.hpp"
+
+using namespace mrm;
+using test_support::TempDir;
+
+namespace {
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// The instruction sets this processor has (the dispatch's choice last).
+std::vector<std::string> isas() {
+  std::vector<std::string> out;
+  for (const char* isa : {"sse2", "avx2", "avx512"})
+    if (force_lane_isa_for_tests(isa)) out.push_back(isa);
+  force_lane_isa_for_tests("best");
+  out.push_back("best");
+  return out;
+}
+
+struct IsaGuard {
+  ~IsaGuard() { force_lane_isa_for_tests("best"); }
+};
+
+// Lane l's model: the chain with its link masses scaled (the same structure, other values).
+Model lane_model(const Model& base, int l) {
+  Model m = base;
+  for (auto& mod : m.modules) mod.mass *= 1.0 + 0.07 * l;
+  return m;
+}
+
+}  // namespace
+
+TEST(BatchedAba, EveryLaneIsBitwiseTheScalarAlgorithm) {
+  IsaGuard guard;
+  const std::vector<Model> chains = {test_support::viscous_fixture(), test_support::mrm3(),
+                                     test_support::skewed_chain(7, false), test_support::skewed_chain(7, true),
+                                     load_robot_file(std::string(MRM_SOURCE_DIR) + "/models/ur5.yaml")};
+  for (const std::string& isa : isas()) {
+    ASSERT_TRUE(force_lane_isa_for_tests(isa.c_str()));
+    const int w = lane_width();
+    for (const Model& base : chains) {
+      const int n = base.dof();
+      for (int K : {1, 2, 3, w, w + 1}) {
+        std::vector<Model> models;
+        for (int l = 0; l < K; ++l) models.push_back(lane_model(base, l));
+        std::vector<Eigen::VectorXd> arm, kappa;
+        for (int l = 0; l < K; ++l) {
+          arm.push_back(test_support::random_vector(n, 0.5, 7u + static_cast<unsigned>(l)).cwiseAbs());
+          kappa.push_back(test_support::random_vector(n, 0.01, 9u + static_cast<unsigned>(l)));
+        }
+        std::vector<const Model*> mp;
+        std::vector<const Eigen::VectorXd*> ap, kp;
+        for (int l = 0; l < K; ++l) {
+          mp.push_back(&models[static_cast<std::size_t>(l)]);
+          ap.push_back(&arm[static_cast<std::size_t>(l)]);
+          kp.push_back(&kappa[static_cast<std::size_t>(l)]);
+        }
+        BatchedAba batch(mp, ap, kp);
+        std::vector<DynamicsData> data;
+        for (int l = 0; l < K; ++l) data.emplace_back(models[static_cast<std::size_t>(l)]);
+        std::vector<unsigned char> active(static_cast<std::size_t>(K), 1);
+        for (int step = 0; step < 3; ++step) {
+          std::vector<Eigen::VectorXd> q, dq, Q;
+          for (int l = 0; l < K; ++l) {
+            const auto seed = static_cast<unsigned>(100 * step + l);
+            q.push_back(test_support::random_vector(n, 3.0, seed));
+            dq.push_back(test_support::random_vector(n, 2.0, seed + 1000));
+            Q.push_back(test_support::random_vector(n, 5.0, seed + 2000));
+          }
+          if (K > 1 && step == 2) q[1][0] = std::nan("");  // a lane whose pivot is not finite
+          for (int l = 0; l < K; ++l)
+            batch.set_state(l, q[static_cast<std::size_t>(l)].data(), dq[static_cast<std::size_t>(l)].data());
+          batch.factor(active.data());
+          for (int l = 0; l < K; ++l)
+            for (int i = 0; i < n; ++i) batch.set_joint_force(l, i, Q[static_cast<std::size_t>(l)][i]);
+          batch.solve();
+          for (int l = 0; l < K; ++l) {
+            const auto ul = static_cast<std::size_t>(l);
+            const Model& m = models[ul];
+            Eigen::VectorXd ddq(n), tau(n);
+            const bool ok = m.rotor_coupling ? aba_factor_coupled(m, data[ul], q[ul], dq[ul], arm[ul], kappa[ul])
+                                             : aba_factor(m, data[ul], q[ul], dq[ul], arm[ul]);
+            ASSERT_EQ(batch.ok(l), ok) << isa << " " << m.name << " K " << K << " lane " << l;
+            if (!ok) continue;
+            if (m.rotor_coupling)
+              aba_solve_coupled(m, data[ul], Q[ul], arm[ul], kappa[ul], ddq, tau);
+            else
+              aba_solve(m, data[ul], Q[ul], arm[ul], ddq, tau);
+            for (int i = 0; i < n; ++i) {
+              ASSERT_TRUE(same_bits(batch.ddq(l, i), ddq[i]))
+                  << isa << " " << m.name << " K " << K << " lane " << l << " joint " << i << ": " << batch.ddq(l, i)
+                  << " vs " << ddq[i];
+              ASSERT_TRUE(same_bits(batch.tau_link(l, i), tau[i])) << isa << " lane " << l << " joint " << i;
+            }
+          }
+        }
+      }
+    }
+  }
+}
+
+TEST(BatchedAba, TheDispatchPicksTheWidestInstructionSet) {
+  const char* isa = lane_isa();
+  const int w = lane_width();
+  EXPECT_TRUE((std::strcmp(isa, "avx512") == 0 && w == 8) || (std::strcmp(isa, "avx2") == 0 && w == 4) ||
+              (std::strcmp(isa, "sse2") == 0 && w == 2))
+      << isa << " " << w;
+  if (__builtin_cpu_supports("avx512f")) {
+    EXPECT_STREQ(isa, "avx512");
+  } else if (__builtin_cpu_supports("avx2")) {
+    EXPECT_STREQ(isa, "avx2");
+  }
+  EXPECT_FALSE(force_lane_isa_for_tests("avx1024"));
+}
+
+namespace {
+
+// A plant with every batched-path stage busy: disturbance expressions, loss of effectiveness,
+// bias (ramped), failure, an additive fault reading the state, and torque limits; per lane other
+// onsets and sizes.
+PlantModel faulty_plant(const Model& model, int l) {
+  DisturbanceSpec dist{
+      true, DisturbanceSide::motor, {"0.3*sin(t)", "0.3*sin(t)-0.2*cos(t)^2", "0.3*sin(t)^2-0.2*cos(t)"}, {}};
+  std::vector<FaultSpec> faults;
+  faults.push_back({1, 0.01 + 0.002 * l, LossOfEffectiveness{.fraction = 0.3 + 0.05 * l, .ramp = 0.0}, {}});
+  faults.push_back({2, 0.02, BiasFault{.torque = 0.05 * (l + 1), .ramp = 0.01}, {}});
+  faults.push_back({0, 0.15 + 0.01 * l, ActuatorFailure{}, {}});
+  faults.push_back({2, 0.05, AdditiveFault{.domain = FaultDomain::acceleration, .expr = "1.5*sin(theta)"}, {}});
+  return PlantModel{lane_model(model, l), dist, faults};
+}
+
+}  // namespace
+
+TEST(BatchedPlant, EveryLaneStepsBitwiseAsPlantStep) {
+  IsaGuard guard;
+  for (const std::string& isa : isas()) {
+    ASSERT_TRUE(force_lane_isa_for_tests(isa.c_str()));
+    for (bool coupling : {false, true})
+      for (Integrator integrator : {Integrator::rk4, Integrator::semi_implicit_euler})
+        for (int K : {1, 3, lane_width()}) {
+          Model model = test_support::mrm3();
+          model.rotor_coupling = coupling;
+          std::vector<std::unique_ptr<PlantModel>> pms;
+          std::vector<std::unique_ptr<PlantData>> batched, alone;
+          std::vector<PlantState> xb, xa;
+          std::vector<Eigen::VectorXd> u;
+          for (int l = 0; l < K; ++l) {
+            pms.push_back(std::make_unique<PlantModel>(faulty_plant(model, l)));
+            batched.push_back(std::make_unique<PlantData>(*pms.back()));
+            alone.push_back(std::make_unique<PlantData>(*pms.back()));
+            xb.push_back({Eigen::Vector3d(0.1 * l, -0.2, 0.3), Eigen::Vector3d(0.0, 0.1 * l, 0.0)});
+            u.push_back(Eigen::Vector3d(0.01 * (l + 1), 0.05, -0.02));
+          }
+          xa = xb;
+          std::vector<const PlantModel*> mp;
+          std::vector<PlantData*> dp;
+          std::vector<PlantState*> xp;
+          std::vector<const Eigen::VectorXd*> up;
+          for (int l = 0; l < K; ++l) {
+            mp.push_back(pms[static_cast<std::size_t>(l)].get());
+            dp.push_back(batched[static_cast<std::size_t>(l)].get());
+            xp.push_back(&xb[static_cast<std::size_t>(l)]);
+            up.push_back(&u[static_cast<std::size_t>(l)]);
+          }
+          BatchedPlant plant(mp, dp);
+          std::vector<unsigned char> active(static_cast<std::size_t>(K), 1);
+          std::vector<PlantStatus> st(static_cast<std::size_t>(K));
+          const double h = 1e-3;
+          for (int k = 0; k < 300; ++k) {
+            const double t = k * h;
+            for (int l = 0; l < K; ++l) u[static_cast<std::size_t>(l)][1] = 0.05 * std::sin(0.1 * k + l);
+            // As the simulator does: the sensor sample, the control instant's actuation, the step.
+            plant.forward(t, xp.data(), up.data(), active.data(), st.data());
+            for (int l = 0; l < K; ++l) {
+              const auto ul = static_cast<std::size_t>(l);
+              const PlantStatus s = plant_forward(*pms[ul], *alone[ul], t, xa[ul].q, xa[ul].dq, u[ul]);
+              ASSERT_EQ(st[ul], s);
+              for (int i = 0; i < 3; ++i)
+                ASSERT_TRUE(same_bits(batched[ul]->tau_s[i], alone[ul]->tau_s[i]))
+                    << isa << " K " << K << " lane " << l;
+              plant_actuate(*pms[ul], *batched[ul], t, xb[ul].q, xb[ul].dq, u[ul], true);
+              plant_actuate(*pms[ul], *alone[ul], t, xa[ul].q, xa[ul].dq, u[ul], true);
+            }
+            plant.step(xp.data(), t, h, up.data(), integrator, active.data(), st.data());
+            for (int l = 0; l < K; ++l) {
+              const auto ul = static_cast<std::size_t>(l);
+              const PlantStatus s = plant_step(*pms[ul], *alone[ul], xa[ul], t, h, u[ul], integrator);
+              ASSERT_EQ(st[ul], s) << isa << " lane " << l << " step " << k;
+              for (int i = 0; i < 3; ++i) {
+                ASSERT_TRUE(same_bits(xb[ul].q[i], xa[ul].q[i])) << isa << " coupling " << coupling << " K " << K
+                                                                 << " lane " << l << " step " << k << " joint " << i;
+                ASSERT_TRUE(same_bits(xb[ul].dq[i], xa[ul].dq[i])) << isa << " lane " << l << " step " << k;
+              }
+            }
+          }
+        }
+  }
+}
+
+namespace {
+
+std::string replaced(std::string s, const std::string& from, const std::string& to) {
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) s.replace(at, from.size(), to);
+  return s;
+}
+
+// The acceptance base scenario shortened to 0.15 s, and a campaign on it with faults drawn per
+// episode, a payload, sensor noise, and max_speed drawn so that some episodes diverge.
+CampaignSpec faulty_campaign(const TempDir& dir, int episodes) {
+  std::string text = test_support::read_file(MRM_FIXTURES_DIR + "/campaign_base.yaml");
+  text = replaced(text, "duration: 2.0", "duration: 0.15");
+  text = replaced(text, "robot: robots/", "robot: " + MRM_FIXTURES_DIR + "/robots/");
+  dir.write("base.yaml", text);
+  return load_campaign_file(dir.write("c.yaml",
+                                      "base: base.yaml\n"
+                                      "controllers: [nn_itsmc, pid_smc]\n"
+                                      "episodes: " +
+                                          std::to_string(episodes) +
+                                          "\n"
+                                          "seed: 7\n"
+                                          "vary:\n"
+                                          "  faults[0].joint: { choice: [1, 2, 3] }\n"
+                                          "  faults[0].at: { uniform: [0.02, 0.1] }\n"
+                                          "  faults[0].fraction: { uniform: [0.0, 0.9] }\n"
+                                          "  parameters.A: { uniform: [0.1, 0.4] }\n"
+                                          "  robot.modules[2].link.mass: { uniform: [0.6, 1.2] }\n"
+                                          "  sensors.noise.q: { log_uniform: [1.0e-6, 1.0e-4] }\n"
+                                          "  simulation.max_speed: { choice: [1000, 1000, 0.5] }\n"));
+}
+
+std::string csv_of(const CampaignSpec& spec, std::vector<EpisodeRow> rows) {
+  return episodes_csv(spec, assemble_result(spec, 3, std::move(rows)));
+}
+
+}  // namespace
+
+TEST(Lockstep, EveryEpisodesRowIsBitwiseItsOneAtATimeRow) {
+  IsaGuard guard;
+  TempDir dir("lockstep");
+  const CampaignSpec spec = faulty_campaign(dir, 9);
+  std::vector<long> all;
+  std::vector<EpisodeRow> alone;
+  for (long e = 0; e < spec.episode_count(); ++e) {
+    all.push_back(e);
+    for (auto& r : run_episode(spec, e)) alone.push_back(std::move(r));
+  }
+  long diverged = 0;
+  for (const auto& r : alone) diverged += r.metrics.diverged;
+  ASSERT_GT(diverged, 0) << "the campaign must have a diverging episode";
+  ASSERT_LT(diverged, static_cast<long>(alone.size()));
+  const std::string expected = csv_of(spec, alone);
+  for (const std::string& isa : isas()) {
+    ASSERT_TRUE(force_lane_isa_for_tests(isa.c_str()));
+    for (int K : {1, 2, 3, 4, lane_width(), 9}) {
+      std::vector<EpisodeRow> rows;
+      for (auto& ep : run_episode_batch(spec, all, K))
+        for (auto& r : ep) rows.push_back(std::move(r));
+      EXPECT_EQ(csv_of(spec, rows), expected) << isa << ", lanes " << K;
+    }
+  }
+  // Another order of the episodes puts each in another lane: the same rows.
+  const std::vector<long> permuted = {4, 0, 8, 2, 6, 1, 7, 3, 5};
+  std::vector<EpisodeRow> rows;
+  for (auto& ep : run_episode_batch(spec, permuted, 4))
+    for (auto& r : ep) rows.push_back(std::move(r));
+  EXPECT_EQ(csv_of(spec, rows), expected);
+}
+
+TEST(Lockstep, ALaneMixUpIsSeen) {
+  // The check above compares whole rows: exchanging two lanes' joint forces inside the batched
+  // plant (a test-only hook) must change the rows it compares.
+  TempDir dir("lockstep");
+  const CampaignSpec spec = faulty_campaign(dir, 9);
+  std::vector<std::unique_ptr<Simulator>> sims, alone;
+  std::vector<Simulator*> ptrs;
+  for (long e = 0; e < 9 && sims.size() < 3; ++e) {  // three episodes that run to the end
+    if (make_simulator(episode_scenario(spec, e, 0))->run().diverged) continue;
+    sims.push_back(make_simulator(episode_scenario(spec, e, 0)));
+    alone.push_back(make_simulator(episode_scenario(spec, e, 0)));
+    ptrs.push_back(sims.back().get());
+  }
+  ASSERT_EQ(sims.size(), 3u);
+  Lockstep clean(ptrs);
+  const std::vector<RunSummary> good = clean.run();
+  Lockstep mixed(ptrs);
+  mixed.mix_up_lanes_for_tests(0, 2);
+  const std::vector<RunSummary> bad = mixed.run();
+  for (std::size_t l = 0; l < 3; ++l) {
+    const RunSummary ref = alone[l]->run();
+    EXPECT_TRUE(same_bits(good[l].rmse_total, ref.rmse_total)) << l;
+    if (l != 1) {
+      EXPECT_FALSE(same_bits(bad[l].rmse_total, ref.rmse_total)) << "lane " << l << " was mixed up";
+    }
+  }
+  EXPECT_TRUE(same_bits(bad[1].rmse_total, good[1].rmse_total));  // the lane left alone
+}
+
+TEST(Lockstep, WorkersAndResumeGiveTheSameBytesWithLanes) {
+  TempDir dir("lockstep");
+  const CampaignSpec spec = faulty_campaign(dir, 10);
+  CampaignOptions one;
+  one.workers = 1;
+  const CampaignResult r1 = run_campaign(spec, one);
+  for (int workers : {1, 2})
+    for (int lanes : {2, 4, 8}) {
+      CampaignOptions o;
+      o.workers = workers;
+      o.lanes = lanes;
+      long calls = 0;
+      o.on_episode = [&](const std::vector<EpisodeRow>& rows) {
+        ++calls;
+        EXPECT_EQ(rows.size(), 2u);
+      };
+      EXPECT_EQ(episodes_csv(spec, run_campaign(spec, o)), episodes_csv(spec, r1)) << workers << " " << lanes;
+      EXPECT_EQ(calls, 10);
+      // Resumed from a journal's rows: the rest in batches, the same table.
+      CampaignOptions resumed = o;
+      resumed.finished.assign(r1.rows.begin() + 6, r1.rows.end());
+      calls = 0;
+      EXPECT_EQ(episodes_csv(spec, run_campaign(spec, resumed)), episodes_csv(spec, r1)) << workers << " " << lanes;
+      EXPECT_EQ(calls, 3);
+    }
+}
