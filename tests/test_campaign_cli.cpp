@@ -165,6 +165,35 @@ TEST(CampaignCli, PeakMemoryDoesNotGrowWithTheNumberOfEpisodes) {
 // Issue 18, class 3: --workers is 1 .. 1024 (bad input, exit 2); a thread that cannot start
 // (here: an address space too small for 1024 stacks) is an error with exit code 1 and one
 // message, after the threads already started are joined (it was std::terminate).
+TEST(CampaignCli, LanesGiveTheBytesOfOneAtATimeAndBadLanesAreOneLineExit2) {
+  TempDir dir("campaign_cli");
+  write_base(dir, "0.05");
+  const std::string file = dir.write("c.yaml", campaign_text(7));
+  std::string first;
+  // --lanes 1 (one at a time), the default (the processor's width), a partial batch, 2 workers.
+  for (const std::vector<std::string>& extra :
+       std::vector<std::vector<std::string>>{{"--lanes", "1", "--workers", "1"},
+                                             {"--workers", "1"},
+                                             {"--lanes", "3", "--workers", "1"},
+                                             {"--lanes", "4", "--workers", "2"}}) {
+    const std::string out = (dir.path() / ("out" + std::to_string(extra.size()) + extra[1])).string();
+    std::vector<std::string> args{file, "--out", out, "--no-figures"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    ASSERT_EQ(run(args, dir.path()), 0) << read_file(dir.path() / "stderr.txt");
+    const std::string csv = read_file(fs::path(out) / "episodes.csv");
+    if (first.empty()) first = csv;
+    EXPECT_EQ(csv, first) << out;
+  }
+  const std::string out = (dir.path() / "bad").string();
+  for (const char* n : {"0", "257", "-1", "x", "99999999999"}) {
+    EXPECT_EQ(run({file, "--out", out, "--lanes", n, "--no-figures"}, dir.path()), 2) << n;
+    const std::string err = read_file(dir.path() / "stderr.txt");
+    EXPECT_NE(err.find("--lanes: a whole number of episodes per batch from 1 to 256"), std::string::npos) << err;
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+    EXPECT_FALSE(fs::exists(out));
+  }
+}
+
 TEST(CampaignCli, WorkersBeyondTheLimitOrThatCannotStartAreErrorsNotAborts) {
   TempDir dir("campaign_cli");
   write_base(dir, "0.001");

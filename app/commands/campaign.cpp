@@ -35,7 +35,7 @@ struct CampaignCommand {
   bool resume = false;
   bool no_figures = false;
   bool isolate = false;
-  int lanes = 1;  // episodes per lockstep batch
+  int lanes = 0;  // episodes per lockstep batch; 0: the processor's lane width (1 under mpirun)
 };
 
 int run_campaign_command(const CampaignCommand& cmd) {
@@ -43,7 +43,7 @@ int run_campaign_command(const CampaignCommand& cmd) {
   MpiSession mpi;
   CampaignJob job{cmd.file,   cmd.out_dir,     cmd.workers > 0 ? cmd.workers : mpi.size() > 1 ? 1 : 0,
                   cmd.resume, !cmd.no_figures, cmd.isolate};
-  job.lanes = cmd.lanes;
+  job.lanes = cmd.lanes > 0 ? cmd.lanes : mpi.size() > 1 ? 1 : lane_width();
   if (cmd.lanes > 1 && mpi.size() > 1)
     throw InputError(
         SourceLocation{"command line", 0, "--lanes"},
@@ -95,8 +95,8 @@ int run_campaign_command(const CampaignCommand& cmd) {
   fmt::print("{}: {} episodes x {} controllers ({} runs, {} diverged) on {} worker(s){}{} in {:.2f} s\n", cmd.file,
              r.result.episodes, r.spec.controllers.size(), r.result.rows.size(), r.diverged_runs, r.workers,
              mpi.size() > 1 ? fmt::format(" x {} ranks", mpi.size()) : std::string(),
-             cmd.lanes > 1 && mpi.size() == 1
-                 ? fmt::format(", in lockstep batches of up to {} ({}: {} doubles per instruction)", cmd.lanes,
+             job.lanes > 1 && mpi.size() == 1
+                 ? fmt::format(", in lockstep batches of up to {} ({}: {} doubles per instruction)", job.lanes,
                                lane_isa(), lane_width())
                  : std::string(),
              wall);
@@ -123,9 +123,11 @@ class Campaign final : public Command {
     c->add_option("--workers", cmd_.workers,
                   "Threads, 1 to 1024 (default: the hardware threads; 1 per rank under mpirun)")
         ->check(worker_count());
-    c->add_option("--lanes", cmd_.lanes,
-                  "Episodes stepped together per thread, 1 to " + std::to_string(mrm::kMaxLanes) +
-                      " (default 1: one at a time; docs/performance.md, \"Episodes in lockstep\")")
+    c->add_option(
+         "--lanes", cmd_.lanes,
+         "Episodes stepped together per thread, 1 to " + std::to_string(mrm::kMaxLanes) +
+             " (default: the processor's SIMD width in doubles, 8 with AVX-512, 4 with AVX2, 2 otherwise; 1 under "
+             "mpirun; 1 is one at a time; docs/performance.md, \"Episodes in lockstep\")")
         ->check(lane_count());
     c->add_flag("--resume", cmd_.resume,
                 "Continue an interrupted run into the same DIR: only unfinished episodes run again");

@@ -58,6 +58,7 @@ std::vector<std::vector<EpisodeRow>> run_episode_batch(const CampaignSpec& spec,
       of.push_back(k);
     }
     std::vector<Simulator*> ptrs;
+    ptrs.reserve(sims.size());
     for (auto& s : sims) ptrs.push_back(s.get());
     std::vector<RunSummary> summaries = run_all(ptrs, lanes);
     for (std::size_t j = 0; j < summaries.size(); ++j) metrics[of[j]] = std::move(summaries[j]);
@@ -157,6 +158,10 @@ CampaignResult run_campaign(const CampaignSpec& spec, const CampaignOptions& opt
   // No more threads than episodes to run (the pool would start threads that find nothing to do).
   const int workers = static_cast<int>(std::max<long>(
       1, std::min<long>(options.workers > 0 ? options.workers : default_workers(), static_cast<long>(todo.size()))));
+  // No batch larger than each worker's share of the episodes (a batch holding them all would
+  // leave the other workers idle); the rows do not depend on it.
+  const long share = (static_cast<long>(todo.size()) + workers - 1) / workers;
+  const int lanes = static_cast<int>(std::max<long>(1, std::min<long>(options.lanes, share)));
   run_episodes(
       spec, workers,
       [&]() -> long {
@@ -167,7 +172,7 @@ CampaignResult run_campaign(const CampaignSpec& spec, const CampaignOptions& opt
         if (options.on_episode) options.on_episode(done);
         for (auto& r : done) rows.push_back(std::move(r));
       },
-      options.lanes);
+      lanes);
   return assemble_result(spec, dof, std::move(rows));
 }
 

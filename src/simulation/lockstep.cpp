@@ -105,6 +105,7 @@ std::vector<RunSummary> run_all(const std::vector<Simulator*>& sims, int lanes) 
       continue;
     }
     std::vector<Simulator*> g;
+    g.reserve(group.size());
     for (std::size_t j : group) g.push_back(sims[j]);
     std::vector<RunSummary> r = Lockstep(g).run();
     for (std::size_t j = 0; j < group.size(); ++j) out[group[j]] = std::move(r[j]);

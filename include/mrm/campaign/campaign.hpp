@@ -72,7 +72,9 @@ void run_episodes(const CampaignSpec& spec, int workers, const std::function<lon
 
 struct CampaignOptions {
   int workers = 0;  // threads; 0 = default_workers() (core/parallel_for.hpp)
-  int lanes = 1;    // episodes per lockstep batch (run_episodes); 1: one at a time
+  // Episodes per lockstep batch (run_episodes; 1: one at a time), at most each worker's share
+  // of the episodes to run.
+  int lanes = 1;
   // Episodes already finished (e.g. read back from a journal): not run again, their rows kept.
   std::vector<EpisodeRow> finished;
   // Called with each newly finished episode's rows, one call at a time (journal, progress).
