@@ -338,3 +338,37 @@ TEST(Lockstep, WorkersAndResumeGiveTheSameBytesWithLanes) {
       EXPECT_EQ(calls, 3);
     }
 }
+
+TEST(Lockstep, EpisodesOfOtherTimeGridsAreBatchedApartWithTheirOwnBytes) {
+  // Substeps and integrators differ between grid points: run_all batches only the episodes that
+  // share them (and runs a lone one alone); every row is still the one-at-a-time row.
+  TempDir dir("lockstep");
+  std::string text = test_support::read_file(MRM_FIXTURES_DIR + "/campaign_base.yaml");
+  text = replaced(text, "duration: 2.0", "duration: 0.1");
+  text = replaced(text, "robot: robots/", "robot: " + MRM_FIXTURES_DIR + "/robots/");
+  dir.write("base.yaml", text);
+  const CampaignSpec spec = load_campaign_file(dir.write("c.yaml",
+                                                         "base: base.yaml\n"
+                                                         "controllers: [pid_smc]\n"
+                                                         "episodes: 3\n"
+                                                         "seed: 3\n"
+                                                         "grid:\n"
+                                                         "  simulation.substeps: [1, 3]\n"
+                                                         "  simulation.integrator: [rk4, semi_implicit_euler]\n"
+                                                         "vary:\n"
+                                                         "  faults[0].at: { uniform: [0.02, 0.08] }\n"
+                                                         "  faults[0].fraction: { uniform: [0.0, 0.9] }\n"));
+  ASSERT_EQ(spec.episode_count(), 12);
+  std::vector<long> all;
+  std::vector<EpisodeRow> alone;
+  for (long e = 0; e < 12; ++e) {
+    all.push_back(e);
+    for (auto& r : run_episode(spec, e)) alone.push_back(std::move(r));
+  }
+  for (int K : {2, 5, 12}) {
+    std::vector<EpisodeRow> rows;
+    for (auto& ep : run_episode_batch(spec, all, K))
+      for (auto& r : ep) rows.push_back(std::move(r));
+    EXPECT_EQ(csv_of(spec, rows), csv_of(spec, alone)) << "lanes " << K;
+  }
+}

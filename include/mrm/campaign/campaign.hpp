@@ -66,7 +66,8 @@ std::vector<std::vector<EpisodeRow>> run_episode_batch(const CampaignSpec& spec,
 // index, or -1 when none are left) on `workers` threads; done() is called with each finished
 // episode's rows, one call at a time. An exception stops the pool and is rethrown.
 // With lanes > 1 each worker takes up to `lanes` episodes from next() at a time and runs them
-// with run_episode_batch (the same rows).
+// with run_episode_batch (the same rows); a campaign with a plugin or Python controller runs one
+// episode at a time whatever `lanes` says (its journal then keeps every finished episode).
 void run_episodes(const CampaignSpec& spec, int workers, const std::function<long()>& next,
                   const std::function<void(std::vector<EpisodeRow>&&)>& done, int lanes = 1);
 
