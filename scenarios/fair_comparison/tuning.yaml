@@ -40,7 +40,7 @@ controllers:
       k2: { range: [1, 300], scale: log }           # [10]
       rbf_width: { range: [0.5, 6], scale: log }    # [3] F and Gamma networks
       p_width: { range: [0.005, 1], scale: log }    # [0.25] rad/s
-      p_centre_max: { range: [0.1, 3], scale: log } # [1] rad/s
+      p_centre_max: { range: [0.1, 30], scale: log }# [1] rad/s
       xi_f: { range: [1, 1.0e6], scale: log }       # [250]
       xi_p: { range: [10, 1e4], scale: log }        # [1500]
       xi_gamma: { range: [1e-7, 0.1], scale: log }  # [0.003] bottom: the Gamma network's adaptation is off
