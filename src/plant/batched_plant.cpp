@@ -109,16 +109,19 @@ void BatchedPlant::evaluate(double t, const Eigen::VectorXd* const* q, const Eig
   }
 }
 
-void BatchedPlant::forward(double t, PlantState* const* x, const Eigen::VectorXd* const* u, const unsigned char* active,
-                           PlantStatus* status) noexcept {
-  const int K = lanes();
-  for (int l = 0; l < K; ++l) {
+void BatchedPlant::bind_lanes(PlantState* const* x, const unsigned char* active, PlantStatus* status) noexcept {
+  for (int l = 0; l < lanes(); ++l) {
     const auto ul = static_cast<std::size_t>(l);
     live_[ul] = active[l];
     if (active[l]) status[l] = PlantStatus::ok;
     sq_[ul] = active[l] ? &x[l]->q : nullptr;
     sdq_[ul] = active[l] ? &x[l]->dq : nullptr;
   }
+}
+
+void BatchedPlant::forward(double t, PlantState* const* x, const Eigen::VectorXd* const* u, const unsigned char* active,
+                           PlantStatus* status) noexcept {
+  bind_lanes(x, active, status);
   evaluate(t, sq_.data(), sdq_.data(), u, true, live_.data(), status);
 }
 
@@ -127,13 +130,7 @@ void BatchedPlant::step(PlantState* const* x, double t, double h, const Eigen::V
   MRM_REALTIME_VIOLATION_FOR_TESTS();
   const int K = lanes();
   const int n = aba_->dof();
-  for (int l = 0; l < K; ++l) {
-    const auto ul = static_cast<std::size_t>(l);
-    live_[ul] = active[l];
-    if (active[l]) status[l] = PlantStatus::ok;
-    sq_[ul] = active[l] ? &x[l]->q : nullptr;
-    sdq_[ul] = active[l] ? &x[l]->dq : nullptr;
-  }
+  bind_lanes(x, active, status);
   if (integrator == Integrator::semi_implicit_euler) {  // plant_step's, per lane
     evaluate(t, sq_.data(), sdq_.data(), u, true, live_.data(), status);
     for (int l = 0; l < K; ++l) {

@@ -46,6 +46,8 @@ class BatchedPlant {
   }
 
  private:
+  // live_ from active, status ok on the active lanes, and sq_/sdq_ at their (q, dq) (null elsewhere).
+  void bind_lanes(PlantState* const* x, const unsigned char* active, PlantStatus* status) noexcept;
   // One evaluation at each active lane's (t, q_l, dq_l) with u_l: actuate (when act), friction,
   // factor (unless reuse), solve; status[l] set where it fails, and the lane dropped from live.
   void evaluate(double t, const Eigen::VectorXd* const* q, const Eigen::VectorXd* const* dq,
