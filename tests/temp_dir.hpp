@@ -18,6 +18,14 @@ inline std::string read_file(const std::filesystem::path& p) {
   return ss.str();
 }
 
+// `s` with the first `from` replaced by `to`; a test failure (and `s` unchanged) when `s` lacks it.
+inline std::string replaced(std::string s, const std::string& from, const std::string& to) {
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) s.replace(at, from.size(), to);
+  return s;
+}
+
 class TempDir {
  public:
   explicit TempDir(const std::string& prefix) {
@@ -38,6 +46,14 @@ class TempDir {
     return p.string();
   }
   const std::filesystem::path& path() const { return path_; }
+  // The acceptance campaign base scenario (tests/fixtures/campaign_base.yaml), shortened to
+  // `duration` s and with its robot path made absolute, written as base.yaml; returns its path.
+  std::string write_short_campaign_base(const std::string& duration) const {
+    std::string text = read_file(MRM_FIXTURES_DIR + "/campaign_base.yaml");
+    text = replaced(text, "duration: 2.0", "duration: " + duration);
+    text = replaced(text, "robot: robots/", "robot: " + MRM_FIXTURES_DIR + "/robots/");
+    return write("base.yaml", text);
+  }
 
  private:
   std::filesystem::path path_;

@@ -16,24 +16,15 @@
 
 using namespace mrm;
 using test_support::read_file;
+using test_support::replaced;
 using test_support::TempDir;
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string replaced(std::string s, const std::string& from, const std::string& to) {
-  const auto at = s.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) s.replace(at, from.size(), to);
-  return s;
-}
-
 // The acceptance base scenario, shortened to `duration` s, written into dir as base.yaml.
 std::string short_base(const TempDir& dir, const std::string& duration = "0.2") {
-  std::string text = read_file(MRM_FIXTURES_DIR + "/campaign_base.yaml");
-  text = replaced(text, "duration: 2.0", "duration: " + duration);
-  text = replaced(text, "robot: robots/", "robot: " + MRM_FIXTURES_DIR + "/robots/");
-  return dir.write("base.yaml", text);
+  return dir.write_short_campaign_base(duration);
 }
 
 // A Monte Carlo campaign on the short base: every distribution kind.

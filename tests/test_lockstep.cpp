@@ -214,20 +214,10 @@ TEST(BatchedPlant, EveryLaneStepsBitwiseAsPlantStep) {
 
 namespace {
 
-std::string replaced(std::string s, const std::string& from, const std::string& to) {
-  const auto at = s.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) s.replace(at, from.size(), to);
-  return s;
-}
-
 // The acceptance base scenario shortened to 0.15 s, and a campaign on it with faults drawn per
 // episode, a payload, sensor noise, and max_speed drawn so that some episodes diverge.
 CampaignSpec faulty_campaign(const TempDir& dir, int episodes) {
-  std::string text = test_support::read_file(MRM_FIXTURES_DIR + "/campaign_base.yaml");
-  text = replaced(text, "duration: 2.0", "duration: 0.15");
-  text = replaced(text, "robot: robots/", "robot: " + MRM_FIXTURES_DIR + "/robots/");
-  dir.write("base.yaml", text);
+  dir.write_short_campaign_base("0.15");
   return load_campaign_file(dir.write("c.yaml",
                                       "base: base.yaml\n"
                                       "controllers: [nn_itsmc, pid_smc]\n"
@@ -343,10 +333,7 @@ TEST(Lockstep, EpisodesOfOtherTimeGridsAreBatchedApartWithTheirOwnBytes) {
   // Substeps and integrators differ between grid points: run_all batches only the episodes that
   // share them (and runs a lone one alone); every row is still the one-at-a-time row.
   TempDir dir("lockstep");
-  std::string text = test_support::read_file(MRM_FIXTURES_DIR + "/campaign_base.yaml");
-  text = replaced(text, "duration: 2.0", "duration: 0.1");
-  text = replaced(text, "robot: robots/", "robot: " + MRM_FIXTURES_DIR + "/robots/");
-  dir.write("base.yaml", text);
+  dir.write_short_campaign_base("0.1");
   const CampaignSpec spec = load_campaign_file(dir.write("c.yaml",
                                                          "base: base.yaml\n"
                                                          "controllers: [pid_smc]\n"
