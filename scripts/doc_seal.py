@@ -43,6 +43,12 @@ def seal_whole(text, script):
                    "ctest doc_seals fails when the text above is edited by hand -->\n")
 
 
+def whole_seal_valid(text):
+    """None when TEXT has no seal line, else whether the line's digest is that of the text above it."""
+    m = WHOLE.search(text)
+    return None if m is None else m.group(1) == digest(text[:m.start() + 1])
+
+
 def docs_of(root):
     docs = ["README.md"] + ["docs/" + f for f in sorted(os.listdir(os.path.join(root, "docs"))) if f.endswith(".md")]
     return [d for d in docs if os.path.isfile(os.path.join(root, d))]
@@ -71,10 +77,10 @@ def problems(root):
                 elif seal != digest(body):
                     found.append(f"{doc}:{line}: the generated {kind} {name} was edited after its script wrote it "
                                  "(regenerate it; do not edit generated text by hand)")
-        m = WHOLE.search(text)
-        if doc in whole and m is None:
+        valid = whole_seal_valid(text)
+        if doc in whole and valid is None:
             found.append(f"{doc}: has no seal line; group {whole[doc]} writes it whole (rerun that group's command)")
-        elif m is not None and m.group(1) != digest(text[:m.start() + 1]):
+        elif valid is False:
             found.append(f"{doc}: was edited after its script wrote it (rerun group {whole.get(doc, '?')}'s command)")
     return found
 

@@ -16,9 +16,7 @@ grep -q '^\*\*In short' "$page" || { echo "FAIL: $page has no 'In short' verdict
 import sys
 sys.path.insert(0, sys.argv[1])
 import doc_seal
-text = open(sys.argv[2], encoding="utf-8").read()
-m = doc_seal.WHOLE.search(text)
-if not m or m.group(1) != doc_seal.digest(text[:m.start() + 1]):
+if not doc_seal.whole_seal_valid(open(sys.argv[2], encoding="utf-8").read()):
     sys.exit(f"FAIL: {sys.argv[2]} has no valid seal line")
 print(f"fair_comparison_short: {sys.argv[2]} written and sealed")
 PY
