@@ -17,6 +17,7 @@ BIN defaults to build/mrm-ftc. Needs PyYAML (Debian python3-yaml); the reruns ne
 commands need (matplotlib, numpy).
 """
 import filecmp
+import hashlib
 import os
 import re
 import shutil
@@ -107,6 +108,27 @@ def firmware_problems(mrm_ftc):
     return problems
 
 
+def study_problems(groups):
+    """docs/fair_comparison.md against the files it was made from: its "Made from" line names each
+    with its digest (scripts/fair_comparison_report.py); another digest now means the study (a
+    range, a seed, a campaign, the arm) changed since the page was made."""
+    import fair_comparison_report as report
+    problems = []
+    for doc in (groups.get("fair_comparison") or {}).get("docs") or []:
+        lines = [ln for ln in doc_text(doc).splitlines() if ln.startswith(report.MADE_FROM)]
+        named = report.STUDY_FILE.findall(lines[0]) if lines else []
+        if not named:
+            problems.append(f"{doc} does not name the files it was made from (rerun scripts/fair_comparison.sh)")
+        for path, recorded in named:
+            full = os.path.join(HERE, path)
+            now = hashlib.sha256(open(full, "rb").read()).hexdigest()[:16] if os.path.isfile(full) else None
+            if now != recorded:
+                problems.append(f"{doc} was made from {path} {recorded}, which is "
+                                f"{'gone' if now is None else now} now: the study changed since "
+                                "(rerun scripts/fair_comparison.sh)")
+    return problems
+
+
 def main(argv):
     args = argv[1:]
     if not args or args[0] not in ("check", "update"):
@@ -153,7 +175,7 @@ def main(argv):
                     print(f"  {doc}: {name}")
         return 0
 
-    problems = number_problems(groups) + firmware_problems(mrm_ftc)
+    problems = number_problems(groups) + firmware_problems(mrm_ftc) + study_problems(groups)
     listed = {dst: n for n, g in groups.items() for dst in (g.get("figures") or {})}
     shown = shown_images()
     for image, docs in sorted(shown.items()):

@@ -2,10 +2,12 @@
 """Writes docs/fair_comparison.md from an `mrm-ftc tune` output directory.
 
 Usage: fair_comparison_report.py TUNE_DIR REPORT.md FIGURES_DIR [NOTE] [--pareto PARETO_DIR]
+                                 [--bound-scan SCAN_DIR]
 TUNE_DIR is the output of `mrm-ftc tune scenarios/fair_comparison/tuning.yaml` (tuning.json,
 history.csv, held_out/CLASS/{summary.json,episodes.csv,figures/}, figures/convergence.png);
 PARETO_DIR (optional) that of `mrm-ftc tune scenarios/fair_comparison/tuning_pareto.yaml` (the
-two objectives together: NAME/front.csv, held_out_front/CLASS/episodes.csv; two_objective.py).
+two objectives together: NAME/front.csv, held_out_front/CLASS/episodes.csv; two_objective.py);
+SCAN_DIR (optional) the runs of the tuning files `bound_scan.py plan` wrote (SCAN_DIR/NAME/).
 The figures are copied into FIGURES_DIR (linked from the report relative to it). Every verdict is
 computed here from those numbers by the rules the report states; nothing is written by hand.
 NOTE (optional) is one paragraph put under the title (e.g. which defaults were on main).
@@ -15,10 +17,12 @@ import csv
 import json
 import math
 import os
+import re
 import shutil
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import bound_scan  # noqa: E402
 import doc_seal  # noqa: E402
 import two_objective  # noqa: E402
 
@@ -26,6 +30,11 @@ ALPHA = 0.05  # the significance level of every verdict
 GOOD_TRACKING = 0.01  # rad: "tracks well" = held-out median total RMSE below this, none diverged
 LOST = 0.1  # rad: "loses stability" = a diverged episode or held-out median total RMSE above this
 PAPER = {"pid_smc": "PID-SMC", "nftsmc": "NFTSMC", "nn_itsmc": "the proposed controller"}
+# The setup's "Made from" line names every file the runs read, with the first 16 hex digits of its
+# SHA-256 (from the outputs' provenance); scripts/doc_figures.py compares them with the files as they
+# are, so that an edit of the study (a range, a seed, the arm) makes the page stale, not only a hand edit.
+STUDY_FILE = re.compile(r"`([^`\n]+)` ([0-9a-f]{16})")
+MADE_FROM = "- **Made from**"
 CLASS_TITLES = {"no_fault": "no fault", "loss_of_effectiveness": "loss of effectiveness",
                 "additive": "additive faults (the paper's φ)"}
 
@@ -317,6 +326,80 @@ def fronts_figure(pareto_dir, per_class, classes, ctls, types, ref, fig_dir):
     return ["fronts_held_out.png"]
 
 
+def made_from(runs, scan_dir):
+    """The setup's "Made from" line: the programs and the files of the runs (tuning.json provenance),
+    but the scans' own tuning files (in SCAN_DIR: written from the outputs) and files outside the
+    source tree."""
+    programs, files = [], {}
+    scans = os.path.realpath(scan_dir) + os.sep if scan_dir else None
+    for what, tuning in runs:
+        p = tuning["provenance"]
+        programs.append(f"{what}: {p['program']} {p['version']} (revision {p['revision']}, {p['build_type']})")
+        for src in p["sources"]:
+            path = os.path.relpath(src["path"], p["working_directory"])
+            if path.startswith("..") or (scans and os.path.realpath(src["path"]).startswith(scans)):
+                continue
+            if files.setdefault(path, src["sha256"][:16]) != src["sha256"][:16]:
+                fail(f"the runs read two versions of {path}")
+    return (f"{MADE_FROM}: " + "; ".join(programs) + ". The files they read (SHA-256, first 16 hex digits; "
+            "`doc_figures` fails when one of them has changed since): " +
+            ", ".join(f"`{path}` {h}" for path, h in sorted(files.items())) + ".")
+
+
+def bound_scan_section(tuning, tune_dir, scan_dir, fig_dir, rel):
+    """The lines of "Beyond the bounds" (scripts/bound_scan.py's runs in SCAN_DIR)."""
+    found = bound_scan.results(tune_dir, scan_dir)
+    L = ["### Beyond the bounds\n"]
+    if not found:
+        return L + ["No tuned gain sits at a bound: nothing to scan.\n"]
+    scanned = [r for r in found if r["scanned"]]
+    budget = {r["evaluations"] for r in scanned}
+    L.append("For each tuned gain at a bound of a log range, `scripts/bound_scan.py` fixes the controller's other "
+             "gains at the tuned point and searches that gain alone over a range two decades beyond the bound and "
+             "one decade inside it, with the training episodes, objective and seed of the tuning above "
+             f"(pso_gen, population {bound_scan.POPULATION}, "
+             f"{' or '.join(str(b) for b in sorted(budget)) or 'no'} evaluations). The bound is **binding** when "
+             f"a point beyond it beats the tuned objective by more than {100 * bound_scan.MATERIAL:g} % of it; the "
+             "last column is the objective's spread along the scan (its largest less its smallest sample, as a share "
+             "of the tuned objective), against which that threshold can be judged. Linear "
+             "ranges are not scanned: here they are the laws' own bounds.\n")
+    L.append("| gain | tuned | bound | scanned over | evaluations (beyond the bound) | tuned objective | best beyond "
+             "the bound (at) | better by | verdict | spread along the scan |")
+    L.append("|---|---|---|---|---|---|---|---|---|---|")
+    for r in found:
+        head = f"| {r['controller']} {r['gain']} | {r['tuned']:.4g} | {r['side']} of [{r['range'][0]:g}, {r['range'][1]:g}] |"
+        if not r["scanned"]:
+            L.append(head + f" not scanned ({r['why_not']}) | | | | | | |")
+            continue
+        b = r["best_beyond"]
+        best = "none sampled" if b is None else f"{b[1]:.6g} ({b[0]:.4g})"
+        share = "" if r["gain_share"] is None else f"{100 * r['gain_share']:.3g} %"
+        verdict = "**binding**" if r["binding"] else "not binding"
+        L.append(head + f" [{r['scan_range'][0]:g}, {r['scan_range'][1]:g}] | {r['evaluations']} ({r['beyond']}) | "
+                 f"{r['tuned_objective']:.6g} | {best} | {share} | {verdict} | {100 * r['spread']:.3g} % |")
+    L.append("")
+    binding = [f"{r['controller']} {r['gain']}" for r in scanned if r["binding"]]
+    free = [f"{r['controller']} {r['gain']}" for r in scanned if not r["binding"]]
+    objectives = sorted(info["best_objective"][0] for info in tuning["controllers"].values())
+    gap = (objectives[1] - objectives[0]) / objectives[0] if len(objectives) > 1 else None
+    most = max((r["gain_share"] or 0.0) for r in scanned) if scanned else 0.0
+    L.append("Read: " + (f"beyond the bounds of {', '.join(free)} the objective improves by at most "
+                         f"{100 * most:.2g} %: under the threshold" +
+                         (f", {gap / most:.2g} times less than the gap between the two best tuned controllers' "
+                          f"objectives ({100 * gap:.2g} %)" if gap and most > 0 else "") +
+                         ", and less than the objective's own spread along the scans (up to "
+                         f"{100 * max(r['spread'] for r in scanned if not r['binding']):.2g} %). These bounds "
+                         "do not hold the tuning back by more than the threshold; the tuner stopped at them "
+                         "because the objective barely changes there. " if free else "") +
+             (f"The bounds of {', '.join(binding)} are binding: their ranges are too narrow and the tuning should "
+              "be rerun with them widened." if binding else "") + "\n")
+    made = bound_scan.figure(found, scan_dir)
+    if made:
+        shutil.copyfile(made, os.path.join(fig_dir, "bound_scan.png"))
+        L.append(f"![the objective along each gain tuned to a bound]({rel}/bound_scan.png)\n")
+    return L
+
+
 def main(argv):
     args = list(argv[1:])
     pareto_dir = None
@@ -326,8 +409,16 @@ def main(argv):
             fail("--pareto needs a directory")
         pareto_dir = args[k + 1]
         del args[k:k + 2]
+    scan_dir = None
+    if "--bound-scan" in args:
+        k = args.index("--bound-scan")
+        if k + 1 >= len(args):
+            fail("--bound-scan needs a directory")
+        scan_dir = args[k + 1]
+        del args[k:k + 2]
     if len(args) not in (3, 4):
-        fail("usage: fair_comparison_report.py TUNE_DIR REPORT.md FIGURES_DIR [NOTE] [--pareto PARETO_DIR]")
+        fail("usage: fair_comparison_report.py TUNE_DIR REPORT.md FIGURES_DIR [NOTE] [--pareto PARETO_DIR] "
+             "[--bound-scan SCAN_DIR]")
     tune_dir, report, fig_dir = args[0], args[1], args[2]
     note = args[3] if len(args) == 4 else ""
     tuning = load_json(os.path.join(tune_dir, "tuning.json"))
@@ -378,6 +469,15 @@ def main(argv):
       "), run with each controller's **default** gains (the names without a suffix) and its **tuned** gains "
       "(`_tuned`), and where the held-out file lists them, the paper's gains (`_paper`, preset: paper). Paired on "
       "every episode (the same draws for every controller).")
+    runs = [("the tuning", tuning)]
+    if pareto_dir:
+        runs.append(("the two-objective tuning", load_json(os.path.join(pareto_dir, "tuning.json"))))
+    if scan_dir:
+        for r in bound_scan.results(tune_dir, scan_dir):
+            scan = os.path.join(scan_dir, f"{r['controller']}__{r['gain']}", "tuning.json")
+            if r["scanned"]:
+                runs.append((f"the scan of {r['controller']} {r['gain']}", load_json(scan)))
+    w(made_from(runs, scan_dir))
     w(f"- **Verdict rule**: a claim \"X is better than Y\" **holds** when X has the smaller total RMSE in more "
       f"held-out episodes than Y and the exact sign test, **Holm-adjusted** over the family of all the class's "
       f"pairs (36 for nine controllers; the campaign summary's `sign_test_p_holm`, docs/campaigns.md), gives "
@@ -423,26 +523,20 @@ def main(argv):
       "(an observer's bandwidth or a σ-modification's rate against the loop's), and two bottoms that switch a "
       "term off within an episode: nu = 1e-4 (the nu sig^a2 term of the surface) and xi_gamma = 1e-7 (the Gamma "
       "network's adaptation). "
-      "The others are search ranges only: a tuned gain at one of them (listed below) means the range is "
-      "still too narrow. No controller tunes its switching "
+      "The others are search ranges only: a tuned gain at one of them (listed below) is searched beyond it "
+      "(\"Beyond the bounds\"). No controller tunes its switching "
       "function (all keep the paper's sign function) or the module's rotor inertia and gear ratio (the model, "
       "not gains). The budget is the same for every controller whatever the number of its gains, so the "
       "proposed controller searches a larger space with the same number of evaluations: that is part of what "
       "equal budget means.\n")
-    at_bound = []
-    for c, info in tuned.items():
-        for r in info["tuned"]:
-            lo, hi, v = r["range"][0], r["range"][1], info["best_gains"][r["gain"]]
-            if r["scale"] == "log":
-                u = (math.log(v) - math.log(lo)) / (math.log(hi) - math.log(lo))
-            else:
-                u = (v - lo) / (hi - lo)
-            if u <= 0.01 or u >= 0.99:
-                at_bound.append(f"{c} {r['gain']} = {v:.4g} ({'bottom' if u <= 0.01 else 'top'} of "
-                                f"[{lo:g}, {hi:g}])")
+    at_bound = [f"{c} {g} = {v:.4g} ({side} of [{lo:g}, {hi:g}])"
+                for c, g, v, lo, hi, _, side in bound_scan.gains_at_bound(tuning)]
     w("Tuned gains within 1 % of a bound of their range (of the range's span, on its scale): " +
       ("; ".join(at_bound) if at_bound else "none") + ". A gain at a bound the paragraph above gives a reason "
-      "for is where the loop or the law ends; any other is a range still too narrow for this budget.\n")
+      "for is where the loop or the law ends; any other is a range still too narrow for this budget, unless "
+      "the scan below finds no material gain beyond it.\n")
+    if scan_dir:
+        out.extend(bound_scan_section(tuning, tune_dir, scan_dir, fig_dir, rel))
     if "convergence.png" in figs:
         w(f"![best objective against evaluations]({rel}/convergence.png)\n")
 

@@ -135,6 +135,12 @@ if(NOT MRM_ONLY_THREADED_TESTS)
                                       ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/doc_seals_scratch)
   set_tests_properties(doc_seals doc_seals_red PROPERTIES SKIP_RETURN_CODE 77)
 
+  # docs/fair_comparison.md names the files it was made from with their digests; doc_figures fails
+  # when one changed (a range, a seed, the arm), and doc_study_red shows each such change is caught.
+  add_test(NAME doc_study_red COMMAND bash -c "/usr/bin/python3 -c 'import yaml' 2>/dev/null || exit 77; exec bash \"$1/tests/doc_study_red.sh\" \"$1\" \"$2\"" _
+                                      ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/doc_study_scratch)
+  set_tests_properties(doc_study_red PROPERTIES SKIP_RETURN_CODE 77)
+
   # mrm-ftc leaves pagmo2 to mrm-ftc-tune (its start-up cost); the check must see it there.
   add_test(NAME cli_links_no_pagmo COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_links_no_pagmo.sh $<TARGET_FILE:mrm-ftc>)
   add_test(NAME cli_links_no_pagmo_red
@@ -155,6 +161,11 @@ if(NOT MRM_ONLY_THREADED_TESTS)
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fair_comparison_short.sh ${PROJECT_SOURCE_DIR}
                      $<TARGET_FILE:mrm-ftc> ${CMAKE_CURRENT_BINARY_DIR}/fair_comparison_short_scratch)
     set_tests_properties(fair_comparison_short PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+    # scripts/bound_scan.py: the scan planned for a gain at a bound, run by mrm-ftc tune, read back.
+    add_test(NAME bound_scan
+             COMMAND bash -c "/usr/bin/python3 -c 'import yaml' 2>/dev/null || exit 77; exec /usr/bin/python3 \"$1/tests/bound_scan_check.py\" \"$1\" \"$2\" \"$3\"" _
+                     ${PROJECT_SOURCE_DIR} $<TARGET_FILE:mrm-ftc> ${CMAKE_CURRENT_BINARY_DIR}/bound_scan_scratch)
+    set_tests_properties(bound_scan PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
   endif()
 
   # The fair comparison's two-objective measures (front, hypervolume, bootstrap, matched

@@ -69,6 +69,8 @@ groups:
       fair_comparison/rmse_total_cdf_additive.png: held_out/additive/figures/rmse_total_cdf.png
       # the two-objective run goes to {out}_pareto (scripts/fair_comparison.sh)
       fair_comparison/fronts_held_out.png: ../fair_comparison_pareto/figures/fronts_held_out.png
+      # the scans beyond the bounds go to {out}_bounds (scripts/bound_scan.py)
+      fair_comparison/bound_scan.png: ../fair_comparison_bounds/bound_scan.png
   contact:  # docs/arms.md "Contact on the MuJoCo plant": the UR5 on MuJoCo, payload released and table met
     command: "{mrm_ftc} reproduce --study scenarios/contact/contact_study.yaml --out {out}"
     ci: false  # 6 runs of 8-10 s at 10 kHz on MuJoCo with contacts: about 1-2 min on 2 busy cores
