@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The MPI path: `mpirun -n 2 mrm-ftc campaign` writes the same episodes.csv bytes as the threaded
-# run (and the same summary), rank 0 alone writing DIR; and resumes a killed run to the same bytes.
+# run (and the same summary), rank 0 alone writing DIR, with the ranks' episodes in lockstep
+# batches or one at a time; and resumes a killed run to the same bytes.
 # Usage: campaign_mpi.sh PATH/TO/mrm-ftc MPIEXEC SOURCE_DIR SCRATCH_DIR
 set -euo pipefail
 cli=$1 mpiexec=$2 src=$3 scratch=$4
@@ -35,7 +36,19 @@ flags+=(--oversubscribe)
 grep -q "x 2 ranks" "$scratch/mpi.log" || { echo "not run on 2 ranks:"; cat "$scratch/mpi.log"; exit 1; }
 cmp "$scratch/threads/episodes.csv" "$scratch/mpi/episodes.csv"
 cmp "$scratch/threads/summary.json" "$scratch/mpi/summary.json"
+grep -q "in lockstep batches of up to" "$scratch/mpi.log" || { echo "not run in lanes by default:"; cat "$scratch/mpi.log"; exit 1; }
 echo "campaign_mpi: 2 ranks give the threaded run's bytes ($(($(wc -l < "$scratch/mpi/episodes.csv") - 1)) rows)"
+
+# Lanes under MPI: one episode at a time (--lanes 1) and batches of 3 (so that some are cut short
+# by the share) give the same bytes as the threaded run.
+for lanes in 1 3; do
+  "$mpiexec" "${flags[@]}" -n 2 "$cli" campaign "$scratch/c.yaml" --out "$scratch/mpi_l$lanes" --no-figures \
+    --lanes "$lanes" > "$scratch/mpi_l$lanes.log" 2>&1 || { cat "$scratch/mpi_l$lanes.log"; exit 1; }
+  cmp "$scratch/threads/episodes.csv" "$scratch/mpi_l$lanes/episodes.csv"
+  cmp "$scratch/threads/summary.json" "$scratch/mpi_l$lanes/summary.json"
+done
+grep -q "in lockstep" "$scratch/mpi_l1.log" && { echo "--lanes 1 ran in lockstep:"; cat "$scratch/mpi_l1.log"; exit 1; }
+echo "campaign_mpi: --lanes 1 and --lanes 3 on 2 ranks give the same bytes"
 
 # Resume under MPI: a threaded run killed (-9) part way, then resumed on 2 ranks, gives the
 # uninterrupted run's bytes (rank 0 reads the journal and hands out only the unfinished episodes).

@@ -35,7 +35,7 @@ struct CampaignCommand {
   bool resume = false;
   bool no_figures = false;
   bool isolate = false;
-  int lanes = 0;  // episodes per lockstep batch; 0: the processor's lane width (1 under mpirun)
+  int lanes = 0;  // episodes per lockstep batch; 0: the processor's lane width
 };
 
 int run_campaign_command(const CampaignCommand& cmd) {
@@ -43,12 +43,7 @@ int run_campaign_command(const CampaignCommand& cmd) {
   MpiSession mpi;
   CampaignJob job{cmd.file,   cmd.out_dir,     cmd.workers > 0 ? cmd.workers : mpi.size() > 1 ? 1 : 0,
                   cmd.resume, !cmd.no_figures, cmd.isolate};
-  job.lanes = cmd.lanes > 0 ? cmd.lanes : mpi.size() > 1 ? 1 : lane_width();
-  if (cmd.lanes > 1 && mpi.size() > 1)
-    throw InputError(
-        SourceLocation{"command line", 0, "--lanes"},
-        "a run without mpirun (under MPI each rank runs its episodes one at a time for now); got --lanes " +
-            std::to_string(cmd.lanes));
+  job.lanes = cmd.lanes > 0 ? cmd.lanes : lane_width();
   if (cmd.isolate && mpi.size() > 1)
     throw InputError(SourceLocation{"command line", 0, "--isolate"},
                      "a run without mpirun (--isolate forks from a process with one thread; MPI's are not)");
@@ -64,7 +59,7 @@ int run_campaign_command(const CampaignCommand& cmd) {
     } catch (const InputError&) {
       return 2;
     }
-    mpi_run_episodes(mpi, spec, dof, job.workers, {}, {});
+    mpi_run_episodes(mpi, spec, dof, job.workers, job.lanes, {}, {});
     return 0;
   }
 
@@ -95,7 +90,7 @@ int run_campaign_command(const CampaignCommand& cmd) {
     hooks.distributor = [&](const CampaignSpec& spec, int dof, int workers, const std::vector<long>& todo,
                             const std::function<void(std::vector<EpisodeRow> &&)>& done) {
       ranks_waiting = false;
-      mpi_run_episodes(mpi, spec, dof, workers, todo, done);
+      mpi_run_episodes(mpi, spec, dof, workers, job.lanes, todo, done);
     };
   }
   CampaignJobResult r;
@@ -111,10 +106,9 @@ int run_campaign_command(const CampaignCommand& cmd) {
   fmt::print("{}: {} episodes x {} controllers ({} runs, {} diverged) on {} worker(s){}{} in {:.2f} s\n", cmd.file,
              r.result.episodes, r.spec.controllers.size(), r.result.rows.size(), r.diverged_runs, r.workers,
              mpi.size() > 1 ? fmt::format(" x {} ranks", mpi.size()) : std::string(),
-             job.lanes > 1 && mpi.size() == 1
-                 ? fmt::format(", in lockstep batches of up to {} ({}: {} doubles per instruction)", job.lanes,
-                               lane_isa(), lane_width())
-                 : std::string(),
+             job.lanes > 1 ? fmt::format(", in lockstep batches of up to {} ({}: {} doubles per instruction)",
+                                         job.lanes, lane_isa(), lane_width())
+                           : std::string(),
              wall);
   fmt::print("  wrote {0}/episodes.csv, {0}/summary.json, {0}/summary.md{1}\n", cmd.out_dir,
              cmd.no_figures      ? ""
@@ -139,11 +133,10 @@ class Campaign final : public Command {
     c->add_option("--workers", cmd_.workers,
                   "Threads, 1 to 1024 (default: the hardware threads; 1 per rank under mpirun)")
         ->check(worker_count());
-    c->add_option(
-         "--lanes", cmd_.lanes,
-         "Episodes stepped together per thread, 1 to " + std::to_string(mrm::kMaxLanes) +
-             " (default: the processor's SIMD width in doubles, 8 with AVX-512, 4 with AVX2, 2 otherwise; 1 under "
-             "mpirun; 1 is one at a time; docs/performance.md, \"Episodes in lockstep\")")
+    c->add_option("--lanes", cmd_.lanes,
+                  "Episodes stepped together per thread, 1 to " + std::to_string(mrm::kMaxLanes) +
+                      " (default: the processor's SIMD width in doubles, 8 with AVX-512, 4 with AVX2, 2 otherwise, "
+                      "for rank 0's under mpirun; 1 is one at a time; docs/performance.md, \"Episodes in lockstep\")")
         ->check(lane_count());
     c->add_flag("--resume", cmd_.resume,
                 "Continue an interrupted run into the same DIR: only unfinished episodes run again");

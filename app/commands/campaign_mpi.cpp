@@ -3,6 +3,7 @@
 
 #include <mpi.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -19,8 +20,8 @@ namespace mrm::app {
 namespace {
 
 constexpr int kTagAsk = 1;   // worker -> 0: the first request (no payload)
-constexpr int kTagRows = 2;  // worker -> 0: an episode's rows (and a request for the next)
-constexpr int kTagWork = 3;  // 0 -> worker: an episode index, or -1 = stop
+constexpr int kTagRows = 2;  // worker -> 0: a batch's rows (and a request for the next batch)
+constexpr int kTagWork = 3;  // 0 -> worker: a batch, 1 to `lanes` episode indices, or one -1 = stop
 // Rank 0 polls for messages instead of blocking in MPI_Recv, which in OpenMPI spins a core that
 // rank 0's own episode thread needs.
 constexpr auto kPollInterval = std::chrono::microseconds(200);
@@ -30,8 +31,8 @@ std::size_t message_size(const CampaignSpec& spec, int dof) {
   return 1 + spec.controllers.size() * (1 + packed_metric_size(dof));
 }
 
+// Appends one episode's rows to buf (a batch's message is its episodes' packs one after another).
 void pack(const std::vector<EpisodeRow>& rows, std::vector<double>& buf) {
-  buf.clear();
   buf.push_back(static_cast<double>(rows.front().episode));
   for (const auto& r : rows) {
     buf.push_back(static_cast<double>(r.controller));
@@ -41,35 +42,49 @@ void pack(const std::vector<EpisodeRow>& rows, std::vector<double>& buf) {
   }
 }
 
-std::vector<EpisodeRow> unpack(const std::vector<double>& buf, std::size_t controllers, int dof) {
+// The rows of the episode packed at buf[at..].
+std::vector<EpisodeRow> unpack(const double* buf, std::size_t controllers, int dof) {
   const std::size_t width = packed_metric_size(dof);
   std::vector<EpisodeRow> rows(controllers);
   std::size_t k = 1;
   for (auto& r : rows) {
     r.episode = static_cast<long>(buf[0]);
     r.controller = static_cast<std::size_t>(buf[k++]);
-    if (!unpack_metrics(buf.data() + k, dof, r.metrics))
+    if (!unpack_metrics(buf + k, dof, r.metrics))
       throw std::runtime_error("campaign (MPI): a malformed row from another rank");
     k += width;
   }
   return rows;
 }
 
-void serve(const CampaignSpec& spec, int dof, int rank) {
+// A rank other than 0: asks for work, runs each batch rank 0 sends (in lockstep when it holds
+// more than one episode: run_episode_batch, the same rows as run_episode), sends its rows back.
+void serve(const CampaignSpec& spec, int dof, int rank, int lanes) {
   std::vector<double> buf;
+  std::vector<long long> batch(static_cast<std::size_t>(lanes));
+  std::vector<long> episodes;
   MPI_Send(nullptr, 0, MPI_DOUBLE, 0, kTagAsk, MPI_COMM_WORLD);
   for (;;) {
-    long long episode = -1;
-    MPI_Recv(&episode, 1, MPI_LONG_LONG, 0, kTagWork, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-    if (episode < 0) return;
+    MPI_Status st;
+    MPI_Recv(batch.data(), lanes, MPI_LONG_LONG, 0, kTagWork, MPI_COMM_WORLD, &st);
+    int n = 0;
+    MPI_Get_count(&st, MPI_LONG_LONG, &n);
+    if (n < 1 || batch[0] < 0) return;
+    episodes.assign(batch.begin(), batch.begin() + n);
+    buf.clear();
     try {
-      pack(run_episode(spec, static_cast<long>(episode)), buf);
+      if (n == 1) {
+        pack(run_episode(spec, episodes[0]), buf);
+      } else {
+        for (const auto& rows : run_episode_batch(spec, episodes, n)) pack(rows, buf);
+      }
     } catch (const std::exception& e) {
-      std::fprintf(stderr, "mrm-ftc campaign (rank %d): episode %lld: %s\n", rank, episode, e.what());
+      std::fprintf(stderr, "mrm-ftc campaign (rank %d): episode %lld (of a batch of %d): %s\n", rank, batch[0], n,
+                   e.what());
       MPI_Abort(MPI_COMM_WORLD, 1);
     }
-    if (buf.size() != message_size(spec, dof)) {
-      std::fprintf(stderr, "mrm-ftc campaign: episode %lld has another joint count\n", episode);
+    if (buf.size() != static_cast<std::size_t>(n) * message_size(spec, dof)) {
+      std::fprintf(stderr, "mrm-ftc campaign: episode %lld's batch has another joint count\n", batch[0]);
       MPI_Abort(MPI_COMM_WORLD, 1);
     }
     MPI_Send(buf.data(), static_cast<int>(buf.size()), MPI_DOUBLE, 0, kTagRows, MPI_COMM_WORLD);
@@ -126,9 +141,14 @@ void mpi_stop_ranks(const MpiSession& mpi) {
   }
 }
 
-void mpi_run_episodes(const MpiSession& mpi, const CampaignSpec& spec, int dof, int workers,
+void mpi_run_episodes(const MpiSession& mpi, const CampaignSpec& spec, int dof, int workers, int lanes,
                       const std::vector<long>& todo, const std::function<void(std::vector<EpisodeRow>&&)>& done) {
-  if (mpi.rank() != 0) return serve(spec, dof, mpi.rank());
+  if (lanes < 1 || lanes > kMaxLanes) throw std::invalid_argument("mpi_run_episodes: lanes out of range");
+  if (mpi.rank() != 0) return serve(spec, dof, mpi.rank(), lanes);
+  // As run_campaign does for threads: no batch larger than each worker's share (the ranks' workers
+  // and rank 0's), and one episode at a time for what cannot batch; the rows depend on neither.
+  const long share = (static_cast<long>(todo.size()) + mpi.size() * workers - 1) / (mpi.size() * workers);
+  const int batch = campaign_batches(spec) ? static_cast<int>(std::max<long>(1, std::min<long>(lanes, share))) : 1;
   std::atomic<std::size_t> next{0};
   auto take = [&]() -> long {
     const std::size_t i = next++;
@@ -142,12 +162,14 @@ void mpi_run_episodes(const MpiSession& mpi, const CampaignSpec& spec, int dof, 
   std::exception_ptr local_error;
   std::thread local([&] {
     try {
-      run_episodes(spec, workers, take, locked_done);
+      run_episodes(spec, workers, take, locked_done, batch);
     } catch (...) {
       local_error = std::current_exception();
     }
   });
-  std::vector<double> buf(message_size(spec, dof));
+  const std::size_t one = message_size(spec, dof);
+  std::vector<double> buf(one * static_cast<std::size_t>(batch));
+  std::vector<long long> work;
   int active = mpi.size() - 1;
   while (active > 0) {
     int flag = 0;
@@ -158,15 +180,22 @@ void mpi_run_episodes(const MpiSession& mpi, const CampaignSpec& spec, int dof, 
       continue;
     }
     if (st.MPI_TAG == kTagRows) {
-      MPI_Recv(buf.data(), static_cast<int>(buf.size()), MPI_DOUBLE, st.MPI_SOURCE, kTagRows, MPI_COMM_WORLD,
-               MPI_STATUS_IGNORE);
-      locked_done(unpack(buf, spec.controllers.size(), dof));
+      MPI_Status got;
+      MPI_Recv(buf.data(), static_cast<int>(buf.size()), MPI_DOUBLE, st.MPI_SOURCE, kTagRows, MPI_COMM_WORLD, &got);
+      int n = 0;
+      MPI_Get_count(&got, MPI_DOUBLE, &n);
+      if (n <= 0 || static_cast<std::size_t>(n) % one != 0)
+        throw std::runtime_error("campaign (MPI): a malformed batch from another rank");
+      for (std::size_t at = 0; at < static_cast<std::size_t>(n); at += one)
+        locked_done(unpack(buf.data() + at, spec.controllers.size(), dof));
     } else {
       MPI_Recv(nullptr, 0, MPI_DOUBLE, st.MPI_SOURCE, st.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
     }
-    long long episode = local_error ? -1 : take();
-    MPI_Send(&episode, 1, MPI_LONG_LONG, st.MPI_SOURCE, kTagWork, MPI_COMM_WORLD);
-    if (episode < 0) --active;
+    work.clear();
+    for (long e; !local_error && static_cast<int>(work.size()) < batch && (e = take()) >= 0;) work.push_back(e);
+    if (work.empty()) work.push_back(-1);  // stop
+    MPI_Send(work.data(), static_cast<int>(work.size()), MPI_LONG_LONG, st.MPI_SOURCE, kTagWork, MPI_COMM_WORLD);
+    if (work[0] < 0) --active;
   }
   local.join();
   if (local_error) std::rethrow_exception(local_error);

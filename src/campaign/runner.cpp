@@ -73,24 +73,21 @@ EpisodeMetrics run_metrics(const Scenario& sc) {
   return summary;  // the metrics part (the simulator's record stage computed them)
 }
 
-namespace {
-// Whether a campaign's episodes may run in lockstep batches: not when a controller is a plugin or
-// a Python class (they run one at a time, issue 23), so that such a campaign keeps the old path
-// whole, its journal written episode by episode (a plugin that crashes the process loses only
-// the episode it was in: tests/plugin_crash_resume.sh).
-bool batches(const CampaignSpec& spec) {
+// Not when a controller is a plugin or a Python class (they run one at a time, issue 23), so that
+// such a campaign keeps the old path whole, its journal written episode by episode (a plugin that
+// crashes the process loses only the episode it was in: tests/plugin_crash_resume.sh).
+bool campaign_batches(const CampaignSpec& spec) {
   for (std::size_t c = 0; c < spec.controllers.size(); ++c) {
     const std::string& type = episode_scenario(spec, 0, c).controller.type;
     if (type == "plugin" || type == kExternalControllerType) return false;
   }
   return true;
 }
-}  // namespace
 
 void run_episodes(const CampaignSpec& spec, int workers, const std::function<long()>& next,
                   const std::function<void(std::vector<EpisodeRow>&&)>& done, int lanes) {
   std::mutex m;
-  if (lanes <= 1 || !batches(spec)) {
+  if (lanes <= 1 || !campaign_batches(spec)) {
     parallel_for(workers, next, [&](long e) {
       std::vector<EpisodeRow> rows = run_episode(spec, e);
       std::lock_guard<std::mutex> lock(m);

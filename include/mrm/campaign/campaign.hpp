@@ -62,6 +62,10 @@ inline constexpr int kMaxLanes = 256;
 std::vector<std::vector<EpisodeRow>> run_episode_batch(const CampaignSpec& spec, const std::vector<long>& episodes,
                                                        int lanes);
 
+// Whether the campaign's episodes may run in lockstep batches (run_episode_batch): not when a
+// controller is a plugin or a Python class, which run one episode at a time.
+bool campaign_batches(const CampaignSpec& spec);
+
 // Runs the episodes handed out by next() (a thread-safe function returning the next episode
 // index, or -1 when none are left) on `workers` threads; done() is called with each finished
 // episode's rows, one call at a time. An exception stops the pool and is rethrown.
