@@ -26,3 +26,8 @@ if(MPI_CXX_FOUND)
   add_executable(mpi_costs ${CMAKE_CURRENT_SOURCE_DIR}/mpi_costs.cpp)
   target_link_libraries(mpi_costs PRIVATE mrm fmt::fmt MPI::MPI_CXX mrm_warnings)
 endif()
+# Floating-point operations per closed-loop period, counted (flop_count.hpp; bench/roofline.sh).
+# It reads the library's private headers (the kernels' templates, PlantInternal, the laws' setups).
+add_executable(roofline_count ${CMAKE_CURRENT_SOURCE_DIR}/roofline_count.cpp)
+target_link_libraries(roofline_count PRIVATE mrm nlohmann_json::nlohmann_json mrm_warnings)
+target_include_directories(roofline_count PRIVATE ${PROJECT_SOURCE_DIR}/src)
