@@ -46,6 +46,12 @@ foreach(src ${MRM_TEST_SOURCES})
                        PROPERTIES TIMEOUT 600 ENVIRONMENT "${MRM_TEST_ENV}")
 endforeach()
 
+# The counting scalar of the roofline figure reads bench/flop_count*.hpp and the library's private
+# headers they instantiate (the kernels' templates, PlantInternal).
+if(TARGET test_flop_count)
+  target_include_directories(test_flop_count PRIVATE ${PROJECT_SOURCE_DIR}/bench ${PROJECT_SOURCE_DIR}/src)
+endif()
+
 # Loading cost: maps of 200k keys, which the quadratic loaders of the past needed minutes for. The
 # 120 s TIMEOUT is the check (about 6 times what the linear loader needed on a loaded 2-core
 # machine, under a third of what the quadratic one needed); no time is measured in the tests.
