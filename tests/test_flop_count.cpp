@@ -158,13 +158,22 @@ TEST(FlopCount, ReexpressedStagesAreBitwiseTheLibrarys) {
 }
 
 // The counted RK4 step (the library's kernels on Counted) gives plant_step's bits, on chains of
-// every path of the kernels: symmetric and coupled, axis kinds 0..5 and the general (Rodrigues) one.
+// every path of the kernels: symmetric and coupled, axis kinds 0..5 and the general (Rodrigues)
+// one, with a disturbance and a fault (the actuation is the library's, in double).
 TEST(FlopCount, CountedStepIsBitwisePlantStep) {
   const std::vector<mrm::Model> chains = {mrm::test_support::viscous_fixture(), mrm::test_support::mrm3(),
                                           mrm::test_support::skewed_chain(7, false),
                                           mrm::test_support::skewed_chain(7, true)};
   for (const mrm::Model& model : chains) {
+    // With a disturbance and an acceleration-domain fault, so that d and phi are not zero.
     mrm::PlantModel pm{model, {}, {}};
+    pm.disturbance.given = true;
+    for (int i = 0; i < model.dof(); ++i) pm.disturbance.torque.push_back("0.3*sin(7*t) + 0.05");
+    mrm::FaultSpec fault;
+    fault.joint = 0;
+    fault.at = 0.01;
+    fault.kind = mrm::AdditiveFault{mrm::FaultDomain::acceleration, "0.5*sin(t) + 0.2"};
+    pm.faults.push_back(fault);
     mrm::PlantData pd(pm);
     mrm::flops::CountedPlant counted(pm);
     const int n = model.dof();
