@@ -150,6 +150,12 @@ for c in dict.fromkeys(r[0] for r in runs):
     for n, v, _ in per_lane:
         ns = ns - v + v / gain
         print(f"  + {n.split(' (')[0]} lanes wide at {gain:.2f}x: {ns:6.0f} ns ({s_ns / ns:.2f}x)")
+    kern = l_st[0][1]
+    ns = ns - aba_l + kern
+    print(f"  + sin/cos and the lane layout inside the kernels (the ABA at its kernels' gain, {aba_s / kern:.2f}x): {ns:6.0f} ns ({s_ns / ns:.2f}x)")
+    gk = aba_s / kern
+    ns_all = l_ns - aba_l - sum(v for _, v, _ in per_lane) + kern + sum(v for _, v, _ in per_lane) / gk
+    print(f"  every stage at the kernels' gain: {ns_all:6.0f} ns ({s_ns / ns_all:.2f}x)")
 EOF
 cat "$work/out"
 [[ -n $record ]] && /usr/bin/python3 bench/record_block.py "$record" lockstep_profile.sh "$work/out" bench/lockstep_profile.sh
