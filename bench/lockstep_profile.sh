@@ -10,12 +10,14 @@
 # the order of their cost), each at the articulated-body algorithm's measured lane gain (its
 # scalar time per period over its lockstep time per period, layout and sin/cos included), against
 # the period that issue 23's 3x episodes per second per core needs (the scalar period / 3).
-# Usage: bench/lockstep_profile.sh BUILD [FREQ_HZ [RECORD.md]]
+# Each of the four runs is made ROUNDS times, alternating; the fastest loop of each is reported (the
+# least disturbed by the machine's other jobs).
+# Usage: bench/lockstep_profile.sh BUILD [FREQ_HZ [ROUNDS [RECORD.md]]]
 # With RECORD.md the report replaces the block "<!-- begin lockstep_profile.sh -->" ... there.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 cd "$here/.."
-build=$1 freq=${2:-1000} record=${3:-}
+build=$1 freq=${2:-1000} rounds=${3:-3} record=${4:-}
 exe=$build/mrm-ftc
 [[ -x $exe ]] || { echo "lockstep_profile.sh: no $exe" >&2; exit 1; }
 command -v perf > /dev/null || { echo "lockstep_profile.sh: perf not found (Debian: linux-perf)" >&2; exit 1; }
@@ -28,6 +30,7 @@ read -r w isa <<< "$width"
 [[ -n ${w:-} ]] || { echo "lockstep_profile.sh: mrm-ftc did not name its lane width" >&2; exit 1; }
 load_before=$(cut -d' ' -f1-3 /proc/loadavg)
 i=0
+for ((r = 1; r <= rounds; r++)); do
 for c in "${campaigns[@]}"; do
   f=$freq
   [[ $c == bench/ur5_fault_campaign.yaml ]] && f=$((4 * freq))  # 0.7-1 s of CPU: more samples
@@ -37,15 +40,17 @@ for c in "${campaigns[@]}"; do
       "$exe" campaign "$c" --out "$work/out$i" --workers 1 --no-figures --lanes "$L" > "$work/log$i" 2>&1
     grep -q ' 0 diverged)' "$work/log$i" || { echo "lockstep_profile.sh: $c --lanes $L: a run diverged" >&2; exit 1; }
     perf report -i "$work/perf$i.data" --children --sort symbol --stdio -g none 2> /dev/null > "$work/report$i"
+    rm -f "$work/perf$i.data"
     echo "$c $L $work/report$i" >> "$work/runs"
   done
 done
+done
 load_after=$(cut -d' ' -f1-3 /proc/loadavg)
 
-/usr/bin/python3 - "$work/runs" "$w" "$isa" "$freq" "$load_before" "$load_after" "$(git rev-parse --short HEAD)" \
+/usr/bin/python3 - "$work/runs" "$w" "$isa" "$freq" "$rounds" "$load_before" "$load_after" "$(git rev-parse --short HEAD)" \
   > "$work/out" << 'EOF'
 import re, sys, yaml
-runs_file, w, isa, freq, load_before, load_after, commit = sys.argv[1:]
+runs_file, w, isa, freq, rounds, load_before, load_after, commit = sys.argv[1:]
 w, freq = int(w), float(freq)
 line_re = re.compile(r"^\s*([\d.]+)%\s+([\d.]+)%\s+\[\.\]\s+(.*?)\s+-\s+-\s*$")
 
@@ -118,7 +123,8 @@ print("`mrm-ftc campaign FILE --workers 1")
 print("--no-figures --lanes L` (native binary); a stage = the inclusive samples of its functions, as a share of the loop")
 print("(Lockstep::run or Simulator::run) and in ns per episode period (the loop's share of perf's event count, CPU ns,")
 print("/ periods). Samples: about (frequency x CPU s); a stage of p % of n samples is uncertain by about sqrt(p (100 - p) / n) %.")
-print(f"Commit {commit}. Lane width dispatched: {w} doubles ({isa}). Load average before: {load_before}, after: {load_after}.")
+print(f"The fastest loop of {rounds} runs of each, alternating. Commit {commit}. Lane width dispatched: {w} doubles ({isa}).")
+print(f"Load average before: {load_before}, after: {load_after}.")
 runs = [l.split() for l in open(runs_file)]
 by = {}
 for c, L, path in runs:
@@ -127,6 +133,8 @@ for c, L, path in runs:
     loop, st = (stages_scalar if L == 1 else stages_lockstep)(syms)
     periods = periods_of(c)
     loop_ns = cpu_ns * loop / 100 / periods
+    if (c, L) in by and by[(c, L)][0] <= loop_ns:
+        continue  # the fastest of the rounds
     by[(c, L)] = (loop_ns, [(n, v / loop * loop_ns if loop else 0, v / loop if loop else 0) for n, v in st],
                   cpu_ns / 1e9 * freq * (4 if c == "bench/ur5_fault_campaign.yaml" else 1))
 for c in dict.fromkeys(r[0] for r in runs):
