@@ -121,7 +121,7 @@ for c in campaigns:
 out.append("")
 out.append("Not counted (not templated on the scalar): the actuation (saturation, faults, the disturbance's and faults'")
 out.append("muParser expressions), the sensors, the reference's muParser samples and the record stage (bench/lockstep_profile.sh")
-out.append("gives their instructions). The lockstep path runs the same operations per lane: the count is the same; a masked")
+out.append("gives their time). The lockstep path runs the same operations per lane: the count is the same; a masked")
 out.append("lane's block still computes, which is not counted.")
 out.append("")
 out.append(f"Peak per core, assumed: {ghz:.3f} GHz x lanes x units, units = 2 FMA pipes per core (Zen 5; it also has 2 FADD")
