@@ -12,6 +12,9 @@
 #include "mrm/core/input_error.hpp"
 #include "mrm/core/number_text.hpp"
 #include "mrm/io/scenario_file.hpp"
+#include "mrm/multibody/batched_dynamics.hpp"
+#include "mrm/simulation/lockstep.hpp"
+#include "mrm/tuning/job.hpp"
 #include "mrm/tuning/tuning.hpp"
 #include "temp_dir.hpp"
 
@@ -112,7 +115,7 @@ TEST(Tuning, ADivergedEpisodeCostsMoreThanAnyFinishedOne) {
 // training episodes, exactly the objective the tuner recorded for its best evaluation.
 TEST(Tuning, TunedYamlIsAControllerBlockAScenarioUsesAsItIs) {
   const TuningSpec spec = load_tuning_file(kDir + "/tune.yaml");
-  const TuningResult result = run_tuning(spec, 2);
+  const TuningResult result = run_tuning(spec, 2, 1);
   for (std::size_t c = 0; c < spec.controllers.size(); ++c) {
     const ControllerTuning& t = result.controllers[c];
     ASSERT_EQ(t.history.size(), 16u);
@@ -156,6 +159,65 @@ TEST(TuningCli, SameBytesForOneOrTwoWorkersAndTheSeedMatters) {
             0);
   const auto c = files_under(dir.path() / "s4");
   EXPECT_NE(c.at("history.csv"), a.at("history.csv"));
+}
+
+// Lockstep (docs/performance.md, "Episodes in lockstep"): every file run_tuning_job writes (the
+// history, tuning.json, tuned.yaml, front.csv, the held-out tables) is the same bytes with the
+// (candidate, episode) runs in lockstep batches as one at a time, for CMA-ES (one candidate per
+// call but a whole first population) and NSGA-II (whole generations through the batch
+// evaluator), on 1 and 2 workers; a deliberate lane mix-up in the batches changes them.
+TEST(Tuning, LanesGiveTheSameFilesAndALaneMixUpIsSeen) {
+  const std::string nsga2 =
+      replace(read_file(kDir + "/tune.yaml"), "algorithm: { name: cmaes, population: 8 }",
+              "objective: { form: pareto }\nalgorithm: { name: nsga2, population: 8 }\nheld_out_front: 2");
+  for (const std::string& tune : {read_file(kDir + "/tune.yaml"), nsga2}) {
+    TempDir dir("tuning_lanes");
+    write_case(dir, tune);
+    auto run = [&](const std::string& name, int workers, int lanes) {
+      TuningJob job{(dir.path() / "tune.yaml").string(), (dir.path() / name).string(), workers, false};
+      job.lanes = lanes;
+      (void)run_tuning_job(job);
+      return files_under(dir.path() / name);
+    };
+    const auto one = run("lanes1", 2, 1);
+    EXPECT_TRUE(one.count("history.csv") && one.count("tuning.json") && one.count("pid_smc/tuned.yaml"));
+    EXPECT_TRUE(one.count("held_out/loss_of_effectiveness/episodes.csv"));
+    for (const auto& [workers, lanes] : std::vector<std::pair<int, int>>{{1, lane_width()}, {2, 3}, {2, lane_width()}})
+      EXPECT_EQ(run("w" + std::to_string(workers) + "l" + std::to_string(lanes), workers, lanes), one)
+          << workers << " workers, " << lanes << " lanes";
+    mix_up_lanes_in_run_all_for_tests(0, 1);
+    const auto mixed = run("mixed", 2, lane_width());
+    mix_up_lanes_in_run_all_for_tests(-1, -1);
+    EXPECT_NE(mixed.at("history.csv"), one.at("history.csv"));
+    EXPECT_NE(mixed.at("held_out/loss_of_effectiveness/episodes.csv"),
+              one.at("held_out/loss_of_effectiveness/episodes.csv"));
+  }
+  const TuningSpec spec = load_tuning_file(kDir + "/tune.yaml");
+  EXPECT_THROW(run_tuning(spec, 1, 0), std::invalid_argument);
+  EXPECT_THROW(run_tuning(spec, 1, kMaxLanes + 1), std::invalid_argument);
+}
+
+// --lanes: the default (the dispatched width) and --lanes 1 write the same bytes; the first line
+// says the batches; a bad count is one message, exit 2, no DIR.
+TEST(TuningCli, LanesDefaultAndOneWriteTheSameBytes) {
+  TempDir dir("tuning_cli_lanes");
+  write_case(dir, read_file(kDir + "/tune.yaml"));
+  const std::string tune = "'" + (dir.path() / "tune.yaml").string() + "' --no-figures --workers 2 --out '";
+  ASSERT_EQ(run_cli(tune + (dir.path() / "l1").string() + "' --lanes 1", dir.path()), 0)
+      << read_file(dir.path() / "stderr.txt");
+  EXPECT_EQ(read_file(dir.path() / "stdout.txt").find("lockstep"), std::string::npos);
+  ASSERT_EQ(run_cli(tune + (dir.path() / "ld").string() + "'", dir.path()), 0) << read_file(dir.path() / "stderr.txt");
+  EXPECT_NE(read_file(dir.path() / "stdout.txt").find(", in lockstep batches of up to " + std::to_string(lane_width())),
+            std::string::npos)
+      << read_file(dir.path() / "stdout.txt");
+  EXPECT_EQ(files_under(dir.path() / "l1"), files_under(dir.path() / "ld"));
+  for (const char* bad : {"0", "257", "2.5", "x"}) {
+    EXPECT_EQ(run_cli(tune + (dir.path() / "bad").string() + "' --lanes " + bad, dir.path()), 2) << bad;
+    EXPECT_EQ(read_file(dir.path() / "stderr.txt"),
+              std::string("mrm-ftc tune: --lanes: a whole number of episodes per batch from 1 to 256; got \"") + bad +
+                  "\" (see mrm-ftc tune --help)\n");
+    EXPECT_FALSE(fs::exists(dir.path() / "bad"));
+  }
 }
 
 TEST(TuningCli, TheTwoObjectiveFormWritesFronts) {

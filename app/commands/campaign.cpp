@@ -15,20 +15,6 @@ namespace mrm::app {
 
 namespace {
 
-// --lanes: a whole number 1 .. mrm::kMaxLanes (episodes per lockstep batch).
-inline CLI::Validator lane_count() {
-  return CLI::Validator(
-      [](std::string& s) {
-        const bool digits = !s.empty() && s.size() <= 9 && s.find_first_not_of("0123456789") == std::string::npos;
-        const long n = digits ? std::stol(s) : 0;
-        return n >= 1 && n <= mrm::kMaxLanes
-                   ? std::string()
-                   : "a whole number of episodes per batch from 1 to " + std::to_string(mrm::kMaxLanes) + "; got \"" +
-                         mrm::excerpt(s, 20) + "\"";
-      },
-      "1.." + std::to_string(mrm::kMaxLanes));
-}
-
 struct CampaignCommand {
   std::string file, out_dir;
   int workers = 0;  // 0: hardware threads (1 per rank under mpirun)

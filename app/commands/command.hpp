@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "mrm/campaign/campaign.hpp"
 #include "mrm/core/parallel_for.hpp"
 #include "mrm/core/words.hpp"
 
@@ -50,6 +51,19 @@ inline CLI::Validator worker_count() {
                          mrm::excerpt(s, 20) + "\"";
       },
       "1.." + std::to_string(mrm::kMaxWorkers));
+}
+// --lanes: a whole number 1 .. mrm::kMaxLanes (episodes per lockstep batch).
+inline CLI::Validator lane_count() {
+  return CLI::Validator(
+      [](std::string& s) {
+        const bool digits = !s.empty() && s.size() <= 9 && s.find_first_not_of("0123456789") == std::string::npos;
+        const long n = digits ? std::stol(s) : 0;
+        return n >= 1 && n <= mrm::kMaxLanes
+                   ? std::string()
+                   : "a whole number of episodes per batch from 1 to " + std::to_string(mrm::kMaxLanes) + "; got \"" +
+                         mrm::excerpt(s, 20) + "\"";
+      },
+      "1.." + std::to_string(mrm::kMaxLanes));
 }
 inline CLI::Validator non_negative_integer() {
   return CLI::Validator(

@@ -5,6 +5,7 @@
 
 #include "command.hpp"
 #include "mrm/campaign/campaign.hpp"
+#include "mrm/multibody/batched_dynamics.hpp"
 #include "mrm/tuning/job.hpp"
 #include "progress.hpp"
 #include "tune_options.hpp"
@@ -14,15 +15,20 @@ namespace {
 
 int run_tune_command(const TuneCommand& cmd) {
   const auto start = std::chrono::steady_clock::now();
+  const int lanes = cmd.lanes > 0 ? cmd.lanes : lane_width();
   std::unique_ptr<Progress> progress;
   std::size_t current = 0;
   const TuningSpec* tuning_spec = nullptr;  // the job's, from on_start on
   TuningJobHooks hooks;
   hooks.on_start = [&](const TuningSpec& spec, int workers) {
     tuning_spec = &spec;
-    fmt::print("{}: {} controllers x {} evaluations ({} x {} generations + 1) on {} training episodes, {} worker(s)\n",
-               cmd.file, spec.controllers.size(), spec.budget, spec.algorithm.name, spec.generations(),
-               spec.training_episodes(), workers);
+    fmt::print(
+        "{}: {} controllers x {} evaluations ({} x {} generations + 1) on {} training episodes, {} worker(s){}\n",
+        cmd.file, spec.controllers.size(), spec.budget, spec.algorithm.name, spec.generations(),
+        spec.training_episodes(), workers,
+        lanes > 1 ? fmt::format(", in lockstep batches of up to {} ({}: {} doubles per instruction)", lanes, lane_isa(),
+                                lane_width())
+                  : std::string());
     std::fflush(stdout);
     current = spec.controllers.size();
   };
@@ -57,7 +63,9 @@ int run_tune_command(const TuneCommand& cmd) {
     fmt::print("  held out {}, front points: {} episodes x {} points\n", tuning_spec->held_out[k].name, r.episodes,
                h.controllers.size());
   };
-  const TuningJobResult r = run_tuning_job(TuningJob{cmd.file, cmd.out_dir, cmd.workers, !cmd.no_figures}, hooks);
+  TuningJob job{cmd.file, cmd.out_dir, cmd.workers, !cmd.no_figures};
+  job.lanes = lanes;
+  const TuningJobResult r = run_tuning_job(job, hooks);
   const bool pareto = r.spec.objective.form == ObjectiveForm::pareto;
   const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   fmt::print("  wrote {}/history.csv, tuning.json, <controller>/tuned.yaml{}{}{} in {:.1f} s\n", cmd.out_dir,

@@ -12,6 +12,7 @@ namespace mrm::app {
 struct TuneCommand {
   std::string file, out_dir;
   int workers = 0;  // 0: the hardware threads
+  int lanes = 0;    // (candidate, episode) runs per lockstep batch; 0: the processor's lane width
   bool no_figures = false;
 };
 
@@ -25,6 +26,12 @@ inline CLI::App* define_tune(CLI::App& app, TuneCommand& cmd) {
       ->required()
       ->type_name("DIR");
   c->add_option("--workers", cmd.workers, "Threads, 1 to 1024 (default: the hardware threads)")->check(worker_count());
+  c->add_option("--lanes", cmd.lanes,
+                "(Candidate, training episode) runs, and held-out episodes, stepped together per thread, 1 to " +
+                    std::to_string(mrm::kMaxLanes) +
+                    " (default: the processor's SIMD width in doubles, 8 with AVX-512, 4 with AVX2, 2 otherwise; "
+                    "1 is one at a time; the same files for any value; docs/performance.md, \"Episodes in lockstep\")")
+      ->check(lane_count());
   c->add_flag("--no-figures", cmd.no_figures, "Skip the figures (everything else is the same)");
   c->footer("Example: mrm-ftc tune scenarios/fair_comparison/tuning.yaml --out out/tuning --workers 2");
   return c;

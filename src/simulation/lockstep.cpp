@@ -1,6 +1,8 @@
 // Lockstep (lockstep.hpp): several simulators' run() with one batched plant.
 #include "mrm/simulation/lockstep.hpp"
 
+#include <algorithm>
+#include <atomic>
 #include <stdexcept>
 
 namespace mrm {
@@ -87,6 +89,15 @@ std::vector<RunSummary> Lockstep::run() {
   return out;
 }
 
+namespace {
+std::atomic<int> mix_up_a{-1}, mix_up_b{-1};  // mix_up_lanes_in_run_all_for_tests
+}  // namespace
+
+void mix_up_lanes_in_run_all_for_tests(int a, int b) noexcept {
+  mix_up_a = a;
+  mix_up_b = b;
+}
+
 std::vector<RunSummary> run_all(const std::vector<Simulator*>& sims, int lanes) {
   std::vector<RunSummary> out(sims.size());
   std::vector<unsigned char> done(sims.size(), 0);
@@ -107,7 +118,10 @@ std::vector<RunSummary> run_all(const std::vector<Simulator*>& sims, int lanes) 
     std::vector<Simulator*> g;
     g.reserve(group.size());
     for (std::size_t j : group) g.push_back(sims[j]);
-    std::vector<RunSummary> r = Lockstep(g).run();
+    Lockstep batch(g);
+    const int a = mix_up_a, b = mix_up_b;
+    if (a >= 0 && b >= 0 && std::max(a, b) < static_cast<int>(g.size())) batch.mix_up_lanes_for_tests(a, b);
+    std::vector<RunSummary> r = batch.run();
     for (std::size_t j = 0; j < group.size(); ++j) out[group[j]] = std::move(r[j]);
   }
   return out;

@@ -14,7 +14,7 @@ TuningJobResult run_tuning_job(const TuningJob& job, const TuningJobHooks& hooks
   out.workers = job.workers > 0 ? job.workers : default_workers();
   if (hooks.on_start) hooks.on_start(spec, out.workers);
 
-  out.result = run_tuning(spec, out.workers, hooks.on_progress);
+  out.result = run_tuning(spec, out.workers, job.lanes, hooks.on_progress);
   dir.write_text("history.csv", history_csv(spec, out.result));
   dir.write_text("tuning.json", tuning_json(spec, out.result));
   const bool pareto = spec.objective.form == ObjectiveForm::pareto;
@@ -30,6 +30,7 @@ TuningJobResult run_tuning_job(const TuningJob& job, const TuningJobHooks& hooks
     const CampaignSpec h = held_out_campaign(spec, out.result, k);
     CampaignOptions options;
     options.workers = out.workers;
+    options.lanes = job.lanes;
     const CampaignResult r = run_campaign(h, options);
     const std::string sub = "held_out/" + spec.held_out[k].name;
     dir.write_text(sub + "/episodes.csv", episodes_csv(h, r));
@@ -47,6 +48,7 @@ TuningJobResult run_tuning_job(const TuningJob& job, const TuningJobHooks& hooks
       if (h.controllers.empty()) continue;
       CampaignOptions options;
       options.workers = out.workers;
+      options.lanes = job.lanes;
       const CampaignResult r = run_campaign(h, options);
       dir.write_text("held_out_front/" + spec.held_out[k].name + "/episodes.csv", episodes_csv(h, r));
       if (hooks.on_held_out_front) hooks.on_held_out_front(k, h, r);

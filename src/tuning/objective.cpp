@@ -3,10 +3,15 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <memory>
 
 #include "internal.hpp"
 #include "mrm/core/input_error.hpp"
 #include "mrm/core/parallel_for.hpp"
+#include "mrm/simulation/external_controller.hpp"
+#include "mrm/simulation/lockstep.hpp"
+#include "mrm/simulation/run.hpp"
+#include "mrm/simulation/simulator.hpp"
 
 namespace mrm {
 namespace {
@@ -46,22 +51,53 @@ std::vector<Scenario> training_scenarios(const TuningSpec& spec) {
 
 std::vector<Evaluation> evaluate_candidates(const TuningSpec& spec, const TuningController& c,
                                             const std::vector<Scenario>& episodes,
-                                            const std::vector<std::vector<double>>& xs, int workers) {
+                                            const std::vector<std::vector<double>>& xs, int workers, int lanes) {
   const long ne = static_cast<long>(episodes.size());
   const long n = static_cast<long>(xs.size()) * ne;
   std::vector<ControllerSpec> specs;
   specs.reserve(xs.size());
   for (const auto& x : xs) specs.push_back(spec_with(c, gains_of(c, x)));
   std::vector<EpisodeMetrics> rows(static_cast<std::size_t>(n));  // no joints: invalid gains
-  parallel_for_each(workers, n, [&](long i) {
+  auto scenario = [&](long i) {
     Scenario sc = episodes[static_cast<std::size_t>(i % ne)];
     sc.controller = specs[static_cast<std::size_t>(i / ne)];
-    try {
-      rows[static_cast<std::size_t>(i)] = run_metrics(sc);
-    } catch (const InputError&) {
-      // the controller rejects these gains (e.g. alpha1 <= alpha2): counted below
-    }
-  });
+    return sc;
+  };
+  // Plugins and Python controllers run one at a time, as in a campaign (runner.cpp, batches()).
+  const bool alone = c.spec.type == "plugin" || c.spec.type == kExternalControllerType;
+  if (lanes <= 1 || alone) {
+    parallel_for_each(workers, n, [&](long i) {
+      try {
+        rows[static_cast<std::size_t>(i)] = run_metrics(scenario(i));
+      } catch (const InputError&) {
+        // the controller rejects these gains (e.g. alpha1 <= alpha2): counted below
+      }
+    });
+  } else {
+    // In lockstep (mrm/simulation/lockstep.hpp): a worker takes up to `lanes` consecutive
+    // (candidate, episode) runs, no more than its share of them, and runs them with run_all; each
+    // run's metrics are bitwise those of run_metrics.
+    const long share = (n + std::max(1, workers) - 1) / std::max(1, workers);
+    const long width = std::max(1L, std::min<long>(lanes, share));
+    parallel_for_each(workers, (n + width - 1) / width, [&](long b) {
+      std::vector<std::unique_ptr<Simulator>> sims;
+      std::vector<long> of;  // the run of each simulator
+      for (long i = b * width; i < std::min(n, (b + 1) * width); ++i) {
+        try {
+          sims.push_back(make_simulator(scenario(i)));
+          of.push_back(i);
+        } catch (const InputError&) {
+          // the controller rejects these gains: counted below
+        }
+      }
+      std::vector<Simulator*> ptrs;
+      ptrs.reserve(sims.size());
+      for (auto& s : sims) ptrs.push_back(s.get());
+      std::vector<RunSummary> summaries = run_all(ptrs, static_cast<int>(width));
+      for (std::size_t j = 0; j < summaries.size(); ++j)
+        rows[static_cast<std::size_t>(of[j])] = std::move(summaries[j]);
+    });
+  }
   std::vector<Evaluation> out(xs.size());
   const bool pareto = spec.objective.form == ObjectiveForm::pareto;
   for (std::size_t k = 0; k < xs.size(); ++k) {

@@ -5,7 +5,8 @@
 // Parallelism: pagmo hands a whole population to batch_fitness() (through member_bfe, for the
 // algorithms that take a batch evaluator, and for the first population of every algorithm);
 // CMA-ES and SaDE ask for one candidate at a time. Either way evaluate_candidates() spreads the
-// (candidate, episode) runs over the workers, and nothing pagmo sees depends on their number.
+// (candidate, episode) runs over the workers, each taking up to `lanes` of them in lockstep, and
+// nothing pagmo sees depends on either number.
 #include <pagmo/algorithm.hpp>
 #include <pagmo/algorithms/cmaes.hpp>
 #include <pagmo/algorithms/nsga2.hpp>
@@ -31,6 +32,7 @@ struct Context {
   const TuningController& controller;
   const std::vector<Scenario>& episodes;
   int workers;
+  int lanes;
   std::vector<Evaluation> history;
   std::function<void(long)> on_batch;
 };
@@ -54,7 +56,8 @@ struct TuningProblem {
     std::vector<std::vector<double>> xs;
     for (std::size_t i = 0; i + n <= dvs.size(); i += n)
       xs.emplace_back(dvs.begin() + static_cast<long>(i), dvs.begin() + static_cast<long>(i + n));
-    std::vector<Evaluation> evs = evaluate_candidates(ctx->spec, ctx->controller, ctx->episodes, xs, ctx->workers);
+    std::vector<Evaluation> evs =
+        evaluate_candidates(ctx->spec, ctx->controller, ctx->episodes, xs, ctx->workers, ctx->lanes);
     pagmo::vector_double f;
     for (auto& ev : evs) {
       f.insert(f.end(), ev.objectives.begin(), ev.objectives.end());
@@ -91,9 +94,9 @@ double weighted(const Evaluation& ev, double w) {
 }
 
 ControllerTuning tune_one(const TuningSpec& spec, std::size_t index, const std::vector<Scenario>& episodes, int workers,
-                          const std::function<void(std::size_t, long)>& on_progress) {
+                          int lanes, const std::function<void(std::size_t, long)>& on_progress) {
   const TuningController& c = spec.controllers[index];
-  auto ctx = std::make_shared<Context>(Context{spec, c, episodes, workers, {}, {}});
+  auto ctx = std::make_shared<Context>(Context{spec, c, episodes, workers, lanes, {}, {}});
   ctx->history.reserve(static_cast<std::size_t>(spec.budget));
   if (on_progress) {
     on_progress(index, 0);
@@ -147,12 +150,13 @@ ControllerTuning tune_one(const TuningSpec& spec, std::size_t index, const std::
 
 }  // namespace
 
-TuningResult run_tuning(const TuningSpec& spec, int workers,
+TuningResult run_tuning(const TuningSpec& spec, int workers, int lanes,
                         const std::function<void(std::size_t, long)>& on_progress) {
+  if (lanes < 1 || lanes > kMaxLanes) throw std::invalid_argument("run_tuning: lanes out of range");
   const std::vector<Scenario> episodes = training_scenarios(spec);
   TuningResult r;
   for (std::size_t c = 0; c < spec.controllers.size(); ++c)
-    r.controllers.push_back(tune_one(spec, c, episodes, workers, on_progress));
+    r.controllers.push_back(tune_one(spec, c, episodes, workers, lanes, on_progress));
   return r;
 }
 

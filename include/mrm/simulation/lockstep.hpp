@@ -43,4 +43,9 @@ class Lockstep {
 // order of first appearance; alone when it cannot batch): the summaries in the simulators' order.
 std::vector<RunSummary> run_all(const std::vector<Simulator*>& sims, int lanes);
 
+// For tests of run_all's users (tune, benchmark, campaigns): while set, every batch run_all builds
+// of more than max(a, b) lanes gets mix_up_lanes_for_tests(a, b) (a deliberate lane mix-up);
+// a < 0 clears it. Process-wide; not for use while other threads call run_all.
+void mix_up_lanes_in_run_all_for_tests(int a, int b) noexcept;
+
 }  // namespace mrm

@@ -21,6 +21,7 @@ struct TuningJob {
   bool figures = true;  // DIR/figures/ and held_out/CLASS/figures/
   // mrm_ftc.tune(..., controllers={name: Class}): the classes the file's type: python entries name.
   ExternalControllers external = {};
+  int lanes = 1;  // runs per lockstep batch on each thread (run_tuning; the held-out CampaignOptions::lanes)
 };
 
 struct TuningJobHooks {

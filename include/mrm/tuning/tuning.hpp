@@ -8,7 +8,7 @@
 // Determinism: a candidate's objective depends on its gains and the training episodes alone
 // (each (candidate, episode) run is independent, and the costs are summed in episode order once
 // all are done), and pagmo's algorithms are seeded from the tuning seed: the outputs are the same
-// bytes for any number of workers.
+// bytes for any number of workers and lanes.
 #include <array>
 #include <cstdint>
 #include <functional>
@@ -44,9 +44,11 @@ struct TuningResult {
 };
 
 // Runs the tuning of every controller in turn; `workers` threads evaluate each batch of
-// candidates x training episodes. on_progress(controller, evaluations done): with 0 as each
+// candidates x training episodes, each thread up to `lanes` (candidate, episode) runs at once in
+// lockstep (mrm/simulation/lockstep.hpp; 1: one at a time; at most kMaxLanes): the same result
+// for any `workers` and `lanes`. on_progress(controller, evaluations done): with 0 as each
 // controller starts, then after each batch.
-TuningResult run_tuning(const TuningSpec& spec, int workers,
+TuningResult run_tuning(const TuningSpec& spec, int workers, int lanes,
                         const std::function<void(std::size_t, long)>& on_progress = {});
 
 // The held-out campaign of class k: its own controllers, then NAME_tuned per tuned controller.

@@ -1,0 +1,80 @@
+#!/usr/bin/env bash
+# The fair comparison's tuning in lockstep against one run at a time (docs/performance.md,
+# "Tuning"): `mrm-ftc tune scenarios/fair_comparison/tuning.yaml --workers 2 --no-figures`
+# with --lanes 1 and with the default (the dispatched width), alternating round by round (the
+# machine's load changes). BUDGET: the evaluations per controller, 40 by default (the budget of
+# scripts/fair_comparison.sh --short, the same sed on the same file), or `full` for the file's
+# own (1,000). Per run: the wall time of the tuning part (the command's "tuning took" line), the
+# whole command's wall and CPU time (user + sys, /usr/bin/time), and the output directory
+# compared with the --lanes 1 run's bytes (a difference stops the script). Prints the medians,
+# the ratio to --lanes 1, and the load average before and after.
+# Usage: bench/tuning_lanes.sh BUILD [ROUNDS [BUDGET [RECORD.md]]]
+# With RECORD.md, the report replaces the block "<!-- begin tuning_lanes.sh BUDGET -->" ...
+# "<!-- end tuning_lanes.sh BUDGET -->" in that file (bench/record_block.py).
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+cd "$here/.."
+build=$1 rounds=${2:-3} budget=${3:-40} record=${4:-}
+exe=$build/mrm-ftc
+[[ -x $exe ]] || { echo "tuning_lanes.sh: no $exe" >&2; exit 1; }
+[[ $budget == full || $budget =~ ^[1-9][0-9]*$ ]] || { echo "tuning_lanes.sh: BUDGET: a number or full" >&2; exit 64; }
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+files=$PWD/scenarios/fair_comparison
+# The shipped file with the budget cut and the campaigns it names absolute (fair_comparison.sh --short).
+sed_budget=()
+[[ $budget != full ]] && sed_budget=(-e "s/^budget: [0-9]+/budget: $budget/")
+sed -E "${sed_budget[@]}" -e "s#: ([a-z_]+\.yaml)\$#: $files/\1#" "$files/tuning.yaml" > "$work/tuning.yaml"
+evaluations=$(sed -n 's/^budget: \([0-9]*\).*/\1/p' "$work/tuning.yaml")
+load_before=$(cut -d' ' -f1-3 /proc/loadavg)
+started=$(date -u +%H:%M)
+declare -A tuning wall cpu
+line=""
+for ((r = 1; r <= rounds; r++)); do
+  for L in 1 default; do
+    lanes=()
+    [[ $L == 1 ]] && lanes=(--lanes 1)
+    rm -rf "$work/out$L"
+    /usr/bin/time -o "$work/t" -f "%e %U %S" "$exe" tune "$work/tuning.yaml" --out "$work/out$L" --workers 2 \
+      --no-figures "${lanes[@]}" > "$work/stdout$L" 2> "$work/stderr$L" || {
+      tail -3 "$work/stderr$L" >&2
+      exit 1
+    }
+    tuning[$L]+="$(sed -n 's/^  tuning took \([0-9.]*\) s$/\1/p' "$work/stdout$L") "
+    wall[$L]+="$(awk '{print $1}' "$work/t") "
+    cpu[$L]+="$(awk '{print $2 + $3}' "$work/t") "
+    [[ $L == default ]] && line=$(head -1 "$work/stdout$L")
+    if [[ $L != 1 ]] && ! diff -r -q "$work/out1" "$work/out$L" > /dev/null; then
+      echo "tuning_lanes.sh: the outputs with the default lanes differ from --lanes 1" >&2
+      diff -r -q "$work/out1" "$work/out$L" >&2 || true
+      exit 1
+    fi
+  done
+done
+load_after=$(cut -d' ' -f1-3 /proc/loadavg)
+median() { tr ' ' '\n' <<< "$1" | grep . | sort -g | awk '{a[NR] = $1} END {print a[int((NR + 1) / 2)]}'; }
+{
+  echo "mrm-ftc tune scenarios/fair_comparison/tuning.yaml (budget: $evaluations) --workers 2 --no-figures,"
+  echo "--lanes 1 and the default alternating, $rounds rounds from $started UTC; medians. Every output file of"
+  echo "every default run bitwise that of --lanes 1."
+  echo "Commit $(git rev-parse --short HEAD). The default run's first line:"
+  echo "  ${line#"$work/"}"
+  echo "Load average before: $load_before, after: $load_after."
+  echo
+  printf '%-8s %12s %14s %12s %8s\n' lanes "tuning s" "whole tune s" "CPU s" "vs 1"
+  base=""
+  for L in 1 default; do
+    t=$(median "${tuning[$L]}") w=$(median "${wall[$L]}") c=$(median "${cpu[$L]}")
+    [[ -z $base ]] && base=$t
+    printf '%-8s %12.1f %14.1f %12.1f %7.2fx\n' "$L" "$t" "$w" "$c" "$(awk -v b="$base" -v s="$t" 'BEGIN {print b / s}')"
+  done
+  echo
+  echo "Each run (tuning s, wall s, CPU s), in order:"
+  for L in 1 default; do
+    printf '  %-8s tuning %s| wall %s| CPU %s\n' "$L" "${tuning[$L]}" "${wall[$L]}" "${cpu[$L]}"
+  done
+} > "$work/report"
+cat "$work/report"
+[[ -n $record ]] && /usr/bin/python3 bench/record_block.py "$record" "tuning_lanes.sh $budget" "$work/report" \
+  bench/tuning_lanes.sh
+exit 0
