@@ -4,10 +4,11 @@
 # with --lanes 1 and with the default (the dispatched width), alternating round by round (the
 # machine's load changes). BUDGET: the evaluations per controller, 40 by default (the budget of
 # scripts/fair_comparison.sh --short, the same sed on the same file), or `full` for the file's
-# own (1,000). Per run: the wall time of the tuning part (the command's "tuning took" line), the
-# whole command's wall and CPU time (user + sys, /usr/bin/time), and the output directory
-# compared with the --lanes 1 run's bytes (a difference stops the script). Prints the medians,
-# the ratio to --lanes 1, and the load average before and after.
+# own (1,000). The held-out campaigns are cut from the file (HELD_OUT=1 keeps them): the figure
+# is the tuning's. Per run: the wall and CPU time of the tuning (the command's "tuning took"
+# line), the whole command's wall and CPU time (user + sys, /usr/bin/time), and the output
+# directory compared with the --lanes 1 run's bytes (a difference stops the script). Prints the
+# medians, the ratios to --lanes 1, and the load average before and after.
 # Usage: bench/tuning_lanes.sh BUILD [ROUNDS [BUDGET [RECORD.md]]]
 # With RECORD.md, the report replaces the block "<!-- begin tuning_lanes.sh BUDGET -->" ...
 # "<!-- end tuning_lanes.sh BUDGET -->" in that file (bench/record_block.py).
@@ -24,11 +25,12 @@ files=$PWD/scenarios/fair_comparison
 # The shipped file with the budget cut and the campaigns it names absolute (fair_comparison.sh --short).
 sed_budget=()
 [[ $budget != full ]] && sed_budget=(-e "s/^budget: [0-9]+/budget: $budget/")
+[[ ${HELD_OUT:-0} == 1 ]] || sed_budget+=(-e '/^held_out:/,/^[a-z]/{/^held_out:/d;/^  /d}')
 sed -E "${sed_budget[@]}" -e "s#: ([a-z_]+\.yaml)\$#: $files/\1#" "$files/tuning.yaml" > "$work/tuning.yaml"
 evaluations=$(sed -n 's/^budget: \([0-9]*\).*/\1/p' "$work/tuning.yaml")
 load_before=$(cut -d' ' -f1-3 /proc/loadavg)
 started=$(date -u +%H:%M)
-declare -A tuning wall cpu
+declare -A tuning tuning_cpu wall cpu
 line=""
 for ((r = 1; r <= rounds; r++)); do
   for L in 1 default; do
@@ -40,7 +42,8 @@ for ((r = 1; r <= rounds; r++)); do
       tail -3 "$work/stderr$L" >&2
       exit 1
     }
-    tuning[$L]+="$(sed -n 's/^  tuning took \([0-9.]*\) s$/\1/p' "$work/stdout$L") "
+    tuning[$L]+="$(sed -n 's/^  tuning took \([0-9.]*\) s (.*$/\1/p' "$work/stdout$L") "
+    tuning_cpu[$L]+="$(sed -n 's/^  tuning took .* s (\([0-9.]*\) s CPU)$/\1/p' "$work/stdout$L") "
     wall[$L]+="$(awk '{print $1}' "$work/t") "
     cpu[$L]+="$(awk '{print $2 + $3}' "$work/t") "
     [[ $L == default ]] && line=$(head -1 "$work/stdout$L")
@@ -54,24 +57,33 @@ done
 load_after=$(cut -d' ' -f1-3 /proc/loadavg)
 median() { tr ' ' '\n' <<< "$1" | grep . | sort -g | awk '{a[NR] = $1} END {print a[int((NR + 1) / 2)]}'; }
 {
-  echo "mrm-ftc tune scenarios/fair_comparison/tuning.yaml (budget: $evaluations) --workers 2 --no-figures,"
+  held="without the held-out campaigns"
+  [[ ${HELD_OUT:-0} == 1 ]] && held="with the held-out campaigns"
+  echo "mrm-ftc tune scenarios/fair_comparison/tuning.yaml (budget: $evaluations, $held) --workers 2 --no-figures,"
   echo "--lanes 1 and the default alternating, $rounds rounds from $started UTC; medians. Every output file of"
   echo "every default run bitwise that of --lanes 1."
   echo "Commit $(git rev-parse --short HEAD). The default run's first line:"
   echo "  ${line#"$work/"}"
   echo "Load average before: $load_before, after: $load_after."
   echo
-  printf '%-8s %12s %14s %12s %8s\n' lanes "tuning s" "whole tune s" "CPU s" "vs 1"
-  base=""
+  echo "tuning: the command's \"tuning took\" line (wall, and the process's CPU over both threads);"
+  echo "command: /usr/bin/time of the whole tune (wall, user + sys)."
+  printf '%-8s %10s %10s %9s %9s %12s %12s\n' lanes "tuning s" "vs 1" "CPU s" "vs 1" "command s" "command CPU"
+  base="" base_cpu=""
   for L in 1 default; do
-    t=$(median "${tuning[$L]}") w=$(median "${wall[$L]}") c=$(median "${cpu[$L]}")
-    [[ -z $base ]] && base=$t
-    printf '%-8s %12.1f %14.1f %12.1f %7.2fx\n' "$L" "$t" "$w" "$c" "$(awk -v b="$base" -v s="$t" 'BEGIN {print b / s}')"
+    t=$(median "${tuning[$L]}") tc=$(median "${tuning_cpu[$L]}") w=$(median "${wall[$L]}") c=$(median "${cpu[$L]}")
+    [[ -z $base ]] && base=$t base_cpu=$tc
+    printf '%-8s %10.1f %9.2fx %9.1f %8.2fx %12.1f %12.1f\n' "$L" "$t" "$(awk -v b="$base" -v s="$t" 'BEGIN {print b / s}')" \
+      "$tc" "$(awk -v b="$base_cpu" -v s="$tc" 'BEGIN {print b / s}')" "$w" "$c"
   done
   echo
-  echo "Each run (tuning s, wall s, CPU s), in order:"
+  echo "Each run in order (tuning wall s / tuning CPU s):"
   for L in 1 default; do
-    printf '  %-8s tuning %s| wall %s| CPU %s\n' "$L" "${tuning[$L]}" "${wall[$L]}" "${cpu[$L]}"
+    read -ra tw <<< "${tuning[$L]}"
+    read -ra tcpu <<< "${tuning_cpu[$L]}"
+    row=""
+    for i in "${!tw[@]}"; do row+=" ${tw[$i]}/${tcpu[$i]}"; done
+    printf '  %-8s%s\n' "$L" "$row"
   done
 } > "$work/report"
 cat "$work/report"

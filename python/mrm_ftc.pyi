@@ -71,7 +71,8 @@ def simulate(scenario: ScenarioArg, controller: str | type[_PythonController] | 
 
 def campaign(file: str | PathLike[str], workers: int | None = None, out: str | PathLike[str] | None = None,
              resume: bool = False, figures: bool = True,
-             controllers: dict[str, type[_PythonController]] | None = None) -> dict[str, Any]:
+             controllers: dict[str, type[_PythonController]] | None = None,
+             lanes: int | None = None) -> dict[str, Any]:
     """Run a campaign file (docs/campaigns.md); its episode table as a dict of columns in the order of the
     CLI's episodes.csv, ready for pandas.DataFrame: 'episode' (int64 array), 'controller' (list of str), one
     column per grid/vary key path (float64 array, or list of str for words), then per joint j rmse{j},
@@ -85,26 +86,31 @@ def campaign(file: str | PathLike[str], workers: int | None = None, out: str | P
     InputError before anything is written. Releases the GIL while running.
     controllers: {name: Class} of Python controllers: the file's `type: python` entry of that name runs Class
     with its gains; other classes run beside the file's controllers on the same draws (rows named `name`).
-    With them, workers is None or 1 (one thread: the GIL); another number is a ValueError."""
+    With them, workers is None or 1 (one thread: the GIL); another number is a ValueError.
+    lanes: episodes stepped together per thread, 1 to 256 (None = the processor's SIMD width, as the CLI's
+    --lanes; 1 = one at a time); the same table and files for any value."""
 
 def tune(file: str | PathLike[str], out: str | PathLike[str], workers: int | None = None,
-         figures: bool = True, controllers: dict[str, type[_PythonController]] | None = None) -> dict[str, Any]:
+         figures: bool = True, controllers: dict[str, type[_PythonController]] | None = None,
+         lanes: int | None = None) -> dict[str, Any]:
     """Tune as `mrm-ftc tune FILE --out OUT [--no-figures]` does (docs/tuning.md; the same files in OUT).
     Returns {'file', 'out', 'controllers': {name: {'gains': {gain: value}, 'objectives': [float, ...],
     'evaluations': int}}, 'figures': bool}. workers: threads (None = all cores). Raises InputError before
     anything runs. Releases the GIL while running. controllers: {name: Class}, each bound to the file's
-    `type: python` entry of that name (its tune ranges name the class's keyword gains); workers None or 1."""
+    `type: python` entry of that name (its tune ranges name the class's keyword gains); workers None or 1.
+    lanes: (candidate, episode) runs stepped together per thread (None = the SIMD width; 1 = one at a time)."""
 
 def benchmark(controller: str | PathLike[str] | type[_PythonController], out: str | PathLike[str],
               suite: str = "standard", workers: int | None = None, figures: bool = True,
-              name: str | None = None) -> dict[str, Any]:
+              name: str | None = None, lanes: int | None = None) -> dict[str, Any]:
     """What `mrm-ftc benchmark --controller SPEC --suite SUITE --out OUT` does (docs/benchmark.md): the
     submitted controller on every entry of the suite, on the committed reference rows' draws, paired with the
     shipped controllers; writes OUT/scorecard.md, scorecard.json, episodes/ and figures/. controller: a
     Python controller class (its keyword defaults; workers None or 1: the GIL) or a SPEC as the command line
     takes it (a built-in type, a plugin .so, a controller file). name: the rows' controller name. Returns
     {'suite', 'out', 'submitted', 'runs', 'diverged_runs', 'figures'}. Raises InputError before anything is
-    written. Releases the GIL while running."""
+    written. Releases the GIL while running. lanes: episodes stepped together per thread (None = the SIMD
+    width; 1 = one at a time); the same rows for any value."""
 
 def reproduce(out: str | PathLike[str], study: str | PathLike[str] | None = None,
               workers: int | None = None) -> dict[str, Any]:

@@ -4,6 +4,7 @@
 
 #include "command.hpp"
 #include "mrm/campaign/benchmark.hpp"
+#include "mrm/multibody/batched_dynamics.hpp"
 
 namespace mrm::app {
 
@@ -12,6 +13,7 @@ namespace {
 struct BenchmarkCommand {
   std::string controller, suite = "standard", out_dir;
   int workers = 0;
+  int lanes = 0;  // episodes per lockstep batch; 0: the processor's lane width
   bool reference = false;
   bool no_figures = false;
 };
@@ -19,6 +21,7 @@ struct BenchmarkCommand {
 int run_benchmark_command(const BenchmarkCommand& cmd) {
   const auto start = std::chrono::steady_clock::now();
   BenchmarkJob job{cmd.suite, cmd.out_dir, cmd.workers, !cmd.no_figures};
+  job.lanes = cmd.lanes > 0 ? cmd.lanes : lane_width();
   BenchmarkHooks hooks;
   hooks.on_entry = [](const BenchmarkEntry& e, long runs) {
     fmt::print(stderr, "benchmark: {} on {} ({} runs)\n", e.fault_class, e.arm, runs);
@@ -38,8 +41,12 @@ int run_benchmark_command(const BenchmarkCommand& cmd) {
     r = run_benchmark(job, submitted_controller(cmd.controller), hooks);
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  fmt::print("suite {}: {} entries, {} runs ({} diverged) on {} worker(s) in {:.1f} s\n", r.suite.name,
-             r.suite.entries.size(), r.runs, r.diverged_runs, r.workers, wall);
+  fmt::print("suite {}: {} entries, {} runs ({} diverged) on {} worker(s){} in {:.1f} s\n", r.suite.name,
+             r.suite.entries.size(), r.runs, r.diverged_runs, r.workers,
+             r.lanes > 1 ? fmt::format(", in lockstep batches of up to {} ({}: {} doubles per instruction)", r.lanes,
+                                       lane_isa(), lane_width())
+                         : std::string(),
+             wall);
   if (cmd.reference)
     fmt::print("  wrote {0}/CLASS_ARM.csv, {0}/reference.json\n", cmd.out_dir);
   else
@@ -70,6 +77,11 @@ class Benchmark final : public Command {
         ->type_name("DIR");
     c->add_option("--workers", cmd_.workers, "Threads, 1 to 1024 (default: the hardware threads)")
         ->check(worker_count());
+    c->add_option("--lanes", cmd_.lanes,
+                  "Episodes stepped together per thread, 1 to " + std::to_string(mrm::kMaxLanes) +
+                      " (default: the processor's SIMD width in doubles, 8 with AVX-512, 4 with AVX2, 2 otherwise; 1 "
+                      "is one at a time; the same rows for any value; docs/performance.md, \"Episodes in lockstep\")")
+        ->check(lane_count());
     c->add_flag("--reference", cmd_.reference,
                 "Write the suite's reference rows instead (the shipped controllers; scripts/benchmark_reference.sh)");
     c->add_flag("--no-figures", cmd_.no_figures, "Skip DIR/figures/ (everything else is the same)");

@@ -1,6 +1,7 @@
 #include <fmt/core.h>
 
 #include <chrono>
+#include <ctime>
 #include <memory>
 
 #include "command.hpp"
@@ -15,6 +16,7 @@ namespace {
 
 int run_tune_command(const TuneCommand& cmd) {
   const auto start = std::chrono::steady_clock::now();
+  const std::clock_t cpu_start = std::clock();
   const int lanes = cmd.lanes > 0 ? cmd.lanes : lane_width();
   std::unique_ptr<Progress> progress;
   std::size_t current = 0;
@@ -52,7 +54,9 @@ int run_tune_command(const TuneCommand& cmd) {
                  t.history.size());
     }
     const double tuning_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    fmt::print("  tuning took {:.1f} s\n", tuning_s);
+    // The process's CPU time (every thread's) beside the wall time: the machine may be shared.
+    const double cpu_s = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+    fmt::print("  tuning took {:.1f} s ({:.1f} s CPU)\n", tuning_s, cpu_s);
     std::fflush(stdout);
   };
   hooks.on_held_out = [&](std::size_t k, const CampaignSpec& h, const CampaignResult& r) {

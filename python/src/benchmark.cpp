@@ -15,7 +15,8 @@ namespace {
 constexpr int kMaxWorkers = 1024;
 
 py::dict benchmark(const py::object& controller, const py::object& out, const std::string& suite,
-                   std::optional<int> workers, bool figures, const std::optional<std::string>& name) {
+                   std::optional<int> workers, bool figures, const std::optional<std::string>& name,
+                   std::optional<int> lanes) {
   const auto fspath = py::module_::import("os").attr("fspath");
   const bool is_path = py::isinstance<py::str>(controller) || py::hasattr(controller, "__fspath__");
   SubmittedController submitted;
@@ -47,6 +48,7 @@ py::dict benchmark(const py::object& controller, const py::object& out, const st
   job.out_dir = fspath(out).cast<std::string>();
   job.workers = workers.value_or(0);
   job.figures = figures;
+  job.lanes = checked_lanes(lanes);
   BenchmarkJobResult r;
   {
     py::gil_scoped_release release;
@@ -67,7 +69,8 @@ py::dict benchmark(const py::object& controller, const py::object& out, const st
 void bind_benchmark(py::module_& m) {
   m.def("benchmark", &benchmark, py::arg("controller"), py::arg("out"), py::arg("suite") = "standard",
         py::arg("workers") = py::none(), py::arg("figures") = true, py::arg("name") = py::none(),
-        "benchmark(controller, out, suite='standard', workers=None, figures=True, name=None) -> dict\n"
+        py::arg("lanes") = py::none(),
+        "benchmark(controller, out, suite='standard', workers=None, figures=True, name=None, lanes=None) -> dict\n"
         "What `mrm-ftc benchmark --controller SPEC --suite SUITE --out OUT` does (docs/benchmark.md): runs the\n"
         "submitted controller on every entry of the suite, on the draws of the committed reference rows, and\n"
         "writes OUT/scorecard.md, scorecard.json, episodes/ and figures/ (one transaction). controller: a\n"
@@ -75,7 +78,8 @@ void bind_benchmark(py::module_& m) {
         "thread: workers None or 1), or a str/PathLike SPEC as the command line takes it (a built-in type, a\n"
         "plugin .so, a controller file). name: the rows' controller name (default: the class's __name__ or the\n"
         "SPEC's). Returns {'suite', 'out', 'submitted', 'runs', 'diverged_runs', 'figures'}. Raises\n"
-        "mrm_ftc.InputError (nothing written) for bad input.");
+        "mrm_ftc.InputError (nothing written) for bad input. lanes: episodes stepped together per thread, 1 to\n"
+        "256 (None = the processor's SIMD width, as the CLI's --lanes; 1 = one at a time); the rows are the same.");
 }
 
 }  // namespace mrm::python

@@ -60,15 +60,17 @@ int workers_with(const ExternalControllers& external, std::optional<int> workers
 }
 
 py::dict campaign(const py::object& file, std::optional<int> workers, const std::optional<py::object>& out, bool resume,
-                  bool figures, const py::object& controllers) {
+                  bool figures, const py::object& controllers, std::optional<int> lanes) {
   const auto fspath = py::module_::import("os").attr("fspath");
   const std::string path = fspath(file).cast<std::string>();
   const ExternalControllers external = python_controllers(controllers, "controllers");
   const int threads = workers_with(external, workers);
+  const int batch = checked_lanes(lanes);
   const SourceLocation where{"mrm_ftc", 0, "controllers"};
   if (!out && resume) throw py::value_error("resume: only with out (the journal is beside OUT)");
   if (out) {
     CampaignJob job{path, fspath(*out).cast<std::string>(), threads, resume, figures, false, external, where};
+    job.lanes = batch;
     CampaignJobResult r;
     {
       py::gil_scoped_release release;
@@ -80,6 +82,7 @@ py::dict campaign(const py::object& file, std::optional<int> workers, const std:
   bind_external_controllers(spec, external, where);
   CampaignOptions options;
   options.workers = threads;
+  options.lanes = batch;
   CampaignResult result;
   {
     py::gil_scoped_release release;
@@ -90,11 +93,12 @@ py::dict campaign(const py::object& file, std::optional<int> workers, const std:
 
 // mrm::run_tuning_job, as `mrm-ftc tune FILE --out OUT` runs it; returns each controller's best.
 py::dict tune(const py::object& file, const py::object& out, std::optional<int> workers, bool figures,
-              const py::object& controllers) {
+              const py::object& controllers, std::optional<int> lanes) {
   const auto fspath = py::module_::import("os").attr("fspath");
   const ExternalControllers external = python_controllers(controllers, "controllers");
   TuningJob job{fspath(file).cast<std::string>(), fspath(out).cast<std::string>(), workers_with(external, workers),
                 figures, external};
+  job.lanes = checked_lanes(lanes);
   TuningJobResult r;
   {
     py::gil_scoped_release release;
@@ -155,6 +159,7 @@ py::dict episode_table(const CampaignSpec& spec, const CampaignResult& result) {
 void bind_campaign(py::module_& m) {
   m.def("campaign", &campaign, py::arg("file"), py::arg("workers") = py::none(), py::arg("out") = py::none(),
         py::arg("resume") = false, py::arg("figures") = true, py::arg("controllers") = py::none(),
+        py::arg("lanes") = py::none(),
         "Runs a campaign file (docs/campaigns.md) and returns its episode table as a dict of columns in the\n"
         "order of the CLI's episodes.csv, ready for pandas.DataFrame(table): 'episode' (int64 array),\n"
         "'controller' (list of str), one column per grid/vary key path (float64 array, or list of str for words),\n"
@@ -171,15 +176,19 @@ void bind_campaign(py::module_& m) {
         "controllers: {name: Class} of Python controller classes (docs/python.md): a `type: python` entry of the\n"
         "file named `name` runs Class with the entry's gains; every other class runs beside the file's controllers\n"
         "(on the same draws, its default gains), its rows named `name`. With them the campaign runs on one thread:\n"
-        "workers None or 1 (another number is a ValueError).");
+        "workers None or 1 (another number is a ValueError).\n"
+        "lanes: episodes stepped together per thread, 1 to 256 (None = the processor's SIMD width in doubles, as\n"
+        "the CLI's --lanes; 1 = one at a time); the table and files are the same bytes for any value.");
   m.def("tune", &tune, py::arg("file"), py::arg("out"), py::arg("workers") = py::none(), py::arg("figures") = true,
-        py::arg("controllers") = py::none(),
+        py::arg("controllers") = py::none(), py::arg("lanes") = py::none(),
         "Tunes as `mrm-ftc tune FILE --out OUT [--no-figures]` does (docs/tuning.md: the same files in OUT, one\n"
         "transaction). Returns {'file', 'out', 'controllers': {name: {'gains': {gain: value}, 'objectives': [...],\n"
         "'evaluations': n}}, 'figures': bool}: each controller's best evaluation. workers: threads (None = all\n"
         "cores); the files are the same for any number. Bad input raises mrm_ftc.InputError before anything runs.\n"
         "controllers: {name: Class} of Python controller classes, each bound to the file's `type: python` entry\n"
-        "of that name (its `tune` ranges name the class's keyword gains); with them workers is None or 1.");
+        "of that name (its `tune` ranges name the class's keyword gains); with them workers is None or 1.\n"
+        "lanes: (candidate, episode) runs stepped together per thread, 1 to 256 (None = the processor's SIMD\n"
+        "width, as the CLI's --lanes; 1 = one at a time); the files are the same bytes for any value.");
 }
 
 }  // namespace mrm::python

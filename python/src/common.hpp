@@ -7,8 +7,11 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <optional>
 #include <string>
 
+#include "mrm/campaign/campaign.hpp"
+#include "mrm/multibody/batched_dynamics.hpp"
 #include "mrm/simulation/scenario.hpp"
 #include "mrm/simulation/simulator.hpp"
 
@@ -27,6 +30,16 @@ inline py::array_t<double, py::array::c_style | py::array::forcecast> numbers_on
                           std::string(py::str(py::type::of(obj).attr("__name__"))) +
                           (raw ? " of dtype " + std::string(py::str(raw.dtype())) : std::string()));
   return py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(raw);
+}
+
+// lanes= of campaign, tune and benchmark: episodes (runs) per lockstep batch on each thread,
+// 1 .. kMaxLanes (docs/performance.md, "Episodes in lockstep"); None: the processor's lane width,
+// as the command line's default. The outputs are the same bytes for any value.
+inline int checked_lanes(const std::optional<int>& lanes) {
+  if (lanes && (*lanes < 1 || *lanes > kMaxLanes))
+    throw py::value_error("lanes: a whole number of episodes per batch from 1 to " + std::to_string(kMaxLanes) +
+                          ", or None for the processor's SIMD width; got " + std::to_string(*lanes));
+  return lanes ? *lanes : lane_width();
 }
 
 // `scenario` is a path (str or os.PathLike) or a dict with the scenario file's schema (paths in

@@ -176,9 +176,10 @@ Json controllers_provenance(const CampaignSpec& spec) {
   return c;
 }
 
-CampaignResult run_entry(const CampaignSpec& spec, int workers) {
+CampaignResult run_entry(const CampaignSpec& spec, int workers, int lanes) {
   CampaignOptions options;
   options.workers = workers;
+  options.lanes = lanes;
   options.validate = false;  // done before the output transaction
   return run_campaign(spec, options);
 }
@@ -528,6 +529,8 @@ BenchmarkJobResult write_benchmark_reference(const BenchmarkJob& job, const Benc
   BenchmarkJobResult out;
   out.suite = load_benchmark_suite(job.suite);
   out.workers = job.workers > 0 ? job.workers : default_workers();
+  if (job.lanes < 1 || job.lanes > kMaxLanes) throw std::invalid_argument("benchmark: lanes out of range");
+  out.lanes = job.lanes;
   std::vector<CampaignSpec> specs;
   for (const auto& e : out.suite.entries) {
     specs.push_back(reference_spec(e));
@@ -546,7 +549,7 @@ BenchmarkJobResult write_benchmark_reference(const BenchmarkJob& job, const Benc
   for (std::size_t i = 0; i < specs.size(); ++i) {
     const BenchmarkEntry& e = out.suite.entries[i];
     if (hooks.on_entry) hooks.on_entry(e, specs[i].episode_count() * static_cast<long>(specs[i].controllers.size()));
-    const CampaignResult r = run_entry(specs[i], out.workers);
+    const CampaignResult r = run_entry(specs[i], out.workers, out.lanes);
     dir.write_text(e.id() + ".csv", reference_rows_csv(specs[i], r));
     out.runs += static_cast<long>(r.rows.size());
     for (const auto& row : r.rows) out.diverged_runs += row.metrics.diverged;
@@ -565,6 +568,7 @@ BenchmarkJobResult write_benchmark_reference(const BenchmarkJob& job, const Benc
   p["working_directory"] = shown(p["working_directory"].get<std::string>());
   p["sources"] = provenance::sources<Json>(shown(sources));
   p["workers"] = out.workers;
+  p["lanes"] = out.lanes;
   ref["provenance"] = std::move(p);
   dir.write_text("reference.json", ref.dump(2) + "\n");
   dir.commit();
@@ -576,6 +580,8 @@ BenchmarkJobResult run_benchmark(const BenchmarkJob& job, const SubmittedControl
   BenchmarkJobResult out;
   out.suite = load_benchmark_suite(job.suite);
   out.workers = job.workers > 0 ? job.workers : default_workers();
+  if (job.lanes < 1 || job.lanes > kMaxLanes) throw std::invalid_argument("benchmark: lanes out of range");
+  out.lanes = job.lanes;
   const BenchmarkSuite& suite = out.suite;
   const std::string ref_file = (fs::path(suite.reference_dir) / "reference.json").string();
   const Json ref = read_json_file(ref_file);
@@ -624,7 +630,7 @@ BenchmarkJobResult run_benchmark(const BenchmarkJob& job, const SubmittedControl
   for (std::size_t i = 0; i < specs.size(); ++i) {
     const BenchmarkEntry& e = suite.entries[i];
     if (hooks.on_entry) hooks.on_entry(e, specs[i].episode_count());
-    CampaignResult r = run_entry(specs[i], out.workers);
+    CampaignResult r = run_entry(specs[i], out.workers, out.lanes);
     out.runs += static_cast<long>(r.rows.size());
     for (const auto& row : r.rows) out.diverged_runs += row.metrics.diverged;
     if (!per_arm_controller.contains(e.arm))
@@ -707,6 +713,7 @@ BenchmarkJobResult run_benchmark(const BenchmarkJob& job, const SubmittedControl
            {"revision", ref.contains("provenance") ? ref["provenance"].value("revision", "") : ""},
            {"controllers", "see " + shown(ref_file) + ": entries.CLASS_ARM.controllers (every gain per joint)"}};
   p["workers"] = out.workers;
+  p["lanes"] = out.lanes;
   j["provenance"] = std::move(p);
   dir.write_text("scorecard.json", j.dump(2) + "\n");
   dir.write_text("scorecard.md",

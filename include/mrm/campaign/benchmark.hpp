@@ -37,6 +37,7 @@ struct BenchmarkJob {
   std::string out_dir;             // DIR, replaced as a whole (OutputTransaction)
   int workers = 0;                 // threads; 0: default_workers()
   bool figures = true;             // DIR/figures/ (scripts/plot_benchmark.py)
+  int lanes = 1;                   // episodes per lockstep batch on each thread (CampaignOptions::lanes)
 };
 
 struct BenchmarkHooks {
@@ -48,6 +49,7 @@ struct BenchmarkJobResult {
   BenchmarkSuite suite;
   std::string submitted;  // the submitted controller's name ("" for the reference)
   int workers = 0;
+  int lanes = 1;
   long runs = 0, diverged_runs = 0;  // the runs made here (the reference rows read are not counted)
   bool figures_written = false;
 };
