@@ -28,6 +28,7 @@ sed_budget=()
 [[ ${HELD_OUT:-0} == 1 ]] || sed_budget+=(-e '/^held_out:/,/^[a-z]/{/^held_out:/d;/^  /d}')
 sed -E "${sed_budget[@]}" -e "s#: ([a-z_]+\.yaml)\$#: $files/\1#" "$files/tuning.yaml" > "$work/tuning.yaml"
 evaluations=$(sed -n 's/^budget: \([0-9]*\).*/\1/p' "$work/tuning.yaml")
+commit=$(git rev-parse --short HEAD)
 load_before=$(cut -d' ' -f1-3 /proc/loadavg)
 started=$(date -u +%H:%M)
 declare -A tuning tuning_cpu wall cpu
@@ -62,7 +63,7 @@ median() { tr ' ' '\n' <<< "$1" | grep . | sort -g | awk '{a[NR] = $1} END {prin
   echo "mrm-ftc tune scenarios/fair_comparison/tuning.yaml (budget: $evaluations, $held) --workers 2 --no-figures,"
   echo "--lanes 1 and the default alternating, $rounds rounds from $started UTC; medians. Every output file of"
   echo "every default run bitwise that of --lanes 1."
-  echo "Commit $(git rev-parse --short HEAD). The default run's first line:"
+  echo "Commit $commit. The default run's first line:"
   echo "  ${line#"$work/"}"
   echo "Load average before: $load_before, after: $load_after."
   echo

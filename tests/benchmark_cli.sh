@@ -37,6 +37,8 @@ bad "wrong ABI" "--controller" "ABI version 1" "built for version 2" -- \
 bad "missing symbol" "--controller" "does not export mrm_jc_plugin_update" -- \
   --controller "$plugins/libmrm_test_plugin_noupdate.so" --suite ci
 bad "no controller" "--controller SPEC is required" -- --suite ci
+bad "lanes 0" "--lanes" "from 1 to 256" '"0"' -- --controller pd_jtf --suite ci --lanes 0
+bad "lanes 257" "--lanes" "from 1 to 256" '"257"' -- --controller pd_jtf --suite ci --lanes 257
 printf 'controller:\n  type: pd_jtf\n  gains: { kp: 400, kq: 3 }\n' > "$scratch/unknown_gain.yaml"
 bad "unknown gain" "unknown_gain.yaml:3:" "controller.gains.kq" -- --controller "$scratch/unknown_gain.yaml" --suite ci
 printf 'controller:\n  type: pd_jtf\n  gains:\n    kp: -5\n' > "$scratch/negative_gain.yaml"
@@ -118,6 +120,21 @@ PY
 "$cli" benchmark --controller pd_jtf --suite ci --out "$scratch/builtin" --workers 2 > "$scratch/builtin.log" 2>&1 \
   || fail "pd_jtf: $(cat "$scratch/builtin.log")"
 check_run "$scratch/builtin" pd_jtf_submitted
+# Lockstep batches (the default, docs/performance.md "Episodes in lockstep") and one episode at a
+# time (--lanes 1) write the same bytes: the episodes, the card; scorecard.json but its provenance's lanes.
+grep -q ", in lockstep batches of up to " "$scratch/builtin.log" || fail "pd_jtf: the default ran no batches: $(cat "$scratch/builtin.log")"
+"$cli" benchmark --controller pd_jtf --suite ci --out "$scratch/lanes1" --workers 2 --lanes 1 --no-figures \
+  > "$scratch/lanes1.log" 2>&1 || fail "pd_jtf --lanes 1: $(cat "$scratch/lanes1.log")"
+grep -q "lockstep" "$scratch/lanes1.log" && fail "--lanes 1 ran batches: $(cat "$scratch/lanes1.log")"
+for f in scorecard.md $(cd "$scratch/lanes1" && ls episodes/*.csv); do
+  cmp -s "$scratch/builtin/$f" "$scratch/lanes1/$f" || fail "--lanes 1 and the default differ: $f"
+done
+python3 - "$scratch/builtin/scorecard.json" "$scratch/lanes1/scorecard.json" <<'PY' || fail "scorecard.json: --lanes 1 and the default differ"
+import json, sys
+a, b = (json.load(open(f)) for f in sys.argv[1:])
+assert a["provenance"].pop("lanes") > 1 and b["provenance"].pop("lanes") == 1
+assert a == b
+PY
 "$cli" benchmark --controller "$plugins/libmrm_example_pd_torque_feedback.so" --suite ci --out "$scratch/plugin" \
   --workers 2 > "$scratch/plugin.log" 2>&1 || fail "plugin: $(cat "$scratch/plugin.log")"
 check_run "$scratch/plugin" mrm_example_pd_torque_feedback

@@ -66,6 +66,28 @@ def test_workers_do_not_change_the_table():
         assert [str(x) for x in a[name]] == [str(x) for x in b[name]], name
 
 
+def test_lanes_do_not_change_the_table_or_the_files(tmp_path):
+    # Episodes in lockstep (lanes=None: the processor's SIMD width; docs/performance.md) against one
+    # at a time (lanes=1): the same numbers bitwise, the same files byte for byte.
+    campaign_file = FIXTURES / "campaigns" / "gain_grid.yaml"
+    one = mrm_ftc.campaign(campaign_file, workers=1, lanes=1)
+    for lanes in (None, 2, 3):
+        other = mrm_ftc.campaign(campaign_file, workers=1, lanes=lanes)
+        assert list(other) == list(one)
+        for name in one:
+            if isinstance(one[name], list):
+                assert other[name] == one[name], (lanes, name)
+            else:
+                assert other[name].tobytes() == one[name].tobytes(), (lanes, name)
+    for lanes in (1, None):
+        mrm_ftc.campaign(campaign_file, workers=1, out=tmp_path / f"l{lanes}", figures=False, lanes=lanes)
+    for name in ("episodes.csv", "summary.json", "summary.md"):
+        assert (tmp_path / "lNone" / name).read_bytes() == (tmp_path / "l1" / name).read_bytes(), name
+    for bad in (0, 257, -1):
+        with pytest.raises(ValueError, match="lanes: a whole number of episodes per batch from 1 to 256"):
+            mrm_ftc.campaign(campaign_file, lanes=bad)
+
+
 def test_bad_campaign_raises_input_error(tmp_path):
     bad = tmp_path / "bad.yaml"
     bad.write_text(f"base: {FIXTURES / 'campaign_base.yaml'}\ncontrollers: [pid_smc]\ngrid:\n"
@@ -99,8 +121,10 @@ def test_tune_writes_what_the_cli_writes(tmp_path):
                     "--workers", "1"], check=True, capture_output=True)
     best = mrm_ftc.tune(str(tune_file), tmp_path / "py", workers=2, figures=False)
     assert best["figures"] is False
+    mrm_ftc.tune(str(tune_file), tmp_path / "py1", workers=2, figures=False, lanes=1)  # one run at a time
     for name in ("history.csv", "tuning.json"):
         assert (tmp_path / "py" / name).read_bytes() == (tmp_path / "cli" / name).read_bytes(), name
+        assert (tmp_path / "py1" / name).read_bytes() == (tmp_path / "cli" / name).read_bytes(), name
     for name, b in best["controllers"].items():
         assert b["evaluations"] > 0 and b["gains"], name
         assert (tmp_path / "py" / name / "tuned.yaml").exists()
