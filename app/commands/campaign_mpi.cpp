@@ -59,14 +59,15 @@ std::vector<EpisodeRow> unpack(const double* buf, std::size_t controllers, int d
 
 // A rank other than 0: asks for work, runs each batch rank 0 sends (in lockstep when it holds
 // more than one episode: run_episode_batch, the same rows as run_episode), sends its rows back.
-void serve(const CampaignSpec& spec, int dof, int rank, int lanes) {
+void serve(const CampaignSpec& spec, int dof, int rank) {
   std::vector<double> buf;
-  std::vector<long long> batch(static_cast<std::size_t>(lanes));
+  // Room for any batch rank 0 may send: its lane width need not be this rank's.
+  std::vector<long long> batch(static_cast<std::size_t>(kMaxLanes));
   std::vector<long> episodes;
   MPI_Send(nullptr, 0, MPI_DOUBLE, 0, kTagAsk, MPI_COMM_WORLD);
   for (;;) {
     MPI_Status st;
-    MPI_Recv(batch.data(), lanes, MPI_LONG_LONG, 0, kTagWork, MPI_COMM_WORLD, &st);
+    MPI_Recv(batch.data(), kMaxLanes, MPI_LONG_LONG, 0, kTagWork, MPI_COMM_WORLD, &st);
     int n = 0;
     MPI_Get_count(&st, MPI_LONG_LONG, &n);
     if (n < 1 || batch[0] < 0) return;
@@ -144,7 +145,7 @@ void mpi_stop_ranks(const MpiSession& mpi) {
 void mpi_run_episodes(const MpiSession& mpi, const CampaignSpec& spec, int dof, int workers, int lanes,
                       const std::vector<long>& todo, const std::function<void(std::vector<EpisodeRow>&&)>& done) {
   if (lanes < 1 || lanes > kMaxLanes) throw std::invalid_argument("mpi_run_episodes: lanes out of range");
-  if (mpi.rank() != 0) return serve(spec, dof, mpi.rank(), lanes);
+  if (mpi.rank() != 0) return serve(spec, dof, mpi.rank());
   // As run_campaign does for threads: no batch larger than each worker's share (the ranks' workers
   // and rank 0's), and one episode at a time for what cannot batch; the rows depend on neither.
   const long share = (static_cast<long>(todo.size()) + mpi.size() * workers - 1) / (mpi.size() * workers);

@@ -54,7 +54,8 @@ void mpi_stop_ranks(const MpiSession& mpi);
 // done() for each finished episode (one call at a time, from any thread). Other ranks: run what
 // rank 0 hands out until it says stop. Rank 0 hands out batches of up to `lanes` episodes (at
 // most each worker's share; 1 when the campaign cannot batch, campaign_batches), which a rank
-// runs in lockstep (run_episode_batch): the rows are those of one at a time. Needs size() > 1.
+// runs in lockstep (run_episode_batch): the rows are those of one at a time. The other ranks take
+// what rank 0 sends, whatever their own `lanes`. Needs size() > 1.
 void mpi_run_episodes(const MpiSession& mpi, const CampaignSpec& spec, int dof, int workers, int lanes,
                       const std::vector<long>& todo, const std::function<void(std::vector<EpisodeRow>&&)>& done);
 
