@@ -142,14 +142,17 @@ class NnItsmcJoint {
   // What begin_update() leaves for finish_update().
   struct Pending {
     Scalar de, sw_s, eps_hat, twisting, sig_a1_chi;
-    Scalar w;                               // the right side of c's equation
-    itsmc::BasicChiDotSolve<Scalar> solve;  // its solve, started by start_solve()
+    Scalar w;  // the right side of c's equation
   };
-  // update() in its parts: begin_update() (the surface, the estimates, c's equation),
-  // start_solve() and the solve's steps, finish_update() (the command, the states' advance).
-  void begin_update(const Signals& in, Pending& pending) noexcept;
-  void start_solve(Pending& pending) const noexcept { pending.solve.start(pending.w, g_.nu, alpha2_); }
-  ControlStatus finish_update(const Signals& in, Scalar dt, const Pending& pending, Scalar& u) noexcept;
+  // update() in its parts: begin_update() (the surface, the estimates, c's equation), the solve
+  // of c's equation, finish_update() (the command, the states' advance). update() solves in one
+  // go (itsmc::solve_chi_dot_command: one dispatch, the iterations in registers; the MCU's path);
+  // update_lockstep() steps the joints' solves (itsmc::BasicChiDotSolve) in turn. Both run the
+  // same operations on the same operands. Inlined into both (the MCU's update is one function).
+  [[gnu::always_inline]] inline void begin_update(const Signals& in, Pending& pending) noexcept;
+  [[gnu::always_inline]] inline ControlStatus finish_update(const Signals& in, Scalar dt, const Pending& pending,
+                                                            const itsmc::BasicChiDotCommand<Scalar>& cmd,
+                                                            Scalar& u) noexcept;
   static constexpr int kLockstepChunk = 8;  // joints interleaved at a time (their Pending on the stack)
 
   Params g_{};
@@ -246,9 +249,7 @@ ControlStatus NnItsmcJoint<Scalar>::update(const Signals& in, Scalar dt, Scalar&
   if (!(std::isfinite(dt) && dt > Scalar(0))) return ControlStatus::invalid_period;
   Pending pending;
   begin_update(in, pending);
-  start_solve(pending);
-  while (!pending.solve.done()) pending.solve.step();
-  return finish_update(in, dt, pending, u);
+  return finish_update(in, dt, pending, itsmc::solve_chi_dot_command(pending.w, g_.nu, alpha2_), u);
 }
 
 template <class Scalar>
@@ -261,18 +262,20 @@ void NnItsmcJoint<Scalar>::update_lockstep(NnItsmcJoint* const* joints, const Si
   for (int first = 0; first < n; first += kLockstepChunk) {
     const int m = n - first < kLockstepChunk ? n - first : kLockstepChunk;
     Pending pending[kLockstepChunk];
+    itsmc::BasicChiDotSolve<Scalar> solve[kLockstepChunk];
     for (int i = 0; i < m; ++i) joints[first + i]->begin_update(in[first + i], pending[i]);
-    for (int i = 0; i < m; ++i) joints[first + i]->start_solve(pending[i]);
+    for (int i = 0; i < m; ++i) solve[i].start(pending[i].w, joints[first + i]->g_.nu, joints[first + i]->alpha2_);
     for (bool stepped = true; stepped;) {
       stepped = false;
       for (int i = 0; i < m; ++i) {
-        if (pending[i].solve.done()) continue;
-        pending[i].solve.step();
+        if (solve[i].done()) continue;
+        solve[i].step();
         stepped = true;
       }
     }
     for (int i = 0; i < m; ++i)
-      status[first + i] = joints[first + i]->finish_update(in[first + i], dt, pending[i], u[first + i]);
+      status[first + i] =
+          joints[first + i]->finish_update(in[first + i], dt, pending[i], solve[i].result(), u[first + i]);
   }
 }
 
@@ -296,7 +299,7 @@ void NnItsmcJoint<Scalar>::begin_update(const Signals& in, Pending& pending) noe
   const Scalar eps_hat = options_.eps_adaptation ? eps_hat_ : zero;
   const Scalar twisting = options_.super_twisting ? twisting_.term(s_) : zero;
 
-  // 2. The chi_dot the law asks for (decision (a)): the start of the solve of its c-equation.
+  // 2. The chi_dot the law asks for (decision (a)): the right side of its c-equation.
   const Scalar sig_a1_chi = alpha1_.sig(chi_);  // sig^a1(chi), shared by w, Eq. 9 and Eq. 17
   pending.w = options_.loop_resolution == LoopResolution::manifold
                   ? itsmc::chi_dot_demand_from_power(sig_a1_chi, zero, zero, zero, zero, g.mu)
@@ -310,14 +313,13 @@ void NnItsmcJoint<Scalar>::begin_update(const Signals& in, Pending& pending) noe
 
 template <class Scalar>
 ControlStatus NnItsmcJoint<Scalar>::finish_update(const Signals& in, Scalar dt, const Pending& pending,
-                                                  Scalar& u) noexcept {
+                                                  const itsmc::BasicChiDotCommand<Scalar>& cmd, Scalar& u) noexcept {
   const Params& g = g_;
   const Scalar de = pending.de, sw_s = pending.sw_s, eps_hat = pending.eps_hat, twisting = pending.twisting;
   const Scalar sig_a1_chi = pending.sig_a1_chi;
 
   // 2. (continued) The command (Eq. 25-27, decisions (a), (b)).
   const Scalar robust = (p_hat_ + eps_hat) * sw_s + twisting;  // rad/s^2
-  const itsmc::BasicChiDotCommand<Scalar> cmd = pending.solve.result();
   chi_dot_cmd_ = cmd.c;
   const Scalar command = options_.loop_resolution == LoopResolution::manifold
                              ? itsmc::control_law_eq25_manifold(B_, in.tau_s, g.gear_ratio, gamma_hat_, in.ddq_ref,

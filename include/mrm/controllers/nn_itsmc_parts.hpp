@@ -117,27 +117,53 @@ struct ChiDotSolveState {
   bool early = true;  // done in start(): the result is x (c) and hi (|c|^a2)
 };
 
+inline constexpr int kMaxChiDotIterations = 60;
+
+// The start both solvers share: st holds w and nu, no iteration yet; a non-finite w (NaN/inf
+// propagate to the finiteness check) and w = 0 are settled here (true: done, the result is
+// {x, hi}); otherwise (false) the solver's own start follows.
+template <class Scalar>
+inline bool start_settled(ChiDotSolveState<Scalar>& st, Scalar w, Scalar nu) noexcept {
+  st.w = w;
+  st.nu = nu;
+  st.iterations = 0;
+  st.done = true;
+  st.early = true;
+  if (!std::isfinite(w)) {
+    st.x = w;
+    st.hi = std::abs(w);
+    return true;
+  }
+  if (std::abs(w) == Scalar(0)) {
+    st.x = Scalar(0);
+    st.hi = Scalar(0);
+    return true;
+  }
+  return false;
+}
+
+// A solve in one go (the single joint's path, NnItsmcJoint::update): Solve's start(), then its
+// iterations on locals (the same operations as step() until done), then its result().
+template <class Solve, class... Args>
+inline auto solve_straight(Args... args) noexcept {
+  typename Solve::State st;
+  Solve::start(st, args...);
+  if (!st.early) {
+    auto x = st.x, lo = st.lo, hi = st.hi;
+    for (int it = 0; it < kMaxChiDotIterations; ++it)
+      if (Solve::iterate(st, x, lo, hi)) break;
+    st.x = x;
+  }
+  return Solve::result(st);
+}
+
 template <class Scalar>
 struct GenericChiDotSolve {
   using State = ChiDotSolveState<Scalar>;
-  static void start(State& st, Scalar w, Scalar nu, Scalar alpha2) noexcept {
-    st.w = w;
-    st.nu = nu;
+  [[gnu::always_inline]] static void start(State& st, Scalar w, Scalar nu, Scalar alpha2) noexcept {
     st.alpha2 = alpha2;
-    st.iterations = 0;
-    st.done = true;
-    st.early = true;
-    if (!std::isfinite(w)) {  // NaN/inf propagate to the finiteness check
-      st.x = w;
-      st.hi = std::abs(w);
-      return;
-    }
+    if (start_settled(st, w, nu)) return;
     const Scalar target = std::abs(w);
-    if (target == Scalar(0)) {
-      st.x = Scalar(0);
-      st.hi = Scalar(0);
-      return;
-    }
     st.lo = Scalar(0);
     st.hi = std::min(target, std::pow(target / nu, Scalar(1) / alpha2));
     st.x = st.hi;
@@ -145,28 +171,27 @@ struct GenericChiDotSolve {
     st.early = false;
     st.done = false;
   }
+  // One iteration on x in its bracket [lo, hi] (st's w, nu, alpha2 and tol): true when x is the
+  // root (x left as it is), else x moves to the next iterate.
+  static bool iterate(const State& st, Scalar& x, Scalar& lo, Scalar& hi) noexcept {
+    const Scalar target = std::abs(st.w);
+    const Scalar xa1 = std::pow(x, st.alpha2 - Scalar(1));
+    const Scalar f = x + st.nu * xa1 * x - target;
+    if (std::abs(f) <= st.tol) return true;
+    if (f > Scalar(0))
+      hi = x;
+    else
+      lo = x;
+    const Scalar df = Scalar(1) + st.nu * st.alpha2 * xa1;
+    Scalar next = x - f / df;
+    if (!(next > lo && next < hi)) next = Scalar(0.5) * (lo + hi);  // Newton left the bracket: bisect
+    if (next == x) return true;
+    x = next;
+    return false;
+  }
   // One iteration (not done only).
   static void step(State& st) noexcept {
-    const Scalar target = std::abs(st.w);
-    const Scalar xa1 = std::pow(st.x, st.alpha2 - Scalar(1));
-    const Scalar f = st.x + st.nu * xa1 * st.x - target;
-    if (std::abs(f) <= st.tol) {
-      st.done = true;
-      return;
-    }
-    if (f > Scalar(0))
-      st.hi = st.x;
-    else
-      st.lo = st.x;
-    const Scalar df = Scalar(1) + st.nu * st.alpha2 * xa1;
-    Scalar next = st.x - f / df;
-    if (!(next > st.lo && next < st.hi)) next = Scalar(0.5) * (st.lo + st.hi);  // Newton left the bracket: bisect
-    if (next == st.x) {
-      st.done = true;
-      return;
-    }
-    st.x = next;
-    if (++st.iterations == 60) st.done = true;
+    if (iterate(st, st.x, st.lo, st.hi) || ++st.iterations == kMaxChiDotIterations) st.done = true;
   }
   // The root and |c|^a2 (once done).
   static BasicChiDotCommand<Scalar> result(const State& st) noexcept {
@@ -178,10 +203,7 @@ struct GenericChiDotSolve {
 template <LawScalar Scalar>
 inline BasicChiDotCommand<Scalar> solve_chi_dot_command_generic(Scalar w, Same<Scalar> nu,
                                                                 Same<Scalar> alpha2) noexcept {
-  ChiDotSolveState<Scalar> st;
-  GenericChiDotSolve<Scalar>::start(st, w, nu, alpha2);
-  while (!st.done) GenericChiDotSolve<Scalar>::step(st);
-  return GenericChiDotSolve<Scalar>::result(st);
+  return solve_straight<GenericChiDotSolve<Scalar>>(w, nu, alpha2);
 }
 
 // Coefficients of the root z = 1 + a e + b e^2 + c e^3 + O(e^4) of z^n (1 + e z^(m-n)) = 1
@@ -225,23 +247,9 @@ struct RationalChiDotSolve {
   using State = ChiDotSolveState<Scalar>;
 
   // st.x holds y = |c|^(1/N) while iterating.
-  static void start(State& st, Scalar w, Scalar nu) noexcept {
-    st.w = w;
-    st.nu = nu;
-    st.iterations = 0;
-    st.done = true;
-    st.early = true;
-    if (!std::isfinite(w)) {
-      st.x = w;
-      st.hi = std::abs(w);
-      return;
-    }
+  [[gnu::always_inline]] static void start(State& st, Scalar w, Scalar nu) noexcept {
+    if (start_settled(st, w, nu)) return;
     const Scalar t = std::abs(w);
-    if (t == Scalar(0)) {
-      st.x = Scalar(0);
-      st.hi = Scalar(0);
-      return;
-    }
     constexpr Scalar kEps = std::numeric_limits<Scalar>::epsilon();
     constexpr Scalar kSeriesLimit = Scalar(0.25);
     constexpr RootSeries<Scalar> linear = root_series<Scalar>(N, M), power = root_series<Scalar>(M, N);
@@ -274,30 +282,28 @@ struct RationalChiDotSolve {
     st.early = false;
     st.done = false;
   }
-  // One Newton (or bisection) iteration (not done only).
-  static void step(State& st) noexcept {
+  // One Newton (or bisection) iteration on y in its bracket [lo, hi] (st's w, nu and tol): true
+  // when y is the root (y left as it is), else y moves to the next iterate.
+  static bool iterate(const State& st, Scalar& y, Scalar& lo, Scalar& hi) noexcept {
     const Scalar t = std::abs(st.w);
-    const Scalar y = st.x;
     const Scalar yn = Power::whole_power(y, N);
     const Scalar p = st.nu * Power::whole_power(y, M - N);
     const Scalar g = (yn + yn * p) - t;
-    if (std::abs(g) <= st.tol) {
-      st.done = true;
-      return;
-    }
+    if (std::abs(g) <= st.tol) return true;
     if (g > Scalar(0))
-      st.hi = y;
+      hi = y;
     else
-      st.lo = y;
+      lo = y;
     // g'(y) y = N y^N + M nu y^M = y^N (N + M p).
     Scalar next = y - g * y / (yn * (Scalar(N) + Scalar(M) * p));
-    if (!(next > st.lo && next < st.hi)) next = Scalar(0.5) * (st.lo + st.hi);  // Newton left the bracket: bisect
-    if (next == y) {
-      st.done = true;
-      return;
-    }
-    st.x = next;
-    if (++st.iterations == 60) st.done = true;
+    if (!(next > lo && next < hi)) next = Scalar(0.5) * (lo + hi);  // Newton left the bracket: bisect
+    if (next == y) return true;
+    y = next;
+    return false;
+  }
+  // One iteration (not done only).
+  static void step(State& st) noexcept {
+    if (iterate(st, st.x, st.lo, st.hi) || ++st.iterations == kMaxChiDotIterations) st.done = true;
   }
   // The root and |c|^a2 (once done).
   static BasicChiDotCommand<Scalar> result(const State& st) noexcept {
@@ -309,10 +315,7 @@ struct RationalChiDotSolve {
 
 template <int N, int M, class Scalar>
 inline BasicChiDotCommand<Scalar> solve_chi_dot_command_rational(Scalar w, Scalar nu) noexcept {
-  ChiDotSolveState<Scalar> st;
-  RationalChiDotSolve<N, M, Scalar>::start(st, w, nu);
-  while (!st.done) RationalChiDotSolve<N, M, Scalar>::step(st);
-  return RationalChiDotSolve<N, M, Scalar>::result(st);
+  return solve_straight<RationalChiDotSolve<N, M, Scalar>>(w, nu);
 }
 
 }  // namespace detail
