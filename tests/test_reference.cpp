@@ -73,6 +73,7 @@ TEST(Reference, GridSweepAgreesWithDirectEvaluation) {
   };
   for (long k = 0; k < 30000; ++k) compare(k);
   for (long k : {5L, 123456L, 17L, -400L}) compare(k);
+  for (long k = -399; k < 50; ++k) compare(k);  // a sweep again after the jump, through k = 0 (its slot 0)
   std::printf("max grid-vs-direct difference: %.2e\n", worst);
   EXPECT_LT(worst, 1e-10);
 }
