@@ -17,13 +17,20 @@
 # mujoco_compare) shows here as about 5.2 us; its slow state (about 5.5 us in process) would show
 # proportionally at about 8 us (not seen while this script was written): the split is at 6.5 us.
 # With two builds, each round runs the pair with the old build then with the new one.
-# Usage: closed_loop_vs_mujoco.sh BUILD [OLD_BUILD] [--record DOC]   (PAIRS=7 by default)
+# --open-loop: ours is the same open-loop run as MuJoCo's on our plant of the same arm
+# (tests/fixtures/robots/mrm3_viscous.yaml: RK4, the same torques and initial state), so the ratio
+# is one open-loop RK4 step against MuJoCo's, both with the same loop and expressions around it
+# (issue 23, item 5's second figure); the block is then "closed_loop_vs_mujoco.sh --open-loop".
+# Usage: closed_loop_vs_mujoco.sh BUILD [OLD_BUILD] [--open-loop] [--record DOC]   (PAIRS=7 by default;
+#   RECORD_LABEL=TEXT records into the block "closed_loop_vs_mujoco.sh[ --open-loop] TEXT", beside an earlier one)
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 new=$1
 shift
 old=""
-[[ $# -gt 0 && $1 != --record ]] && { old=$1; shift; }
+[[ $# -gt 0 && $1 != --record && $1 != --open-loop ]] && { old=$1; shift; }
+open_loop=0
+[[ ${1:-} == --open-loop ]] && { open_loop=1; shift; }
 record=""
 [[ ${1:-} == --record ]] && record=${2:?}
 pairs=${PAIRS:-7}
@@ -44,6 +51,10 @@ controller:
 output: { every: 10000 }
 EOF
 } > "$scratch/mujoco.yaml"
+if [[ $open_loop -eq 1 ]]; then  # ours: the same open-loop run on our plant of mrm3_viscous
+  sed -e '/^plant:/,/^simulation:/{/^simulation:/!d}' "$scratch/mujoco.yaml" > "$scratch/ours.yaml"
+  sed -i "1i robot: $here/tests/fixtures/robots/mrm3_viscous.yaml" "$scratch/ours.yaml"
+fi
 
 run() {  # BUILD SCENARIO: "cpu_s wall_s" of one simulate run
   /usr/bin/python3 -c 'import resource, subprocess, sys
@@ -57,7 +68,11 @@ builds=(new)
 [[ -n $old ]] && builds=(old new)
 report="$scratch/report.txt"
 {
-  echo "closed_loop_vs_mujoco.sh: $pairs pairs of 10 s runs (100000 periods), ratio = MuJoCo's open-loop time / our closed loop's"
+  if [[ $open_loop -eq 1 ]]; then
+    echo "closed_loop_vs_mujoco.sh --open-loop: $pairs pairs of 10 s runs (100000 steps), ratio = MuJoCo's open-loop time / ours (the same open-loop run on mrm3_viscous)"
+  else
+    echo "closed_loop_vs_mujoco.sh: $pairs pairs of 10 s runs (100000 periods), ratio = MuJoCo's open-loop time / our closed loop's"
+  fi
   echo "machine: $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores; this script's tree at commit $(git -C "$(dirname "$0")" rev-parse --short HEAD 2> /dev/null || echo unknown)"
   for side in "${builds[@]}"; do
     b=${!side}
@@ -96,5 +111,8 @@ for side in sys.argv[2:]:
               f"load {min(loads):.2f}..{max(loads):.2f}")
 PY
 } | tee "$report"
-[[ -z $record ]] || /usr/bin/python3 "$here/bench/record_block.py" "$record" closed_loop_vs_mujoco.sh "$report" \
+label=closed_loop_vs_mujoco.sh
+[[ $open_loop -eq 1 ]] && label="closed_loop_vs_mujoco.sh --open-loop"
+label="$label${RECORD_LABEL:+ $RECORD_LABEL}"
+[[ -z $record ]] || /usr/bin/python3 "$here/bench/record_block.py" "$record" "$label" "$report" \
   bench/closed_loop_vs_mujoco.sh

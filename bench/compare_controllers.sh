@@ -6,6 +6,7 @@
 # the medians over the rounds, new/old, and the defaults' cost over the paper gains'.
 # Both builds need the same bench/bench_controllers.cpp (the arm benchmarks).
 # Usage: bench/compare_controllers.sh OLD_BUILD NEW_BUILD [ROUNDS [RECORD.md]]
+#   (RECORD_LABEL=TEXT: record into the block "compare_controllers.sh TEXT", beside an earlier one)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 old=$1 new=$2 rounds=${3:-3} record=${4:-}
@@ -48,5 +49,6 @@ for side in ("old", "new"):
     print(f"{side}: defaults / paper gains: one joint {one:.2f}, arm of 3 {arm:.2f}")
 PY
 } | tee "$work/report"
-[[ -z $record ]] || /usr/bin/python3 "$here/record_block.py" "$record" compare_controllers.sh "$work/report" \
+label="compare_controllers.sh${RECORD_LABEL:+ $RECORD_LABEL}"
+[[ -z $record ]] || /usr/bin/python3 "$here/record_block.py" "$record" "$label" "$work/report" \
   bench/compare_controllers.sh
