@@ -91,8 +91,6 @@ void Reference::prepare_grid(double step) {
   grid_step_ = step;
   grid_stride_ = 0;
   grid_size_ = 0;
-  grid_last_k_ = LONG_MIN;
-  grid_last_slot_ = 0;
   grid_index_.clear();
   grid_value_.clear();
   if (!given_ || !(step > 0.0) || (!dq_.empty() && !ddq_.empty())) return;
@@ -114,28 +112,12 @@ void Reference::evaluate_at_step(long k, double step, Eigen::VectorXd& q, Eigen:
   }
   const double h = static_cast<double>(grid_stride_) * step;
   // The nine samples k + j m (j = -4..4) and their ring slots, the same for every joint.
-  // k's own slot (k mod size) follows from the last call's when k is the next instant (a sweep);
-  // the others are k's shifted by at most 4 m < size, so one wrap each: the same slots as
-  // index mod size, without a division per sample.
-  long centre = 0;
-  if (grid_last_k_ != LONG_MIN && k != LONG_MIN && k - 1 == grid_last_k_) {
-    centre = grid_last_slot_ + 1 == grid_size_ ? 0 : grid_last_slot_ + 1;
-  } else {
-    centre = k % grid_size_;
-    if (centre < 0) centre += grid_size_;
-  }
-  grid_last_k_ = k;
-  grid_last_slot_ = centre;
   long index[9];
   std::size_t slot[9];
   for (int j = 0; j < 9; ++j) {
-    const long shift = (j - 4) * grid_stride_;
-    index[j] = k + shift;
-    long r = centre + shift;
-    if (r < 0)
-      r += grid_size_;
-    else if (r >= grid_size_)
-      r -= grid_size_;
+    index[j] = k + (j - 4) * grid_stride_;
+    long r = index[j] % grid_size_;
+    if (r < 0) r += grid_size_;
     slot[j] = static_cast<std::size_t>(r);
   }
   for (int i = 0; i < n_; ++i) {

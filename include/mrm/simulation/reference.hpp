@@ -5,7 +5,6 @@
 // round-off ~ 1e-16/h^2): below 1e-8 for the references of the paper (tested); give dq/ddq
 // explicitly for references faster than ~10 rad/s.
 #include <Eigen/Core>
-#include <climits>
 #include <string>
 #include <vector>
 
@@ -63,8 +62,6 @@ class Reference {
   long grid_size_ = 0;              // 8 m + 1 slots per joint
   std::vector<long> grid_index_;    // n * size, the sample index held (or LONG_MIN)
   std::vector<double> grid_value_;  // n * size
-  long grid_last_k_ = LONG_MIN;     // the last call's k (LONG_MIN: none since prepare_grid)
-  long grid_last_slot_ = 0;         // its slot, k mod size
 };
 
 }  // namespace mrm
