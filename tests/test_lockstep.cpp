@@ -359,3 +359,19 @@ TEST(Lockstep, EpisodesOfOtherTimeGridsAreBatchedApartWithTheirOwnBytes) {
     EXPECT_EQ(csv_of(spec, rows), csv_of(spec, alone)) << "lanes " << K;
   }
 }
+
+// lockstep_batch_size: the batch whose last worker finishes first (its model: a batch of k runs
+// costs k + kLockstepBatchCost), ties to the larger. The cases are worked out by hand in the
+// model: 40 on 2 at 8 is 7 (28.5 against 31.5 for 8); 9 on 2 is 5 (a candidate's episodes in a
+// tuning); 17 on 2 stays 8 (14 against 15 for 7); 3 on 4 is one each; many rounds take the width.
+TEST(Lockstep, BatchSizeBalancesTheWorkers) {
+  EXPECT_EQ(lockstep_batch_size(40, 2, 8), 7);
+  EXPECT_EQ(lockstep_batch_size(40, 1, 8), 8);
+  EXPECT_EQ(lockstep_batch_size(9, 2, 8), 5);
+  EXPECT_EQ(lockstep_batch_size(17, 2, 8), 8);
+  EXPECT_EQ(lockstep_batch_size(3, 4, 8), 1);
+  EXPECT_EQ(lockstep_batch_size(1000, 2, 8), 8);
+  EXPECT_EQ(lockstep_batch_size(40, 2, 1), 1);
+  EXPECT_EQ(lockstep_batch_size(0, 2, 8), 1);
+  EXPECT_EQ(lockstep_batch_size(5, 0, 8), 8);  // no workers counts as one: one batch of all 5
+}

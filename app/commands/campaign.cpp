@@ -122,7 +122,8 @@ class Campaign final : public Command {
     c->add_option("--lanes", cmd_.lanes,
                   "Episodes stepped together per thread, 1 to " + std::to_string(mrm::kMaxLanes) +
                       " (default: the processor's SIMD width in doubles, 8 with AVX-512, 4 with AVX2, 2 otherwise; "
-                      "under mpirun rank 0's sets the batches; 1 is one at a time; docs/performance.md, \"Episodes in lockstep\")")
+                      "under mpirun rank 0's sets the batches; 1 is one at a time; docs/performance.md, \"Episodes in "
+                      "lockstep\")")
         ->check(lane_count());
     c->add_flag("--resume", cmd_.resume,
                 "Continue an interrupted run into the same DIR: only unfinished episodes run again");

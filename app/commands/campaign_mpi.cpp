@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "mrm/core/input_error.hpp"
+#include "mrm/simulation/lockstep.hpp"
 
 namespace mrm::app {
 namespace {
@@ -146,10 +147,11 @@ void mpi_run_episodes(const MpiSession& mpi, const CampaignSpec& spec, int dof, 
                       const std::vector<long>& todo, const std::function<void(std::vector<EpisodeRow>&&)>& done) {
   if (lanes < 1 || lanes > kMaxLanes) throw std::invalid_argument("mpi_run_episodes: lanes out of range");
   if (mpi.rank() != 0) return serve(spec, dof, mpi.rank());
-  // As run_campaign does for threads: no batch larger than each worker's share (the ranks' workers
-  // and rank 0's), and one episode at a time for what cannot batch; the rows depend on neither.
-  const long share = (static_cast<long>(todo.size()) + mpi.size() * workers - 1) / (mpi.size() * workers);
-  const int batch = campaign_batches(spec) ? static_cast<int>(std::max<long>(1, std::min<long>(lanes, share))) : 1;
+  // As run_campaign does for threads: batches of equal size over all the workers (rank 0's threads
+  // and the other ranks), and one episode at a time for what cannot batch; the rows depend on neither.
+  const int batch = campaign_batches(spec) ? lockstep_batch_size(static_cast<long>(todo.size()),
+                                                                 static_cast<long>(mpi.size()) * workers, lanes)
+                                           : 1;
   std::atomic<std::size_t> next{0};
   auto take = [&]() -> long {
     const std::size_t i = next++;

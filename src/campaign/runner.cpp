@@ -170,10 +170,9 @@ CampaignResult run_campaign(const CampaignSpec& spec, const CampaignOptions& opt
   // No more threads than episodes to run (the pool would start threads that find nothing to do).
   const int workers = static_cast<int>(std::max<long>(
       1, std::min<long>(options.workers > 0 ? options.workers : default_workers(), static_cast<long>(todo.size()))));
-  // No batch larger than each worker's share of the episodes (a batch holding them all would
-  // leave the other workers idle); the rows do not depend on it.
-  const long share = (static_cast<long>(todo.size()) + workers - 1) / workers;
-  const int lanes = static_cast<int>(std::max<long>(1, std::min<long>(options.lanes, share)));
+  // Batches of equal size over the workers (a batch holding them all would leave the other
+  // workers idle, one more batch for some would leave them waiting); the rows do not depend on it.
+  const int lanes = lockstep_batch_size(static_cast<long>(todo.size()), workers, options.lanes);
   run_episodes(
       spec, workers,
       [&]() -> long {

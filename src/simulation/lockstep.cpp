@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <atomic>
+#include <limits>
 #include <stdexcept>
+#include <vector>
 
 namespace mrm {
 
@@ -96,6 +98,26 @@ std::atomic<int> mix_up_a{-1}, mix_up_b{-1};  // mix_up_lanes_in_run_all_for_tes
 void mix_up_lanes_in_run_all_for_tests(int a, int b) noexcept {
   mix_up_a = a;
   mix_up_b = b;
+}
+
+int lockstep_batch_size(long n, long workers, int lanes) {
+  if (n <= 0 || lanes <= 1) return 1;
+  workers = std::max(1L, workers);
+  // Many rounds: the last ones' imbalance is a small share, and the widest batches win.
+  if (n >= workers * static_cast<long>(lanes) * 16) return lanes;
+  int best = 1;
+  double best_end = std::numeric_limits<double>::infinity();
+  std::vector<double> free_at(static_cast<std::size_t>(workers));
+  for (int b = 1; b <= lanes; ++b) {
+    std::fill(free_at.begin(), free_at.end(), 0.0);
+    for (long left = n; left > 0; left -= b) {
+      auto first = std::min_element(free_at.begin(), free_at.end());
+      *first += static_cast<double>(std::min<long>(b, left)) + kLockstepBatchCost;
+    }
+    const double end = *std::max_element(free_at.begin(), free_at.end());
+    if (end <= best_end) best = b, best_end = end;
+  }
+  return best;
 }
 
 std::vector<RunSummary> run_all(const std::vector<Simulator*>& sims, int lanes) {

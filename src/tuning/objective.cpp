@@ -75,10 +75,9 @@ std::vector<Evaluation> evaluate_candidates(const TuningSpec& spec, const Tuning
     });
   } else {
     // In lockstep (mrm/simulation/lockstep.hpp): a worker takes up to `lanes` consecutive
-    // (candidate, episode) runs, no more than its share of them, and runs them with run_all; each
-    // run's metrics are bitwise those of run_metrics.
-    const long share = (n + std::max(1, workers) - 1) / std::max(1, workers);
-    const long width = std::max(1L, std::min<long>(lanes, share));
+    // (candidate, episode) runs, in batches of equal size over the workers (lockstep_batch_size),
+    // and runs them with run_all; each run's metrics are bitwise those of run_metrics.
+    const long width = lockstep_batch_size(n, std::max(1, workers), lanes);
     parallel_for_each(workers, (n + width - 1) / width, [&](long b) {
       std::vector<std::unique_ptr<Simulator>> sims;
       std::vector<long> of;  // the run of each simulator

@@ -43,6 +43,19 @@ class Lockstep {
 // order of first appearance; alone when it cannot batch): the summaries in the simulators' order.
 std::vector<RunSummary> run_all(const std::vector<Simulator*>& sims, int lanes);
 
+// The size of the batches for n runs handed out one batch at a time to `workers` workers, at most
+// `lanes` a batch: the size whose last worker finishes first, in a model where a batch of k runs
+// costs k + kLockstepBatchCost runs' time (the lanes-wide part of a period) and the next batch
+// goes to the first worker free; ties go to the larger batch. 40 runs on 2 workers at 8 lanes:
+// 7 (batches 7 7 7 7 7 5, three for each worker) instead of 8 (three batches against two).
+// The rows do not depend on it (bitwise the same at any batch size). 1 when lanes <= 1 or n <= 0.
+int lockstep_batch_size(long n, long workers, int lanes);
+
+// A batch's cost beyond its runs, in runs (the model of lockstep_batch_size): the lanes-wide part
+// of a lockstep period, about 2.5 lanes' worth of the per-lane stages (bench/lockstep_profile.sh,
+// docs/performance.md: 298 of 1252 ns at 8 lanes on fault_robustness.yaml).
+inline constexpr double kLockstepBatchCost = 2.5;
+
 // For tests of run_all's users (tune, benchmark, campaigns): while set, every batch run_all builds
 // of more than max(a, b) lanes gets mix_up_lanes_for_tests(a, b) (a deliberate lane mix-up);
 // a < 0 clears it. Process-wide; not for use while other threads call run_all.
