@@ -65,7 +65,11 @@ std::vector<Evaluation> evaluate_candidates(const TuningSpec& spec, const Tuning
   };
   // Plugins and Python controllers run one at a time, as in a campaign (runner.cpp, batches()).
   const bool alone = c.spec.type == "plugin" || c.spec.type == kExternalControllerType;
-  if (lanes <= 1 || alone) {
+  // So does a call too small to give every worker a full batch: CMA-ES asks for one candidate at
+  // a time, and its 9 runs in batches of 5 and 4 took longer than one at a time (the full fair
+  // comparison's tuning: 0.94x, docs/performance.md "Tuning"). The runs' metrics are the same.
+  const bool fills = n >= static_cast<long>(std::max(1, workers)) * lanes;
+  if (lanes <= 1 || alone || !fills) {
     parallel_for_each(workers, n, [&](long i) {
       try {
         rows[static_cast<std::size_t>(i)] = run_metrics(scenario(i));
