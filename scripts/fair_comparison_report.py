@@ -346,9 +346,8 @@ def made_from(runs, scan_dir):
             ", ".join(f"`{path}` {h}" for path, h in sorted(files.items())) + ".")
 
 
-def bound_scan_section(tuning, tune_dir, scan_dir, fig_dir, rel):
-    """The lines of "Beyond the bounds" (scripts/bound_scan.py's runs in SCAN_DIR)."""
-    found = bound_scan.results(tune_dir, scan_dir)
+def bound_scan_section(tuning, found, scan_dir, fig_dir, rel):
+    """The lines of "Beyond the bounds" from FOUND, bound_scan.results() of the runs in SCAN_DIR."""
     L = ["### Beyond the bounds\n"]
     if not found:
         return L + ["No tuned gain sits at a bound: nothing to scan.\n"]
@@ -400,22 +399,22 @@ def bound_scan_section(tuning, tune_dir, scan_dir, fig_dir, rel):
     return L
 
 
+def take_option(args, name):
+    """The value after NAME in ARGS (both removed), or None when NAME is absent."""
+    if name not in args:
+        return None
+    k = args.index(name)
+    if k + 1 >= len(args):
+        fail(f"{name} needs a directory")
+    value = args[k + 1]
+    del args[k:k + 2]
+    return value
+
+
 def main(argv):
     args = list(argv[1:])
-    pareto_dir = None
-    if "--pareto" in args:
-        k = args.index("--pareto")
-        if k + 1 >= len(args):
-            fail("--pareto needs a directory")
-        pareto_dir = args[k + 1]
-        del args[k:k + 2]
-    scan_dir = None
-    if "--bound-scan" in args:
-        k = args.index("--bound-scan")
-        if k + 1 >= len(args):
-            fail("--bound-scan needs a directory")
-        scan_dir = args[k + 1]
-        del args[k:k + 2]
+    pareto_dir = take_option(args, "--pareto")
+    scan_dir = take_option(args, "--bound-scan")
     if len(args) not in (3, 4):
         fail("usage: fair_comparison_report.py TUNE_DIR REPORT.md FIGURES_DIR [NOTE] [--pareto PARETO_DIR] "
              "[--bound-scan SCAN_DIR]")
@@ -472,8 +471,9 @@ def main(argv):
     runs = [("the tuning", tuning)]
     if pareto_dir:
         runs.append(("the two-objective tuning", load_json(os.path.join(pareto_dir, "tuning.json"))))
+    scans = bound_scan.results(tune_dir, scan_dir) if scan_dir else []
     if scan_dir:
-        for r in bound_scan.results(tune_dir, scan_dir):
+        for r in scans:
             scan = os.path.join(scan_dir, f"{r['controller']}__{r['gain']}", "tuning.json")
             if r["scanned"]:
                 runs.append((f"the scan of {r['controller']} {r['gain']}", load_json(scan)))
@@ -536,7 +536,7 @@ def main(argv):
       "for is where the loop or the law ends; any other is a range still too narrow for this budget, unless "
       "the scan below finds no material gain beyond it.\n")
     if scan_dir:
-        out.extend(bound_scan_section(tuning, tune_dir, scan_dir, fig_dir, rel))
+        out.extend(bound_scan_section(tuning, scans, scan_dir, fig_dir, rel))
     if "convergence.png" in figs:
         w(f"![best objective against evaluations]({rel}/convergence.png)\n")
 
