@@ -3,6 +3,8 @@
 "<!-- end LABEL -->" in FILE with REPORT's text, dated and naming the script that measured it, and
 seals the end marker with the text's digest (scripts/doc_seal.py: ctest doc_seals fails when the
 block is then edited by hand).
+When FILE holds the table of bench/performance_summary.py (docs/performance.md's Summary), the
+table is written again from the blocks, so that it never lags behind one.
 Usage: record_block.py FILE LABEL REPORT SCRIPT  (bench/campaign_overhead.sh, bench/compare_builds.sh)"""
 import datetime
 import os
@@ -24,3 +26,7 @@ body = (f"Measured {day} on {os.cpu_count()} cores (written by {script}):\n\n"
 head, rest = text.split(begin, 1)
 tail = rest[end.search(rest).end():]
 open(path, "w").write(f"{head}{begin}\n{body}<!-- end {label} sha256={doc_seal.digest(body)} -->{tail}")
+if "<!-- begin performance_summary.py -->" in open(path).read():
+    import subprocess
+    summary = os.path.join(os.path.dirname(os.path.abspath(__file__)), "performance_summary.py")
+    sys.exit(subprocess.call([sys.executable, summary, "write", path]))

@@ -141,6 +141,13 @@ if(NOT MRM_ONLY_THREADED_TESTS)
                                       ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/doc_seals_scratch)
   set_tests_properties(doc_seals doc_seals_red PROPERTIES SKIP_RETURN_CODE 77)
 
+  # The Summary's issue-23 table of docs/performance.md is written from the page's measurement blocks
+  # (bench/performance_summary.py); performance_summary fails when a block changed and the table was
+  # not written again, and performance_summary_red shows a re-measured and a missing block are caught.
+  add_test(NAME performance_summary COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/performance_summary.py check)
+  add_test(NAME performance_summary_red COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/performance_summary_red.sh
+                                                ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/performance_summary_scratch)
+
   # docs/fair_comparison.md names the files it was made from with their digests; doc_figures fails
   # when one changed (a range, a seed, the arm), and doc_study_red shows each such change is caught.
   add_test(NAME doc_study_red COMMAND bash -c "/usr/bin/python3 -c 'import yaml' 2>/dev/null || exit 77; exec bash \"$1/tests/doc_study_red.sh\" \"$1\" \"$2\"" _
