@@ -22,9 +22,12 @@ bench_ns() {  # BUILD FILTER: median CPU time (ns) of 5 repetitions (CPU: the ma
   "$1/bench/bench_plant" --benchmark_filter="^$2\$" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
     --benchmark_format=json 2> /dev/null |
     /usr/bin/python3 -c 'import json, sys
-r = [b for b in json.load(sys.stdin)["benchmarks"] if b.get("aggregate_name") == "median"][0]
-scale = {"ns": 1, "us": 1e3, "ms": 1e6}[r["time_unit"]]
-print("%.1f" % (r["cpu_time"] * scale))'
+r = [b for b in json.load(sys.stdin)["benchmarks"] if b.get("aggregate_name") == "median"]
+if not r:
+    print("missing")  # this build has no such benchmark (an older tree): the row says so
+    sys.exit()
+scale = {"ns": 1, "us": 1e3, "ms": 1e6}[r[0]["time_unit"]]
+print("%.1f" % (r[0]["cpu_time"] * scale))'
 }
 simulate() {  # BUILD: "wall_time_s cpu_s" of the 20 s paper scenario
   /usr/bin/time -o "$work/t" -f "%U %S" "$1/mrm-ftc" simulate scenarios/paper_no_fault.yaml --out "$work/sim" > /dev/null
@@ -57,12 +60,22 @@ report="$work/report"
 import re, statistics, sys
 keys = ["PlantStep/mrm3_viscous", "ClosedLoopPeriod", "paper_no_fault", "paper_no_fault CPU", "campaign wall", "campaign CPU"]
 vals = {"old": {k: [] for k in keys}, "new": {k: [] for k in keys}}
+# Each figure by its own pattern, so that a benchmark one build lacks ("missing") shifts no other.
+num = r"(\d+\.?\d*(?:e[-+]?\d+)?|missing)"
+pattern = {"PlantStep/mrm3_viscous": r"PlantStep/mrm3_viscous " + num + " ns", "ClosedLoopPeriod": r"ClosedLoopPeriod " + num + " ns",
+           "paper_no_fault": r"paper_no_fault " + num + " s", "paper_no_fault CPU": r"paper_no_fault [^(]*\(CPU " + num + " s",
+           "campaign wall": r"campaign wall " + num + " s", "campaign CPU": r"campaign wall [^(]*\(CPU " + num + " s"}
 for line in open(sys.argv[1]):
     side = line.split()[2].rstrip(":")
-    nums = [float(x) for x in re.findall(r"(?<![\w/])(\d+\.?\d*(?:e[-+]?\d+)?) (?:ns|s)\b", line)]
-    for k, v in zip(keys, nums):
-        vals[side][k].append(v)
+    for k in keys:
+        m = re.search(pattern[k], line)
+        if m and m.group(1) != "missing":
+            vals[side][k].append(float(m.group(1)))
 for k in keys:
+    if not vals["old"][k] or not vals["new"][k]:
+        print(f"median {k}: " + ", ".join(f"{s} " + (f"{statistics.median(vals[s][k]):.4g}" if vals[s][k] else "missing")
+                                          for s in ("old", "new")))
+        continue
     o, n = statistics.median(vals["old"][k]), statistics.median(vals["new"][k])
     print(f"median {k}: old {o:.4g}, new {n:.4g}, new/old {n / o:.3f}")
 PY
