@@ -113,6 +113,10 @@ mrm_add_layer(mrm_sim sim multibody plant simulation)
 set_source_files_properties(src/multibody/batched_aba_sse2.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 set_source_files_properties(src/multibody/batched_aba_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-ffp-contract=off")
 set_source_files_properties(src/multibody/batched_aba_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mfma;-ffp-contract=off")
+# The batched plant's lane arithmetic (src/plant/batched_plant_*.cpp): the same, for the same reason.
+set_source_files_properties(src/plant/batched_plant_sse2.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+set_source_files_properties(src/plant/batched_plant_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-ffp-contract=off")
+set_source_files_properties(src/plant/batched_plant_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mfma;-ffp-contract=off")
 # Headers only (xsimd's CMake target would also link xtl, which Debian's package does not need).
 target_include_directories(mrm_sim SYSTEM PRIVATE $<TARGET_PROPERTY:xsimd,INTERFACE_INCLUDE_DIRECTORIES>)
 target_link_libraries(mrm_sim PUBLIC mrm_core mrm_controllers Eigen3::Eigen PRIVATE muparser::muparser fmt::fmt ${CMAKE_DL_LIBS})

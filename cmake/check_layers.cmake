@@ -36,7 +36,7 @@ set(third_party eigen fmt muparser yaml urdf json boost pagmo mujoco xsimd other
 set(uses_core fmt)
 set(uses_controllers eigen)
 set(uses_multibody eigen xsimd)
-set(uses_plant eigen muparser fmt)
+set(uses_plant eigen muparser fmt xsimd)
 set(uses_simulation eigen fmt)
 set(uses_mujoco eigen mujoco)
 set(uses_io eigen fmt yaml urdf boost)

@@ -73,6 +73,12 @@ BatchedAba::BatchedAba(const std::vector<const Model*>& models, const std::vecto
   for (const Model* m : models)
     if (!same_chain_structure(*models[0], *m)) throw std::invalid_argument("BatchedAba: chains of another structure");
   blocks_ = (lanes_ + width_ - 1) / width_;
+  link0_ = lanes::header_doubles;
+  link_doubles_ = lanes::link_doubles;
+  field_off_[static_cast<int>(Field::dq)] = field(offsetof(LL, dq));
+  field_off_[static_cast<int>(Field::Q)] = field(offsetof(LL, Q));
+  field_off_[static_cast<int>(Field::ddq)] = field(offsetof(LL, ddq));
+  field_off_[static_cast<int>(Field::tau_link)] = field(offsetof(LL, tau_link));
   block_doubles_ =
       static_cast<std::size_t>(width_) * (lanes::header_doubles + static_cast<std::size_t>(n_) * lanes::link_doubles);
   const std::size_t bytes = static_cast<std::size_t>(blocks_) * block_doubles_ * sizeof(double);
@@ -84,7 +90,7 @@ BatchedAba::BatchedAba(const std::vector<const Model*>& models, const std::vecto
   diag_ = d0.inertia_about_origin_diagonal;
   cells_.assign(static_cast<std::size_t>(lanes_) * static_cast<std::size_t>(n_),
                 DynamicsData::AngleCell{std::numeric_limits<long>::min(), 0.0, 1.0});
-  ok_.assign(static_cast<std::size_t>(lanes_), 1);
+  ok_.assign(static_cast<std::size_t>(blocks_) * static_cast<std::size_t>(width_), 1);
   block_active_.assign(static_cast<std::size_t>(blocks_), 0);
   // The padding lanes of the last block hold lane 0's chain (finite numbers, never read).
   for (int l = 0; l < blocks_ * width_; ++l) {
@@ -141,6 +147,23 @@ void BatchedAba::set_state(int lane, const double* q, const double* dq) noexcept
   }
 }
 
+void BatchedAba::set_angles(int b, const double* q, std::size_t q_joint_stride, const unsigned char* live) noexcept {
+  const auto w = static_cast<std::size_t>(width_);
+  const int l0 = b * width_, l1 = std::min(lanes_, l0 + width_);
+  double* sn = buf_.get() + static_cast<std::size_t>(b) * block_doubles_ + link0_ * w + field(offsetof(LL, sn)) * w;
+  double* cs = buf_.get() + static_cast<std::size_t>(b) * block_doubles_ + link0_ * w + field(offsetof(LL, cs)) * w;
+  for (int l = l0; l < l1; ++l) {
+    if (!live[l]) continue;
+    const auto j = static_cast<std::size_t>(l - l0);
+    DynamicsData::AngleCell* cell = cells_.data() + static_cast<std::size_t>(l) * static_cast<std::size_t>(n_);
+    for (int i = 0; i < n_; ++i) {
+      const auto ki = static_cast<std::size_t>(i);
+      dynamics_kernels::sin_cos(q[ki * q_joint_stride + j], cell[i], sn[ki * link_doubles_ * w + j],
+                                cs[ki * link_doubles_ * w + j]);
+    }
+  }
+}
+
 void BatchedAba::set_joint_force(int lane, int i, double Q) noexcept { *slot_at(lane, i, field(offsetof(LL, Q))) = Q; }
 double BatchedAba::ddq(int lane, int i) const noexcept { return *slot_at(lane, i, field(offsetof(LL, ddq))); }
 double BatchedAba::tau_link(int lane, int i) const noexcept { return *slot_at(lane, i, field(offsetof(LL, tau_link))); }
@@ -149,22 +172,14 @@ void BatchedAba::factor(const unsigned char* active) noexcept {
   std::fill(block_active_.begin(), block_active_.end(), 0);
   for (int l = 0; l < lanes_; ++l)
     if (active[l]) block_active_[static_cast<std::size_t>(l / width_)] = 1;
-  const lanes::KernelArgs a{buf_.get(), block_doubles_, blocks_,      block_active_.data(),
-                            n_,         kind_.data(),   diag_.data(), coupled_};
-  kernels_->factor(a);
-  for (int l = 0; l < lanes_; ++l) {
-    bool ok = true;
-    for (int i = 0; i < n_; ++i) {
-      const double D = *slot_at(l, i, field(offsetof(LL, D)));
-      ok = ok && D > 0.0 && std::isfinite(D);  // store_inverse_pivot's test (articulated_body.cpp)
-    }
-    ok_[static_cast<std::size_t>(l)] = ok;
-  }
+  const lanes::KernelArgs a{buf_.get(),   block_doubles_, blocks_,   block_active_.data(), n_, kind_.data(),
+                            diag_.data(), coupled_,       ok_.data()};
+  kernels_->factor(a);  // ok_ too, for the lanes of the active blocks
 }
 
 void BatchedAba::solve() noexcept {
-  const lanes::KernelArgs a{buf_.get(), block_doubles_, blocks_,      block_active_.data(),
-                            n_,         kind_.data(),   diag_.data(), coupled_};
+  const lanes::KernelArgs a{buf_.get(),   block_doubles_, blocks_,   block_active_.data(), n_, kind_.data(),
+                            diag_.data(), coupled_,       ok_.data()};
   kernels_->solve(a);
 }
 

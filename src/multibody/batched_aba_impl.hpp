@@ -8,6 +8,8 @@
 // instruction set can be linked in place of code of another (one definition rule).
 #include <xsimd/xsimd.hpp>
 
+#include <limits>
+
 #include "aba_kernels.hpp"
 #include "batched_aba_layout.hpp"
 
@@ -69,6 +71,7 @@ LaneChain<A> chain_of(const KernelArgs& a, int b) noexcept {
 
 template <class A>
 void factor_blocks(const KernelArgs& a) noexcept {
+  using T = xsimd::batch<double, A>;
   for (int b = 0; b < a.blocks; ++b) {
     if (!a.block_active[b]) continue;
     LaneChain<A> c = chain_of<A>(a, b);
@@ -76,6 +79,14 @@ void factor_blocks(const KernelArgs& a) noexcept {
       dynamics_kernels::aba_factor_coupled_kernel(c);
     else
       dynamics_kernels::aba_factor_kernel(c);
+    // store_inverse_pivot's test (articulated_body.cpp), D > 0 and finite, on every joint: for a
+    // double, 0 < D < inf is the same test (false for NaN).
+    const T zero(0.0), inf(std::numeric_limits<double>::infinity());
+    auto ok = (c.L[0].D > zero) & (c.L[0].D < inf);
+    for (int i = 1; i < a.n; ++i) ok = ok & (c.L[i].D > zero) & (c.L[i].D < inf);
+    bool lane_ok[T::size];
+    ok.store_unaligned(lane_ok);
+    for (std::size_t j = 0; j < T::size; ++j) a.ok[static_cast<std::size_t>(b) * T::size + j] = lane_ok[j];
   }
 }
 

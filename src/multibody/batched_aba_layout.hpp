@@ -46,6 +46,7 @@ struct KernelArgs {
   const signed char* kind;    // n
   const unsigned char* diag;  // n: inertia_about_origin_diagonal
   bool coupled;
+  unsigned char* ok;  // blocks x W: factor's pivot checks per lane (of the active blocks)
 };
 
 struct Kernels {

@@ -1,16 +1,56 @@
-// BatchedPlant (batched_plant.hpp): plant_forward and plant_step for K lanes, the dynamics stage
-// lanes wide, the rest per lane with the scalar path's own functions (dynamics_stage.hpp).
+// BatchedPlant (batched_plant.hpp): plant_forward and plant_step for K lanes. The dynamics stage
+// and the arithmetic around it lanes wide (batched_dynamics.hpp, batched_plant_lanes.hpp) on
+// the lanes' fields kept as rows of W lanes; the actuation, friction and sin/cos per lane with
+// the scalar path's own functions (dynamics_stage.hpp), their inputs and outputs through the rows.
 #include "mrm/plant/batched_plant.hpp"
 
+#include <algorithm>
+#include <cstdlib>
+#include <cstring>
+#include <new>
 #include <stdexcept>
 
 #include "../realtime_violation.hpp"
+#include "batched_plant_lanes.hpp"
 #include "dynamics_stage.hpp"
 #include "internal.hpp"
 
 namespace mrm {
 
+namespace plant_lanes {
+const Kernels* kernels_of_width(int width) noexcept {
+  switch (width) {
+    case 2:
+      return &sse2::kernels;
+    case 4:
+      return &avx2::kernels;
+    case 8:
+      return &avx512::kernels;
+    default:
+      return nullptr;
+  }
+}
+}  // namespace plant_lanes
+
+namespace {
+
+using plant_lanes::Rows;
+
+// Lane l's n values from src into rows (lane l % W of block l / W), and back.
+void put(const Rows& r, int w, int l, int n, const double* src) noexcept {
+  double* p = r.at(l / w, 0) + l % w;
+  for (int i = 0; i < n; ++i) p[static_cast<std::size_t>(i) * r.joint] = src[i];
+}
+void get(const Rows& r, int w, int l, int n, double* dst) noexcept {
+  const double* p = r.at(l / w, 0) + l % w;
+  for (int i = 0; i < n; ++i) dst[i] = p[static_cast<std::size_t>(i) * r.joint];
+}
+
+}  // namespace
+
 bool same_plant_structure(const PlantModel& a, const PlantModel& b) { return same_chain_structure(a.model, b.model); }
+
+void BatchedPlant::Free::operator()(double* p) const noexcept { std::free(p); }
 
 BatchedPlant::BatchedPlant(const std::vector<const PlantModel*>& models, const std::vector<PlantData*>& data)
     : pm_(models), pd_(data) {
@@ -24,32 +64,96 @@ BatchedPlant::BatchedPlant(const std::vector<const PlantModel*>& models, const s
     kappa.push_back(&detail::internal(*data[l]).kappa);
   }
   aba_ = std::make_unique<BatchedAba>(m, arm, kappa);
+  kernels_ = plant_lanes::kernels_of_width(aba_->width());
+  if (kernels_ == nullptr) throw std::logic_error("BatchedPlant: no lane kernels of the dispatched width");
   const auto k = models.size();
-  const int n = models[0]->model.dof();
+  const int n = aba_->dof(), w = aba_->width(), blocks = aba_->blocks();
+  // The plant's own fields: 14 of them, each blocks x n rows of w doubles, 64-byte aligned.
+  constexpr std::size_t fields = 14;
+  const std::size_t field_doubles =
+      static_cast<std::size_t>(blocks) * static_cast<std::size_t>(n) * static_cast<std::size_t>(w);
+  const std::size_t bytes = (fields * field_doubles * sizeof(double) + 63) / 64 * 64;
+  rows_.reset(static_cast<double*>(std::aligned_alloc(64, std::max<std::size_t>(bytes, 64))));
+  if (!rows_) throw std::bad_alloc();
+  std::fill(rows_.get(), rows_.get() + fields * field_doubles, 0.0);
+  args_ = std::make_unique<plant_lanes::Args>();
+  plant_lanes::Args& a = *args_;
+  a.blocks = blocks;
+  a.n = n;
+  std::size_t next = 0;
+  const auto own = [&]() {
+    Rows r{rows_.get() + next * field_doubles, static_cast<std::size_t>(n) * static_cast<std::size_t>(w),
+           static_cast<std::size_t>(w)};
+    ++next;
+    return r;
+  };
+  for (Rows* r : {&a.xq, &a.xdq, &a.sq, &a.sdq, &a.sum_q, &a.sum_dq, &a.last_q, &a.last_dq, &a.tau, &a.d, &a.phi, &a.fr,
+                  &a.gear, &a.rotor})
+    *r = own();
+  const auto of_aba = [&](BatchedAba::Field f) {
+    return Rows{aba_->row(0, 0, f), aba_->block_stride(), aba_->joint_stride()};
+  };
+  a.Q = of_aba(BatchedAba::Field::Q);
+  a.ddq = of_aba(BatchedAba::Field::ddq);
+  a.tau_link = of_aba(BatchedAba::Field::tau_link);
+  for (std::size_t l = 0; l < k; ++l) {
+    const detail::PlantInternal& in = detail::internal(*data[l]);
+    put(a.gear, w, static_cast<int>(l), n, in.gear.data());
+    put(a.rotor, w, static_cast<int>(l), n, in.rotor.data());
+    actuates_later_.push_back(detail::later_stage_actuates(*models[l], *data[l]));
+  }
   live_.assign(k, 0);
   factored_.assign(k, 0);
-  last_q_.assign(k, Eigen::VectorXd::Zero(n));
-  last_dq_.assign(k, Eigen::VectorXd::Zero(n));
-  sq_.assign(k, nullptr);
-  sdq_.assign(k, nullptr);
+  block_active_.assign(static_cast<std::size_t>(blocks), 0);
+  flags_.assign(static_cast<std::size_t>(blocks) * static_cast<std::size_t>(w), 0);
+  a.block_active = block_active_.data();
 }
 
-void BatchedPlant::evaluate(double t, const Eigen::VectorXd* const* q, const Eigen::VectorXd* const* dq,
-                            const Eigen::VectorXd* const* u, bool first_stage, unsigned char* live,
-                            PlantStatus* status) noexcept {
+BatchedPlant::~BatchedPlant() = default;
+
+void BatchedPlant::mark_blocks() noexcept {
+  const int w = aba_->width();
+  std::fill(block_active_.begin(), block_active_.end(), 0);
+  for (int l = 0; l < lanes(); ++l)
+    if (live_[static_cast<std::size_t>(l)]) block_active_[static_cast<std::size_t>(l / w)] = 1;
+}
+
+void BatchedPlant::evaluate(double t, const Eigen::VectorXd* const* u, bool first_stage, PlantStatus* status) noexcept {
   const int K = lanes();
   const int n = aba_->dof();
-  // The actuation per lane (plant_forward's, or a later RK4 stage's when it needs one), and
-  // whether every live lane may reuse the factorization of the last forward() (dynamics_state's
-  // reuse with remember, at the first stage: the same (q, dq) as then, nothing factored since).
-  bool reuse = first_stage;
+  const int w = aba_->width();
+  const plant_lanes::Args& a = *args_;
+  const Rows& qr = first_stage ? a.xq : a.sq;
+  const Rows& dqr = first_stage ? a.xdq : a.sdq;
+  unsigned char* live = live_.data();
+  // The actuation per lane (plant_forward's, or a later RK4 stage's when it needs one: then at
+  // the stage state, which plant_actuate reads from the lane's PlantData), into the rows.
   for (int l = 0; l < K; ++l) {
     if (!live[l]) continue;
-    const PlantModel& pm = *pm_[static_cast<std::size_t>(l)];
-    PlantData& pd = *pd_[static_cast<std::size_t>(l)];
-    if (first_stage || detail::later_stage_actuates(pm, pd)) plant_actuate(pm, pd, t, *q[l], *dq[l], *u[l]);
     const auto ul = static_cast<std::size_t>(l);
-    reuse = reuse && factored_[ul] && *q[l] == last_q_[ul] && *dq[l] == last_dq_[ul];
+    const PlantModel& pm = *pm_[ul];
+    PlantData& pd = *pd_[ul];
+    if (first_stage) {
+      plant_actuate(pm, pd, t, x_[l]->q, x_[l]->dq, *u[l]);
+    } else if (actuates_later_[ul]) {
+      detail::PlantInternal& in = detail::internal(pd);
+      get(a.sq, w, l, n, in.stage.q.data());
+      get(a.sdq, w, l, n, in.stage.dq.data());
+      plant_actuate(pm, pd, t, in.stage.q, in.stage.dq, *u[l]);
+    } else {
+      continue;
+    }
+    put(a.tau, w, l, n, pd.tau.data());
+    put(a.d, w, l, n, pd.d.data());
+    put(a.phi, w, l, n, pd.phi.data());
+  }
+  // Whether every live lane may reuse the factorization of the last forward() (dynamics_state's
+  // reuse with remember, at the first stage: the same (q, dq) as then, nothing factored since).
+  bool reuse = first_stage;
+  for (int l = 0; l < K && reuse; ++l) reuse = !live[l] || factored_[static_cast<std::size_t>(l)];
+  if (reuse) {
+    kernels_->same_state(a, flags_.data());
+    for (int l = 0; l < K && reuse; ++l) reuse = !live[l] || flags_[static_cast<std::size_t>(l)];
   }
   if (!reuse) {
     for (int l = 0; l < K; ++l) {
@@ -57,72 +161,83 @@ void BatchedPlant::evaluate(double t, const Eigen::VectorXd* const* q, const Eig
       const PlantModel& pm = *pm_[static_cast<std::size_t>(l)];
       PlantData& pd = *pd_[static_cast<std::size_t>(l)];
       const detail::PlantInternal& in = detail::internal(pd);
-      const double* dqp = dq[l]->data();
+      const double* dqp = dqr.at(l / w, 0) + l % w;
+      double* frp = a.fr.at(l / w, 0) + l % w;
       double* fr = pd.friction.data();
       for (int i = 0; i < n; ++i) {
         const auto k = static_cast<std::size_t>(i);
-        fr[i] = detail::friction_of(pm.model.modules[k].friction, in.friction_kind[k], dqp[i]);
+        fr[i] = detail::friction_of(pm.model.modules[k].friction, in.friction_kind[k], dqp[k * dqr.joint]);
+        frp[k * a.fr.joint] = fr[i];
       }
-      aba_->set_state(l, q[l]->data(), dq[l]->data());
+    }
+    for (int b = 0; b < aba_->blocks(); ++b) {
+      if (!block_active_[static_cast<std::size_t>(b)]) continue;
+      aba_->set_angles(b, qr.at(b, 0), qr.joint, live);
+      for (int i = 0; i < n; ++i)
+        std::memcpy(aba_->row(b, i, BatchedAba::Field::dq), dqr.at(b, i), static_cast<std::size_t>(w) * sizeof(double));
     }
     aba_->factor(live);
-  }
-  for (int l = 0; l < K; ++l) {
-    if (!live[l]) continue;
-    const auto ul = static_cast<std::size_t>(l);
-    if (!reuse) {
+    for (int l = 0; l < K; ++l) {
+      if (!live[l]) continue;
+      const auto ul = static_cast<std::size_t>(l);
       factored_[ul] = first_stage && aba_->ok(l);
-      if (factored_[ul]) {
-        last_q_[ul] = *q[l];  // no allocation: sized at construction
-        last_dq_[ul] = *dq[l];
+      if (factored_[ul]) {  // this lane only: a masked lane keeps its own
+        double* lq = a.last_q.at(l / w, 0) + l % w;
+        double* ldq = a.last_dq.at(l / w, 0) + l % w;
+        const double* xq = a.xq.at(l / w, 0) + l % w;
+        const double* xdq = a.xdq.at(l / w, 0) + l % w;
+        for (int i = 0; i < n; ++i) {
+          const auto k = static_cast<std::size_t>(i) * a.xq.joint;
+          lq[k] = xq[k];
+          ldq[k] = xdq[k];
+        }
       }
       if (!aba_->ok(l)) {
         status[l] = PlantStatus::singular;
         live[l] = 0;
-        continue;
       }
     }
-    PlantData& pd = *pd_[ul];
-    const detail::PlantInternal& in = detail::internal(pd);
-    for (int i = 0; i < n; ++i) {
-      const double Q = detail::joint_force_of(pd.tau[i], pd.d[i], pd.friction[i], pd.phi[i], in.gear[i], in.rotor[i]);
-      pd.joint_force[i] = Q;
-      aba_->set_joint_force(l, i, Q);
-    }
+    mark_blocks();
   }
+  kernels_->joint_force(a);
+  for (int l = 0; l < K; ++l)
+    if (live[l]) get(a.Q, w, l, n, pd_[static_cast<std::size_t>(l)]->joint_force.data());
   if (mix_a_ >= 0) aba_->swap_lanes_for_tests(mix_a_, mix_b_);
   aba_->solve();
+  kernels_->ddq_finite(a, flags_.data());
+  bool dropped = false;
   for (int l = 0; l < K; ++l) {
     if (!live[l]) continue;
     PlantData& pd = *pd_[static_cast<std::size_t>(l)];
-    bool finite = true;
-    for (int i = 0; i < n; ++i) {
-      const double a = aba_->ddq(l, i);
-      pd.ddq[i] = a;
-      pd.tau_s[i] = aba_->tau_link(l, i);
-      finite = finite && std::isfinite(a);
-    }
-    if (!finite) {
+    get(a.ddq, w, l, n, pd.ddq.data());
+    get(a.tau_link, w, l, n, pd.tau_s.data());
+    if (!flags_[static_cast<std::size_t>(l)]) {
       status[l] = PlantStatus::non_finite;
       live[l] = 0;
+      dropped = true;
     }
   }
+  if (dropped) mark_blocks();
 }
 
 void BatchedPlant::bind_lanes(PlantState* const* x, const unsigned char* active, PlantStatus* status) noexcept {
+  const int n = aba_->dof();
+  const int w = aba_->width();
+  x_ = x;
   for (int l = 0; l < lanes(); ++l) {
-    const auto ul = static_cast<std::size_t>(l);
-    live_[ul] = active[l];
-    if (active[l]) status[l] = PlantStatus::ok;
-    sq_[ul] = active[l] ? &x[l]->q : nullptr;
-    sdq_[ul] = active[l] ? &x[l]->dq : nullptr;
+    live_[static_cast<std::size_t>(l)] = active[l];
+    if (!active[l]) continue;
+    status[l] = PlantStatus::ok;
+    put(args_->xq, w, l, n, x[l]->q.data());
+    put(args_->xdq, w, l, n, x[l]->dq.data());
   }
+  mark_blocks();
 }
 
 void BatchedPlant::forward(double t, PlantState* const* x, const Eigen::VectorXd* const* u, const unsigned char* active,
                            PlantStatus* status) noexcept {
   bind_lanes(x, active, status);
-  evaluate(t, sq_.data(), sdq_.data(), u, true, live_.data(), status);
+  evaluate(t, u, true, status);
 }
 
 void BatchedPlant::step(PlantState* const* x, double t, double h, const Eigen::VectorXd* const* u,
@@ -130,9 +245,10 @@ void BatchedPlant::step(PlantState* const* x, double t, double h, const Eigen::V
   MRM_REALTIME_VIOLATION_FOR_TESTS();
   const int K = lanes();
   const int n = aba_->dof();
+  const int w = aba_->width();
   bind_lanes(x, active, status);
   if (integrator == Integrator::semi_implicit_euler) {  // plant_step's, per lane
-    evaluate(t, sq_.data(), sdq_.data(), u, true, live_.data(), status);
+    evaluate(t, u, true, status);
     for (int l = 0; l < K; ++l) {
       if (!live_[static_cast<std::size_t>(l)]) continue;
       PlantState& xl = *x[l];
@@ -141,33 +257,18 @@ void BatchedPlant::step(PlantState* const* x, double t, double h, const Eigen::V
     }
     return;
   }
+  // Classical RK4 on the rows (plant_step's rk4_accumulate and rk4_finish, lanes wide).
   for (int k = 0; k < 4; ++k) {
-    if (k == 1)
-      for (int l = 0; l < K; ++l) {
-        const auto ul = static_cast<std::size_t>(l);
-        if (!live_[ul]) continue;
-        detail::PlantInternal& in = detail::internal(*pd_[ul]);
-        sq_[ul] = &in.stage.q;
-        sdq_[ul] = &in.stage.dq;
-      }
-    evaluate(t + detail::rk4_stage_c[k] * h, sq_.data(), sdq_.data(), u, k == 0, live_.data(), status);
-    for (int l = 0; l < K; ++l) {
-      const auto ul = static_cast<std::size_t>(l);
-      if (!live_[ul]) continue;
-      PlantData& pd = *pd_[ul];
-      detail::PlantInternal& in = detail::internal(pd);
-      const double* xdq = x[l]->dq.data();
-      detail::rk4_accumulate(k, n, h, x[l]->q.data(), xdq, k == 0 ? xdq : in.stage.dq.data(), pd.ddq.data(),
-                             in.rk4_sum_q.data(), in.rk4_sum_dq.data(), in.stage.q.data(), in.stage.dq.data());
-    }
+    evaluate(t + detail::rk4_stage_c[k] * h, u, k == 0, status);
+    kernels_->rk4_accumulate(*args_, k, k < 3 ? detail::rk4_stage_c[k + 1] * h : 0.0);
   }
+  kernels_->rk4_finish(*args_, h / 6.0, flags_.data());
   for (int l = 0; l < K; ++l) {
     const auto ul = static_cast<std::size_t>(l);
     if (!live_[ul]) continue;
-    detail::PlantInternal& in = detail::internal(*pd_[ul]);
-    PlantState& xl = *x[l];
-    if (!detail::rk4_finish(n, h, xl.q.data(), xl.dq.data(), in.rk4_sum_q.data(), in.rk4_sum_dq.data(), xl))
-      status[l] = PlantStatus::non_finite;
+    get(args_->xq, w, l, n, x[l]->q.data());
+    get(args_->xdq, w, l, n, x[l]->dq.data());
+    if (!flags_[ul]) status[l] = PlantStatus::non_finite;
   }
 }
 

@@ -47,11 +47,35 @@ class BatchedAba {
   int lanes() const noexcept { return lanes_; }
   int dof() const noexcept { return n_; }
 
-  // Inputs of lane l, joint i: q, dq for factor(), Q (link side, N m) for solve().
+  // The lane memory as whole registers, for callers that write and read the fields of all lanes
+  // at once (the batched plant): the lanes are cut into blocks() blocks of width() lanes (lane l
+  // is lane l % width() of block l / width(); the last block's padding lanes are never read), and
+  // field f of joint i of block b is width() contiguous doubles at row(b, i, f), 64-byte aligned.
+  // dq, Q: inputs (as set_state and set_joint_force); ddq, tau_link: solve()'s outputs.
+  enum class Field : unsigned char { dq, Q, ddq, tau_link };
+  int width() const noexcept { return width_; }
+  int blocks() const noexcept { return blocks_; }
+  double* row(int b, int i, Field f) const noexcept {
+    return buf_.get() + static_cast<std::size_t>(b) * block_doubles_ +
+           (link0_ + static_cast<std::size_t>(i) * link_doubles_ + field_off_[static_cast<int>(f)]) *
+               static_cast<std::size_t>(width_);
+  }
+  // Doubles from one block's row of a field to the next block's, and from one joint's row of a field to the next
+  // joint's (row(b, i + 1, f) - row(b, i, f)).
+  std::size_t block_stride() const noexcept { return block_doubles_; }
+  std::size_t joint_stride() const noexcept { return link_doubles_ * static_cast<std::size_t>(width_); }
+  // sin and cos of the joint angles of block b's lanes whose live flag is set (live: lanes()
+  // flags), by the scalar path's function with each lane's cell memo: lane j's q_i is
+  // q[i * q_joint_stride + j].
+  void set_angles(int b, const double* q, std::size_t q_joint_stride, const unsigned char* live) noexcept;
+
+  // Inputs of lane l, joint i: q, dq for factor(), Q (link side, N m) for solve() (one lane and
+  // joint at a time; the batched plant uses row() and set_angles()).
   void set_state(int lane, const double* q, const double* dq) noexcept;
   void set_joint_force(int lane, int i, double Q) noexcept;
   // factor(): aba_factor (or _coupled) on every lane whose active flag is set; ok(l) is its
-  // return value. solve(): aba_solve on the same lanes; ddq and tau_link are its outputs.
+  // return value (its pivot checks: one vector compare per block and joint). solve(): aba_solve on the same lanes; ddq
+  // and tau_link are its outputs.
   void factor(const unsigned char* active) noexcept;
   bool ok(int lane) const noexcept { return ok_[static_cast<std::size_t>(lane)] != 0; }
   void solve() noexcept;
@@ -66,7 +90,8 @@ class BatchedAba {
   double* slot_at(int lane, int i, std::size_t field) const noexcept;
   int lanes_ = 0, n_ = 0, width_ = 0, blocks_ = 0;
   bool coupled_ = false;
-  std::size_t block_doubles_ = 0;
+  std::size_t block_doubles_ = 0, link0_ = 0, link_doubles_ = 0;
+  std::size_t field_off_[4] = {};  // per Field: its place in a link, in registers
   struct Free {
     void operator()(double* p) const noexcept;
   };
@@ -74,7 +99,8 @@ class BatchedAba {
   std::vector<signed char> kind_;
   std::vector<unsigned char> diag_;
   std::vector<DynamicsData::AngleCell> cells_;  // lanes x n
-  std::vector<unsigned char> ok_, block_active_;
+  std::vector<unsigned char> ok_;               // blocks x width (the kernels' pivot checks)
+  std::vector<unsigned char> block_active_;
   const lanes::Kernels* kernels_ = nullptr;  // the dispatch's choice at construction
 };
 

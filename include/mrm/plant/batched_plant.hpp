@@ -1,11 +1,15 @@
 #pragma once
 // K plants of the same chain structure stepped together (docs/performance.md, "Episodes in
 // lockstep"): plant_forward and plant_step for every active lane at once, with the dynamics stage
-// (articulated-body factorization and solve) K lanes wide (mrm/multibody/batched_dynamics.hpp)
-// and, per lane, the actuation chain (saturation at the true limits, every fault type,
-// disturbance and fault expressions: plant_actuate on the lane's own PlantData, its reuse
-// included), friction and the integrator's sums, each the scalar path's own code. Lane l's
-// outputs, state and status are bitwise those of plant_forward / plant_step on lane l alone.
+// (articulated-body factorization and solve) K lanes wide (mrm/multibody/batched_dynamics.hpp),
+// the arithmetic around it lanes wide too (the link-side joint force, the reuse check, RK4's
+// stage sums and final combination, the finite checks: src/plant/batched_plant_lanes.hpp, the
+// scalar path's operations in its order) on the lanes' fields kept as whole registers (one row
+// of W lanes per field and joint), and, per lane, the actuation chain (saturation at the true
+// limits, every fault type, disturbance and fault expressions: plant_actuate on the lane's own
+// PlantData, its reuse included), friction and sin/cos of the joint angles, each the scalar
+// path's own code. Lane l's outputs, state and status are bitwise those of plant_forward /
+// plant_step on lane l alone.
 //
 // After construction nothing allocates, throws, locks or prints.
 #include <Eigen/Core>
@@ -16,6 +20,10 @@
 #include "mrm/plant/plant.hpp"
 
 namespace mrm {
+namespace plant_lanes {
+struct Kernels;
+struct Args;
+}  // namespace plant_lanes
 
 // True when plants a and b can share a batch (same_chain_structure of their models).
 bool same_plant_structure(const PlantModel& a, const PlantModel& b);
@@ -29,6 +37,8 @@ class BatchedPlant {
   BatchedPlant& operator=(const BatchedPlant&) = delete;
 
   int lanes() const noexcept { return static_cast<int>(pm_.size()); }
+
+  ~BatchedPlant();
 
   // plant_forward(pm_l, pd_l, t, x_l.q, x_l.dq, u_l) on every lane l with active[l] set; its
   // status into status[l]. Remembers the (q, dq) it factored per lane for the next step.
@@ -46,19 +56,27 @@ class BatchedPlant {
   }
 
  private:
-  // live_ from active, status ok on the active lanes, and sq_/sdq_ at their (q, dq) (null elsewhere).
+  // live_ from active, status ok on the active lanes, and the active lanes' state into the rows.
   void bind_lanes(PlantState* const* x, const unsigned char* active, PlantStatus* status) noexcept;
-  // One evaluation at each active lane's (t, q_l, dq_l) with u_l: actuate (when act), friction,
-  // factor (unless reuse), solve; status[l] set where it fails, and the lane dropped from live.
-  void evaluate(double t, const Eigen::VectorXd* const* q, const Eigen::VectorXd* const* dq,
-                const Eigen::VectorXd* const* u, bool first_stage, unsigned char* live, PlantStatus* status) noexcept;
+  // block_active_ from live_.
+  void mark_blocks() noexcept;
+  // One evaluation at each live lane's stage state (the step's x at the first stage, RK4's stage
+  // state after it) with u_l: actuate, friction, factor (unless reuse), solve; status[l] set
+  // where it fails, and the lane dropped from live_.
+  void evaluate(double t, const Eigen::VectorXd* const* u, bool first_stage, PlantStatus* status) noexcept;
 
   std::vector<const PlantModel*> pm_;
   std::vector<PlantData*> pd_;
   std::unique_ptr<BatchedAba> aba_;
-  std::vector<unsigned char> live_, factored_;     // per lane
-  std::vector<Eigen::VectorXd> last_q_, last_dq_;  // per lane: the (q, dq) of the last forward()
-  std::vector<const Eigen::VectorXd*> sq_, sdq_;   // per lane: the RK4 stage state (in the lane's PlantData)
+  const plant_lanes::Kernels* kernels_ = nullptr;  // of aba_'s width
+  std::unique_ptr<plant_lanes::Args> args_;        // the rows of every field the kernels use
+  struct Free {
+    void operator()(double* p) const noexcept;
+  };
+  std::unique_ptr<double[], Free> rows_;                         // the plant's own fields (plant_lanes::Args)
+  std::vector<unsigned char> live_, factored_, actuates_later_;  // per lane
+  std::vector<unsigned char> block_active_, flags_;              // per block; per block x width
+  PlantState* const* x_ = nullptr;                               // during forward() and step()
   int mix_a_ = -1, mix_b_ = -1;
 };
 
