@@ -95,10 +95,13 @@ def stages_lockstep(s):
     sb = incl(s, "mrm::lanes::(anonymous namespace)::solve_blocks", prefix=True)
     out = [
         ("ABA kernels, lanes wide", kern),
-        ("sin/cos per lane into the lane layout (BatchedAba::set_state)", incl(s, "mrm::BatchedAba::set_state")),
-        ("lane layout: forces in, accelerations out, pivot checks", fac - fb + sol - sb + incl(s, "mrm::BatchedAba::set_joint_force", "mrm::BatchedAba::ddq", "mrm::BatchedAba::tau_link")),
+        # set_angles since the lane rows (set_state before; both named so that an older build profiles too)
+        ("sin/cos per lane into the lane rows (BatchedAba::set_angles)", incl(s, "mrm::BatchedAba::set_angles", "mrm::BatchedAba::set_state")),
+        # the lanes' state into the rows (bind_lanes) and, before the rows, one slot_at call per field and lane
+        ("lane layout: state in, forces in, accelerations out, pivot checks", fac - fb + sol - sb + incl(s, "mrm::BatchedPlant::bind_lanes", "mrm::BatchedPlant::mark_blocks", "mrm::BatchedAba::set_joint_force", "mrm::BatchedAba::ddq", "mrm::BatchedAba::tau_link")),
         ("actuation per lane (plant_actuate: saturation, faults, disturbance expressions)", incl(s, "mrm::plant_actuate")),
-        ("friction, joint forces, reuse checks, RK4 sums (per lane)", self_(s, "mrm::BatchedPlant::evaluate") + self_(s, "mrm::BatchedPlant::step") + incl(s, *TANH, prefix=True)),
+        # the rows' gathers and scatters around plant_actuate and the solve are inlined into evaluate and step
+        ("friction, joint forces, reuse checks, RK4 sums (friction per lane, the rest lanes wide)", self_(s, "mrm::BatchedPlant::evaluate") + self_(s, "mrm::BatchedPlant::step") + incl(s, *TANH, prefix=True) + incl(s, "mrm::plant_lanes::", prefix=True)),
         ("controllers (DecentralizedController::update)", incl(s, "mrm::DecentralizedController::update")),
         ("sensors (Sensors::measure)", incl(s, "mrm::Sensors::measure")),
         ("reference (Reference::evaluate_at_step)", incl(s, "mrm::Reference::evaluate_at_step")),
@@ -151,6 +154,8 @@ for c in dict.fromkeys(r[0] for r in runs):
     aba_l = sum(ns for n, ns, _ in l_st[:3])
     gain = aba_s / aba_l if aba_l > 0 else float("nan")
     target = s_ns / 3
+    plumbing = l_st[1][1] + l_st[2][1] + l_st[4][1]
+    print(f"  the plant's plumbing around the kernels (sin/cos, layout, friction and the rest): {plumbing:.0f} ns")
     print(f"  the ABA's lane gain: {aba_s:.0f} ns scalar (sin/cos included) / {aba_l:.0f} ns lockstep (kernels, sin/cos, layout) = {gain:.2f}x")
     print(f"  3x episodes/s/core needs a period of {target:.0f} ns (the scalar loop's {s_ns:.0f} / 3); lockstep today {l_ns:.0f} ns ({s_ns / l_ns:.2f}x)")
     per_lane = sorted(l_st[3:], key=lambda x: -x[1])

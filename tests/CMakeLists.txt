@@ -51,6 +51,10 @@ endforeach()
 if(TARGET test_flop_count)
   target_include_directories(test_flop_count PRIVATE ${PROJECT_SOURCE_DIR}/bench ${PROJECT_SOURCE_DIR}/src)
 endif()
+# The batched plant's lane kernels against their scalar counterparts: private headers of src/plant.
+if(TARGET test_lane_kernels)
+  target_include_directories(test_lane_kernels PRIVATE ${PROJECT_SOURCE_DIR}/src)
+endif()
 
 # Loading cost: maps of 200k keys, which the quadratic loaders of the past needed minutes for. The
 # 120 s TIMEOUT is the check (about 6 times what the linear loader needed on a loaded 2-core

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <limits>
+#include <tuple>
 
 #include "mrm/campaign/campaign.hpp"
 #include "mrm/io/campaign_file.hpp"
@@ -144,6 +146,16 @@ PlantModel faulty_plant(const Model& model, int l) {
   return PlantModel{lane_model(model, l), dist, faults};
 }
 
+// The outputs plant_forward and plant_step leave in a PlantData, bitwise the same in both.
+void expect_same_outputs(const PlantData& b, const PlantData& a, const std::string& where) {
+  for (const auto& [name, x, y] :
+       {std::tuple{"friction", &b.friction, &a.friction}, std::tuple{"joint_force", &b.joint_force, &a.joint_force},
+        std::tuple{"ddq", &b.ddq, &a.ddq}, std::tuple{"tau_s", &b.tau_s, &a.tau_s}})
+    for (Eigen::Index i = 0; i < x->size(); ++i)
+      ASSERT_TRUE(same_bits((*x)[i], (*y)[i]))
+          << where << ": " << name << "[" << i << "] " << (*x)[i] << " vs " << (*y)[i];
+}
+
 }  // namespace
 
 TEST(BatchedPlant, EveryLaneStepsBitwiseAsPlantStep) {
@@ -190,9 +202,8 @@ TEST(BatchedPlant, EveryLaneStepsBitwiseAsPlantStep) {
               const auto ul = static_cast<std::size_t>(l);
               const PlantStatus s = plant_forward(*pms[ul], *alone[ul], t, xa[ul].q, xa[ul].dq, u[ul]);
               ASSERT_EQ(st[ul], s);
-              for (int i = 0; i < 3; ++i)
-                ASSERT_TRUE(same_bits(batched[ul]->tau_s[i], alone[ul]->tau_s[i]))
-                    << isa << " K " << K << " lane " << l;
+              expect_same_outputs(*batched[ul], *alone[ul],
+                                  isa + " forward K " + std::to_string(K) + " lane " + std::to_string(l));
               plant_actuate(*pms[ul], *batched[ul], t, xb[ul].q, xb[ul].dq, u[ul], true);
               plant_actuate(*pms[ul], *alone[ul], t, xa[ul].q, xa[ul].dq, u[ul], true);
             }
@@ -201,6 +212,8 @@ TEST(BatchedPlant, EveryLaneStepsBitwiseAsPlantStep) {
               const auto ul = static_cast<std::size_t>(l);
               const PlantStatus s = plant_step(*pms[ul], *alone[ul], xa[ul], t, h, u[ul], integrator);
               ASSERT_EQ(st[ul], s) << isa << " lane " << l << " step " << k;
+              expect_same_outputs(*batched[ul], *alone[ul],
+                                  isa + " step K " + std::to_string(K) + " lane " + std::to_string(l));
               for (int i = 0; i < 3; ++i) {
                 ASSERT_TRUE(same_bits(xb[ul].q[i], xa[ul].q[i])) << isa << " coupling " << coupling << " K " << K
                                                                  << " lane " << l << " step " << k << " joint " << i;
@@ -209,6 +222,96 @@ TEST(BatchedPlant, EveryLaneStepsBitwiseAsPlantStep) {
             }
           }
         }
+  }
+}
+
+TEST(BatchedPlant, LanesThatFailLeaveWhatPlantStepLeaves) {
+  // Lanes that fail, at the first RK4 stage or a later one, singular or not finite, beside lanes
+  // that do not: each lane's status, state and PlantData outputs are plant_forward's and
+  // plant_step's (where the scalar path stops, what it leaves), and a failed lane, masked from
+  // then on, does not disturb the others.
+  IsaGuard guard;
+  const double inf = std::numeric_limits<double>::infinity();
+  const int K = 6;
+  for (const std::string& isa : isas()) {
+    ASSERT_TRUE(force_lane_isa_for_tests(isa.c_str()));
+    for (bool coupling : {false, true})
+      for (Integrator integrator : {Integrator::rk4, Integrator::semi_implicit_euler}) {
+        Model model = test_support::mrm3();
+        model.rotor_coupling = coupling;
+        std::vector<std::unique_ptr<PlantModel>> pms;
+        std::vector<std::unique_ptr<PlantData>> batched, alone;
+        std::vector<PlantState> xb;
+        std::vector<Eigen::VectorXd> u(K, Eigen::Vector3d(0.01, 0.05, -0.02));
+        for (int l = 0; l < K; ++l) {
+          PlantModel pm = faulty_plant(model, l);
+          // Lane 2: a disturbance that turns infinite between a period's first and second stage.
+          if (l == 2) pm.disturbance.torque[1] = "t > 0.0035 ? 1e308 * 10 : 0";
+          pms.push_back(std::make_unique<PlantModel>(pm));
+          batched.push_back(std::make_unique<PlantData>(*pms.back()));
+          alone.push_back(std::make_unique<PlantData>(*pms.back()));
+          xb.push_back({Eigen::Vector3d(0.1 * l, -0.2, 0.3), Eigen::Vector3d(0.0, 0.1 * l, 0.0)});
+        }
+        xb[1].q[1] = std::nan("");  // singular at once
+        xb[3].dq[0] = 1e154;        // velocity products beyond the doubles
+        xb[4].q[2] = 1e300;         // an angle far outside any range (libm directly), finite dynamics
+        xb[5].dq[2] = -inf;
+        std::vector<PlantState> xa = xb;
+        std::vector<const PlantModel*> mp;
+        std::vector<PlantData*> dp;
+        std::vector<PlantState*> xp;
+        std::vector<const Eigen::VectorXd*> up;
+        for (int l = 0; l < K; ++l) {
+          const auto ul = static_cast<std::size_t>(l);
+          mp.push_back(pms[ul].get());
+          dp.push_back(batched[ul].get());
+          xp.push_back(&xb[ul]);
+          up.push_back(&u[ul]);
+        }
+        BatchedPlant plant(mp, dp);
+        std::vector<unsigned char> active(K, 1);
+        std::vector<PlantStatus> st(K);
+        int singular = 0, non_finite = 0, lane2_failed_at = -1;
+        const double h = 1e-3;
+        for (int k = 0; k < 8; ++k) {
+          const double t = k * h;
+          const std::string at = isa + " coupling " + std::to_string(coupling) + " step " + std::to_string(k);
+          plant.forward(t, xp.data(), up.data(), active.data(), st.data());
+          for (int l = 0; l < K; ++l) {
+            const auto ul = static_cast<std::size_t>(l);
+            if (!active[ul]) continue;
+            const PlantStatus s = plant_forward(*pms[ul], *alone[ul], t, xa[ul].q, xa[ul].dq, u[ul]);
+            ASSERT_EQ(st[ul], s) << at << " forward lane " << l;
+            expect_same_outputs(*batched[ul], *alone[ul], at + " forward lane " + std::to_string(l));
+            plant_actuate(*pms[ul], *batched[ul], t, xb[ul].q, xb[ul].dq, u[ul], true);
+            plant_actuate(*pms[ul], *alone[ul], t, xa[ul].q, xa[ul].dq, u[ul], true);
+          }
+          plant.step(xp.data(), t, h, up.data(), integrator, active.data(), st.data());
+          for (int l = 0; l < K; ++l) {
+            const auto ul = static_cast<std::size_t>(l);
+            if (!active[ul]) continue;
+            const PlantStatus s = plant_step(*pms[ul], *alone[ul], xa[ul], t, h, u[ul], integrator);
+            ASSERT_EQ(st[ul], s) << at << " lane " << l;
+            expect_same_outputs(*batched[ul], *alone[ul], at + " lane " + std::to_string(l));
+            for (int i = 0; i < 3; ++i) {
+              ASSERT_TRUE(same_bits(xb[ul].q[i], xa[ul].q[i])) << at << " lane " << l << " joint " << i;
+              ASSERT_TRUE(same_bits(xb[ul].dq[i], xa[ul].dq[i])) << at << " lane " << l << " joint " << i;
+            }
+            if (s != PlantStatus::ok) {
+              active[ul] = 0;  // masked from then on, as the simulator does
+              singular += s == PlantStatus::singular;
+              non_finite += s == PlantStatus::non_finite;
+              if (l == 2) lane2_failed_at = k;
+            }
+          }
+        }
+        EXPECT_GT(singular, 0) << isa;
+        EXPECT_GT(non_finite, 0) << isa;
+        if (integrator == Integrator::rk4) {
+          EXPECT_EQ(lane2_failed_at, 3) << "at its second stage";
+        }
+        EXPECT_TRUE(active[0] && active[4]) << "lanes 0 and 4 step on";
+      }
   }
 }
 

@@ -118,7 +118,8 @@ void BatchedPlant::mark_blocks() noexcept {
     if (live_[static_cast<std::size_t>(l)]) block_active_[static_cast<std::size_t>(l / w)] = 1;
 }
 
-void BatchedPlant::evaluate(double t, const Eigen::VectorXd* const* u, bool first_stage, PlantStatus* status) noexcept {
+void BatchedPlant::evaluate(double t, const Eigen::VectorXd* const* u, bool first_stage, bool last,
+                            PlantStatus* status) noexcept {
   const int K = lanes();
   const int n = aba_->dof();
   const int w = aba_->width();
@@ -163,11 +164,10 @@ void BatchedPlant::evaluate(double t, const Eigen::VectorXd* const* u, bool firs
       const detail::PlantInternal& in = detail::internal(pd);
       const double* dqp = dqr.at(l / w, 0) + l % w;
       double* frp = a.fr.at(l / w, 0) + l % w;
-      double* fr = pd.friction.data();
       for (int i = 0; i < n; ++i) {
         const auto k = static_cast<std::size_t>(i);
-        fr[i] = detail::friction_of(pm.model.modules[k].friction, in.friction_kind[k], dqp[k * dqr.joint]);
-        frp[k * a.fr.joint] = fr[i];
+        frp[k * a.fr.joint] =
+            detail::friction_of(pm.model.modules[k].friction, in.friction_kind[k], dqp[k * dqr.joint]);
       }
     }
     for (int b = 0; b < aba_->blocks(); ++b) {
@@ -193,6 +193,11 @@ void BatchedPlant::evaluate(double t, const Eigen::VectorXd* const* u, bool firs
         }
       }
       if (!aba_->ok(l)) {
+        // As the scalar path stops: its friction is this stage's, its joint force and solve's
+        // outputs the last solved stage's (still in the rows, or already in the PlantData).
+        PlantData& pd = *pd_[ul];
+        if (!first_stage) publish_solve(l, pd);
+        get(a.fr, w, l, n, pd.friction.data());
         status[l] = PlantStatus::singular;
         live[l] = 0;
       }
@@ -200,24 +205,36 @@ void BatchedPlant::evaluate(double t, const Eigen::VectorXd* const* u, bool firs
     mark_blocks();
   }
   kernels_->joint_force(a);
-  for (int l = 0; l < K; ++l)
-    if (live[l]) get(a.Q, w, l, n, pd_[static_cast<std::size_t>(l)]->joint_force.data());
+  // A lane mix-up for tests: the solve gets two lanes' joint forces exchanged; the rows get them
+  // back (each PlantData its own joint force).
   if (mix_a_ >= 0) aba_->swap_lanes_for_tests(mix_a_, mix_b_);
   aba_->solve();
+  if (mix_a_ >= 0) aba_->swap_lanes_for_tests(mix_a_, mix_b_);
   kernels_->ddq_finite(a, flags_.data());
   bool dropped = false;
   for (int l = 0; l < K; ++l) {
     if (!live[l]) continue;
-    PlantData& pd = *pd_[static_cast<std::size_t>(l)];
-    get(a.ddq, w, l, n, pd.ddq.data());
-    get(a.tau_link, w, l, n, pd.tau_s.data());
-    if (!flags_[static_cast<std::size_t>(l)]) {
+    const bool finite = flags_[static_cast<std::size_t>(l)] != 0;
+    if (last || !finite) {  // the PlantData's outputs: the scalar path's of its last stage
+      PlantData& pd = *pd_[static_cast<std::size_t>(l)];
+      publish_solve(l, pd);
+      get(a.fr, w, l, n, pd.friction.data());
+    }
+    if (!finite) {
       status[l] = PlantStatus::non_finite;
       live[l] = 0;
       dropped = true;
     }
   }
   if (dropped) mark_blocks();
+}
+
+void BatchedPlant::publish_solve(int l, PlantData& pd) const noexcept {
+  const int n = aba_->dof();
+  const int w = aba_->width();
+  get(args_->Q, w, l, n, pd.joint_force.data());
+  get(args_->ddq, w, l, n, pd.ddq.data());
+  get(args_->tau_link, w, l, n, pd.tau_s.data());
 }
 
 void BatchedPlant::bind_lanes(PlantState* const* x, const unsigned char* active, PlantStatus* status) noexcept {
@@ -237,7 +254,7 @@ void BatchedPlant::bind_lanes(PlantState* const* x, const unsigned char* active,
 void BatchedPlant::forward(double t, PlantState* const* x, const Eigen::VectorXd* const* u, const unsigned char* active,
                            PlantStatus* status) noexcept {
   bind_lanes(x, active, status);
-  evaluate(t, u, true, status);
+  evaluate(t, u, true, true, status);
 }
 
 void BatchedPlant::step(PlantState* const* x, double t, double h, const Eigen::VectorXd* const* u,
@@ -248,7 +265,7 @@ void BatchedPlant::step(PlantState* const* x, double t, double h, const Eigen::V
   const int w = aba_->width();
   bind_lanes(x, active, status);
   if (integrator == Integrator::semi_implicit_euler) {  // plant_step's, per lane
-    evaluate(t, u, true, status);
+    evaluate(t, u, true, true, status);
     for (int l = 0; l < K; ++l) {
       if (!live_[static_cast<std::size_t>(l)]) continue;
       PlantState& xl = *x[l];
@@ -259,7 +276,7 @@ void BatchedPlant::step(PlantState* const* x, double t, double h, const Eigen::V
   }
   // Classical RK4 on the rows (plant_step's rk4_accumulate and rk4_finish, lanes wide).
   for (int k = 0; k < 4; ++k) {
-    evaluate(t + detail::rk4_stage_c[k] * h, u, k == 0, status);
+    evaluate(t + detail::rk4_stage_c[k] * h, u, k == 0, k == 3, status);
     kernels_->rk4_accumulate(*args_, k, k < 3 ? detail::rk4_stage_c[k + 1] * h : 0.0);
   }
   kernels_->rk4_finish(*args_, h / 6.0, flags_.data());

@@ -62,8 +62,12 @@ class BatchedPlant {
   void mark_blocks() noexcept;
   // One evaluation at each live lane's stage state (the step's x at the first stage, RK4's stage
   // state after it) with u_l: actuate, friction, factor (unless reuse), solve; status[l] set
-  // where it fails, and the lane dropped from live_.
-  void evaluate(double t, const Eigen::VectorXd* const* u, bool first_stage, PlantStatus* status) noexcept;
+  // where it fails, and the lane dropped from live_. The outputs (friction, joint_force, ddq,
+  // tau_s) go into a lane's PlantData where the scalar path would leave them: at the call's last
+  // evaluation (last) and where the lane fails; the stages between stay in the rows.
+  void evaluate(double t, const Eigen::VectorXd* const* u, bool first_stage, bool last, PlantStatus* status) noexcept;
+  // Lane l's joint force and solve outputs from the rows into pd.
+  void publish_solve(int l, PlantData& pd) const noexcept;
 
   std::vector<const PlantModel*> pm_;
   std::vector<PlantData*> pd_;
