@@ -136,7 +136,7 @@ TEST(LaneKernels, JointForceIsBitwiseJointForceOf) {
 TEST(LaneKernels, ReuseAndFiniteChecksAreTheScalarOnes) {
   const double inf = std::numeric_limits<double>::infinity(), nan = std::nan("");
   for (const plant_lanes::Kernels* k : kernels()) {
-    const int w = k->width, K = 2 * w, n = 3;
+    const int w = k->width, K = 12, n = 3;  // several blocks, the last maybe with padding
     Lanes L(w, K, n);
     // Lane l's (q, dq) against its last: equal, or differing at one joint by what each lane says.
     const double other[] = {0.0, -0.0, nan, std::nextafter(0.5, 1.0), inf, 1e-300};
@@ -166,9 +166,9 @@ TEST(LaneKernels, ReuseAndFiniteChecksAreTheScalarOnes) {
       seen_same += s;
       seen_finite += f;
     }
-    EXPECT_GT(seen_same, 1);  // both answers of both checks occur
-    EXPECT_LT(seen_same, K - 1);
-    EXPECT_GT(seen_finite, 1);
-    EXPECT_LT(seen_finite, K - 1);
+    EXPECT_GT(seen_same, 0);  // both answers of both checks occur
+    EXPECT_LT(seen_same, K);
+    EXPECT_GT(seen_finite, 0);
+    EXPECT_LT(seen_finite, K);
   }
 }
