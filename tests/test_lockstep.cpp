@@ -315,6 +315,51 @@ TEST(BatchedPlant, LanesThatFailLeaveWhatPlantStepLeaves) {
   }
 }
 
+TEST(BatchedPlant, ASingularLaterStageLeavesWhatPlantStepLeaves) {
+  // A lane whose RK4 stage state stops being finite after the first stage: no gravity, a tiny
+  // velocity, and a huge step (h = 1e300), so that the second stage's velocity is large but its
+  // accelerations finite, and the third stage's angle overflows (sin of inf: a singular pivot).
+  // plant_step stops there with that stage's friction and the second stage's joint force and
+  // solve outputs in the PlantData; the batched plant must leave the same.
+  IsaGuard guard;
+  for (const std::string& isa : isas()) {
+    ASSERT_TRUE(force_lane_isa_for_tests(isa.c_str()));
+    for (bool coupling : {false, true}) {
+      Model model = test_support::mrm3();
+      model.rotor_coupling = coupling;
+      model.gravity.setZero();
+      const PlantModel pm{model, {}, {}};
+      PlantData b0(pm), b1(pm), a0(pm), a1(pm);
+      PlantState x0{Eigen::Vector3d(0.1, -0.2, 0.3), Eigen::Vector3d::Zero()};
+      PlantState x1{Eigen::Vector3d(0.3, 0.2, -0.1), Eigen::Vector3d(1e-200, 0.0, 0.0)};
+      PlantState y0 = x0, y1 = x1;
+      const Eigen::VectorXd u0 = Eigen::Vector3d(0.01, 0.0, 0.0), u1 = Eigen::Vector3d::Zero();
+      BatchedPlant plant({&pm, &pm}, {&b0, &b1});
+      PlantState* xp[2] = {&x0, &x1};
+      const Eigen::VectorXd* up[2] = {&u0, &u1};
+      const unsigned char active[2] = {1, 1};
+      PlantStatus st[2];
+      const double h = 1e300;
+      plant.forward(0.0, xp, up, active, st);
+      ASSERT_EQ(plant_forward(pm, a0, 0.0, y0.q, y0.dq, u0), st[0]);
+      ASSERT_EQ(plant_forward(pm, a1, 0.0, y1.q, y1.dq, u1), st[1]);
+      const double first_friction = a1.friction[0];  // the first stage's (the same state)
+      plant.step(xp, 0.0, h, up, Integrator::rk4, active, st);
+      EXPECT_EQ(plant_step(pm, a0, y0, 0.0, h, u0, Integrator::rk4), st[0]);
+      const PlantStatus s1 = plant_step(pm, a1, y1, 0.0, h, u1, Integrator::rk4);
+      ASSERT_EQ(s1, PlantStatus::singular) << "the case this test is for";
+      EXPECT_EQ(st[1], s1);
+      EXPECT_NE(a1.friction[0], first_friction) << "it stopped at a later stage";
+      expect_same_outputs(b0, a0, isa + " lane 0");
+      expect_same_outputs(b1, a1, isa + " lane 1");
+      for (int i = 0; i < 3; ++i) {
+        EXPECT_TRUE(same_bits(x0.q[i], y0.q[i]) && same_bits(x0.dq[i], y0.dq[i])) << isa << " lane 0 joint " << i;
+        EXPECT_TRUE(same_bits(x1.q[i], y1.q[i]) && same_bits(x1.dq[i], y1.dq[i])) << isa << " lane 1 joint " << i;
+      }
+    }
+  }
+}
+
 namespace {
 
 // The acceptance base scenario shortened to 0.15 s, and a campaign on it with faults drawn per
