@@ -36,13 +36,16 @@ namespace {
 
 using plant_lanes::Rows;
 
-// Lane l's n values from src into rows (lane l % W of block l / W), and back.
-void put(const Rows& r, int w, int l, int n, const double* src) noexcept {
-  double* p = r.at(l / w, 0) + l % w;
+// Lane l's place at joint 0 in rows of W = 2^shift lanes: lane l % W of block l / W.
+double* lane0(const Rows& r, int shift, int l) noexcept { return r.at(l >> shift, 0) + (l & ((1 << shift) - 1)); }
+
+// Lane l's n values from src into rows, and back.
+void put(const Rows& r, int shift, int l, int n, const double* src) noexcept {
+  double* p = lane0(r, shift, l);
   for (int i = 0; i < n; ++i) p[static_cast<std::size_t>(i) * r.joint] = src[i];
 }
-void get(const Rows& r, int w, int l, int n, double* dst) noexcept {
-  const double* p = r.at(l / w, 0) + l % w;
+void get(const Rows& r, int shift, int l, int n, double* dst) noexcept {
+  const double* p = lane0(r, shift, l);
   for (int i = 0; i < n; ++i) dst[i] = p[static_cast<std::size_t>(i) * r.joint];
 }
 
@@ -68,6 +71,7 @@ BatchedPlant::BatchedPlant(const std::vector<const PlantModel*>& models, const s
   if (kernels_ == nullptr) throw std::logic_error("BatchedPlant: no lane kernels of the dispatched width");
   const auto k = models.size();
   const int n = aba_->dof(), w = aba_->width(), blocks = aba_->blocks();
+  shift_ = w == 2 ? 1 : w == 4 ? 2 : 3;  // kernels_of_width: 2, 4 or 8
   // The plant's own fields: 14 of them, each blocks x n rows of w doubles, 64-byte aligned.
   constexpr std::size_t fields = 14;
   const std::size_t field_doubles =
@@ -98,8 +102,8 @@ BatchedPlant::BatchedPlant(const std::vector<const PlantModel*>& models, const s
   a.tau_link = of_aba(BatchedAba::Field::tau_link);
   for (std::size_t l = 0; l < k; ++l) {
     const detail::PlantInternal& in = detail::internal(*data[l]);
-    put(a.gear, w, static_cast<int>(l), n, in.gear.data());
-    put(a.rotor, w, static_cast<int>(l), n, in.rotor.data());
+    put(a.gear, shift_, static_cast<int>(l), n, in.gear.data());
+    put(a.rotor, shift_, static_cast<int>(l), n, in.rotor.data());
     actuates_later_.push_back(detail::later_stage_actuates(*models[l], *data[l]));
   }
   live_.assign(k, 0);
@@ -112,17 +116,16 @@ BatchedPlant::BatchedPlant(const std::vector<const PlantModel*>& models, const s
 BatchedPlant::~BatchedPlant() = default;
 
 void BatchedPlant::mark_blocks() noexcept {
-  const int w = aba_->width();
   std::fill(block_active_.begin(), block_active_.end(), 0);
   for (int l = 0; l < lanes(); ++l)
-    if (live_[static_cast<std::size_t>(l)]) block_active_[static_cast<std::size_t>(l / w)] = 1;
+    if (live_[static_cast<std::size_t>(l)]) block_active_[static_cast<std::size_t>(l >> shift_)] = 1;
 }
 
 void BatchedPlant::evaluate(double t, const Eigen::VectorXd* const* u, bool first_stage, bool last,
                             PlantStatus* status) noexcept {
   const int K = lanes();
   const int n = aba_->dof();
-  const int w = aba_->width();
+  const int ws = shift_;
   const plant_lanes::Args& a = *args_;
   const Rows& qr = first_stage ? a.xq : a.sq;
   const Rows& dqr = first_stage ? a.xdq : a.sdq;
@@ -138,15 +141,15 @@ void BatchedPlant::evaluate(double t, const Eigen::VectorXd* const* u, bool firs
       plant_actuate(pm, pd, t, x_[l]->q, x_[l]->dq, *u[l]);
     } else if (actuates_later_[ul]) {
       detail::PlantInternal& in = detail::internal(pd);
-      get(a.sq, w, l, n, in.stage.q.data());
-      get(a.sdq, w, l, n, in.stage.dq.data());
+      get(a.sq, ws, l, n, in.stage.q.data());
+      get(a.sdq, ws, l, n, in.stage.dq.data());
       plant_actuate(pm, pd, t, in.stage.q, in.stage.dq, *u[l]);
     } else {
       continue;
     }
-    put(a.tau, w, l, n, pd.tau.data());
-    put(a.d, w, l, n, pd.d.data());
-    put(a.phi, w, l, n, pd.phi.data());
+    put(a.tau, ws, l, n, pd.tau.data());
+    put(a.d, ws, l, n, pd.d.data());
+    put(a.phi, ws, l, n, pd.phi.data());
   }
   // Whether every live lane may reuse the factorization of the last forward() (dynamics_state's
   // reuse with remember, at the first stage: the same (q, dq) as then, nothing factored since).
@@ -162,8 +165,8 @@ void BatchedPlant::evaluate(double t, const Eigen::VectorXd* const* u, bool firs
       const PlantModel& pm = *pm_[static_cast<std::size_t>(l)];
       PlantData& pd = *pd_[static_cast<std::size_t>(l)];
       const detail::PlantInternal& in = detail::internal(pd);
-      const double* dqp = dqr.at(l / w, 0) + l % w;
-      double* frp = a.fr.at(l / w, 0) + l % w;
+      const double* dqp = lane0(dqr, ws, l);
+      double* frp = lane0(a.fr, ws, l);
       for (int i = 0; i < n; ++i) {
         const auto k = static_cast<std::size_t>(i);
         frp[k * a.fr.joint] =
@@ -174,7 +177,7 @@ void BatchedPlant::evaluate(double t, const Eigen::VectorXd* const* u, bool firs
       if (!block_active_[static_cast<std::size_t>(b)]) continue;
       aba_->set_angles(b, qr.at(b, 0), qr.joint, live);
       for (int i = 0; i < n; ++i)
-        std::memcpy(aba_->row(b, i, BatchedAba::Field::dq), dqr.at(b, i), static_cast<std::size_t>(w) * sizeof(double));
+        std::memcpy(aba_->row(b, i, BatchedAba::Field::dq), dqr.at(b, i), dqr.joint * sizeof(double));  // W doubles
     }
     aba_->factor(live);
     for (int l = 0; l < K; ++l) {
@@ -182,10 +185,10 @@ void BatchedPlant::evaluate(double t, const Eigen::VectorXd* const* u, bool firs
       const auto ul = static_cast<std::size_t>(l);
       factored_[ul] = first_stage && aba_->ok(l);
       if (factored_[ul]) {  // this lane only: a masked lane keeps its own
-        double* lq = a.last_q.at(l / w, 0) + l % w;
-        double* ldq = a.last_dq.at(l / w, 0) + l % w;
-        const double* xq = a.xq.at(l / w, 0) + l % w;
-        const double* xdq = a.xdq.at(l / w, 0) + l % w;
+        double* lq = lane0(a.last_q, ws, l);
+        double* ldq = lane0(a.last_dq, ws, l);
+        const double* xq = lane0(a.xq, ws, l);
+        const double* xdq = lane0(a.xdq, ws, l);
         for (int i = 0; i < n; ++i) {
           const auto k = static_cast<std::size_t>(i) * a.xq.joint;
           lq[k] = xq[k];
@@ -197,7 +200,7 @@ void BatchedPlant::evaluate(double t, const Eigen::VectorXd* const* u, bool firs
         // outputs the last solved stage's (still in the rows, or already in the PlantData).
         PlantData& pd = *pd_[ul];
         if (!first_stage) publish_solve(l, pd);
-        get(a.fr, w, l, n, pd.friction.data());
+        get(a.fr, ws, l, n, pd.friction.data());
         status[l] = PlantStatus::singular;
         live[l] = 0;
       }
@@ -218,7 +221,7 @@ void BatchedPlant::evaluate(double t, const Eigen::VectorXd* const* u, bool firs
     if (last || !finite) {  // the PlantData's outputs: the scalar path's of its last stage
       PlantData& pd = *pd_[static_cast<std::size_t>(l)];
       publish_solve(l, pd);
-      get(a.fr, w, l, n, pd.friction.data());
+      get(a.fr, ws, l, n, pd.friction.data());
     }
     if (!finite) {
       status[l] = PlantStatus::non_finite;
@@ -231,22 +234,22 @@ void BatchedPlant::evaluate(double t, const Eigen::VectorXd* const* u, bool firs
 
 void BatchedPlant::publish_solve(int l, PlantData& pd) const noexcept {
   const int n = aba_->dof();
-  const int w = aba_->width();
-  get(args_->Q, w, l, n, pd.joint_force.data());
-  get(args_->ddq, w, l, n, pd.ddq.data());
-  get(args_->tau_link, w, l, n, pd.tau_s.data());
+  const int ws = shift_;
+  get(args_->Q, ws, l, n, pd.joint_force.data());
+  get(args_->ddq, ws, l, n, pd.ddq.data());
+  get(args_->tau_link, ws, l, n, pd.tau_s.data());
 }
 
 void BatchedPlant::bind_lanes(PlantState* const* x, const unsigned char* active, PlantStatus* status) noexcept {
   const int n = aba_->dof();
-  const int w = aba_->width();
+  const int ws = shift_;
   x_ = x;
   for (int l = 0; l < lanes(); ++l) {
     live_[static_cast<std::size_t>(l)] = active[l];
     if (!active[l]) continue;
     status[l] = PlantStatus::ok;
-    put(args_->xq, w, l, n, x[l]->q.data());
-    put(args_->xdq, w, l, n, x[l]->dq.data());
+    put(args_->xq, ws, l, n, x[l]->q.data());
+    put(args_->xdq, ws, l, n, x[l]->dq.data());
   }
   mark_blocks();
 }
@@ -262,7 +265,7 @@ void BatchedPlant::step(PlantState* const* x, double t, double h, const Eigen::V
   MRM_REALTIME_VIOLATION_FOR_TESTS();
   const int K = lanes();
   const int n = aba_->dof();
-  const int w = aba_->width();
+  const int ws = shift_;
   bind_lanes(x, active, status);
   if (integrator == Integrator::semi_implicit_euler) {  // plant_step's, per lane
     evaluate(t, u, true, true, status);
@@ -283,8 +286,8 @@ void BatchedPlant::step(PlantState* const* x, double t, double h, const Eigen::V
   for (int l = 0; l < K; ++l) {
     const auto ul = static_cast<std::size_t>(l);
     if (!live_[ul]) continue;
-    get(args_->xq, w, l, n, x[l]->q.data());
-    get(args_->xdq, w, l, n, x[l]->dq.data());
+    get(args_->xq, ws, l, n, x[l]->q.data());
+    get(args_->xdq, ws, l, n, x[l]->dq.data());
     if (!flags_[ul]) status[l] = PlantStatus::non_finite;
   }
 }

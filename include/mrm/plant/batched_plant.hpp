@@ -73,6 +73,7 @@ class BatchedPlant {
   std::vector<PlantData*> pd_;
   std::unique_ptr<BatchedAba> aba_;
   const plant_lanes::Kernels* kernels_ = nullptr;  // of aba_'s width
+  int shift_ = 0;                                  // log2 of the width
   std::unique_ptr<plant_lanes::Args> args_;        // the rows of every field the kernels use
   struct Free {
     void operator()(double* p) const noexcept;
