@@ -181,10 +181,15 @@ void BatchedPlant::evaluate(double t, const Eigen::VectorXd* const* u, bool firs
     }
     aba_->factor(live);
     for (int l = 0; l < K; ++l) {
-      if (!live[l]) continue;
       const auto ul = static_cast<std::size_t>(l);
+      if (!live[l]) {
+        // A masked lane's block may not be solved with the factorization it keeps: should it
+        // come back, it factors anew (the same bits).
+        factored_[ul] = 0;
+        continue;
+      }
       factored_[ul] = first_stage && aba_->ok(l);
-      if (factored_[ul]) {  // this lane only: a masked lane keeps its own
+      if (factored_[ul]) {  // this lane's own only
         double* lq = lane0(a.last_q, ws, l);
         double* ldq = lane0(a.last_dq, ws, l);
         const double* xq = lane0(a.xq, ws, l);
