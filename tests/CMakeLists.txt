@@ -10,7 +10,7 @@ set(MRM_TEST_ENV MRM_SOURCE_DIR=${PROJECT_SOURCE_DIR})
 # reproduce's, campaign's and tune's pools). Under ThreadSanitizer (MRM_SANITIZE=thread) only
 # these are built: the others run no second thread.
 set(MRM_THREADED_TESTS test_trajectory_writer test_parallel_episodes test_simulate test_study test_study_file
-                       test_campaign test_campaign_cli test_tuning)
+                       test_campaign test_campaign_cli test_tuning test_math_memo)
 set(MRM_ONLY_THREADED_TESTS OFF)
 if(MRM_SANITIZE MATCHES "thread")
   set(MRM_ONLY_THREADED_TESTS ON)
@@ -50,6 +50,30 @@ endforeach()
 # headers they instantiate (the kernels' templates, PlantInternal).
 if(TARGET test_flop_count)
   target_include_directories(test_flop_count PRIVATE ${PROJECT_SOURCE_DIR}/bench ${PROJECT_SOURCE_DIR}/src)
+endif()
+
+# The expressions' math memo: its tests read the library's private header (src/plant/math_memo.hpp),
+# and the real-time one dlopens the memo built into a shared object, with the library's TLS model
+# (initial-exec) and, as the control, the default one (whose first access on a thread allocates).
+if(TARGET test_math_memo)
+  target_include_directories(test_math_memo PRIVATE ${PROJECT_SOURCE_DIR}/src)
+endif()
+if(TARGET test_math_memo_realtime)
+  foreach(model initial-exec global-dynamic)
+    string(REPLACE "-" "_" suffix ${model})
+    set(module test_math_memo_module_${suffix})
+    add_library(${module} MODULE math_memo_module.cpp ${PROJECT_SOURCE_DIR}/src/plant/math_memo.cpp)
+    target_include_directories(${module} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+    target_compile_definitions(${module} PRIVATE "MRM_MATH_MEMO_TLS_MODEL=\"${model}\"")
+    if(MRM_TEST_INJECT_ALLOC)
+      target_compile_definitions(${module} PRIVATE MRM_TEST_INJECT_ALLOC)
+    endif()
+    # Beside the test executable, where it looks for them.
+    set_target_properties(${module} PROPERTIES CXX_VISIBILITY_PRESET hidden PREFIX ""
+                          LIBRARY_OUTPUT_DIRECTORY $<TARGET_FILE_DIR:test_math_memo_realtime>)
+    target_link_libraries(${module} PRIVATE Eigen3::Eigen mrm_warnings)
+    add_dependencies(test_math_memo_realtime ${module})
+  endforeach()
 endif()
 
 # Loading cost: maps of 200k keys, which the quadratic loaders of the past needed minutes for. The

@@ -11,16 +11,43 @@
 #include <string_view>
 #include <vector>
 
+#include "math_memo.hpp"
 #include "mrm/core/input_error.hpp"
 #include "mrm/core/words.hpp"
 
 namespace mrm {
 
+namespace detail {
+void define_math_memo_functions(mu::Parser& parser) {
+  // DefineFun on a defined name replaces its callback (muParser's AddCallback assigns into the
+  // function map; the name is no operator's, so no conflict is raised). The default allow-
+  // optimisation flag, as for the built-ins: a call with constant arguments is still folded.
+  parser.DefineFun("sin", &math_memo<MathFunction::sin>);
+  parser.DefineFun("cos", &math_memo<MathFunction::cos>);
+  parser.DefineFun("tan", &math_memo<MathFunction::tan>);
+  parser.DefineFun("asin", &math_memo<MathFunction::asin>);
+  parser.DefineFun("acos", &math_memo<MathFunction::acos>);
+  parser.DefineFun("atan", &math_memo<MathFunction::atan>);
+  parser.DefineFun("sinh", &math_memo<MathFunction::sinh>);
+  parser.DefineFun("cosh", &math_memo<MathFunction::cosh>);
+  parser.DefineFun("tanh", &math_memo<MathFunction::tanh>);
+  parser.DefineFun("exp", &math_memo<MathFunction::exp>);
+  parser.DefineFun("log", &math_memo<MathFunction::log>);
+  parser.DefineFun("ln", &math_memo<MathFunction::log>);
+  parser.DefineFun("log10", &math_memo<MathFunction::log10>);
+}
+}  // namespace detail
+
 namespace {
-// A parser with muParser's functions, operators and constants defined: each Expression's parser is
-// a copy of it (copying its tables costs less than defining them again).
+// A parser with muParser's functions, operators and constants defined, its pure one-argument
+// functions through the thread's math memo (math_memo.hpp): each Expression's parser is a copy of
+// it (copying its tables costs less than defining them again).
 const mu::Parser& prototype_parser() {
-  static const mu::Parser prototype;
+  static const mu::Parser prototype = [] {
+    mu::Parser p;
+    detail::define_math_memo_functions(p);
+    return p;
+  }();
   return prototype;
 }
 }  // namespace
