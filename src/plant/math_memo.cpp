@@ -93,18 +93,32 @@ double math_direct(MathFunction f, double x) noexcept {
   return std::nan("");
 }
 
+namespace {
+// A miss: computes and stores. Out of line, so that a hit saves no registers.
 template <MathFunction F>
-double math_memo(double x) noexcept {
-  const std::uint64_t bits = bits_of(x);
-  MathMemoTable& m = tl_memo;
-  const unsigned i = slot(F, bits);
-  if (m.function[i] == F && m.argument[i] == bits) return m.value[i];
+[[gnu::noinline]] double fill(double x, std::uint64_t bits, unsigned i) noexcept {
   MRM_REALTIME_VIOLATION_FOR_TESTS();
+  MathMemoTable& m = tl_memo;
   const double v = direct<F>(x);
   m.argument[i] = bits;
   m.value[i] = v;
   m.function[i] = F;
   return v;
+}
+
+}  // namespace
+
+template <MathFunction F>
+double math_memo(double x) noexcept {
+  const std::uint64_t bits = bits_of(x);
+  const MathMemoTable& m = tl_memo;
+  const unsigned i = slot(F, bits);
+  // One branch on both keys (not two): whether an entry of another function or another argument
+  // is in the way varies from call to call, and a branch on that would be mispredicted often.
+  const std::uint64_t differs =
+      (m.argument[i] ^ bits) | (static_cast<std::uint64_t>(m.function[i]) ^ static_cast<std::uint64_t>(F));
+  if (differs == 0) return m.value[i];
+  return fill<F>(x, bits, i);
 }
 
 template double math_memo<MathFunction::sin>(double) noexcept;
