@@ -375,3 +375,142 @@ TEST(Lockstep, BatchSizeBalancesTheWorkers) {
   EXPECT_EQ(lockstep_batch_size(0, 2, 8), 1);
   EXPECT_EQ(lockstep_batch_size(5, 0, 8), 8);  // no workers counts as one: one batch of all 5
 }
+
+namespace {
+
+// Every field of a summary, bitwise (the rows of episodes.csv come from these).
+void expect_same_summary(const RunSummary& a, const RunSummary& b, const std::string& what) {
+  EXPECT_EQ(a.steps, b.steps) << what;
+  EXPECT_EQ(a.diverged, b.diverged) << what;
+  EXPECT_TRUE(same_bits(a.diverged_at, b.diverged_at)) << what;
+  EXPECT_EQ(a.diverged_cause, b.diverged_cause) << what;
+  EXPECT_EQ(a.diverged_joint, b.diverged_joint) << what;
+  EXPECT_TRUE(same_bits(a.rmse_total, b.rmse_total)) << what;
+  ASSERT_EQ(a.joints.size(), b.joints.size()) << what;
+  for (std::size_t i = 0; i < a.joints.size(); ++i) {
+    const JointStats &x = a.joints[i], &y = b.joints[i];
+    for (auto [u, v] : {std::pair{x.rmse, y.rmse},
+                        {x.max_abs_error, y.max_abs_error},
+                        {x.max_abs_tau, y.max_abs_tau},
+                        {x.control_effort, y.control_effort},
+                        {x.u_total_variation, y.u_total_variation},
+                        {x.saturated_fraction, y.saturated_fraction},
+                        {x.rmse_after_fault, y.rmse_after_fault},
+                        {x.peak_error_after_fault, y.peak_error_after_fault},
+                        {x.recovery_time, y.recovery_time}})
+      EXPECT_TRUE(same_bits(u, v)) << what << " joint " << i << ": " << u << " vs " << v;
+  }
+}
+
+// A campaign whose reference reads a swept parameter W (joint 1's frequency), on a base whose
+// disturbance reads A (drawn per episode, not read by the reference): lanes share the reference
+// only when they have the same W.
+CampaignSpec swept_reference_campaign(const TempDir& dir) {
+  dir.write_short_campaign_base("0.1");
+  std::string base = test_support::read_file((dir.path() / "base.yaml").string());
+  const std::string from = "0.6*sin(1.5*t)", to = "0.6*sin(W*t)";
+  const std::size_t at = base.find(from);
+  EXPECT_NE(at, std::string::npos);
+  base.replace(at, from.size(), to);
+  const std::string params = "parameters: { A: 0.3, B: 0.2 }";
+  const std::size_t pat = base.find(params);
+  EXPECT_NE(pat, std::string::npos);
+  base.replace(pat, params.size(), "parameters: { A: 0.3, B: 0.2, W: 1.5 }");
+  dir.write("base.yaml", base);
+  return load_campaign_file(dir.write("c.yaml",
+                                      "base: base.yaml\n"
+                                      "controllers: [pid_smc]\n"
+                                      "episodes: 3\n"
+                                      "seed: 11\n"
+                                      "grid:\n"
+                                      "  parameters.W: [1.5, 4.0]\n"
+                                      "vary:\n"
+                                      "  parameters.A: { uniform: [0.1, 0.4] }\n"
+                                      "  faults[0].at: { uniform: [0.02, 0.08] }\n"
+                                      "  faults[0].fraction: { uniform: [0.0, 0.9] }\n"));
+}
+
+}  // namespace
+
+TEST(Lockstep, LanesShareTheReferenceOnlyWhenItsValuesAreTheSame) {
+  TempDir dir("lockstep");
+  const CampaignSpec spec = swept_reference_campaign(dir);
+  ASSERT_EQ(spec.episode_count(), 6);
+  std::vector<std::unique_ptr<Simulator>> sims, alone;
+  std::vector<Simulator*> ptrs;
+  for (long e = 0; e < 6; ++e) {
+    sims.push_back(make_simulator(episode_scenario(spec, e, 0)));
+    alone.push_back(make_simulator(episode_scenario(spec, e, 0)));
+    ptrs.push_back(sims.back().get());
+  }
+  // Two values of W: two classes, though A differs in every lane.
+  EXPECT_EQ(Lockstep(ptrs).reference_classes(), 2);
+  std::vector<RunSummary> expected;
+  for (auto& s : alone) expected.push_back(s->run());
+  const std::vector<RunSummary> got = Lockstep(ptrs).run();
+  for (std::size_t l = 0; l < 6; ++l) expect_same_summary(got[l], expected[l], "lane " + std::to_string(l));
+  // The campaign's rows at every batch size, in another order too.
+  std::vector<EpisodeRow> alone_rows;
+  for (long e = 0; e < 6; ++e)
+    for (auto& r : run_episode(spec, e)) alone_rows.push_back(std::move(r));
+  for (int K : {2, 3, 6}) {
+    std::vector<EpisodeRow> rows;
+    for (auto& ep : run_episode_batch(spec, {0, 1, 2, 3, 4, 5}, K))
+      for (auto& r : ep) rows.push_back(std::move(r));
+    EXPECT_EQ(csv_of(spec, rows), csv_of(spec, alone_rows)) << "lanes " << K;
+  }
+  // A deliberately wrong sharing (every lane takes lane 0's reference) is seen: the lanes of the
+  // other W get other summaries, the lanes of lane 0's W the same.
+  Lockstep wrong(ptrs);
+  wrong.share_references_regardless_for_tests();
+  EXPECT_EQ(wrong.reference_classes(), 1);
+  const std::vector<RunSummary> bad = wrong.run();
+  const auto w_of = [](const Simulator& s) {
+    for (const NamedConstant& c : s.scenario().parameters)
+      if (c.name == "W") return c.value;
+    ADD_FAILURE() << "no W";
+    return 0.0;
+  };
+  int other_w = 0;
+  for (std::size_t l = 0; l < 6; ++l) {
+    const bool same_w = w_of(*sims[l]) == w_of(*sims[0]);
+    other_w += !same_w;
+    EXPECT_EQ(same_bits(bad[l].rmse_total, expected[l].rmse_total), same_w) << "lane " << l;
+  }
+  EXPECT_EQ(other_w, 3);
+}
+
+TEST(Lockstep, TheSharedReferenceSurvivesItsEvaluatingLaneBeingMasked) {
+  // One class (the reference reads no parameter the campaign draws); lane 0, which evaluates
+  // the reference first, diverges at once (max_speed below the reference's initial speed), and
+  // lane 1, which evaluates next, ends at half the duration: lane 2 evaluates from there on
+  // (its grid cache stale), and every summary is its run()'s.
+  TempDir dir("lockstep");
+  const CampaignSpec spec = faulty_campaign(dir, 9);
+  std::vector<std::unique_ptr<Simulator>> sims, alone;
+  std::vector<Simulator*> ptrs;
+  for (long e = 0; e < 4; ++e) {
+    Scenario sc = episode_scenario(spec, e, 0);
+    sc.simulation.max_speed = e == 0 ? 0.5 : 1000.0;
+    if (e == 1) sc.simulation.duration = 0.07;
+    sims.push_back(make_simulator(sc));
+    alone.push_back(make_simulator(sc));
+    ptrs.push_back(sims.back().get());
+  }
+  Lockstep batch(ptrs);
+  EXPECT_EQ(batch.reference_classes(), 1);
+  const std::vector<RunSummary> got = batch.run();
+  std::vector<RunSummary> expected;
+  for (auto& s : alone) expected.push_back(s->run());
+  ASSERT_TRUE(expected[0].diverged);
+  ASSERT_LT(expected[0].steps, 5);
+  ASSERT_FALSE(expected[1].diverged);
+  ASSERT_EQ(expected[1].steps, 700);
+  ASSERT_FALSE(expected[2].diverged);
+  ASSERT_EQ(expected[2].steps, 1500);
+  for (std::size_t l = 0; l < 4; ++l) expect_same_summary(got[l], expected[l], "lane " + std::to_string(l));
+  // The lanes' simulators run again alone afterwards (their reference caches filled by others or
+  // stale): still their own run()'s.
+  for (std::size_t l = 0; l < 4; ++l)
+    expect_same_summary(sims[l]->run(), expected[l], "again, lane " + std::to_string(l));
+}

@@ -9,6 +9,7 @@
 #include "mrm/output/run_output.hpp"
 #include "mrm/plant/batched_plant.hpp"
 #include "mrm/plant/plant.hpp"
+#include "mrm/simulation/lockstep.hpp"
 #include "mrm/simulation/run.hpp"
 #include "mrm/simulation/simulator.hpp"
 #include "realtime_counter.hpp"
@@ -182,6 +183,37 @@ TEST(RealTime, CampaignEpisodeAllocationsDoNotGrowWithTheNumberOfSteps) {
     ASSERT_EQ(rows.size(), 2u);
   }
   std::printf("a campaign episode: %s (500 periods); %s (5000 periods)\n", ::testing::PrintToString(used[0]).c_str(),
+              ::testing::PrintToString(used[1]).c_str());
+  EXPECT_EQ(used[0].allocations, used[1].allocations);
+  EXPECT_EQ(used[0].locks, used[1].locks);
+  EXPECT_EQ(used[0].writes, used[1].writes);
+  EXPECT_EQ(used[0].throws, used[1].throws);
+}
+
+TEST(RealTime, LockstepRunDoesNothingPerPeriodWithASharedReference) {
+  // Three lanes of the campaign base (its reference read by all three, shared: one evaluation per
+  // period, copied), one ending early: Lockstep::run's counts do not grow with the periods.
+  Scenario sc = load_scenario_file(std::string(MRM_FIXTURES_DIR) + "/campaign_base.yaml");
+  rt::Counts used[2];
+  for (int r = 0; r < 2; ++r) {
+    sc.simulation.duration = r == 0 ? 0.05 : 0.5;
+    std::vector<std::unique_ptr<Simulator>> sims;
+    std::vector<Simulator*> ptrs;
+    for (int l = 0; l < 3; ++l) {
+      Scenario s = sc;
+      if (l == 0) s.simulation.duration = 0.02;
+      sims.push_back(make_simulator(s));
+      ptrs.push_back(sims.back().get());
+    }
+    Lockstep batch(ptrs);
+    ASSERT_EQ(batch.reference_classes(), 1);
+    rt::start();
+    const std::vector<RunSummary> out = batch.run();
+    used[r] = rt::stop();
+    ASSERT_EQ(out.size(), 3u);
+    EXPECT_FALSE(out[1].diverged);
+  }
+  std::printf("a lockstep batch: %s (500 periods); %s (5000 periods)\n", ::testing::PrintToString(used[0]).c_str(),
               ::testing::PrintToString(used[1]).c_str());
   EXPECT_EQ(used[0].allocations, used[1].allocations);
   EXPECT_EQ(used[0].locks, used[1].locks);

@@ -88,3 +88,43 @@ TEST(Reference, GridFallsBackWhenTheStepDoesNotDivideTheDifferenceStep) {
   EXPECT_NEAR(dq[0], std::cos(0.3), 1e-9);
   EXPECT_NEAR(ddq[0], -std::sin(0.3), 1e-8);
 }
+
+TEST(Reference, SameValuesWhenTheTextsAndTheParametersTheyReadAreTheSame) {
+  // Lockstep shares one evaluation among lanes whose references say same_values_as: the same
+  // texts, and the same bits of the parameters they read. "i" is a substring of "sin" but not read.
+  ReferenceSpec spec;
+  spec.given = true;
+  spec.q = {"0.5*sin(W*t)", "A2*t"};
+  const std::vector<NamedConstant> base{{"A", 0.3}, {"W", 1.5}, {"i", 2.0}, {"A2", 0.1}};
+  Reference a(spec, 2, base);
+  ASSERT_EQ(a.parameters_read().size(), 2u);
+  EXPECT_EQ(a.parameters_read()[0].name, "W");
+  EXPECT_EQ(a.parameters_read()[1].name, "A2");
+  auto with = [&](const char* name, double v) {
+    std::vector<NamedConstant> c = base;
+    for (auto& x : c)
+      if (x.name == name) x.value = v;
+    return c;
+  };
+  EXPECT_TRUE(a.same_values_as(Reference(spec, 2, with("A", 0.9))));  // A is not read
+  EXPECT_TRUE(a.same_values_as(Reference(spec, 2, with("i", 0.9))));
+  EXPECT_FALSE(a.same_values_as(Reference(spec, 2, with("W", 2.0))));
+  EXPECT_FALSE(a.same_values_as(Reference(spec, 2, with("A2", -0.1))));
+  EXPECT_FALSE(a.same_values_as(Reference(spec, 2, with("W", 1.5 + 1e-15))));  // bits, not tolerance
+  ReferenceSpec other = spec;
+  other.q[0] = "0.5*sin(W*t) ";
+  EXPECT_FALSE(a.same_values_as(Reference(other, 2, base)));
+  other = spec;
+  other.dq = {"0.5*W*cos(W*t)", "A2"};
+  EXPECT_FALSE(a.same_values_as(Reference(other, 2, base)));
+  EXPECT_TRUE(Reference(other, 2, base).same_values_as(Reference(other, 2, with("A", 0.0))));
+  // The grid step matters (it picks the difference samples).
+  Reference b(spec, 2, base), c(spec, 2, base);
+  b.prepare_grid(1e-4);
+  EXPECT_FALSE(b.same_values_as(c));
+  c.prepare_grid(1e-4);
+  EXPECT_TRUE(b.same_values_as(c));
+  // Without a reference: all the same.
+  EXPECT_TRUE(Reference(ReferenceSpec{}, 2).same_values_as(Reference(ReferenceSpec{}, 2, base)));
+  EXPECT_FALSE(a.same_values_as(Reference(ReferenceSpec{}, 2)));
+}

@@ -35,6 +35,26 @@ Lockstep::Lockstep(const std::vector<Simulator*>& sims) : sims_(sims) {
   stepping_.assign(sims.size(), 0);
   status_.assign(sims.size(), PlantStatus::ok);
   step_status_.assign(sims.size(), PlantStatus::ok);
+  reference_class_.assign(sims.size(), 0);
+  for (std::size_t l = 0; l < sims.size(); ++l) {
+    reference_class_[l] = static_cast<int>(l);
+    for (std::size_t c = 0; c < l; ++c)
+      if (reference_class_[c] == static_cast<int>(c) && sims[l]->reference_.same_values_as(sims[c]->reference_)) {
+        reference_class_[l] = static_cast<int>(c);
+        break;
+      }
+  }
+  evaluated_by_.assign(sims.size(), -1);
+}
+
+int Lockstep::reference_classes() const noexcept {
+  int n = 0;
+  for (std::size_t l = 0; l < reference_class_.size(); ++l) n += reference_class_[l] == static_cast<int>(l);
+  return n;
+}
+
+void Lockstep::share_references_regardless_for_tests() noexcept {
+  std::fill(reference_class_.begin(), reference_class_.end(), 0);
 }
 
 std::vector<RunSummary> Lockstep::run() {
@@ -58,8 +78,26 @@ std::vector<RunSummary> Lockstep::run() {
         break;
       }
     plant_->forward(t, x_.data(), u_prev_.data(), active_.data(), status_.data());  // sense_plant
+    // The reference at t_k: evaluated by the first active lane of each class, copied to the
+    // others (bitwise the values they would compute: Reference::same_values_as). The lane that
+    // evaluated a class last period may be masked now; the next active one evaluates it.
+    std::fill(evaluated_by_.begin(), evaluated_by_.end(), -1);
+    for (std::size_t l = 0; l < K; ++l) {
+      if (!active_[l]) continue;
+      Simulator& s = *sims_[l];
+      int& by = evaluated_by_[static_cast<std::size_t>(reference_class_[l])];
+      if (by < 0) {
+        s.sense_reference();
+        by = static_cast<int>(l);
+      } else {
+        const Simulator& from = *sims_[static_cast<std::size_t>(by)];
+        s.q_ref_ = from.q_ref_;
+        s.dq_ref_ = from.dq_ref_;
+        s.ddq_ref_ = from.ddq_ref_;
+      }
+    }
     for (std::size_t l = 0; l < K; ++l)
-      if (active_[l] && !sims_[l]->run_control(rs[l])) active_[l] = 0;
+      if (active_[l] && !sims_[l]->run_control(rs[l], /*reference_set=*/true)) active_[l] = 0;
     // integrate(): the substeps, each stopping the lanes that fail at it.
     for (std::size_t l = 0; l < K; ++l) {
       stepping_[l] = active_[l];

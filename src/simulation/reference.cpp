@@ -2,7 +2,10 @@
 
 #include <climits>
 #include <cmath>
+#include <cstring>
 #include <limits>
+
+#include "mrm/core/input_error.hpp"
 
 namespace mrm {
 
@@ -10,6 +13,43 @@ namespace {
 // 8th-order central-difference weights for the 1st and 2nd derivative at offsets 1..4 (times h).
 constexpr double kD1[4] = {4.0 / 5.0, -1.0 / 5.0, 4.0 / 105.0, -1.0 / 280.0};
 constexpr double kD2[5] = {-205.0 / 72.0, 8.0 / 5.0, -1.0 / 5.0, 8.0 / 315.0, -1.0 / 560.0};
+
+bool same_bits(double a, double b) noexcept { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// The parameters among `constants` that `texts` read. A parameter whose name is not even a
+// substring of a text is not read; for the others, the text is compiled once more with the
+// parameters as variables, and muParser's list of used variables (Expression::reads) says.
+std::vector<NamedConstant> parameters_read_by(const std::vector<const std::string*>& texts,
+                                              const std::vector<NamedConstant>& constants,
+                                              const SourceLocation& where) {
+  std::vector<NamedConstant> candidates;
+  for (const NamedConstant& c : constants)
+    for (const std::string* text : texts)
+      if (text->find(c.name) != std::string::npos) {
+        candidates.push_back(c);
+        break;
+      }
+  if (candidates.empty()) return candidates;
+  double t = 0.0;
+  std::vector<double> slots(candidates.size(), 0.0);
+  std::vector<VariableBinding> bindings{{"t", &t}};
+  for (std::size_t c = 0; c < candidates.size(); ++c) bindings.push_back({candidates[c].name, &slots[c]});
+  std::vector<unsigned char> read(candidates.size(), 0);
+  try {
+    for (const std::string* text : texts) {
+      const Expression probe(*text, bindings, where);
+      for (const VariableBinding& r : probe.reads())
+        for (std::size_t c = 0; c < candidates.size(); ++c)
+          if (r.name == candidates[c].name) read[c] = 1;
+    }
+  } catch (const InputError&) {
+    return candidates;  // (the texts compiled with the parameters as constants) all of them, to be safe
+  }
+  std::vector<NamedConstant> out;
+  for (std::size_t c = 0; c < candidates.size(); ++c)
+    if (read[c]) out.push_back(candidates[c]);
+  return out;
+}
 }  // namespace
 
 Reference::Reference(const ReferenceSpec& spec, int n, const std::vector<NamedConstant>& constants)
@@ -26,6 +66,29 @@ Reference::Reference(const ReferenceSpec& spec, int n, const std::vector<NamedCo
   compile(spec.q, "q", q_);
   compile(spec.dq, "dq", dq_);
   compile(spec.ddq, "ddq", ddq_);
+  std::vector<const std::string*> texts;
+  for (const auto* list : {&spec.q, &spec.dq, &spec.ddq})
+    for (const std::string& text : *list) texts.push_back(&text);
+  parameters_read_ = parameters_read_by(texts, constants, spec.where);
+}
+
+bool Reference::same_values_as(const Reference& other) const noexcept {
+  if (given_ != other.given_) return false;
+  if (!given_) return true;
+  if (n_ != other.n_ || !same_bits(grid_step_, other.grid_step_) || grid_stride_ != other.grid_stride_) return false;
+  const auto same_texts = [](const std::vector<Expression>& a, const std::vector<Expression>& b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i)
+      if (a[i].text() != b[i].text()) return false;
+    return true;
+  };
+  if (!same_texts(q_, other.q_) || !same_texts(dq_, other.dq_) || !same_texts(ddq_, other.ddq_)) return false;
+  if (parameters_read_.size() != other.parameters_read_.size()) return false;
+  for (std::size_t c = 0; c < parameters_read_.size(); ++c)
+    if (parameters_read_[c].name != other.parameters_read_[c].name ||
+        !same_bits(parameters_read_[c].value, other.parameters_read_[c].value))
+      return false;
+  return true;
 }
 
 double Reference::value(const Expression& e, double t) const noexcept {

@@ -82,8 +82,14 @@ void Simulator::sense_plant() noexcept {
 }
 
 void Simulator::sense_rest() noexcept {
+  sense_reference();
+  sense_sensors();
+}
+
+void Simulator::sense_reference() noexcept { reference_.evaluate_at_step(k_, dt_, q_ref_, dq_ref_, ddq_ref_); }
+
+void Simulator::sense_sensors() noexcept {
   tau_s_ = pd_.tau_s;
-  reference_.evaluate_at_step(k_, dt_, q_ref_, dq_ref_, ddq_ref_);
   sensors_.measure(t_, x_.q, x_.dq, tau_s_, q_meas_, dq_meas_, tau_s_meas_);
 }
 
@@ -200,9 +206,12 @@ void input_failure(RunSummary& summary, DivergenceCause cause, double at, int jo
 }
 }  // namespace
 
-bool Simulator::run_control(RunState& rs) noexcept {
+bool Simulator::run_control(RunState& rs, bool reference_set) noexcept {
   RunSummary& summary = rs.summary;
-  sense_rest();
+  if (reference_set)
+    sense_sensors();
+  else
+    sense_rest();
   if (!q_ref_.allFinite() || !dq_ref_.allFinite() || !ddq_ref_.allFinite()) {
     int joint = 0;
     const double at = reference_.non_finite_time(t_, joint);

@@ -4,6 +4,9 @@
 // episode, mrm/plant/batched_plant.hpp), and per simulator its own sensors, reference,
 // controller and record stage. A simulator that stops (diverged, or at its last period) is
 // masked; the others go on. Each summary is bitwise the one the simulator's own run() gives.
+// Lanes whose references give the same values (Reference::same_values_as: a campaign that varies
+// faults, masses, noise or a parameter the reference does not read) share one evaluation of the
+// reference per period: the first active lane of the class evaluates it, the others copy it.
 //
 // Simulators can run together when can_run_together() says so: our plant (no other engine), the
 // same chain structure, control period, substeps and integrator. Anything else runs alone.
@@ -29,6 +32,12 @@ class Lockstep {
   std::vector<RunSummary> run();
   // For tests: a deliberate lane mix-up (BatchedPlant::mix_up_lanes_for_tests).
   void mix_up_lanes_for_tests(int a, int b) noexcept { plant_->mix_up_lanes_for_tests(a, b); }
+  // How many evaluations of the reference a period costs when all lanes are active: the number of
+  // classes of lanes with the same reference values.
+  int reference_classes() const noexcept;
+  // For tests: a deliberately wrong sharing, every lane's reference taken from one evaluation
+  // whether or not the references are the same (call before run()).
+  void share_references_regardless_for_tests() noexcept;
 
  private:
   std::vector<Simulator*> sims_;
@@ -37,6 +46,8 @@ class Lockstep {
   std::vector<const Eigen::VectorXd*> u_prev_, u_;
   std::vector<unsigned char> active_, stepping_;
   std::vector<PlantStatus> status_, step_status_;
+  std::vector<int> reference_class_;  // per lane: the first lane whose reference gives its values
+  std::vector<int> evaluated_by_;     // per class (its first lane): the lane that evaluated it this period, or -1
 };
 
 // run() of each simulator, in lockstep batches of at most `lanes` (grouped by can_run_together, in

@@ -46,6 +46,15 @@ class Reference {
   // Sizes the grid cache for `step` (called by the simulator's constructor; optional).
   void prepare_grid(double step);
 
+  // Whether this reference's values are bitwise other's at every instant, whichever of the two
+  // computes them (Lockstep evaluates such references once per period): both without a
+  // reference, or the same joint count, the same q/dq/ddq texts, the same grid step and the same
+  // bits of every parameter the texts read (the parameters they do not read may differ). The
+  // grid caches hold only values of (text, sample index), so either's cache serves.
+  bool same_values_as(const Reference& other) const noexcept;
+  // The scenario's parameters that the texts read (by name, in the order given), with their values.
+  const std::vector<NamedConstant>& parameters_read() const noexcept { return parameters_read_; }
+
   static constexpr double kDifferenceStep = 1e-2;  // s
 
  private:
@@ -55,6 +64,7 @@ class Reference {
   // Expressions write their variable t into time_ (shared).
   std::unique_ptr<double> time_ = std::make_unique<double>(0.0);
   std::vector<Expression> q_, dq_, ddq_;
+  std::vector<NamedConstant> parameters_read_;
 
   // Grid cache (evaluate_at_step): sample j of joint i in slot (i, j mod size).
   double grid_step_ = 0.0;

@@ -125,7 +125,9 @@ class Simulator {
     std::chrono::steady_clock::time_point wall_start;
   };
   void run_begin(RunState& rs, TrajectorySink* sink);
-  bool run_control(RunState& rs) noexcept;  // sense's rest, the input checks, control, actuate, record
+  // sense's rest, the input checks, control, actuate, record. reference_set: q_ref_, dq_ref_ and
+  // ddq_ref_ already hold the reference at t_k (Lockstep shares one evaluation among lanes).
+  bool run_control(RunState& rs, bool reference_set = false) noexcept;
   bool run_after_integrate(RunState& rs, PlantStatus ps) noexcept;  // the state checks; t_k -> t_{k+1}
   RunSummary run_end(RunState& rs);
   // Substep s of the period: [t_k + s h, its end], the last one ending exactly at t_{k+1}.
@@ -133,8 +135,10 @@ class Simulator {
 
   void initial_state();  // t = 0, the initial state, noise restarted, the run's sums cleared
   void sense() noexcept;
-  void sense_plant() noexcept;  // the plant's evaluation at (t_k, x_k, u_{k-1}) (part of sense)
-  void sense_rest() noexcept;   // the rest of sense: reference, sensors
+  void sense_plant() noexcept;      // the plant's evaluation at (t_k, x_k, u_{k-1}) (part of sense)
+  void sense_rest() noexcept;       // the rest of sense: reference, sensors
+  void sense_reference() noexcept;  // q_ref_, dq_ref_, ddq_ref_ at t_k (part of sense_rest)
+  void sense_sensors() noexcept;    // the sensors' readings at t_k (the other part)
   ControlStatus control() noexcept;
   void actuate() noexcept;
   void record(RunSummary& summary) noexcept;
