@@ -514,3 +514,35 @@ TEST(Lockstep, TheSharedReferenceSurvivesItsEvaluatingLaneBeingMasked) {
   for (std::size_t l = 0; l < 4; ++l)
     expect_same_summary(sims[l]->run(), expected[l], "again, lane " + std::to_string(l));
 }
+
+// lockstep_batch_at: full batches of the width, the last round split evenly (larger first) so
+// that the workers end together; the batches tile 0..n.
+TEST(Lockstep, TheLastRoundIsSplitSoThatTheWorkersEndTogether) {
+  auto plan = [](long n, long workers, int width) {
+    std::vector<int> sizes;
+    for (long at = 0; at < n;) {
+      const int s = lockstep_batch_at(n, at, workers, width);
+      if (s <= 0) break;
+      sizes.push_back(s);
+      at += s;
+    }
+    return sizes;
+  };
+  EXPECT_EQ(plan(40, 2, 7), (std::vector<int>{7, 7, 7, 7, 6, 6}));
+  EXPECT_EQ(plan(40, 2, 8), (std::vector<int>{8, 8, 8, 8, 4, 4}));
+  EXPECT_EQ(plan(40, 1, 8), (std::vector<int>{8, 8, 8, 8, 8}));
+  EXPECT_EQ(plan(9, 2, 5), (std::vector<int>{5, 4}));
+  EXPECT_EQ(plan(17, 2, 8), (std::vector<int>{8, 8, 1}));
+  EXPECT_EQ(plan(3, 4, 1), (std::vector<int>{1, 1, 1}));
+  EXPECT_EQ(plan(23, 3, 4), (std::vector<int>{4, 4, 4, 4, 4, 3}));  // the last round: 11 = 4 4 3
+  EXPECT_EQ(plan(5, 0, 8), (std::vector<int>{5}));
+  EXPECT_EQ(lockstep_batch_at(40, 40, 2, 7), 0);
+  EXPECT_EQ(lockstep_batch_at(40, 41, 2, 7), 0);
+  EXPECT_EQ(lockstep_batch_at(0, 0, 2, 7), 0);
+  // Each worker's share in the model (batches to the first worker free, all of equal speed):
+  // 40 on 2 at 7 gives both 20 runs in 3 batches, the model's 27.5 for each.
+  std::vector<double> free_at(2, 0.0);
+  for (int s : plan(40, 2, 7)) *std::min_element(free_at.begin(), free_at.end()) += s + kLockstepBatchCost;
+  EXPECT_DOUBLE_EQ(free_at[0], 27.5);
+  EXPECT_DOUBLE_EQ(free_at[1], 27.5);
+}

@@ -4,7 +4,6 @@
 #include <mpi.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -15,6 +14,7 @@
 #include <thread>
 
 #include "mrm/core/input_error.hpp"
+#include "mrm/core/parallel_for.hpp"
 #include "mrm/simulation/lockstep.hpp"
 
 namespace mrm::app {
@@ -147,15 +147,26 @@ void mpi_run_episodes(const MpiSession& mpi, const CampaignSpec& spec, int dof, 
                       const std::vector<long>& todo, const std::function<void(std::vector<EpisodeRow>&&)>& done) {
   if (lanes < 1 || lanes > kMaxLanes) throw std::invalid_argument("mpi_run_episodes: lanes out of range");
   if (mpi.rank() != 0) return serve(spec, dof, mpi.rank());
-  // As run_campaign does for threads: batches of equal size over all the workers (rank 0's threads
-  // and the other ranks), and one episode at a time for what cannot batch; the rows depend on neither.
-  const int batch = campaign_batches(spec) ? lockstep_batch_size(static_cast<long>(todo.size()),
-                                                                 static_cast<long>(mpi.size()) * workers, lanes)
-                                           : 1;
-  std::atomic<std::size_t> next{0};
+  // As run_campaign does for threads: batches of lockstep_batch_size over all the workers (rank
+  // 0's threads and the other ranks), the last round's split so that they end together
+  // (lockstep_batch_at), and one episode at a time for what cannot batch; the rows depend on none
+  // of it. A batch is named by its first position in todo; rank 0's threads and the other ranks
+  // take batches from the same hand-out.
+  const long n = static_cast<long>(todo.size()), all_workers = static_cast<long>(mpi.size()) * workers;
+  const int width = campaign_batches(spec) ? lockstep_batch_size(n, all_workers, lanes) : 1;
+  std::mutex take_m;
+  long given = 0;
+  bool stopped = false;  // rank 0's threads failed: no more batches
   auto take = [&]() -> long {
-    const std::size_t i = next++;
-    return i < todo.size() ? todo[i] : -1;
+    std::lock_guard<std::mutex> lock(take_m);
+    if (stopped || given >= n) return -1;
+    const long at = given;
+    given += lockstep_batch_at(n, at, all_workers, width);
+    return at;
+  };
+  auto batch_of = [&](long at) {
+    const int size = lockstep_batch_at(n, at, all_workers, width);
+    return std::vector<long>(todo.begin() + at, todo.begin() + at + size);
   };
   std::mutex m;
   auto locked_done = [&](std::vector<EpisodeRow>&& rows) {
@@ -165,13 +176,23 @@ void mpi_run_episodes(const MpiSession& mpi, const CampaignSpec& spec, int dof, 
   std::exception_ptr local_error;
   std::thread local([&] {
     try {
-      run_episodes(spec, workers, take, locked_done, batch);
+      parallel_for(workers, take, [&](long at) {
+        const std::vector<long> episodes = batch_of(at);
+        if (episodes.size() == 1) {
+          locked_done(run_episode(spec, episodes[0]));
+        } else {
+          for (auto& rows : run_episode_batch(spec, episodes, static_cast<int>(episodes.size())))
+            locked_done(std::move(rows));
+        }
+      });
     } catch (...) {
       local_error = std::current_exception();
+      std::lock_guard<std::mutex> lock(take_m);
+      stopped = true;
     }
   });
   const std::size_t one = message_size(spec, dof);
-  std::vector<double> buf(one * static_cast<std::size_t>(batch));
+  std::vector<double> buf(one * static_cast<std::size_t>(std::max(1, width)));
   std::vector<long long> work;
   int active = mpi.size() - 1;
   while (active > 0) {
@@ -195,8 +216,10 @@ void mpi_run_episodes(const MpiSession& mpi, const CampaignSpec& spec, int dof, 
       MPI_Recv(nullptr, 0, MPI_DOUBLE, st.MPI_SOURCE, st.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
     }
     work.clear();
-    for (long e; !local_error && static_cast<int>(work.size()) < batch && (e = take()) >= 0;) work.push_back(e);
-    if (work.empty()) work.push_back(-1);  // stop
+    if (const long at = take(); at >= 0)
+      for (long e : batch_of(at)) work.push_back(e);
+    else
+      work.push_back(-1);  // stop
     MPI_Send(work.data(), static_cast<int>(work.size()), MPI_LONG_LONG, st.MPI_SOURCE, kTagWork, MPI_COMM_WORLD);
     if (work[0] < 0) --active;
   }

@@ -158,6 +158,22 @@ int lockstep_batch_size(long n, long workers, int lanes) {
   return best;
 }
 
+int lockstep_batch_at(long n, long given, long workers, int width) {
+  if (given >= n || given < 0) return 0;
+  workers = std::max(1L, workers);
+  const long w = std::max(1, width), round = workers * w;
+  const long last = (n - 1) % round + 1, last_start = n - last;  // the last round's runs, and its start
+  if (given < last_start) return static_cast<int>(std::min(w, last_start - given));
+  const long q = last / workers, r = last % workers;
+  long at = last_start;
+  for (long i = 0; i < workers; ++i) {
+    const long size = q + (i < r ? 1 : 0);
+    if (given < at + size) return static_cast<int>(at + size - given);
+    at += size;
+  }
+  return static_cast<int>(n - given);  // not reached: the last round's batches cover it
+}
+
 std::vector<RunSummary> run_all(const std::vector<Simulator*>& sims, int lanes) {
   std::vector<RunSummary> out(sims.size());
   std::vector<unsigned char> done(sims.size(), 0);

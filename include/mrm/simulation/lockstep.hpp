@@ -62,6 +62,14 @@ std::vector<RunSummary> run_all(const std::vector<Simulator*>& sims, int lanes);
 // The rows do not depend on it (bitwise the same at any batch size). 1 when lanes <= 1 or n <= 0.
 int lockstep_batch_size(long n, long workers, int lanes);
 
+// The size of the batch that starts at run `given` of n handed out one batch at a time to `workers`
+// workers in batches of `width` (lockstep_batch_size's): `width` in the full rounds (of workers x
+// width runs), and the last round's runs split into `workers` batches as equal as possible (the
+// larger first), so that the workers end together: 40 on 2 at 7 is 7 7 7 7 6 6 (each worker 20
+// runs in 3 batches) instead of 7 7 7 7 7 5 (21 against 19). 0 when given >= n. The rows do not
+// depend on it. A batch handed out at `given` ends where the next one starts.
+int lockstep_batch_at(long n, long given, long workers, int width);
+
 // A batch's cost beyond its runs, in runs (the model of lockstep_batch_size): the lanes-wide part
 // of a lockstep period, about 2.5 lanes' worth of the per-lane stages (bench/lockstep_profile.sh,
 // docs/performance.md: 298 of 1252 ns at 8 lanes on fault_robustness.yaml).
