@@ -4,7 +4,9 @@
 # The ranks split the pre-check (rank r checks episode 0 and the episodes e % 2 == r), so the
 # first bad episode is put on rank 1's share (rank 0 must report it), on rank 0's, and at episode
 # 0 (every rank's); and an error of rank 0's after the pre-check (--resume without a journal)
-# must stop the other rank, which waits for work (it hung before).
+# must stop the other rank, which waits for work (it hung before); and a rank other than 0 that
+# cannot load the campaign (its files are not rank 0's: here it is given another path) says so
+# itself, with its rank, and every rank stops (rank 0 waited in the pre-check for it: it hung).
 # Usage: campaign_mpi_bad_input.sh PATH/TO/mrm-ftc MPIEXEC SOURCE_DIR SCRATCH_DIR
 set -euo pipefail
 cli=$1 mpiexec=$2 src=$3 scratch=$4
@@ -78,3 +80,16 @@ timeout 120 "$mpiexec" "${flags[@]}" -n 2 "$cli" campaign "$scratch/good.yaml" -
 [ "$(grep -c "found no journal" "$scratch/resume.err")" -eq 1 ] || { cat "$scratch/resume.err"; fail "--resume: not one message"; }
 [ ! -e "$scratch/resume" ] || fail "--resume: partial output"
 echo "campaign_mpi_bad_input: --resume without a journal: one message, exit 2, no output"
+
+# Rank 1 cannot load the campaign (an MPMD launch gives it a path that does not exist): its own
+# message, once, with its rank in front; exit 2; no output (timeout: rank 0 waited for it).
+rc=0
+timeout 120 "$mpiexec" "${flags[@]}" -n 1 "$cli" campaign "$scratch/good.yaml" --out "$scratch/peer" --no-figures : \
+  -n 1 "$cli" campaign "$scratch/nowhere.yaml" --out "$scratch/peer" --no-figures \
+  > "$scratch/peer.out" 2> "$scratch/peer.err" || rc=$?
+[ "$rc" -eq 2 ] || { cat "$scratch/peer.err"; fail "rank 1 without the campaign: mpirun exited $rc, not 2"; }
+ours=$(grep -hF "nowhere.yaml" "$scratch/peer.err" "$scratch/peer.out" || true)
+[ "$(wc -l <<< "$ours")" -eq 1 ] && [[ $ours == "rank 1 of 2 ("*"): $scratch/nowhere.yaml: "* ]] ||
+  { cat "$scratch/peer.err"; fail "rank 1 without the campaign: not one message of rank 1's: $ours"; }
+[ ! -e "$scratch/peer" ] || fail "rank 1 without the campaign: partial output"
+echo "campaign_mpi_bad_input: a rank without the campaign: its message, exit 2, no output"

@@ -1,7 +1,11 @@
 #include <fmt/core.h>
 
+#include <unistd.h>
+
 #include <chrono>
+#include <cstdio>
 #include <memory>
+#include <string>
 
 #include "campaign_mpi.hpp"
 #include "command.hpp"
@@ -14,6 +18,12 @@
 namespace mrm::app {
 
 namespace {
+
+// This machine's name (for a message of a rank's own, which may run on another node).
+std::string host_name() {
+  char name[256] = {};
+  return gethostname(name, sizeof name - 1) == 0 ? std::string(name) : std::string("unknown host");
+}
 
 struct CampaignCommand {
   std::string file, out_dir;
@@ -35,14 +45,23 @@ int run_campaign_command(const CampaignCommand& cmd) {
                      "a run without mpirun (--isolate forks from a process with one thread; MPI's are not)");
   if (mpi.rank() != 0) {
     // The ranks split the check of the drawn scenarios and agree on its answer
-    // (mpi_validate_campaign); rank 0 says what is wrong, the others only stop.
+    // (mpi_validate_campaign); rank 0 says what is wrong, the others only stop. A rank that cannot
+    // load the campaign (its files may not be rank 0's) says so itself when rank 0 could.
     CampaignSpec spec;
-    int dof = 0;
     try {
       spec = load_campaign_file(cmd.file);
+    } catch (const std::exception& e) {
+      if (mpi_load_failed(mpi) == mpi.rank())
+        std::fprintf(stderr, "rank %d of %d (%s): %s\n", mpi.rank(), mpi.size(), host_name().c_str(), e.what());
+      return dynamic_cast<const InputError*>(&e) ? 2 : 1;
+    }
+    int dof = 0;
+    try {
       spec.isolate_plugins = cmd.isolate;
       dof = mpi_validate_campaign(mpi, spec, job.workers, {});
     } catch (const InputError&) {
+      return 2;
+    } catch (const MpiStoppedByAnotherRank&) {
       return 2;
     }
     mpi_run_episodes(mpi, spec, dof, job.workers, job.lanes, {}, {});
@@ -66,9 +85,10 @@ int run_campaign_command(const CampaignCommand& cmd) {
   hooks.on_episode = [&](const std::vector<EpisodeRow>&) { progress->episode_done(); };
   // Under MPI: between a passed pre-check and the hand-out the other ranks wait for work; an
   // error of rank 0's there (--resume without a journal, DIR unusable) must tell them to stop.
-  bool ranks_waiting = false;
+  bool ranks_waiting = false, ranks_agreed = false;
   if (mpi.size() > 1) {
     hooks.validator = [&](const CampaignSpec& spec, int workers, const CheckProgress& progress) {
+      ranks_agreed = true;
       const int dof = mpi_validate_campaign(mpi, spec, workers, progress);
       ranks_waiting = true;
       return dof;
@@ -82,8 +102,12 @@ int run_campaign_command(const CampaignCommand& cmd) {
   CampaignJobResult r;
   try {
     r = run_campaign_job(job, hooks);
+  } catch (const MpiStoppedByAnotherRank&) {
+    return 2;  // the rank that could not load the campaign said why
   } catch (...) {
     if (ranks_waiting) mpi_stop_ranks(mpi);
+    // Failed before the pre-check (loading the campaign): the other ranks wait in it.
+    if (mpi.size() > 1 && !ranks_agreed) mpi_load_failed(mpi);
     throw;
   }
   if (progress) progress->finish();

@@ -119,6 +119,9 @@ int mpi_validate_campaign(const MpiSession& mpi, const CampaignSpec& spec, int w
   const CampaignShareCheck mine = check_campaign_share(spec, workers, mpi.size(), mpi.rank(), progress);
   long first_bad = mine.first_bad;
   MPI_Allreduce(MPI_IN_PLACE, &first_bad, 1, MPI_LONG, MPI_MIN, MPI_COMM_WORLD);
+  if (first_bad < 0)  // mpi_load_failed's rank - size
+    throw MpiStoppedByAnotherRank("campaign (MPI): rank " + std::to_string(first_bad + mpi.size()) +
+                                  " could not load the campaign");
   if (first_bad >= spec.episode_count()) return mine.dof;
   if (first_bad == mine.first_bad) std::rethrow_exception(mine.error);
   if (mpi.rank() == 0) {
@@ -130,6 +133,14 @@ int mpi_validate_campaign(const MpiSession& mpi, const CampaignSpec& spec, int w
                            " failed its check on another rank and passed it on rank 0");
   }
   throw InputError(spec.file, 0, "", "episode " + std::to_string(first_bad) + " to pass its check (rank 0 says why)");
+}
+
+int mpi_load_failed(const MpiSession& mpi) {
+  // mpi_validate_campaign's collective, with rank - size (< 0, the lowest rank the smallest) for
+  // the first bad episode: the ranks that loaded the campaign see that one did not.
+  long lowest = mpi.rank() - mpi.size();
+  MPI_Allreduce(MPI_IN_PLACE, &lowest, 1, MPI_LONG, MPI_MIN, MPI_COMM_WORLD);
+  return static_cast<int>(lowest + mpi.size());
 }
 
 void mpi_stop_ranks(const MpiSession& mpi) {

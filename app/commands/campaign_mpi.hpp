@@ -6,6 +6,7 @@
 // meanwhile); the others send back each episode's rows. Only rank 0 writes anything.
 #include <cstdlib>
 #include <functional>
+#include <stdexcept>
 #include <vector>
 
 #include "mrm/campaign/campaign.hpp"
@@ -44,7 +45,21 @@ class MpiSession {
 // lowest bad episode. Returns the joint count; when an episode is bad, throws on every rank, and
 // on rank 0 the InputError validate_campaign would throw (rank 0 checks the bad episode again
 // when it was another rank's), so that only rank 0 need print it.
+// When a rank could not load the campaign (it called mpi_load_failed instead), throws
+// MpiStoppedByAnotherRank on every rank that could.
 int mpi_validate_campaign(const MpiSession& mpi, const CampaignSpec& spec, int workers, const CheckProgress& progress);
+
+// Called instead of mpi_validate_campaign by a rank that could not load the campaign (every rank
+// calls one of the two: they agree in one collective, so that none waits for a rank that has
+// stopped). Returns the lowest rank that could not: the one that says why (rank 0 with the message
+// of the threaded run; another rank, whose files may differ from rank 0's, with its rank in front).
+int mpi_load_failed(const MpiSession& mpi);
+
+// Thrown where a rank stops because another one could not load the campaign and says so itself:
+// exit 2, no message of this rank's.
+struct MpiStoppedByAnotherRank : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 // Rank 0, when it fails after mpi_validate_campaign and before mpi_run_episodes (e.g. --resume
 // without a journal, DIR unusable): tells every other rank to stop (they wait for work).

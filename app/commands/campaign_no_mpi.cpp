@@ -18,9 +18,11 @@ int mpi_validate_campaign(const MpiSession&, const CampaignSpec&, int, const Che
   throw std::logic_error("mpi_validate_campaign without MPI");
 }
 
+int mpi_load_failed(const MpiSession&) { throw std::logic_error("mpi_load_failed without MPI"); }
+
 void mpi_stop_ranks(const MpiSession&) { throw std::logic_error("mpi_stop_ranks without MPI"); }
 
-void mpi_run_episodes(const MpiSession&, const CampaignSpec&, int, int, const std::vector<long>&,
+void mpi_run_episodes(const MpiSession&, const CampaignSpec&, int, int, int, const std::vector<long>&,
                       const std::function<void(std::vector<EpisodeRow>&&)>&) {
   throw std::logic_error("mpi_run_episodes without MPI");
 }
