@@ -220,3 +220,34 @@ TEST(RealTime, LockstepRunDoesNothingPerPeriodWithASharedReference) {
   EXPECT_EQ(used[0].writes, used[1].writes);
   EXPECT_EQ(used[0].throws, used[1].throws);
 }
+
+TEST(RealTime, TheLockstepWindowAllocatesNothing) {
+  // Between LockstepWindow's entered and leaving (what MPI_Init overlaps under mpirun) a lockstep
+  // run allocates, locks, prints and throws nothing; the window applies to one run, once.
+  Scenario sc = load_scenario_file(std::string(MRM_FIXTURES_DIR) + "/campaign_base.yaml");
+  sc.simulation.duration = 0.05;
+  std::vector<std::unique_ptr<Simulator>> sims;
+  std::vector<Simulator*> ptrs;
+  for (int l = 0; l < 3; ++l) {
+    sims.push_back(make_simulator(sc));
+    ptrs.push_back(sims.back().get());
+  }
+  Lockstep batch(ptrs);
+  rt::Counts in_window;
+  int entered = 0, left = 0;
+  LockstepWindow window{[&] {
+                          ++entered;
+                          rt::start();
+                        },
+                        [&] {
+                          in_window = rt::stop();
+                          ++left;
+                        }};
+  set_lockstep_window_on_this_thread(&window);
+  ASSERT_EQ(batch.run().size(), 3u);
+  EXPECT_EQ(entered, 1);
+  EXPECT_EQ(left, 1);
+  EXPECT_TRUE(in_window.none()) << in_window;
+  ASSERT_EQ(batch.run().size(), 3u);  // once
+  EXPECT_EQ(entered, 1);
+}

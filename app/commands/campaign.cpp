@@ -36,7 +36,9 @@ struct CampaignCommand {
 
 int run_campaign_command(const CampaignCommand& cmd) {
   const auto start = std::chrono::steady_clock::now();
-  MpiSession mpi;
+  // Under mpirun each rank's first batch runs while MPI_Init waits (MpiPrestart).
+  MpiPrestart prestart(cmd.file, cmd.workers, cmd.lanes > 0 ? cmd.lanes : lane_width(), cmd.resume, cmd.isolate);
+  MpiSession mpi(&prestart);
   CampaignJob job{cmd.file,   cmd.out_dir,     cmd.workers > 0 ? cmd.workers : mpi.size() > 1 ? 1 : 0,
                   cmd.resume, !cmd.no_figures, cmd.isolate};
   job.lanes = cmd.lanes > 0 ? cmd.lanes : lane_width();
@@ -64,7 +66,7 @@ int run_campaign_command(const CampaignCommand& cmd) {
     } catch (const MpiStoppedByAnotherRank&) {
       return 2;
     }
-    mpi_run_episodes(mpi, spec, dof, job.workers, job.lanes, {}, {});
+    mpi_run_episodes(mpi, spec, dof, job.workers, job.lanes, {}, {}, &prestart);
     return 0;
   }
 
@@ -96,7 +98,7 @@ int run_campaign_command(const CampaignCommand& cmd) {
     hooks.distributor = [&](const CampaignSpec& spec, int dof, int workers, const std::vector<long>& todo,
                             const std::function<void(std::vector<EpisodeRow> &&)>& done) {
       ranks_waiting = false;
-      mpi_run_episodes(mpi, spec, dof, workers, job.lanes, todo, done);
+      mpi_run_episodes(mpi, spec, dof, workers, job.lanes, todo, done, &prestart);
     };
   }
   CampaignJobResult r;

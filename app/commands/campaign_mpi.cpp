@@ -60,12 +60,30 @@ std::vector<EpisodeRow> unpack(const double* buf, std::size_t controllers, int d
 
 // A rank other than 0: asks for work, runs each batch rank 0 sends (in lockstep when it holds
 // more than one episode: run_episode_batch, the same rows as run_episode), sends its rows back.
-void serve(const CampaignSpec& spec, int dof, int rank) {
+// With a prestart, the first request names the episodes it ran (MpiPrestart), and their rows
+// follow as a batch's would.
+void serve(const CampaignSpec& spec, int dof, int rank, MpiPrestart* prestart) {
   std::vector<double> buf;
   // Room for any batch rank 0 may send: its lane width need not be this rank's.
   std::vector<long long> batch(static_cast<std::size_t>(kMaxLanes));
   std::vector<long> episodes;
-  MPI_Send(nullptr, 0, MPI_DOUBLE, 0, kTagAsk, MPI_COMM_WORLD);
+  const std::vector<long> ran = prestart ? prestart->episodes() : std::vector<long>{};
+  const std::vector<long long> claim(ran.begin(), ran.end());
+  MPI_Send(claim.data(), static_cast<int>(claim.size()), MPI_LONG_LONG, 0, kTagAsk, MPI_COMM_WORLD);
+  if (!ran.empty()) {
+    try {
+      for (const auto& rows : prestart->rows()) pack(rows, buf);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "mrm-ftc campaign (rank %d): episode %ld (of its first batch of %zu): %s\n", rank, ran[0],
+                   ran.size(), e.what());
+      MPI_Abort(MPI_COMM_WORLD, 1);
+    }
+    if (buf.size() != ran.size() * message_size(spec, dof)) {
+      std::fprintf(stderr, "mrm-ftc campaign: episode %ld's batch has another joint count\n", ran[0]);
+      MPI_Abort(MPI_COMM_WORLD, 1);
+    }
+    MPI_Send(buf.data(), static_cast<int>(buf.size()), MPI_DOUBLE, 0, kTagRows, MPI_COMM_WORLD);
+  }
   for (;;) {
     MPI_Status st;
     MPI_Recv(batch.data(), kMaxLanes, MPI_LONG_LONG, 0, kTagWork, MPI_COMM_WORLD, &st);
@@ -95,13 +113,15 @@ void serve(const CampaignSpec& spec, int dof, int rank) {
 
 }  // namespace
 
-MpiSession::MpiSession() {
+MpiSession::MpiSession(MpiPrestart* prestart) : prestart_(prestart) {
   if (!launched_by_mpi()) return;
 #ifdef OPEN_MPI
   setenv("OMPI_MCA_pml", "ob1", 0);  // not replacing the user's choice (campaign_mpi.hpp)
 #endif
   int provided = 0;
+  if (prestart) prestart->before_init();
   MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
+  if (prestart) prestart->after_init();
   initialized_ = true;
   if (provided < MPI_THREAD_FUNNELED) {
     MPI_Finalize();
@@ -109,10 +129,94 @@ MpiSession::MpiSession() {
   }
   MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
   MPI_Comm_size(MPI_COMM_WORLD, &size_);
+  if (prestart && !prestart->episodes().empty() && (prestart->env_rank() != rank_ || prestart->env_size() != size_)) {
+    std::fprintf(stderr, "mrm-ftc campaign: the environment said rank %d of %d, MPI says %d of %d\n",
+                 prestart->env_rank(), prestart->env_size(), rank_, size_);
+    MPI_Abort(MPI_COMM_WORLD, 1);
+  }
 }
 
 MpiSession::~MpiSession() {
+  if (prestart_) prestart_->join();  // (an error's way out: the batch may still run)
   if (initialized_) MPI_Finalize();
+}
+
+namespace {
+// The rank and size mpirun put in the environment, or false.
+bool env_rank_and_size(int& rank, int& size) {
+  for (auto [r, n] : {std::pair{"OMPI_COMM_WORLD_RANK", "OMPI_COMM_WORLD_SIZE"}, std::pair{"PMI_RANK", "PMI_SIZE"}}) {
+    const char* rv = std::getenv(r);
+    const char* nv = std::getenv(n);
+    if (!rv || !nv) continue;
+    char* end = nullptr;
+    const long a = std::strtol(rv, &end, 10);
+    if (*rv == '\0' || *end != '\0') return false;
+    const long b = std::strtol(nv, &end, 10);
+    if (*nv == '\0' || *end != '\0' || a < 0 || b < 1 || a >= b || b > 1'000'000) return false;
+    rank = static_cast<int>(a);
+    size = static_cast<int>(b);
+    return true;
+  }
+  return false;
+}
+}  // namespace
+
+MpiPrestart::MpiPrestart(const std::string& file, int workers, int lanes, bool resume, bool isolate) {
+  if (!launched_by_mpi() || workers > 1 || resume || isolate || lanes < 2 || lanes > kMaxLanes) return;
+  if (!env_rank_and_size(rank_, size_) || size_ < 2) return;
+  long n = 0;
+  try {
+    spec_ = load_campaign_file(file);
+    if (!campaign_batches(spec_)) return;  // (it may build episode 0's scenario)
+    n = spec_.episode_count();
+  } catch (const std::exception&) {
+    return;  // said after MPI_Init, as without a prestart (mpi_load_failed, the pre-check)
+  }
+  const int width = lockstep_batch_size(n, size_, lanes);
+  if (width < 2) return;
+  for (long e = rank_; e < n && static_cast<int>(episodes_.size()) < width; e += size_) episodes_.push_back(e);
+  window_.entered = [this] {  // MPI_Init may run from here
+    state_ = 1;
+    state_.notify_all();
+  };
+  window_.leaving = [this] {  // until it has returned
+    for (int s = state_.load(); s == 1; s = state_.load()) state_.wait(s);
+  };
+}
+
+MpiPrestart::~MpiPrestart() { join(); }
+
+void MpiPrestart::before_init() {
+  if (episodes_.empty()) return;
+  thread_ = std::thread([this] {
+    try {
+      set_lockstep_window_on_this_thread(&window_);
+      rows_ = run_episode_batch(spec_, episodes_, static_cast<int>(episodes_.size()));
+    } catch (...) {
+      error_ = std::current_exception();
+    }
+    set_lockstep_window_on_this_thread(nullptr);
+    state_ = 3;
+    state_.notify_all();
+  });
+  // Until the batch's first lockstep loop runs (it made its allocations) or the batch ended.
+  for (int s = state_.load(); s == 0; s = state_.load()) state_.wait(s);
+}
+
+void MpiPrestart::after_init() {
+  int in_loop = 1;
+  if (state_.compare_exchange_strong(in_loop, 2)) state_.notify_all();
+}
+
+void MpiPrestart::join() {
+  after_init();  // (never left waiting)
+  if (thread_.joinable()) thread_.join();
+}
+
+std::vector<std::vector<EpisodeRow>> MpiPrestart::rows() {
+  join();
+  if (error_) std::rethrow_exception(error_);
+  return std::move(rows_);
 }
 
 int mpi_validate_campaign(const MpiSession& mpi, const CampaignSpec& spec, int workers, const CheckProgress& progress) {
@@ -148,16 +252,58 @@ void mpi_stop_ranks(const MpiSession& mpi) {
   // Each other rank's first request (serve() sends it before anything else), answered with stop.
   for (int left = mpi.size() - 1; left > 0; --left) {
     MPI_Status st;
-    MPI_Recv(nullptr, 0, MPI_DOUBLE, MPI_ANY_SOURCE, kTagAsk, MPI_COMM_WORLD, &st);
+    MPI_Probe(MPI_ANY_SOURCE, kTagAsk, MPI_COMM_WORLD, &st);
+    int claimed = 0;
+    MPI_Get_count(&st, MPI_LONG_LONG, &claimed);
+    std::vector<long long> claim(static_cast<std::size_t>(claimed));
+    MPI_Recv(claim.data(), claimed, MPI_LONG_LONG, st.MPI_SOURCE, kTagAsk, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    if (claimed > 0) {  // its first batch's rows come first (serve())
+      MPI_Status rows;
+      MPI_Probe(st.MPI_SOURCE, kTagRows, MPI_COMM_WORLD, &rows);
+      int n = 0;
+      MPI_Get_count(&rows, MPI_DOUBLE, &n);
+      std::vector<double> discard(static_cast<std::size_t>(n));
+      MPI_Recv(discard.data(), n, MPI_DOUBLE, st.MPI_SOURCE, kTagRows, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    }
     const long long stop = -1;
     MPI_Send(&stop, 1, MPI_LONG_LONG, st.MPI_SOURCE, kTagWork, MPI_COMM_WORLD);
   }
 }
 
 void mpi_run_episodes(const MpiSession& mpi, const CampaignSpec& spec, int dof, int workers, int lanes,
-                      const std::vector<long>& todo, const std::function<void(std::vector<EpisodeRow>&&)>& done) {
+                      const std::vector<long>& all_todo, const std::function<void(std::vector<EpisodeRow>&&)>& done,
+                      MpiPrestart* prestart) {
   if (lanes < 1 || lanes > kMaxLanes) throw std::invalid_argument("mpi_run_episodes: lanes out of range");
-  if (mpi.rank() != 0) return serve(spec, dof, mpi.rank());
+  if (mpi.rank() != 0) return serve(spec, dof, mpi.rank(), prestart);
+  // Each other rank's first request: the episodes it ran while MPI_Init waited (MpiPrestart; none:
+  // it waits for work). Those and rank 0's own are not handed out.
+  const long count = spec.episode_count();
+  std::vector<unsigned char> claimed(static_cast<std::size_t>(count), 0), in_todo(static_cast<std::size_t>(count), 0);
+  for (long e : all_todo) in_todo[static_cast<std::size_t>(e)] = 1;
+  auto claim = [&](long e, int rank) {
+    if (e < 0 || e >= count || !in_todo[static_cast<std::size_t>(e)] || claimed[static_cast<std::size_t>(e)]) {
+      std::fprintf(stderr, "mrm-ftc campaign: rank %d ran episode %ld, which was not left to run or another's\n", rank,
+                   e);
+      MPI_Abort(MPI_COMM_WORLD, 1);
+    }
+    claimed[static_cast<std::size_t>(e)] = 1;
+  };
+  const std::vector<long> own = prestart ? prestart->episodes() : std::vector<long>{};
+  for (long e : own) claim(e, 0);
+  std::vector<int> waiting;  // ranks that ran nothing yet: answered at once
+  for (int left = mpi.size() - 1; left > 0; --left) {
+    MPI_Status st;
+    MPI_Probe(MPI_ANY_SOURCE, kTagAsk, MPI_COMM_WORLD, &st);
+    int claimed_count = 0;
+    MPI_Get_count(&st, MPI_LONG_LONG, &claimed_count);
+    std::vector<long long> theirs(static_cast<std::size_t>(claimed_count));
+    MPI_Recv(theirs.data(), claimed_count, MPI_LONG_LONG, st.MPI_SOURCE, kTagAsk, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    for (long long e : theirs) claim(static_cast<long>(e), st.MPI_SOURCE);
+    if (theirs.empty()) waiting.push_back(st.MPI_SOURCE);
+  }
+  std::vector<long> todo;
+  for (long e : all_todo)
+    if (!claimed[static_cast<std::size_t>(e)]) todo.push_back(e);
   // As run_campaign does for threads: batches of lockstep_batch_size over all the workers (rank
   // 0's threads and the other ranks), the last round's split so that they end together
   // (lockstep_batch_at), and one episode at a time for what cannot batch; the rows depend on none
@@ -187,6 +333,8 @@ void mpi_run_episodes(const MpiSession& mpi, const CampaignSpec& spec, int dof, 
   std::exception_ptr local_error;
   std::thread local([&] {
     try {
+      if (!own.empty())
+        for (auto& rows : prestart->rows()) locked_done(std::move(rows));
       parallel_for(workers, take, [&](long at) {
         const std::vector<long> episodes = batch_of(at);
         if (episodes.size() == 1) {
@@ -206,6 +354,16 @@ void mpi_run_episodes(const MpiSession& mpi, const CampaignSpec& spec, int dof, 
   std::vector<double> buf(one * static_cast<std::size_t>(std::max(1, width)));
   std::vector<long long> work;
   int active = mpi.size() - 1;
+  auto answer = [&](int rank) {  // the next batch, or stop
+    work.clear();
+    if (const long at = take(); at >= 0)
+      for (long e : batch_of(at)) work.push_back(e);
+    else
+      work.push_back(-1);
+    MPI_Send(work.data(), static_cast<int>(work.size()), MPI_LONG_LONG, rank, kTagWork, MPI_COMM_WORLD);
+    if (work[0] < 0) --active;
+  };
+  for (int rank : waiting) answer(rank);
   while (active > 0) {
     int flag = 0;
     MPI_Status st;
@@ -215,6 +373,9 @@ void mpi_run_episodes(const MpiSession& mpi, const CampaignSpec& spec, int dof, 
       continue;
     }
     if (st.MPI_TAG == kTagRows) {
+      int size = 0;  // a rank's first batch (MpiPrestart) may be wider than rank 0's
+      MPI_Get_count(&st, MPI_DOUBLE, &size);
+      if (static_cast<std::size_t>(size) > buf.size()) buf.resize(static_cast<std::size_t>(size));
       MPI_Status got;
       MPI_Recv(buf.data(), static_cast<int>(buf.size()), MPI_DOUBLE, st.MPI_SOURCE, kTagRows, MPI_COMM_WORLD, &got);
       int n = 0;
@@ -224,15 +385,11 @@ void mpi_run_episodes(const MpiSession& mpi, const CampaignSpec& spec, int dof, 
       for (std::size_t at = 0; at < static_cast<std::size_t>(n); at += one)
         locked_done(unpack(buf.data() + at, spec.controllers.size(), dof));
     } else {
-      MPI_Recv(nullptr, 0, MPI_DOUBLE, st.MPI_SOURCE, st.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      std::fprintf(stderr, "mrm-ftc campaign: an unexpected message (tag %d) from rank %d\n", st.MPI_TAG,
+                   st.MPI_SOURCE);
+      MPI_Abort(MPI_COMM_WORLD, 1);
     }
-    work.clear();
-    if (const long at = take(); at >= 0)
-      for (long e : batch_of(at)) work.push_back(e);
-    else
-      work.push_back(-1);  // stop
-    MPI_Send(work.data(), static_cast<int>(work.size()), MPI_LONG_LONG, st.MPI_SOURCE, kTagWork, MPI_COMM_WORLD);
-    if (work[0] < 0) --active;
+    answer(st.MPI_SOURCE);
   }
   local.join();
   if (local_error) std::rethrow_exception(local_error);

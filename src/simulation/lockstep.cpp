@@ -5,6 +5,7 @@
 #include <atomic>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 namespace mrm {
@@ -57,13 +58,21 @@ void Lockstep::share_references_regardless_for_tests() noexcept {
   std::fill(reference_class_.begin(), reference_class_.end(), 0);
 }
 
+namespace {
+thread_local const LockstepWindow* this_thread_window = nullptr;  // set_lockstep_window_on_this_thread
+}  // namespace
+
+void set_lockstep_window_on_this_thread(const LockstepWindow* window) noexcept { this_thread_window = window; }
+
 std::vector<RunSummary> Lockstep::run() {
+  const LockstepWindow* window = std::exchange(this_thread_window, nullptr);
   const std::size_t K = sims_.size();
   std::vector<Simulator::RunState> rs(K);
   for (std::size_t l = 0; l < K; ++l) {
     sims_[l]->run_begin(rs[l], nullptr);
     active_[l] = 1;
   }
+  if (window && window->entered) window->entered();
   const Simulator& s0 = *sims_[0];
   const int substeps = s0.scenario_.simulation.substeps;
   const Integrator integrator = s0.scenario_.simulation.integrator;
@@ -123,6 +132,7 @@ std::vector<RunSummary> Lockstep::run() {
         any = true;
     }
   }
+  if (window && window->leaving) window->leaving();
   std::vector<RunSummary> out;
   out.reserve(K);
   for (std::size_t l = 0; l < K; ++l) out.push_back(sims_[l]->run_end(rs[l]));

@@ -10,6 +10,7 @@
 //
 // Simulators can run together when can_run_together() says so: our plant (no other engine), the
 // same chain structure, control period, substeps and integrator. Anything else runs alone.
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -49,6 +50,17 @@ class Lockstep {
   std::vector<int> reference_class_;  // per lane: the first lane whose reference gives its values
   std::vector<int> evaluated_by_;     // per class (its first lane): the lane that evaluated it this period, or -1
 };
+
+// A window of a Lockstep::run without allocation, to overlap with work that must not meet an
+// allocation made by another thread of the process: MPI_Init, which may patch the C library's
+// memory functions while it runs (app/commands/campaign_mpi.cpp). Set on a thread, it applies to
+// that thread's next Lockstep::run, once: `entered` is called when the run's allocations before
+// its loop are made, `leaving` (which may block) before its first allocation after the loop.
+// Between the two the run allocates nothing (tests/test_realtime_alloc.cpp).
+struct LockstepWindow {
+  std::function<void()> entered, leaving;
+};
+void set_lockstep_window_on_this_thread(const LockstepWindow* window) noexcept;  // null: none
 
 // run() of each simulator, in lockstep batches of at most `lanes` (grouped by can_run_together, in
 // order of first appearance; alone when it cannot batch): the summaries in the simulators' order.
