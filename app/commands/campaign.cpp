@@ -110,6 +110,19 @@ int run_campaign_command(const CampaignCommand& cmd) {
     if (ranks_waiting) mpi_stop_ranks(mpi);
     // Failed before the pre-check (loading the campaign): the other ranks wait in it.
     if (mpi.size() > 1 && !ranks_agreed) mpi_load_failed(mpi);
+    if (mpi.size() > 1) {
+      // Said here, as main() would, not after MPI_Finalize (MpiSession's destructor), which waits
+      // for the other ranks: mpirun ends the job when one of them exits first with its code 2.
+      try {
+        throw;
+      } catch (const InputError& e) {
+        std::fprintf(stderr, "%s\n", e.what());
+        return kExitBadInput;
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "mrm-ftc: %s\n", e.what());
+        return kExitError;
+      }
+    }
     throw;
   }
   if (progress) progress->finish();

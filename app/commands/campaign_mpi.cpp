@@ -20,12 +20,14 @@
 namespace mrm::app {
 namespace {
 
-constexpr int kTagAsk = 1;   // worker -> 0: the first request (no payload)
+constexpr int kTagAsk = 1;   // worker -> 0: the first request (the episodes it ran before, MpiPrestart)
 constexpr int kTagRows = 2;  // worker -> 0: a batch's rows (and a request for the next batch)
 constexpr int kTagWork = 3;  // 0 -> worker: a batch, 1 to `lanes` episode indices, or one -1 = stop
 // Rank 0 polls for messages instead of blocking in MPI_Recv, which in OpenMPI spins a core that
-// rank 0's own episode thread needs.
-constexpr auto kPollInterval = std::chrono::microseconds(200);
+// rank 0's own episode thread needs. Every 2 ms: a batch takes tenths of a second, so a rank
+// waits about 1 ms a batch for its next one, and rank 0's episodes lose little to the polling
+// (every 200 us, rank 0's batches took about 8 % longer than rank 1's: it ended last).
+constexpr auto kPollInterval = std::chrono::milliseconds(2);
 
 // [episode, then per controller: controller index, metrics...]
 std::size_t message_size(const CampaignSpec& spec, int dof) {
