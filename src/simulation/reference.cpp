@@ -1,8 +1,9 @@
 #include "mrm/simulation/reference.hpp"
 
+#include <bit>
 #include <climits>
 #include <cmath>
-#include <cstring>
+#include <cstdint>
 #include <limits>
 
 #include "mrm/core/input_error.hpp"
@@ -14,7 +15,9 @@ namespace {
 constexpr double kD1[4] = {4.0 / 5.0, -1.0 / 5.0, 4.0 / 105.0, -1.0 / 280.0};
 constexpr double kD2[5] = {-205.0 / 72.0, 8.0 / 5.0, -1.0 / 5.0, 8.0 / 315.0, -1.0 / 560.0};
 
-bool same_bits(double a, double b) noexcept { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool same_bits(double a, double b) noexcept {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
 
 // The parameters among `constants` that `texts` read. A parameter whose name is not even a
 // substring of a text is not read; for the others, the text is compiled once more with the
