@@ -1,7 +1,11 @@
 #include <fmt/core.h>
 
+#include <unistd.h>
+
 #include <chrono>
+#include <cstdio>
 #include <memory>
+#include <string>
 
 #include "campaign_mpi.hpp"
 #include "command.hpp"
@@ -15,6 +19,12 @@ namespace mrm::app {
 
 namespace {
 
+// This machine's name (for a message of a rank's own, which may run on another node).
+std::string host_name() {
+  char name[256] = {};
+  return gethostname(name, sizeof name - 1) == 0 ? std::string(name) : std::string("unknown host");
+}
+
 struct CampaignCommand {
   std::string file, out_dir;
   int workers = 0;  // 0: hardware threads (1 per rank under mpirun)
@@ -26,7 +36,9 @@ struct CampaignCommand {
 
 int run_campaign_command(const CampaignCommand& cmd) {
   const auto start = std::chrono::steady_clock::now();
-  MpiSession mpi;
+  // Under mpirun each rank's first batch runs while MPI_Init waits (MpiPrestart).
+  MpiPrestart prestart(cmd.file, cmd.workers, cmd.lanes > 0 ? cmd.lanes : lane_width(), cmd.resume, cmd.isolate);
+  MpiSession mpi(&prestart);
   CampaignJob job{cmd.file,   cmd.out_dir,     cmd.workers > 0 ? cmd.workers : mpi.size() > 1 ? 1 : 0,
                   cmd.resume, !cmd.no_figures, cmd.isolate};
   job.lanes = cmd.lanes > 0 ? cmd.lanes : lane_width();
@@ -35,17 +47,26 @@ int run_campaign_command(const CampaignCommand& cmd) {
                      "a run without mpirun (--isolate forks from a process with one thread; MPI's are not)");
   if (mpi.rank() != 0) {
     // The ranks split the check of the drawn scenarios and agree on its answer
-    // (mpi_validate_campaign); rank 0 says what is wrong, the others only stop.
+    // (mpi_validate_campaign); rank 0 says what is wrong, the others only stop. A rank that cannot
+    // load the campaign (its files may not be rank 0's) says so itself when rank 0 could.
     CampaignSpec spec;
-    int dof = 0;
     try {
       spec = load_campaign_file(cmd.file);
+    } catch (const std::exception& e) {
+      if (mpi_load_failed(mpi) == mpi.rank())
+        std::fprintf(stderr, "rank %d of %d (%s): %s\n", mpi.rank(), mpi.size(), host_name().c_str(), e.what());
+      return dynamic_cast<const InputError*>(&e) ? 2 : 1;
+    }
+    int dof = 0;
+    try {
       spec.isolate_plugins = cmd.isolate;
       dof = mpi_validate_campaign(mpi, spec, job.workers, {});
     } catch (const InputError&) {
       return 2;
+    } catch (const MpiStoppedByAnotherRank&) {
+      return 2;
     }
-    mpi_run_episodes(mpi, spec, dof, job.workers, job.lanes, {}, {});
+    mpi_run_episodes(mpi, spec, dof, job.workers, job.lanes, {}, {}, &prestart);
     return 0;
   }
 
@@ -66,9 +87,10 @@ int run_campaign_command(const CampaignCommand& cmd) {
   hooks.on_episode = [&](const std::vector<EpisodeRow>&) { progress->episode_done(); };
   // Under MPI: between a passed pre-check and the hand-out the other ranks wait for work; an
   // error of rank 0's there (--resume without a journal, DIR unusable) must tell them to stop.
-  bool ranks_waiting = false;
+  bool ranks_waiting = false, ranks_agreed = false;
   if (mpi.size() > 1) {
     hooks.validator = [&](const CampaignSpec& spec, int workers, const CheckProgress& progress) {
+      ranks_agreed = true;
       const int dof = mpi_validate_campaign(mpi, spec, workers, progress);
       ranks_waiting = true;
       return dof;
@@ -76,14 +98,31 @@ int run_campaign_command(const CampaignCommand& cmd) {
     hooks.distributor = [&](const CampaignSpec& spec, int dof, int workers, const std::vector<long>& todo,
                             const std::function<void(std::vector<EpisodeRow> &&)>& done) {
       ranks_waiting = false;
-      mpi_run_episodes(mpi, spec, dof, workers, job.lanes, todo, done);
+      mpi_run_episodes(mpi, spec, dof, workers, job.lanes, todo, done, &prestart);
     };
   }
   CampaignJobResult r;
   try {
     r = run_campaign_job(job, hooks);
+  } catch (const MpiStoppedByAnotherRank&) {
+    return 2;  // the rank that could not load the campaign said why
   } catch (...) {
     if (ranks_waiting) mpi_stop_ranks(mpi);
+    // Failed before the pre-check (loading the campaign): the other ranks wait in it.
+    if (mpi.size() > 1 && !ranks_agreed) mpi_load_failed(mpi);
+    if (mpi.size() > 1) {
+      // Said here, as main() would, not after MPI_Finalize (MpiSession's destructor), which waits
+      // for the other ranks: mpirun ends the job when one of them exits first with its code 2.
+      try {
+        throw;
+      } catch (const InputError& e) {
+        std::fprintf(stderr, "%s\n", e.what());
+        return kExitBadInput;
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "mrm-ftc: %s\n", e.what());
+        return kExitError;
+      }
+    }
     throw;
   }
   if (progress) progress->finish();

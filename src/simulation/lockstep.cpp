@@ -5,6 +5,7 @@
 #include <atomic>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 namespace mrm {
@@ -35,15 +36,43 @@ Lockstep::Lockstep(const std::vector<Simulator*>& sims) : sims_(sims) {
   stepping_.assign(sims.size(), 0);
   status_.assign(sims.size(), PlantStatus::ok);
   step_status_.assign(sims.size(), PlantStatus::ok);
+  reference_class_.assign(sims.size(), 0);
+  for (std::size_t l = 0; l < sims.size(); ++l) {
+    reference_class_[l] = static_cast<int>(l);
+    for (std::size_t c = 0; c < l; ++c)
+      if (reference_class_[c] == static_cast<int>(c) && sims[l]->reference_.same_values_as(sims[c]->reference_)) {
+        reference_class_[l] = static_cast<int>(c);
+        break;
+      }
+  }
+  evaluated_by_.assign(sims.size(), -1);
 }
 
+int Lockstep::reference_classes() const noexcept {
+  int n = 0;
+  for (std::size_t l = 0; l < reference_class_.size(); ++l) n += reference_class_[l] == static_cast<int>(l);
+  return n;
+}
+
+void Lockstep::share_references_regardless_for_tests() noexcept {
+  std::fill(reference_class_.begin(), reference_class_.end(), 0);
+}
+
+namespace {
+thread_local const LockstepWindow* this_thread_window = nullptr;  // set_lockstep_window_on_this_thread
+}  // namespace
+
+void set_lockstep_window_on_this_thread(const LockstepWindow* window) noexcept { this_thread_window = window; }
+
 std::vector<RunSummary> Lockstep::run() {
+  const LockstepWindow* window = std::exchange(this_thread_window, nullptr);
   const std::size_t K = sims_.size();
   std::vector<Simulator::RunState> rs(K);
   for (std::size_t l = 0; l < K; ++l) {
     sims_[l]->run_begin(rs[l], nullptr);
     active_[l] = 1;
   }
+  if (window && window->entered) window->entered();
   const Simulator& s0 = *sims_[0];
   const int substeps = s0.scenario_.simulation.substeps;
   const Integrator integrator = s0.scenario_.simulation.integrator;
@@ -58,8 +87,26 @@ std::vector<RunSummary> Lockstep::run() {
         break;
       }
     plant_->forward(t, x_.data(), u_prev_.data(), active_.data(), status_.data());  // sense_plant
+    // The reference at t_k: evaluated by the first active lane of each class, copied to the
+    // others (bitwise the values they would compute: Reference::same_values_as). The lane that
+    // evaluated a class last period may be masked now; the next active one evaluates it.
+    std::fill(evaluated_by_.begin(), evaluated_by_.end(), -1);
+    for (std::size_t l = 0; l < K; ++l) {
+      if (!active_[l]) continue;
+      Simulator& s = *sims_[l];
+      int& by = evaluated_by_[static_cast<std::size_t>(reference_class_[l])];
+      if (by < 0) {
+        s.sense_reference();
+        by = static_cast<int>(l);
+      } else {
+        const Simulator& from = *sims_[static_cast<std::size_t>(by)];
+        s.q_ref_ = from.q_ref_;
+        s.dq_ref_ = from.dq_ref_;
+        s.ddq_ref_ = from.ddq_ref_;
+      }
+    }
     for (std::size_t l = 0; l < K; ++l)
-      if (active_[l] && !sims_[l]->run_control(rs[l])) active_[l] = 0;
+      if (active_[l] && !sims_[l]->run_control(rs[l], /*reference_set=*/true)) active_[l] = 0;
     // integrate(): the substeps, each stopping the lanes that fail at it.
     for (std::size_t l = 0; l < K; ++l) {
       stepping_[l] = active_[l];
@@ -85,6 +132,7 @@ std::vector<RunSummary> Lockstep::run() {
         any = true;
     }
   }
+  if (window && window->leaving) window->leaving();
   std::vector<RunSummary> out;
   out.reserve(K);
   for (std::size_t l = 0; l < K; ++l) out.push_back(sims_[l]->run_end(rs[l]));
@@ -118,6 +166,22 @@ int lockstep_batch_size(long n, long workers, int lanes) {
     if (end <= best_end) best = b, best_end = end;
   }
   return best;
+}
+
+int lockstep_batch_at(long n, long given, long workers, int width) {
+  if (given >= n || given < 0) return 0;
+  workers = std::max(1L, workers);
+  const long w = std::max(1, width), round = workers * w;
+  const long last = (n - 1) % round + 1, last_start = n - last;  // the last round's runs, and its start
+  if (given < last_start) return static_cast<int>(std::min(w, last_start - given));
+  const long q = last / workers, r = last % workers;
+  long at = last_start;
+  for (long i = 0; i < workers; ++i) {
+    const long size = q + (i < r ? 1 : 0);
+    if (given < at + size) return static_cast<int>(at + size - given);
+    at += size;
+  }
+  return static_cast<int>(n - given);  // not reached: the last round's batches cover it
 }
 
 std::vector<RunSummary> run_all(const std::vector<Simulator*>& sims, int lanes) {
