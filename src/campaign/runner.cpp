@@ -85,7 +85,7 @@ bool campaign_batches(const CampaignSpec& spec) {
 }
 
 void run_episodes(const CampaignSpec& spec, int workers, const std::function<long()>& next,
-                  const std::function<void(std::vector<EpisodeRow>&&)>& done, int lanes) {
+                  const std::function<void(std::vector<EpisodeRow>&&)>& done, int lanes, long total) {
   std::mutex m;
   if (lanes <= 1 || !campaign_batches(spec)) {
     parallel_for(workers, next, [&](long e) {
@@ -100,15 +100,18 @@ void run_episodes(const CampaignSpec& spec, int workers, const std::function<lon
   std::mutex batches_m;
   std::map<long, std::vector<long>> batches;
   long next_batch = 0;
+  long taken = 0;  // episodes handed out so far (lockstep_batch_at)
   auto take = [&]() -> long {
+    std::lock_guard<std::mutex> lock(batches_m);
+    const int want = total > 0 ? lockstep_batch_at(total, taken, workers, lanes) : lanes;
     std::vector<long> b;
-    for (int i = 0; i < lanes; ++i) {
+    for (int i = 0; i < want; ++i) {
       const long e = next();
       if (e < 0) break;
       b.push_back(e);
     }
     if (b.empty()) return -1;
-    std::lock_guard<std::mutex> lock(batches_m);
+    taken += static_cast<long>(b.size());
     batches.emplace(next_batch, std::move(b));
     return next_batch++;
   };
@@ -183,7 +186,7 @@ CampaignResult run_campaign(const CampaignSpec& spec, const CampaignOptions& opt
         if (options.on_episode) options.on_episode(done);
         for (auto& r : done) rows.push_back(std::move(r));
       },
-      lanes);
+      lanes, static_cast<long>(todo.size()));
   return assemble_result(spec, dof, std::move(rows));
 }
 

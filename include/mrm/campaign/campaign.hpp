@@ -72,8 +72,11 @@ bool campaign_batches(const CampaignSpec& spec);
 // With lanes > 1 each worker takes up to `lanes` episodes from next() at a time and runs them
 // with run_episode_batch (the same rows); a campaign with a plugin or Python controller runs one
 // episode at a time whatever `lanes` says (its journal then keeps every finished episode).
+// With `total` > 0 (the number of episodes next() gives), the batches are those of
+// lockstep_batch_at: `lanes` wide, the last round split evenly over the workers so that they end
+// together; otherwise every batch takes up to `lanes`.
 void run_episodes(const CampaignSpec& spec, int workers, const std::function<long()>& next,
-                  const std::function<void(std::vector<EpisodeRow>&&)>& done, int lanes = 1);
+                  const std::function<void(std::vector<EpisodeRow>&&)>& done, int lanes = 1, long total = 0);
 
 struct CampaignOptions {
   int workers = 0;  // threads; 0 = default_workers() (core/parallel_for.hpp)
