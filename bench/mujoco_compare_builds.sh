@@ -7,7 +7,8 @@
 # inside the program), the load beside each line; then the medians over the rounds and
 # MuJoCo/ours (issue 23, item 5: goals >= 2 for the closed loop, >= 4 for the open-loop step).
 # Usage: bench/mujoco_compare_builds.sh OLD_BUILD NEW_BUILD [ROUNDS [--record DOC]]
-#   (REPS=7 by default; OLD_BUILD may be - for the new build alone)
+#   (REPS=7 by default; OLD_BUILD may be - for the new build alone; RECORD_LABEL=TEXT records into
+#   the block "mujoco_compare_builds.sh TEXT", beside an earlier one)
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 old=$1 new=$2
@@ -59,5 +60,5 @@ for side in sys.argv[2:]:
           f"{rng(6)} (goal 4); load {min(loads):.2f}..{max(loads):.2f}")
 PY
 } | tee "$report"
-[[ -z $record ]] || /usr/bin/python3 "$here/bench/record_block.py" "$record" mujoco_compare_builds.sh "$report" \
+[[ -z $record ]] || /usr/bin/python3 "$here/bench/record_block.py" "$record" "mujoco_compare_builds.sh${RECORD_LABEL:+ $RECORD_LABEL}" "$report" \
   bench/mujoco_compare_builds.sh
