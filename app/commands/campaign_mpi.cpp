@@ -249,26 +249,37 @@ int mpi_load_failed(const MpiSession& mpi) {
   return static_cast<int>(lowest + mpi.size());
 }
 
+namespace {
+// Rank 0: the next first request of any other rank (serve() sends it before anything else): the
+// episodes that rank ran while MPI_Init waited (MpiPrestart; empty: none). `source` is its rank.
+std::vector<long long> receive_first_request(int& source) {
+  MPI_Status st;
+  MPI_Probe(MPI_ANY_SOURCE, kTagAsk, MPI_COMM_WORLD, &st);
+  int count = 0;
+  MPI_Get_count(&st, MPI_LONG_LONG, &count);
+  std::vector<long long> episodes(static_cast<std::size_t>(count));
+  MPI_Recv(episodes.data(), count, MPI_LONG_LONG, st.MPI_SOURCE, kTagAsk, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  source = st.MPI_SOURCE;
+  return episodes;
+}
+}  // namespace
+
 void mpi_stop_ranks(const MpiSession& mpi) {
   if (mpi.rank() != 0) return;
   // Each other rank's first request (serve() sends it before anything else), answered with stop.
   for (int left = mpi.size() - 1; left > 0; --left) {
-    MPI_Status st;
-    MPI_Probe(MPI_ANY_SOURCE, kTagAsk, MPI_COMM_WORLD, &st);
-    int claimed = 0;
-    MPI_Get_count(&st, MPI_LONG_LONG, &claimed);
-    std::vector<long long> claim(static_cast<std::size_t>(claimed));
-    MPI_Recv(claim.data(), claimed, MPI_LONG_LONG, st.MPI_SOURCE, kTagAsk, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-    if (claimed > 0) {  // its first batch's rows come first (serve())
+    int source = 0;
+    const std::vector<long long> claim = receive_first_request(source);
+    if (!claim.empty()) {  // its first batch's rows come first (serve())
       MPI_Status rows;
-      MPI_Probe(st.MPI_SOURCE, kTagRows, MPI_COMM_WORLD, &rows);
+      MPI_Probe(source, kTagRows, MPI_COMM_WORLD, &rows);
       int n = 0;
       MPI_Get_count(&rows, MPI_DOUBLE, &n);
       std::vector<double> discard(static_cast<std::size_t>(n));
-      MPI_Recv(discard.data(), n, MPI_DOUBLE, st.MPI_SOURCE, kTagRows, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      MPI_Recv(discard.data(), n, MPI_DOUBLE, source, kTagRows, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
     }
     const long long stop = -1;
-    MPI_Send(&stop, 1, MPI_LONG_LONG, st.MPI_SOURCE, kTagWork, MPI_COMM_WORLD);
+    MPI_Send(&stop, 1, MPI_LONG_LONG, source, kTagWork, MPI_COMM_WORLD);
   }
 }
 
@@ -294,14 +305,10 @@ void mpi_run_episodes(const MpiSession& mpi, const CampaignSpec& spec, int dof, 
   for (long e : own) claim(e, 0);
   std::vector<int> waiting;  // ranks that ran nothing yet: answered at once
   for (int left = mpi.size() - 1; left > 0; --left) {
-    MPI_Status st;
-    MPI_Probe(MPI_ANY_SOURCE, kTagAsk, MPI_COMM_WORLD, &st);
-    int claimed_count = 0;
-    MPI_Get_count(&st, MPI_LONG_LONG, &claimed_count);
-    std::vector<long long> theirs(static_cast<std::size_t>(claimed_count));
-    MPI_Recv(theirs.data(), claimed_count, MPI_LONG_LONG, st.MPI_SOURCE, kTagAsk, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-    for (long long e : theirs) claim(static_cast<long>(e), st.MPI_SOURCE);
-    if (theirs.empty()) waiting.push_back(st.MPI_SOURCE);
+    int source = 0;
+    const std::vector<long long> theirs = receive_first_request(source);
+    for (long long e : theirs) claim(static_cast<long>(e), source);
+    if (theirs.empty()) waiting.push_back(source);
   }
   std::vector<long> todo;
   for (long e : all_todo)
