@@ -151,7 +151,9 @@ TEST(LaneKernels, ReuseAndFiniteChecksAreTheScalarOnes) {
       (l % 2 ? L.at(L.a.xq, l, l % n) : L.at(L.a.last_dq, l, l % n)) = v;
       L.at(L.a.ddq, l, l % n) = l % 3 == 0 ? v : (l % 3 == 1 ? -inf : std::numeric_limits<double>::max());
     }
-    std::vector<unsigned char> same(static_cast<std::size_t>(K), 7), finite(static_cast<std::size_t>(K), 7);
+    // blocks x W flags: the kernels write the padding lanes' too (as BatchedPlant's flags_ holds).
+    const auto flags = static_cast<std::size_t>(L.blocks) * static_cast<std::size_t>(w);
+    std::vector<unsigned char> same(flags, 7), finite(flags, 7);
     k->same_state(L.a, same.data());
     k->ddq_finite(L.a, finite.data());
     int seen_same = 0, seen_finite = 0;

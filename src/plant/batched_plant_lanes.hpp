@@ -45,9 +45,10 @@ struct Kernels {
   void (*rk4_accumulate)(const Args&, int k, double a) noexcept;
   // rk4_finish: xq, xdq become x0 + h6 sum; finite[l] (blocks x W) whether lane l's are all finite.
   void (*rk4_finish)(const Args&, double h6, unsigned char* finite) noexcept;
-  // same[l]: xq == last_q and xdq == last_dq on every joint (Eigen's ==: IEEE equality).
+  // same[l] (blocks x W, padding lanes included): xq == last_q and xdq == last_dq on every joint
+  // (Eigen's ==: IEEE equality).
   void (*same_state)(const Args&, unsigned char* same) noexcept;
-  // finite[l]: every ddq of lane l finite.
+  // finite[l] (blocks x W): every ddq of lane l finite.
   void (*ddq_finite)(const Args&, unsigned char* finite) noexcept;
 };
 
