@@ -106,7 +106,7 @@ std::vector<RunSummary> Lockstep::run() {
       }
     }
     for (std::size_t l = 0; l < K; ++l)
-      if (active_[l] && !sims_[l]->run_control(rs[l], /*reference_set=*/true)) active_[l] = 0;
+      if (active_[l] && !sims_[l]->run_control(rs[l])) active_[l] = 0;
     // integrate(): the substeps, each stopping the lanes that fail at it.
     for (std::size_t l = 0; l < K; ++l) {
       stepping_[l] = active_[l];

@@ -175,6 +175,7 @@ RunSummary Simulator::run(TrajectorySink* sink) {
   run_begin(rs, sink);
   for (;;) {
     sense_plant();
+    sense_reference();
     if (!run_control(rs)) break;
     if (!run_after_integrate(rs, integrate())) break;
   }
@@ -206,12 +207,9 @@ void input_failure(RunSummary& summary, DivergenceCause cause, double at, int jo
 }
 }  // namespace
 
-bool Simulator::run_control(RunState& rs, bool reference_set) noexcept {
+bool Simulator::run_control(RunState& rs) noexcept {
   RunSummary& summary = rs.summary;
-  if (reference_set)
-    sense_sensors();
-  else
-    sense_rest();
+  sense_sensors();
   if (!q_ref_.allFinite() || !dq_ref_.allFinite() || !ddq_ref_.allFinite()) {
     int joint = 0;
     const double at = reference_.non_finite_time(t_, joint);

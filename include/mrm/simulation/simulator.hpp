@@ -115,8 +115,9 @@ class Simulator {
   friend bool can_run_together(const Simulator& a, const Simulator& b);
 
   // run() in phases, so that Lockstep can run the plant of several simulators at once:
-  // run_begin; then per period: the plant's sensor evaluation (sense_plant), run_control, the
-  // plant's integration (integrate), run_after_integrate; stop at the first false; run_end.
+  // run_begin; then per period: the plant's sensor evaluation (sense_plant), the reference
+  // (sense_reference; Lockstep shares one evaluation among lanes), run_control, the plant's
+  // integration (integrate), run_after_integrate; stop at the first false; run_end.
   struct RunState {
     RunSummary summary;
     long periods = 0;
@@ -125,9 +126,9 @@ class Simulator {
     std::chrono::steady_clock::time_point wall_start;
   };
   void run_begin(RunState& rs, TrajectorySink* sink);
-  // sense's rest, the input checks, control, actuate, record. reference_set: q_ref_, dq_ref_ and
-  // ddq_ref_ already hold the reference at t_k (Lockstep shares one evaluation among lanes).
-  bool run_control(RunState& rs, bool reference_set = false) noexcept;
+  // The sensors (sense_sensors), the input checks, control, actuate, record; q_ref_, dq_ref_ and
+  // ddq_ref_ already hold the reference at t_k.
+  bool run_control(RunState& rs) noexcept;
   bool run_after_integrate(RunState& rs, PlantStatus ps) noexcept;  // the state checks; t_k -> t_{k+1}
   RunSummary run_end(RunState& rs);
   // Substep s of the period: [t_k + s h, its end], the last one ending exactly at t_{k+1}.
