@@ -17,7 +17,6 @@ an error naming the block and the pattern (exit 2).
 """
 import os
 import re
-import statistics
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "scripts"))
@@ -100,8 +99,9 @@ def mpi_efficiency(blocks):
     label = "campaign_scaling.sh"
     body = need(blocks, label)
     m = find(body, label, r"^2 ranks' efficiency: median ([\d.]+) %, range ([\d.]+)-([\d.]+) %", "median efficiency")
-    rounds = find(body, label, r", (\d+) rounds", "round count")
-    result = f"**{float(m.group(1)):.1f} %** median of {rounds.group(1)} rounds (range {m.group(2)}-{m.group(3)} %), 40 episodes"
+    run = find(body, label, r"^campaign_scaling\.sh: (\S+), (\d+) rounds", "campaign and round count")
+    result = (f"**{float(m.group(1)):.1f} %** median of {run.group(2)} rounds (range {m.group(2)}-{m.group(3)} %), "
+              f"{os.path.basename(run.group(1))}")
     return ("issue 23: MPI, 2 ranks at >= 85 % efficiency on 40 episodes", result, label,
             verdict(float(m.group(1)) >= 85.0))
 
