@@ -9,7 +9,10 @@
 # line), the whole command's wall and CPU time (user + sys, /usr/bin/time), and the output
 # directory compared with the --lanes 1 run's bytes (a difference stops the script). Prints the
 # medians, the ratios to --lanes 1, and the load average before and after.
-# Usage: bench/tuning_lanes.sh BUILD [ROUNDS [BUDGET [RECORD.md]]]
+# OLD_BUILD=DIR adds a third run each round, DIR's mrm-ftc with its default lanes (e.g. main
+# before a change), whose history.csv and tuned.yaml files (the results; tuning.json also holds
+# the build's revision) must be bitwise those of --lanes 1 too.
+# Usage: [OLD_BUILD=DIR] bench/tuning_lanes.sh BUILD [ROUNDS [BUDGET [RECORD.md]]]
 # With RECORD.md, the report replaces the block "<!-- begin tuning_lanes.sh BUDGET -->" ...
 # "<!-- end tuning_lanes.sh BUDGET -->" in that file (bench/record_block.py).
 set -euo pipefail
@@ -18,6 +21,12 @@ cd "$here/.."
 build=$1 rounds=${2:-3} budget=${3:-40} record=${4:-}
 exe=$build/mrm-ftc
 [[ -x $exe ]] || { echo "tuning_lanes.sh: no $exe" >&2; exit 1; }
+old=${OLD_BUILD:-}
+variants=(1 default)
+if [[ -n $old ]]; then
+  [[ -x $old/mrm-ftc ]] || { echo "tuning_lanes.sh: OLD_BUILD: no $old/mrm-ftc" >&2; exit 1; }
+  variants+=(old)
+fi
 [[ $budget == full || $budget =~ ^[1-9][0-9]*$ ]] || { echo "tuning_lanes.sh: BUDGET: a number or full" >&2; exit 64; }
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -34,11 +43,13 @@ started=$(date -u +%H:%M)
 declare -A tuning tuning_cpu wall cpu
 line=""
 for ((r = 1; r <= rounds; r++)); do
-  for L in 1 default; do
+  for L in "${variants[@]}"; do
     lanes=()
     [[ $L == 1 ]] && lanes=(--lanes 1)
+    run=$exe
+    [[ $L == old ]] && run=$old/mrm-ftc
     rm -rf "$work/out$L"
-    /usr/bin/time -o "$work/t" -f "%e %U %S" "$exe" tune "$work/tuning.yaml" --out "$work/out$L" --workers 2 \
+    /usr/bin/time -o "$work/t" -f "%e %U %S" "$run" tune "$work/tuning.yaml" --out "$work/out$L" --workers 2 \
       --no-figures "${lanes[@]}" > "$work/stdout$L" 2> "$work/stderr$L" || {
       tail -3 "$work/stderr$L" >&2
       exit 1
@@ -48,7 +59,14 @@ for ((r = 1; r <= rounds; r++)); do
     wall[$L]+="$(awk '{print $1}' "$work/t") "
     cpu[$L]+="$(awk '{print $2 + $3}' "$work/t") "
     [[ $L == default ]] && line=$(head -1 "$work/stdout$L")
-    if [[ $L != 1 ]] && ! diff -r -q "$work/out1" "$work/out$L" > /dev/null; then
+    if [[ $L == old ]]; then
+      for f in $(cd "$work/out1" && find . -name history.csv -o -name tuned.yaml | sort); do
+        cmp -s "$work/out1/$f" "$work/outold/$f" || {
+          echo "tuning_lanes.sh: OLD_BUILD's $f differs from --lanes 1's" >&2
+          exit 1
+        }
+      done
+    elif [[ $L != 1 ]] && ! diff -r -q "$work/out1" "$work/out$L" > /dev/null; then
       echo "tuning_lanes.sh: the outputs with the default lanes differ from --lanes 1" >&2
       diff -r -q "$work/out1" "$work/out$L" >&2 || true
       exit 1
@@ -61,8 +79,17 @@ median() { tr ' ' '\n' <<< "$1" | grep . | sort -g | awk '{a[NR] = $1} END {prin
   held="without the held-out campaigns"
   [[ ${HELD_OUT:-0} == 1 ]] && held="with the held-out campaigns"
   echo "mrm-ftc tune scenarios/fair_comparison/tuning.yaml (budget: $evaluations, $held) --workers 2 --no-figures,"
-  echo "--lanes 1 and the default alternating, $rounds rounds from $started UTC; medians. Every output file of"
-  echo "every default run bitwise that of --lanes 1."
+  if [[ -n $old ]]; then
+    echo "--lanes 1, the default and OLD_BUILD's default alternating, $rounds rounds from $started UTC; medians."
+    echo "Every output file of every default run bitwise that of --lanes 1, and OLD_BUILD's results"
+    echo "(history.csv, every tuned.yaml) too."
+    old_src=$(sed -n 's/^CMAKE_HOME_DIRECTORY:INTERNAL=//p' "$old/CMakeCache.txt" 2> /dev/null)
+    echo "OLD_BUILD: $old ($("$old/mrm-ftc" --version 2>/dev/null | head -1), built from commit" \
+      "$(git -C "${old_src:-/nonexistent}" rev-parse --short HEAD 2> /dev/null || echo unknown))."
+  else
+    echo "--lanes 1 and the default alternating, $rounds rounds from $started UTC; medians. Every output file of"
+    echo "every default run bitwise that of --lanes 1."
+  fi
   echo "Commit $commit. The default run's first line:"
   echo "  ${line#"$work/"}"
   echo "Load average before: $load_before, after: $load_after."
@@ -71,7 +98,7 @@ median() { tr ' ' '\n' <<< "$1" | grep . | sort -g | awk '{a[NR] = $1} END {prin
   echo "command: /usr/bin/time of the whole tune (wall, user + sys)."
   printf '%-8s %10s %10s %9s %9s %12s %12s\n' lanes "tuning s" "vs 1" "CPU s" "vs 1" "command s" "command CPU"
   base="" base_cpu=""
-  for L in 1 default; do
+  for L in "${variants[@]}"; do
     t=$(median "${tuning[$L]}") tc=$(median "${tuning_cpu[$L]}") w=$(median "${wall[$L]}") c=$(median "${cpu[$L]}")
     [[ -z $base ]] && base=$t base_cpu=$tc
     printf '%-8s %10.1f %9.2fx %9.1f %8.2fx %12.1f %12.1f\n' "$L" "$t" "$(awk -v b="$base" -v s="$t" 'BEGIN {print b / s}')" \
@@ -79,7 +106,7 @@ median() { tr ' ' '\n' <<< "$1" | grep . | sort -g | awk '{a[NR] = $1} END {prin
   done
   echo
   echo "Each run in order (tuning wall s / tuning CPU s):"
-  for L in 1 default; do
+  for L in "${variants[@]}"; do
     read -ra tw <<< "${tuning[$L]}"
     read -ra tcpu <<< "${tuning_cpu[$L]}"
     row=""

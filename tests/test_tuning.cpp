@@ -46,6 +46,17 @@ std::map<std::string, std::string> files_under(const fs::path& root) {
   return out;
 }
 
+// The names of the files that differ between a and b, or that only one has.
+std::vector<std::string> differing(const std::map<std::string, std::string>& a,
+                                   const std::map<std::string, std::string>& b) {
+  std::vector<std::string> out;
+  for (const auto& [name, bytes] : a)
+    if (!b.count(name) || b.at(name) != bytes) out.push_back(name);
+  for (const auto& [name, bytes] : b)
+    if (!a.count(name)) out.push_back(name);
+  return out;
+}
+
 int run_cli(const std::string& args, const fs::path& dir) {
   const std::string cmd = "'" + MRM_CLI + "' tune " + args + " > '" + (dir / "stdout.txt").string() + "' 2> '" +
                           (dir / "stderr.txt").string() + "'";
@@ -195,6 +206,44 @@ TEST(Tuning, LanesGiveTheSameFilesAndALaneMixUpIsSeen) {
   const TuningSpec spec = load_tuning_file(kDir + "/tune.yaml");
   EXPECT_THROW(run_tuning(spec, 1, 0), std::invalid_argument);
   EXPECT_THROW(run_tuning(spec, 1, kMaxLanes + 1), std::invalid_argument);
+}
+
+// CMA-ES a generation at a time (src/tuning/optimizer.cpp: a scout names a generation's
+// candidates, they run together, the algorithm is answered from their results): every file is
+// the bytes of pagmo's own loop over all generations, one candidate a call, for several
+// generations (budget 48 of population 8, and 30 of 5: 5 each), on 1 lane and in lockstep; and with population 5 and
+// 3 gains (15 normal draws a generation, odd: pagmo's normal distribution would keep one over
+// from a generation to the next, so that controller runs in one evolve()) beside 2 gains (even:
+// a generation at a time). Every candidate the algorithm asked for was one the scout had named.
+// A generation evaluated together is counted: 2 controllers x 5, then 1 x 5 (the odd one alone).
+TEST(Tuning, CmaesGenerationsTogetherGiveTheSameFiles) {
+  const std::string base = read_file(kDir + "/tune.yaml");
+  const std::string five = replace(replace(replace(base, "budget: 16", "budget: 30"), "population: 8", "population: 5"),
+                                   "      kp: { range: [10, 1000], scale: log }\n",
+                                   "      kp: { range: [10, 1000], scale: log }\n      ki: { range: [1, 1000], scale: log }\n");
+  ASSERT_NE(five.find("ki: {"), std::string::npos);
+  const std::vector<std::pair<std::string, long>> cases{{replace(base, "budget: 16", "budget: 48"), 10}, {five, 5}};
+  for (const auto& [tune, together] : cases) {
+    TempDir dir("tuning_generations");
+    write_case(dir, tune);
+    auto run = [&](const std::string& name, int lanes, bool split) {
+      cmaes_whole_generations_for_tests(split);
+      TuningJob job{(dir.path() / "tune.yaml").string(), (dir.path() / name).string(), 2, false};
+      job.lanes = lanes;
+      (void)run_tuning_job(job);
+      cmaes_whole_generations_for_tests(true);
+      return files_under(dir.path() / name);
+    };
+    const auto reference = run("pagmo", 1, false);
+    ASSERT_TRUE(reference.count("history.csv"));
+    const CmaesGenerationCounts before = cmaes_generation_counts_for_tests();
+    const std::vector<std::string> none;
+    EXPECT_EQ(differing(run("generations1", 1, true), reference), none);
+    EXPECT_EQ(differing(run("generations", lane_width(), true), reference), none);
+    const CmaesGenerationCounts after = cmaes_generation_counts_for_tests();
+    EXPECT_EQ(after.together - before.together, 2 * together);
+    EXPECT_EQ(after.answered_late, before.answered_late);
+  }
 }
 
 // --lanes: the default (the dispatched width) and --lanes 1 write the same bytes; the first line

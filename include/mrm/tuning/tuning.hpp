@@ -51,6 +51,19 @@ struct TuningResult {
 TuningResult run_tuning(const TuningSpec& spec, int workers, int lanes,
                         const std::function<void(std::size_t, long)>& on_progress = {});
 
+// For tests: off, CMA-ES runs as pagmo's one evolve() over all generations, one candidate a call
+// (the reference the generation-at-a-time path must equal); on (the default), a generation's
+// candidates are evaluated together (src/tuning/optimizer.cpp).
+void cmaes_whole_generations_for_tests(bool on) noexcept;
+// Since the process started: the CMA-ES generations whose candidates were evaluated together, and
+// the candidates among them that the algorithm asked for but its scout had not named (run on
+// their own, later: 0 unless pagmo's CMA-ES changes its order).
+struct CmaesGenerationCounts {
+  long together = 0;
+  long answered_late = 0;
+};
+CmaesGenerationCounts cmaes_generation_counts_for_tests() noexcept;
+
 // The held-out campaign of class k: its own controllers, then NAME_tuned per tuned controller.
 CampaignSpec held_out_campaign(const TuningSpec& spec, const TuningResult& result, std::size_t k);
 
