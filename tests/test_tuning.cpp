@@ -218,9 +218,10 @@ TEST(Tuning, LanesGiveTheSameFilesAndALaneMixUpIsSeen) {
 // A generation evaluated together is counted: 2 controllers x 5, then 1 x 5 (the odd one alone).
 TEST(Tuning, CmaesGenerationsTogetherGiveTheSameFiles) {
   const std::string base = read_file(kDir + "/tune.yaml");
-  const std::string five = replace(replace(replace(base, "budget: 16", "budget: 30"), "population: 8", "population: 5"),
-                                   "      kp: { range: [10, 1000], scale: log }\n",
-                                   "      kp: { range: [10, 1000], scale: log }\n      ki: { range: [1, 1000], scale: log }\n");
+  const std::string five =
+      replace(replace(replace(base, "budget: 16", "budget: 30"), "population: 8", "population: 5"),
+              "      kp: { range: [10, 1000], scale: log }\n",
+              "      kp: { range: [10, 1000], scale: log }\n      ki: { range: [1, 1000], scale: log }\n");
   ASSERT_NE(five.find("ki: {"), std::string::npos);
   const std::vector<std::pair<std::string, long>> cases{{replace(base, "budget: 16", "budget: 48"), 10}, {five, 5}};
   for (const auto& [tune, together] : cases) {

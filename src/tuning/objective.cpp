@@ -79,13 +79,18 @@ std::vector<Evaluation> evaluate_candidates(const TuningSpec& spec, const Tuning
     });
   } else {
     // In lockstep (mrm/simulation/lockstep.hpp): a worker takes up to `lanes` consecutive
-    // (candidate, episode) runs, in batches of equal size over the workers (lockstep_batch_size),
-    // and runs them with run_all; each run's metrics are bitwise those of run_metrics.
+    // runs, in batches of equal size over the workers (lockstep_batch_size), and runs them with
+    // run_all; each run's metrics are bitwise those of run_metrics. Consecutive in episode-major
+    // order (episode 0 of every candidate, then episode 1, ...): a batch's lanes then share their
+    // episode (reference, faults, disturbance), which the batch evaluates once per class of
+    // lanes (the shared reference), and differ only in the gains.
     const long width = lockstep_batch_size(n, std::max(1, workers), lanes);
+    const long nc = static_cast<long>(xs.size());
     parallel_for_each(workers, (n + width - 1) / width, [&](long b) {
       std::vector<std::unique_ptr<Simulator>> sims;
       std::vector<long> of;  // the run of each simulator
-      for (long i = b * width; i < std::min(n, (b + 1) * width); ++i) {
+      for (long o = b * width; o < std::min(n, (b + 1) * width); ++o) {
+        const long i = (o % nc) * ne + o / nc;  // candidate o % nc, episode o / nc
         try {
           sims.push_back(make_simulator(scenario(i)));
           of.push_back(i);

@@ -34,7 +34,7 @@
 namespace mrm {
 namespace {
 
-std::atomic<bool> whole_generations{true};  // cmaes_whole_generations_for_tests
+std::atomic<bool> whole_generations{true};                    // cmaes_whole_generations_for_tests
 std::atomic<long> generations_together{0}, answered_late{0};  // cmaes_generation_counts_for_tests
 
 // What batch_fitness does with the candidates pagmo hands it.
