@@ -1,6 +1,6 @@
 // BatchedAba (batched_dynamics.hpp): the lane memory, the per-lane inputs (sin and cos by the
 // scalar path's function), the dispatch to the widest instruction set the processor has, and the
-// per-lane pivot check.
+// per-lane pivot check. A batch runs on the narrowest of them that holds it (lane_width_for).
 #include <xsimd/xsimd.hpp>
 
 #include <algorithm>
@@ -31,6 +31,25 @@ const lanes::Kernels*& chosen() noexcept {
   return k;
 }
 
+// Whether a batch takes the narrowest of the dispatched instruction sets that holds it
+// (lane_width_for); false while a test pins one (force_lane_isa_for_tests).
+bool& fitting() noexcept {
+  static bool f = true;
+  return f;
+}
+
+// The kernels a batch of `lanes` lanes runs on: with fitting, the narrowest instruction set the
+// processor has, no wider than chosen(), whose width holds the batch (chosen() when none does).
+const lanes::Kernels* kernels_for(int lanes) noexcept {
+  const lanes::Kernels* best = chosen();
+  if (!fitting()) return best;
+  const auto arch = xsimd::available_architectures();
+  for (const lanes::Kernels* k : {&lanes::sse2::kernels, arch.avx2 ? &lanes::avx2::kernels : nullptr,
+                                  arch.avx512f ? &lanes::avx512::kernels : nullptr})
+    if (k != nullptr && k->width <= best->width && k->width >= lanes) return k;
+  return best;
+}
+
 using LL = lanes::LaneLink<double>;
 using LH = lanes::LaneHeader<double>;
 constexpr std::size_t field(std::size_t byte_offset) noexcept { return byte_offset / sizeof(double); }
@@ -39,6 +58,7 @@ constexpr std::size_t field(std::size_t byte_offset) noexcept { return byte_offs
 
 int lane_width() noexcept { return chosen()->width; }
 const char* lane_isa() noexcept { return chosen()->isa; }
+int lane_width_for(int lanes) noexcept { return kernels_for(lanes)->width; }
 
 bool force_lane_isa_for_tests(const char* isa) noexcept {
   const auto arch = xsimd::available_architectures();
@@ -49,6 +69,7 @@ bool force_lane_isa_for_tests(const char* isa) noexcept {
   if (std::strcmp(isa, "best") == 0) k = best_kernels();
   if (k == nullptr) return false;
   chosen() = k;
+  fitting() = std::strcmp(isa, "best") == 0;
   return true;
 }
 
@@ -64,7 +85,7 @@ BatchedAba::BatchedAba(const std::vector<const Model*>& models, const std::vecto
                        const std::vector<const Eigen::VectorXd*>& kappa) {
   if (models.empty() || armature.size() != models.size() || kappa.size() != models.size())
     throw std::invalid_argument("BatchedAba: one model, armature and kappa per lane");
-  const lanes::Kernels* k = chosen();
+  const lanes::Kernels* k = kernels_for(static_cast<int>(models.size()));
   kernels_ = k;
   width_ = k->width;
   lanes_ = static_cast<int>(models.size());

@@ -3,7 +3,7 @@
 // for K chains of the same structure at once, one SIMD lane per chain: the batched plant's
 // dynamics (docs/performance.md, "Episodes in lockstep"). The lane width is chosen at run time
 // from the processor (lane_width()): 8 doubles with AVX-512, 4 with AVX2, 2 on baseline x86-64
-// (SSE2), one binary. The kernels are those of the scalar path, one template source
+// (SSE2), one binary; a narrower batch takes a narrower set the processor has (lane_width_for). The kernels are those of the scalar path, one template source
 // (src/multibody/aba_kernels.hpp), and sin/cos of the joint angles come from the scalar path's
 // function per lane, so lane l's outputs are bitwise those of aba_factor/aba_solve on chain l.
 //
@@ -24,9 +24,16 @@ struct Kernels;
 // or 8), and its name ("sse2", "avx2" or "avx512").
 int lane_width() noexcept;
 const char* lane_isa() noexcept;
-// For tests: use the kernels of isa ("sse2", "avx2", "avx512", or "best" for the dispatch's
-// choice) from now on; false when the processor lacks it. BatchedAba objects take the width at
-// construction: set it before building one.
+// The width a batch of `lanes` lanes runs at (BatchedAba::width()): the narrowest of the
+// instruction sets the processor has, up to lane_width()'s, whose width holds it (a batch of 3
+// or 4 in AVX2's 4 lanes on an AVX-512 processor, of 2 in SSE2's), so that a part-filled batch
+// does not pay for a wide block's empty lanes; lane_width() when none holds it (blocks of that
+// width). The bytes are the same at every width.
+int lane_width_for(int lanes) noexcept;
+// For tests: use the kernels of isa ("sse2", "avx2", "avx512") for every batch from now on, or
+// "best" for the dispatch's choice (with lane_width_for's narrower sets for narrower batches);
+// false when the processor lacks it. BatchedAba objects take the width at construction: set it
+// before building one.
 bool force_lane_isa_for_tests(const char* isa) noexcept;
 
 // True when chains a and b can share a batch: same joint count, axis kinds, diagonal inertias
