@@ -421,6 +421,78 @@ TEST(Lockstep, EveryEpisodesRowIsBitwiseItsOneAtATimeRow) {
   EXPECT_EQ(csv_of(spec, rows), expected);
 }
 
+// A part-filled batch runs on the narrowest instruction set the processor has that holds it
+// (lane_width_for: 3 or 4 lanes on AVX2's 4, 2 on SSE2's, on an AVX-512 processor), unless a test
+// pins one; and a run whose batches take different widths gives the one-at-a-time rows.
+TEST(Lockstep, APartFilledBatchRunsOnTheNarrowestInstructionSetThatHoldsIt) {
+  IsaGuard guard;
+  std::vector<int> widths;  // of the instruction sets this processor has, narrowest first
+  for (const std::string& isa : isas()) {
+    ASSERT_TRUE(force_lane_isa_for_tests(isa.c_str()));
+    if (isa != "best") widths.push_back(lane_width());
+  }
+  const int widest = lane_width();
+  ASSERT_EQ(widest, widths.back());
+  const Model base = test_support::mrm3();
+  auto batch_width = [&](int K) {
+    std::vector<Model> models;
+    std::vector<Eigen::VectorXd> arm, kappa;
+    for (int l = 0; l < K; ++l) {
+      models.push_back(lane_model(base, l));
+      arm.push_back(Eigen::VectorXd::Constant(base.dof(), 0.01));
+      kappa.push_back(Eigen::VectorXd::Zero(base.dof()));
+    }
+    std::vector<const Model*> mp;
+    std::vector<const Eigen::VectorXd*> ap, kp;
+    for (int l = 0; l < K; ++l) {
+      mp.push_back(&models[static_cast<std::size_t>(l)]);
+      ap.push_back(&arm[static_cast<std::size_t>(l)]);
+      kp.push_back(&kappa[static_cast<std::size_t>(l)]);
+    }
+    return BatchedAba(mp, ap, kp).width();
+  };
+  for (int K = 1; K <= widest + 1; ++K) {
+    int expected = widest;
+    for (int w : widths)
+      if (w >= K) {
+        expected = w;
+        break;
+      }
+    EXPECT_EQ(lane_width_for(K), expected) << "K " << K;
+    EXPECT_EQ(batch_width(K), expected) << "K " << K;
+  }
+  if (widths.size() > 1) {  // a pinned instruction set is used for every batch
+    ASSERT_TRUE(force_lane_isa_for_tests(widest == 8 ? "avx512" : "avx2"));
+    EXPECT_EQ(lane_width_for(2), widest);
+    EXPECT_EQ(batch_width(2), widest);
+    ASSERT_TRUE(force_lane_isa_for_tests("best"));
+  }
+  // 11 episodes at 8 lanes: a batch of 8 (AVX-512 on such a processor) and one of 3 (AVX2); on
+  // 2 workers at 8 lanes 11 = 6 + 5 (both AVX-512) and, at 4, 4 4 then 2 1 (AVX2, SSE2, alone).
+  TempDir dir("lockstep");
+  const CampaignSpec spec = faulty_campaign(dir, 11);
+  std::vector<long> all;
+  std::vector<EpisodeRow> alone;
+  for (long e = 0; e < spec.episode_count(); ++e) {
+    all.push_back(e);
+    for (auto& r : run_episode(spec, e)) alone.push_back(std::move(r));
+  }
+  std::vector<EpisodeRow> rows;
+  for (auto& ep : run_episode_batch(spec, all, 8))
+    for (auto& r : ep) rows.push_back(std::move(r));
+  EXPECT_EQ(csv_of(spec, rows), csv_of(spec, alone));
+  CampaignOptions one;
+  one.workers = 1;
+  one.lanes = 1;
+  const CampaignResult r1 = run_campaign(spec, one);
+  for (int lanes : {4, 8}) {
+    CampaignOptions two;
+    two.workers = 2;
+    two.lanes = lanes;
+    EXPECT_EQ(episodes_csv(spec, run_campaign(spec, two)), episodes_csv(spec, r1)) << "lanes " << lanes;
+  }
+}
+
 TEST(Lockstep, ALaneMixUpIsSeen) {
   // The check above compares whole rows: exchanging two lanes' joint forces inside the batched
   // plant (a test-only hook) must change the rows it compares.
@@ -522,6 +594,30 @@ TEST(Lockstep, BatchSizeBalancesTheWorkers) {
   EXPECT_EQ(lockstep_batch_size(40, 2, 1), 1);
   EXPECT_EQ(lockstep_batch_size(0, 2, 8), 1);
   EXPECT_EQ(lockstep_batch_size(5, 0, 8), 8);  // no workers counts as one: one batch of all 5
+}
+
+// Campaigns hand out batches of the full width with the last round split (lockstep_batch_at,
+// run_campaign and MPI): in lockstep_batch_size's model (a batch of k costs k +
+// kLockstepBatchCost, each to the first worker free) no narrower width ends sooner, for any
+// count of runs and workers; at 40 on 2 the widths 7 and 8 tie (3 batches, 20 runs each).
+TEST(Lockstep, TheFullWidthIsBestUnderTheSplit) {
+  auto end_of = [](long n, long workers, int width) {
+    std::vector<double> free_at(static_cast<std::size_t>(workers), 0.0);
+    for (long at = 0; at < n;) {
+      const int s = lockstep_batch_at(n, at, workers, width);
+      *std::min_element(free_at.begin(), free_at.end()) += s + kLockstepBatchCost;
+      at += s;
+    }
+    return *std::max_element(free_at.begin(), free_at.end());
+  };
+  for (long workers = 1; workers <= 5; ++workers)
+    for (long n = 1; n <= 300; ++n)
+      for (int lanes : {2, 4, 8})
+        for (int b = 1; b < lanes; ++b)
+          ASSERT_LE(end_of(n, workers, lanes), end_of(n, workers, b)) << n << " on " << workers << " at " << b;
+  EXPECT_DOUBLE_EQ(end_of(40, 2, 8), end_of(40, 2, 7));
+  EXPECT_DOUBLE_EQ(end_of(40, 2, 8), 27.5);
+  EXPECT_DOUBLE_EQ(end_of(40, 2, 6), 30.0);
 }
 
 namespace {

@@ -174,7 +174,8 @@ MpiPrestart::MpiPrestart(const std::string& file, int workers, int lanes, bool r
   } catch (const std::exception&) {
     return;  // said after MPI_Init, as without a prestart (mpi_load_failed, the pre-check)
   }
-  const int width = lockstep_batch_size(n, size_, lanes);
+  // The hand-out's first round (mpi_run_episodes: batches of the full width, the last round split).
+  const int width = static_cast<int>(std::min<long>(lanes, (n + size_ - 1) / size_));
   if (width < 2) return;
   for (long e = rank_; e < n && static_cast<int>(episodes_.size()) < width; e += size_) episodes_.push_back(e);
   window_.entered = [this] {  // MPI_Init may run from here
@@ -313,13 +314,14 @@ void mpi_run_episodes(const MpiSession& mpi, const CampaignSpec& spec, int dof, 
   std::vector<long> todo;
   for (long e : all_todo)
     if (!claimed[static_cast<std::size_t>(e)]) todo.push_back(e);
-  // As run_campaign does for threads: batches of lockstep_batch_size over all the workers (rank
-  // 0's threads and the other ranks), the last round's split so that they end together
-  // (lockstep_batch_at), and one episode at a time for what cannot batch; the rows depend on none
-  // of it. A batch is named by its first position in todo; rank 0's threads and the other ranks
-  // take batches from the same hand-out.
+  // As run_campaign does for threads: batches of the full width over all the workers (rank 0's
+  // threads and the other ranks), the last round's split so that they end together
+  // (lockstep_batch_at: 24 left after the first batches of 8 on 2 ranks are 8 8 4 4, each rank
+  // 8 8 4 in all, the 4 on a narrower instruction set where there is one: lane_width_for), and
+  // one episode at a time for what cannot batch; the rows depend on none of it. A batch is named by its first position
+  // in todo; rank 0's threads and the other ranks take batches from the same hand-out.
   const long n = static_cast<long>(todo.size()), all_workers = static_cast<long>(mpi.size()) * workers;
-  const int width = campaign_batches(spec) ? lockstep_batch_size(n, all_workers, lanes) : 1;
+  const int width = campaign_batches(spec) ? lanes : 1;
   std::mutex take_m;
   long given = 0;
   bool stopped = false;  // rank 0's threads failed: no more batches

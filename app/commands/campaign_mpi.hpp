@@ -52,7 +52,7 @@ class MpiSession {
 // This rank's first batch, run while MPI_Init_thread waits (it mostly waits: docs/performance.md,
 // "MPI at scale"). Started from the rank and size that mpirun puts in the environment, before
 // MPI is initialized: the episodes r, r + R, r + 2R, ... of the campaign (the first
-// lockstep_batch_size(N, R, lanes) of them: disjoint between the ranks whatever each rank's
+// min(lanes, ceil(N / R)) of them: disjoint between the ranks whatever each rank's
 // lanes), in lockstep on a thread. MPI_Init_thread runs only inside the batch's first lockstep
 // loop, which allocates nothing (LockstepWindow): OpenMPI may patch munmap and the other memory
 // functions in MPI_Init, which a thread calling them meanwhile could meet half-written. Each rank

@@ -173,9 +173,12 @@ CampaignResult run_campaign(const CampaignSpec& spec, const CampaignOptions& opt
   // No more threads than episodes to run (the pool would start threads that find nothing to do).
   const int workers = static_cast<int>(std::max<long>(
       1, std::min<long>(options.workers > 0 ? options.workers : default_workers(), static_cast<long>(todo.size()))));
-  // Batches of equal size over the workers (a batch holding them all would leave the other
-  // workers idle, one more batch for some would leave them waiting); the rows do not depend on it.
-  const int lanes = lockstep_batch_size(static_cast<long>(todo.size()), workers, options.lanes);
+  // Batches of the full width, the last round split evenly over the workers (lockstep_batch_at,
+  // run_episodes): every width gives the slowest worker the same ceil(n / workers) episodes, in
+  // ceil(n / (workers x width)) batches, fewest at the full width (test
+  // Lockstep.TheFullWidthIsBestUnderTheSplit); a part-filled batch of the split runs on a narrower
+  // instruction set where the processor has one (lane_width_for). The rows do not depend on it.
+  const int lanes = std::max(1, options.lanes);
   run_episodes(
       spec, workers,
       [&]() -> long {
