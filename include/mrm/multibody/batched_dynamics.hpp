@@ -3,9 +3,10 @@
 // for K chains of the same structure at once, one SIMD lane per chain: the batched plant's
 // dynamics (docs/performance.md, "Episodes in lockstep"). The lane width is chosen at run time
 // from the processor (lane_width()): 8 doubles with AVX-512, 4 with AVX2, 2 on baseline x86-64
-// (SSE2), one binary; a narrower batch takes a narrower set the processor has (lane_width_for). The kernels are those
-// of the scalar path, one template source (src/multibody/aba_kernels.hpp), and sin/cos of the joint angles come from
-// the scalar path's function per lane, so lane l's outputs are bitwise those of aba_factor/aba_solve on chain l.
+// (SSE2), one binary; a narrower batch takes a narrower set the processor has (lane_width_for).
+// The kernels are those of the scalar path, one template source (src/multibody/aba_kernels.hpp),
+// and sin/cos of the joint angles come from the scalar path's function per lane, so lane l's
+// outputs are bitwise those of aba_factor/aba_solve on chain l.
 //
 // After construction nothing allocates, throws, locks or prints.
 #include <cstddef>
