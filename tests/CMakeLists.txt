@@ -56,6 +56,11 @@ if(TARGET test_lane_kernels)
   target_include_directories(test_lane_kernels PRIVATE ${PROJECT_SOURCE_DIR}/src)
 endif()
 
+# The expressions' lanes-wide evaluator against muParser's own: a private header of src/plant.
+if(TARGET test_expression_lanes)
+  target_include_directories(test_expression_lanes PRIVATE ${PROJECT_SOURCE_DIR}/src)
+endif()
+
 # The expressions' math memo: its tests read the library's private header (src/plant/math_memo.hpp),
 # and the real-time one dlopens the memo built into a shared object, with the library's TLS model
 # (initial-exec) and, as the control, the default one (whose first access on a thread allocates).

@@ -11,8 +11,11 @@
 #include <stdexcept>
 
 #include "../realtime_violation.hpp"
+#include "actuation.hpp"
 #include "batched_plant_lanes.hpp"
 #include "dynamics_stage.hpp"
+#include "expression_lanes.hpp"
+#include "expression_memo.hpp"
 #include "internal.hpp"
 
 namespace mrm {
@@ -54,6 +57,15 @@ void get(const Rows& r, int shift, int l, int n, double* dst) noexcept {
 bool same_plant_structure(const PlantModel& a, const PlantModel& b) { return same_chain_structure(a.model, b.model); }
 
 void BatchedPlant::Free::operator()(double* p) const noexcept { std::free(p); }
+
+// The fault and disturbance expressions of the lanes, slot by slot (joint i's disturbance, a
+// lane's e-th fault expression), each slot evaluated lanes wide (expression_lanes.hpp).
+struct BatchedPlant::Expressions {
+  std::vector<detail::ExpressionLanes> disturbance;  // per joint
+  std::vector<detail::ExpressionLanes> fault;        // per fault expression index
+  std::vector<unsigned char> acted, pending, want;   // per lane
+  std::vector<double> value;                         // per lane
+};
 
 BatchedPlant::BatchedPlant(const std::vector<const PlantModel*>& models, const std::vector<PlantData*>& data)
     : pm_(models), pd_(data) {
@@ -106,6 +118,29 @@ BatchedPlant::BatchedPlant(const std::vector<const PlantModel*>& models, const s
     put(a.rotor, shift_, static_cast<int>(l), n, in.rotor.data());
     actuates_later_.push_back(detail::later_stage_actuates(*models[l], *data[l]));
   }
+  expr_ = std::make_unique<Expressions>();
+  std::size_t fault_slots = 0;
+  for (std::size_t l = 0; l < k; ++l) fault_slots = std::max(fault_slots, detail::internal(*data[l]).fault_expr.size());
+  for (int i = 0; i < n; ++i) {
+    std::vector<const Expression*> slot(k, nullptr);
+    for (std::size_t l = 0; l < k; ++l) {
+      const detail::PlantInternal& in = detail::internal(*data[l]);
+      if (!in.disturbance_expr.empty()) slot[l] = &in.disturbance_expr[static_cast<std::size_t>(i)];
+    }
+    expr_->disturbance.emplace_back(slot);
+  }
+  for (std::size_t e = 0; e < fault_slots; ++e) {
+    std::vector<const Expression*> slot(k, nullptr);
+    for (std::size_t l = 0; l < k; ++l) {
+      const detail::PlantInternal& in = detail::internal(*data[l]);
+      if (e < in.fault_expr.size()) slot[l] = &in.fault_expr[e];
+    }
+    expr_->fault.emplace_back(slot);
+  }
+  expr_->acted.assign(k, 0);
+  expr_->pending.assign(k, 0);
+  expr_->want.assign(k, 0);
+  expr_->value.assign(k, 0.0);
   live_.assign(k, 0);
   factored_.assign(k, 0);
   block_active_.assign(static_cast<std::size_t>(blocks), 0);
@@ -130,22 +165,42 @@ void BatchedPlant::evaluate(double t, const Eigen::VectorXd* const* u, bool firs
   const Rows& qr = first_stage ? a.xq : a.sq;
   const Rows& dqr = first_stage ? a.xdq : a.sdq;
   unsigned char* live = live_.data();
-  // The actuation per lane (plant_forward's, or a later RK4 stage's when it needs one: then at
-  // the stage state, which plant_actuate reads from the lane's PlantData), into the rows.
+  // The actuation (plant_forward's, or a later RK4 stage's when it needs one: then at the stage
+  // state, which plant_actuate reads from the lane's PlantData), in plant_actuate's two halves
+  // per lane around the expressions of all lanes, then into the rows.
+  Expressions& ex = *expr_;
   for (int l = 0; l < K; ++l) {
-    if (!live[l]) continue;
     const auto ul = static_cast<std::size_t>(l);
+    ex.acted[ul] = 0;
+    ex.pending[ul] = 0;
+    if (!live[l]) continue;
     const PlantModel& pm = *pm_[ul];
     PlantData& pd = *pd_[ul];
     if (first_stage) {
-      plant_actuate(pm, pd, t, x_[l]->q, x_[l]->dq, *u[l]);
+      ex.pending[ul] = detail::plant_actuate_begin(pm, pd, t, x_[l]->q, x_[l]->dq, *u[l], false);
     } else if (actuates_later_[ul]) {
       detail::PlantInternal& in = detail::internal(pd);
       get(a.sq, ws, l, n, in.stage.q.data());
       get(a.sdq, ws, l, n, in.stage.dq.data());
-      plant_actuate(pm, pd, t, in.stage.q, in.stage.dq, *u[l]);
+      ex.pending[ul] = detail::plant_actuate_begin(pm, pd, t, in.stage.q, in.stage.dq, *u[l], false);
     } else {
       continue;
+    }
+    ex.acted[ul] = 1;
+  }
+  evaluate_expressions();
+  for (int l = 0; l < K; ++l) {
+    const auto ul = static_cast<std::size_t>(l);
+    if (!ex.acted[ul]) continue;
+    const PlantModel& pm = *pm_[ul];
+    PlantData& pd = *pd_[ul];
+    if (ex.pending[ul]) {
+      if (first_stage) {
+        detail::plant_actuate_end(pm, pd, t, x_[l]->q, x_[l]->dq, *u[l], false);
+      } else {
+        const detail::PlantInternal& in = detail::internal(pd);
+        detail::plant_actuate_end(pm, pd, t, in.stage.q, in.stage.dq, *u[l], false);
+      }
     }
     put(a.tau, ws, l, n, pd.tau.data());
     put(a.d, ws, l, n, pd.d.data());
@@ -235,6 +290,54 @@ void BatchedPlant::evaluate(double t, const Eigen::VectorXd* const* u, bool firs
     }
   }
   if (dropped) mark_blocks();
+}
+
+void BatchedPlant::evaluate_expressions() noexcept {
+  Expressions& ex = *expr_;
+  const int K = lanes();
+  // One slot: the pending lanes that have its expression and need its value (not held by the
+  // lane's memo) get it, lanes wide.
+  const auto run = [&](const detail::ExpressionLanes& slot, auto&& memo_and_value) {
+    bool any = false;
+    for (int l = 0; l < K; ++l) {
+      const auto ul = static_cast<std::size_t>(l);
+      ex.want[ul] = 0;
+      if (!ex.pending[ul]) continue;
+      detail::ExpressionMemo* memo = nullptr;
+      double* value = nullptr;
+      if (!memo_and_value(*pd_[ul], memo, value)) continue;
+      if (detail::memo_holds(*memo, *value)) continue;
+      ex.want[ul] = 1;
+      any = true;
+    }
+    if (!any) return;
+    slot.eval(ex.want.data(), ex.value.data());
+    for (int l = 0; l < K; ++l) {
+      const auto ul = static_cast<std::size_t>(l);
+      if (!ex.want[ul]) continue;
+      detail::ExpressionMemo* memo = nullptr;
+      double* value = nullptr;
+      memo_and_value(*pd_[ul], memo, value);
+      *value = ex.value[ul];
+      detail::memo_store(*memo, ex.value[ul]);
+    }
+  };
+  for (std::size_t i = 0; i < ex.disturbance.size(); ++i)
+    run(ex.disturbance[i], [i](PlantData& pd, detail::ExpressionMemo*& memo, double*& value) {
+      detail::PlantInternal& in = detail::internal(pd);
+      if (in.disturbance_expr.empty()) return false;
+      memo = &in.disturbance_memo[i];
+      value = &in.disturbance_value[i];
+      return true;
+    });
+  for (std::size_t e = 0; e < ex.fault.size(); ++e)
+    run(ex.fault[e], [e](PlantData& pd, detail::ExpressionMemo*& memo, double*& value) {
+      detail::PlantInternal& in = detail::internal(pd);
+      if (e >= in.fault_expr.size() || !in.fault_expr_wanted[e]) return false;
+      memo = &in.fault_memo[e];
+      value = &in.fault_value[e];
+      return true;
+    });
 }
 
 void BatchedPlant::publish_solve(int l, PlantData& pd) const noexcept {

@@ -134,6 +134,8 @@ Expression::~Expression() = default;
 Expression::Expression(Expression&&) noexcept = default;
 Expression& Expression::operator=(Expression&&) noexcept = default;
 
+const mu::ParserBase& detail::expression_parser(const Expression& e) noexcept { return e.impl_->parser; }
+
 double Expression::eval() const noexcept {
   try {
     return impl_->parser.Eval();

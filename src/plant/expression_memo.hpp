@@ -15,22 +15,34 @@ inline ExpressionMemo make_memo(const Expression& e) {
   return memo;
 }
 
+// Whether memo holds the value at the inputs' present bits (then in `value`). Bitwise on purpose:
+// -0.0 and 0.0, or two NaNs, may give other values.
+inline bool memo_holds(const ExpressionMemo& memo, double& value) noexcept {
+  if (!memo.valid) return false;
+  const std::size_t m = memo.inputs.size();
+  for (std::size_t k = 0; k < m; ++k)
+    // NOLINTNEXTLINE(bugprone-suspicious-memory-comparison)
+    if (std::memcmp(memo.inputs[k], &memo.last[k], sizeof(double)) != 0) return false;
+  value = memo.value;
+  return true;
+}
+
+// Records `value` as the expression's at the inputs' present bits.
+inline void memo_store(ExpressionMemo& memo, double value) noexcept {
+  const std::size_t m = memo.inputs.size();
+  for (std::size_t k = 0; k < m; ++k) memo.last[k] = *memo.inputs[k];
+  memo.value = value;
+  memo.valid = true;
+}
+
 // e.eval(), or its last value when the inputs it reads are bitwise unchanged (a compiled
 // muParser expression is a pure function of its variables).
 inline double eval_memo(const Expression& e, ExpressionMemo& memo) noexcept {
-  const std::size_t m = memo.inputs.size();
-  if (memo.valid) {
-    bool same = true;
-    // Bitwise on purpose: -0.0 and 0.0, or two NaNs, may give other values.
-    for (std::size_t k = 0; k < m && same; ++k)
-      // NOLINTNEXTLINE(bugprone-suspicious-memory-comparison)
-      same = std::memcmp(memo.inputs[k], &memo.last[k], sizeof(double)) == 0;
-    if (same) return memo.value;
-  }
-  for (std::size_t k = 0; k < m; ++k) memo.last[k] = *memo.inputs[k];
-  memo.value = e.eval();
-  memo.valid = true;
-  return memo.value;
+  double value = 0.0;
+  if (memo_holds(memo, value)) return value;
+  value = e.eval();
+  memo_store(memo, value);
+  return value;
 }
 
 }  // namespace mrm::detail

@@ -89,6 +89,9 @@ PlantData::PlantData(const PlantModel& pm) : dyn(pm.model) {
       in.fault_expr_index.push_back(-1);
     }
   }
+  in.disturbance_value.assign(in.disturbance_expr.size(), 0.0);
+  in.fault_value.assign(in.fault_expr.size(), 0.0);
+  in.fault_expr_wanted.assign(in.fault_expr.size(), 0);
   in.stuck_locked.assign(pm.faults.size(), 0);
   in.stuck_value.assign(pm.faults.size(), 0.0);
   in.has_stuck = std::any_of(pm.faults.begin(), pm.faults.end(),

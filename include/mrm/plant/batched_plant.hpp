@@ -68,6 +68,7 @@ class BatchedPlant {
   void evaluate(double t, const Eigen::VectorXd* const* u, bool first_stage, bool last, PlantStatus* status) noexcept;
   // Lane l's joint force and solve outputs from the rows into pd.
   void publish_solve(int l, PlantData& pd) const noexcept;
+  void evaluate_expressions() noexcept;
 
   std::vector<const PlantModel*> pm_;
   std::vector<PlantData*> pd_;
@@ -75,6 +76,8 @@ class BatchedPlant {
   const plant_lanes::Kernels* kernels_ = nullptr;  // of aba_'s width
   int shift_ = 0;                                  // log2 of the width
   std::unique_ptr<plant_lanes::Args> args_;        // the rows of every field the kernels use
+  struct Expressions;                              // the lanes' expressions, slot by slot (batched_plant.cpp)
+  std::unique_ptr<Expressions> expr_;
   struct Free {
     void operator()(double* p) const noexcept;
   };

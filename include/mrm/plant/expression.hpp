@@ -10,9 +10,17 @@
 
 namespace mu {
 class Parser;
-}
+class ParserBase;
+}  // namespace mu
 
 namespace mrm {
+
+class Expression;
+namespace detail {
+// The compiled parser of `e`, whose bytecode eval() runs (src/plant/expression_lanes.hpp: the
+// lanes-wide evaluation of one slot's expressions in a lockstep batch).
+const mu::ParserBase& expression_parser(const Expression& e) noexcept;
+}  // namespace detail
 
 // A scenario's named parameter (`parameters:`): a constant every expression of the file may use.
 struct NamedConstant {
@@ -57,6 +65,7 @@ class Expression {
   const std::vector<VariableBinding>& reads() const noexcept { return reads_; }
 
  private:
+  friend const mu::ParserBase& detail::expression_parser(const Expression& e) noexcept;
   std::string text_;
   std::vector<double> vars_;
   std::vector<VariableBinding> reads_;

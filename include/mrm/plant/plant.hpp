@@ -97,6 +97,10 @@ struct PlantInternal {
   std::vector<int> fault_expr_index;         // per fault: index into fault_expr, or -1
   std::vector<Expression> fault_expr;
   std::vector<ExpressionMemo> disturbance_memo, fault_memo;  // parallel to the two above
+  // The expressions' values at the stage being computed (plant_actuate's two halves,
+  // src/plant/actuation.hpp), and which fault expressions it reads (those of active faults).
+  std::vector<double> disturbance_value, fault_value;  // parallel to disturbance_expr, fault_expr
+  std::vector<unsigned char> fault_expr_wanted;        // parallel to fault_expr
 
   // Per fault (parallel to PlantModel::faults): a stuck fault's lock and its frozen torque
   // (motor side, N m), set at its first control instant >= at (plant_actuate), cleared by
