@@ -99,7 +99,8 @@ def stages_lockstep(s):
         ("sin/cos per lane into the lane rows (BatchedAba::set_angles)", incl(s, "mrm::BatchedAba::set_angles", "mrm::BatchedAba::set_state")),
         # the lanes' state into the rows (bind_lanes) and, before the rows, one slot_at call per field and lane
         ("lane layout: state in, forces in, accelerations out, pivot checks", fac - fb + sol - sb + incl(s, "mrm::BatchedPlant::bind_lanes", "mrm::BatchedPlant::mark_blocks", "mrm::BatchedAba::set_joint_force", "mrm::BatchedAba::ddq", "mrm::BatchedAba::tau_link")),
-        ("actuation per lane (plant_actuate: saturation, faults, disturbance expressions)", incl(s, "mrm::plant_actuate")),
+        # plant_actuate's two halves per lane around the lanes' expressions (plant_actuate itself in older builds)
+        ("actuation per lane (plant_actuate: saturation, faults, disturbance expressions)", incl(s, "mrm::plant_actuate", "mrm::detail::plant_actuate_begin", "mrm::detail::plant_actuate_end", "mrm::BatchedPlant::evaluate_expressions")),
         # the rows' gathers and scatters around plant_actuate and the solve are inlined into evaluate and step
         ("friction, joint forces, reuse checks, RK4 sums (friction per lane, the rest lanes wide)", self_(s, "mrm::BatchedPlant::evaluate") + self_(s, "mrm::BatchedPlant::step") + incl(s, *TANH, prefix=True) + incl(s, "mrm::plant_lanes::", prefix=True)),
         ("controllers (DecentralizedController::update)", incl(s, "mrm::DecentralizedController::update")),

@@ -256,7 +256,8 @@ TEST(ExpressionLanes, EqualArgumentsOfOtherBitsAreCallsOfTheirOwn) {
   Grammar g(4);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double ts[] = {0.0, -0.0, -0.0, 0.0, nan, -nan, 1.0, 1.0};
-  for (const char* text : {"sin(t)", "1/sin(t)", "1/tan(t)", "1/atan(t)", "1/sqrt(t)", "-sin(t)*2"}) {
+  for (const char* text :
+       {"sin(t)", "1/sin(t)", "1/tan(t)", "1/atan(t)", "1/sqrt(t)", "-sin(t)*2", "t^(-1)", "t^(-3)"}) {
     Batch b = make_batch(text, 8, g, true);
     detail::ExpressionLanes lanes(b.ptr);
     std::vector<unsigned char> want(8, 1);

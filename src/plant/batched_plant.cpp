@@ -61,10 +61,17 @@ void BatchedPlant::Free::operator()(double* p) const noexcept { std::free(p); }
 // The fault and disturbance expressions of the lanes, slot by slot (joint i's disturbance, a
 // lane's e-th fault expression), each slot evaluated lanes wide (expression_lanes.hpp).
 struct BatchedPlant::Expressions {
-  std::vector<detail::ExpressionLanes> disturbance;  // per joint
-  std::vector<detail::ExpressionLanes> fault;        // per fault expression index
-  std::vector<unsigned char> acted, pending, want;   // per lane
-  std::vector<double> value;                         // per lane
+  // One slot's expression in one lane: its memo, where its value goes, and whether the stage
+  // reads it (nullptr: always; a fault's flag in PlantInternal::fault_expr_wanted).
+  struct Place {
+    detail::ExpressionMemo* memo = nullptr;  // nullptr: the lane has no expression in this slot
+    double* value = nullptr;
+    const unsigned char* wanted = nullptr;
+  };
+  std::vector<detail::ExpressionLanes> slot;        // the disturbance's joints, then the fault expressions
+  std::vector<Place> place;                         // [slot * K + lane]
+  std::vector<unsigned char> acted, pending, want;  // per lane
+  std::vector<double> value;                        // per lane
 };
 
 BatchedPlant::BatchedPlant(const std::vector<const PlantModel*>& models, const std::vector<PlantData*>& data)
@@ -121,21 +128,23 @@ BatchedPlant::BatchedPlant(const std::vector<const PlantModel*>& models, const s
   expr_ = std::make_unique<Expressions>();
   std::size_t fault_slots = 0;
   for (std::size_t l = 0; l < k; ++l) fault_slots = std::max(fault_slots, detail::internal(*data[l]).fault_expr.size());
-  for (int i = 0; i < n; ++i) {
-    std::vector<const Expression*> slot(k, nullptr);
+  const std::size_t slots = static_cast<std::size_t>(n) + fault_slots;
+  expr_->place.resize(slots * k);
+  for (std::size_t s = 0; s < slots; ++s) {
+    std::vector<const Expression*> lanes_of_slot(k, nullptr);
     for (std::size_t l = 0; l < k; ++l) {
-      const detail::PlantInternal& in = detail::internal(*data[l]);
-      if (!in.disturbance_expr.empty()) slot[l] = &in.disturbance_expr[static_cast<std::size_t>(i)];
+      detail::PlantInternal& in = detail::internal(*data[l]);
+      Expressions::Place& p = expr_->place[s * k + l];
+      if (s < static_cast<std::size_t>(n)) {
+        if (in.disturbance_expr.empty()) continue;
+        lanes_of_slot[l] = &in.disturbance_expr[s];
+        p = {&in.disturbance_memo[s], &in.disturbance_value[s], nullptr};
+      } else if (const std::size_t e = s - static_cast<std::size_t>(n); e < in.fault_expr.size()) {
+        lanes_of_slot[l] = &in.fault_expr[e];
+        p = {&in.fault_memo[e], &in.fault_value[e], &in.fault_expr_wanted[e]};
+      }
     }
-    expr_->disturbance.emplace_back(slot);
-  }
-  for (std::size_t e = 0; e < fault_slots; ++e) {
-    std::vector<const Expression*> slot(k, nullptr);
-    for (std::size_t l = 0; l < k; ++l) {
-      const detail::PlantInternal& in = detail::internal(*data[l]);
-      if (e < in.fault_expr.size()) slot[l] = &in.fault_expr[e];
-    }
-    expr_->fault.emplace_back(slot);
+    expr_->slot.emplace_back(lanes_of_slot);
   }
   expr_->acted.assign(k, 0);
   expr_->pending.assign(k, 0);
@@ -294,50 +303,28 @@ void BatchedPlant::evaluate(double t, const Eigen::VectorXd* const* u, bool firs
 
 void BatchedPlant::evaluate_expressions() noexcept {
   Expressions& ex = *expr_;
-  const int K = lanes();
-  // One slot: the pending lanes that have its expression and need its value (not held by the
-  // lane's memo) get it, lanes wide.
-  const auto run = [&](const detail::ExpressionLanes& slot, auto&& memo_and_value) {
+  const auto K = static_cast<std::size_t>(lanes());
+  // Per slot: the pending lanes that have its expression and read it get its value, lanes wide.
+  // Their memos are not consulted (a stage that does not reuse the actuation has new inputs for
+  // them, bar rare cases where the value is computed again with the same bits) but are updated:
+  // the control instant's plant_actuate, one lane at a time, reuses them.
+  for (std::size_t s = 0; s < ex.slot.size(); ++s) {
+    const Expressions::Place* place = ex.place.data() + s * K;
     bool any = false;
-    for (int l = 0; l < K; ++l) {
-      const auto ul = static_cast<std::size_t>(l);
-      ex.want[ul] = 0;
-      if (!ex.pending[ul]) continue;
-      detail::ExpressionMemo* memo = nullptr;
-      double* value = nullptr;
-      if (!memo_and_value(*pd_[ul], memo, value)) continue;
-      if (detail::memo_holds(*memo, *value)) continue;
-      ex.want[ul] = 1;
-      any = true;
+    for (std::size_t l = 0; l < K; ++l) {
+      const Expressions::Place& p = place[l];
+      const bool want = ex.pending[l] && p.memo != nullptr && (p.wanted == nullptr || *p.wanted);
+      ex.want[l] = want ? 1 : 0;
+      any = any || want;
     }
-    if (!any) return;
-    slot.eval(ex.want.data(), ex.value.data());
-    for (int l = 0; l < K; ++l) {
-      const auto ul = static_cast<std::size_t>(l);
-      if (!ex.want[ul]) continue;
-      detail::ExpressionMemo* memo = nullptr;
-      double* value = nullptr;
-      memo_and_value(*pd_[ul], memo, value);
-      *value = ex.value[ul];
-      detail::memo_store(*memo, ex.value[ul]);
+    if (!any) continue;
+    ex.slot[s].eval(ex.want.data(), ex.value.data());
+    for (std::size_t l = 0; l < K; ++l) {
+      if (!ex.want[l]) continue;
+      *place[l].value = ex.value[l];
+      detail::memo_store(*place[l].memo, ex.value[l]);
     }
-  };
-  for (std::size_t i = 0; i < ex.disturbance.size(); ++i)
-    run(ex.disturbance[i], [i](PlantData& pd, detail::ExpressionMemo*& memo, double*& value) {
-      detail::PlantInternal& in = detail::internal(pd);
-      if (in.disturbance_expr.empty()) return false;
-      memo = &in.disturbance_memo[i];
-      value = &in.disturbance_value[i];
-      return true;
-    });
-  for (std::size_t e = 0; e < ex.fault.size(); ++e)
-    run(ex.fault[e], [e](PlantData& pd, detail::ExpressionMemo*& memo, double*& value) {
-      detail::PlantInternal& in = detail::internal(pd);
-      if (e >= in.fault_expr.size() || !in.fault_expr_wanted[e]) return false;
-      memo = &in.fault_memo[e];
-      value = &in.fault_value[e];
-      return true;
-    });
+  }
 }
 
 void BatchedPlant::publish_solve(int l, PlantData& pd) const noexcept {

@@ -6,8 +6,9 @@
 #include <muParser.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
-#include <cstring>
+#include <cstdint>
 
 namespace mrm::detail {
 
@@ -184,7 +185,9 @@ mu::generic_callable_type callable(mu::erased_fun_type fun, void* user) noexcept
   return cb;
 }
 
-bool same_bits(double a, double b) noexcept { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool same_bits(double a, double b) noexcept {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
 }  // namespace
 
 bool ExpressionLanes::eval_wide(const Group& g) const noexcept {
@@ -271,7 +274,20 @@ bool ExpressionLanes::eval_wide(const Group& g) const noexcept {
         --sidx;
         double* a = at(sidx);
         const double* b = at(sidx + 1);
-        for (std::size_t j = 0; j < m; ++j) a[j] = mu::MathImpl<double>::Pow(a[j], b[j]);
+        // std::pow is pure: the previous lane's value at bitwise equal arguments (cos(t)^2 of
+        // lanes that share t is one call).
+        double last_x = 0.0, last_y = 0.0, last_v = 0.0;
+        for (std::size_t j = 0; j < m; ++j) {
+          const double x = a[j], y = b[j];
+          if (j > 0 && same_bits(x, last_x) && same_bits(y, last_y)) {
+            a[j] = last_v;
+            continue;
+          }
+          last_x = x;
+          last_y = y;
+          last_v = mu::MathImpl<double>::Pow(x, y);
+          a[j] = last_v;
+        }
         continue;
       }
       case mu::cmLAND: {

@@ -1,7 +1,8 @@
 #pragma once
 // The reuse of a plant expression's value while the variables it reads are unchanged
 // (detail::ExpressionMemo in mrm/plant/plant.hpp). Inline: eval_memo runs per joint at every stage.
-#include <cstring>
+#include <bit>
+#include <cstdint>
 
 #include "mrm/plant/plant.hpp"
 
@@ -21,8 +22,7 @@ inline bool memo_holds(const ExpressionMemo& memo, double& value) noexcept {
   if (!memo.valid) return false;
   const std::size_t m = memo.inputs.size();
   for (std::size_t k = 0; k < m; ++k)
-    // NOLINTNEXTLINE(bugprone-suspicious-memory-comparison)
-    if (std::memcmp(memo.inputs[k], &memo.last[k], sizeof(double)) != 0) return false;
+    if (std::bit_cast<std::uint64_t>(*memo.inputs[k]) != std::bit_cast<std::uint64_t>(memo.last[k])) return false;
   value = memo.value;
   return true;
 }
