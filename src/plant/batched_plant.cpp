@@ -67,6 +67,7 @@ struct BatchedPlant::Expressions {
     detail::ExpressionMemo* memo = nullptr;  // nullptr: the lane has no expression in this slot
     double* value = nullptr;
     const unsigned char* wanted = nullptr;
+    bool memo_first = false;  // the lane's memo may hold the value (see evaluate_expressions)
   };
   std::vector<detail::ExpressionLanes> slot;        // the disturbance's joints, then the fault expressions
   std::vector<Place> place;                         // [slot * K + lane]
@@ -138,10 +139,10 @@ BatchedPlant::BatchedPlant(const std::vector<const PlantModel*>& models, const s
       if (s < static_cast<std::size_t>(n)) {
         if (in.disturbance_expr.empty()) continue;
         lanes_of_slot[l] = &in.disturbance_expr[s];
-        p = {&in.disturbance_memo[s], &in.disturbance_value[s], nullptr};
+        p = {&in.disturbance_memo[s], &in.disturbance_value[s], nullptr, in.expressions_read_state};
       } else if (const std::size_t e = s - static_cast<std::size_t>(n); e < in.fault_expr.size()) {
         lanes_of_slot[l] = &in.fault_expr[e];
-        p = {&in.fault_memo[e], &in.fault_value[e], &in.fault_expr_wanted[e]};
+        p = {&in.fault_memo[e], &in.fault_value[e], &in.fault_expr_wanted[e], in.expressions_read_state};
       }
     }
     expr_->slot.emplace_back(lanes_of_slot);
@@ -305,15 +306,18 @@ void BatchedPlant::evaluate_expressions() noexcept {
   Expressions& ex = *expr_;
   const auto K = static_cast<std::size_t>(lanes());
   // Per slot: the pending lanes that have its expression and read it get its value, lanes wide.
-  // Their memos are not consulted (a stage that does not reuse the actuation has new inputs for
-  // them, bar rare cases where the value is computed again with the same bits) but are updated:
-  // the control instant's plant_actuate, one lane at a time, reuses them.
+  // A lane's memo is consulted only when some expression of it reads the state: otherwise a stage
+  // that plant_actuate_begin does not reuse has a new t or tau for its expressions (a memo lookup
+  // would miss, at the cost of its loads); with state-reading expressions a stage at the same t
+  // (RK4's second and third) actuates again, and the memos of those reading only t hold. The
+  // memos are updated either way: the control instant's plant_actuate, per lane, reuses them.
   for (std::size_t s = 0; s < ex.slot.size(); ++s) {
     const Expressions::Place* place = ex.place.data() + s * K;
     bool any = false;
     for (std::size_t l = 0; l < K; ++l) {
       const Expressions::Place& p = place[l];
-      const bool want = ex.pending[l] && p.memo != nullptr && (p.wanted == nullptr || *p.wanted);
+      const bool want = ex.pending[l] && p.memo != nullptr && (p.wanted == nullptr || *p.wanted) &&
+                        !(p.memo_first && detail::memo_holds(*p.memo, *p.value));
       ex.want[l] = want ? 1 : 0;
       any = any || want;
     }
