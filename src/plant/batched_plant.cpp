@@ -11,8 +11,11 @@
 #include <stdexcept>
 
 #include "../realtime_violation.hpp"
+#include "actuation.hpp"
 #include "batched_plant_lanes.hpp"
 #include "dynamics_stage.hpp"
+#include "expression_lanes.hpp"
+#include "expression_memo.hpp"
 #include "internal.hpp"
 
 namespace mrm {
@@ -54,6 +57,23 @@ void get(const Rows& r, int shift, int l, int n, double* dst) noexcept {
 bool same_plant_structure(const PlantModel& a, const PlantModel& b) { return same_chain_structure(a.model, b.model); }
 
 void BatchedPlant::Free::operator()(double* p) const noexcept { std::free(p); }
+
+// The fault and disturbance expressions of the lanes, slot by slot (joint i's disturbance, a
+// lane's e-th fault expression), each slot evaluated lanes wide (expression_lanes.hpp).
+struct BatchedPlant::Expressions {
+  // One slot's expression in one lane: its memo, where its value goes, and whether the stage
+  // reads it (nullptr: always; a fault's flag in PlantInternal::fault_expr_wanted).
+  struct Place {
+    detail::ExpressionMemo* memo = nullptr;  // nullptr: the lane has no expression in this slot
+    double* value = nullptr;
+    const unsigned char* wanted = nullptr;
+    bool memo_first = false;  // the lane's memo may hold the value (see evaluate_expressions)
+  };
+  std::vector<detail::ExpressionLanes> slot;        // the disturbance's joints, then the fault expressions
+  std::vector<Place> place;                         // [slot * K + lane]
+  std::vector<unsigned char> acted, pending, want;  // per lane
+  std::vector<double> value;                        // per lane
+};
 
 BatchedPlant::BatchedPlant(const std::vector<const PlantModel*>& models, const std::vector<PlantData*>& data)
     : pm_(models), pd_(data) {
@@ -106,6 +126,31 @@ BatchedPlant::BatchedPlant(const std::vector<const PlantModel*>& models, const s
     put(a.rotor, shift_, static_cast<int>(l), n, in.rotor.data());
     actuates_later_.push_back(detail::later_stage_actuates(*models[l], *data[l]));
   }
+  expr_ = std::make_unique<Expressions>();
+  std::size_t fault_slots = 0;
+  for (std::size_t l = 0; l < k; ++l) fault_slots = std::max(fault_slots, detail::internal(*data[l]).fault_expr.size());
+  const std::size_t slots = static_cast<std::size_t>(n) + fault_slots;
+  expr_->place.resize(slots * k);
+  for (std::size_t s = 0; s < slots; ++s) {
+    std::vector<const Expression*> lanes_of_slot(k, nullptr);
+    for (std::size_t l = 0; l < k; ++l) {
+      detail::PlantInternal& in = detail::internal(*data[l]);
+      Expressions::Place& p = expr_->place[s * k + l];
+      if (s < static_cast<std::size_t>(n)) {
+        if (in.disturbance_expr.empty()) continue;
+        lanes_of_slot[l] = &in.disturbance_expr[s];
+        p = {&in.disturbance_memo[s], &in.disturbance_value[s], nullptr, in.expressions_read_state};
+      } else if (const std::size_t e = s - static_cast<std::size_t>(n); e < in.fault_expr.size()) {
+        lanes_of_slot[l] = &in.fault_expr[e];
+        p = {&in.fault_memo[e], &in.fault_value[e], &in.fault_expr_wanted[e], in.expressions_read_state};
+      }
+    }
+    expr_->slot.emplace_back(lanes_of_slot);
+  }
+  expr_->acted.assign(k, 0);
+  expr_->pending.assign(k, 0);
+  expr_->want.assign(k, 0);
+  expr_->value.assign(k, 0.0);
   live_.assign(k, 0);
   factored_.assign(k, 0);
   block_active_.assign(static_cast<std::size_t>(blocks), 0);
@@ -130,22 +175,42 @@ void BatchedPlant::evaluate(double t, const Eigen::VectorXd* const* u, bool firs
   const Rows& qr = first_stage ? a.xq : a.sq;
   const Rows& dqr = first_stage ? a.xdq : a.sdq;
   unsigned char* live = live_.data();
-  // The actuation per lane (plant_forward's, or a later RK4 stage's when it needs one: then at
-  // the stage state, which plant_actuate reads from the lane's PlantData), into the rows.
+  // The actuation (plant_forward's, or a later RK4 stage's when it needs one: then at the stage
+  // state, which plant_actuate reads from the lane's PlantData), in plant_actuate's two halves
+  // per lane around the expressions of all lanes, then into the rows.
+  Expressions& ex = *expr_;
   for (int l = 0; l < K; ++l) {
-    if (!live[l]) continue;
     const auto ul = static_cast<std::size_t>(l);
+    ex.acted[ul] = 0;
+    ex.pending[ul] = 0;
+    if (!live[l]) continue;
     const PlantModel& pm = *pm_[ul];
     PlantData& pd = *pd_[ul];
     if (first_stage) {
-      plant_actuate(pm, pd, t, x_[l]->q, x_[l]->dq, *u[l]);
+      ex.pending[ul] = detail::plant_actuate_begin(pm, pd, t, x_[l]->q, x_[l]->dq, *u[l], false);
     } else if (actuates_later_[ul]) {
       detail::PlantInternal& in = detail::internal(pd);
       get(a.sq, ws, l, n, in.stage.q.data());
       get(a.sdq, ws, l, n, in.stage.dq.data());
-      plant_actuate(pm, pd, t, in.stage.q, in.stage.dq, *u[l]);
+      ex.pending[ul] = detail::plant_actuate_begin(pm, pd, t, in.stage.q, in.stage.dq, *u[l], false);
     } else {
       continue;
+    }
+    ex.acted[ul] = 1;
+  }
+  evaluate_expressions();
+  for (int l = 0; l < K; ++l) {
+    const auto ul = static_cast<std::size_t>(l);
+    if (!ex.acted[ul]) continue;
+    const PlantModel& pm = *pm_[ul];
+    PlantData& pd = *pd_[ul];
+    if (ex.pending[ul]) {
+      if (first_stage) {
+        detail::plant_actuate_end(pm, pd, t, x_[l]->q, x_[l]->dq, *u[l], false);
+      } else {
+        const detail::PlantInternal& in = detail::internal(pd);
+        detail::plant_actuate_end(pm, pd, t, in.stage.q, in.stage.dq, *u[l], false);
+      }
     }
     put(a.tau, ws, l, n, pd.tau.data());
     put(a.d, ws, l, n, pd.d.data());
@@ -235,6 +300,35 @@ void BatchedPlant::evaluate(double t, const Eigen::VectorXd* const* u, bool firs
     }
   }
   if (dropped) mark_blocks();
+}
+
+void BatchedPlant::evaluate_expressions() noexcept {
+  Expressions& ex = *expr_;
+  const auto K = static_cast<std::size_t>(lanes());
+  // Per slot: the pending lanes that have its expression and read it get its value, lanes wide.
+  // A lane's memo is consulted only when some expression of it reads the state: otherwise a stage
+  // that plant_actuate_begin does not reuse has a new t or tau for its expressions (a memo lookup
+  // would miss, at the cost of its loads); with state-reading expressions a stage at the same t
+  // (RK4's second and third) actuates again, and the memos of those reading only t hold. The
+  // memos are updated either way: the control instant's plant_actuate, per lane, reuses them.
+  for (std::size_t s = 0; s < ex.slot.size(); ++s) {
+    const Expressions::Place* place = ex.place.data() + s * K;
+    bool any = false;
+    for (std::size_t l = 0; l < K; ++l) {
+      const Expressions::Place& p = place[l];
+      const bool want = ex.pending[l] && p.memo != nullptr && (p.wanted == nullptr || *p.wanted) &&
+                        !(p.memo_first && detail::memo_holds(*p.memo, *p.value));
+      ex.want[l] = want ? 1 : 0;
+      any = any || want;
+    }
+    if (!any) continue;
+    ex.slot[s].eval(ex.want.data(), ex.value.data());
+    for (std::size_t l = 0; l < K; ++l) {
+      if (!ex.want[l]) continue;
+      *place[l].value = ex.value[l];
+      detail::memo_store(*place[l].memo, ex.value[l]);
+    }
+  }
 }
 
 void BatchedPlant::publish_solve(int l, PlantData& pd) const noexcept {
