@@ -119,7 +119,7 @@ def mpi_scaleout(blocks):
 
 
 def in_process(blocks, which):
-    label = "mujoco_compare_builds.sh third round"
+    label = "mujoco_compare_builds.sh fourth round"
     body = need(blocks, label)
     line = find(body, label, r"^new: closed loop ours (\d+) ns, MuJoCo (\d+) ns, MuJoCo/ours median ([\d.]+) "
                 r"\[([\d.]+)\.\.([\d.]+)\] \(goal 2\); open-loop step ours (\d+) ns, MuJoCo (\d+) ns, "
@@ -150,8 +150,8 @@ def outside(blocks, label):
 def single_episode(blocks, which):
     goal = 2.0 if which == "closed" else 4.0
     v_in, t_in, l_in = in_process(blocks, which)
-    states, t_out, l_out = outside(blocks, "closed_loop_vs_mujoco.sh third round" if which == "closed"
-                                   else "closed_loop_vs_mujoco.sh --open-loop third round")
+    states, t_out, l_out = outside(blocks, "closed_loop_vs_mujoco.sh fourth round" if which == "closed"
+                                   else "closed_loop_vs_mujoco.sh --open-loop fourth round")
     seen = [v_in] + list(states.values())
     both_states = "slow" in states and "fast" in states
     ok = all(v >= goal for v in seen)
