@@ -65,9 +65,10 @@ std::vector<Evaluation> evaluate_candidates(const TuningSpec& spec, const Tuning
   };
   // Plugins and Python controllers run one at a time, as in a campaign (runner.cpp, batches()).
   const bool alone = c.spec.type == "plugin" || c.spec.type == kExternalControllerType;
-  // So does a call too small to give every worker a full batch: CMA-ES asks for one candidate at
-  // a time, and its 9 runs in batches of 5 and 4 took longer than one at a time (the full fair
-  // comparison's tuning: 0.94x, docs/performance.md "Tuning"). The runs' metrics are the same.
+  // So does a call too small to give every worker a full batch (one candidate a call: SaDE, and
+  // CMA-ES where its generations cannot be split, optimizer.cpp): 9 runs in batches of 5 and 4
+  // took longer than one at a time (the full fair comparison's tuning before whole generations:
+  // 0.94x, docs/performance.md "Tuning"). The runs' metrics are the same.
   const bool fills = n >= static_cast<long>(std::max(1, workers)) * lanes;
   if (lanes <= 1 || alone || !fills) {
     parallel_for_each(workers, n, [&](long i) {
@@ -78,18 +79,20 @@ std::vector<Evaluation> evaluate_candidates(const TuningSpec& spec, const Tuning
       }
     });
   } else {
-    // In lockstep (mrm/simulation/lockstep.hpp): a worker takes up to `lanes` consecutive
-    // runs, in batches of equal size over the workers (lockstep_batch_size), and runs them with
-    // run_all; each run's metrics are bitwise those of run_metrics. Consecutive in episode-major
-    // order (episode 0 of every candidate, then episode 1, ...): a batch's lanes then share their
-    // episode (reference, faults, disturbance), which the batch evaluates once per class of
-    // lanes (the shared reference), and differ only in the gains.
-    const long width = lockstep_batch_size(n, std::max(1, workers), lanes);
+    // In lockstep (mrm/simulation/lockstep.hpp): a worker takes the next batch of consecutive
+    // runs, `lanes` of them, the last round split evenly over the workers (lockstep_batch_at, the
+    // campaigns' hand-out), and runs them with run_all; each run's metrics are bitwise those of
+    // run_metrics. Consecutive in episode-major order (episode 0 of every candidate, then
+    // episode 1, ...): a batch's lanes then share their episode (reference, faults,
+    // disturbance), which the batch evaluates once per class of lanes (the shared reference),
+    // and differ only in the gains.
     const long nc = static_cast<long>(xs.size());
-    parallel_for_each(workers, (n + width - 1) / width, [&](long b) {
+    std::vector<long> starts{0};  // batch b: runs starts[b] .. starts[b + 1] - 1
+    while (starts.back() < n) starts.push_back(starts.back() + lockstep_batch_at(n, starts.back(), workers, lanes));
+    parallel_for_each(workers, static_cast<long>(starts.size()) - 1, [&](long b) {
       std::vector<std::unique_ptr<Simulator>> sims;
       std::vector<long> of;  // the run of each simulator
-      for (long o = b * width; o < std::min(n, (b + 1) * width); ++o) {
+      for (long o = starts[static_cast<std::size_t>(b)]; o < starts[static_cast<std::size_t>(b) + 1]; ++o) {
         const long i = (o % nc) * ne + o / nc;  // candidate o % nc, episode o / nc
         try {
           sims.push_back(make_simulator(scenario(i)));
@@ -101,7 +104,7 @@ std::vector<Evaluation> evaluate_candidates(const TuningSpec& spec, const Tuning
       std::vector<Simulator*> ptrs;
       ptrs.reserve(sims.size());
       for (auto& s : sims) ptrs.push_back(s.get());
-      std::vector<RunSummary> summaries = run_all(ptrs, static_cast<int>(width));
+      std::vector<RunSummary> summaries = run_all(ptrs, lanes);
       for (std::size_t j = 0; j < summaries.size(); ++j)
         rows[static_cast<std::size_t>(of[j])] = std::move(summaries[j]);
     });
