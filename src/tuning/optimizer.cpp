@@ -148,7 +148,9 @@ pagmo::population evolve_cmaes_by_generations(pagmo::population pop, long genera
     ctx.pass = Pass::scout;
     ctx.scouted.clear();
     {
-      pagmo::algorithm scout{algo};  // a copy of the state and the random engine
+      // A copy on purpose: evolve() is const but advances the algorithm's state and random engine
+      // (mutable members), which the algorithm itself must not see.
+      pagmo::algorithm scout{algo};  // NOLINT(performance-unnecessary-copy-initialization)
       (void)scout.evolve(pop);       // a copy of the population, placeholder objectives
     }
     ctx.answers = evaluate_candidates(ctx.spec, ctx.controller, ctx.episodes, ctx.scouted, ctx.workers, ctx.lanes);
