@@ -119,11 +119,15 @@ void plant_reset_faults(PlantData& pd) noexcept {
   in.actuation_valid = false;  // the outputs kept may hold a lock's value
 }
 
-namespace detail {
+namespace {
 
-bool plant_actuate_begin(const PlantModel& pm, PlantData& pd, double t, const Eigen::VectorXd& q,
-                         const Eigen::VectorXd& dq, const Eigen::VectorXd& u, bool control_instant) noexcept {
-  PlantInternal& in = internal(pd);
+// The halves' bodies, inlined into plant_actuate (the scalar path: a call per RK4 stage, where two
+// calls more cost about 80 instructions, 1 % of a closed-loop period; callgrind) and into the
+// halves the batched plant calls.
+[[gnu::always_inline]] inline bool actuate_begin(const PlantModel& pm, PlantData& pd, double t,
+                                                 const Eigen::VectorXd& q, const Eigen::VectorXd& dq,
+                                                 const Eigen::VectorXd& u, bool control_instant) noexcept {
+  detail::PlantInternal& in = detail::internal(pd);
   // A control instant may lock a stuck fault: its outputs are computed afresh, and a lock taken
   // changes what later calls with the same inputs give.
   if (control_instant && in.has_stuck) in.actuation_valid = false;
@@ -150,9 +154,10 @@ bool plant_actuate_begin(const PlantModel& pm, PlantData& pd, double t, const Ei
   return true;
 }
 
-void plant_actuate_end(const PlantModel& pm, PlantData& pd, double t, const Eigen::VectorXd& q,
-                       const Eigen::VectorXd& dq, const Eigen::VectorXd& u, bool control_instant) noexcept {
-  PlantInternal& in = internal(pd);
+[[gnu::always_inline]] inline void actuate_end(const PlantModel& pm, PlantData& pd, double t, const Eigen::VectorXd& q,
+                                               const Eigen::VectorXd& dq, const Eigen::VectorXd& u,
+                                               bool control_instant) noexcept {
+  detail::PlantInternal& in = detail::internal(pd);
   if (!pm.faults.empty()) apply_faults(pm, pd, t, control_instant);
   disturb(pm, pd);
   pd.d_time = t;
@@ -166,18 +171,32 @@ void plant_actuate_end(const PlantModel& pm, PlantData& pd, double t, const Eige
   in.actuation_valid = true;
 }
 
+}  // namespace
+
+namespace detail {
+
+bool plant_actuate_begin(const PlantModel& pm, PlantData& pd, double t, const Eigen::VectorXd& q,
+                         const Eigen::VectorXd& dq, const Eigen::VectorXd& u, bool control_instant) noexcept {
+  return actuate_begin(pm, pd, t, q, dq, u, control_instant);
+}
+
+void plant_actuate_end(const PlantModel& pm, PlantData& pd, double t, const Eigen::VectorXd& q,
+                       const Eigen::VectorXd& dq, const Eigen::VectorXd& u, bool control_instant) noexcept {
+  actuate_end(pm, pd, t, q, dq, u, control_instant);
+}
+
 }  // namespace detail
 
 void plant_actuate(const PlantModel& pm, PlantData& pd, double t, const Eigen::VectorXd& q, const Eigen::VectorXd& dq,
                    const Eigen::VectorXd& u, bool control_instant) noexcept {
-  if (!detail::plant_actuate_begin(pm, pd, t, q, dq, u, control_instant)) return;
+  if (!actuate_begin(pm, pd, t, q, dq, u, control_instant)) return;
   // The expressions one at a time, each reused while its inputs are unchanged.
   detail::PlantInternal& in = detail::internal(pd);
   for (std::size_t e = 0; e < in.fault_expr.size(); ++e)
     if (in.fault_expr_wanted[e]) in.fault_value[e] = detail::eval_memo(in.fault_expr[e], in.fault_memo[e]);
   for (std::size_t i = 0; i < in.disturbance_expr.size(); ++i)
     in.disturbance_value[i] = detail::eval_memo(in.disturbance_expr[i], in.disturbance_memo[i]);
-  detail::plant_actuate_end(pm, pd, t, q, dq, u, control_instant);
+  actuate_end(pm, pd, t, q, dq, u, control_instant);
 }
 
 }  // namespace mrm
