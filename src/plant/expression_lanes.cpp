@@ -190,6 +190,11 @@ bool same_bits(double a, double b) noexcept {
 }
 }  // namespace
 
+// The binary opcodes are written out one by one, in muParser's own form (`a[j] += b[j]`), on
+// purpose: one helper taking the operation as a lambda (`a[j] = f(a[j], b[j])`) compiled to code
+// that takes a NaN's sign from the other operand of an addition of two NaNs, and the fuzz test
+// saw it (atanh(2) + log10(...)). The bits of NaN results hang on the compiler keeping the
+// operand order of commutative operations, here as in muParser's build.
 bool ExpressionLanes::eval_wide(const Group& g) const noexcept {
   const std::size_t m = g.lane.size();
   double* const S = g.stack.data();
