@@ -387,18 +387,37 @@ std::string csv_of(const CampaignSpec& spec, std::vector<EpisodeRow> rows) {
   return episodes_csv(spec, assemble_result(spec, 3, std::move(rows)));
 }
 
+// Episodes 0 .. n - 1.
+std::vector<long> first_episodes(long n) {
+  std::vector<long> all;
+  for (long e = 0; e < n; ++e) all.push_back(e);
+  return all;
+}
+
+// The rows of `episodes`, each run alone, in that order.
+std::vector<EpisodeRow> rows_alone(const CampaignSpec& spec, const std::vector<long>& episodes) {
+  std::vector<EpisodeRow> rows;
+  for (long e : episodes)
+    for (auto& r : run_episode(spec, e)) rows.push_back(std::move(r));
+  return rows;
+}
+
+// The rows of `episodes` run in lockstep batches of up to K, in that order.
+std::vector<EpisodeRow> rows_batched(const CampaignSpec& spec, const std::vector<long>& episodes, int K) {
+  std::vector<EpisodeRow> rows;
+  for (auto& ep : run_episode_batch(spec, episodes, K))
+    for (auto& r : ep) rows.push_back(std::move(r));
+  return rows;
+}
+
 }  // namespace
 
 TEST(Lockstep, EveryEpisodesRowIsBitwiseItsOneAtATimeRow) {
   IsaGuard guard;
   TempDir dir("lockstep");
   const CampaignSpec spec = faulty_campaign(dir, 9);
-  std::vector<long> all;
-  std::vector<EpisodeRow> alone;
-  for (long e = 0; e < spec.episode_count(); ++e) {
-    all.push_back(e);
-    for (auto& r : run_episode(spec, e)) alone.push_back(std::move(r));
-  }
+  const std::vector<long> all = first_episodes(spec.episode_count());
+  const std::vector<EpisodeRow> alone = rows_alone(spec, all);
   long diverged = 0;
   for (const auto& r : alone) diverged += r.metrics.diverged;
   ASSERT_GT(diverged, 0) << "the campaign must have a diverging episode";
@@ -406,19 +425,12 @@ TEST(Lockstep, EveryEpisodesRowIsBitwiseItsOneAtATimeRow) {
   const std::string expected = csv_of(spec, alone);
   for (const std::string& isa : isas()) {
     ASSERT_TRUE(force_lane_isa_for_tests(isa.c_str()));
-    for (int K : {1, 2, 3, 4, lane_width(), 9}) {
-      std::vector<EpisodeRow> rows;
-      for (auto& ep : run_episode_batch(spec, all, K))
-        for (auto& r : ep) rows.push_back(std::move(r));
-      EXPECT_EQ(csv_of(spec, rows), expected) << isa << ", lanes " << K;
-    }
+    for (int K : {1, 2, 3, 4, lane_width(), 9})
+      EXPECT_EQ(csv_of(spec, rows_batched(spec, all, K)), expected) << isa << ", lanes " << K;
   }
   // Another order of the episodes puts each in another lane: the same rows.
   const std::vector<long> permuted = {4, 0, 8, 2, 6, 1, 7, 3, 5};
-  std::vector<EpisodeRow> rows;
-  for (auto& ep : run_episode_batch(spec, permuted, 4))
-    for (auto& r : ep) rows.push_back(std::move(r));
-  EXPECT_EQ(csv_of(spec, rows), expected);
+  EXPECT_EQ(csv_of(spec, rows_batched(spec, permuted, 4)), expected);
 }
 
 // A part-filled batch runs on the narrowest instruction set the processor has that holds it
@@ -471,16 +483,8 @@ TEST(Lockstep, APartFilledBatchRunsOnTheNarrowestInstructionSetThatHoldsIt) {
   // 2 workers at 8 lanes 11 = 6 + 5 (both AVX-512) and, at 4, 4 4 then 2 1 (AVX2, SSE2, alone).
   TempDir dir("lockstep");
   const CampaignSpec spec = faulty_campaign(dir, 11);
-  std::vector<long> all;
-  std::vector<EpisodeRow> alone;
-  for (long e = 0; e < spec.episode_count(); ++e) {
-    all.push_back(e);
-    for (auto& r : run_episode(spec, e)) alone.push_back(std::move(r));
-  }
-  std::vector<EpisodeRow> rows;
-  for (auto& ep : run_episode_batch(spec, all, 8))
-    for (auto& r : ep) rows.push_back(std::move(r));
-  EXPECT_EQ(csv_of(spec, rows), csv_of(spec, alone));
+  const std::vector<long> all = first_episodes(spec.episode_count());
+  EXPECT_EQ(csv_of(spec, rows_batched(spec, all, 8)), csv_of(spec, rows_alone(spec, all)));
   CampaignOptions one;
   one.workers = 1;
   one.lanes = 1;
@@ -566,18 +570,9 @@ TEST(Lockstep, EpisodesOfOtherTimeGridsAreBatchedApartWithTheirOwnBytes) {
                                                          "  faults[0].at: { uniform: [0.02, 0.08] }\n"
                                                          "  faults[0].fraction: { uniform: [0.0, 0.9] }\n"));
   ASSERT_EQ(spec.episode_count(), 12);
-  std::vector<long> all;
-  std::vector<EpisodeRow> alone;
-  for (long e = 0; e < 12; ++e) {
-    all.push_back(e);
-    for (auto& r : run_episode(spec, e)) alone.push_back(std::move(r));
-  }
-  for (int K : {2, 5, 12}) {
-    std::vector<EpisodeRow> rows;
-    for (auto& ep : run_episode_batch(spec, all, K))
-      for (auto& r : ep) rows.push_back(std::move(r));
-    EXPECT_EQ(csv_of(spec, rows), csv_of(spec, alone)) << "lanes " << K;
-  }
+  const std::vector<long> all = first_episodes(12);
+  const std::string alone = csv_of(spec, rows_alone(spec, all));
+  for (int K : {2, 5, 12}) EXPECT_EQ(csv_of(spec, rows_batched(spec, all, K)), alone) << "lanes " << K;
 }
 
 // lockstep_batch_size: the batch whose last worker finishes first (its model: a batch of k runs
@@ -694,15 +689,9 @@ TEST(Lockstep, LanesShareTheReferenceOnlyWhenItsValuesAreTheSame) {
   const std::vector<RunSummary> got = Lockstep(ptrs).run();
   for (std::size_t l = 0; l < 6; ++l) expect_same_summary(got[l], expected[l], "lane " + std::to_string(l));
   // The campaign's rows at every batch size, in another order too.
-  std::vector<EpisodeRow> alone_rows;
-  for (long e = 0; e < 6; ++e)
-    for (auto& r : run_episode(spec, e)) alone_rows.push_back(std::move(r));
-  for (int K : {2, 3, 6}) {
-    std::vector<EpisodeRow> rows;
-    for (auto& ep : run_episode_batch(spec, {0, 1, 2, 3, 4, 5}, K))
-      for (auto& r : ep) rows.push_back(std::move(r));
-    EXPECT_EQ(csv_of(spec, rows), csv_of(spec, alone_rows)) << "lanes " << K;
-  }
+  const std::vector<long> six = first_episodes(6);
+  const std::string alone_rows = csv_of(spec, rows_alone(spec, six));
+  for (int K : {2, 3, 6}) EXPECT_EQ(csv_of(spec, rows_batched(spec, six, K)), alone_rows) << "lanes " << K;
   // A deliberately wrong sharing (every lane takes lane 0's reference) is seen: the lanes of the
   // other W get other summaries, the lanes of lane 0's W the same.
   Lockstep wrong(ptrs);
