@@ -179,39 +179,34 @@ void BatchedPlant::evaluate(double t, const Eigen::VectorXd* const* u, bool firs
   // state, which plant_actuate reads from the lane's PlantData), in plant_actuate's two halves
   // per lane around the expressions of all lanes, then into the rows.
   Expressions& ex = *expr_;
+  // The state lane l actuates at: the step's at the first stage, else the stage state in its
+  // PlantData (copied there from the rows below).
+  const auto state_q = [&](int l) -> const Eigen::VectorXd& {
+    return first_stage ? x_[l]->q : detail::internal(*pd_[static_cast<std::size_t>(l)]).stage.q;
+  };
+  const auto state_dq = [&](int l) -> const Eigen::VectorXd& {
+    return first_stage ? x_[l]->dq : detail::internal(*pd_[static_cast<std::size_t>(l)]).stage.dq;
+  };
   for (int l = 0; l < K; ++l) {
     const auto ul = static_cast<std::size_t>(l);
     ex.acted[ul] = 0;
     ex.pending[ul] = 0;
-    if (!live[l]) continue;
-    const PlantModel& pm = *pm_[ul];
+    if (!live[l] || (!first_stage && !actuates_later_[ul])) continue;
     PlantData& pd = *pd_[ul];
-    if (first_stage) {
-      ex.pending[ul] = detail::plant_actuate_begin(pm, pd, t, x_[l]->q, x_[l]->dq, *u[l], false);
-    } else if (actuates_later_[ul]) {
+    if (!first_stage) {
       detail::PlantInternal& in = detail::internal(pd);
       get(a.sq, ws, l, n, in.stage.q.data());
       get(a.sdq, ws, l, n, in.stage.dq.data());
-      ex.pending[ul] = detail::plant_actuate_begin(pm, pd, t, in.stage.q, in.stage.dq, *u[l], false);
-    } else {
-      continue;
     }
+    ex.pending[ul] = detail::plant_actuate_begin(*pm_[ul], pd, t, state_q(l), state_dq(l), *u[l], false);
     ex.acted[ul] = 1;
   }
   evaluate_expressions();
   for (int l = 0; l < K; ++l) {
     const auto ul = static_cast<std::size_t>(l);
     if (!ex.acted[ul]) continue;
-    const PlantModel& pm = *pm_[ul];
     PlantData& pd = *pd_[ul];
-    if (ex.pending[ul]) {
-      if (first_stage) {
-        detail::plant_actuate_end(pm, pd, t, x_[l]->q, x_[l]->dq, *u[l], false);
-      } else {
-        const detail::PlantInternal& in = detail::internal(pd);
-        detail::plant_actuate_end(pm, pd, t, in.stage.q, in.stage.dq, *u[l], false);
-      }
-    }
+    if (ex.pending[ul]) detail::plant_actuate_end(*pm_[ul], pd, t, state_q(l), state_dq(l), *u[l], false);
     put(a.tau, ws, l, n, pd.tau.data());
     put(a.d, ws, l, n, pd.d.data());
     put(a.phi, ws, l, n, pd.phi.data());
