@@ -72,12 +72,15 @@ std::vector<RunSummary> run_all(const std::vector<Simulator*>& sims, int lanes);
 // goes to the first worker free; ties go to the larger batch. 40 runs on 2 workers at 8 lanes:
 // 7 (batches 7 7 7 7 7 5, three for each worker) instead of 8 (three batches against two).
 // The rows do not depend on it (bitwise the same at any batch size). 1 when lanes <= 1 or n <= 0.
+// No hand-out calls it now: campaigns, MPI and tune take batches of the full width with the last
+// round split (lockstep_batch_at), which in this model is never worse (test
+// Lockstep.TheFullWidthIsBestUnderTheSplit); it stays as that model.
 int lockstep_batch_size(long n, long workers, int lanes);
 
 // The size of the batch that starts at run `given` of n handed out one batch at a time to `workers`
-// workers in batches of `width` (lockstep_batch_size's): `width` in the full rounds (of workers x
-// width runs), and the last round's runs split into `workers` batches as equal as possible (the
-// larger first), so that the workers end together: 40 on 2 at 7 is 7 7 7 7 6 6 (each worker 20
+// workers in batches of `width` (its callers pass the full --lanes width): `width` in the full
+// rounds (of workers x width runs), and the last round's runs split into `workers` batches as
+// equal as possible (the larger first), so that the workers end together: 40 on 2 at 7 is 7 7 7 7 6 6 (each worker 20
 // runs in 3 batches) instead of 7 7 7 7 7 5 (21 against 19). 0 when given >= n. The rows do not
 // depend on it. A batch handed out at `given` ends where the next one starts.
 int lockstep_batch_at(long n, long given, long workers, int width);
