@@ -45,6 +45,22 @@ Model lane_model(const Model& base, int l) {
   return m;
 }
 
+// BatchedAba's inputs: a pointer to each lane's model, armature and kappa.
+struct LaneInputs {
+  std::vector<const Model*> models;
+  std::vector<const Eigen::VectorXd*> arm, kappa;
+};
+LaneInputs lane_inputs(const std::vector<Model>& models, const std::vector<Eigen::VectorXd>& arm,
+                       const std::vector<Eigen::VectorXd>& kappa) {
+  LaneInputs in;
+  for (std::size_t l = 0; l < models.size(); ++l) {
+    in.models.push_back(&models[l]);
+    in.arm.push_back(&arm[l]);
+    in.kappa.push_back(&kappa[l]);
+  }
+  return in;
+}
+
 }  // namespace
 
 TEST(BatchedAba, EveryLaneIsBitwiseTheScalarAlgorithm) {
@@ -65,14 +81,8 @@ TEST(BatchedAba, EveryLaneIsBitwiseTheScalarAlgorithm) {
           arm.push_back(test_support::random_vector(n, 0.5, 7u + static_cast<unsigned>(l)).cwiseAbs());
           kappa.push_back(test_support::random_vector(n, 0.01, 9u + static_cast<unsigned>(l)));
         }
-        std::vector<const Model*> mp;
-        std::vector<const Eigen::VectorXd*> ap, kp;
-        for (int l = 0; l < K; ++l) {
-          mp.push_back(&models[static_cast<std::size_t>(l)]);
-          ap.push_back(&arm[static_cast<std::size_t>(l)]);
-          kp.push_back(&kappa[static_cast<std::size_t>(l)]);
-        }
-        BatchedAba batch(mp, ap, kp);
+        const LaneInputs in = lane_inputs(models, arm, kappa);
+        BatchedAba batch(in.models, in.arm, in.kappa);
         std::vector<DynamicsData> data;
         for (int l = 0; l < K; ++l) data.emplace_back(models[static_cast<std::size_t>(l)]);
         std::vector<unsigned char> active(static_cast<std::size_t>(K), 1);
@@ -454,14 +464,8 @@ TEST(Lockstep, APartFilledBatchRunsOnTheNarrowestInstructionSetThatHoldsIt) {
       arm.push_back(Eigen::VectorXd::Constant(base.dof(), 0.01));
       kappa.push_back(Eigen::VectorXd::Zero(base.dof()));
     }
-    std::vector<const Model*> mp;
-    std::vector<const Eigen::VectorXd*> ap, kp;
-    for (int l = 0; l < K; ++l) {
-      mp.push_back(&models[static_cast<std::size_t>(l)]);
-      ap.push_back(&arm[static_cast<std::size_t>(l)]);
-      kp.push_back(&kappa[static_cast<std::size_t>(l)]);
-    }
-    return BatchedAba(mp, ap, kp).width();
+    const LaneInputs in = lane_inputs(models, arm, kappa);
+    return BatchedAba(in.models, in.arm, in.kappa).width();
   };
   for (int K = 1; K <= widest + 1; ++K) {
     int expected = widest;
